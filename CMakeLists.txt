@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(ohprl VERSION 0.1.0 DESCRIPTION "Human-in-the-loop RL for robot manipulation" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OHPRL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(OHPRL_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(OHPRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OHPRL_WERROR "Treat compiler warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(OHPRL_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(OHPRL_SANITIZE)
+  # -O1 keeps the sanitized tests fast enough; no recovery so CI fails on the first report.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(TBB 2021 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)
+
+add_subdirectory(engine)
+add_subdirectory(components)
+add_subdirectory(systems)
+add_subdirectory(apps)
+
+if(OHPRL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(OHPRL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,14 @@
+# The command-line program: thin, it parses flags, loads a pipeline and runs it.
+add_library(ohprl_cli
+  cli_args.cc
+  cmd_profile.cc
+  cmd_run.cc
+  cmd_systems.cc
+  cmd_validate.cc
+  commands.cc
+  run_outputs.cc)
+target_link_libraries(ohprl_cli PUBLIC ohprl_run ohprl_systems ohprl_plot)
+target_compile_definitions(ohprl_cli PRIVATE OHPRL_VERSION="${PROJECT_VERSION}")
+
+add_executable(ohprl main.cc)
+target_link_libraries(ohprl PRIVATE ohprl_cli)

@@ -1,0 +1,105 @@
+#include "apps/ohprl/commands.h"
+
+#include <iostream>
+
+#include "engine/core/errors.h"
+#include "systems/register_builtin.h"
+
+namespace ohprl::cli {
+namespace {
+
+const std::vector<Command>& all_commands() {
+  static const std::vector<Command> commands = {validate_command(), profile_command(),
+                                                run_command(), systems_command()};
+  return commands;
+}
+
+std::string overview() {
+  std::string out =
+      "ohprl " OHPRL_VERSION " - human-in-the-loop reinforcement learning for robot manipulation\n"
+      "\nusage: ohprl COMMAND [ARGS]   (ohprl COMMAND --help for details)\n\ncommands:\n";
+  out += "  help [COMMAND]   this overview, or a command's help\n";
+  for (const Command& c : all_commands()) {
+    std::string name = "  " + c.spec.name;
+    name.resize(19, ' ');
+    out += name + c.spec.summary + "\n";
+  }
+  out +=
+      "\nexit codes: 0 ok, 1 run-time failure, 2 usage or configuration error,\n"
+      "            130 stopped by Ctrl-C or SIGTERM (outputs written)\n";
+  return out;
+}
+
+}  // namespace
+
+std::vector<FlagSpec> pipeline_flags() {
+  return {{"ticks", "N", "ticks to run (run.ticks)"},
+          {"seed", "S", "seed of every random stream (run.seed)"},
+          {"entities", "N", "environment instances (run.entities)"},
+          {"executor", "serial|tbb", "executor (run.executor)"},
+          {"workers", "W", "tbb workers (run.workers); W > 1 selects tbb"},
+          {"set", "KEY=VALUE", "override any key, e.g. systems.policy.params.kp=3", true}};
+}
+
+std::vector<ConfigOverride> pipeline_overrides(const Args& args) {
+  std::vector<ConfigOverride> out;
+  for (const char* flag : {"ticks", "seed", "entities", "executor", "workers"}) {
+    if (auto value = args.value(flag)) {
+      out.push_back({std::string("run.") + flag, *value, "--" + std::string(flag) + " " + *value});
+    }
+  }
+  if (auto workers = args.value("workers"); workers && !args.has("executor") && *workers != "1") {
+    out.push_back({"run.executor", "tbb", "--workers " + *workers});
+  }
+  for (const std::string& text : args.values("set")) out.push_back(parse_override(text));
+  return out;
+}
+
+Pipeline load_from_args(const Args& args) {
+  return load_pipeline(args.positional(0), builtin_registry(), pipeline_overrides(args));
+}
+
+int run_main(const std::vector<std::string>& argv) {
+  if (argv.empty() || argv[0] == "help" || argv[0] == "--help" || argv[0] == "-h") {
+    if (argv.size() > 1) {
+      for (const Command& c : all_commands()) {
+        if (c.spec.name == argv[1]) {
+          std::cout << c.spec.help();
+          return kExitOk;
+        }
+      }
+      std::cerr << "ohprl: no command '" << argv[1] << "'\n\n" << overview();
+      return kExitUsage;
+    }
+    (argv.empty() ? std::cerr : std::cout) << overview();
+    return argv.empty() ? kExitUsage : kExitOk;
+  }
+  if (argv[0] == "--version") {
+    std::cout << "ohprl " OHPRL_VERSION "\n";
+    return kExitOk;
+  }
+  for (const Command& c : all_commands()) {
+    if (c.spec.name != argv[0]) continue;
+    try {
+      const Args args(c.spec, {argv.begin() + 1, argv.end()});
+      if (args.help_requested()) {
+        std::cout << c.spec.help();
+        return kExitOk;
+      }
+      return c.run(args);
+    } catch (const UsageError& e) {
+      std::cerr << e.what() << "\n";
+      return kExitUsage;
+    } catch (const ConfigError& e) {
+      std::cerr << e.what() << "\n";
+      return kExitUsage;
+    } catch (const std::exception& e) {
+      std::cerr << "ohprl " << c.spec.name << ": error: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
+  std::cerr << "ohprl: unknown command '" << argv[0] << "'\n\n" << overview();
+  return kExitUsage;
+}
+
+}  // namespace ohprl::cli

@@ -1,0 +1,140 @@
+#include "apps/ohprl/run_outputs.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <sstream>
+
+#include "apps/ohprl/cli_args.h"
+#include "components/episode.h"
+#include "engine/core/atomic_file.h"
+#include "engine/pipeline/scalar_format.h"
+#include "engine/plot/line_plot.h"
+#include "engine/schedule/profile_report.h"
+
+namespace ohprl::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kRollingWindow = 20;  // episodes in the rolling success rate
+
+std::string json_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+}  // namespace
+
+std::string default_run_directory(const std::string& pipeline_path) {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  const std::string base = "runs/" + fs::path(pipeline_path).stem().string() + "-" + stamp;
+  std::string candidate = base;
+  for (int i = 2; fs::exists(candidate); ++i) candidate = base + "-" + std::to_string(i);
+  return candidate;
+}
+
+void prepare_run_directory(const std::string& directory) {
+  std::error_code error;
+  if (fs::exists(directory, error) && !fs::is_empty(directory, error)) {
+    throw UsageError("the output directory '" + directory +
+                     "' already holds files; choose another --out (nothing was overwritten)");
+  }
+  create_directories(directory);
+}
+
+std::string write_episode_outputs(const std::string& directory, const World& world,
+                                  const RunInfo& info) {
+  const std::vector<EpisodeRecord> empty;
+  const bool has_log = world.has<EpisodeLog>();
+  const std::vector<EpisodeRecord>& records = has_log ? world.resource<EpisodeLog>().records : empty;
+
+  std::size_t successes = 0;
+  double length_sum = 0, return_sum = 0;
+  std::ostringstream csv;
+  csv << "end_tick,entity,episode,length,return,success\n";
+  for (const EpisodeRecord& r : records) {
+    successes += r.success ? 1 : 0;
+    length_sum += static_cast<double>(r.length);
+    return_sum += r.episode_return;
+    csv << r.end_tick << ',' << r.entity << ',' << r.episode << ',' << r.length << ','
+        << format_double(r.episode_return) << ',' << (r.success ? 1 : 0) << '\n';
+  }
+  const double n = static_cast<double>(records.size());
+  const double success_rate = records.empty() ? 0.0 : static_cast<double>(successes) / n;
+  const double mean_length = records.empty() ? 0.0 : length_sum / n;
+  const double mean_return = records.empty() ? 0.0 : return_sum / n;
+
+  std::ostringstream json;
+  json << "{\n  \"pipeline\": \"" << json_escape(info.pipeline) << "\",\n"
+       << "  \"ticks\": " << info.ticks << ",\n"
+       << "  \"entities\": " << world.entities() << ",\n"
+       << "  \"interrupted\": " << (info.interrupted ? "true" : "false") << ",\n"
+       << "  \"failure\": " << (info.failure.empty() ? "null" : "\"" + json_escape(info.failure) + "\"")
+       << ",\n"
+       << "  \"wall_s\": " << fixed(info.wall_seconds, 3) << ",\n"
+       << "  \"episodes\": " << records.size() << ",\n"
+       << "  \"success_rate\": " << format_double(success_rate) << ",\n"
+       << "  \"mean_episode_length\": " << format_double(mean_length) << ",\n"
+       << "  \"mean_return\": " << format_double(mean_return) << "\n}\n";
+  write_file_atomically(directory + "/summary.json", json.str());
+
+  std::string summary = std::to_string(info.ticks) + " ticks in " + fixed(info.wall_seconds, 2) +
+                        " s";
+  if (!has_log) return summary + "\n";
+  write_file_atomically(directory + "/metrics.csv", csv.str());
+
+  // rolling success rate and mean length against the tick each episode ended
+  PlotSeries rate{"success rate (last " + std::to_string(kRollingWindow) + " episodes)", {}, {}};
+  PlotSeries length{"episode length (mean of last " + std::to_string(kRollingWindow) + ")", {}, {}};
+  std::size_t window_successes = 0;
+  double window_length = 0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    window_successes += records[i].success ? 1 : 0;
+    window_length += static_cast<double>(records[i].length);
+    if (i >= kRollingWindow) {
+      window_successes -= records[i - kRollingWindow].success ? 1 : 0;
+      window_length -= static_cast<double>(records[i - kRollingWindow].length);
+    }
+    const double in_window = static_cast<double>(std::min(i + 1, kRollingWindow));
+    rate.x.push_back(static_cast<double>(records[i].end_tick));
+    rate.y.push_back(static_cast<double>(window_successes) / in_window);
+    length.x.push_back(static_cast<double>(records[i].end_tick));
+    length.y.push_back(window_length / in_window);
+  }
+  create_directories(directory + "/plots");
+  PlotSpec rate_spec{"Success rate", "tick", "success rate", 0.0, 1.05};
+  write_line_plot(directory + "/plots/success_rate.png", rate_spec, {rate});
+  PlotSpec length_spec{"Episode length", "tick", "steps", 0.0, std::nullopt};
+  write_line_plot(directory + "/plots/episode_length.png", length_spec, {length});
+
+  return summary + "; " + std::to_string(records.size()) + " episodes, success rate " +
+         fixed(100.0 * success_rate, 1) + "%, mean length " + fixed(mean_length, 1) + " steps\n";
+}
+
+void write_profile_outputs(const std::string& directory, const Schedule& schedule,
+                           const Profiler& profiler) {
+  write_file_atomically(directory + "/profile.txt", format_profile_table(schedule, profiler));
+  write_file_atomically(directory + "/profile.csv", profile_csv(schedule, profiler));
+}
+
+}  // namespace ohprl::cli

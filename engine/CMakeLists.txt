@@ -1,0 +1,46 @@
+# The ECS core and the libraries systems share. One library per layer; each depends only on the
+# layers below it: core <- schedule <- pipeline <- run; plot and testing on the side.
+
+add_library(ohprl_core
+  core/atomic_file.cc
+  core/data_registry.cc
+  core/declaration.cc
+  core/errors.cc
+  core/phase.cc
+  core/system_context.cc
+  core/world.cc)
+target_include_directories(ohprl_core PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_library(ohprl_schedule
+  schedule/duration_histogram.cc
+  schedule/executor.cc
+  schedule/profile_report.cc
+  schedule/profiler.cc
+  schedule/schedule.cc
+  schedule/serial_executor.cc
+  schedule/tbb_executor.cc
+  schedule/world_setup.cc)
+target_link_libraries(ohprl_schedule PUBLIC ohprl_core TBB::tbb)
+
+add_library(ohprl_pipeline
+  pipeline/config_node.cc
+  pipeline/param_spec.cc
+  pipeline/params.cc
+  pipeline/pipeline.cc
+  pipeline/scalar_format.cc
+  pipeline/system_registry.cc)
+target_link_libraries(ohprl_pipeline PUBLIC ohprl_schedule yaml-cpp)
+
+add_library(ohprl_run
+  run/run_loop.cc
+  run/stop_signal.cc)
+target_link_libraries(ohprl_run PUBLIC ohprl_pipeline)
+
+add_library(ohprl_plot plot/line_plot.cc)
+target_link_libraries(ohprl_plot PUBLIC ohprl_core PRIVATE ${OpenCV_LIBS})
+target_include_directories(ohprl_plot PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# Helpers for tests and benchmarks: the single-system harness and synthetic systems.
+add_library(ohprl_testing
+  testing/synthetic_systems.cc)
+target_link_libraries(ohprl_testing PUBLIC ohprl_pipeline)

@@ -1,0 +1,94 @@
+// The world: a fixed number of entities, one dense array per component type (structure of
+// arrays), and one instance per resource type. Systems reach it only through SystemContext,
+// which checks their declarations; the unchecked accessors here are for set-up, tests and apps.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/data_registry.h"
+#include "engine/core/span.h"
+
+namespace ohprl {
+
+/// An entity is one environment instance; it indexes every component array.
+using Entity = std::size_t;
+
+class World {
+ public:
+  World(std::size_t entities, std::uint64_t seed);
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  [[nodiscard]] std::size_t entities() const noexcept { return entities_; }
+  [[nodiscard]] std::uint64_t seed() const noexcept { return seed_; }
+  /// The tick being run (or the next one to run, between ticks).
+  [[nodiscard]] std::uint64_t tick() const noexcept { return tick_; }
+  void advance_tick() noexcept { ++tick_; }
+  void set_tick(std::uint64_t tick) noexcept { tick_ = tick; }
+
+  [[nodiscard]] bool has(DataId id) const noexcept {
+    return id < storage_.size() && storage_[id] != nullptr;
+  }
+  template <class T>
+  [[nodiscard]] bool has() const {
+    return has(data_id<T>());
+  }
+
+  /// Creates a value-initialised array for a component, or a default-constructed resource.
+  /// Returns false (and adds nothing) for a resource without a default constructor.
+  bool add_default(DataId id);
+  template <class T>
+  void add_component() {
+    static_assert(T::kDataKind == DataKind::component);
+    add_default(data_id<T>());
+  }
+  template <class T, class... Args>
+  T& emplace_resource(Args&&... args) {
+    static_assert(T::kDataKind == DataKind::resource);
+    auto storage = std::make_unique<ResourceStorage<T>>(std::forward<Args>(args)...);
+    T& value = storage->value;
+    put(data_id<T>(), std::move(storage));
+    return value;
+  }
+
+  template <class T>
+  [[nodiscard]] Span<T> components() {
+    static_assert(T::kDataKind == DataKind::component);
+    auto& values = static_cast<ComponentStorage<T>&>(require(data_id<T>())).values;
+    return {values.data(), values.size()};
+  }
+  template <class T>
+  [[nodiscard]] Span<const T> components() const {
+    static_assert(T::kDataKind == DataKind::component);
+    const auto& values = static_cast<const ComponentStorage<T>&>(require(data_id<T>())).values;
+    return {values.data(), values.size()};
+  }
+  template <class T>
+  [[nodiscard]] T& resource() {
+    static_assert(T::kDataKind == DataKind::resource);
+    return static_cast<ResourceStorage<T>&>(require(data_id<T>())).value;
+  }
+  template <class T>
+  [[nodiscard]] const T& resource() const {
+    static_assert(T::kDataKind == DataKind::resource);
+    return static_cast<const ResourceStorage<T>&>(require(data_id<T>())).value;
+  }
+
+  /// Ids of everything the world holds, in id order.
+  [[nodiscard]] std::vector<DataId> contents() const;
+
+ private:
+  void put(DataId id, std::unique_ptr<Storage> storage);
+  [[nodiscard]] Storage& require(DataId id) const;
+
+  std::size_t entities_;
+  std::uint64_t seed_;
+  std::uint64_t tick_ = 0;
+  std::vector<std::unique_ptr<Storage>> storage_;  // indexed by DataId
+};
+
+}  // namespace ohprl

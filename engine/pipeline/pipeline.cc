@@ -1,0 +1,425 @@
+#include "engine/pipeline/pipeline.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+namespace ohprl {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTopLevelKeys = {"include", "description", "run", "systems"};
+const std::vector<std::string> kEntryKeys = {"name",   "type",      "params", "phase", "period",
+                                             "exclusive", "after", "before", "enabled"};
+
+void reject_unknown_keys(const ConfigNode& map, const std::string& path,
+                         const std::vector<std::string>& known) {
+  for (const ConfigNode::Entry& entry : map.entries()) {
+    if (std::find(known.begin(), known.end(), entry.key) != known.end()) continue;
+    throw ConfigError(entry.key_mark, path.empty() ? entry.key : path + "." + entry.key,
+                      unknown_name_message("key", entry.key, known));
+  }
+}
+
+// The name a systems entry merges under: its name, else its type.
+std::string entry_name(const ConfigNode& item) {
+  if (!item.is_map()) return {};
+  for (const char* key : {"name", "type"}) {
+    const ConfigNode* node = item.find(key);
+    if (node && node->is_scalar()) return node->scalar();
+  }
+  return {};
+}
+
+void merge_systems(ConfigNode& base, const ConfigNode& overlay) {
+  for (const ConfigNode& item : overlay.items()) {
+    const std::string name = entry_name(item);
+    auto same = std::find_if(base.items().begin(), base.items().end(), [&](const ConfigNode& b) {
+      return !name.empty() && entry_name(b) == name;
+    });
+    if (same != base.items().end()) {
+      merge_config(*same, item);
+    } else {
+      base.items().push_back(item);
+    }
+  }
+}
+
+void merge_pipeline(ConfigNode& base, const ConfigNode& overlay) {
+  for (const ConfigNode::Entry& entry : overlay.entries()) {
+    ConfigNode* existing = base.find(entry.key);
+    if (entry.key == "systems" && existing && existing->is_sequence() && entry.value.is_sequence()) {
+      merge_systems(*existing, entry.value);
+    } else {
+      ConfigNode single = ConfigNode::make_map(overlay.mark());
+      single.entries().push_back(entry);
+      merge_config(base, single);
+    }
+  }
+}
+
+ConfigNode load_tree(const ConfigNode& doc, const std::string& path,
+                     std::vector<std::string>& stack, std::vector<std::string>& files);
+
+ConfigNode load_file_tree(const std::string& path, const SourceMark& included_at,
+                          std::vector<std::string>& stack, std::vector<std::string>& files) {
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) {
+    throw ConfigError(included_at, "include", "cannot open included file '" + path + "'");
+  }
+  return load_tree(ConfigNode::parse_file(path), path, stack, files);
+}
+
+ConfigNode load_tree(const ConfigNode& doc, const std::string& path,
+                     std::vector<std::string>& stack, std::vector<std::string>& files) {
+  if (doc.is_null()) throw ConfigError({path, 1, 1}, "", "the pipeline file is empty");
+  if (!doc.is_map()) {
+    throw ConfigError(doc.mark(), "",
+                      "a pipeline file is a map with the keys include, description, run, systems");
+  }
+  reject_unknown_keys(doc, "", kTopLevelKeys);
+  stack.push_back(fs::weakly_canonical(path).string());
+
+  ConfigNode merged = ConfigNode::make_map(doc.mark());
+  if (const ConfigNode* include = doc.find("include")) {
+    std::vector<const ConfigNode*> names;
+    if (include->is_sequence()) {
+      for (const ConfigNode& item : include->items()) names.push_back(&item);
+    } else {
+      names.push_back(include);
+    }
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string key = include->is_sequence() ? "include[" + std::to_string(i) + "]"
+                                                     : std::string("include");
+      if (!names[i]->is_scalar()) param_detail::fail_kind(*names[i], key, "a file name");
+      const fs::path child = fs::path(path).parent_path() / names[i]->scalar();
+      const std::string canonical = fs::weakly_canonical(child).string();
+      if (std::find(stack.begin(), stack.end(), canonical) != stack.end()) {
+        throw ConfigError(names[i]->mark(), key,
+                          "include cycle: '" + child.string() + "' is already being included");
+      }
+      merge_pipeline(merged, load_file_tree(child.string(), names[i]->mark(), stack, files));
+    }
+  }
+  ConfigNode own = doc;
+  own.erase("include");
+  merge_pipeline(merged, own);
+  stack.pop_back();
+  files.push_back(path);
+  return merged;
+}
+
+// Applies "a.b.c=value"; inside `systems`, a segment names an entry.
+void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
+  const SourceMark mark{override_value.origin.empty()
+                            ? "--set " + override_value.path + "=" + override_value.value
+                            : override_value.origin,
+                        0, 0};
+  ConfigNode value = ConfigNode::parse_string(override_value.value, mark.file);
+  if (value.is_null()) value = ConfigNode::make_scalar("", mark);
+  // parse_string gives line/column inside the value; the command line has neither
+  struct Unmark {
+    static void run(ConfigNode& node, const SourceMark& mark) {
+      node = relabel(node, mark);
+    }
+    static ConfigNode relabel(const ConfigNode& node, const SourceMark& mark) {
+      switch (node.kind()) {
+        case ConfigNode::Kind::scalar:
+          return ConfigNode::make_scalar(node.scalar(), mark, node.quoted());
+        case ConfigNode::Kind::sequence: {
+          ConfigNode out = ConfigNode::make_sequence(mark);
+          for (const ConfigNode& item : node.items()) out.items().push_back(relabel(item, mark));
+          return out;
+        }
+        case ConfigNode::Kind::map: {
+          ConfigNode out = ConfigNode::make_map(mark);
+          for (const ConfigNode::Entry& e : node.entries()) {
+            out.entries().push_back({e.key, mark, relabel(e.value, mark)});
+          }
+          return out;
+        }
+        default:
+          return ConfigNode::make_null(mark);
+      }
+    }
+  };
+  Unmark::run(value, mark);
+
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = override_value.path.find('.', start);
+    parts.push_back(override_value.path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  ConfigNode* at = &root;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    if (part.empty()) throw ConfigError(mark, override_value.path, "empty segment in the key path");
+    const bool last = i + 1 == parts.size();
+    if (at->is_sequence()) {
+      auto it = std::find_if(at->items().begin(), at->items().end(),
+                             [&](const ConfigNode& item) { return entry_name(item) == part; });
+      if (it == at->items().end()) {
+        throw ConfigError(mark, override_value.path, "no system named '" + part + "'");
+      }
+      if (last) throw ConfigError(mark, override_value.path, "cannot replace a whole system entry");
+      at = &*it;
+      continue;
+    }
+    if (!at->is_map()) *at = ConfigNode::make_map(mark);
+    if (last) {
+      at->set(part, mark, value);
+    } else {
+      if (at->find(part) == nullptr) at->set(part, mark, ConfigNode::make_map(mark));
+      at = at->find(part);
+    }
+  }
+}
+
+template <class T>
+T read_field(const ConfigNode& node, const std::string& key, const Spec& spec) {
+  T value{};
+  ParamReader::read(node, key, value, spec);
+  return value;
+}
+
+std::vector<OrderConstraint> read_order(const ConfigNode* node, const std::string& key) {
+  std::vector<OrderConstraint> out;
+  if (node == nullptr) return out;
+  if (node->is_scalar()) {
+    out.push_back({node->scalar(), node->mark()});
+    return out;
+  }
+  if (!node->is_sequence()) param_detail::fail_kind(*node, key, "a system name or a list of them");
+  for (std::size_t i = 0; i < node->items().size(); ++i) {
+    const ConfigNode& item = node->items()[i];
+    out.push_back({read_field<std::string>(item, key + "[" + std::to_string(i) + "]", Spec()),
+                   item.mark()});
+  }
+  return out;
+}
+
+struct LoadedEntry {
+  SystemEntry entry;
+  Pipeline::DeclaredSystem declared;
+  SourceMark type_mark;
+};
+
+LoadedEntry load_entry(const ConfigNode& item, const SystemRegistry& registry) {
+  if (!item.is_map()) {
+    param_detail::fail_kind(item, "systems", "a map with at least a 'type' (a system entry)");
+  }
+  const ConfigNode* type_node = item.find("type");
+  const ConfigNode* name_node = item.find("name");
+  std::string name = name_node ? read_field<std::string>(*name_node, "systems.name", Spec()) : "";
+  if (type_node == nullptr) {
+    throw ConfigError(item.mark(), name.empty() ? "systems" : "systems[" + name + "]",
+                      "missing required key 'type' (the registered system type)");
+  }
+  const std::string type = read_field<std::string>(*type_node, "systems.type", Spec());
+  if (name.empty()) name = type;
+  const std::string path = "systems[" + name + "]";
+  reject_unknown_keys(item, path, kEntryKeys);
+
+  const SystemTypeInfo* info = registry.find(type);
+  if (info == nullptr) {
+    throw ConfigError(type_node->mark(), path + ".type",
+                      unknown_name_message("system type", type, registry.types()));
+  }
+
+  const ConfigNode* params = item.find("params");
+  if (params && params->is_null()) params = nullptr;
+  ParamReader reader(params, path + ".params", item.mark());
+  BuiltSystem built;
+  try {
+    built = info->make(reader);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(params ? params->mark() : item.mark(), path + ".params", e.what());
+  }
+
+  LoadedEntry out;
+  SystemEntry& entry = out.entry;
+  entry.name = name;
+  entry.type = type;
+  entry.system = built.system;
+  entry.mark = item.mark();
+  built.system->declare(entry.declaration);
+  if (const ConfigNode* phase = item.find("phase")) {
+    const auto text = read_field<std::string>(*phase, path + ".phase", Spec().one_of(phase_names()));
+    entry.declaration.phase = *phase_from_string(text);
+  }
+  if (const ConfigNode* period = item.find("period")) {
+    entry.declaration.period =
+        read_field<std::uint32_t>(*period, path + ".period", Spec().min(1));
+  }
+  if (const ConfigNode* exclusive = item.find("exclusive")) {
+    entry.declaration.exclusive = read_field<bool>(*exclusive, path + ".exclusive", Spec());
+  }
+  entry.after = read_order(item.find("after"), path + ".after");
+  entry.before = read_order(item.find("before"), path + ".before");
+  out.declared = {name, built.params};
+  out.type_mark = type_node->mark();
+  return out;
+}
+
+void check_every_read_component_is_written(const std::vector<LoadedEntry>& loaded) {
+  std::vector<DataId> written;
+  for (const LoadedEntry& l : loaded) {
+    for (DataId id : l.entry.declaration.writes) written.push_back(id);
+  }
+  std::sort(written.begin(), written.end());
+  const DataRegistry& data = DataRegistry::instance();
+  for (const LoadedEntry& l : loaded) {
+    for (DataId id : l.entry.declaration.reads) {
+      const DataInfo& info = data.info(id);
+      if (info.kind != DataKind::component) continue;  // resources may come from set-up
+      if (std::binary_search(written.begin(), written.end(), id)) continue;
+      throw ConfigError(l.type_mark, "systems[" + l.entry.name + "]",
+                        "reads component '" + info.name +
+                            "', which no system in this pipeline writes; add a system that "
+                            "writes it or remove '" + l.entry.name + "'");
+    }
+  }
+}
+
+Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::string> files,
+               const SystemRegistry& registry, const std::vector<ConfigOverride>& overrides) {
+  for (const ConfigOverride& o : overrides) apply_override(tree, o);
+  reject_unknown_keys(tree, "", kTopLevelKeys);
+
+  Pipeline pipeline;
+  pipeline.source = source;
+  pipeline.files = std::move(files);
+  if (const ConfigNode* description = tree.find("description")) {
+    pipeline.description = read_field<std::string>(*description, "description", Spec());
+  }
+  const ConfigNode* run = tree.find("run");
+  if (run && run->is_null()) run = nullptr;
+  ParamReader run_reader(run, "run", tree.mark());
+  pipeline.run.visit(run_reader);
+  run_reader.finish();
+  if (pipeline.run.workers > 1 && pipeline.run.executor_kind() == ExecutorKind::serial) {
+    const ConfigNode* workers = run ? run->find("workers") : nullptr;
+    throw ConfigError(workers ? workers->mark() : tree.mark(), "run.workers",
+                      std::to_string(pipeline.run.workers) +
+                          " workers need 'executor: tbb'; the serial executor uses one");
+  }
+
+  const ConfigNode* systems = tree.find("systems");
+  if (systems == nullptr) {
+    throw ConfigError({source, 1, 1}, "systems", "missing required key 'systems'");
+  }
+  if (!systems->is_sequence()) param_detail::fail_kind(*systems, "systems", "a list of systems");
+
+  std::vector<LoadedEntry> loaded;
+  for (const ConfigNode& item : systems->items()) {
+    if (item.is_map()) {
+      if (const ConfigNode* enabled = item.find("enabled")) {
+        const std::string name = entry_name(item);
+        if (!read_field<bool>(*enabled, "systems[" + name + "].enabled", Spec())) continue;
+      }
+    }
+    loaded.push_back(load_entry(item, registry));
+  }
+  if (loaded.empty()) throw ConfigError(systems->mark(), "systems", "the pipeline has no systems");
+  check_every_read_component_is_written(loaded);
+
+  std::vector<SystemEntry> entries;
+  for (LoadedEntry& l : loaded) {
+    pipeline.declared.push_back(l.declared);
+    entries.push_back(std::move(l.entry));
+  }
+  pipeline.schedule = std::make_unique<Schedule>(std::move(entries));
+  return pipeline;
+}
+
+}  // namespace
+
+ExecutorKind RunSettings::executor_kind() const {
+  return executor == "tbb" ? ExecutorKind::tbb : ExecutorKind::serial;
+}
+
+Pipeline load_pipeline(const std::string& path, const SystemRegistry& registry,
+                       const std::vector<ConfigOverride>& overrides) {
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) {
+    throw ConfigError({path, 0, 0}, "", "cannot open the pipeline file");
+  }
+  std::vector<std::string> stack, files;
+  ConfigNode tree = load_tree(ConfigNode::parse_file(path), path, stack, files);
+  return build(std::move(tree), path, std::move(files), registry, overrides);
+}
+
+Pipeline load_pipeline_text(const std::string& text, const std::string& source_name,
+                            const SystemRegistry& registry,
+                            const std::vector<ConfigOverride>& overrides) {
+  std::vector<std::string> stack, files;
+  ConfigNode tree =
+      load_tree(ConfigNode::parse_string(text, source_name), source_name, stack, files);
+  return build(std::move(tree), source_name, std::move(files), registry, overrides);
+}
+
+ConfigOverride parse_override(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError({"--set " + text, 0, 0}, "", "expected KEY.PATH=VALUE");
+  }
+  return {text.substr(0, eq), text.substr(eq + 1), "--set " + text};
+}
+
+std::string resolved_pipeline_yaml(const Pipeline& pipeline) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  if (!pipeline.description.empty()) {
+    out << YAML::Key << "description" << YAML::Value << pipeline.description;
+  }
+  out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+  RunSettings run = pipeline.run;
+  ParamWriter run_writer(out);
+  run.visit(run_writer);
+  out << YAML::EndMap;
+
+  out << YAML::Key << "systems" << YAML::Value << YAML::BeginSeq;
+  const Schedule& schedule = *pipeline.schedule;
+  for (const Pipeline::DeclaredSystem& declared : pipeline.declared) {
+    const SystemEntry& entry = schedule.entry(schedule.find(declared.name));
+    const Declaration& d = entry.declaration;
+    out << YAML::BeginMap;
+    out << YAML::Key << "name" << YAML::Value << entry.name;
+    out << YAML::Key << "type" << YAML::Value << entry.type;
+    out << YAML::Key << "phase" << YAML::Value << to_string(d.phase);
+    out << YAML::Key << "period" << YAML::Value << d.period;
+    out << YAML::Key << "exclusive" << YAML::Value << (d.exclusive ? "true" : "false");
+    for (const auto& [key, list] : {std::pair{"after", &entry.after}, {"before", &entry.before}}) {
+      if (list->empty()) continue;
+      out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const OrderConstraint& c : *list) out << c.other;
+      out << YAML::EndSeq;
+    }
+    if (!declared.params->empty()) {
+      out << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
+      declared.params->write(out);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+
+  std::string header = "# Resolved by ohprl from " + pipeline.source;
+  if (pipeline.files.size() > 1) {
+    header += " (with ";
+    for (std::size_t i = 0; i + 1 < pipeline.files.size(); ++i) {
+      header += (i ? ", " : "") + pipeline.files[i];
+    }
+    header += ")";
+  }
+  header += ".\n# Every parameter is written out; running this file alone repeats the run.\n";
+  return header + out.c_str() + "\n";
+}
+
+}  // namespace ohprl

@@ -1,0 +1,92 @@
+// Pipeline files: loading (includes, overrides, strict validation) and writing the resolved form.
+//
+//   include: base.yaml            # optional: one file or a list, paths relative to this file
+//   description: "..."            # optional
+//   run: {entities: 4, ticks: 1000, seed: 1, executor: tbb, workers: 2}
+//   systems:
+//     - name: policy              # optional, defaults to the type; unique
+//       type: pd_policy           # registered type name
+//       params: {kp: 4.0}         # the type's parameters, strictly checked
+//       phase: decide             # optional overrides of the type's declaration
+//       period: 1
+//       exclusive: false
+//       after: [observe]          # optional explicit order
+//       before: []
+//       enabled: true             # false drops an entry inherited from an include
+//
+// An included file is merged under the including one: maps merge key by key, `systems` entries
+// merge by name (a same-named entry patches the inherited one), anything else is replaced.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/pipeline/config_node.h"
+#include "engine/pipeline/system_registry.h"
+#include "engine/schedule/executor.h"
+#include "engine/schedule/schedule.h"
+
+namespace ohprl {
+
+/// The `run:` section.
+struct RunSettings {
+  std::int64_t entities = 1;
+  std::int64_t ticks = 1000;
+  std::uint64_t seed = 0;
+  std::string executor = "serial";
+  std::int64_t workers = 1;
+
+  template <class V>
+  void visit(V& v) {
+    v("entities", entities, Spec("environment instances stepped together").range(0, 1 << 20));
+    v("ticks", ticks, Spec("ticks to run").min(1));
+    v("seed", seed, Spec("seed of every random stream"));
+    v("executor", executor, Spec("how systems are run").one_of({"serial", "tbb"}));
+    v("workers", workers, Spec("tbb workers, the calling thread included").range(1, 256));
+  }
+  [[nodiscard]] ExecutorKind executor_kind() const;
+};
+
+/// A value set from the command line: `path` is dotted ("run.ticks",
+/// "systems.policy.params.kp"), `value` is YAML ("500", "[1, 2]").
+struct ConfigOverride {
+  std::string path;
+  std::string value;
+  std::string origin;  // how the user wrote it, for errors ("--ticks abc"); default "--set p=v"
+};
+
+struct Pipeline {
+  std::string source;               // the file given
+  std::vector<std::string> files;   // every file read, includes first
+  std::string description;
+  RunSettings run;
+  std::unique_ptr<Schedule> schedule;
+  /// Systems in the order the (merged) file lists them, with their loaded parameters.
+  struct DeclaredSystem {
+    std::string name;
+    std::shared_ptr<const ParamSet> params;
+  };
+  std::vector<DeclaredSystem> declared;
+};
+
+/// Loads and validates a pipeline. Every mistake is a ConfigError naming file, line, column and
+/// key: YAML syntax, unknown or duplicate keys, missing required keys, wrong types, out-of-range
+/// values, unknown system types, include cycles, cyclic schedules, and a component that some
+/// system reads but no system writes.
+[[nodiscard]] Pipeline load_pipeline(const std::string& path, const SystemRegistry& registry,
+                                     const std::vector<ConfigOverride>& overrides = {});
+/// The same from text; includes resolve relative to the directory of `source_name`.
+[[nodiscard]] Pipeline load_pipeline_text(const std::string& text, const std::string& source_name,
+                                          const SystemRegistry& registry,
+                                          const std::vector<ConfigOverride>& overrides = {});
+
+/// The fully-resolved pipeline: no includes, every parameter written out, overrides applied.
+/// Loading it alone gives the same schedule, parameters and run settings.
+[[nodiscard]] std::string resolved_pipeline_yaml(const Pipeline& pipeline);
+
+/// Parses "path=value" as given to --set.
+[[nodiscard]] ConfigOverride parse_override(const std::string& text);
+
+}  // namespace ohprl

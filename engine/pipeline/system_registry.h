@@ -1,0 +1,98 @@
+// System types by name. A pipeline file names a type; the registry turns its parameter map into
+// a typed Params struct (strictly) and constructs the system. Registration is explicit, through
+// functions such as register_builtin_systems(), so nothing depends on static-initialisation order
+// or on the linker keeping an unreferenced object file.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+/// A system's parameters after loading, kept to write the resolved pipeline.
+class ParamSet {
+ public:
+  virtual ~ParamSet() = default;
+  virtual void write(YAML::Emitter& out) const = 0;
+  [[nodiscard]] virtual bool empty() const = 0;
+};
+
+template <class P>
+class TypedParamSet final : public ParamSet {
+ public:
+  explicit TypedParamSet(P value) : value_(std::move(value)) {}
+  void write(YAML::Emitter& out) const override {
+    P copy = value_;  // visit() takes fields by non-const reference
+    ParamWriter writer(out);
+    copy.visit(writer);
+  }
+  [[nodiscard]] bool empty() const override {
+    P copy = value_;
+    ParamSchema schema;
+    copy.visit(schema);
+    return schema.rows().empty();
+  }
+
+ private:
+  P value_;
+};
+
+struct BuiltSystem {
+  std::shared_ptr<const System> system;
+  std::shared_ptr<const ParamSet> params;
+};
+
+struct SystemTypeInfo {
+  std::string type;
+  std::string doc;
+  Declaration declaration;        // with default parameters (phase, access) for listings
+  std::vector<ParamInfo> params;  // schema with defaults
+  std::function<BuiltSystem(ParamReader&)> make;
+};
+
+class SystemRegistry {
+ public:
+  /// Registers S, which must have a nested `Params` struct and a constructor taking it.
+  /// The constructor may throw std::invalid_argument for a bad combination of values.
+  template <class S>
+  void add(std::string type, std::string doc) {
+    using P = typename S::Params;
+    SystemTypeInfo info;
+    info.type = type;
+    info.doc = std::move(doc);
+    P defaults{};
+    ParamSchema schema;
+    defaults.visit(schema);
+    info.params = schema.rows();
+    try {
+      S(defaults).declare(info.declaration);  // for listings only
+    } catch (const std::exception&) {
+    }
+    info.make = [](ParamReader& reader) {
+      P params{};
+      params.visit(reader);
+      reader.finish();
+      BuiltSystem built;
+      built.system = std::make_shared<const S>(params);
+      built.params = std::make_shared<const TypedParamSet<P>>(std::move(params));
+      return built;
+    };
+    add(std::move(info));
+  }
+
+  [[nodiscard]] const SystemTypeInfo* find(std::string_view type) const;
+  [[nodiscard]] std::vector<std::string> types() const;
+
+ private:
+  void add(SystemTypeInfo info);
+  std::map<std::string, SystemTypeInfo, std::less<>> types_;
+};
+
+}  // namespace ohprl

@@ -1,0 +1,139 @@
+#include "engine/plot/line_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/core/atomic_file.h"
+#include "engine/core/errors.h"
+
+namespace ohprl {
+namespace {
+
+const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},
+                               {40, 39, 214},  {189, 103, 148}, {75, 86, 140}};
+const cv::Scalar kInk(40, 40, 40);
+const cv::Scalar kGrid(225, 225, 225);
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+
+std::string tick_label(double value, double step) {
+  char buffer[32];
+  if (std::abs(value) >= 1e5 || (step < 1e-3 && value != 0)) {
+    std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  } else {
+    const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  }
+  return buffer;
+}
+
+void text(cv::Mat& image, const std::string& s, cv::Point at, double scale = 0.45,
+          int thickness = 1) {
+  cv::putText(image, s, at, kFont, scale, kInk, thickness, cv::LINE_AA);
+}
+
+int text_width(const std::string& s, double scale = 0.45) {
+  int baseline = 0;
+  return cv::getTextSize(s, kFont, scale, 1, &baseline).width;
+}
+
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  if (!(hi > lo)) return {lo};
+  const double raw = (hi - lo) / std::max(1, target - 1);
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    step = m * magnitude;
+    if (step >= raw) break;
+  }
+  std::vector<double> ticks;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step) {
+    ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
+  }
+  return ticks;
+}
+
+void write_line_plot(const std::string& path, const PlotSpec& spec,
+                     const std::vector<PlotSeries>& series) {
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo;
+  double y_lo = x_lo, y_hi = -x_lo;
+  for (const PlotSeries& s : series) {
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x_lo = std::min(x_lo, s.x[i]);
+      x_hi = std::max(x_hi, s.x[i]);
+      y_lo = std::min(y_lo, s.y[i]);
+      y_hi = std::max(y_hi, s.y[i]);
+    }
+  }
+  if (!std::isfinite(x_lo)) x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;  // no data: empty axes
+  if (spec.y_min) y_lo = *spec.y_min;
+  if (spec.y_max) y_hi = *spec.y_max;
+  if (x_hi <= x_lo) x_hi = x_lo + 1;
+  if (y_hi <= y_lo) y_hi = y_lo + 1;
+  const double pad = 0.05 * (y_hi - y_lo);
+  if (!spec.y_min) y_lo -= pad;
+  if (!spec.y_max) y_hi += pad;
+
+  cv::Mat image(spec.height, spec.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int legend_rows = static_cast<int>(series.size());
+  const int left = 70, right = spec.width - 20, bottom = spec.height - 50;
+  const int top = 50 + 16 * std::max(0, legend_rows - 2);
+  auto px = [&](double x) {
+    return left + static_cast<int>(std::lround((x - x_lo) / (x_hi - x_lo) * (right - left)));
+  };
+  auto py = [&](double y) {
+    return bottom - static_cast<int>(std::lround((y - y_lo) / (y_hi - y_lo) * (bottom - top)));
+  };
+
+  const std::vector<double> xt = nice_ticks(x_lo, x_hi), yt = nice_ticks(y_lo, y_hi);
+  const double x_step = xt.size() > 1 ? xt[1] - xt[0] : 1, y_step = yt.size() > 1 ? yt[1] - yt[0] : 1;
+  for (double t : xt) {
+    cv::line(image, {px(t), top}, {px(t), bottom}, kGrid, 1);
+    const std::string label = tick_label(t, x_step);
+    text(image, label, {px(t) - text_width(label) / 2, bottom + 18});
+  }
+  for (double t : yt) {
+    cv::line(image, {left, py(t)}, {right, py(t)}, kGrid, 1);
+    const std::string label = tick_label(t, y_step);
+    text(image, label, {left - 8 - text_width(label), py(t) + 5});
+  }
+  cv::rectangle(image, {left, top}, {right, bottom}, kInk, 1);
+  text(image, spec.title, {left, 24}, 0.6, 1);
+  text(image, spec.y_label, {left, top - 8});
+  text(image, spec.x_label, {(left + right) / 2 - text_width(spec.x_label) / 2, spec.height - 14});
+
+  cv::Mat plot_area = image(cv::Rect(left, top, right - left + 1, bottom - top + 1));
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const PlotSeries& s = series[k];
+    const cv::Scalar colour = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+    std::vector<cv::Point> points;
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        points.push_back({px(s.x[i]) - left, py(s.y[i]) - top});
+      }
+    }
+    if (points.size() == 1) cv::circle(plot_area, points[0], 3, colour, cv::FILLED, cv::LINE_AA);
+    if (points.size() > 1) cv::polylines(plot_area, points, false, colour, 2, cv::LINE_AA);
+  }
+  // legend above the frame, right-aligned, one row per series, so it never hides data
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const cv::Scalar colour = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+    const int y = 22 + 16 * static_cast<int>(k);
+    const int x = right - text_width(series[k].label) - 24;
+    cv::line(image, {x, y - 4}, {x + 18, y - 4}, colour, 2, cv::LINE_AA);
+    text(image, series[k].label, {x + 24, y});
+  }
+
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", image, png)) throw RuntimeError("cannot encode the plot " + path);
+  write_file_atomically(path, std::string(png.begin(), png.end()));
+}
+
+}  // namespace ohprl

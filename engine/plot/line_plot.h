@@ -1,0 +1,33 @@
+// Line plots as PNG files, drawn by the program itself so a run's plots need no other tool.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ohprl {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+struct PlotSpec {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  std::optional<double> y_min;  // fixed axis limits; fitted to the data when absent
+  std::optional<double> y_max;
+  int width = 800;
+  int height = 480;
+};
+
+/// Renders the series and writes the PNG atomically. Throws RuntimeError on failure.
+void write_line_plot(const std::string& path, const PlotSpec& spec,
+                     const std::vector<PlotSeries>& series);
+
+/// Axis tick positions at 1, 2 or 5 times a power of ten, about `target` of them.
+[[nodiscard]] std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+
+}  // namespace ohprl

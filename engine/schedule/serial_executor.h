@@ -1,0 +1,22 @@
+// The reference executor: systems in schedule order, one after another, on the calling thread.
+#pragma once
+
+#include "engine/schedule/executor.h"
+
+namespace ohprl {
+
+class SerialExecutor final : public Executor {
+ public:
+  SerialExecutor(const Schedule& schedule, Profiler* profiler)
+      : schedule_(schedule), profiler_(profiler) {}
+
+  void run_tick(World& world) override;
+  [[nodiscard]] int workers() const noexcept override { return 1; }
+  [[nodiscard]] ExecutorKind kind() const noexcept override { return ExecutorKind::serial; }
+
+ private:
+  const Schedule& schedule_;
+  Profiler* profiler_;
+};
+
+}  // namespace ohprl

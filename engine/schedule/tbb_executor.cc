@@ -1,0 +1,73 @@
+#include "engine/schedule/tbb_executor.h"
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+
+namespace ohprl {
+
+namespace flow = oneapi::tbb::flow;
+
+TbbExecutor::TbbExecutor(const Schedule& schedule, int workers, Profiler* profiler)
+    : schedule_(schedule), workers_(workers < 1 ? 1 : workers), profiler_(profiler),
+      arena_(workers_) {
+  // a graph attaches to the arena it is constructed in
+  arena_.execute([this] {
+    graph_ = std::make_unique<flow::graph>();
+    start_ = std::make_unique<flow::broadcast_node<Message>>(*graph_);
+    nodes_.reserve(schedule_.size());
+    for (std::size_t i = 0; i < schedule_.size(); ++i) {
+      nodes_.push_back(std::make_unique<flow::continue_node<Message>>(
+          *graph_, [this, i](const Message&) { run_node(i); }));
+    }
+    for (std::size_t i = 0; i < schedule_.size(); ++i) {
+      if (schedule_.predecessors(i).empty()) flow::make_edge(*start_, *nodes_[i]);
+      for (std::size_t next : schedule_.successors(i)) flow::make_edge(*nodes_[i], *nodes_[next]);
+    }
+  });
+}
+
+TbbExecutor::~TbbExecutor() {
+  arena_.execute([this] {
+    graph_->wait_for_all();
+    nodes_.clear();
+    start_.reset();
+    graph_.reset();
+  });
+}
+
+void TbbExecutor::run_node(std::size_t i) {
+  if (failed_.load(std::memory_order_relaxed)) return;  // a failed tick runs nothing more
+  const int worker = oneapi::tbb::this_task_arena::current_thread_index();
+  try {
+    run_system(schedule_, i, *world_, tick_, worker, workers_ > 1 ? this : nullptr, profiler_);
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(error_mutex_);
+    if (!error_) error_ = std::current_exception();
+    failed_.store(true);
+  }
+}
+
+void TbbExecutor::run_tick(World& world) {
+  world_ = &world;
+  tick_ = world.tick();
+  failed_.store(false);
+  error_ = nullptr;
+  const std::uint64_t start = profiler_ ? profiler_->clock().now_ns() : 0;
+  arena_.execute([this] {
+    start_->try_put(Message());
+    graph_->wait_for_all();
+  });
+  if (error_) std::rethrow_exception(error_);
+  if (profiler_) profiler_->record_tick(start, profiler_->clock().now_ns());
+  world.advance_tick();
+}
+
+void TbbExecutor::run(std::size_t n, std::size_t grain,
+                      FunctionRef<void(std::size_t, std::size_t)> chunk) const {
+  oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<std::size_t>(0, n, grain),
+                            [&chunk](const oneapi::tbb::blocked_range<std::size_t>& range) {
+                              chunk(range.begin(), range.end());
+                            });
+}
+
+}  // namespace ohprl

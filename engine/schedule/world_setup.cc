@@ -1,0 +1,27 @@
+#include "engine/schedule/world_setup.h"
+
+#include "engine/core/errors.h"
+
+namespace ohprl {
+
+void populate_world(const Schedule& schedule, World& world) {
+  const DataRegistry& registry = DataRegistry::instance();
+  for (DataId id : schedule.data()) {
+    if (!world.has(id)) world.add_default(id);
+  }
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    SystemContext context(world, schedule.binding(i), kPrepareTick, 0, nullptr);
+    schedule.entry(i).system->prepare(context);
+  }
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    for (DataId id : schedule.entry(i).declaration.touched()) {
+      if (world.has(id)) continue;
+      const SystemEntry& entry = schedule.entry(i);
+      throw ConfigError(entry.mark, "systems[" + entry.name + "]",
+                        "resource '" + registry.info(id).name +
+                            "' has no default constructor and no system's prepare() creates it");
+    }
+  }
+}
+
+}  // namespace ohprl

@@ -1,0 +1,15 @@
+// Fills a world with what a schedule declares, then runs every system's prepare().
+#pragma once
+
+#include "engine/core/world.h"
+#include "engine/schedule/schedule.h"
+
+namespace ohprl {
+
+/// Creates a value-initialised array for every declared component and a default instance of
+/// every default-constructible declared resource, runs prepare() of each system in schedule
+/// order, and checks that every declared resource then exists. Data already in the world is kept
+/// (a test may put its own inputs there first). Throws ConfigError naming the system otherwise.
+void populate_world(const Schedule& schedule, World& world);
+
+}  // namespace ohprl

@@ -1,0 +1,2 @@
+# The demo the README's main command runs.
+include: reach_base.yaml

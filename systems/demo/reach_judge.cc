@@ -1,0 +1,40 @@
+#include "systems/demo/reach_judge.h"
+
+#include <cmath>
+
+#include "components/episode.h"
+#include "components/point_mass.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+
+void ReachJudge::declare(Declaration& d) const {
+  d.in_phase(Phase::judge)
+      .read<PointMass>()
+      .read<ReachTarget>()
+      .write<StepOutcome>()
+      .write<EpisodeClock>();
+}
+
+void ReachJudge::run(SystemContext& context) const {
+  const auto masses = context.read<PointMass>();
+  const auto targets = context.read<ReachTarget>();
+  const auto outcomes = context.write<StepOutcome>();
+  const auto clocks = context.write<EpisodeClock>();
+  context.for_each_entity([&](Entity e) {
+    const PointMass& m = masses[e];
+    const double distance = std::hypot(targets[e].position.x - m.position.x,
+                                       targets[e].position.y - m.position.y);
+    const double speed = std::hypot(m.velocity.x, m.velocity.y);
+    EpisodeClock& clock = clocks[e];
+    StepOutcome& outcome = outcomes[e];
+    ++clock.step;
+    outcome.success = distance < params_.tolerance && speed < params_.max_speed;
+    outcome.reward = outcome.success ? 1.0 : 0.0;
+    outcome.terminated = outcome.success;
+    outcome.truncated = !outcome.terminated && clock.step >= params_.time_limit;
+    clock.episode_return += outcome.reward;
+  });
+}
+
+}  // namespace ohprl

@@ -1,0 +1,25 @@
+#include "systems/demo/reach_observe.h"
+
+#include "components/point_mass.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+
+void ReachObserve::declare(Declaration& d) const {
+  d.in_phase(Phase::sense).read<PointMass>().read<ReachTarget>().write<ReachObservation>();
+}
+
+void ReachObserve::run(SystemContext& context) const {
+  const auto masses = context.read<PointMass>();
+  const auto targets = context.read<ReachTarget>();
+  const auto observations = context.write<ReachObservation>();
+  context.for_each_entity([&](Entity e) {
+    RandomStream rng = context.rng(e);
+    ReachObservation& o = observations[e];
+    o.offset = {targets[e].position.x - masses[e].position.x + rng.normal(0, params_.noise_std),
+                targets[e].position.y - masses[e].position.y + rng.normal(0, params_.noise_std)};
+    o.velocity = masses[e].velocity;
+  });
+}
+
+}  // namespace ohprl

@@ -1,0 +1,55 @@
+#include "systems/demo/reach_reset.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "components/episode.h"
+#include "components/point_mass.h"
+#include "engine/core/system_context.h"
+#include "engine/pipeline/scalar_format.h"
+
+namespace ohprl {
+
+ReachReset::ReachReset(Params params) : params_(params) {
+  // the farthest two points of the spawn square are 2*sqrt(2)*half apart
+  if (params_.min_distance >= 2.0 * std::sqrt(2.0) * params_.spawn_half_size) {
+    throw std::invalid_argument("min_distance " + format_double(params_.min_distance) +
+                                " cannot be met inside a spawn square of half size " +
+                                format_double(params_.spawn_half_size));
+  }
+}
+
+void ReachReset::declare(Declaration& d) const {
+  d.in_phase(Phase::record)
+      .read<StepOutcome>()
+      .write<PointMass>()
+      .write<ReachTarget>()
+      .write<EpisodeClock>();
+}
+
+void ReachReset::prepare(SystemContext& context) const { reset(context, false); }
+
+void ReachReset::run(SystemContext& context) const { reset(context, true); }
+
+void ReachReset::reset(SystemContext& context, bool only_finished) const {
+  const auto outcomes = context.read<StepOutcome>();
+  const auto masses = context.write<PointMass>();
+  const auto targets = context.write<ReachTarget>();
+  const auto clocks = context.write<EpisodeClock>();
+  const double h = params_.spawn_half_size;
+  context.for_each_entity([&](Entity e) {
+    if (only_finished && !outcomes[e].done()) return;
+    RandomStream rng = context.rng(e);
+    Vec2 start{rng.uniform(-h, h), rng.uniform(-h, h)};
+    Vec2 goal;
+    do {  // rejection sampling: the constructor guarantees room
+      goal = {rng.uniform(-h, h), rng.uniform(-h, h)};
+    } while (std::hypot(goal.x - start.x, goal.y - start.y) < params_.min_distance);
+    masses[e] = PointMass{start, {0.0, 0.0}};
+    targets[e].position = goal;
+    EpisodeClock& clock = clocks[e];
+    clock = EpisodeClock{only_finished ? clock.episode + 1 : 0, 0, 0.0};
+  });
+}
+
+}  // namespace ohprl

@@ -1,0 +1,28 @@
+#include "systems/metrics/episode_log.h"
+
+#include "components/episode.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+
+void EpisodeLogger::declare(Declaration& d) const {
+  d.in_phase(Phase::record).read<StepOutcome>().read<EpisodeClock>().write<EpisodeLog>();
+}
+
+void EpisodeLogger::prepare(SystemContext& context) const {
+  context.write<EpisodeLog>().records.reserve(static_cast<std::size_t>(params_.reserve));
+}
+
+void EpisodeLogger::run(SystemContext& context) const {
+  const auto outcomes = context.read<StepOutcome>();
+  const auto clocks = context.read<EpisodeClock>();
+  EpisodeLog& log = context.write<EpisodeLog>();
+  // entity order, on one thread: the log's order is part of the run's result
+  for (Entity e = 0; e < context.entities(); ++e) {
+    if (!outcomes[e].done()) continue;
+    log.records.push_back({context.tick(), e, clocks[e].episode, clocks[e].step,
+                           clocks[e].episode_return, outcomes[e].success});
+  }
+}
+
+}  // namespace ohprl

@@ -1,0 +1,35 @@
+// @system episode_log
+// phase:  record
+// reads:  StepOutcome, EpisodeClock
+// writes: EpisodeLog
+// params: reserve
+// Appends one record per finished episode. Space for `reserve` records is made in prepare(),
+// so the log does not allocate during a run of that many episodes.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class EpisodeLogger final : public System {
+ public:
+  struct Params {
+    std::int64_t reserve = 10000;
+    template <class V>
+    void visit(V& v) {
+      v("reserve", reserve, Spec("records preallocated").min(0));
+    }
+  };
+  explicit EpisodeLogger(Params params) : params_(params) {}
+  void declare(Declaration& d) const override;
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& context) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl

@@ -1,0 +1,32 @@
+#include "systems/register_builtin.h"
+
+#include "systems/demo/pd_policy.h"
+#include "systems/demo/point_mass_dynamics.h"
+#include "systems/demo/reach_judge.h"
+#include "systems/demo/reach_observe.h"
+#include "systems/demo/reach_reset.h"
+#include "systems/metrics/episode_log.h"
+
+namespace ohprl {
+
+void register_builtin_systems(SystemRegistry& registry) {
+  // point-mass reaching demo
+  registry.add<ReachObserve>("reach_observe", "target offset and velocity of a point mass");
+  registry.add<PdPolicy>("pd_policy", "PD controller toward the target, with exploration noise");
+  registry.add<PointMassDynamics>("point_mass_dynamics", "2-D point mass in a walled arena");
+  registry.add<ReachJudge>("reach_judge", "sparse success at rest on the target; time limit");
+  registry.add<ReachReset>("reach_reset", "new start and target for finished episodes");
+  // metrics
+  registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
+}
+
+const SystemRegistry& builtin_registry() {
+  static const SystemRegistry registry = [] {
+    SystemRegistry r;
+    register_builtin_systems(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace ohprl

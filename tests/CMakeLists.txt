@@ -1,0 +1,38 @@
+include(GoogleTest)
+
+# One test executable per module, as in the source tree.
+function(ohprl_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+ohprl_test(engine_core_test
+  SOURCES engine/core/world_test.cc engine/core/system_context_test.cc engine/core/random_test.cc
+  LIBS ohprl_schedule ohprl_testing)
+
+ohprl_test(engine_schedule_test
+  SOURCES engine/schedule/schedule_test.cc engine/schedule/executor_test.cc
+          engine/schedule/profiler_test.cc
+  LIBS ohprl_schedule ohprl_testing)
+
+ohprl_test(engine_pipeline_test
+  SOURCES engine/pipeline/loader_errors_test.cc engine/pipeline/pipeline_test.cc
+          engine/pipeline/params_test.cc
+  LIBS ohprl_pipeline ohprl_testing ohprl_systems)
+
+ohprl_test(engine_plot_test
+  SOURCES engine/plot/line_plot_test.cc
+  LIBS ohprl_plot ${OpenCV_LIBS})
+
+ohprl_test(systems_demo_test
+  SOURCES systems/demo/demo_systems_test.cc systems/metrics/episode_log_test.cc
+  LIBS ohprl_systems ohprl_testing)
+
+ohprl_test(apps_cli_test
+  SOURCES apps/cli_test.cc
+  LIBS ohprl_core)
+target_compile_definitions(apps_cli_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
+add_dependencies(apps_cli_test ohprl)
