@@ -21,6 +21,11 @@ add_library(ohprl_schedule
   schedule/tbb_executor.cc
   schedule/world_setup.cc)
 target_link_libraries(ohprl_schedule PUBLIC ohprl_core TBB::tbb)
+if(OHPRL_SANITIZE)
+  # oneTBB 2021.8's flow-graph headers downcast task memory before the task's vptr is set
+  # (_flow_graph_impl.h:368); only this file instantiates them, so only it skips the vptr check.
+  set_source_files_properties(schedule/tbb_executor.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 add_library(ohprl_pipeline
   pipeline/config_node.cc

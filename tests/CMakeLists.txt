@@ -29,7 +29,7 @@ ohprl_test(engine_plot_test
 
 ohprl_test(systems_demo_test
   SOURCES systems/demo/demo_systems_test.cc systems/metrics/episode_log_test.cc
-  LIBS ohprl_systems ohprl_testing)
+  LIBS ohprl_systems ohprl_testing ohprl_run)
 
 ohprl_test(apps_cli_test
   SOURCES apps/cli_test.cc

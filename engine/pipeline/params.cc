@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace ohprl {
 namespace param_detail {
@@ -57,7 +58,13 @@ std::uint64_t read_unsigned(const ConfigNode& node, const std::string& key, std:
 double read_double(const ConfigNode& node, const std::string& key) {
   const std::string& text = plain_scalar(node, key, "a number");
   auto value = parse_double(text);
-  if (!value) fail_kind(node, key, "a finite number");
+  if (!value) {
+    char* end = nullptr;
+    std::strtod(text.c_str(), &end);
+    const bool non_finite = end == text.c_str() + text.size() || text == ".inf" ||
+                            text == "-.inf" || text == ".nan" || text == ".NaN";
+    fail_kind(node, key, non_finite ? "a finite number" : "a number");
+  }
   return *value;
 }
 

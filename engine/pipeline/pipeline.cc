@@ -234,7 +234,7 @@ LoadedEntry load_entry(const ConfigNode& item, const SystemRegistry& registry) {
 
   const ConfigNode* params = item.find("params");
   if (params && params->is_null()) params = nullptr;
-  ParamReader reader(params, path + ".params", item.mark());
+  ParamReader reader(params, path + ".params", params ? params->mark() : item.mark());
   BuiltSystem built;
   try {
     built = info->make(reader);

@@ -19,13 +19,13 @@ PipelineRun::PipelineRun(const Pipeline& pipeline, Profiler* profiler)
 
 std::uint64_t PipelineRun::run(std::uint64_t ticks,
                                const std::function<void(std::uint64_t)>& on_tick) {
+  if (stop_requested()) return 0;
   std::uint64_t done = 0;
-  while (done < ticks && !stop_requested()) {
-    executor_->run_tick(*world_);
+  return executor_->run(*world_, ticks, [&] {
     ++done;
     if (on_tick) on_tick(done);
-  }
-  return done;
+    return !stop_requested();
+  });
 }
 
 }  // namespace ohprl

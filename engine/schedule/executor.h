@@ -31,9 +31,17 @@ class Executor {
  public:
   virtual ~Executor() = default;
 
-  /// Runs every system due at world.tick(), then advances the tick. A system's exception is
-  /// rethrown here (the first one, if several workers fail); the tick is then not advanced.
-  virtual void run_tick(World& world) = 0;
+  /// Runs up to `ticks` ticks: every system due at world.tick(), then the tick advances, then
+  /// `keep_going()` decides whether to go on. Returns the ticks completed. A system's exception
+  /// is rethrown here (the first one, if several workers fail); that tick does not advance.
+  /// Prefer one call for many ticks: the tbb executor then stays in its arena for the whole call,
+  /// which keeps its workers awake between ticks (see tbb_executor.h).
+  virtual std::uint64_t run(World& world, std::uint64_t ticks, FunctionRef<bool()> keep_going) = 0;
+  std::uint64_t run(World& world, std::uint64_t ticks) {
+    return run(world, ticks, [] { return true; });
+  }
+  /// One tick.
+  void run_tick(World& world) { run(world, 1); }
   [[nodiscard]] virtual int workers() const noexcept = 0;
   [[nodiscard]] virtual ExecutorKind kind() const noexcept = 0;
 };

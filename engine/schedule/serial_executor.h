@@ -10,7 +10,8 @@ class SerialExecutor final : public Executor {
   SerialExecutor(const Schedule& schedule, Profiler* profiler)
       : schedule_(schedule), profiler_(profiler) {}
 
-  void run_tick(World& world) override;
+  using Executor::run;
+  std::uint64_t run(World& world, std::uint64_t ticks, FunctionRef<bool()> keep_going) override;
   [[nodiscard]] int workers() const noexcept override { return 1; }
   [[nodiscard]] ExecutorKind kind() const noexcept override { return ExecutorKind::serial; }
 

@@ -47,19 +47,27 @@ void TbbExecutor::run_node(std::size_t i) {
   }
 }
 
-void TbbExecutor::run_tick(World& world) {
+std::uint64_t TbbExecutor::run(World& world, std::uint64_t ticks,
+                               FunctionRef<bool()> keep_going) {
   world_ = &world;
-  tick_ = world.tick();
   failed_.store(false);
   error_ = nullptr;
-  const std::uint64_t start = profiler_ ? profiler_->clock().now_ns() : 0;
-  arena_.execute([this] {
-    start_->try_put(Message());
-    graph_->wait_for_all();
+  std::uint64_t done = 0;
+  arena_.execute([&] {
+    while (done < ticks) {
+      tick_ = world.tick();
+      const std::uint64_t start = profiler_ ? profiler_->clock().now_ns() : 0;
+      start_->try_put(Message());
+      graph_->wait_for_all();
+      if (failed_.load()) return;
+      if (profiler_) profiler_->record_tick(start, profiler_->clock().now_ns());
+      world.advance_tick();
+      ++done;
+      if (!keep_going()) return;
+    }
   });
   if (error_) std::rethrow_exception(error_);
-  if (profiler_) profiler_->record_tick(start, profiler_->clock().now_ns());
-  world.advance_tick();
+  return done;
 }
 
 void TbbExecutor::run(std::size_t n, std::size_t grain,

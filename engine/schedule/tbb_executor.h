@@ -1,6 +1,9 @@
 // The parallel executor: the schedule's graph as a tbb::flow::graph of continue_nodes, run inside
 // a tbb::task_arena of N workers (the calling thread is one of them). The graph is built once;
-// a tick is one message into the start node and a wait.
+// a tick is one message into the start node and a wait, and run() stays inside the arena for all
+// its ticks. Measured here (oneTBB 2021.8, 2 cores): with a 5 ms gap between ticks, entering the
+// arena afresh each tick found the second worker asleep in about 1 tick in 7, so two systems that
+// could overlap ran one after the other; staying inside the arena, none did.
 #pragma once
 
 #include <atomic>
@@ -21,7 +24,8 @@ class TbbExecutor final : public Executor, private ParallelFor {
   TbbExecutor(const Schedule& schedule, int workers, Profiler* profiler);
   ~TbbExecutor() override;
 
-  void run_tick(World& world) override;
+  using Executor::run;
+  std::uint64_t run(World& world, std::uint64_t ticks, FunctionRef<bool()> keep_going) override;
   [[nodiscard]] int workers() const noexcept override { return workers_; }
   [[nodiscard]] ExecutorKind kind() const noexcept override { return ExecutorKind::tbb; }
 

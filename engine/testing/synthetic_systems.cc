@@ -122,10 +122,11 @@ void SyntheticSystem::run(SystemContext& context) const {
   AccessMonitor* monitor = g_monitor.load();
   if (monitor) monitor->enter(declared_);
   if (monitor && params_.meet_reader) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
     while (monitor->readers_inside(reads_[0]) < 2 && std::chrono::steady_clock::now() < deadline) {
       std::this_thread::yield();
     }
+    spin_for(100000);  // stay a moment, so the other reader sees this one too
   }
   spin_for(params_.spin_ns);
 

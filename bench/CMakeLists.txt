@@ -1,0 +1,4 @@
+# Google Benchmark programs. Each prints ratios measured in one run; run them from the release
+# build: ./build/release/bench/scheduler_overhead_bench
+add_executable(scheduler_overhead_bench scheduler_overhead_bench.cc)
+target_link_libraries(scheduler_overhead_bench PRIVATE ohprl_testing benchmark::benchmark)

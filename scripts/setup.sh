@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Installs every Debian bookworm package ohprl builds, tests and runs with. Idempotent: when
+# everything is present it changes nothing and does not touch the network.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  cmake g++ ninja-build pkg-config
+  # engine: scheduler, pipeline files, plots
+  libtbb-dev libyaml-cpp-dev libopencv-dev
+  # simulation, geometry and learning (MuJoCo's CMake target needs libqhull-dev's include dir)
+  libmujoco-dev libqhull-dev libosmesa6-dev libembree-dev liboctomap-dev libeigen3-dev
+  libopenblas-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then
+    as_root=(sudo)
+  else
+    echo "setup: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,188 @@
+// The ohprl program end to end: exit codes, outputs, repeating a run from its resolved file,
+// and a clean stop on SIGTERM.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result ohprl(const std::string& args) {
+  const std::string command = std::string(OHPRL_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  Result result;
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string pipeline(const std::string& name) {
+  return std::string(OHPRL_SOURCE_DIR) + "/pipelines/" + name;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = (fs::temp_directory_path() / ("ohprl-cli-" + std::to_string(::getpid()))).string();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string dir_;
+};
+
+TEST_F(Cli, HelpListsOnlyWorkingCommandsAndEachHasHelp) {
+  const Result help = ohprl("help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* command : {"validate", "profile", "run", "systems"}) {
+    EXPECT_NE(help.output.find(command), std::string::npos) << command;
+    const Result own = ohprl(std::string(command) + " --help");
+    EXPECT_EQ(own.code, 0) << command;
+    EXPECT_NE(own.output.find("usage: ohprl " + std::string(command)), std::string::npos);
+  }
+  EXPECT_EQ(ohprl("").code, 2);
+  EXPECT_EQ(ohprl("fly").code, 2);
+  EXPECT_EQ(ohprl("run").code, 2);  // missing PIPELINE
+  EXPECT_EQ(ohprl("validate " + pipeline("demo/reach.yaml") + " --bogus").code, 2);
+}
+
+TEST_F(Cli, ValidateExitsZeroOnAGoodFileAndTwoWithFileLineColumnOnABadOne) {
+  const Result good = ohprl("validate " + pipeline("demo/reach.yaml"));
+  EXPECT_EQ(good.code, 0) << good.output;
+  EXPECT_NE(good.output.find("ok, 6 systems"), std::string::npos) << good.output;
+
+  const std::string bad = dir_ + "/bad.yaml";
+  std::ofstream(bad) << "include: " << pipeline("demo/reach_base.yaml") << "\n"
+                     << "systems:\n  - name: policy\n    params: {kp: -3}\n";
+  const Result result = ohprl("validate " + bad);
+  EXPECT_EQ(result.code, 2);
+  EXPECT_NE(result.output.find(bad + ":4:18: error: systems[policy].params.kp: value -3.0 is out "
+                                     "of range"),
+            std::string::npos)
+      << result.output;
+
+  const Result missing = ohprl("validate " + dir_ + "/nothing.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.output.find("cannot open the pipeline file"), std::string::npos);
+}
+
+TEST_F(Cli, RunWritesItsOutputsAndTheResolvedFileRepeatsIt) {
+  const std::string first = dir_ + "/first", second = dir_ + "/second";
+  const Result a = ohprl("run " + pipeline("demo/reach.yaml") + " --ticks 400 --out " + first);
+  ASSERT_EQ(a.code, 0) << a.output;
+  for (const char* f : {"pipeline.yaml", "metrics.csv", "summary.json", "profile.txt",
+                        "profile.csv", "plots/success_rate.png", "plots/episode_length.png"}) {
+    EXPECT_TRUE(fs::exists(first + "/" + f)) << f;
+  }
+  EXPECT_NE(read_file(first + "/pipeline.yaml").find("ticks: 400"), std::string::npos);
+
+  const Result b = ohprl("run " + first + "/pipeline.yaml --out " + second);
+  ASSERT_EQ(b.code, 0) << b.output;
+  const std::string metrics = read_file(first + "/metrics.csv");
+  EXPECT_GT(metrics.size(), 100u);
+  EXPECT_EQ(metrics, read_file(second + "/metrics.csv"));
+
+  // the same seed under the serial executor gives the same episodes too
+  const Result c = ohprl("run " + first + "/pipeline.yaml --executor serial --workers 1 --out " +
+                         dir_ + "/serial");
+  ASSERT_EQ(c.code, 0) << c.output;
+  EXPECT_EQ(metrics, read_file(dir_ + "/serial/metrics.csv"));
+
+  // a different seed does not
+  const Result d = ohprl("run " + first + "/pipeline.yaml --seed 77 --out " + dir_ + "/other");
+  ASSERT_EQ(d.code, 0) << d.output;
+  EXPECT_NE(metrics, read_file(dir_ + "/other/metrics.csv"));
+}
+
+TEST_F(Cli, RunRefusesAnOutputDirectoryThatHoldsFiles) {
+  fs::create_directories(dir_ + "/used");
+  std::ofstream(dir_ + "/used/keep.txt") << "precious";
+  const Result r = ohprl("run " + pipeline("demo/reach.yaml") + " --ticks 5 --out " + dir_ + "/used");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(read_file(dir_ + "/used/keep.txt"), "precious");
+}
+
+TEST_F(Cli, ProfilePrintsATableAndWritesATrace) {
+  const std::string trace = dir_ + "/trace.json";
+  const Result r = ohprl("profile " + pipeline("demo/reach.yaml") +
+                         " --ticks 200 --workers 2 --trace " + trace);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* column : {"system", "share", "p50 us", "p99 us", "max us", "runs per worker"}) {
+    EXPECT_NE(r.output.find(column), std::string::npos) << column;
+  }
+  EXPECT_NE(r.output.find("executor tbb with 2 worker(s)"), std::string::npos) << r.output;
+  const std::string json = read_file(trace);
+  EXPECT_EQ(json.rfind("{\"displayTimeUnit\"", 0), 0u);
+  EXPECT_NE(json.find("\"ph\":\"X\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(trace + ".pipeline.yaml"));
+}
+
+TEST_F(Cli, SigtermStopsARunAtATickBoundaryAndKeepsItsOutputs) {
+  const std::string out = dir_ + "/stopped";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, STDOUT_FILENO);
+    ::dup2(devnull, STDERR_FILENO);
+    const std::string p = pipeline("demo/reach.yaml");
+    ::execl(OHPRL_BINARY, "ohprl", "run", p.c_str(), "--ticks", "100000000", "--out", out.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(99);
+  }
+  // wait until the run has started (the resolved pipeline is written before the first tick)
+  for (int i = 0; i < 200 && !fs::exists(out + "/pipeline.yaml"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string summary = read_file(out + "/summary.json");
+  EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos) << summary;
+  const std::string metrics = read_file(out + "/metrics.csv");
+  EXPECT_EQ(metrics.rfind("end_tick,", 0), 0u);
+  EXPECT_EQ(metrics.back(), '\n');  // whole lines only
+  EXPECT_TRUE(fs::exists(out + "/profile.txt"));
+}
+
+TEST_F(Cli, SystemsListsTypesAndShowsParameters) {
+  const Result list = ohprl("systems");
+  EXPECT_EQ(list.code, 0);
+  EXPECT_NE(list.output.find("pd_policy"), std::string::npos);
+  const Result one = ohprl("systems pd_policy");
+  EXPECT_EQ(one.code, 0);
+  EXPECT_NE(one.output.find("kp (number) = 6.0"), std::string::npos) << one.output;
+  EXPECT_NE(one.output.find("reads:  ReachObservation"), std::string::npos) << one.output;
+  EXPECT_EQ(ohprl("systems pd_polcy").code, 2);
+}
+
+}  // namespace

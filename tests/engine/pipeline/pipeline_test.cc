@@ -1,0 +1,139 @@
+#include "engine/pipeline/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/schedule/world_setup.h"
+#include "tests/engine/pipeline/test_registry.h"
+
+namespace ohprl::testing {
+namespace {
+
+constexpr const char* kBase = R"(
+description: "base"
+run: {entities: 3, ticks: 50, seed: 9}
+systems:
+  - name: first
+    type: synthetic
+    params: {writes: [Synth0], spin_ns: 0}
+  - name: second
+    type: synthetic
+    phase: act
+    params: {reads: [Synth0], writes: [Synth1]}
+  - name: third
+    type: synthetic
+    params: {reads: [Synth1], writes: [Synth2]}
+    phase: record
+)";
+
+class Pipelines : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = temp_dir("pipelines");
+    write_text(dir_ + "/base.yaml", kBase);
+  }
+  std::string file(const std::string& name, const std::string& text) {
+    return write_text(dir_ + "/" + name, text);
+  }
+  std::string dir_;
+};
+
+TEST_F(Pipelines, IncludeThenOverrideAFewKeys) {
+  const Pipeline p = load_pipeline(file("variant.yaml", R"(
+include: base.yaml
+run: {ticks: 70}
+systems:
+  - name: second
+    params: {spin_ns: 5}
+    period: 2
+  - name: fourth
+    type: synthetic
+    phase: sense
+    params: {writes: [Synth3]}
+)"),
+                                   test_registry());
+  EXPECT_EQ(p.run.ticks, 70);
+  EXPECT_EQ(p.run.entities, 3);  // inherited
+  EXPECT_EQ(p.run.seed, 9u);
+  EXPECT_EQ(p.description, "base");
+  ASSERT_EQ(p.schedule->size(), 4u);
+  const Schedule& s = *p.schedule;
+  EXPECT_EQ(s.entry(0).name, "fourth");  // sense comes first
+  const SystemEntry& second = s.entry(s.find("second"));
+  EXPECT_EQ(second.declaration.period, 2u);
+  EXPECT_EQ(second.declaration.phase, Phase::act);  // from the base
+  // the patched entry keeps its inherited reads and writes
+  EXPECT_EQ(second.declaration.reads.size(), 1u);
+  EXPECT_EQ(second.declaration.writes.size(), 1u);
+  EXPECT_EQ(p.files.size(), 2u);
+}
+
+TEST_F(Pipelines, DisabledEntryIsDropped) {
+  const Pipeline p = load_pipeline(file("v.yaml", R"(
+include: base.yaml
+systems:
+  - name: third
+    enabled: false
+)"),
+                                   test_registry());
+  EXPECT_EQ(p.schedule->size(), 2u);
+  EXPECT_EQ(p.schedule->find("third"), p.schedule->size());
+}
+
+TEST_F(Pipelines, ResolvedPipelineLoadsToTheSameThing) {
+  const Pipeline original = load_pipeline(file("v.yaml", R"(
+include: base.yaml
+run: {executor: tbb, workers: 2}
+systems:
+  - name: second
+    params: {spin_ns: 7}
+    after: [first]
+)"),
+                                          test_registry(), {{"run.seed", "123", ""}});
+  const std::string resolved = resolved_pipeline_yaml(original);
+  EXPECT_EQ(resolved.find("include"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("spin_ns: 7"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("meet_reader: false"), std::string::npos) << "defaults are written";
+  EXPECT_NE(resolved.find("seed: 123"), std::string::npos) << "overrides are written";
+
+  const std::string again_path = file("resolved.yaml", resolved);
+  const Pipeline again = load_pipeline(again_path, test_registry());
+  EXPECT_EQ(again.run.seed, 123u);
+  EXPECT_EQ(again.run.workers, 2);
+  ASSERT_EQ(again.schedule->size(), original.schedule->size());
+  for (std::size_t i = 0; i < again.schedule->size(); ++i) {
+    const SystemEntry& a = again.schedule->entry(i);
+    const SystemEntry& b = original.schedule->entry(i);
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.declaration.phase, b.declaration.phase);
+    EXPECT_EQ(a.declaration.period, b.declaration.period);
+    EXPECT_EQ(a.declaration.reads, b.declaration.reads);
+    EXPECT_EQ(a.declaration.writes, b.declaration.writes);
+    EXPECT_EQ(again.schedule->predecessors(i), original.schedule->predecessors(i));
+  }
+  // and resolving the resolved file changes nothing but the header
+  const std::string twice = resolved_pipeline_yaml(again);
+  EXPECT_EQ(twice.substr(twice.find("run:")), resolved.substr(resolved.find("run:")));
+}
+
+TEST_F(Pipelines, SetOverridesReachIntoSystemsByName) {
+  const Pipeline p = load_pipeline(dir_ + "/base.yaml", test_registry(),
+                                   {parse_override("systems.second.period=5"),
+                                    parse_override("systems.first.params.writes=[Synth0, Synth4]")});
+  EXPECT_EQ(p.schedule->entry(p.schedule->find("second")).declaration.period, 5u);
+  EXPECT_EQ(p.schedule->entry(p.schedule->find("first")).declaration.writes.size(), 2u);
+  EXPECT_THROW((void)load_pipeline(dir_ + "/base.yaml", test_registry(),
+                                   {parse_override("systems.nobody.period=5")}),
+               ConfigError);
+  EXPECT_THROW((void)parse_override("no-equals-sign"), ConfigError);
+}
+
+TEST_F(Pipelines, DemoPipelinesInTheRepositoryAreValid) {
+  for (const char* name : {"reach.yaml", "reach_noisy.yaml"}) {
+    const Pipeline p =
+        load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/demo/" + name, builtin_registry());
+    EXPECT_EQ(p.schedule->size(), 6u) << name;
+  }
+}
+
+}  // namespace
+}  // namespace ohprl::testing

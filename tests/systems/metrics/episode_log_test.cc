@@ -1,0 +1,35 @@
+#include "systems/metrics/episode_log.h"
+
+#include <gtest/gtest.h>
+
+#include "components/episode.h"
+#include "engine/testing/system_harness.h"
+
+namespace ohprl {
+namespace {
+
+TEST(EpisodeLog, RecordsFinishedEpisodesInEntityOrder) {
+  auto h = testing::SystemHarness::of<EpisodeLogger>({16}, 3);
+  EXPECT_GE(h.resource<EpisodeLog>().records.capacity(), 16u);
+  h.component<StepOutcome>(2) = {1.0, true, true, false};
+  h.component<EpisodeClock>(2) = {4, 12, 1.0};
+  h.component<StepOutcome>(0) = {0.0, false, false, true};
+  h.component<EpisodeClock>(0) = {0, 200, 0.0};
+  h.run();
+  const auto& records = h.resource<EpisodeLog>().records;
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0].entity, 0u);
+  EXPECT_FALSE(records[0].success);
+  EXPECT_EQ(records[0].length, 200);
+  EXPECT_EQ(records[1].entity, 2u);
+  EXPECT_EQ(records[1].episode, 4);
+  EXPECT_TRUE(records[1].success);
+  EXPECT_EQ(records[1].end_tick, 0u);
+  h.component<StepOutcome>(0) = {};
+  h.component<StepOutcome>(2) = {};
+  h.run();
+  EXPECT_EQ(records.size(), 2u);  // nothing finished: nothing added
+}
+
+}  // namespace
+}  // namespace ohprl
