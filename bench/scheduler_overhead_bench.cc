@@ -75,8 +75,8 @@ void BM_Tick(benchmark::State& state) {
   Profiler profiler(schedule->size(), workers);
   auto executor = make_executor(*schedule, {kind, workers, profiled ? &profiler : nullptr});
   while (state.KeepRunningBatch(1000)) executor->run(world, 1000);
-  state.SetLabel(std::string(s.name) + "/" + to_string(kind) + "/" + std::to_string(workers) +
-                 "w" + (profiled ? "/profiled" : ""));
+  state.SetLabel(std::string(s.name) + "/" + to_string(kind) + "/" + std::to_string(workers) + "w" +
+                 (profiled ? "/profiled" : ""));
 }
 
 BENCHMARK(BM_Tick)
@@ -132,17 +132,17 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       if (label.rfind("speedup/", 0) == 0) continue;
       const std::string shape_name = label.substr(0, label.find('/'));
       const bool profiled = label.find("/profiled") != std::string::npos;
-      const std::string serial_label =
-          shape_name + "/serial/1w" + (profiled ? "/profiled" : "");
+      const std::string serial_label = shape_name + "/serial/1w" + (profiled ? "/profiled" : "");
       const auto serial = results_.find(serial_label);
       const double ratio = serial == results_.end() ? 0.0 : us / serial->second;
       const bool met = us < kGoalMicroseconds;
       all_met = all_met && met;
       std::printf("%-34s %10.2f %11.2fx  %s\n", label.c_str(), us, ratio, met ? "met" : "MISSED");
     }
-    std::printf("%s\n", all_met ? "all configurations meet the goal"
-                                : "some configurations miss the goal");
-    std::printf("\nParallel speedup, 4 independent systems of 100 us (ideal on 2 workers: 0.50x)\n");
+    std::printf("%s\n",
+                all_met ? "all configurations meet the goal" : "some configurations miss the goal");
+    std::printf(
+        "\nParallel speedup, 4 independent systems of 100 us (ideal on 2 workers: 0.50x)\n");
     for (const auto& [label, us] : results_) {
       if (label.rfind("speedup/", 0) != 0 || speedup_serial == results_.end()) continue;
       std::printf("%-34s %10.1f %11.2fx\n", label.c_str(), us, us / speedup_serial->second);

@@ -46,13 +46,14 @@ int profile(const Args& args) {
     std::cout << "\nwrote " << *out << "/profile.txt, profile.csv and pipeline.yaml\n";
   }
   if (trace_path) {
-    write_file_atomically(*trace_path, chrome_trace_json(schedule, *trace, workers,
-                                                         "ohprl " + pipeline.source));
+    write_file_atomically(*trace_path,
+                          chrome_trace_json(schedule, *trace, workers, "ohprl " + pipeline.source));
     if (!out) {
       // the resolved pipeline goes next to the trace: the trace can be reproduced from it
       write_file_atomically(*trace_path + ".pipeline.yaml", resolved_pipeline_yaml(pipeline));
     }
-    std::cout << "wrote " << *trace_path << " (open in https://ui.perfetto.dev or chrome://tracing)";
+    std::cout << "wrote " << *trace_path
+              << " (open in https://ui.perfetto.dev or chrome://tracing)";
     if (trace->dropped() > 0) std::cout << "; " << trace->dropped() << " events did not fit";
     std::cout << "\n";
   }

@@ -29,14 +29,15 @@ int systems(const Args& args) {
   if (info == nullptr) {
     throw UsageError(unknown_name_message("system type", args.positional(0), registry.types()));
   }
-  std::cout << info->type << ": " << info->doc << "\n  phase:  " << to_string(info->declaration.phase)
+  std::cout << info->type << ": " << info->doc
+            << "\n  phase:  " << to_string(info->declaration.phase)
             << "\n  reads:  " << names(info->declaration.reads)
             << "\n  writes: " << names(info->declaration.writes) << "\n\nparams:\n";
   if (info->params.empty()) std::cout << "  (none)\n";
   for (const ParamInfo& p : info->params) {
     std::cout << "  " << p.name << " (" << p.type << (p.required ? ", required" : "")
-              << ") = " << (p.default_value.empty() ? "-" : p.default_value) << "\n      "
-              << p.doc << (p.constraints.empty() ? "" : "; " + p.constraints) << "\n";
+              << ") = " << (p.default_value.empty() ? "-" : p.default_value) << "\n      " << p.doc
+              << (p.constraints.empty() ? "" : "; " + p.constraints) << "\n";
   }
   return kExitOk;
 }

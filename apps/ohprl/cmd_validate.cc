@@ -20,11 +20,13 @@ int validate(const Args& args) {
               << to_string(e.declaration.phase) << ", every " << e.declaration.period
               << (e.declaration.exclusive ? ", exclusive" : "") << ")";
     std::string after;
-    for (std::size_t p : schedule.predecessors(i)) after += (after.empty() ? "" : ", ") + schedule.entry(p).name;
+    for (std::size_t p : schedule.predecessors(i))
+      after += (after.empty() ? "" : ", ") + schedule.entry(p).name;
     std::cout << (after.empty() ? "" : "  <- " + after) << "\n";
     std::string reads, writes;
     for (DataId id : e.declaration.reads) reads += (reads.empty() ? "" : ", ") + data.info(id).name;
-    for (DataId id : e.declaration.writes) writes += (writes.empty() ? "" : ", ") + data.info(id).name;
+    for (DataId id : e.declaration.writes)
+      writes += (writes.empty() ? "" : ", ") + data.info(id).name;
     std::cout << "       reads: " << (reads.empty() ? "-" : reads)
               << "; writes: " << (writes.empty() ? "-" : writes) << "\n";
   }

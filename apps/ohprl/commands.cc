@@ -16,7 +16,8 @@ const std::vector<Command>& all_commands() {
 
 std::string overview() {
   std::string out =
-      "ohprl " OHPRL_VERSION " - human-in-the-loop reinforcement learning for robot manipulation\n"
+      "ohprl " OHPRL_VERSION
+      " - human-in-the-loop reinforcement learning for robot manipulation\n"
       "\nusage: ohprl COMMAND [ARGS]   (ohprl COMMAND --help for details)\n\ncommands:\n";
   out += "  help [COMMAND]   this overview, or a command's help\n";
   for (const Command& c : all_commands()) {

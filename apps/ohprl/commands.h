@@ -11,8 +11,8 @@
 namespace ohprl::cli {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;      // run-time failure
-inline constexpr int kExitUsage = 2;        // bad flags or a bad pipeline file
+inline constexpr int kExitFailure = 1;        // run-time failure
+inline constexpr int kExitUsage = 2;          // bad flags or a bad pipeline file
 inline constexpr int kExitInterrupted = 130;  // stopped by Ctrl-C or SIGTERM, outputs written
 
 struct Command {

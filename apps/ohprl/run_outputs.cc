@@ -66,7 +66,8 @@ std::string write_episode_outputs(const std::string& directory, const World& wor
                                   const RunInfo& info) {
   const std::vector<EpisodeRecord> empty;
   const bool has_log = world.has<EpisodeLog>();
-  const std::vector<EpisodeRecord>& records = has_log ? world.resource<EpisodeLog>().records : empty;
+  const std::vector<EpisodeRecord>& records =
+      has_log ? world.resource<EpisodeLog>().records : empty;
 
   std::size_t successes = 0;
   double length_sum = 0, return_sum = 0;
@@ -89,8 +90,8 @@ std::string write_episode_outputs(const std::string& directory, const World& wor
        << "  \"ticks\": " << info.ticks << ",\n"
        << "  \"entities\": " << world.entities() << ",\n"
        << "  \"interrupted\": " << (info.interrupted ? "true" : "false") << ",\n"
-       << "  \"failure\": " << (info.failure.empty() ? "null" : "\"" + json_escape(info.failure) + "\"")
-       << ",\n"
+       << "  \"failure\": "
+       << (info.failure.empty() ? "null" : "\"" + json_escape(info.failure) + "\"") << ",\n"
        << "  \"wall_s\": " << fixed(info.wall_seconds, 3) << ",\n"
        << "  \"episodes\": " << records.size() << ",\n"
        << "  \"success_rate\": " << format_double(success_rate) << ",\n"
@@ -98,8 +99,8 @@ std::string write_episode_outputs(const std::string& directory, const World& wor
        << "  \"mean_return\": " << format_double(mean_return) << "\n}\n";
   write_file_atomically(directory + "/summary.json", json.str());
 
-  std::string summary = std::to_string(info.ticks) + " ticks in " + fixed(info.wall_seconds, 2) +
-                        " s";
+  std::string summary =
+      std::to_string(info.ticks) + " ticks in " + fixed(info.wall_seconds, 2) + " s";
   if (!has_log) return summary + "\n";
   write_file_atomically(directory + "/metrics.csv", csv.str());
 

@@ -26,13 +26,13 @@ using DataId = std::uint32_t;
 
 /// Marks a struct as a component: one value per entity, stored as a dense array.
 /// Use inside the struct body: `struct JointState { OHPRL_COMPONENT(JointState); double q[7]; };`
-#define OHPRL_COMPONENT(Type)                                                      \
-  static constexpr ::ohprl::DataKind kDataKind = ::ohprl::DataKind::component;    \
+#define OHPRL_COMPONENT(Type)                                                  \
+  static constexpr ::ohprl::DataKind kDataKind = ::ohprl::DataKind::component; \
   static constexpr const char* kDataName = #Type
 
 /// Marks a struct as a resource: one instance per pipeline (buffers, networks, maps, logs).
-#define OHPRL_RESOURCE(Type)                                                       \
-  static constexpr ::ohprl::DataKind kDataKind = ::ohprl::DataKind::resource;     \
+#define OHPRL_RESOURCE(Type)                                                  \
+  static constexpr ::ohprl::DataKind kDataKind = ::ohprl::DataKind::resource; \
   static constexpr const char* kDataName = #Type
 
 /// Type-erased storage for one component array or one resource.

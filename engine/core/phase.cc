@@ -10,7 +10,9 @@ constexpr std::array<const char*, 9> kPhaseNames = {
 
 }  // namespace
 
-const char* to_string(Phase phase) { return kPhaseNames[static_cast<std::size_t>(phase)]; }
+const char* to_string(Phase phase) {
+  return kPhaseNames[static_cast<std::size_t>(phase)];
+}
 
 std::optional<Phase> phase_from_string(std::string_view name) {
   for (std::size_t i = 0; i < kPhaseNames.size(); ++i) {

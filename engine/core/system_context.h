@@ -18,8 +18,8 @@ namespace ohprl {
 
 /// The identity and access table of one system in a schedule.
 struct SystemBinding {
-  std::string name;  // unique within the pipeline
-  std::string type;  // registered type name
+  std::string name;              // unique within the pipeline
+  std::string type;              // registered type name
   std::uint64_t stream_key = 0;  // stable_hash(name): keys the system's random streams
   std::vector<Access> access;    // indexed by DataId
 

@@ -33,8 +33,9 @@ ConfigNode convert(const YAML::Node& node, const std::string& file, const Source
         }
         const std::string key = it->first.Scalar();
         if (const ConfigNode::Entry* previous = out.find_entry(key)) {
-          throw ConfigError(key_mark, key,
-                            "duplicate key (first given at " + previous->key_mark.to_string() + ")");
+          throw ConfigError(
+              key_mark, key,
+              "duplicate key (first given at " + previous->key_mark.to_string() + ")");
         }
         out.entries().push_back({key, key_mark, convert(it->second, file, key_mark)});
       }
@@ -138,10 +139,14 @@ void ConfigNode::erase(std::string_view key) {
 
 const char* ConfigNode::kind_name() const noexcept {
   switch (kind_) {
-    case Kind::null: return "nothing";
-    case Kind::scalar: return "a single value";
-    case Kind::sequence: return "a list";
-    case Kind::map: return "a map";
+    case Kind::null:
+      return "nothing";
+    case Kind::scalar:
+      return "a single value";
+    case Kind::sequence:
+      return "a list";
+    case Kind::map:
+      return "a map";
   }
   return "?";
 }

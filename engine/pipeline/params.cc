@@ -11,8 +11,9 @@ namespace {
 
 // what the user wrote, for "got ..." in messages
 std::string shown(const ConfigNode& node) {
-  if (node.is_scalar()) return node.quoted() ? "the quoted string \"" + node.scalar() + "\""
-                                             : "'" + node.scalar() + "'";
+  if (node.is_scalar())
+    return node.quoted() ? "the quoted string \"" + node.scalar() + "\""
+                         : "'" + node.scalar() + "'";
   return node.kind_name();
 }
 
@@ -51,7 +52,8 @@ std::uint64_t read_unsigned(const ConfigNode& node, const std::string& key, std:
   const std::string& text = plain_scalar(node, key, "a non-negative integer");
   auto value = parse_uint64(text);
   if (!value) fail_kind(node, key, "a non-negative integer");
-  if (*value > hi) throw ConfigError(node.mark(), key, "integer " + text + " does not fit this field");
+  if (*value > hi)
+    throw ConfigError(node.mark(), key, "integer " + text + " does not fit this field");
   return *value;
 }
 
@@ -131,7 +133,9 @@ void ParamReader::finish() const {
   }
 }
 
-void ParamWriter::key(const char* name) { out_ << YAML::Key << name << YAML::Value; }
+void ParamWriter::key(const char* name) {
+  out_ << YAML::Key << name << YAML::Value;
+}
 
 void ParamWriter::scalar(const std::string& text, bool is_string) {
   if (is_string && looks_like_non_string(text)) {
@@ -141,12 +145,18 @@ void ParamWriter::scalar(const std::string& text, bool is_string) {
   }
 }
 
-void ParamWriter::begin_map() { out_ << YAML::BeginMap; }
-void ParamWriter::end_map() { out_ << YAML::EndMap; }
+void ParamWriter::begin_map() {
+  out_ << YAML::BeginMap;
+}
+void ParamWriter::end_map() {
+  out_ << YAML::EndMap;
+}
 void ParamWriter::begin_list(bool flow) {
   if (flow) out_ << YAML::Flow;
   out_ << YAML::BeginSeq;
 }
-void ParamWriter::end_list() { out_ << YAML::EndSeq; }
+void ParamWriter::end_list() {
+  out_ << YAML::EndSeq;
+}
 
 }  // namespace ohprl

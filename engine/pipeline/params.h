@@ -105,8 +105,9 @@ class ParamReader {
     const ConfigNode* node = map_ ? map_->find(name) : nullptr;
     if (node == nullptr) {
       if (spec.is_required()) {
-        throw ConfigError(owner_, key, "missing required key '" + std::string(name) + "'" +
-                                           (spec.doc().empty() ? "" : " (" + spec.doc() + ")"));
+        throw ConfigError(owner_, key,
+                          "missing required key '" + std::string(name) + "'" +
+                              (spec.doc().empty() ? "" : " (" + spec.doc() + ")"));
       }
       return;
     }
@@ -227,8 +228,8 @@ class ParamSchema {
   template <class T>
   void operator()(const char* name, T& value, const Spec& spec) {
     const std::string full = prefix_ + name;
-    ParamInfo info{full, type_of<T>(), default_text(value), spec.doc(), spec.constraints(),
-                   spec.is_required()};
+    ParamInfo info{full,       type_of<T>(),       default_text(value),
+                   spec.doc(), spec.constraints(), spec.is_required()};
     rows_.push_back(std::move(info));
     if constexpr (param_detail::has_visit<T>::value) {
       ParamSchema nested;

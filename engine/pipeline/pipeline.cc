@@ -12,7 +12,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopLevelKeys = {"include", "description", "run", "systems"};
-const std::vector<std::string> kEntryKeys = {"name",   "type",      "params", "phase", "period",
+const std::vector<std::string> kEntryKeys = {"name",      "type",  "params", "phase",  "period",
                                              "exclusive", "after", "before", "enabled"};
 
 void reject_unknown_keys(const ConfigNode& map, const std::string& path,
@@ -51,7 +51,8 @@ void merge_systems(ConfigNode& base, const ConfigNode& overlay) {
 void merge_pipeline(ConfigNode& base, const ConfigNode& overlay) {
   for (const ConfigNode::Entry& entry : overlay.entries()) {
     ConfigNode* existing = base.find(entry.key);
-    if (entry.key == "systems" && existing && existing->is_sequence() && entry.value.is_sequence()) {
+    if (entry.key == "systems" && existing && existing->is_sequence() &&
+        entry.value.is_sequence()) {
       merge_systems(*existing, entry.value);
     } else {
       ConfigNode single = ConfigNode::make_map(overlay.mark());
@@ -92,8 +93,8 @@ ConfigNode load_tree(const ConfigNode& doc, const std::string& path,
       names.push_back(include);
     }
     for (std::size_t i = 0; i < names.size(); ++i) {
-      const std::string key = include->is_sequence() ? "include[" + std::to_string(i) + "]"
-                                                     : std::string("include");
+      const std::string key =
+          include->is_sequence() ? "include[" + std::to_string(i) + "]" : std::string("include");
       if (!names[i]->is_scalar()) param_detail::fail_kind(*names[i], key, "a file name");
       const fs::path child = fs::path(path).parent_path() / names[i]->scalar();
       const std::string canonical = fs::weakly_canonical(child).string();
@@ -122,9 +123,7 @@ void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
   if (value.is_null()) value = ConfigNode::make_scalar("", mark);
   // parse_string gives line/column inside the value; the command line has neither
   struct Unmark {
-    static void run(ConfigNode& node, const SourceMark& mark) {
-      node = relabel(node, mark);
-    }
+    static void run(ConfigNode& node, const SourceMark& mark) { node = relabel(node, mark); }
     static ConfigNode relabel(const ConfigNode& node, const SourceMark& mark) {
       switch (node.kind()) {
         case ConfigNode::Kind::scalar:
@@ -198,8 +197,8 @@ std::vector<OrderConstraint> read_order(const ConfigNode* node, const std::strin
   if (!node->is_sequence()) param_detail::fail_kind(*node, key, "a system name or a list of them");
   for (std::size_t i = 0; i < node->items().size(); ++i) {
     const ConfigNode& item = node->items()[i];
-    out.push_back({read_field<std::string>(item, key + "[" + std::to_string(i) + "]", Spec()),
-                   item.mark()});
+    out.push_back(
+        {read_field<std::string>(item, key + "[" + std::to_string(i) + "]", Spec()), item.mark()});
   }
   return out;
 }
@@ -250,12 +249,12 @@ LoadedEntry load_entry(const ConfigNode& item, const SystemRegistry& registry) {
   entry.mark = item.mark();
   built.system->declare(entry.declaration);
   if (const ConfigNode* phase = item.find("phase")) {
-    const auto text = read_field<std::string>(*phase, path + ".phase", Spec().one_of(phase_names()));
+    const auto text =
+        read_field<std::string>(*phase, path + ".phase", Spec().one_of(phase_names()));
     entry.declaration.phase = *phase_from_string(text);
   }
   if (const ConfigNode* period = item.find("period")) {
-    entry.declaration.period =
-        read_field<std::uint32_t>(*period, path + ".period", Spec().min(1));
+    entry.declaration.period = read_field<std::uint32_t>(*period, path + ".period", Spec().min(1));
   }
   if (const ConfigNode* exclusive = item.find("exclusive")) {
     entry.declaration.exclusive = read_field<bool>(*exclusive, path + ".exclusive", Spec());
@@ -282,7 +281,8 @@ void check_every_read_component_is_written(const std::vector<LoadedEntry>& loade
       throw ConfigError(l.type_mark, "systems[" + l.entry.name + "]",
                         "reads component '" + info.name +
                             "', which no system in this pipeline writes; add a system that "
-                            "writes it or remove '" + l.entry.name + "'");
+                            "writes it or remove '" +
+                            l.entry.name + "'");
     }
   }
 }

@@ -58,8 +58,8 @@ struct ConfigOverride {
 };
 
 struct Pipeline {
-  std::string source;               // the file given
-  std::vector<std::string> files;   // every file read, includes first
+  std::string source;              // the file given
+  std::vector<std::string> files;  // every file read, includes first
   std::string description;
   RunSettings run;
   std::unique_ptr<Schedule> schedule;

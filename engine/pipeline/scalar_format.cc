@@ -53,10 +53,9 @@ std::optional<bool> parse_bool(const std::string& text) {
 
 bool looks_like_non_string(const std::string& text) {
   if (text.empty()) return true;
-  static const char* const kSpecial[] = {"true",  "false", "True", "False", "TRUE", "FALSE",
-                                         "yes",   "no",    "Yes",  "No",    "on",   "off",
-                                         "null",  "Null",  "NULL", "~",     ".inf", "-.inf",
-                                         ".nan",  "y",     "n"};
+  static const char* const kSpecial[] = {"true", "false", "True", "False", "TRUE", "FALSE", "yes",
+                                         "no",   "Yes",   "No",   "on",    "off",  "null",  "Null",
+                                         "NULL", "~",     ".inf", "-.inf", ".nan", "y",     "n"};
   for (const char* special : kSpecial) {
     if (text == special) return true;
   }

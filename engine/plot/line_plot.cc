@@ -14,7 +14,7 @@
 namespace ohprl {
 namespace {
 
-const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},
+const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255},  {44, 160, 44},
                                {40, 39, 214},  {189, 103, 148}, {75, 86, 140}};
 const cv::Scalar kInk(40, 40, 40);
 const cv::Scalar kGrid(225, 225, 225);
@@ -93,7 +93,8 @@ void write_line_plot(const std::string& path, const PlotSpec& spec,
   };
 
   const std::vector<double> xt = nice_ticks(x_lo, x_hi), yt = nice_ticks(y_lo, y_hi);
-  const double x_step = xt.size() > 1 ? xt[1] - xt[0] : 1, y_step = yt.size() > 1 ? yt[1] - yt[0] : 1;
+  const double x_step = xt.size() > 1 ? xt[1] - xt[0] : 1,
+               y_step = yt.size() > 1 ? yt[1] - yt[0] : 1;
   for (double t : xt) {
     cv::line(image, {px(t), top}, {px(t), bottom}, kGrid, 1);
     const std::string label = tick_label(t, x_step);

@@ -21,8 +21,14 @@ void install_stop_handlers() {
   std::signal(SIGTERM, on_stop_signal);
 }
 
-bool stop_requested() noexcept { return g_stop.load(); }
-void request_stop() noexcept { g_stop.store(true); }
-void clear_stop() noexcept { g_stop.store(false); }
+bool stop_requested() noexcept {
+  return g_stop.load();
+}
+void request_stop() noexcept {
+  g_stop.store(true);
+}
+void clear_stop() noexcept {
+  g_stop.store(false);
+}
 
 }  // namespace ohprl

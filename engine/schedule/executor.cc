@@ -5,7 +5,9 @@
 
 namespace ohprl {
 
-const char* to_string(ExecutorKind kind) { return kind == ExecutorKind::serial ? "serial" : "tbb"; }
+const char* to_string(ExecutorKind kind) {
+  return kind == ExecutorKind::serial ? "serial" : "tbb";
+}
 
 std::optional<ExecutorKind> executor_kind_from_string(std::string_view name) {
   if (name == "serial") return ExecutorKind::serial;

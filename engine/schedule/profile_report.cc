@@ -14,7 +14,9 @@ std::string format(const char* pattern, double value) {
   return buffer;
 }
 
-std::string us(double ns) { return format("%.2f", ns / 1e3); }
+std::string us(double ns) {
+  return format("%.2f", ns / 1e3);
+}
 
 std::string workers_column(const RunStats& stats) {
   std::string out;
@@ -62,17 +64,19 @@ std::string json_string(const std::string& text) {
 
 std::string format_profile_table(const Schedule& schedule, const Profiler& profiler) {
   std::uint64_t all_systems_ns = 0;
-  for (std::size_t i = 0; i < profiler.systems(); ++i) all_systems_ns += profiler.system(i).total_ns;
+  for (std::size_t i = 0; i < profiler.systems(); ++i)
+    all_systems_ns += profiler.system(i).total_ns;
 
-  const std::vector<std::string> header = {"system", "type",   "phase",  "runs",   "total ms",
-                                           "share",  "mean us", "p50 us", "p99 us", "max us",
-                                           "runs per worker"};
+  const std::vector<std::string> header = {"system",   "type",   "phase",          "runs",
+                                           "total ms", "share",  "mean us",        "p50 us",
+                                           "p99 us",   "max us", "runs per worker"};
   std::vector<std::vector<std::string>> rows;
   for (std::size_t i : by_total_time(profiler)) {
     const RunStats& s = profiler.system(i);
     const SystemEntry& e = schedule.entry(i);
-    const double share = all_systems_ns == 0 ? 0.0 : 100.0 * static_cast<double>(s.total_ns) /
-                                                         static_cast<double>(all_systems_ns);
+    const double share = all_systems_ns == 0 ? 0.0
+                                             : 100.0 * static_cast<double>(s.total_ns) /
+                                                   static_cast<double>(all_systems_ns);
     rows.push_back({e.name, e.type, to_string(e.declaration.phase), std::to_string(s.count),
                     format("%.3f", static_cast<double>(s.total_ns) / 1e6), format("%.1f%%", share),
                     us(s.mean_ns()), us(s.histogram.quantile(0.5)), us(s.histogram.quantile(0.99)),
@@ -98,10 +102,10 @@ std::string format_profile_table(const Schedule& schedule, const Profiler& profi
   out += "\n";
   out += "ticks: " + std::to_string(t.count) + ", wall per tick: mean " + us(t.mean_ns()) +
          " us, p50 " + us(t.histogram.quantile(0.5)) + " us, p99 " +
-         us(t.histogram.quantile(0.99)) + " us, max " + us(static_cast<double>(t.max_ns)) +
-         " us\n";
+         us(t.histogram.quantile(0.99)) + " us, max " + us(static_cast<double>(t.max_ns)) + " us\n";
   if (t.total_ns > 0) {
-    const double parallelism = static_cast<double>(all_systems_ns) / static_cast<double>(t.total_ns);
+    const double parallelism =
+        static_cast<double>(all_systems_ns) / static_cast<double>(t.total_ns);
     out += "system time / wall time: " + format("%.2f", parallelism) + " on " +
            std::to_string(profiler.workers()) + " worker(s); time outside systems: " +
            format("%.1f%%", std::max(0.0, 100.0 * (1.0 - std::min(parallelism, 1.0)))) +
@@ -118,8 +122,8 @@ std::string profile_csv(const Schedule& schedule, const Profiler& profiler) {
   for (std::size_t i : by_total_time(profiler)) {
     const RunStats& s = profiler.system(i);
     const SystemEntry& e = schedule.entry(i);
-    out << e.name << ',' << e.type << ',' << to_string(e.declaration.phase) << ',' << s.count
-        << ',' << us(static_cast<double>(s.total_ns)) << ',' << us(s.mean_ns()) << ','
+    out << e.name << ',' << e.type << ',' << to_string(e.declaration.phase) << ',' << s.count << ','
+        << us(static_cast<double>(s.total_ns)) << ',' << us(s.mean_ns()) << ','
         << us(s.histogram.quantile(0.5)) << ',' << us(s.histogram.quantile(0.99)) << ','
         << us(static_cast<double>(s.max_ns));
     for (std::uint64_t runs : s.runs_per_worker) out << ',' << runs;
@@ -144,12 +148,12 @@ std::string chrome_trace_json(const Schedule& schedule, const TraceRecorder& tra
   for (const TraceEvent& e : events) {
     const SystemEntry& entry = schedule.entry(e.system);
     out += ",\n{\"name\":" + json_string(entry.name) + ",\"cat\":\"" +
-           to_string(entry.declaration.phase) + "\",\"ph\":\"X\",\"pid\":1,\"tid\":" +
-           std::to_string(e.worker) +
+           to_string(entry.declaration.phase) +
+           "\",\"ph\":\"X\",\"pid\":1,\"tid\":" + std::to_string(e.worker) +
            ",\"ts\":" + format("%.3f", static_cast<double>(e.start_ns - origin) / 1e3) +
            ",\"dur\":" + format("%.3f", static_cast<double>(e.end_ns - e.start_ns) / 1e3) +
-           ",\"args\":{\"tick\":" + std::to_string(e.tick) + ",\"type\":" +
-           json_string(entry.type) + "}}";
+           ",\"args\":{\"tick\":" + std::to_string(e.tick) +
+           ",\"type\":" + json_string(entry.type) + "}}";
   }
   out += "\n]}\n";
   return out;

@@ -22,7 +22,8 @@ std::vector<TraceEvent> TraceRecorder::events() const {
 
 Profiler::Profiler(std::size_t systems, int workers, const Clock& clock)
     : clock_(clock), workers_(workers), systems_(systems) {
-  for (RunStats& stats : systems_) stats.runs_per_worker.assign(static_cast<std::size_t>(workers), 0);
+  for (RunStats& stats : systems_)
+    stats.runs_per_worker.assign(static_cast<std::size_t>(workers), 0);
   ticks_.runs_per_worker.assign(1, 0);
 }
 

@@ -8,7 +8,9 @@
 namespace ohprl {
 namespace {
 
-std::string entry_key(const SystemEntry& entry) { return "systems[" + entry.name + "]"; }
+std::string entry_key(const SystemEntry& entry) {
+  return "systems[" + entry.name + "]";
+}
 
 std::vector<DataId> intersection(const std::vector<DataId>& a, const std::vector<DataId>& b) {
   std::vector<DataId> out;

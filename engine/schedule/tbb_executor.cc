@@ -8,7 +8,9 @@ namespace ohprl {
 namespace flow = oneapi::tbb::flow;
 
 TbbExecutor::TbbExecutor(const Schedule& schedule, int workers, Profiler* profiler)
-    : schedule_(schedule), workers_(workers < 1 ? 1 : workers), profiler_(profiler),
+    : schedule_(schedule),
+      workers_(workers < 1 ? 1 : workers),
+      profiler_(profiler),
       arena_(workers_) {
   // a graph attaches to the arena it is constructed in
   arena_.execute([this] {
@@ -47,8 +49,7 @@ void TbbExecutor::run_node(std::size_t i) {
   }
 }
 
-std::uint64_t TbbExecutor::run(World& world, std::uint64_t ticks,
-                               FunctionRef<bool()> keep_going) {
+std::uint64_t TbbExecutor::run(World& world, std::uint64_t ticks, FunctionRef<bool()> keep_going) {
   world_ = &world;
   failed_.store(false);
   error_ = nullptr;

@@ -48,9 +48,8 @@ std::vector<Accessors> make_accessors(std::index_sequence<C...>, std::index_sequ
 }
 
 const std::vector<Accessors>& accessors() {
-  static const std::vector<Accessors> table =
-      make_accessors(std::make_index_sequence<kSynthComponents>(),
-                     std::make_index_sequence<kSynthResources>());
+  static const std::vector<Accessors> table = make_accessors(
+      std::make_index_sequence<kSynthComponents>(), std::make_index_sequence<kSynthResources>());
   return table;
 }
 
@@ -103,7 +102,9 @@ int AccessMonitor::readers_inside(DataId id) const {
   return static_cast<int>(state_[id % kSlots].load() % kWriter);
 }
 
-void set_access_monitor(AccessMonitor* monitor) noexcept { g_monitor.store(monitor); }
+void set_access_monitor(AccessMonitor* monitor) noexcept {
+  g_monitor.store(monitor);
+}
 
 SyntheticSystem::SyntheticSystem(Params params)
     : params_(std::move(params)), reads_(resolve(params_.reads)), writes_(resolve(params_.writes)) {

@@ -67,8 +67,8 @@ class SyntheticSystem final : public System {
   struct Params {
     std::vector<std::string> reads;
     std::vector<std::string> writes;
-    std::int64_t spin_ns = 0;    // busy work, to widen windows in concurrency tests
-    bool meet_reader = false;    // wait (up to 0.2 s) until another reader of reads[0] is inside
+    std::int64_t spin_ns = 0;  // busy work, to widen windows in concurrency tests
+    bool meet_reader = false;  // wait (up to 0.2 s) until another reader of reads[0] is inside
     template <class V>
     void visit(V& v) {
       v("reads", reads, Spec("synthetic data read (Synth0.., SynthResource0..)"));

@@ -23,8 +23,8 @@ void ReachJudge::run(SystemContext& context) const {
   const auto clocks = context.write<EpisodeClock>();
   context.for_each_entity([&](Entity e) {
     const PointMass& m = masses[e];
-    const double distance = std::hypot(targets[e].position.x - m.position.x,
-                                       targets[e].position.y - m.position.y);
+    const double distance =
+        std::hypot(targets[e].position.x - m.position.x, targets[e].position.y - m.position.y);
     const double speed = std::hypot(m.velocity.x, m.velocity.y);
     EpisodeClock& clock = clocks[e];
     StepOutcome& outcome = outcomes[e];

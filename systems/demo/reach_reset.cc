@@ -27,9 +27,13 @@ void ReachReset::declare(Declaration& d) const {
       .write<EpisodeClock>();
 }
 
-void ReachReset::prepare(SystemContext& context) const { reset(context, false); }
+void ReachReset::prepare(SystemContext& context) const {
+  reset(context, false);
+}
 
-void ReachReset::run(SystemContext& context) const { reset(context, true); }
+void ReachReset::run(SystemContext& context) const {
+  reset(context, true);
+}
 
 void ReachReset::reset(SystemContext& context, bool only_finished) const {
   const auto outcomes = context.read<StepOutcome>();

@@ -1,8 +1,8 @@
 // The ohprl program end to end: exit codes, outputs, repeating a run from its resolved file,
 // and a clean stop on SIGTERM.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -123,15 +123,16 @@ TEST_F(Cli, RunWritesItsOutputsAndTheResolvedFileRepeatsIt) {
 TEST_F(Cli, RunRefusesAnOutputDirectoryThatHoldsFiles) {
   fs::create_directories(dir_ + "/used");
   std::ofstream(dir_ + "/used/keep.txt") << "precious";
-  const Result r = ohprl("run " + pipeline("demo/reach.yaml") + " --ticks 5 --out " + dir_ + "/used");
+  const Result r =
+      ohprl("run " + pipeline("demo/reach.yaml") + " --ticks 5 --out " + dir_ + "/used");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(read_file(dir_ + "/used/keep.txt"), "precious");
 }
 
 TEST_F(Cli, ProfilePrintsATableAndWritesATrace) {
   const std::string trace = dir_ + "/trace.json";
-  const Result r = ohprl("profile " + pipeline("demo/reach.yaml") +
-                         " --ticks 200 --workers 2 --trace " + trace);
+  const Result r =
+      ohprl("profile " + pipeline("demo/reach.yaml") + " --ticks 200 --workers 2 --trace " + trace);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* column : {"system", "share", "p50 us", "p99 us", "max us", "runs per worker"}) {
     EXPECT_NE(r.output.find(column), std::string::npos) << column;

@@ -51,8 +51,10 @@ TEST(Random, BelowCoversItsRange) {
 }
 
 TEST(Random, DerivedStreamsAreReproducibleAndDistinct) {
-  EXPECT_EQ(RandomStream::derive(1, 2, 3, 4).next_u64(), RandomStream::derive(1, 2, 3, 4).next_u64());
-  EXPECT_NE(RandomStream::derive(1, 2, 3, 4).next_u64(), RandomStream::derive(1, 2, 3, 5).next_u64());
+  EXPECT_EQ(RandomStream::derive(1, 2, 3, 4).next_u64(),
+            RandomStream::derive(1, 2, 3, 4).next_u64());
+  EXPECT_NE(RandomStream::derive(1, 2, 3, 4).next_u64(),
+            RandomStream::derive(1, 2, 3, 5).next_u64());
   EXPECT_NE(RandomStream::derive(1, 2, 3, 4, 0).next_u64(),
             RandomStream::derive(1, 2, 3, 4, 1).next_u64());
 }

@@ -52,10 +52,18 @@ class Misbehaving final : public System {
   void declare(Declaration& d) const override { d.read<Input>().read<Totals>().write<Output>(); }
   void run(SystemContext& c) const override {
     switch (misdeed_) {
-      case Misdeed::write_read_only: (void)c.write<Input>(); break;
-      case Misdeed::read_undeclared: (void)c.read<Secret>(); break;
-      case Misdeed::write_undeclared: (void)c.write<Secret>(); break;
-      case Misdeed::write_read_only_resource: (void)c.write<Totals>(); break;
+      case Misdeed::write_read_only:
+        (void)c.write<Input>();
+        break;
+      case Misdeed::read_undeclared:
+        (void)c.read<Secret>();
+        break;
+      case Misdeed::write_undeclared:
+        (void)c.write<Secret>();
+        break;
+      case Misdeed::write_read_only_resource:
+        (void)c.write<Totals>();
+        break;
     }
   }
 

@@ -46,26 +46,23 @@ class LoaderErrors : public ::testing::Test {
 constexpr const char* kHeader = "run: {entities: 2, ticks: 10}\nsystems:\n";
 
 TEST_F(LoaderErrors, YamlSyntax) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - type: pd_policy\n"
-                                  "    params: {kp: [1, 2}\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - type: pd_policy\n"
+                                                     "    params: {kp: [1, 2}\n"),
                {4, 23, "", "YAML syntax: illegal flow end"});
 }
 
 TEST_F(LoaderErrors, UnknownParameterKeySuggestsTheNearestName) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - name: policy\n"
-                                  "    type: pd_policy\n"
-                                  "    params:\n"
-                                  "      kp: 3.0\n"
-                                  "      kpp: 2.0\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - name: policy\n"
+                                                     "    type: pd_policy\n"
+                                                     "    params:\n"
+                                                     "      kp: 3.0\n"
+                                                     "      kpp: 2.0\n"),
                {7, 7, "systems[policy].params.kpp", "did you mean 'kp'"});
 }
 
 TEST_F(LoaderErrors, UnknownEntryKey) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - type: pd_policy\n"
-                                  "    perod: 2\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - type: pd_policy\n"
+                                                     "    perod: 2\n"),
                {4, 5, "systems[pd_policy].perod", "did you mean 'period'"});
 }
 
@@ -75,24 +72,21 @@ TEST_F(LoaderErrors, UnknownTopLevelKey) {
 }
 
 TEST_F(LoaderErrors, MissingRequiredKey) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - name: aim\n"
-                                  "    type: needs_target\n"
-                                  "    params: {gain: 2.0}\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - name: aim\n"
+                                                     "    type: needs_target\n"
+                                                     "    params: {gain: 2.0}\n"),
                {5, 13, "systems[aim].params.target", "missing required key 'target'"});
 }
 
 TEST_F(LoaderErrors, MissingSystemType) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - name: nameless\n"
-                                  "    params: {kp: 1.0}\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - name: nameless\n"
+                                                     "    params: {kp: 1.0}\n"),
                {3, 5, "systems[nameless]", "missing required key 'type'"});
 }
 
 TEST_F(LoaderErrors, WrongType) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - type: pd_policy\n"
-                                  "    params: {kp: fast}\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - type: pd_policy\n"
+                                                     "    params: {kp: fast}\n"),
                {4, 18, "systems[pd_policy].params.kp", "expected a number, got 'fast'"});
 }
 
@@ -107,10 +101,9 @@ TEST_F(LoaderErrors, FractionForAnInteger) {
 }
 
 TEST_F(LoaderErrors, OutOfRangeValue) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - type: pd_policy\n"
-                                  "    params:\n"
-                                  "      kd: -1.5\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - type: pd_policy\n"
+                                                     "    params:\n"
+                                                     "      kd: -1.5\n"),
                {5, 11, "systems[pd_policy].params.kd", "out of range: must be >= 0.0"});
 }
 
@@ -120,33 +113,30 @@ TEST_F(LoaderErrors, NotOneOfTheChoices) {
 }
 
 TEST_F(LoaderErrors, UnknownSystemTypeSuggestsTheNearest) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - name: policy\n"
-                                  "    type: pd_polcy\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - name: policy\n"
+                                                     "    type: pd_polcy\n"),
                {4, 11, "systems[policy].type", "did you mean 'pd_policy'"});
 }
 
 TEST_F(LoaderErrors, CyclicSchedule) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - name: a\n"
-                                  "    type: synthetic\n"
-                                  "    params: {writes: [Synth0]}\n"
-                                  "    after: [b]\n"
-                                  "  - name: b\n"
-                                  "    type: synthetic\n"
-                                  "    params: {writes: [Synth1]}\n"
-                                  "    after: [a]\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - name: a\n"
+                                                     "    type: synthetic\n"
+                                                     "    params: {writes: [Synth0]}\n"
+                                                     "    after: [b]\n"
+                                                     "  - name: b\n"
+                                                     "    type: synthetic\n"
+                                                     "    params: {writes: [Synth1]}\n"
+                                                     "    after: [a]\n"),
                {10, 13, "systems[b].after[0]", "cyclic schedule: a -> b -> a"});
 }
 
 TEST_F(LoaderErrors, ComponentReadButNeverWritten) {
   // dynamics reads PointMassCommand, written by policy further down: fine; nothing writes
   // policy's ReachObservation
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - name: dynamics\n"
-                                  "    type: point_mass_dynamics\n"
-                                  "  - name: policy\n"
-                                  "    type: pd_policy\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - name: dynamics\n"
+                                                     "    type: point_mass_dynamics\n"
+                                                     "  - name: policy\n"
+                                                     "    type: pd_policy\n"),
                {6, 11, "systems[policy]", "reads component 'ReachObservation', which no system"});
 }
 
@@ -163,10 +153,9 @@ TEST_F(LoaderErrors, DuplicateSystemName) {
 }
 
 TEST_F(LoaderErrors, UnknownPhase) {
-  expect_error(file("p.yaml", std::string(kHeader) +
-                                  "  - type: synthetic\n"
-                                  "    phase: later\n"
-                                  "    params: {writes: [Synth0]}\n"),
+  expect_error(file("p.yaml", std::string(kHeader) + "  - type: synthetic\n"
+                                                     "    phase: later\n"
+                                                     "    params: {writes: [Synth0]}\n"),
                {4, 12, "systems[synthetic].phase", "must be one of: sense, decide"});
 }
 
@@ -216,14 +205,16 @@ TEST_F(LoaderErrors, ConstructorRejectsACombinationOfValues) {
 }
 
 TEST_F(LoaderErrors, CommandLineOverrideIsCheckedToo) {
-  const std::string path = file("p.yaml", "systems:\n  - type: synthetic\n    params: {writes: [Synth0]}\n");
+  const std::string path =
+      file("p.yaml", "systems:\n  - type: synthetic\n    params: {writes: [Synth0]}\n");
   try {
     (void)load_pipeline(path, test_registry(), {{"run.ticks", "many", "--ticks many"}});
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.mark().file, "--ticks many");
     EXPECT_EQ(e.key(), "run.ticks");
-    EXPECT_EQ(std::string(e.what()), "--ticks many: error: run.ticks: expected an integer, got 'many'");
+    EXPECT_EQ(std::string(e.what()),
+              "--ticks many: error: run.ticks: expected an integer, got 'many'");
   }
 }
 

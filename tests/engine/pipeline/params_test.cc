@@ -104,8 +104,9 @@ TEST(Params, AbsentKeysKeepDefaults) {
 }
 
 TEST(Params, StrictErrorsNameTheNestedKey) {
-  EXPECT_NE(error_of("limits: {max_step: 0}\n").find("params.limits.max_step: value 0.0 is out of "
-                                                     "range: must be > 0.0"),
+  EXPECT_NE(error_of("limits: {max_step: 0}\n")
+                .find("params.limits.max_step: value 0.0 is out of "
+                      "range: must be > 0.0"),
             std::string::npos);
   EXPECT_NE(error_of("limits: {box: [1, 2, 3]}\n").find("params.limits.box: expected a list of 2"),
             std::string::npos);

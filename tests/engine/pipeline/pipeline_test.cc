@@ -116,9 +116,10 @@ systems:
 }
 
 TEST_F(Pipelines, SetOverridesReachIntoSystemsByName) {
-  const Pipeline p = load_pipeline(dir_ + "/base.yaml", test_registry(),
-                                   {parse_override("systems.second.period=5"),
-                                    parse_override("systems.first.params.writes=[Synth0, Synth4]")});
+  const Pipeline p =
+      load_pipeline(dir_ + "/base.yaml", test_registry(),
+                    {parse_override("systems.second.period=5"),
+                     parse_override("systems.first.params.writes=[Synth0, Synth4]")});
   EXPECT_EQ(p.schedule->entry(p.schedule->find("second")).declaration.period, 5u);
   EXPECT_EQ(p.schedule->entry(p.schedule->find("first")).declaration.writes.size(), 2u);
   EXPECT_THROW((void)load_pipeline(dir_ + "/base.yaml", test_registry(),
@@ -129,8 +130,8 @@ TEST_F(Pipelines, SetOverridesReachIntoSystemsByName) {
 
 TEST_F(Pipelines, DemoPipelinesInTheRepositoryAreValid) {
   for (const char* name : {"reach.yaml", "reach_noisy.yaml"}) {
-    const Pipeline p =
-        load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/demo/" + name, builtin_registry());
+    const Pipeline p = load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/demo/" + name,
+                                     builtin_registry());
     EXPECT_EQ(p.schedule->size(), 6u) << name;
   }
 }

@@ -54,8 +54,8 @@ TEST(DurationHistogram, QuantilesOfAKnownSample) {
 }
 
 TEST(Profiler, RecordsEverySystemRunWithAnInjectedClock) {
-  const Schedule schedule = make_schedule({sys("a", Phase::sense, {}, {"Synth0"}),
-                                           sys("b", Phase::decide, {"Synth0"}, {"Synth1"})});
+  const Schedule schedule = make_schedule(
+      {sys("a", Phase::sense, {}, {"Synth0"}), sys("b", Phase::decide, {"Synth0"}, {"Synth1"})});
   FakeClock clock(250);
   Profiler profiler(schedule.size(), 1, clock);
   World world(1, 0);
@@ -78,8 +78,8 @@ TEST(Profiler, RecordsEverySystemRunWithAnInjectedClock) {
 }
 
 TEST(ProfileReport, TableIsSortedByTotalTimeWithShares) {
-  const Schedule schedule = make_schedule({sys("fast", Phase::sense, {}, {"Synth0"}),
-                                           sys("slow", Phase::decide, {}, {"Synth1"})});
+  const Schedule schedule = make_schedule(
+      {sys("fast", Phase::sense, {}, {"Synth0"}), sys("slow", Phase::decide, {}, {"Synth1"})});
   Profiler profiler(2, 1);
   profiler.record_system(0, 0, 0, 0, 1000);
   profiler.record_system(1, 0, 0, 0, 3000);

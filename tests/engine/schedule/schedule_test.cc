@@ -18,10 +18,9 @@ bool has_edge(const Schedule& s, const std::string& from, const std::string& to)
 }
 
 TEST(Schedule, OrdersByPhaseThenDeclaration) {
-  const Schedule s = make_schedule({sys("record", Phase::record, {}, {"Synth0"}),
-                                    sys("sense_a", Phase::sense, {}, {"Synth1"}),
-                                    sys("act", Phase::act, {}, {"Synth2"}),
-                                    sys("sense_b", Phase::sense, {}, {"Synth3"})});
+  const Schedule s = make_schedule(
+      {sys("record", Phase::record, {}, {"Synth0"}), sys("sense_a", Phase::sense, {}, {"Synth1"}),
+       sys("act", Phase::act, {}, {"Synth2"}), sys("sense_b", Phase::sense, {}, {"Synth3"})});
   EXPECT_EQ(order_of(s), (Names{"sense_a", "sense_b", "act", "record"}));
 }
 
@@ -58,8 +57,8 @@ TEST(Schedule, ReadersOfTheSameDataAreUnordered) {
 }
 
 TEST(Schedule, DifferentPhasesWithoutSharedDataMayOverlap) {
-  const Schedule s = make_schedule({sys("sense", Phase::sense, {}, {"Synth0"}),
-                                    sys("record", Phase::record, {}, {"Synth1"})});
+  const Schedule s = make_schedule(
+      {sys("sense", Phase::sense, {}, {"Synth0"}), sys("record", Phase::record, {}, {"Synth1"})});
   EXPECT_TRUE(s.may_overlap(0, 1));
   EXPECT_TRUE(s.edges().empty());
 }
@@ -76,11 +75,10 @@ TEST(Schedule, ImpliedEdgesAreRemoved) {
 }
 
 TEST(Schedule, ExclusiveSystemIsOrderedAgainstEveryone) {
-  const Schedule s = make_schedule({sys("a", Phase::sense, {}, {"Synth0"}),
-                                    sys("b", Phase::sense, {}, {"Synth1"}),
-                                    sys("alone", Phase::decide, {}, {"Synth2"}, true),
-                                    sys("c", Phase::act, {}, {"Synth3"}),
-                                    sys("d", Phase::act, {}, {"Synth4"})});
+  const Schedule s =
+      make_schedule({sys("a", Phase::sense, {}, {"Synth0"}), sys("b", Phase::sense, {}, {"Synth1"}),
+                     sys("alone", Phase::decide, {}, {"Synth2"}, true),
+                     sys("c", Phase::act, {}, {"Synth3"}), sys("d", Phase::act, {}, {"Synth4"})});
   const std::size_t alone = s.find("alone");
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (i != alone) {

@@ -86,8 +86,8 @@ TEST(ReachJudge, SuccessAtRestOnTheTargetTerminates) {
   h.component<ReachTarget>(0).position = {0.5, 0.5};
   h.component<PointMass>(0) = {{0.52, 0.5}, {0.01, 0.0}};  // close and slow: success
   h.component<ReachTarget>(1).position = {0.5, 0.5};
-  h.component<PointMass>(1) = {{0.52, 0.5}, {0.5, 0.0}};   // close but fast: not yet
-  h.component<ReachTarget>(2).position = {0.5, 0.5};        // far away
+  h.component<PointMass>(1) = {{0.52, 0.5}, {0.5, 0.0}};  // close but fast: not yet
+  h.component<ReachTarget>(2).position = {0.5, 0.5};      // far away
   h.run();
   EXPECT_TRUE(h.component<StepOutcome>(0).success);
   EXPECT_TRUE(h.component<StepOutcome>(0).terminated);
@@ -135,8 +135,8 @@ TEST(ReachReset, RefusesAnImpossibleMinimumDistance) {
 }
 
 std::vector<EpisodeRecord> run_demo(const std::vector<ConfigOverride>& overrides) {
-  const Pipeline pipeline = load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/demo/reach.yaml",
-                                          builtin_registry(), overrides);
+  const Pipeline pipeline = load_pipeline(
+      std::string(OHPRL_SOURCE_DIR) + "/pipelines/demo/reach.yaml", builtin_registry(), overrides);
   PipelineRun run(pipeline, nullptr);
   run.run(600);
   return run.world().resource<EpisodeLog>().records;
