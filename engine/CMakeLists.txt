@@ -8,6 +8,7 @@ add_library(ohprl_core
   core/errors.cc
   core/phase.cc
   core/system_context.cc
+  core/text_format.cc
   core/world.cc)
 target_include_directories(ohprl_core PUBLIC ${PROJECT_SOURCE_DIR})
 

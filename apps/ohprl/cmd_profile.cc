@@ -12,7 +12,8 @@
 namespace ohprl::cli {
 namespace {
 
-constexpr std::size_t kMaxTraceEvents = 20'000'000;  // ~800 MB; beyond that events are dropped
+// 32 bytes each: 4M events is 128 MB; a longer profile keeps its first 4M runs and says so
+constexpr std::size_t kMaxTraceEvents = 4'000'000;
 
 int profile(const Args& args) {
   install_stop_handlers();

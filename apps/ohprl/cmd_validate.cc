@@ -3,6 +3,7 @@
 
 #include "apps/ohprl/commands.h"
 #include "engine/core/atomic_file.h"
+#include "engine/schedule/world_setup.h"
 
 namespace ohprl::cli {
 namespace {
@@ -10,6 +11,11 @@ namespace {
 int validate(const Args& args) {
   const Pipeline pipeline = load_from_args(args);
   const Schedule& schedule = *pipeline.schedule;
+  {
+    // build the world too: prepare() and resource creation can only fail here
+    World world(static_cast<std::size_t>(pipeline.run.entities), pipeline.run.seed);
+    populate_world(schedule, world);
+  }
   const DataRegistry& data = DataRegistry::instance();
   std::cout << pipeline.source << ": ok, " << schedule.size() << " systems, "
             << schedule.edges().size() << " dependency edges\n\n";
@@ -49,7 +55,9 @@ Command validate_command() {
   spec.flags.push_back({"dot", "FILE", "write the dependency graph as Graphviz DOT"});
   spec.flags.push_back({"resolved", "", "print the fully-resolved pipeline"});
   spec.details =
-      "Exits 0 when the file is valid, 2 with file:line:column: error: key: message when not.";
+      "Loads the file strictly and builds its world (every system's prepare() runs), without\n"
+      "running a tick. Exits 0 when the file is valid, 2 with\n"
+      "file:line:column: error: key: message when not.";
   return {spec, validate};
 }
 

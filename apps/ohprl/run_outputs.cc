@@ -9,6 +9,7 @@
 #include "apps/ohprl/cli_args.h"
 #include "components/episode.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/text_format.h"
 #include "engine/pipeline/scalar_format.h"
 #include "engine/plot/line_plot.h"
 #include "engine/schedule/profile_report.h"
@@ -19,19 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kRollingWindow = 20;  // episodes in the rolling success rate
-
-std::string json_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-      continue;
-    }
-    out += c;
-  }
-  return out;
-}
 
 std::string fixed(double value, int decimals) {
   char buffer[64];
@@ -86,12 +74,12 @@ std::string write_episode_outputs(const std::string& directory, const World& wor
   const double mean_return = records.empty() ? 0.0 : return_sum / n;
 
   std::ostringstream json;
-  json << "{\n  \"pipeline\": \"" << json_escape(info.pipeline) << "\",\n"
+  json << "{\n  \"pipeline\": " << json_quote(info.pipeline) << ",\n"
        << "  \"ticks\": " << info.ticks << ",\n"
        << "  \"entities\": " << world.entities() << ",\n"
        << "  \"interrupted\": " << (info.interrupted ? "true" : "false") << ",\n"
        << "  \"failure\": "
-       << (info.failure.empty() ? "null" : "\"" + json_escape(info.failure) + "\"") << ",\n"
+       << (info.failure.empty() ? "null" : json_quote(info.failure)) << ",\n"
        << "  \"wall_s\": " << fixed(info.wall_seconds, 3) << ",\n"
        << "  \"episodes\": " << records.size() << ",\n"
        << "  \"success_rate\": " << format_double(success_rate) << ",\n"

@@ -12,8 +12,8 @@
 namespace ohprl {
 namespace {
 
-[[noreturn]] void fail(const std::string& what, const std::string& path) {
-  throw RuntimeError("cannot " + what + " '" + path + "': " + std::strerror(errno));
+[[noreturn]] void fail(const std::string& what, const std::string& path, int error) {
+  throw RuntimeError("cannot " + what + " '" + path + "': " + std::strerror(error));
 }
 
 }  // namespace
@@ -21,25 +21,29 @@ namespace {
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("create", temp);
+  if (fd < 0) fail("create", temp, errno);
   std::size_t written = 0;
   while (written < content.size()) {
     const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
+      const int error = errno;
       ::close(fd);
       ::unlink(temp.c_str());
-      fail("write", temp);
+      fail("write", temp, error);
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  const int synced = ::fsync(fd) == 0 ? 0 : errno;
+  const int closed = ::close(fd) == 0 ? 0 : errno;
+  if (synced != 0 || closed != 0) {
     ::unlink(temp.c_str());
-    fail("flush", temp);
+    fail("flush", temp, synced != 0 ? synced : closed);
   }
   if (::rename(temp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
     ::unlink(temp.c_str());
-    fail("rename to", path);
+    fail("rename to", path, error);
   }
 }
 

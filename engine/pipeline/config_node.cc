@@ -128,6 +128,15 @@ void ConfigNode::set(std::string key, SourceMark key_mark, ConfigNode value) {
   entries_.push_back({std::move(key), std::move(key_mark), std::move(value)});
 }
 
+void ConfigNode::set_mark(const SourceMark& mark) {
+  mark_ = mark;
+  for (ConfigNode& item : items_) item.set_mark(mark);
+  for (Entry& entry : entries_) {
+    entry.key_mark = mark;
+    entry.value.set_mark(mark);
+  }
+}
+
 void ConfigNode::erase(std::string_view key) {
   for (auto it = entries_.begin(); it != entries_.end(); ++it) {
     if (it->key == key) {
@@ -152,6 +161,7 @@ const char* ConfigNode::kind_name() const noexcept {
 }
 
 void merge_config(ConfigNode& base, const ConfigNode& overlay) {
+  if (overlay.is_null()) return;
   if (!base.is_map() || !overlay.is_map()) {
     base = overlay;
     return;

@@ -51,6 +51,8 @@ class ConfigNode {
   [[nodiscard]] const Entry* find_entry(std::string_view key) const;
   /// Sets or replaces a map entry.
   void set(std::string key, SourceMark key_mark, ConfigNode value);
+  /// Gives this node, its keys and everything below the same mark.
+  void set_mark(const SourceMark& mark);
   void erase(std::string_view key);
 
   /// A human name for the kind, for error messages ("a map", "a list", ...).
@@ -71,7 +73,9 @@ struct ConfigNode::Entry {
   ConfigNode value;
 };
 
-/// Deep merge: map keys of `overlay` replace or merge into `base`; anything else replaces.
+/// Deep merge: map keys of `overlay` replace or merge into `base`; anything else replaces,
+/// except an empty value, which leaves `base` as it is (a `params:` whose lines are all
+/// commented out changes nothing).
 void merge_config(ConfigNode& base, const ConfigNode& overlay);
 
 }  // namespace ohprl

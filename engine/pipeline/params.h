@@ -11,8 +11,8 @@
 //     }
 //   };
 //
-// Field types: bool, integers, float, double, std::string, std::vector of those, a nested struct
-// with its own visit(), and std::vector of such structs.
+// Field types: bool, integers, float, double, std::string, std::vector of those (but not
+// std::vector<bool>), a nested struct with its own visit(), and std::vector of such structs.
 #pragma once
 
 #include <cstdint>
@@ -136,6 +136,8 @@ class ParamReader {
       out = param_detail::read_string(node, key);
       if (auto why = spec.violation(out)) throw ConfigError(node.mark(), key, *why);
     } else if constexpr (param_detail::is_vector<T>::value) {
+      static_assert(!std::is_same_v<typename T::value_type, bool>,
+                    "std::vector<bool> is not a parameter type; use std::vector<int>");
       if (!node.is_sequence()) fail_kind(node, key, "a list");
       const auto& items = node.items();
       if (spec.fixed_length() && items.size() != *spec.fixed_length()) {

@@ -24,7 +24,7 @@ void reject_unknown_keys(const ConfigNode& map, const std::string& path,
   }
 }
 
-// The name a systems entry merges under: its name, else its type.
+// The name a systems entry merges under: its name, else its type (a name defaults to the type).
 std::string entry_name(const ConfigNode& item) {
   if (!item.is_map()) return {};
   for (const char* key : {"name", "type"}) {
@@ -34,13 +34,25 @@ std::string entry_name(const ConfigNode& item) {
   return {};
 }
 
+// Entries of `overlay` patch the same-named entries of `base` or are appended. Two entries of
+// one name within `overlay` are an error (as they would be in a file without includes).
 void merge_systems(ConfigNode& base, const ConfigNode& overlay) {
-  for (const ConfigNode& item : overlay.items()) {
+  const std::size_t inherited = base.items().size();
+  for (std::size_t k = 0; k < overlay.items().size(); ++k) {
+    const ConfigNode& item = overlay.items()[k];
     const std::string name = entry_name(item);
-    auto same = std::find_if(base.items().begin(), base.items().end(), [&](const ConfigNode& b) {
+    for (std::size_t j = 0; j < k && !name.empty(); ++j) {
+      if (entry_name(overlay.items()[j]) == name) {
+        throw ConfigError(item.mark(), system_key(name),
+                          "duplicate system name '" + name + "' (first defined at " +
+                              overlay.items()[j].mark().to_string() + ")");
+      }
+    }
+    auto end = base.items().begin() + static_cast<std::ptrdiff_t>(inherited);
+    auto same = std::find_if(base.items().begin(), end, [&](const ConfigNode& b) {
       return !name.empty() && entry_name(b) == name;
     });
-    if (same != base.items().end()) {
+    if (same != end) {
       merge_config(*same, item);
     } else {
       base.items().push_back(item);
@@ -54,10 +66,10 @@ void merge_pipeline(ConfigNode& base, const ConfigNode& overlay) {
     if (entry.key == "systems" && existing && existing->is_sequence() &&
         entry.value.is_sequence()) {
       merge_systems(*existing, entry.value);
+    } else if (existing != nullptr) {
+      merge_config(*existing, entry.value);
     } else {
-      ConfigNode single = ConfigNode::make_map(overlay.mark());
-      single.entries().push_back(entry);
-      merge_config(base, single);
+      base.entries().push_back(entry);
     }
   }
 }
@@ -119,33 +131,12 @@ void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
                             ? "--set " + override_value.path + "=" + override_value.value
                             : override_value.origin,
                         0, 0};
+  if (override_value.path == "include" || override_value.path.rfind("include.", 0) == 0) {
+    throw ConfigError(mark, "include", "includes cannot be set from the command line");
+  }
   ConfigNode value = ConfigNode::parse_string(override_value.value, mark.file);
   if (value.is_null()) value = ConfigNode::make_scalar("", mark);
-  // parse_string gives line/column inside the value; the command line has neither
-  struct Unmark {
-    static void run(ConfigNode& node, const SourceMark& mark) { node = relabel(node, mark); }
-    static ConfigNode relabel(const ConfigNode& node, const SourceMark& mark) {
-      switch (node.kind()) {
-        case ConfigNode::Kind::scalar:
-          return ConfigNode::make_scalar(node.scalar(), mark, node.quoted());
-        case ConfigNode::Kind::sequence: {
-          ConfigNode out = ConfigNode::make_sequence(mark);
-          for (const ConfigNode& item : node.items()) out.items().push_back(relabel(item, mark));
-          return out;
-        }
-        case ConfigNode::Kind::map: {
-          ConfigNode out = ConfigNode::make_map(mark);
-          for (const ConfigNode::Entry& e : node.entries()) {
-            out.entries().push_back({e.key, mark, relabel(e.value, mark)});
-          }
-          return out;
-        }
-        default:
-          return ConfigNode::make_null(mark);
-      }
-    }
-  };
-  Unmark::run(value, mark);
+  value.set_mark(mark);  // the command line has no lines or columns
 
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -170,7 +161,12 @@ void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
       at = &*it;
       continue;
     }
-    if (!at->is_map()) *at = ConfigNode::make_map(mark);
+    if (at->is_null()) *at = ConfigNode::make_map(mark);
+    if (!at->is_map()) {
+      throw ConfigError(mark, override_value.path,
+                        "'" + part + "' cannot be set: what holds it is " + at->kind_name() +
+                            ", not a map");
+    }
     if (last) {
       at->set(part, mark, value);
     } else {
@@ -209,20 +205,21 @@ struct LoadedEntry {
   SourceMark type_mark;
 };
 
-LoadedEntry load_entry(const ConfigNode& item, const SystemRegistry& registry) {
+LoadedEntry load_entry(const ConfigNode& item, std::size_t index, const SystemRegistry& registry) {
+  const std::string position = "systems[" + std::to_string(index) + "]";  // before the name is known
   if (!item.is_map()) {
     param_detail::fail_kind(item, "systems", "a map with at least a 'type' (a system entry)");
   }
   const ConfigNode* type_node = item.find("type");
   const ConfigNode* name_node = item.find("name");
-  std::string name = name_node ? read_field<std::string>(*name_node, "systems.name", Spec()) : "";
+  std::string name = name_node ? read_field<std::string>(*name_node, position + ".name", Spec()) : "";
   if (type_node == nullptr) {
-    throw ConfigError(item.mark(), name.empty() ? "systems" : "systems[" + name + "]",
+    throw ConfigError(item.mark(), name.empty() ? position : system_key(name),
                       "missing required key 'type' (the registered system type)");
   }
-  const std::string type = read_field<std::string>(*type_node, "systems.type", Spec());
+  const std::string type = read_field<std::string>(*type_node, position + ".type", Spec());
   if (name.empty()) name = type;
-  const std::string path = "systems[" + name + "]";
+  const std::string path = system_key(name);
   reject_unknown_keys(item, path, kEntryKeys);
 
   const SystemTypeInfo* info = registry.find(type);
@@ -278,7 +275,7 @@ void check_every_read_component_is_written(const std::vector<LoadedEntry>& loade
       const DataInfo& info = data.info(id);
       if (info.kind != DataKind::component) continue;  // resources may come from set-up
       if (std::binary_search(written.begin(), written.end(), id)) continue;
-      throw ConfigError(l.type_mark, "systems[" + l.entry.name + "]",
+      throw ConfigError(l.type_mark, system_key(l.entry.name),
                         "reads component '" + info.name +
                             "', which no system in this pipeline writes; add a system that "
                             "writes it or remove '" +
@@ -317,14 +314,15 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
   if (!systems->is_sequence()) param_detail::fail_kind(*systems, "systems", "a list of systems");
 
   std::vector<LoadedEntry> loaded;
-  for (const ConfigNode& item : systems->items()) {
+  for (std::size_t index = 0; index < systems->items().size(); ++index) {
+    const ConfigNode& item = systems->items()[index];
     if (item.is_map()) {
       if (const ConfigNode* enabled = item.find("enabled")) {
         const std::string name = entry_name(item);
-        if (!read_field<bool>(*enabled, "systems[" + name + "].enabled", Spec())) continue;
+        if (!read_field<bool>(*enabled, system_key(name) + ".enabled", Spec())) continue;
       }
     }
-    loaded.push_back(load_entry(item, registry));
+    loaded.push_back(load_entry(item, index, registry));
   }
   if (loaded.empty()) throw ConfigError(systems->mark(), "systems", "the pipeline has no systems");
   check_every_read_component_is_written(loaded);

@@ -1,5 +1,7 @@
 #include "engine/schedule/profile_report.h"
 
+#include "engine/core/text_format.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
@@ -43,23 +45,6 @@ std::vector<std::size_t> by_total_time(const Profiler& profiler) {
   return order;
 }
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 std::string format_profile_table(const Schedule& schedule, const Profiler& profiler) {
@@ -79,7 +64,7 @@ std::string format_profile_table(const Schedule& schedule, const Profiler& profi
                                                    static_cast<double>(all_systems_ns);
     rows.push_back({e.name, e.type, to_string(e.declaration.phase), std::to_string(s.count),
                     format("%.3f", static_cast<double>(s.total_ns) / 1e6), format("%.1f%%", share),
-                    us(s.mean_ns()), us(s.histogram.quantile(0.5)), us(s.histogram.quantile(0.99)),
+                    us(s.mean_ns()), us(s.quantile_ns(0.5)), us(s.quantile_ns(0.99)),
                     us(static_cast<double>(s.max_ns)), workers_column(s)});
   }
   std::vector<std::size_t> width(header.size());
@@ -101,8 +86,8 @@ std::string format_profile_table(const Schedule& schedule, const Profiler& profi
   const RunStats& t = profiler.ticks();
   out += "\n";
   out += "ticks: " + std::to_string(t.count) + ", wall per tick: mean " + us(t.mean_ns()) +
-         " us, p50 " + us(t.histogram.quantile(0.5)) + " us, p99 " +
-         us(t.histogram.quantile(0.99)) + " us, max " + us(static_cast<double>(t.max_ns)) + " us\n";
+         " us, p50 " + us(t.quantile_ns(0.5)) + " us, p99 " +
+         us(t.quantile_ns(0.99)) + " us, max " + us(static_cast<double>(t.max_ns)) + " us\n";
   if (t.total_ns > 0) {
     const double parallelism =
         static_cast<double>(all_systems_ns) / static_cast<double>(t.total_ns);
@@ -122,9 +107,10 @@ std::string profile_csv(const Schedule& schedule, const Profiler& profiler) {
   for (std::size_t i : by_total_time(profiler)) {
     const RunStats& s = profiler.system(i);
     const SystemEntry& e = schedule.entry(i);
-    out << e.name << ',' << e.type << ',' << to_string(e.declaration.phase) << ',' << s.count << ','
+    out << csv_field(e.name) << ',' << csv_field(e.type) << ',' << to_string(e.declaration.phase)
+        << ',' << s.count << ','
         << us(static_cast<double>(s.total_ns)) << ',' << us(s.mean_ns()) << ','
-        << us(s.histogram.quantile(0.5)) << ',' << us(s.histogram.quantile(0.99)) << ','
+        << us(s.quantile_ns(0.5)) << ',' << us(s.quantile_ns(0.99)) << ','
         << us(static_cast<double>(s.max_ns));
     for (std::uint64_t runs : s.runs_per_worker) out << ',' << runs;
     out << "\n";
@@ -140,20 +126,20 @@ std::string chrome_trace_json(const Schedule& schedule, const TraceRecorder& tra
 
   std::string out = "{\"displayTimeUnit\":\"ms\",\"traceEvents\":[\n";
   out += "{\"name\":\"process_name\",\"ph\":\"M\",\"pid\":1,\"tid\":0,\"args\":{\"name\":" +
-         json_string(process_name) + "}}";
+         json_quote(process_name) + "}}";
   for (int w = 0; w < workers; ++w) {
     out += ",\n{\"name\":\"thread_name\",\"ph\":\"M\",\"pid\":1,\"tid\":" + std::to_string(w) +
            ",\"args\":{\"name\":\"worker " + std::to_string(w) + "\"}}";
   }
   for (const TraceEvent& e : events) {
     const SystemEntry& entry = schedule.entry(e.system);
-    out += ",\n{\"name\":" + json_string(entry.name) + ",\"cat\":\"" +
+    out += ",\n{\"name\":" + json_quote(entry.name) + ",\"cat\":\"" +
            to_string(entry.declaration.phase) +
            "\",\"ph\":\"X\",\"pid\":1,\"tid\":" + std::to_string(e.worker) +
            ",\"ts\":" + format("%.3f", static_cast<double>(e.start_ns - origin) / 1e3) +
            ",\"dur\":" + format("%.3f", static_cast<double>(e.end_ns - e.start_ns) / 1e3) +
            ",\"args\":{\"tick\":" + std::to_string(e.tick) +
-           ",\"type\":" + json_string(entry.type) + "}}";
+           ",\"type\":" + json_quote(entry.type) + "}}";
   }
   out += "\n]}\n";
   return out;

@@ -15,6 +15,12 @@ void RunStats::record(std::uint64_t ns, int worker) noexcept {
   }
 }
 
+double RunStats::quantile_ns(double q) const noexcept {
+  if (count == 0) return 0.0;
+  const double value = histogram.quantile(q);
+  return std::min(std::max(value, static_cast<double>(min_ns)), static_cast<double>(max_ns));
+}
+
 std::vector<TraceEvent> TraceRecorder::events() const {
   const std::size_t n = std::min(next_.load(), events_.size());
   return {events_.begin(), events_.begin() + static_cast<std::ptrdiff_t>(n)};

@@ -26,6 +26,8 @@ struct RunStats {
   [[nodiscard]] double mean_ns() const noexcept {
     return count == 0 ? 0.0 : static_cast<double>(total_ns) / static_cast<double>(count);
   }
+  /// The histogram's quantile, kept within the exact [min, max] seen.
+  [[nodiscard]] double quantile_ns(double q) const noexcept;
 };
 
 /// One system run on the timeline.

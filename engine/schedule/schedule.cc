@@ -8,10 +8,6 @@
 namespace ohprl {
 namespace {
 
-std::string entry_key(const SystemEntry& entry) {
-  return "systems[" + entry.name + "]";
-}
-
 std::vector<DataId> intersection(const std::vector<DataId>& a, const std::vector<DataId>& b) {
   std::vector<DataId> out;
   std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
@@ -104,12 +100,18 @@ struct ExplicitEdge {
 
 Schedule::Schedule(std::vector<SystemEntry> entries) {
   const std::size_t n = entries.size();
+  for (const SystemEntry& entry : entries) {
+    if (entry.declaration.period == 0) {
+      throw ConfigError(entry.mark, system_key(entry.name) + ".period",
+                        "period must be at least 1 (run every N ticks)");
+    }
+  }
 
   std::unordered_map<std::string, std::size_t> index_of;
   for (std::size_t i = 0; i < n; ++i) {
     auto [it, inserted] = index_of.emplace(entries[i].name, i);
     if (!inserted) {
-      throw ConfigError(entries[i].mark, entry_key(entries[i]),
+      throw ConfigError(entries[i].mark, system_key(entries[i].name),
                         "duplicate system name '" + entries[i].name + "' (first defined at " +
                             entries[it->second].mark.to_string() + ")");
     }
@@ -119,7 +121,7 @@ Schedule::Schedule(std::vector<SystemEntry> entries) {
   auto resolve = [&](const SystemEntry& entry, const OrderConstraint& c, const char* field,
                      std::size_t k) {
     auto it = index_of.find(c.other);
-    const std::string key = entry_key(entry) + "." + field + "[" + std::to_string(k) + "]";
+    const std::string key = system_key(entry.name) + "." + field + "[" + std::to_string(k) + "]";
     if (it == index_of.end()) {
       throw ConfigError(c.mark, key, "no system named '" + c.other + "' in this pipeline");
     }

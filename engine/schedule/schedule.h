@@ -17,6 +17,11 @@
 
 namespace ohprl {
 
+/// How errors name a system entry: "systems[policy]".
+[[nodiscard]] inline std::string system_key(const std::string& name) {
+  return "systems[" + name + "]";
+}
+
 /// "This system runs after `other`" (or before, in SystemEntry::before).
 struct OrderConstraint {
   std::string other;

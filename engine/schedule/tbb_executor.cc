@@ -73,10 +73,14 @@ std::uint64_t TbbExecutor::run(World& world, std::uint64_t ticks, FunctionRef<bo
 
 void TbbExecutor::run(std::size_t n, std::size_t grain,
                       FunctionRef<void(std::size_t, std::size_t)> chunk) const {
-  oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<std::size_t>(0, n, grain),
-                            [&chunk](const oneapi::tbb::blocked_range<std::size_t>& range) {
-                              chunk(range.begin(), range.end());
-                            });
+  // isolated: while this system waits for its chunks, its thread must not pick up another
+  // system's node and run it nested (that would blur both timings and delay this system)
+  oneapi::tbb::this_task_arena::isolate([&] {
+    oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<std::size_t>(0, n, grain),
+                              [&chunk](const oneapi::tbb::blocked_range<std::size_t>& range) {
+                                chunk(range.begin(), range.end());
+                              });
+  });
 }
 
 }  // namespace ohprl

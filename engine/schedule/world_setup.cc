@@ -17,7 +17,7 @@ void populate_world(const Schedule& schedule, World& world) {
     for (DataId id : schedule.entry(i).declaration.touched()) {
       if (world.has(id)) continue;
       const SystemEntry& entry = schedule.entry(i);
-      throw ConfigError(entry.mark, "systems[" + entry.name + "]",
+      throw ConfigError(entry.mark, system_key(entry.name),
                         "resource '" + registry.info(id).name +
                             "' has no default constructor and no system's prepare() creates it");
     }

@@ -114,9 +114,18 @@ SyntheticSystem::SyntheticSystem(Params params)
   declare(declared_);
 }
 
+namespace {
+
+void declare_access(Declaration& declaration, const std::vector<DataId>& reads,
+                    const std::vector<DataId>& writes) {
+  for (DataId id : reads) declaration.read(id);
+  for (DataId id : writes) declaration.write(id);
+}
+
+}  // namespace
+
 void SyntheticSystem::declare(Declaration& declaration) const {
-  for (DataId id : reads_) declaration.read(id);
-  for (DataId id : writes_) declaration.write(id);
+  declare_access(declaration, reads_, writes_);
 }
 
 void SyntheticSystem::run(SystemContext& context) const {
@@ -162,8 +171,7 @@ EmptySystem::EmptySystem(Params params)
     : reads_(resolve(params.reads)), writes_(resolve(params.writes)) {}
 
 void EmptySystem::declare(Declaration& declaration) const {
-  for (DataId id : reads_) declaration.read(id);
-  for (DataId id : writes_) declaration.write(id);
+  declare_access(declaration, reads_, writes_);
 }
 
 void register_synthetic_systems(SystemRegistry& registry) {

@@ -90,7 +90,15 @@ class SyntheticSystem final : public System {
 
 class EmptySystem final : public System {
  public:
-  using Params = SyntheticSystem::Params;
+  struct Params {
+    std::vector<std::string> reads;
+    std::vector<std::string> writes;
+    template <class V>
+    void visit(V& v) {
+      v("reads", reads, Spec("synthetic data read"));
+      v("writes", writes, Spec("synthetic data written"));
+    }
+  };
   explicit EmptySystem(Params params);
   void declare(Declaration& declaration) const override;
   void run(SystemContext& /*context*/) const override {}

@@ -11,11 +11,13 @@
 namespace ohprl {
 
 ReachReset::ReachReset(Params params) : params_(params) {
-  // the farthest two points of the spawn square are 2*sqrt(2)*half apart
-  if (params_.min_distance >= 2.0 * std::sqrt(2.0) * params_.spawn_half_size) {
+  // from any start, at least a fifth of the square lies spawn_half_size or farther away, so
+  // rejection sampling below ends quickly; beyond that, starts near the centre could stall it
+  if (params_.min_distance > params_.spawn_half_size) {
     throw std::invalid_argument("min_distance " + format_double(params_.min_distance) +
-                                " cannot be met inside a spawn square of half size " +
-                                format_double(params_.spawn_half_size));
+                                " cannot exceed spawn_half_size " +
+                                format_double(params_.spawn_half_size) +
+                                " (from a start near the centre almost no target would qualify)");
   }
 }
 
@@ -46,7 +48,7 @@ void ReachReset::reset(SystemContext& context, bool only_finished) const {
     RandomStream rng = context.rng(e);
     Vec2 start{rng.uniform(-h, h), rng.uniform(-h, h)};
     Vec2 goal;
-    do {  // rejection sampling: the constructor guarantees room
+    do {  // rejection sampling: min_distance <= h accepts at least ~21% of draws
       goal = {rng.uniform(-h, h), rng.uniform(-h, h)};
     } while (std::hypot(goal.x - start.x, goal.y - start.y) < params_.min_distance);
     masses[e] = PointMass{start, {0.0, 0.0}};

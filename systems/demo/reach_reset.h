@@ -20,7 +20,8 @@ class ReachReset final : public System {
     template <class V>
     void visit(V& v) {
       v("spawn_half_size", spawn_half_size, Spec("starts and targets within +/- this, m").above(0));
-      v("min_distance", min_distance, Spec("least start-to-target distance, m").min(0));
+      v("min_distance", min_distance,
+        Spec("least start-to-target distance, m; at most spawn_half_size").min(0));
     }
   };
   explicit ReachReset(Params params);

@@ -20,7 +20,7 @@ class EpisodeLogger final : public System {
     std::int64_t reserve = 10000;
     template <class V>
     void visit(V& v) {
-      v("reserve", reserve, Spec("records preallocated").min(0));
+      v("reserve", reserve, Spec("records preallocated").range(0, 1e8));
     }
   };
   explicit EpisodeLogger(Params params) : params_(params) {}

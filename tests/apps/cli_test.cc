@@ -137,6 +137,12 @@ TEST_F(Cli, ProfilePrintsATableAndWritesATrace) {
   for (const char* column : {"system", "share", "p50 us", "p99 us", "max us", "runs per worker"}) {
     EXPECT_NE(r.output.find(column), std::string::npos) << column;
   }
+  // one row per system, each run on all 200 ticks
+  for (const char* row : {"observe   reach_observe", "policy    pd_policy", "log       episode_log"}) {
+    const auto at = r.output.find(row);
+    ASSERT_NE(at, std::string::npos) << row << "\n" << r.output;
+    EXPECT_NE(r.output.substr(at, 60).find(" 200 "), std::string::npos) << r.output.substr(at, 80);
+  }
   EXPECT_NE(r.output.find("executor tbb with 2 worker(s)"), std::string::npos) << r.output;
   const std::string json = read_file(trace);
   EXPECT_EQ(json.rfind("{\"displayTimeUnit\"", 0), 0u);
@@ -158,9 +164,10 @@ TEST_F(Cli, SigtermStopsARunAtATickBoundaryAndKeepsItsOutputs) {
     ::_exit(99);
   }
   // wait until the run has started (the resolved pipeline is written before the first tick)
-  for (int i = 0; i < 200 && !fs::exists(out + "/pipeline.yaml"); ++i) {
+  for (int i = 0; i < 400 && !fs::exists(out + "/pipeline.yaml"); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   }
+  ASSERT_TRUE(fs::exists(out + "/pipeline.yaml")) << "the run did not start";
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::kill(child, SIGTERM);
   int status = 0;

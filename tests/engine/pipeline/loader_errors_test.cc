@@ -18,6 +18,7 @@ struct Expected {
 class LoaderErrors : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = temp_dir("loader-errors"); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   std::string file(const std::string& name, const std::string& text) {
     return write_text(dir_ + "/" + name, text);
@@ -197,11 +198,41 @@ TEST_F(LoaderErrors, IncludeCycle) {
   }
 }
 
+TEST_F(LoaderErrors, DuplicateSystemNameInsideAVariant) {
+  file("base.yaml", std::string(kHeader) + "  - {name: x, type: synthetic, params: {writes: [Synth0]}}\n");
+  expect_error(file("p.yaml", "include: base.yaml\n"
+                              "systems:\n"
+                              "  - {name: y, type: synthetic, params: {writes: [Synth1]}}\n"
+                              "  - {name: y, type: synthetic, params: {writes: [Synth2]}}\n"),
+               {4, 5, "systems[y]", "duplicate system name 'y'"});
+}
+
 TEST_F(LoaderErrors, ConstructorRejectsACombinationOfValues) {
   expect_error(file("p.yaml", std::string(kHeader) +
                                   "  - type: reach_reset\n"
                                   "    params: {spawn_half_size: 0.1, min_distance: 1.0}\n"),
-               {4, 13, "systems[reach_reset].params", "cannot be met"});
+               {4, 13, "systems[reach_reset].params", "cannot exceed spawn_half_size"});
+}
+
+TEST_F(LoaderErrors, IncludeCannotBeSetFromTheCommandLine) {
+  const std::string path = file("p.yaml", "systems:\n  - type: synthetic\n    params: {writes: [Synth0]}\n");
+  try {
+    (void)load_pipeline(path, test_registry(), {parse_override("include=other.yaml")});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "include");
+  }
+}
+
+TEST_F(LoaderErrors, OverrideThroughAScalarIsAnError) {
+  const std::string path = file("p.yaml", "systems:\n  - type: synthetic\n    params: {writes: [Synth0]}\n");
+  try {
+    (void)load_pipeline(path, test_registry(), {parse_override("run.ticks=5"), parse_override("run.ticks.x=1")});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "run.ticks.x");
+    EXPECT_NE(e.message().find("not a map"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(LoaderErrors, CommandLineOverrideIsCheckedToo) {

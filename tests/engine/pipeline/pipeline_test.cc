@@ -31,6 +31,7 @@ class Pipelines : public ::testing::Test {
     dir_ = temp_dir("pipelines");
     write_text(dir_ + "/base.yaml", kBase);
   }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string file(const std::string& name, const std::string& text) {
     return write_text(dir_ + "/" + name, text);
   }
@@ -122,10 +123,49 @@ TEST_F(Pipelines, SetOverridesReachIntoSystemsByName) {
                      parse_override("systems.first.params.writes=[Synth0, Synth4]")});
   EXPECT_EQ(p.schedule->entry(p.schedule->find("second")).declaration.period, 5u);
   EXPECT_EQ(p.schedule->entry(p.schedule->find("first")).declaration.writes.size(), 2u);
-  EXPECT_THROW((void)load_pipeline(dir_ + "/base.yaml", test_registry(),
-                                   {parse_override("systems.nobody.period=5")}),
-               ConfigError);
-  EXPECT_THROW((void)parse_override("no-equals-sign"), ConfigError);
+  try {
+    (void)load_pipeline(dir_ + "/base.yaml", test_registry(),
+                        {parse_override("systems.nobody.period=5")});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.mark().file, "--set systems.nobody.period=5");
+    EXPECT_NE(e.message().find("no system named 'nobody'"), std::string::npos);
+  }
+  try {
+    (void)parse_override("no-equals-sign");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(e.message().find("KEY.PATH=VALUE"), std::string::npos);
+  }
+}
+
+TEST_F(Pipelines, AnEmptyOverlayChangesNothing) {
+  // a variant whose run: and params: lines are all commented out
+  const Pipeline p = load_pipeline(file("v.yaml", R"(
+include: base.yaml
+run:
+#  ticks: 5
+systems:
+  - name: first
+    params:
+#     spin_ns: 3
+)"),
+                                   test_registry());
+  EXPECT_EQ(p.run.ticks, 50);
+  EXPECT_EQ(p.run.seed, 9u);
+  EXPECT_EQ(p.schedule->entry(p.schedule->find("first")).declaration.writes.size(), 1u);
+}
+
+TEST_F(Pipelines, AVariantEntryWithoutANameIsNamedByItsTypeAndAppended) {
+  const Pipeline p = load_pipeline(file("v.yaml", R"(
+include: base.yaml
+systems:
+  - type: synthetic
+    params: {writes: [Synth5]}
+)"),
+                                   test_registry());
+  EXPECT_EQ(p.schedule->size(), 4u);
+  EXPECT_LT(p.schedule->find("synthetic"), p.schedule->size());
 }
 
 TEST_F(Pipelines, DemoPipelinesInTheRepositoryAreValid) {

@@ -6,45 +6,14 @@
 #include <atomic>
 #include <set>
 
+#include <oneapi/tbb/info.h>
+
 #include "engine/core/errors.h"
 #include "engine/schedule/world_setup.h"
 #include "tests/engine/schedule/schedule_helpers.h"
 
 namespace ohprl::testing {
 namespace {
-
-std::vector<std::string> all_synthetic_names() {
-  std::vector<std::string> names(std::begin(kSynthComponentNames), std::end(kSynthComponentNames));
-  names.insert(names.end(), std::begin(kSynthResourceNames), std::end(kSynthResourceNames));
-  return names;
-}
-
-// A pipeline of `count` synthetic systems with random phases, reads, writes, periods and a few
-// exclusive systems.
-std::vector<SystemSpec> random_pipeline(std::uint64_t seed, int count) {
-  RandomStream rng(seed);
-  const std::vector<std::string> data = all_synthetic_names();
-  std::vector<SystemSpec> specs;
-  for (int i = 0; i < count; ++i) {
-    SystemSpec s;
-    s.name = "s" + std::to_string(i);
-    s.phase = static_cast<Phase>(rng.below(9));
-    s.writes.push_back(data[rng.below(data.size())]);
-    for (const std::string& d : data) {
-      const double u = rng.uniform();
-      if (u < 0.12 && std::find(s.writes.begin(), s.writes.end(), d) == s.writes.end()) {
-        s.writes.push_back(d);
-      } else if (u < 0.35 && std::find(s.writes.begin(), s.writes.end(), d) == s.writes.end()) {
-        s.reads.push_back(d);
-      }
-    }
-    s.exclusive = rng.uniform() < 0.08;
-    const std::uint32_t periods[] = {1, 1, 1, 2, 3};
-    s.period = periods[rng.below(5)];
-    specs.push_back(std::move(s));
-  }
-  return specs;
-}
 
 Schedule schedule_of(const std::vector<SystemSpec>& specs, std::int64_t spin_ns = 0) {
   std::vector<SystemEntry> entries;
@@ -118,6 +87,9 @@ bool intersect(const Interval& a, const Interval& b) {
 }
 
 TEST(Executors, TwoReadersOfTheSameDataRunAtTheSameTimeWithTwoWorkers) {
+  if (oneapi::tbb::info::default_concurrency() < 2) {
+    GTEST_SKIP() << "this process may use only one CPU: nothing can run at the same time";
+  }
   SyntheticSystem::Params writer{{}, {"Synth0"}};
   SyntheticSystem::Params reader_a{{"Synth0"}, {"Synth1"}, 0, true};
   SyntheticSystem::Params reader_b{{"Synth0"}, {"Synth2"}, 0, true};
@@ -203,6 +175,20 @@ TEST(Executors, PeriodSelectsTheTicksASystemRunsOn) {
   }
 }
 
+// A schedule of hand-written systems, in the given order.
+Schedule schedule_with(std::vector<std::pair<std::string, std::shared_ptr<const System>>> systems) {
+  std::vector<SystemEntry> entries;
+  for (auto& [name, system] : systems) {
+    SystemEntry e;
+    e.name = name;
+    e.type = name;
+    e.system = std::move(system);
+    e.system->declare(e.declaration);
+    entries.push_back(std::move(e));
+  }
+  return Schedule(std::move(entries));
+}
+
 struct Flag {
   OHPRL_COMPONENT(Flag);
   int value = 0;
@@ -224,12 +210,7 @@ class Trespasser final : public System {
 
 TEST(Executors, ASystemFailureNamesTheSystemAndTickAndDoesNotAdvanceTheTick) {
   for (ExecutorKind kind : {ExecutorKind::serial, ExecutorKind::tbb}) {
-    std::vector<SystemEntry> entries(1);
-    entries[0].name = "fragile";
-    entries[0].type = "thrower";
-    entries[0].system = std::make_shared<Thrower>();
-    entries[0].system->declare(entries[0].declaration);
-    const Schedule schedule(std::move(entries));
+    const Schedule schedule = schedule_with({{"fragile", std::make_shared<Thrower>()}});
     World world(1, 0);
     populate_world(schedule, world);
     auto executor = make_executor(schedule, {kind, 2, nullptr});
@@ -247,13 +228,8 @@ TEST(Executors, ASystemFailureNamesTheSystemAndTickAndDoesNotAdvanceTheTick) {
 }
 
 TEST(Executors, AccessErrorsKeepTheirTypeUnderTbb) {
-  std::vector<SystemEntry> entries(2);
-  entries[0].name = "owner";
-  entries[0].system = std::make_shared<Thrower>();
-  entries[1].name = "trespasser";
-  entries[1].system = std::make_shared<Trespasser>();
-  for (auto& e : entries) e.system->declare(e.declaration);
-  const Schedule schedule(std::move(entries));
+  const Schedule schedule = schedule_with(
+      {{"owner", std::make_shared<Thrower>()}, {"trespasser", std::make_shared<Trespasser>()}});
   World world(1, 0);
   populate_world(schedule, world);
   auto executor = make_executor(schedule, {ExecutorKind::tbb, 2, nullptr});
@@ -276,11 +252,7 @@ class Filler final : public System {
 
 TEST(Executors, ForEachEntityVisitsEveryEntityOnceUnderEachExecutor) {
   for (int workers : {1, 2}) {
-    std::vector<SystemEntry> entries(1);
-    entries[0].name = "filler";
-    entries[0].system = std::make_shared<Filler>();
-    entries[0].system->declare(entries[0].declaration);
-    const Schedule schedule(std::move(entries));
+    const Schedule schedule = schedule_with({{"filler", std::make_shared<Filler>()}});
     World world(1000, 0);
     populate_world(schedule, world);
     auto executor = make_executor(schedule, {ExecutorKind::tbb, workers, nullptr});

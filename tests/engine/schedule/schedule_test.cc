@@ -112,8 +112,10 @@ TEST(Schedule, CycleOfAfterConstraintsIsAConfigErrorNamingTheCycle) {
   } catch (const ConfigError& e) {
     EXPECT_NE(e.message().find("cyclic schedule"), std::string::npos) << e.what();
     EXPECT_NE(e.message().find("a -> b -> a"), std::string::npos) << e.what();
-    EXPECT_EQ(e.mark().line, 2);
-    EXPECT_EQ(e.mark().column, 3);
+    // the constraint that closes the cycle: b's after[0]
+    EXPECT_EQ(e.mark().file, "b");
+    EXPECT_EQ(e.mark().line, 10);
+    EXPECT_EQ(e.key(), "systems[b].after[0]");
   }
 }
 
@@ -121,7 +123,14 @@ TEST(Schedule, AfterAgainstThePhaseOrderIsACycle) {
   SystemSpec early = sys("early", Phase::sense, {}, {"Synth0"});
   SystemSpec late = sys("late", Phase::record, {}, {"Synth1"});
   early.after = {"late"};
-  EXPECT_THROW((void)make_schedule({early, late}), ConfigError);
+  try {
+    (void)make_schedule({early, late});
+    FAIL() << "expected a cycle";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "systems[early].after[0]");
+    EXPECT_NE(e.message().find("cyclic schedule: early -> late -> early"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Schedule, UnknownNameInAfterIsAConfigError) {
@@ -137,9 +146,84 @@ TEST(Schedule, UnknownNameInAfterIsAConfigError) {
 }
 
 TEST(Schedule, DuplicateNamesAreAConfigError) {
-  EXPECT_THROW((void)make_schedule({sys("same", Phase::sense, {}, {"Synth0"}),
-                                    sys("same", Phase::act, {}, {"Synth1"})}),
-               ConfigError);
+  try {
+    (void)make_schedule(
+        {sys("same", Phase::sense, {}, {"Synth0"}), sys("same", Phase::act, {}, {"Synth1"})});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "systems[same]");
+    EXPECT_NE(e.message().find("duplicate system name"), std::string::npos);
+  }
+}
+
+TEST(Schedule, PeriodZeroIsAConfigError) {
+  SystemSpec never = sys("never", Phase::sense, {}, {"Synth0"});
+  never.period = 0;
+  try {
+    (void)make_schedule({never});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "systems[never].period");
+  }
+}
+
+// Conflicts as the rule states them, without the schedule's code.
+bool conflict(const Declaration& a, const Declaration& b) {
+  if (a.exclusive || b.exclusive) return true;
+  for (DataId id : a.touched()) {
+    const Access x = a.access(id), y = b.access(id);
+    if (y != Access::none && (x == Access::write || y == Access::write)) return true;
+  }
+  return false;
+}
+
+TEST(Schedule, RandomPipelinesOrderExactlyTheConflictingPairs) {
+  for (std::uint64_t seed = 100; seed < 160; ++seed) {
+    const Schedule s = make_schedule(random_pipeline(seed, 14));
+    const std::size_t n = s.size();
+    // reachability by brute force over the kept edges
+    std::vector<std::vector<bool>> path(n, std::vector<bool>(n, false));
+    for (std::size_t i = n; i-- > 0;) {
+      for (std::size_t j : s.successors(i)) {
+        ASSERT_LT(i, j) << "edges follow the execution order";
+        path[i][j] = true;
+        for (std::size_t k = 0; k < n; ++k) {
+          if (path[j][k]) path[i][k] = true;
+        }
+      }
+    }
+    // the closure of the conflict relation along the order, by brute force
+    std::vector<std::vector<bool>> ordered(n, std::vector<bool>(n, false));
+    for (std::size_t j = 0; j < n; ++j) {
+      for (std::size_t i = j; i-- > 0;) {
+        bool via = conflict(s.entry(i).declaration, s.entry(j).declaration);
+        for (std::size_t k = i + 1; k < j && !via; ++k) via = ordered[i][k] && ordered[k][j];
+        ordered[i][j] = via;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0) {
+        EXPECT_LE(s.entry(i - 1).declaration.phase, s.entry(i).declaration.phase);
+      }
+      for (std::size_t j = i + 1; j < n; ++j) {
+        // every conflicting pair is ordered, and only chains of conflicts order anything
+        EXPECT_EQ(path[i][j], ordered[i][j]) << "seed " << seed << ": " << s.entry(i).name
+                                             << ", " << s.entry(j).name;
+        EXPECT_EQ(s.may_overlap(i, j), !ordered[i][j]);
+        if (conflict(s.entry(i).declaration, s.entry(j).declaration)) {
+          EXPECT_TRUE(path[i][j]);
+        }
+      }
+      // no kept edge is implied by another path (the reduction is minimal)
+      for (std::size_t j : s.successors(i)) {
+        for (std::size_t k : s.successors(i)) {
+          if (k != j) {
+            EXPECT_FALSE(path[k][j]) << "edge " << i << "->" << j << " is implied via " << k;
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(Schedule, DotNamesSystemsAndTheDataOnEdges) {
