@@ -28,6 +28,15 @@ Declaration& Declaration::write(DataId id) {
   return *this;
 }
 
+Declaration& Declaration::create(DataId id) {
+  insert_sorted(creates, id);
+  return read(id);
+}
+
+Access Declaration::prepare_access(DataId id) const {
+  return contains(creates, id) ? Access::write : access(id);
+}
+
 Access Declaration::access(DataId id) const {
   if (contains(writes, id)) return Access::write;
   if (contains(reads, id)) return Access::read;

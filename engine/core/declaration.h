@@ -16,8 +16,9 @@ struct Declaration {
   Phase phase = Phase::decide;
   std::uint32_t period = 1;    // run on ticks where tick % period == 0
   bool exclusive = false;      // runs alone: everything before it finishes first
-  std::vector<DataId> reads;   // read-only, sorted, disjoint from writes
-  std::vector<DataId> writes;  // read-write, sorted
+  std::vector<DataId> reads;    // read-only, sorted, disjoint from writes
+  std::vector<DataId> writes;   // read-write, sorted
+  std::vector<DataId> creates;  // written in prepare() only, read afterwards; also in reads
 
   Declaration& in_phase(Phase p) {
     phase = p;
@@ -39,11 +40,21 @@ struct Declaration {
   Declaration& write() {
     return write(data_id<T>());
   }
+  /// Made (emplaced, filled) in prepare(), then only read: a loaded model, a fixed layout.
+  /// Other readers are not ordered against a creator, as they would be against a writer.
+  template <class T>
+  Declaration& create() {
+    return create(data_id<T>());
+  }
   Declaration& read(DataId id);
   /// Writing implies reading; a later or earlier read() of the same data is absorbed.
   Declaration& write(DataId id);
+  Declaration& create(DataId id);
 
+  /// Access during ticks.
   [[nodiscard]] Access access(DataId id) const;
+  /// Access during prepare(): created data is writable then.
+  [[nodiscard]] Access prepare_access(DataId id) const;
   /// Reads and writes together, sorted.
   [[nodiscard]] std::vector<DataId> touched() const;
 };

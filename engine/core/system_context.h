@@ -20,12 +20,14 @@ namespace ohprl {
 struct SystemBinding {
   std::string name;              // unique within the pipeline
   std::string type;              // registered type name
-  std::uint64_t stream_key = 0;  // stable_hash(name): keys the system's random streams
-  std::vector<Access> access;    // indexed by DataId
+  std::uint64_t stream_key = 0;       // stable_hash(name): keys the system's random streams
+  std::vector<Access> access;         // during ticks, indexed by DataId
+  std::vector<Access> prepare_access;  // during prepare()
 
   SystemBinding(std::string name, std::string type, const Declaration& declaration);
-  [[nodiscard]] Access access_to(DataId id) const noexcept {
-    return id < access.size() ? access[id] : Access::none;
+  [[nodiscard]] Access access_to(DataId id, bool preparing = false) const noexcept {
+    const std::vector<Access>& table = preparing ? prepare_access : access;
+    return id < table.size() ? table[id] : Access::none;
   }
 };
 
@@ -113,7 +115,8 @@ class SystemContext {
 
  private:
   void check(DataId id, Access needed) const {
-    if (static_cast<std::uint8_t>(binding_.access_to(id)) < static_cast<std::uint8_t>(needed)) {
+    if (static_cast<std::uint8_t>(binding_.access_to(id, preparing())) <
+        static_cast<std::uint8_t>(needed)) {
       throw_access_error(id, needed);
     }
   }

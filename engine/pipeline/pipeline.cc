@@ -267,6 +267,7 @@ void check_every_read_component_is_written(const std::vector<LoadedEntry>& loade
   std::vector<DataId> written;
   for (const LoadedEntry& l : loaded) {
     for (DataId id : l.entry.declaration.writes) written.push_back(id);
+    for (DataId id : l.entry.declaration.creates) written.push_back(id);
   }
   std::sort(written.begin(), written.end());
   const DataRegistry& data = DataRegistry::instance();

@@ -138,6 +138,45 @@ TEST(SystemContext, RandomStreamsDependOnSeedSystemEntityAndTick) {
   EXPECT_EQ(distinct.size(), 4u);
 }
 
+struct Layout {
+  OHPRL_RESOURCE(Layout);
+  explicit Layout(int n) : size(n) {}
+  int size;
+};
+
+// Creates Layout in prepare(); may only read it afterwards.
+class LayoutMaker final : public System {
+ public:
+  explicit LayoutMaker(bool write_later) : write_later_(write_later) {}
+  void declare(Declaration& d) const override { d.create<Layout>().write<Output>(); }
+  void prepare(SystemContext& c) const override { c.emplace<Layout>(3); }
+  void run(SystemContext& c) const override {
+    c.write<Output>()[0].value = c.read<Layout>().size;
+    if (write_later_) c.write<Layout>().size = 4;
+  }
+
+ private:
+  bool write_later_;
+};
+
+TEST(SystemContext, CreatedDataIsWritableInPrepareAndReadOnlyAfterwards) {
+  testing::SystemHarness fine(std::make_shared<LayoutMaker>(false), 1);
+  fine.run();
+  EXPECT_EQ(fine.component<Output>(0).value, 3);
+  EXPECT_EQ(fine.declaration().access(data_id<Layout>()), Access::read);
+  EXPECT_EQ(fine.declaration().prepare_access(data_id<Layout>()), Access::write);
+
+  testing::SystemHarness sneaky(std::make_shared<LayoutMaker>(true), 1, 0, "maker");
+  try {
+    sneaky.run();
+    FAIL() << "expected an AccessError";
+  } catch (const AccessError& e) {
+    EXPECT_NE(std::string(e.what()).find("creates in prepare() and may only read afterwards"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Declaration, WriteAbsorbsRead) {
   Declaration d;
   d.read<Input>().write<Input>().read<Input>().read<Output>();

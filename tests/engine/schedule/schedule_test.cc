@@ -56,6 +56,16 @@ TEST(Schedule, ReadersOfTheSameDataAreUnordered) {
   EXPECT_EQ(s.edges().size(), 4u);
 }
 
+TEST(Schedule, ACreatorIsNotOrderedAgainstReadersOfWhatItCreated) {
+  std::vector<SystemEntry> entries;
+  entries.push_back(synthetic_entry(sys("loader", Phase::act, {}, {"Synth0"})));
+  entries.back().declaration.create(synthetic_data_id("SynthResource3"));
+  entries.push_back(synthetic_entry(sys("user", Phase::sense, {"SynthResource3"}, {"Synth1"})));
+  const Schedule s(std::move(entries));
+  EXPECT_TRUE(s.may_overlap(0, 1));
+  EXPECT_TRUE(s.edges().empty());
+}
+
 TEST(Schedule, DifferentPhasesWithoutSharedDataMayOverlap) {
   const Schedule s = make_schedule(
       {sys("sense", Phase::sense, {}, {"Synth0"}), sys("record", Phase::record, {}, {"Synth1"})});

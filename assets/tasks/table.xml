@@ -1,0 +1,20 @@
+<!--
+  The shared workcell: a floor, a table whose top is the plane z = 0 with the arm's base at the
+  origin on it, lights and the fixed front camera. Included by every task scene.
+-->
+<mujoco>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.3 0.32 0.35" rgb2="0.25 0.27 0.3"
+             width="256" height="256"/>
+    <material name="floor" texture="grid" texrepeat="8 8"/>
+    <material name="table" rgba="0.55 0.45 0.35 1"/>
+  </asset>
+  <worldbody>
+    <light pos="0.5 0 2" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="3 3 0.1" pos="0 0 -0.75" material="floor"/>
+    <!-- table top: x in [-0.2, 0.9], y in [-0.45, 0.45], z = 0 -->
+    <geom name="table" type="box" size="0.55 0.45 0.02" pos="0.35 0 -0.02" material="table"
+          friction="0.8 0.005 0.0001"/>
+    <camera name="front" pos="1.45 0 0.55" xyaxes="0 1 0 -0.35 0 0.94" fovy="50"/>
+  </worldbody>
+</mujoco>
