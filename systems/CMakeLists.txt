@@ -1,10 +1,19 @@
 # Systems, one folder per concern, one system per file pair.
 add_library(ohprl_systems
+  control/cartesian_impedance.cc
+  control/opspace.cc
   demo/pd_policy.cc
   demo/point_mass_dynamics.cc
   demo/reach_judge.cc
   demo/reach_observe.cc
   demo/reach_reset.cc
   metrics/episode_log.cc
-  register_builtin.cc)
-target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components)
+  register_builtin.cc
+  sensors/arm_sensors.cc
+  sim/mujoco_physics.cc
+  sim/mujoco_scene.cc)
+target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components mujoco::mujoco
+                                            Eigen3::Eigen)
+# where scenes are found unless $OHPRL_ASSETS says otherwise
+set_source_files_properties(sim/mujoco_scene.cc PROPERTIES
+  COMPILE_DEFINITIONS OHPRL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -5,7 +5,10 @@
 #include "systems/demo/reach_judge.h"
 #include "systems/demo/reach_observe.h"
 #include "systems/demo/reach_reset.h"
+#include "systems/control/cartesian_impedance.h"
 #include "systems/metrics/episode_log.h"
+#include "systems/sensors/arm_sensors.h"
+#include "systems/sim/mujoco_physics.h"
 
 namespace ohprl {
 
@@ -16,6 +19,13 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<PointMassDynamics>("point_mass_dynamics", "2-D point mass in a walled arena");
   registry.add<ReachJudge>("reach_judge", "sparse success at rest on the target; time limit");
   registry.add<ReachReset>("reach_reset", "new start and target for finished episodes");
+  // simulation, control and sensing of the arm
+  registry.add<MujocoPhysics>("mujoco_physics", "MuJoCo substeps with the impedance law");
+  registry.add<CartesianImpedance>("cartesian_impedance", "6-D delta pose to impedance target");
+  registry.add<JointStateSensor>("joint_state_sensor", "joint angles, velocities, torques");
+  registry.add<TcpSensor>("tcp_sensor", "TCP pose and twist, world frame");
+  registry.add<FlangeWrenchSensor>("flange_wrench_sensor", "force and torque at the flange");
+  registry.add<GripperSensor>("gripper_sensor", "finger distance and opening command");
   // metrics
   registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
 }

@@ -23,6 +23,18 @@ ohprl_test(engine_pipeline_test
           engine/pipeline/params_test.cc
   LIBS ohprl_pipeline ohprl_testing ohprl_systems)
 
+ohprl_test(engine_math_test
+  SOURCES engine/math/rotation_test.cc
+  LIBS ohprl_core)
+
+ohprl_test(systems_control_test
+  SOURCES systems/control/impedance_test.cc
+  LIBS ohprl_systems ohprl_testing)
+
+ohprl_test(systems_sim_test
+  SOURCES systems/sim/mujoco_physics_test.cc
+  LIBS ohprl_systems ohprl_testing)
+
 ohprl_test(engine_plot_test
   SOURCES engine/plot/line_plot_test.cc
   LIBS ohprl_plot ${OpenCV_LIBS})

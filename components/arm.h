@@ -1,0 +1,87 @@
+// The arm's commands and sensor readings. Actions are in physical units: a 6-D delta pose in the
+// world frame (metres, axis-angle radians) and a gripper opening in [0, 1] (0 closed, 1 open).
+#pragma once
+
+#include <array>
+
+#include "engine/core/data_registry.h"
+
+namespace ohprl {
+
+using Vec3 = std::array<double, 3>;
+using Quat = std::array<double, 4>;  // w, x, y, z (MuJoCo's order)
+
+/// One control step's command.
+struct ArmAction {
+  Vec3 delta_position{};  // m, world frame
+  Vec3 delta_rotation{};  // axis * angle, rad, world frame
+  double gripper = 1.0;   // 0 closed .. 1 open
+};
+
+/// What the policy proposes.
+struct PolicyAction {
+  OHPRL_COMPONENT(PolicyAction);
+  ArmAction action;
+};
+
+/// What the arm executes (the arbiter's choice, within the hard limits).
+struct ExecutedAction {
+  OHPRL_COMPONENT(ExecutedAction);
+  ArmAction action;
+};
+
+/// The arm's rest posture: TCP above the table, pointing down (rad).
+inline constexpr std::array<double, 7> kHomePosture = {0.0, -0.785, 0.0, -2.35, 0.0, 1.57, 0.785};
+
+/// Gains of the Cartesian impedance law (systems/control/opspace.h), made by the controller
+/// system from its parameters and applied by the physics system in every substep.
+struct ImpedanceGains {
+  OHPRL_RESOURCE(ImpedanceGains);
+  double kp_position = 200.0;  // 1/s^2
+  double kp_rotation = 200.0;  // 1/s^2
+  double damping_ratio = 1.0;
+  double null_kp = 0.5;  // posture stiffness in the nullspace
+  double null_damping_ratio = 1.0;
+  std::array<double, 7> posture = kHomePosture;  // nullspace target, rad
+  double torque_scale = 1.0;  // fraction of the joint torque limits the law may use
+};
+
+/// The controller's set-point for the physics substeps of one control step.
+struct ImpedanceTarget {
+  OHPRL_COMPONENT(ImpedanceTarget);
+  Vec3 position{};
+  Quat orientation{1.0, 0.0, 0.0, 0.0};
+  double gripper_ctrl = 255.0;  // the gripper actuator's command, 0 closed .. 255 open
+  bool active = false;          // false: hold the posture with gravity compensation only
+};
+
+struct JointState {
+  OHPRL_COMPONENT(JointState);
+  std::array<double, 7> position{};
+  std::array<double, 7> velocity{};
+  std::array<double, 7> torque{};  // last applied actuator torque
+};
+
+/// Tool centre point pose and twist in the world frame.
+struct TcpState {
+  OHPRL_COMPONENT(TcpState);
+  Vec3 position{};
+  Quat orientation{1.0, 0.0, 0.0, 0.0};
+  Vec3 linear_velocity{};
+  Vec3 angular_velocity{};
+};
+
+/// Force and torque the hand exerts on the flange, in the flange frame.
+struct FlangeWrench {
+  OHPRL_COMPONENT(FlangeWrench);
+  Vec3 force{};
+  Vec3 torque{};
+};
+
+struct GripperState {
+  OHPRL_COMPONENT(GripperState);
+  double width = 0.0;    // distance between the fingers, m
+  double command = 1.0;  // last opening command, 0 .. 1
+};
+
+}  // namespace ohprl

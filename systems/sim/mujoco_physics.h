@@ -1,0 +1,54 @@
+// @system mujoco_physics
+// phase:   act
+// creates: MujocoScene (the loaded model, shared read-only)
+// reads:   ImpedanceTarget, ImpedanceGains
+// writes:  SimState (one mjData per entity), PhysicsStatus
+// params:  scene, timestep, control_dt, fail_on_overflow
+// Advances every entity by one control step: control_dt / timestep substeps of mj_step1, the
+// Cartesian impedance law (systems/control/opspace.h) with gravity and Coriolis compensation,
+// mj_step2; then mj_forward, so the sense phase reads consistent kinematics. The scene loads when
+// the pipeline loads, so a bad scene is a configuration error. A full contact or constraint
+// buffer, or an unstable step, fails the run (or, with fail_on_overflow false, is counted).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class MujocoPhysics final : public System {
+ public:
+  struct Params {
+    std::string scene;
+    double timestep = 0.002;
+    double control_dt = 0.1;
+    bool fail_on_overflow = true;
+    template <class V>
+    void visit(V& v) {
+      v("scene", scene, Spec("MJCF scene, relative to the assets directory").required());
+      v("timestep", timestep, Spec("physics step, s (overrides the scene's)").above(0).max(0.05));
+      v("control_dt", control_dt, Spec("control period, s: a whole number of timesteps").above(0));
+      v("fail_on_overflow", fail_on_overflow,
+        Spec("stop the run when contacts or constraints overflow MuJoCo's fixed buffers"));
+    }
+  };
+  explicit MujocoPhysics(Params params);
+  void declare(Declaration& d) const override;
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& context) const override;
+
+  [[nodiscard]] int substeps() const noexcept { return substeps_; }
+
+ private:
+  Params params_;
+  std::string path_;
+  std::shared_ptr<const mjModel> model_;  // configuration, immutable after construction
+  int substeps_ = 0;
+};
+
+}  // namespace ohprl
