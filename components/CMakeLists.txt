@@ -1,3 +1,3 @@
-# Plain data: one header per component family.
-add_library(ohprl_components INTERFACE)
-target_link_libraries(ohprl_components INTERFACE ohprl_core)
+# Plain data: one header per component family (and the names of their enums).
+add_library(ohprl_components episode.cc)
+target_link_libraries(ohprl_components PUBLIC ohprl_core)

@@ -9,6 +9,20 @@
 
 namespace ohprl {
 
+/// Why an episode ended, or none while it runs.
+enum class TaskEvent : std::uint8_t {
+  none,
+  success,
+  tipped,          // press_bell: the bell fell over
+  knocked_aside,   // press_bell: the bell was pushed away
+  table_force,     // the arm pressed on the table too hard
+  left_table,      // push_ball: the ball fell off
+  dropped,         // move_sandbag: the bag fell outside the bin
+  time_limit,
+};
+
+[[nodiscard]] const char* to_string(TaskEvent event);
+
 /// What the judge phase decided about the last step of an entity.
 struct StepOutcome {
   OHPRL_COMPONENT(StepOutcome);
@@ -35,6 +49,7 @@ struct EpisodeRecord {
   std::int64_t length = 0;
   double episode_return = 0.0;
   bool success = false;
+  TaskEvent event = TaskEvent::none;  // why it ended, when the pipeline's task says
 };
 
 /// Every finished episode of the run, in the order they finished.

@@ -1,5 +1,6 @@
 # Systems, one folder per concern, one system per file pair.
 add_library(ohprl_systems
+  arbiter/intervention_arbiter.cc
   control/cartesian_impedance.cc
   control/opspace.cc
   demo/pd_policy.cc
@@ -11,7 +12,12 @@ add_library(ohprl_systems
   register_builtin.cc
   sensors/arm_sensors.cc
   sim/mujoco_physics.cc
-  sim/mujoco_scene.cc)
+  sim/mujoco_scene.cc
+  tasks/press_bell_expert.cc
+  tasks/press_bell_judge.cc
+  tasks/press_bell_reset.cc
+  tasks/press_bell_scene.cc
+  tasks/task_common.cc)
 target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components mujoco::mujoco
                                             Eigen3::Eigen)
 # where scenes are found unless $OHPRL_ASSETS says otherwise

@@ -5,10 +5,14 @@
 #include "systems/demo/reach_judge.h"
 #include "systems/demo/reach_observe.h"
 #include "systems/demo/reach_reset.h"
+#include "systems/arbiter/intervention_arbiter.h"
 #include "systems/control/cartesian_impedance.h"
 #include "systems/metrics/episode_log.h"
 #include "systems/sensors/arm_sensors.h"
 #include "systems/sim/mujoco_physics.h"
+#include "systems/tasks/press_bell_expert.h"
+#include "systems/tasks/press_bell_judge.h"
+#include "systems/tasks/press_bell_reset.h"
 
 namespace ohprl {
 
@@ -26,6 +30,11 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<TcpSensor>("tcp_sensor", "TCP pose and twist, world frame");
   registry.add<FlangeWrenchSensor>("flange_wrench_sensor", "force and torque at the flange");
   registry.add<GripperSensor>("gripper_sensor", "finger distance and opening command");
+  registry.add<InterventionArbiter>("intervention_arbiter", "executed action within hard limits");
+  // tasks
+  registry.add<PressBellJudge>("press_bell_judge", "button pressed, bell tipped or pushed away");
+  registry.add<PressBellReset>("press_bell_reset", "arm home, bell at a random spot");
+  registry.add<PressBellExpert>("press_bell_expert", "scripted press from above (privileged)");
   // metrics
   registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
 }

@@ -31,6 +31,10 @@ ohprl_test(systems_control_test
   SOURCES systems/control/impedance_test.cc
   LIBS ohprl_systems ohprl_testing)
 
+ohprl_test(systems_tasks_test
+  SOURCES systems/tasks/press_bell_test.cc
+  LIBS ohprl_systems ohprl_run)
+
 ohprl_test(systems_sim_test
   SOURCES systems/sim/mujoco_physics_test.cc
   LIBS ohprl_systems ohprl_testing)

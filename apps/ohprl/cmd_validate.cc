@@ -29,12 +29,19 @@ int validate(const Args& args) {
     for (std::size_t p : schedule.predecessors(i))
       after += (after.empty() ? "" : ", ") + schedule.entry(p).name;
     std::cout << (after.empty() ? "" : "  <- " + after) << "\n";
-    std::string reads, writes;
-    for (DataId id : e.declaration.reads) reads += (reads.empty() ? "" : ", ") + data.info(id).name;
+    std::string reads, writes, creates;
+    for (DataId id : e.declaration.creates) {
+      creates += (creates.empty() ? "" : ", ") + data.info(id).name;
+    }
+    for (DataId id : e.declaration.reads) {
+      if (e.declaration.prepare_access(id) == Access::write) continue;  // listed as created
+      reads += (reads.empty() ? "" : ", ") + data.info(id).name;
+    }
     for (DataId id : e.declaration.writes)
       writes += (writes.empty() ? "" : ", ") + data.info(id).name;
     std::cout << "       reads: " << (reads.empty() ? "-" : reads)
-              << "; writes: " << (writes.empty() ? "-" : writes) << "\n";
+              << "; writes: " << (writes.empty() ? "-" : writes)
+              << (creates.empty() ? "" : "; creates: " + creates) << "\n";
   }
   if (auto dot = args.value("dot")) {
     write_file_atomically(*dot, schedule.to_dot());

@@ -60,13 +60,14 @@ std::string write_episode_outputs(const std::string& directory, const World& wor
   std::size_t successes = 0;
   double length_sum = 0, return_sum = 0;
   std::ostringstream csv;
-  csv << "end_tick,entity,episode,length,return,success\n";
+  csv << "end_tick,entity,episode,length,return,success,event\n";
   for (const EpisodeRecord& r : records) {
     successes += r.success ? 1 : 0;
     length_sum += static_cast<double>(r.length);
     return_sum += r.episode_return;
     csv << r.end_tick << ',' << r.entity << ',' << r.episode << ',' << r.length << ','
-        << format_double(r.episode_return) << ',' << (r.success ? 1 : 0) << '\n';
+        << format_double(r.episode_return) << ',' << (r.success ? 1 : 0) << ','
+        << to_string(r.event) << '\n';
   }
   const double n = static_cast<double>(records.size());
   const double success_rate = records.empty() ? 0.0 : static_cast<double>(successes) / n;

@@ -11,7 +11,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopLevelKeys = {"include", "description", "run", "systems"};
+const std::vector<std::string> kTopLevelKeys = {"include", "description", "run", "policies",
+                                                "systems"};
+const std::vector<std::string> kPolicyKeys = {"type", "params"};
+const char* const kPolicySystem = "policy";
 const std::vector<std::string> kEntryKeys = {"name",      "type",  "params", "phase",  "period",
                                              "exclusive", "after", "before", "enabled"};
 
@@ -285,6 +288,50 @@ void check_every_read_component_is_written(const std::vector<LoadedEntry>& loade
   }
 }
 
+// Validates every entry of `policies` and loads the chosen one as the system named `policy`.
+void load_policies(const ConfigNode& tree, const ConfigNode* run, const SystemRegistry& registry,
+                   Pipeline& pipeline, std::vector<LoadedEntry>& loaded) {
+  const ConfigNode* policies = tree.find("policies");
+  const ConfigNode* chosen_node = run ? run->find("policy") : nullptr;
+  if (policies == nullptr || policies->is_null()) {
+    if (!pipeline.run.policy.empty()) {
+      throw ConfigError(chosen_node ? chosen_node->mark() : tree.mark(), "run.policy",
+                        "names a policy, but the pipeline has no 'policies' section");
+    }
+    return;
+  }
+  if (!policies->is_map() || policies->entries().empty()) {
+    param_detail::fail_kind(*policies, "policies", "a map of named policies");
+  }
+  std::vector<std::string> names;
+  for (const ConfigNode::Entry& entry : policies->entries()) names.push_back(entry.key);
+  if (pipeline.run.policy.empty()) pipeline.run.policy = names.front();
+  if (std::find(names.begin(), names.end(), pipeline.run.policy) == names.end()) {
+    throw ConfigError(chosen_node ? chosen_node->mark() : tree.mark(), "run.policy",
+                      unknown_name_message("policy", pipeline.run.policy, names));
+  }
+  for (std::size_t i = 0; i < policies->entries().size(); ++i) {
+    const ConfigNode::Entry& entry = policies->entries()[i];
+    const std::string key = "policies." + entry.key;
+    if (!entry.value.is_map()) param_detail::fail_kind(entry.value, key, "a map with a type");
+    reject_unknown_keys(entry.value, key, kPolicyKeys);
+    ConfigNode as_system = entry.value;
+    as_system.set("name", entry.key_mark, ConfigNode::make_scalar(kPolicySystem, entry.key_mark));
+    LoadedEntry l;
+    try {
+      l = load_entry(as_system, i, registry);
+    } catch (const ConfigError& e) {
+      // name the policy, not the system it would become
+      std::string inner = e.key();
+      const std::string prefix = system_key(kPolicySystem);
+      if (inner.rfind(prefix, 0) == 0) inner = key + inner.substr(prefix.size());
+      throw ConfigError(e.mark(), inner, e.message());
+    }
+    pipeline.policies.push_back({entry.key, l.entry.type, l.declared.params});
+    if (entry.key == pipeline.run.policy) loaded.push_back(std::move(l));
+  }
+}
+
 Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::string> files,
                const SystemRegistry& registry, const std::vector<ConfigOverride>& overrides) {
   for (const ConfigOverride& o : overrides) apply_override(tree, o);
@@ -315,6 +362,7 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
   if (!systems->is_sequence()) param_detail::fail_kind(*systems, "systems", "a list of systems");
 
   std::vector<LoadedEntry> loaded;
+  load_policies(tree, run, registry, pipeline, loaded);
   for (std::size_t index = 0; index < systems->items().size(); ++index) {
     const ConfigNode& item = systems->items()[index];
     if (item.is_map()) {
@@ -383,9 +431,25 @@ std::string resolved_pipeline_yaml(const Pipeline& pipeline) {
   run.visit(run_writer);
   out << YAML::EndMap;
 
+  if (!pipeline.policies.empty()) {
+    out << YAML::Key << "policies" << YAML::Value << YAML::BeginMap;
+    for (const Pipeline::PolicyChoice& p : pipeline.policies) {
+      out << YAML::Key << p.name << YAML::Value << YAML::BeginMap;
+      out << YAML::Key << "type" << YAML::Value << p.type;
+      if (!p.params->empty()) {
+        out << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
+        p.params->write(out);
+        out << YAML::EndMap;
+      }
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+
   out << YAML::Key << "systems" << YAML::Value << YAML::BeginSeq;
   const Schedule& schedule = *pipeline.schedule;
   for (const Pipeline::DeclaredSystem& declared : pipeline.declared) {
+    if (!pipeline.policies.empty() && declared.name == kPolicySystem) continue;  // from policies
     const SystemEntry& entry = schedule.entry(schedule.find(declared.name));
     const Declaration& d = entry.declaration;
     out << YAML::BeginMap;

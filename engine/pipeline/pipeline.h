@@ -2,7 +2,9 @@
 //
 //   include: base.yaml            # optional: one file or a list, paths relative to this file
 //   description: "..."            # optional
-//   run: {entities: 4, ticks: 1000, seed: 1, executor: tbb, workers: 2}
+//   run: {entities: 4, ticks: 1000, seed: 1, executor: tbb, workers: 2, policy: expert}
+//   policies:                     # optional: alternatives for the system named `policy`
+//     expert: {type: press_bell_expert, params: {...}}
 //   systems:
 //     - name: policy              # optional, defaults to the type; unique
 //       type: pd_policy           # registered type name
@@ -16,6 +18,8 @@
 //
 // An included file is merged under the including one: maps merge key by key, `systems` entries
 // merge by name (a same-named entry patches the inherited one), anything else is replaced.
+// With `policies`, run.policy (default: the first listed) becomes the system named `policy`;
+// every listed policy is validated.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +41,7 @@ struct RunSettings {
   std::uint64_t seed = 0;
   std::string executor = "serial";
   std::int64_t workers = 1;
+  std::string policy;  // which entry of `policies` acts; empty: the first
 
   template <class V>
   void visit(V& v) {
@@ -45,6 +50,7 @@ struct RunSettings {
     v("seed", seed, Spec("seed of every random stream"));
     v("executor", executor, Spec("how systems are run").one_of({"serial", "tbb"}));
     v("workers", workers, Spec("tbb workers, the calling thread included").range(1, 256));
+    v("policy", policy, Spec("the entry of `policies` that becomes the system named policy"));
   }
   [[nodiscard]] ExecutorKind executor_kind() const;
 };
@@ -69,6 +75,13 @@ struct Pipeline {
     std::shared_ptr<const ParamSet> params;
   };
   std::vector<DeclaredSystem> declared;
+  /// The `policies` alternatives, in file order, with their loaded parameters.
+  struct PolicyChoice {
+    std::string name;
+    std::string type;
+    std::shared_ptr<const ParamSet> params;
+  };
+  std::vector<PolicyChoice> policies;
 };
 
 /// Loads and validates a pipeline. Every mistake is a ConfigError naming file, line, column and

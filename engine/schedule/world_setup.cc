@@ -9,9 +9,13 @@ void populate_world(const Schedule& schedule, World& world) {
   for (DataId id : schedule.data()) {
     if (!world.has(id)) world.add_default(id);
   }
-  for (std::size_t i = 0; i < schedule.size(); ++i) {
-    SystemContext context(world, schedule.binding(i), kPrepareTick, 0, nullptr);
-    schedule.entry(i).system->prepare(context);
+  // systems that create data prepare first, so the others' prepare() can use it
+  for (const bool creators : {true, false}) {
+    for (std::size_t i = 0; i < schedule.size(); ++i) {
+      if (schedule.entry(i).declaration.creates.empty() != !creators) continue;
+      SystemContext context(world, schedule.binding(i), kPrepareTick, 0, nullptr);
+      schedule.entry(i).system->prepare(context);
+    }
   }
   for (std::size_t i = 0; i < schedule.size(); ++i) {
     for (DataId id : schedule.entry(i).declaration.touched()) {

@@ -7,8 +7,9 @@
 namespace ohprl {
 
 /// Creates a value-initialised array for every declared component and a default instance of
-/// every default-constructible declared resource, runs prepare() of each system in schedule
-/// order, and checks that every declared resource then exists. Data already in the world is kept
+/// every default-constructible declared resource, runs prepare() of each system (first those
+/// that create data, then the rest, each group in schedule order), and checks that every
+/// declared resource then exists. Data already in the world is kept
 /// (a test may put its own inputs there first). Throws ConfigError naming the system otherwise.
 void populate_world(const Schedule& schedule, World& world);
 

@@ -1,12 +1,14 @@
 #include "systems/metrics/episode_log.h"
 
 #include "components/episode.h"
+#include "components/task.h"
 #include "engine/core/system_context.h"
 
 namespace ohprl {
 
 void EpisodeLogger::declare(Declaration& d) const {
   d.in_phase(Phase::record).read<StepOutcome>().read<EpisodeClock>().write<EpisodeLog>();
+  if (params_.task_events) d.read<TaskStatus>();
 }
 
 void EpisodeLogger::prepare(SystemContext& context) const {
@@ -17,11 +19,14 @@ void EpisodeLogger::run(SystemContext& context) const {
   const auto outcomes = context.read<StepOutcome>();
   const auto clocks = context.read<EpisodeClock>();
   EpisodeLog& log = context.write<EpisodeLog>();
+  const Span<const TaskStatus> statuses =
+      params_.task_events ? context.read<TaskStatus>() : Span<const TaskStatus>();
   // entity order, on one thread: the log's order is part of the run's result
   for (Entity e = 0; e < context.entities(); ++e) {
     if (!outcomes[e].done()) continue;
     log.records.push_back({context.tick(), e, clocks[e].episode, clocks[e].step,
-                           clocks[e].episode_return, outcomes[e].success});
+                           clocks[e].episode_return, outcomes[e].success,
+                           statuses.empty() ? TaskEvent::none : statuses[e].event});
   }
 }
 

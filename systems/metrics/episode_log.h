@@ -1,8 +1,8 @@
 // @system episode_log
 // phase:  record
-// reads:  StepOutcome, EpisodeClock
+// reads:  StepOutcome, EpisodeClock (and TaskStatus with task_events)
 // writes: EpisodeLog
-// params: reserve
+// params: reserve, task_events
 // Appends one record per finished episode. Space for `reserve` records is made in prepare(),
 // so the log does not allocate during a run of that many episodes.
 #pragma once
@@ -18,9 +18,11 @@ class EpisodeLogger final : public System {
  public:
   struct Params {
     std::int64_t reserve = 10000;
+    bool task_events = false;
     template <class V>
     void visit(V& v) {
       v("reserve", reserve, Spec("records preallocated").range(0, 1e8));
+      v("task_events", task_events, Spec("record why episodes ended (needs a task's TaskStatus)"));
     }
   };
   explicit EpisodeLogger(Params params) : params_(params) {}

@@ -1,0 +1,16 @@
+# Press Bell: press the bell's button from above without tipping or pushing the bell.
+include: ../base/arm.yaml
+description: "Press Bell with the scripted expert"
+policies:
+  expert:
+    type: press_bell_expert
+    params: {hover_height: 0.16, press_depth: 0.012, align_tolerance: 0.006, gain: 0.6}
+systems:
+  - name: physics
+    params: {scene: tasks/press_bell.xml}
+  - name: judge
+    type: press_bell_judge
+    params: {success_travel: 0.008, max_tilt_deg: 25.0, max_displacement: 0.03, time_limit_s: 10.0}
+  - name: reset
+    type: press_bell_reset
+    params: {x_range: [0.45, 0.6], y_range: [-0.15, 0.15], arm_jitter: 0.02}

@@ -1,0 +1,47 @@
+#include "systems/tasks/press_bell_expert.h"
+
+#include <cmath>
+
+#include "components/sim.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+
+// the pads' half height: the TCP sits at their centre
+constexpr double kPadHalfHeight = 0.00925;
+
+void PressBellExpert::declare(Declaration& d) const {
+  d.in_phase(Phase::decide).read<MujocoScene>().read<SimState>().read<TcpState>().write<PolicyAction>();
+}
+
+ArmAction PressBellExpert::act(const Params& params, const mjData* data,
+                               const task::BellIndex& bell, const TcpState& tcp) {
+  const mjtNum* button = data->xpos + 3 * bell.button_body;
+  const double top = button[2] + bell.button_half_height;
+  const double off = std::hypot(button[0] - tcp.position[0], button[1] - tcp.position[1]);
+  const bool low = tcp.position[2] < params.hover_height - 0.01;
+  // once descending, keep going while roughly aligned (the xy error is still corrected)
+  const bool aligned = off < (low ? 2.5 : 1.0) * params.align_tolerance;
+  std::array<double, 3> goal;
+  if (aligned) {
+    goal = {button[0], button[1], top - params.press_depth + kPadHalfHeight};
+  } else if (low) {
+    goal = {tcp.position[0], tcp.position[1], params.hover_height};  // straight up first
+  } else {
+    goal = {button[0], button[1], params.hover_height};
+  }
+  return task::move_toward(tcp, goal, 0.0, 0.0, params.gain);
+}
+
+void PressBellExpert::run(SystemContext& context) const {
+  const MujocoScene& scene = context.read<MujocoScene>();
+  const task::BellIndex bell = task::index_bell(scene.model.get());
+  const auto states = context.read<SimState>();
+  const auto tcps = context.read<TcpState>();
+  const auto actions = context.write<PolicyAction>();
+  context.for_each_entity([&](Entity e) {
+    actions[e].action = act(params_, states[e].data.get(), bell, tcps[e]);
+  });
+}
+
+}  // namespace ohprl

@@ -1,0 +1,42 @@
+// @system press_bell_judge
+// phase:  judge
+// reads:  MujocoScene, SimState, TaskLayout
+// writes: StepOutcome, EpisodeClock, TaskStatus
+// params: success_travel, max_tilt_deg, max_displacement, max_table_force, time_limit_s
+// Success: the button pressed in further than success_travel while the bell stays upright.
+// Failure: the bell tilted beyond max_tilt_deg (tipped), moved more than max_displacement from
+// where the episode placed it (knocked aside), or the arm pressed the table harder than
+// max_table_force. Sparse reward 1 on success.
+#pragma once
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class PressBellJudge final : public System {
+ public:
+  struct Params {
+    double success_travel = 0.008;
+    double max_tilt_deg = 25.0;
+    double max_displacement = 0.03;
+    double max_table_force = 40.0;
+    double time_limit_s = 10.0;
+    template <class V>
+    void visit(V& v) {
+      v("success_travel", success_travel, Spec("button travel that counts as a press, m").above(0));
+      v("max_tilt_deg", max_tilt_deg, Spec("tilt beyond which the bell has tipped").range(1, 89));
+      v("max_displacement", max_displacement, Spec("bell movement that fails, m").above(0));
+      v("max_table_force", max_table_force, Spec("arm-on-table force that fails, N").above(0));
+      v("time_limit_s", time_limit_s, Spec("episode length limit, s").above(0));
+    }
+  };
+  explicit PressBellJudge(Params params) : params_(params) {}
+  void declare(Declaration& d) const override;
+  void run(SystemContext& context) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl

@@ -1,0 +1,113 @@
+// Press Bell's success and failure detectors on scripted situations, and its systems alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "components/sim.h"
+#include "systems/tasks/press_bell_expert.h"
+#include "systems/tasks/press_bell_scene.h"
+#include "tests/systems/tasks/task_test_support.h"
+
+namespace ohprl::testing {
+namespace {
+
+// the bell always at (0.5, 0), the arm exactly at home, a scripted policy chosen
+std::string scripted(const std::string& waypoints, int steps = 12) {
+  return "run: {policy: script}\n"
+         "policies:\n"
+         "  script:\n"
+         "    type: scripted_waypoints\n"
+         "    params: {steps_per_waypoint: " + std::to_string(steps) +
+         ", waypoints: [" + waypoints + "]}\n"
+         "systems:\n"
+         "  - name: reset\n"
+         "    params: {x_range: [0.5, 0.5], y_range: [0.0, 0.0], arm_jitter: 0.0}\n";
+}
+
+TEST(PressBell, APressFromAboveSucceeds) {
+  // over the button with the gripper closed, then down onto it
+  const Pipeline p =
+      task_pipeline("press_bell", scripted("0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 25));
+  PipelineRun run(p, nullptr);
+  const FirstEpisode first = run_first_episode(run);
+  EXPECT_EQ(first.event, TaskEvent::success) << to_string(first.event);
+  EXPECT_LT(first.steps, 50);
+}
+
+TEST(PressBell, ASidewaysSweepAtButtonHeightTipsTheBellAndFails) {
+  // beside the bell, down to button height, then straight through it
+  const Pipeline p = task_pipeline(
+      "press_bell", scripted("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0"));
+  PipelineRun run(p, nullptr);
+  const FirstEpisode first = run_first_episode(run);
+  EXPECT_EQ(first.event, TaskEvent::tipped) << to_string(first.event);
+}
+
+TEST(PressBell, ALowSweepPushesTheBellAsideAndFails) {
+  const Pipeline p = task_pipeline(
+      "press_bell", scripted("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.012, 0.0,  0.5, 0.2, 0.012, 0.0"));
+  PipelineRun run(p, nullptr);
+  const FirstEpisode first = run_first_episode(run);
+  EXPECT_TRUE(first.event == TaskEvent::knocked_aside || first.event == TaskEvent::tipped)
+      << to_string(first.event);
+}
+
+TEST(PressBell, PressingTheTableFails) {
+  // away from the bell, into the table, with a low force threshold
+  const Pipeline p = task_pipeline(
+      "press_bell", scripted("0.35, 0.2, 0.1, 0.0,  0.35, 0.2, -0.05, 0.0") +
+                        "  - name: judge\n    params: {max_table_force: 5.0}\n"
+                        "  - name: controller\n    params: {workspace_low: [0.25, -0.35, -0.05]}\n");
+  PipelineRun run(p, nullptr);
+  const FirstEpisode first = run_first_episode(run);
+  EXPECT_EQ(first.event, TaskEvent::table_force) << to_string(first.event);
+}
+
+TEST(PressBell, DoingNothingRunsIntoTheTimeLimit) {
+  const Pipeline p = task_pipeline("press_bell", scripted("0.35, 0.2, 0.3, 1.0") +
+                                                     "  - name: judge\n    params: {time_limit_s: 2.0}\n");
+  PipelineRun run(p, nullptr);
+  const FirstEpisode first = run_first_episode(run);
+  EXPECT_EQ(first.event, TaskEvent::time_limit);
+  EXPECT_EQ(first.steps, 20);
+}
+
+TEST(PressBell, ResetPlacesTheBellWithinItsPatchDifferentlyPerEntityAndEpisode) {
+  const Pipeline p = task_pipeline("press_bell", "run: {entities: 4}\n");
+  PipelineRun run(p, nullptr);
+  const auto layouts = run.world().components<TaskLayout>();
+  const auto states = run.world().components<SimState>();
+  const task::BellIndex bell = task::index_bell(run.world().resource<MujocoScene>().model.get());
+  for (Entity e = 0; e < 4; ++e) {
+    const auto& start = layouts[e].object_start;
+    EXPECT_GE(start[0], 0.45);
+    EXPECT_LE(start[0], 0.6);
+    EXPECT_GE(start[1], -0.15);
+    EXPECT_LE(start[1], 0.15);
+    EXPECT_NEAR(states[e].data->xpos[3 * bell.bell.body], start[0], 1e-9);
+    for (Entity f = 0; f < e; ++f) EXPECT_NE(layouts[f].object_start[0], start[0]);
+  }
+}
+
+TEST(PressBellExpert, AimsAtTheButtonAndDescendsOnlyWhenAligned) {
+  const Pipeline p = task_pipeline("press_bell", "systems:\n  - name: reset\n    params: {x_range: [0.5, 0.5], y_range: [0.1, 0.1]}\n");
+  PipelineRun run(p, nullptr);
+  const mjData* d = run.world().components<SimState>()[0].data.get();
+  const task::BellIndex bell = task::index_bell(run.world().resource<MujocoScene>().model.get());
+  TcpState far;  // high, away from the bell
+  far.position = {0.35, -0.1, 0.3};
+  far.orientation = {0, 1, 0, 0};
+  const ArmAction a = PressBellExpert::act({}, d, bell, far);
+  EXPECT_GT(a.delta_position[0], 0.0);  // toward the bell
+  EXPECT_GT(a.delta_position[1], 0.0);
+  EXPECT_LT(a.delta_position[2], 0.0);  // down to the hover height, not below
+  EXPECT_NEAR(far.position[2] + a.delta_position[2] / 0.6, 0.16, 1e-9);
+  EXPECT_DOUBLE_EQ(a.gripper, 0.0);
+  TcpState above = far;
+  above.position = {d->xpos[3 * bell.button_body], d->xpos[3 * bell.button_body + 1], 0.16};
+  const ArmAction down = PressBellExpert::act({}, d, bell, above);
+  EXPECT_LT(down.delta_position[2], -0.03);
+}
+
+}  // namespace
+}  // namespace ohprl::testing
