@@ -20,6 +20,11 @@ add_library(ohprl_systems
   tasks/task_common.cc)
 target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components mujoco::mujoco
                                             Eigen3::Eigen)
+# offscreen rendering: the only GL library in a binary must be OSMesa (see scene_renderer.h)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(ohprl_render sim/scene_renderer.cc)
+target_link_libraries(ohprl_render PUBLIC ohprl_systems PRIVATE ${OSMESA_LIBRARY})
+
 # where scenes are found unless $OHPRL_ASSETS says otherwise
 set_source_files_properties(sim/mujoco_scene.cc PROPERTIES
   COMPILE_DEFINITIONS OHPRL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

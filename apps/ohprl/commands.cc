@@ -35,6 +35,8 @@ std::string overview() {
 
 std::vector<FlagSpec> pipeline_flags() {
   return {{"ticks", "N", "ticks to run (run.ticks)"},
+          {"episodes", "N", "run until N episodes have finished (run.episodes)"},
+          {"policy", "NAME", "which of the pipeline's policies acts (run.policy)"},
           {"seed", "S", "seed of every random stream (run.seed)"},
           {"entities", "N", "environment instances (run.entities)"},
           {"executor", "serial|tbb", "executor (run.executor)"},
@@ -44,7 +46,7 @@ std::vector<FlagSpec> pipeline_flags() {
 
 std::vector<ConfigOverride> pipeline_overrides(const Args& args) {
   std::vector<ConfigOverride> out;
-  for (const char* flag : {"ticks", "seed", "entities", "executor", "workers"}) {
+  for (const char* flag : {"ticks", "episodes", "policy", "seed", "entities", "executor", "workers"}) {
     if (auto value = args.value(flag)) {
       out.push_back({std::string("run.") + flag, *value, "--" + std::string(flag) + " " + *value});
     }

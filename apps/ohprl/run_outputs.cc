@@ -50,28 +50,36 @@ void prepare_run_directory(const std::string& directory) {
   create_directories(directory);
 }
 
-std::string write_episode_outputs(const std::string& directory, const World& world,
-                                  const RunInfo& info) {
-  const std::vector<EpisodeRecord> empty;
+EpisodeSummary write_episode_outputs(const std::string& directory, const World& world,
+                                     const RunInfo& info) {
   const bool has_log = world.has<EpisodeLog>();
-  const std::vector<EpisodeRecord>& records =
-      has_log ? world.resource<EpisodeLog>().records : empty;
+  std::vector<EpisodeRecord> records;
+  if (has_log) records = world.resource<EpisodeLog>().records;
+  if (info.episode_limit > 0 && records.size() > info.episode_limit) {
+    records.resize(info.episode_limit);  // episodes finishing in the same last tick
+  }
 
-  std::size_t successes = 0;
-  double length_sum = 0, return_sum = 0;
+  EpisodeSummary summary;
+  double length_sum = 0, success_steps = 0, return_sum = 0;
   std::ostringstream csv;
   csv << "end_tick,entity,episode,length,return,success,event\n";
   for (const EpisodeRecord& r : records) {
-    successes += r.success ? 1 : 0;
+    summary.successes += r.success ? 1 : 0;
     length_sum += static_cast<double>(r.length);
+    success_steps += r.success ? static_cast<double>(r.length) : 0.0;
     return_sum += r.episode_return;
+    ++summary.events[to_string(r.event)];
     csv << r.end_tick << ',' << r.entity << ',' << r.episode << ',' << r.length << ','
         << format_double(r.episode_return) << ',' << (r.success ? 1 : 0) << ','
         << to_string(r.event) << '\n';
   }
+  summary.episodes = records.size();
   const double n = static_cast<double>(records.size());
-  const double success_rate = records.empty() ? 0.0 : static_cast<double>(successes) / n;
-  const double mean_length = records.empty() ? 0.0 : length_sum / n;
+  summary.success_rate = records.empty() ? 0.0 : static_cast<double>(summary.successes) / n;
+  summary.mean_length = records.empty() ? 0.0 : length_sum / n;
+  if (info.control_dt && summary.successes > 0) {
+    summary.mean_time_s = *info.control_dt * success_steps / static_cast<double>(summary.successes);
+  }
   const double mean_return = records.empty() ? 0.0 : return_sum / n;
 
   std::ostringstream json;
@@ -79,18 +87,15 @@ std::string write_episode_outputs(const std::string& directory, const World& wor
        << "  \"ticks\": " << info.ticks << ",\n"
        << "  \"entities\": " << world.entities() << ",\n"
        << "  \"interrupted\": " << (info.interrupted ? "true" : "false") << ",\n"
-       << "  \"failure\": "
-       << (info.failure.empty() ? "null" : json_quote(info.failure)) << ",\n"
+       << "  \"failure\": " << (info.failure.empty() ? "null" : json_quote(info.failure)) << ",\n"
        << "  \"wall_s\": " << fixed(info.wall_seconds, 3) << ",\n"
-       << "  \"episodes\": " << records.size() << ",\n"
-       << "  \"success_rate\": " << format_double(success_rate) << ",\n"
-       << "  \"mean_episode_length\": " << format_double(mean_length) << ",\n"
-       << "  \"mean_return\": " << format_double(mean_return) << "\n}\n";
+       << "  \"control_dt_s\": "
+       << (info.control_dt ? format_double(*info.control_dt) : std::string("null")) << ",\n"
+       << "  \"mean_episode_length\": " << format_double(summary.mean_length) << ",\n"
+       << "  \"mean_return\": " << format_double(mean_return) << ",\n"
+       << "  \"summary\": " << episode_summary_json(summary) << "}\n";
   write_file_atomically(directory + "/summary.json", json.str());
-
-  std::string summary =
-      std::to_string(info.ticks) + " ticks in " + fixed(info.wall_seconds, 2) + " s";
-  if (!has_log) return summary + "\n";
+  if (!has_log) return summary;
   write_file_atomically(directory + "/metrics.csv", csv.str());
 
   // rolling success rate and mean length against the tick each episode ended
@@ -116,9 +121,39 @@ std::string write_episode_outputs(const std::string& directory, const World& wor
   write_line_plot(directory + "/plots/success_rate.png", rate_spec, {rate});
   PlotSpec length_spec{"Episode length", "tick", "steps", 0.0, std::nullopt};
   write_line_plot(directory + "/plots/episode_length.png", length_spec, {length});
+  return summary;
+}
 
-  return summary + "; " + std::to_string(records.size()) + " episodes, success rate " +
-         fixed(100.0 * success_rate, 1) + "%, mean length " + fixed(mean_length, 1) + " steps\n";
+std::string episode_summary_json(const EpisodeSummary& summary) {
+  std::string out = "{\"episodes\": " + std::to_string(summary.episodes) +
+                    ", \"success_rate\": " + format_double(summary.success_rate) +
+                    ", \"mean_time_s\": " +
+                    (summary.mean_time_s ? format_double(*summary.mean_time_s) : "null") +
+                    ", \"events\": {";
+  bool first = true;
+  for (const auto& [event, count] : summary.events) {
+    out += (first ? "" : ", ") + json_quote(event) + ": " + std::to_string(count);
+    first = false;
+  }
+  return out + "}}";
+}
+
+std::string format_summary(const EpisodeSummary& summary, const RunInfo& info) {
+  std::string out = std::to_string(info.ticks) + " ticks in " + fixed(info.wall_seconds, 2) + " s";
+  if (summary.episodes == 0) return out + "\n";
+  out += "; " + std::to_string(summary.episodes) + " episodes, success rate " +
+         fixed(100.0 * summary.success_rate, 1) + "%";
+  if (summary.mean_time_s) {
+    out += ", mean execution time " + fixed(*summary.mean_time_s, 2) + " s (successful episodes)";
+  } else {
+    out += ", mean length " + fixed(summary.mean_length, 1) + " steps";
+  }
+  std::string events;
+  for (const auto& [event, count] : summary.events) {
+    if (event == "success") continue;
+    events += (events.empty() ? "" : ", ") + event + " " + std::to_string(count);
+  }
+  return out + (events.empty() ? "" : "; ended otherwise: " + events) + "\n";
 }
 
 void write_profile_outputs(const std::string& directory, const Schedule& schedule,

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 
 #include "engine/core/world.h"
@@ -17,6 +19,18 @@ struct RunInfo {
   bool interrupted = false;
   std::string failure;  // what stopped the run, when a system failed
   double wall_seconds = 0.0;
+  std::size_t episode_limit = 0;        // > 0: only the first this many episodes count
+  std::optional<double> control_dt;     // s per tick, when the pipeline simulates time
+};
+
+/// The numbers of a run's episodes.
+struct EpisodeSummary {
+  std::size_t episodes = 0;
+  std::size_t successes = 0;
+  double success_rate = 0.0;
+  double mean_length = 0.0;                 // steps, all episodes
+  std::optional<double> mean_time_s;        // successful episodes, when control_dt is known
+  std::map<std::string, std::size_t> events;  // why episodes ended
 };
 
 /// `runs/<pipeline stem>-<yyyymmdd-hhmmss>`, made unique with a suffix.
@@ -25,9 +39,13 @@ struct RunInfo {
 void prepare_run_directory(const std::string& directory);
 
 /// metrics.csv, summary.json and plots/*.png from the world's EpisodeLog (summary only when the
-/// pipeline logs no episodes). Returns the summary as printed to the terminal.
-std::string write_episode_outputs(const std::string& directory, const World& world,
-                                  const RunInfo& info);
+/// pipeline logs no episodes).
+EpisodeSummary write_episode_outputs(const std::string& directory, const World& world,
+                                     const RunInfo& info);
+/// {"episodes": .., "success_rate": .., "mean_time_s": .., "events": {..}}
+[[nodiscard]] std::string episode_summary_json(const EpisodeSummary& summary);
+/// One line for the terminal.
+[[nodiscard]] std::string format_summary(const EpisodeSummary& summary, const RunInfo& info);
 /// profile.txt (the table) and profile.csv.
 void write_profile_outputs(const std::string& directory, const Schedule& schedule,
                            const Profiler& profiler);

@@ -15,6 +15,6 @@
     <!-- table top: x in [-0.2, 0.9], y in [-0.45, 0.45], z = 0 -->
     <geom name="table" type="box" size="0.55 0.45 0.02" pos="0.35 0 -0.02" material="table"
           friction="0.8 0.005 0.0001"/>
-    <camera name="front" pos="1.45 0 0.55" xyaxes="0 1 0 -0.35 0 0.94" fovy="50"/>
+    <camera name="front" pos="1.55 0 0.85" xyaxes="0 1 0 -0.45 0 0.89" fovy="55"/>
   </worldbody>
 </mujoco>

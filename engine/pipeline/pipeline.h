@@ -38,6 +38,7 @@ namespace ohprl {
 struct RunSettings {
   std::int64_t entities = 1;
   std::int64_t ticks = 1000;
+  std::int64_t episodes = 0;  // > 0: run until this many episodes have finished, ignoring ticks
   std::uint64_t seed = 0;
   std::string executor = "serial";
   std::int64_t workers = 1;
@@ -47,6 +48,8 @@ struct RunSettings {
   void visit(V& v) {
     v("entities", entities, Spec("environment instances stepped together").range(0, 1 << 20));
     v("ticks", ticks, Spec("ticks to run").min(1));
+    v("episodes", episodes,
+      Spec("when > 0, run until this many episodes have finished instead of `ticks`").min(0));
     v("seed", seed, Spec("seed of every random stream"));
     v("executor", executor, Spec("how systems are run").one_of({"serial", "tbb"}));
     v("workers", workers, Spec("tbb workers, the calling thread included").range(1, 256));

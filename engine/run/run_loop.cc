@@ -18,12 +18,12 @@ PipelineRun::PipelineRun(const Pipeline& pipeline, Profiler* profiler)
 }
 
 std::uint64_t PipelineRun::run(std::uint64_t ticks,
-                               const std::function<void(std::uint64_t)>& on_tick) {
+                               const std::function<bool(std::uint64_t)>& keep_going) {
   if (stop_requested()) return 0;
   std::uint64_t done = 0;
   return executor_->run(*world_, ticks, [&] {
     ++done;
-    if (on_tick) on_tick(done);
+    if (keep_going && !keep_going(done)) return false;
     return !stop_requested();
   });
 }

@@ -21,9 +21,11 @@ class PipelineRun {
   [[nodiscard]] World& world() noexcept { return *world_; }
   [[nodiscard]] const Schedule& schedule() const noexcept { return *pipeline_.schedule; }
 
-  /// Runs until `ticks` ticks are done or a stop is requested (stop_signal.h). `on_tick` is
-  /// called after every tick, between ticks (progress output). Returns the ticks run.
-  std::uint64_t run(std::uint64_t ticks, const std::function<void(std::uint64_t)>& on_tick = {});
+  /// Runs until `ticks` ticks are done, a stop is requested (stop_signal.h) or `keep_going`
+  /// returns false. `keep_going` is called after every tick, between ticks, with the ticks done
+  /// so far (progress output, stop conditions). Returns the ticks run.
+  std::uint64_t run(std::uint64_t ticks,
+                    const std::function<bool(std::uint64_t)>& keep_going = {});
 
  private:
   const Pipeline& pipeline_;
