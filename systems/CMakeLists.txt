@@ -17,6 +17,10 @@ add_library(ohprl_systems
   tasks/press_bell_judge.cc
   tasks/press_bell_reset.cc
   tasks/press_bell_scene.cc
+  tasks/push_ball_expert.cc
+  tasks/push_ball_judge.cc
+  tasks/push_ball_reset.cc
+  tasks/push_ball_scene.cc
   tasks/task_common.cc)
 target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components mujoco::mujoco
                                             Eigen3::Eigen)

@@ -13,6 +13,9 @@
 #include "systems/tasks/press_bell_expert.h"
 #include "systems/tasks/press_bell_judge.h"
 #include "systems/tasks/press_bell_reset.h"
+#include "systems/tasks/push_ball_expert.h"
+#include "systems/tasks/push_ball_judge.h"
+#include "systems/tasks/push_ball_reset.h"
 
 namespace ohprl {
 
@@ -35,6 +38,9 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<PressBellJudge>("press_bell_judge", "button pressed, bell tipped or pushed away");
   registry.add<PressBellReset>("press_bell_reset", "arm home, bell at a random spot");
   registry.add<PressBellExpert>("press_bell_expert", "scripted press from above (privileged)");
+  registry.add<PushBallJudge>("push_ball_judge", "ball in the goal zone, ball off the table");
+  registry.add<PushBallReset>("push_ball_reset", "arm home, ball and goal at random spots");
+  registry.add<PushBallExpert>("push_ball_expert", "scripted line-up and push (privileged)");
   // metrics
   registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
 }

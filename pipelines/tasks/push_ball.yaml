@@ -1,0 +1,22 @@
+# Push Ball: push a rolling ball into a goal zone without losing it off the table.
+include: ../base/arm.yaml
+description: "Push Ball with the scripted expert"
+policies:
+  expert:
+    type: push_ball_expert
+    params: {travel_height: 0.11, push_height: 0.03, standoff: 0.03, push_gain: 0.35, gain: 0.6}
+systems:
+  - name: physics
+    params: {scene: tasks/push_ball.xml}
+  - name: judge
+    type: push_ball_judge
+    params: {max_table_force: 40.0, time_limit_s: 10.0}
+  - name: reset
+    type: push_ball_reset
+    params:
+      ball_x_range: [0.42, 0.55]
+      ball_y_range: [-0.12, 0.12]
+      goal_distance: [0.12, 0.22]
+      goal_x_range: [0.35, 0.68]
+      goal_y_range: [-0.25, 0.25]
+      arm_jitter: 0.02

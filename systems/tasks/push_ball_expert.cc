@@ -1,0 +1,73 @@
+#include "systems/tasks/push_ball_expert.h"
+
+#include <cmath>
+
+#include "components/sim.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+
+// half the width of the closed fingers along the push, m
+constexpr double kPadHalfDepth = 0.0085;
+
+void PushBallExpert::declare(Declaration& d) const {
+  d.in_phase(Phase::decide)
+      .read<MujocoScene>()
+      .read<SimState>()
+      .read<TcpState>()
+      .read<TaskLayout>()
+      .write<PolicyAction>();
+}
+
+ArmAction PushBallExpert::act(const Params& p, const mjData* data, const task::BallIndex& ball,
+                              const TaskLayout& layout, const TcpState& tcp) {
+  const mjtNum* at = data->xpos + 3 * ball.ball.body;
+  double dx = layout.goal[0] - at[0], dy = layout.goal[1] - at[1];
+  const double to_goal = std::hypot(dx, dy);
+  if (to_goal > 1e-9) {
+    dx /= to_goal;
+    dy /= to_goal;
+  }
+  // where the fingers start a push: behind the ball, on the goal-ball line
+  const double back = ball.radius + kPadHalfDepth + p.standoff;
+  const std::array<double, 3> start = {at[0] - back * dx, at[1] - back * dy, p.push_height};
+  // the TCP relative to the ball: along the push line and across it
+  const double rx = tcp.position[0] - at[0], ry = tcp.position[1] - at[1];
+  const double along = rx * dx + ry * dy;
+  const double across = std::abs(-rx * dy + ry * dx);
+  const bool down = tcp.position[2] < p.push_height + 0.012;
+  const bool low = tcp.position[2] < 0.5 * (p.travel_height + p.push_height);
+  const bool behind = along < -0.8 * ball.radius && across < 0.4 * ball.radius;
+
+  std::array<double, 3> goal;
+  double gain = p.gain;
+  if (down && behind) {
+    // push along the line through the ball, a few centimetres ahead of the contact point
+    const double contact = ball.radius + kPadHalfDepth;
+    const double ahead = std::min(to_goal, 0.06) - contact;
+    goal = {at[0] + ahead * dx, at[1] + ahead * dy, p.push_height};
+    gain = p.push_gain;
+  } else if (std::hypot(tcp.position[0] - start[0], tcp.position[1] - start[1]) < 0.01 &&
+             along < 0.0) {
+    goal = start;  // lined up behind the ball: go down
+  } else if (low && std::hypot(rx, ry) < back + 0.03) {
+    goal = {tcp.position[0], tcp.position[1], p.travel_height};  // clear the ball first
+  } else {
+    goal = {start[0], start[1], p.travel_height};
+  }
+  return task::move_toward(tcp, goal, 0.0, 0.0, gain);
+}
+
+void PushBallExpert::run(SystemContext& context) const {
+  const MujocoScene& scene = context.read<MujocoScene>();
+  const task::BallIndex ball = task::index_ball(scene.model.get());
+  const auto states = context.read<SimState>();
+  const auto tcps = context.read<TcpState>();
+  const auto layouts = context.read<TaskLayout>();
+  const auto actions = context.write<PolicyAction>();
+  context.for_each_entity([&](Entity e) {
+    actions[e].action = act(params_, states[e].data.get(), ball, layouts[e], tcps[e]);
+  });
+}
+
+}  // namespace ohprl

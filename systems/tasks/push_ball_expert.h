@@ -1,0 +1,49 @@
+// @system push_ball_expert
+// phase:  decide
+// reads:  MujocoScene, SimState, TcpState, TaskLayout
+// writes: PolicyAction
+// params: travel_height, push_height, standoff, push_gain, gain
+// The scripted expert, from privileged simulator state: with the gripper closed, get behind the
+// ball on the line from the goal through the ball (travelling at travel_height so as not to hit
+// it), lower to push_height, and push along that line; if the ball drifts off the line, lift and
+// line up again.
+#pragma once
+
+#include "components/arm.h"
+#include "components/task.h"
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+#include "systems/tasks/push_ball_scene.h"
+
+namespace ohprl {
+
+class PushBallExpert final : public System {
+ public:
+  struct Params {
+    double travel_height = 0.11;
+    double push_height = 0.03;
+    double standoff = 0.03;
+    double push_gain = 0.35;
+    double gain = 0.6;
+    template <class V>
+    void visit(V& v) {
+      v("travel_height", travel_height, Spec("TCP height when moving around the ball, m").above(0.06));
+      v("push_height", push_height, Spec("TCP height while pushing, m").above(0.01));
+      v("standoff", standoff, Spec("gap behind the ball before the push, m").above(0));
+      v("push_gain", push_gain, Spec("fraction of the ball-to-goal error per push step").range(0.05, 1));
+      v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
+    }
+  };
+  explicit PushBallExpert(Params params) : params_(params) {}
+  void declare(Declaration& d) const override;
+  void run(SystemContext& context) const override;
+
+  [[nodiscard]] static ArmAction act(const Params& params, const mjData* data,
+                                     const task::BallIndex& ball, const TaskLayout& layout,
+                                     const TcpState& tcp);
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl
