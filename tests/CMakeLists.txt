@@ -32,7 +32,7 @@ ohprl_test(systems_control_test
   LIBS ohprl_systems ohprl_testing)
 
 ohprl_test(systems_tasks_test
-  SOURCES systems/tasks/press_bell_test.cc
+  SOURCES systems/tasks/press_bell_test.cc systems/tasks/push_ball_test.cc
   LIBS ohprl_systems ohprl_run)
 
 ohprl_test(systems_sim_test

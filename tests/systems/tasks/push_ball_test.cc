@@ -1,0 +1,101 @@
+// Push Ball's judge, reset and expert alone on hand-set simulator states, and the expert's
+// episodes through the whole pipeline.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "systems/tasks/push_ball_expert.h"
+#include "systems/tasks/push_ball_judge.h"
+#include "systems/tasks/push_ball_reset.h"
+#include "systems/tasks/push_ball_scene.h"
+#include "tests/systems/tasks/scene_fixture.h"
+#include "tests/systems/tasks/task_test_support.h"
+
+namespace ohprl::testing {
+namespace {
+
+constexpr const char* kScene = "tasks/push_ball.xml";
+
+// puts the ball at (x, y, z) in entity 0's mjData
+void put_ball(SystemHarness& h, double x, double y, double z) {
+  const mjModel* m = h.resource<MujocoScene>().model.get();
+  const task::BallIndex ball = task::index_ball(m);
+  mjData* d = h.component<SimState>(0).data.get();
+  task::place(m, d, ball.ball, {x, y, z}, 0.0);
+  mj_forward(m, d);
+}
+
+TEST(PushBallJudge, BallInsideTheGoalZoneSucceeds) {
+  auto h = harness_on_scene<PushBallJudge>(kScene);
+  h->component<TaskLayout>(0).goal = {0.6, 0.1, 0.0};
+  h->component<TaskLayout>(0).goal_radius = 0.05;
+  put_ball(*h, 0.5, 0.0, 0.03);
+  h->run();
+  EXPECT_FALSE(h->component<StepOutcome>(0).done());
+  put_ball(*h, 0.63, 0.12, 0.03);  // 3.6 cm from the goal's centre
+  h->run();
+  EXPECT_TRUE(h->component<StepOutcome>(0).success);
+  EXPECT_DOUBLE_EQ(h->component<StepOutcome>(0).reward, 1.0);
+  EXPECT_EQ(h->component<TaskStatus>(0).event, TaskEvent::success);
+}
+
+TEST(PushBallJudge, BallOffTheTableFails) {
+  for (const auto& [x, y, z] : {std::tuple{0.5, 0.5, 0.03}, std::tuple{0.95, 0.0, 0.03},
+                                std::tuple{0.5, 0.0, -0.3}}) {
+    auto h = harness_on_scene<PushBallJudge>(kScene);
+    h->component<TaskLayout>(0).goal = {0.6, 0.1, 0.0};
+    h->component<TaskLayout>(0).goal_radius = 0.05;
+    put_ball(*h, x, y, z);
+    h->run();
+    EXPECT_TRUE(h->component<StepOutcome>(0).terminated);
+    EXPECT_FALSE(h->component<StepOutcome>(0).success);
+    EXPECT_EQ(h->component<TaskStatus>(0).event, TaskEvent::left_table) << x << " " << y << " " << z;
+  }
+}
+
+TEST(PushBallReset, GoalAtTheRequestedDistanceInsideItsPatch) {
+  PushBallReset::Params p;
+  auto h = harness_on_scene<PushBallReset>(kScene, p, 8, 3);
+  const task::BallIndex ball = task::index_ball(h->resource<MujocoScene>().model.get());
+  for (Entity e = 0; e < 8; ++e) {
+    const TaskLayout& l = h->component<TaskLayout>(e);
+    const double r = std::hypot(l.goal[0] - l.object_start[0], l.goal[1] - l.object_start[1]);
+    EXPECT_GE(r, p.goal_distance[0] - 1e-9);
+    EXPECT_LE(r, p.goal_distance[1] + 1e-9);
+    EXPECT_GE(l.goal[0], p.goal_x_range[0]);
+    EXPECT_LE(l.goal[1], p.goal_y_range[1]);
+    const mjData* d = h->component<SimState>(e).data.get();
+    EXPECT_NEAR(d->mocap_pos[3 * ball.goal_mocap], l.goal[0], 1e-12);  // the marker moved
+    EXPECT_NEAR(d->xpos[3 * ball.ball.body + 1], l.object_start[1], 1e-9);
+  }
+}
+
+TEST(PushBallExpert, LinesUpBehindTheBallBeforePushing) {
+  auto h = harness_on_scene<PushBallJudge>(kScene);
+  put_ball(*h, 0.5, 0.0, 0.03);
+  const task::BallIndex ball = task::index_ball(h->resource<MujocoScene>().model.get());
+  TaskLayout layout;
+  layout.goal = {0.5, 0.2, 0.0};  // push in +y: the start point is at y < 0
+  TcpState tcp;
+  tcp.position = {0.5, 0.1, 0.2};  // high, on the wrong side
+  tcp.orientation = {0, 1, 0, 0};
+  const mjData* d = h->component<SimState>(0).data.get();
+  const ArmAction travel = PushBallExpert::act({}, d, ball, layout, tcp);
+  EXPECT_LT(travel.delta_position[1], 0.0);  // toward the far side
+  tcp.position = {0.5, -0.0785, 0.03};       // low and lined up behind
+  const ArmAction push = PushBallExpert::act({}, d, ball, layout, tcp);
+  EXPECT_GT(push.delta_position[1], 0.0);
+  EXPECT_NEAR(push.delta_position[2], 0.0, 1e-9);
+}
+
+TEST(PushBall, TheExpertPushesTheBallIntoTheGoal) {
+  const Pipeline p = task_pipeline("push_ball", "run: {episodes: 5}\n");
+  PipelineRun run(p, nullptr);
+  run.run(1000, [&](std::uint64_t) { return run.world().resource<EpisodeLog>().records.size() < 5; });
+  const auto& log = run.world().resource<EpisodeLog>().records;
+  ASSERT_GE(log.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_TRUE(log[i].success) << "episode " << i;
+}
+
+}  // namespace
+}  // namespace ohprl::testing
