@@ -17,6 +17,10 @@ add_library(ohprl_systems
   tasks/press_bell_judge.cc
   tasks/press_bell_reset.cc
   tasks/press_bell_scene.cc
+  tasks/move_sandbag_expert.cc
+  tasks/move_sandbag_judge.cc
+  tasks/move_sandbag_reset.cc
+  tasks/move_sandbag_scene.cc
   tasks/push_ball_expert.cc
   tasks/push_ball_judge.cc
   tasks/push_ball_reset.cc

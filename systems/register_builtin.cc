@@ -10,6 +10,9 @@
 #include "systems/metrics/episode_log.h"
 #include "systems/sensors/arm_sensors.h"
 #include "systems/sim/mujoco_physics.h"
+#include "systems/tasks/move_sandbag_expert.h"
+#include "systems/tasks/move_sandbag_judge.h"
+#include "systems/tasks/move_sandbag_reset.h"
 #include "systems/tasks/press_bell_expert.h"
 #include "systems/tasks/press_bell_judge.h"
 #include "systems/tasks/press_bell_reset.h"
@@ -41,6 +44,9 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<PushBallJudge>("push_ball_judge", "ball in the goal zone, ball off the table");
   registry.add<PushBallReset>("push_ball_reset", "arm home, ball and goal at random spots");
   registry.add<PushBallExpert>("push_ball_expert", "scripted line-up and push (privileged)");
+  registry.add<MoveSandbagJudge>("move_sandbag_judge", "bag resting in the bin, bag dropped");
+  registry.add<MoveSandbagReset>("move_sandbag_reset", "arm home, bag and bin at random spots");
+  registry.add<MoveSandbagExpert>("move_sandbag_expert", "scripted grasp, carry, place");
   // metrics
   registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
 }

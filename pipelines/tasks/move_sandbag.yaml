@@ -1,0 +1,23 @@
+# Move Sand Bag: grasp a deformable bag and put it down inside a bin.
+include: ../base/arm.yaml
+description: "Move Sand Bag with the scripted expert"
+policies:
+  expert:
+    type: move_sandbag_expert
+    params: {travel_height: 0.16, grasp_height: 0.028, place_height: 0.1, close_steps: 5,
+             release_steps: 4, tolerance: 0.008, gain: 0.6}
+systems:
+  - name: physics
+    params: {scene: tasks/move_sandbag.xml}
+  - name: judge
+    type: move_sandbag_judge
+    params: {lift_height: 0.08, rest_height: 0.05, max_table_force: 60.0, time_limit_s: 15.0}
+  - name: reset
+    type: move_sandbag_reset
+    params:
+      bag_x_range: [0.42, 0.58]
+      bag_y_range: [-0.2, -0.06]
+      bag_yaw_range: [-0.4, 0.4]
+      bin_x_range: [0.45, 0.6]
+      bin_y_range: [0.14, 0.24]
+      arm_jitter: 0.02

@@ -1,0 +1,57 @@
+// @system move_sandbag_expert
+// phase:  decide
+// reads:  MujocoScene, SimState, TcpState, EpisodeClock
+// writes: PolicyAction, ExpertMemory
+// params: travel_height, grasp_height, place_height, close_steps, release_steps, tolerance, gain
+// The scripted expert, from privileged simulator state, as a state machine kept in ExpertMemory:
+// above the bag with the fingers across it, down to grasp_height, close, lift, carry over the bin,
+// lower to place_height, open, rise. A lost grasp starts over.
+#pragma once
+
+#include <cstdint>
+
+#include "components/arm.h"
+#include "components/task.h"
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+#include "systems/tasks/move_sandbag_scene.h"
+
+namespace ohprl {
+
+class MoveSandbagExpert final : public System {
+ public:
+  struct Params {
+    double travel_height = 0.16;
+    double grasp_height = 0.028;
+    double place_height = 0.1;
+    std::int64_t close_steps = 5;
+    std::int64_t release_steps = 4;
+    double tolerance = 0.008;
+    double gain = 0.6;
+    template <class V>
+    void visit(V& v) {
+      v("travel_height", travel_height, Spec("TCP height while carrying, m").above(0.08));
+      v("grasp_height", grasp_height, Spec("TCP height at the grasp, m").above(0));
+      v("place_height", place_height, Spec("TCP height at the release, m").above(0.05));
+      v("close_steps", close_steps, Spec("steps to wait while the fingers close").min(1));
+      v("release_steps", release_steps, Spec("steps to wait while they open").min(1));
+      v("tolerance", tolerance, Spec("position error that counts as arrived, m").above(0));
+      v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
+    }
+  };
+  enum Stage : int { approach, descend, close, lift, carry, lower, release, rise };
+
+  explicit MoveSandbagExpert(Params params) : params_(params) {}
+  void declare(Declaration& d) const override;
+  void run(SystemContext& context) const override;
+
+  /// One step of the state machine: the action, and `memory` advanced.
+  [[nodiscard]] static ArmAction act(const Params& params, const mjModel* model, const mjData* data,
+                                     const task::SandbagIndex& bag, const TcpState& tcp,
+                                     ExpertMemory& memory);
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl
