@@ -3,6 +3,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
 
 #include "engine/core/data_registry.h"
 
@@ -82,6 +85,24 @@ struct GripperState {
   OHPRL_COMPONENT(GripperState);
   double width = 0.0;    // distance between the fingers, m
   double command = 1.0;  // last opening command, 0 .. 1
+};
+
+/// The policy's input: named features concatenated (layout in ObservationLayout).
+struct Observation {
+  OHPRL_COMPONENT(Observation);
+  std::vector<double> values;  // sized once, in the builder's prepare()
+};
+
+/// Where each feature sits in Observation::values; fixed when the pipeline is built.
+struct ObservationLayout {
+  OHPRL_RESOURCE(ObservationLayout);
+  struct Feature {
+    std::string name;
+    std::size_t offset = 0;
+    std::size_t size = 0;
+  };
+  std::vector<Feature> features;
+  std::size_t size = 0;
 };
 
 }  // namespace ohprl

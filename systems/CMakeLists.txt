@@ -11,6 +11,8 @@ add_library(ohprl_systems
   metrics/episode_log.cc
   register_builtin.cc
   sensors/arm_sensors.cc
+  sensors/body_state_sensor.cc
+  sensors/observation_builder.cc
   sim/mujoco_physics.cc
   sim/mujoco_scene.cc
   tasks/press_bell_expert.cc

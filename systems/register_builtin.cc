@@ -9,6 +9,8 @@
 #include "systems/control/cartesian_impedance.h"
 #include "systems/metrics/episode_log.h"
 #include "systems/sensors/arm_sensors.h"
+#include "systems/sensors/body_state_sensor.h"
+#include "systems/sensors/observation_builder.h"
 #include "systems/sim/mujoco_physics.h"
 #include "systems/tasks/move_sandbag_expert.h"
 #include "systems/tasks/move_sandbag_judge.h"
@@ -36,6 +38,8 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<TcpSensor>("tcp_sensor", "TCP pose and twist, world frame");
   registry.add<FlangeWrenchSensor>("flange_wrench_sensor", "force and torque at the flange");
   registry.add<GripperSensor>("gripper_sensor", "finger distance and opening command");
+  registry.add<BodyStateSensor>("body_state_sensor", "pose and twist of the task's objects");
+  registry.add<ObservationBuilder>("observation_builder", "named features into one vector");
   registry.add<InterventionArbiter>("intervention_arbiter", "executed action within hard limits");
   // tasks
   registry.add<PressBellJudge>("press_bell_judge", "button pressed, bell tipped or pushed away");

@@ -14,7 +14,13 @@ void populate_world(const Schedule& schedule, World& world) {
     for (std::size_t i = 0; i < schedule.size(); ++i) {
       if (schedule.entry(i).declaration.creates.empty() != !creators) continue;
       SystemContext context(world, schedule.binding(i), kPrepareTick, 0, nullptr);
-      schedule.entry(i).system->prepare(context);
+      const SystemEntry& entry = schedule.entry(i);
+      try {
+        entry.system->prepare(context);
+      } catch (const std::invalid_argument& e) {
+        // a parameter that only the world can check (a body name the scene lacks)
+        throw ConfigError(entry.mark, system_key(entry.name), e.what());
+      }
     }
   }
   for (std::size_t i = 0; i < schedule.size(); ++i) {

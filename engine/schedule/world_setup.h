@@ -10,7 +10,8 @@ namespace ohprl {
 /// every default-constructible declared resource, runs prepare() of each system (first those
 /// that create data, then the rest, each group in schedule order), and checks that every
 /// declared resource then exists. Data already in the world is kept
-/// (a test may put its own inputs there first). Throws ConfigError naming the system otherwise.
+/// (a test may put its own inputs there first). Throws ConfigError naming the system otherwise,
+/// and for std::invalid_argument from a prepare() (a parameter only the world can check).
 void populate_world(const Schedule& schedule, World& world);
 
 }  // namespace ohprl

@@ -1,6 +1,7 @@
 # What every arm task shares: sensors, the arbiter's hard limits, the Cartesian impedance
-# controller, MuJoCo physics at 2 ms with 10 Hz control, and the episode log. A task file
-# includes this, sets physics.params.scene and adds its judge, reset and policies.
+# controller, MuJoCo physics at 2 ms with 10 Hz control, the observation vector and the episode
+# log. A task file includes this, sets physics.params.scene, adds its objects' sensor and
+# observation features, its judge, reset and policies.
 run:
   entities: 1
   ticks: 1000
@@ -12,6 +13,11 @@ systems:
   - {name: tcp, type: tcp_sensor}
   - {name: wrench, type: flange_wrench_sensor}
   - {name: gripper, type: gripper_sensor}
+  - name: observation
+    type: observation_builder
+    params:
+      features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
+                 gripper_width, flange_force]
   - name: arbiter
     type: intervention_arbiter
     params: {max_position_step: 0.05, max_rotation_step: 0.3}

@@ -9,6 +9,15 @@ policies:
 systems:
   - name: physics
     params: {scene: tasks/move_sandbag.xml}
+  - name: objects           # declared after the base's observation, so order it explicitly
+    type: body_state_sensor
+    before: [observation]
+    params: {bodies: [sandbag]}
+  - name: observation
+    params:
+      features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
+                 gripper_width, flange_force, object0_position, object0_orientation,
+                 goal_position]
   - name: judge
     type: move_sandbag_judge
     params: {lift_height: 0.08, rest_height: 0.05, max_table_force: 60.0, time_limit_s: 15.0}

@@ -8,6 +8,15 @@ policies:
 systems:
   - name: physics
     params: {scene: tasks/press_bell.xml}
+  - name: objects           # declared after the base's observation, so order it explicitly
+    type: body_state_sensor
+    before: [observation]
+    params: {bodies: [bell, bell_button]}
+  - name: observation
+    params:
+      features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
+                 gripper_width, flange_force, object0_position, object0_orientation,
+                 object1_position]
   - name: judge
     type: press_bell_judge
     params: {success_travel: 0.008, max_tilt_deg: 25.0, max_displacement: 0.03, time_limit_s: 10.0}

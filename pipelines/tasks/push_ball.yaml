@@ -8,6 +8,15 @@ policies:
 systems:
   - name: physics
     params: {scene: tasks/push_ball.xml}
+  - name: objects           # declared after the base's observation, so order it explicitly
+    type: body_state_sensor
+    before: [observation]
+    params: {bodies: [ball]}
+  - name: observation
+    params:
+      features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
+                 gripper_width, flange_force, object0_position, object0_linear_velocity,
+                 goal_position]
   - name: judge
     type: push_ball_judge
     params: {max_table_force: 40.0, time_limit_s: 10.0}

@@ -1,0 +1,51 @@
+// @system observation_builder
+// phase:   sense (after the sensors it reads)
+// reads:   the sensor components its features need (TcpState, JointState, GripperState,
+//          FlangeWrench, ObjectStates, TaskLayout)
+// writes:  Observation
+// creates: ObservationLayout
+// params:  features
+// Concatenates named features into the policy's observation vector. Its size and layout are
+// fixed when the pipeline is built (ObservationLayout), so nothing allocates per tick and
+// recorded data can be checked against a pipeline's layout. Feature names:
+//   tcp_position (3), tcp_orientation (4, w x y z), tcp_linear_velocity (3),
+//   tcp_angular_velocity (3), joint_position (7), joint_velocity (7), gripper_width (1),
+//   flange_force (3), flange_torque (3), object<i>_position (3), object<i>_orientation (4),
+//   object<i>_linear_velocity (3) for i = 0..3 (the body_state_sensor's bodies), goal_position (3)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class ObservationBuilder final : public System {
+ public:
+  struct Params {
+    std::vector<std::string> features = {"tcp_position", "tcp_orientation", "tcp_linear_velocity",
+                                         "gripper_width"};
+    template <class V>
+    void visit(V& v) {
+      v("features", features, Spec("feature names, in order (see the system's header)"));
+    }
+  };
+  struct Feature;
+
+  explicit ObservationBuilder(Params params);
+  ~ObservationBuilder() override;
+  void declare(Declaration& d) const override;
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& context) const override;
+
+  /// Every feature name the builder knows.
+  [[nodiscard]] static std::vector<std::string> feature_names();
+
+ private:
+  Params params_;
+  std::vector<const Feature*> features_;
+};
+
+}  // namespace ohprl
