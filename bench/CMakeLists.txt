@@ -2,3 +2,7 @@
 # build: ./build/release/bench/scheduler_overhead_bench
 add_executable(scheduler_overhead_bench scheduler_overhead_bench.cc)
 target_link_libraries(scheduler_overhead_bench PRIVATE ohprl_testing benchmark::benchmark)
+
+add_executable(sim_bench sim_bench.cc)
+target_link_libraries(sim_bench PRIVATE ohprl_run ohprl_systems benchmark::benchmark)
+target_compile_definitions(sim_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
