@@ -182,6 +182,33 @@ TEST_F(Cli, SigtermStopsARunAtATickBoundaryAndKeepsItsOutputs) {
   EXPECT_TRUE(fs::exists(out + "/profile.txt"));
 }
 
+TEST_F(Cli, ExpertEpisodesWithJsonVideoAndAnExactRepeat) {
+  const std::string out = dir_ + "/bell", json = dir_ + "/bell.json", video = dir_ + "/bell.mp4";
+  const Result r = ohprl("run " + pipeline("tasks/press_bell.yaml") +
+                         " --policy expert --episodes 3 --seed 4 --json " + json + " --video " +
+                         video + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("3 episodes, success rate 100.0%, mean execution time"), std::string::npos)
+      << r.output;
+  const std::string summary = read_file(json);
+  EXPECT_EQ(summary.rfind("{\"episodes\": 3, \"success_rate\": 1.0, \"mean_time_s\": ", 0), 0u)
+      << summary;
+  EXPECT_GT(fs::file_size(video), 10000u);
+  EXPECT_FALSE(fs::exists(dir_ + "/bell.partial.mp4"));
+  // the resolved file keeps the policies, the chosen one and the episode count
+  const std::string resolved = read_file(out + "/pipeline.yaml");
+  EXPECT_NE(resolved.find("policy: expert"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("episodes: 3"), std::string::npos);
+  const Result again = ohprl("run " + out + "/pipeline.yaml --out " + dir_ + "/again");
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(read_file(out + "/metrics.csv"), read_file(dir_ + "/again/metrics.csv"));
+
+  const Result unknown = ohprl("run " + pipeline("tasks/press_bell.yaml") + " --policy oracle --out " +
+                               dir_ + "/unknown");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.output.find("unknown policy 'oracle'"), std::string::npos) << unknown.output;
+}
+
 TEST_F(Cli, SystemsListsTypesAndShowsParameters) {
   const Result list = ohprl("systems");
   EXPECT_EQ(list.code, 0);
