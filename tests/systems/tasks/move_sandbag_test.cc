@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "systems/tasks/move_sandbag_expert.h"
 #include "systems/tasks/move_sandbag_judge.h"
 #include "systems/tasks/move_sandbag_reset.h"
 #include "systems/tasks/move_sandbag_scene.h"
@@ -84,6 +85,37 @@ TEST(MoveSandbagReset, BagAndBinWithinTheirPatchesAndTheBagAtRest) {
     EXPECT_NEAR(d->mocap_pos[3 * bag.bin_mocap + 1], l.goal[1], 1e-12);
     EXPECT_FALSE(h->component<TaskProgress>(e).lifted);
   }
+}
+
+TEST(MoveSandbagExpert, StateMachineGoesAboveTheBagThenDownThenCloses) {
+  auto h = harness_on_scene<MoveSandbagJudge>(kScene);
+  put_bin(*h, 0.5, 0.2);
+  put_bag(*h, 0.45, -0.1, 0.034);
+  const mjModel* m = h->resource<MujocoScene>().model.get();
+  const task::SandbagIndex bag = task::index_sandbag(m);
+  const mjData* d = h->component<SimState>(0).data.get();
+  MoveSandbagExpert::Params p;
+  ExpertMemory memory;
+  TcpState tcp;
+  tcp.orientation = {0, 1, 0, 0};
+  tcp.position = {0.3, 0.0, 0.4};
+  ArmAction a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::approach);
+  EXPECT_GT(a.delta_position[0], 0.0);
+  EXPECT_DOUBLE_EQ(a.gripper, 1.0);  // open on the way
+  tcp.position = {0.45, -0.1, p.travel_height};  // arrived above the bag
+  (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::descend);
+  tcp.position[2] = p.grasp_height;  // down
+  (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::close);
+  a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_DOUBLE_EQ(a.gripper, 0.0);
+  for (int i = 0; i < p.close_steps; ++i) (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::lift);
+  // not holding the bag while lifting: start over
+  for (int i = 0; i < 4; ++i) (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::approach);
 }
 
 TEST(MoveSandbag, TheExpertGraspsCarriesAndPlacesTheBag) {

@@ -5,6 +5,8 @@
 
 #include "components/sim.h"
 #include "systems/tasks/press_bell_expert.h"
+#include "systems/tasks/press_bell_judge.h"
+#include "tests/systems/tasks/scene_fixture.h"
 #include "systems/tasks/press_bell_scene.h"
 #include "tests/systems/tasks/task_test_support.h"
 
@@ -87,6 +89,50 @@ TEST(PressBell, ResetPlacesTheBellWithinItsPatchDifferentlyPerEntityAndEpisode) 
     EXPECT_NEAR(states[e].data->xpos[3 * bell.bell.body], start[0], 1e-9);
     for (Entity f = 0; f < e; ++f) EXPECT_NE(layouts[f].object_start[0], start[0]);
   }
+}
+
+// the judge alone, on bell states set by hand
+struct BellJudge {
+  std::unique_ptr<SystemHarness> h = harness_on_scene<PressBellJudge>("tasks/press_bell.xml");
+  const mjModel* m = h->resource<MujocoScene>().model.get();
+  task::BellIndex bell = task::index_bell(m);
+  mjData* d = h->component<SimState>(0).data.get();
+
+  BellJudge() {
+    h->component<TaskLayout>(0).object_start = {0.5, 0.0, 0.0};
+    task::place(m, d, bell.bell, {0.5, 0.0, 0.0}, 0.0);
+  }
+  TaskStatus judge() {
+    mj_forward(m, d);
+    h->run();
+    return h->component<TaskStatus>(0);
+  }
+};
+
+TEST(PressBellJudge, ButtonPastItsTravelThresholdIsASuccess) {
+  BellJudge j;
+  j.d->qpos[j.bell.button_qpos] = -0.006;
+  EXPECT_EQ(j.judge().event, TaskEvent::none);
+  j.d->qpos[j.bell.button_qpos] = -0.009;
+  EXPECT_EQ(j.judge().event, TaskEvent::success);
+  EXPECT_DOUBLE_EQ(j.h->component<StepOutcome>(0).reward, 1.0);
+}
+
+TEST(PressBellJudge, ATiltedBellHasTipped) {
+  BellJudge j;
+  mjtNum* q = j.d->qpos + j.bell.bell.qpos + 3;
+  const double half = 0.5 * 40.0 * 3.14159265358979323846 / 180;  // 40 degrees about x
+  q[0] = std::cos(half);
+  q[1] = std::sin(half);
+  q[2] = q[3] = 0.0;
+  j.d->qpos[j.bell.button_qpos] = -0.01;  // pressed, but tipped: no success
+  EXPECT_EQ(j.judge().event, TaskEvent::tipped);
+}
+
+TEST(PressBellJudge, ABellMovedFromItsStartWasKnockedAside) {
+  BellJudge j;
+  task::place(j.m, j.d, j.bell.bell, {0.5, 0.04, 0.0}, 0.0);
+  EXPECT_EQ(j.judge().event, TaskEvent::knocked_aside);
 }
 
 TEST(PressBellExpert, AimsAtTheButtonAndDescendsOnlyWhenAligned) {
