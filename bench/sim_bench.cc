@@ -30,8 +30,9 @@ Pipeline task_pipeline(const std::string& task) {
                         {"run.entities", "1", ""}, {"run.policy", "expert", ""}});
 }
 
-// Each iteration: from the live state, time the bare mj_step substeps on a copy, then time the
-// pipeline's tick on the real one. Both totals cover exactly the same sequence of states.
+// Each iteration: from the live state, time the bare mj_step substeps on a copy (with that
+// state's controls held), then time the pipeline's tick on the real one. Both totals start from
+// the same sequence of states.
 void BM_TickVsBare(benchmark::State& state) {
   const std::string task = kTasks[state.range(0)];
   const Pipeline pipeline = task_pipeline(task);

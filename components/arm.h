@@ -43,7 +43,7 @@ struct ImpedanceGains {
   double kp_position = 200.0;  // 1/s^2
   double kp_rotation = 200.0;  // 1/s^2
   double damping_ratio = 1.0;
-  double null_kp = 0.5;  // posture stiffness in the nullspace
+  double null_kp = 0.5;  // posture stiffness in the nullspace, N m/rad
   double null_damping_ratio = 1.0;
   std::array<double, 7> posture = kHomePosture;  // nullspace target, rad
   double torque_scale = 1.0;  // fraction of the joint torque limits the law may use
@@ -55,7 +55,7 @@ struct ImpedanceTarget {
   Vec3 position{};
   Quat orientation{1.0, 0.0, 0.0, 0.0};
   double gripper_ctrl = 255.0;  // the gripper actuator's command, 0 closed .. 255 open
-  bool active = false;          // false: hold the posture with gravity compensation only
+  bool active = false;  // false: gravity and Coriolis compensation only (the arm may drift)
 };
 
 struct JointState {
@@ -74,7 +74,9 @@ struct TcpState {
   Vec3 angular_velocity{};
 };
 
-/// Force and torque the hand exerts on the flange, in the flange frame.
+/// Force and torque the arm exerts on the hand at the flange, in the flange frame (MuJoCo's
+/// force/torque sensors at the flange site): at rest it holds up the hand, so its weight reads as
+/// an upward force.
 struct FlangeWrench {
   OHPRL_COMPONENT(FlangeWrench);
   Vec3 force{};

@@ -21,6 +21,7 @@ struct RobotIndex {
   std::array<int, 2> finger_qpos{};
   int gripper_actuator = -1;
   int tcp_site = -1;
+  int arm_root = -1;  // body link0: every arm body's top-level body
   int flange_site = -1;
   int force_sensor = -1;   // sensordata address of flange_force
   int torque_sensor = -1;  // sensordata address of flange_torque
@@ -50,14 +51,16 @@ struct SimState {
   MjDataPtr data;
 };
 
-/// What the physics system saw during the last control step of an entity.
+/// What the physics system saw during the last control step of an entity (over its substeps).
 struct PhysicsStatus {
   OHPRL_COMPONENT(PhysicsStatus);
-  int contacts = 0;              // after the last substep
-  int max_contacts = 0;          // over the substeps
+  int contacts = 0;               // after the last substep
+  int max_contacts = 0;
   int max_constraints = 0;
-  double max_torque_ratio = 0.0;  // max |commanded torque| / limit before clipping, over substeps
+  int overflow_substeps = 0;      // substeps whose contacts or constraints overflowed the buffers
+  double max_torque_ratio = 0.0;  // max |commanded torque| / limit before clipping
   int saturated_substeps = 0;     // substeps in which some joint torque was clipped
+  double max_table_force = 0.0;   // peak normal force between the arm and the table geom, N
 };
 
 /// Pose and twist of one body, world frame.

@@ -52,6 +52,6 @@ ohprl_test(systems_demo_test
 
 ohprl_test(apps_cli_test
   SOURCES apps/cli_test.cc
-  LIBS ohprl_core)
+  LIBS ohprl_core opencv_videoio opencv_core)
 target_compile_definitions(apps_cli_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
 add_dependencies(apps_cli_test ohprl)

@@ -34,6 +34,10 @@ int run(const Args& args) {
   if (episodes > 0 && !world.has<EpisodeLog>()) {
     throw UsageError("--episodes (run.episodes) needs a pipeline that logs episodes (episode_log)");
   }
+  if (episodes > 0 && world.entities() == 0) {
+    throw UsageError("--episodes (run.episodes) needs at least one entity");
+  }
+  const std::vector<std::size_t> quotas = episode_quotas(episodes, world.entities());
   std::unique_ptr<VideoRecorder> video;
   if (auto path = args.value("video")) video = std::make_unique<VideoRecorder>(*path, world);
 
@@ -47,8 +51,21 @@ int run(const Args& args) {
   auto last_print = start;
   const std::uint64_t total = episodes > 0 ? std::numeric_limits<std::uint64_t>::max()
                                            : static_cast<std::uint64_t>(pipeline.run.ticks);
-  const auto finished = [&] {
-    return world.has<EpisodeLog>() ? world.resource<EpisodeLog>().records.size() : 0;
+  // episodes that count so far: each entity's first quota[e] (see episode_quotas), tallied as
+  // the log grows
+  std::vector<std::size_t> taken(quotas.size(), 0);
+  std::size_t seen = 0, counted = 0;
+  const auto finished = [&]() -> std::size_t {
+    if (!world.has<EpisodeLog>()) return 0;
+    const auto& records = world.resource<EpisodeLog>().records;
+    for (; seen < records.size(); ++seen) {
+      const std::size_t e = records[seen].entity;
+      if (e < taken.size() && taken[e] < quotas[e]) {
+        ++taken[e];
+        ++counted;
+      }
+    }
+    return counted;
   };
   try {
     if (video) video->add_frame();
@@ -81,7 +98,7 @@ int run(const Args& args) {
   const EpisodeSummary summary = write_episode_outputs(directory, world, info);
   write_profile_outputs(directory, run.schedule(), profiler);
   if (auto json = args.value("json")) write_file_atomically(*json, episode_summary_json(summary) + "\n");
-  if (video) video->finish();
+  if (video && info.failure.empty()) video->finish();
   std::cout << format_summary(summary, info) << "outputs in " << directory << "/\n";
   if (!info.failure.empty()) {
     std::cerr << "ohprl run: error: " << info.failure << "\n";

@@ -41,7 +41,8 @@ std::vector<FlagSpec> pipeline_flags() {
           {"entities", "N", "environment instances (run.entities)"},
           {"executor", "serial|tbb", "executor (run.executor)"},
           {"workers", "W", "tbb workers (run.workers); W > 1 selects tbb"},
-          {"set", "KEY=VALUE", "override any key, e.g. systems.policy.params.kp=3", true}};
+          {"set", "KEY=VALUE", "override any key, e.g. systems.controller.params.kp_position=300",
+           true}};
 }
 
 std::vector<ConfigOverride> pipeline_overrides(const Args& args) {

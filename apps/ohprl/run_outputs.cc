@@ -29,6 +29,25 @@ std::string fixed(double value, int decimals) {
 
 }  // namespace
 
+std::vector<std::size_t> episode_quotas(std::size_t episodes, std::size_t entities) {
+  std::vector<std::size_t> quotas(entities, entities == 0 ? 0 : episodes / entities);
+  for (std::size_t e = 0; e < entities && e < episodes % entities; ++e) ++quotas[e];
+  return quotas;
+}
+
+std::vector<EpisodeRecord> counted_episodes(const std::vector<EpisodeRecord>& records,
+                                            const std::vector<std::size_t>& quotas) {
+  std::vector<std::size_t> taken(quotas.size(), 0);
+  std::vector<EpisodeRecord> out;
+  for (const EpisodeRecord& r : records) {
+    if (r.entity < quotas.size() && taken[r.entity] < quotas[r.entity]) {
+      ++taken[r.entity];
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
 std::string default_run_directory(const std::string& pipeline_path) {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
@@ -55,8 +74,8 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   const bool has_log = world.has<EpisodeLog>();
   std::vector<EpisodeRecord> records;
   if (has_log) records = world.resource<EpisodeLog>().records;
-  if (info.episode_limit > 0 && records.size() > info.episode_limit) {
-    records.resize(info.episode_limit);  // episodes finishing in the same last tick
+  if (info.episode_limit > 0) {
+    records = counted_episodes(records, episode_quotas(info.episode_limit, world.entities()));
   }
 
   EpisodeSummary summary;

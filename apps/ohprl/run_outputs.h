@@ -6,7 +6,9 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "components/episode.h"
 #include "engine/core/world.h"
 #include "engine/pipeline/pipeline.h"
 #include "engine/schedule/profiler.h"
@@ -19,7 +21,7 @@ struct RunInfo {
   bool interrupted = false;
   std::string failure;  // what stopped the run, when a system failed
   double wall_seconds = 0.0;
-  std::size_t episode_limit = 0;        // > 0: only the first this many episodes count
+  std::size_t episode_limit = 0;        // > 0: the episodes that count (see episode_quotas)
   std::optional<double> control_dt;     // s per tick, when the pipeline simulates time
 };
 
@@ -32,6 +34,14 @@ struct EpisodeSummary {
   std::optional<double> mean_time_s;        // successful episodes, when control_dt is known
   std::map<std::string, std::size_t> events;  // why episodes ended
 };
+
+/// How many of `episodes` each entity contributes: equal shares, the first ones one more. Taking
+/// each entity's first episodes, rather than the first to finish overall, keeps long episodes
+/// (often the failures) from being cut off by the run's end.
+[[nodiscard]] std::vector<std::size_t> episode_quotas(std::size_t episodes, std::size_t entities);
+/// The records that count: each entity's first quota[e], in the order they finished.
+[[nodiscard]] std::vector<EpisodeRecord> counted_episodes(const std::vector<EpisodeRecord>& records,
+                                                          const std::vector<std::size_t>& quotas);
 
 /// `runs/<pipeline stem>-<yyyymmdd-hhmmss>`, made unique with a suffix.
 [[nodiscard]] std::string default_run_directory(const std::string& pipeline_path);

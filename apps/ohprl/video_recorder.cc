@@ -7,6 +7,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "components/sim.h"
+#include "engine/core/atomic_file.h"
 #include "engine/core/errors.h"
 #include "systems/sim/scene_renderer.h"
 
@@ -17,6 +18,7 @@ VideoRecorder::VideoRecorder(std::string path, World& world, int width, int heig
   if (!world.has<MujocoScene>()) {
     throw RuntimeError("--video needs a pipeline with a MuJoCo scene (mujoco_physics)");
   }
+  if (world.entities() == 0) throw RuntimeError("--video records entity 0: the run has none");
   const std::string suffix = ".mp4";
   const bool mp4 = path_.size() > suffix.size() &&
                    path_.compare(path_.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -47,6 +49,7 @@ void VideoRecorder::add_frame() {
 
 void VideoRecorder::finish() {
   writer_->release();
+  sync_file(partial_);
   if (std::rename(partial_.c_str(), path_.c_str()) != 0) {
     throw RuntimeError("cannot rename '" + partial_ + "' to '" + path_ + "'");
   }

@@ -1,6 +1,8 @@
 // `ohprl run --video FILE.mp4`: entity 0 from the scene's front camera, one frame per control
 // step, encoded by OpenCV at the control rate. Written to FILE.partial.mp4 and renamed when the
-// run ends, so a file with the final name is always complete.
+// run ends normally or is stopped by Ctrl-C; a failed run leaves only the .partial file. Frames
+// are taken between ticks, after the record phase: a finished episode's last state is replaced
+// by the next episode's start before it can be filmed.
 #pragma once
 
 #include <memory>

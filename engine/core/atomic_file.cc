@@ -47,6 +47,14 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail("open", path, errno);
+  const int synced = ::fsync(fd) == 0 ? 0 : errno;
+  ::close(fd);
+  if (synced != 0) fail("flush", path, synced);
+}
+
 void create_directories(const std::string& path) {
   std::error_code error;
   std::filesystem::create_directories(path, error);

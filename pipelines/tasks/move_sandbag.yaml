@@ -20,7 +20,8 @@ systems:
                  goal_position]
   - name: judge
     type: move_sandbag_judge
-    params: {lift_height: 0.08, rest_height: 0.05, max_table_force: 60.0, time_limit_s: 15.0}
+    params: {lift_height: 0.08, rest_height: 0.05, rest_speed: 0.05, max_table_force: 60.0,
+             time_limit_s: 15.0}
   - name: reset
     type: move_sandbag_reset
     params:

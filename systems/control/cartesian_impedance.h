@@ -37,7 +37,8 @@ class CartesianImpedance final : public System {
       v("kp_position", kp_position, Spec("translational stiffness, 1/s^2").above(0));
       v("kp_rotation", kp_rotation, Spec("rotational stiffness, 1/s^2").above(0));
       v("damping_ratio", damping_ratio, Spec("of both, 1 is critical").above(0));
-      v("null_kp", null_kp, Spec("posture stiffness in the nullspace, 1/s^2").min(0));
+      v("null_kp", null_kp,
+        Spec("posture stiffness in the nullspace, N m/rad (joint torque, not mass-scaled)").min(0));
       v("posture", posture, Spec("nullspace posture, rad").length(7));
       v("torque_scale", torque_scale, Spec("fraction of the joint torque limits").above(0).max(1));
       v("workspace_low", workspace_low, Spec("lower corner of the TCP box, m").length(3));

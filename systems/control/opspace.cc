@@ -15,8 +15,8 @@ using Mat67 = Eigen::Matrix<double, 6, 7>;
 using Vec7 = Eigen::Matrix<double, 7, 1>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-// The arm's block of the joint-space inertia, read from MuJoCo's sparse qM (each dof's row holds
-// itself and its ancestors), as mj_fullM does but without the nv x nv matrix.
+}  // namespace
+
 Mat7 arm_mass_matrix(const mjModel* m, const mjData* d, const RobotIndex& robot) {
   Mat7 mass = Mat7::Zero();
   for (int i = 0; i < 7; ++i) {
@@ -31,6 +31,8 @@ Mat7 arm_mass_matrix(const mjModel* m, const mjData* d, const RobotIndex& robot)
   }
   return mass;
 }
+
+namespace {
 
 Mat6 damped_inverse(const Mat6& inverse_inertia) {
   if (std::abs(inverse_inertia.determinant()) >= 1e-2) return inverse_inertia.inverse();
@@ -102,6 +104,7 @@ OpspaceTorque opspace_torque(const mjModel* m, mjData* d, const RobotIndex& robo
 
   OpspaceTorque out;
   for (int i = 0; i < 7; ++i) {
+    out.finite = out.finite && std::isfinite(tau(i));
     const double limit = gains.torque_scale * robot.torque_limit[i];
     out.max_ratio = std::max(out.max_ratio, std::abs(tau(i)) / robot.torque_limit[i]);
     out.saturated = out.saturated || std::abs(tau(i)) > limit;

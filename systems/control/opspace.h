@@ -11,6 +11,7 @@
 
 #include <array>
 
+#include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
 #include "components/arm.h"
@@ -22,7 +23,13 @@ struct OpspaceTorque {
   std::array<double, 7> torque{};  // clipped, gravity and Coriolis included
   double max_ratio = 0.0;          // max |unclipped torque| / limit
   bool saturated = false;
+  bool finite = true;              // false: the state or the target held a NaN or Inf
 };
+
+/// The arm's 7x7 block of the joint-space inertia, read from MuJoCo's sparse qM (each dof's row
+/// holds itself and its ancestors) as mj_fullM does, without the nv x nv matrix.
+[[nodiscard]] Eigen::Matrix<double, 7, 7> arm_mass_matrix(const mjModel* model, const mjData* data,
+                                                          const RobotIndex& robot);
 
 /// Needs position- and velocity-dependent quantities current in `data` (after mj_step1 or
 /// mj_forward). Uses data's stack for the Jacobian; allocates nothing.

@@ -11,20 +11,6 @@
 #include "systems/sim/mujoco_scene.h"
 
 namespace ohprl {
-namespace {
-
-struct WarningCounts {
-  int contact_full;
-  int constraint_full;
-  int bad_qacc;
-};
-
-WarningCounts warnings_of(const mjData* d) {
-  return {d->warning[mjWARN_CONTACTFULL].number, d->warning[mjWARN_CNSTRFULL].number,
-          d->warning[mjWARN_BADQACC].number};
-}
-
-}  // namespace
 
 MujocoPhysics::MujocoPhysics(Params params) : params_(std::move(params)) {
   path_ = resolve_asset(params_.scene);
@@ -38,6 +24,12 @@ MujocoPhysics::MujocoPhysics(Params params) : params_(std::move(params)) {
                                 format_double(params_.timestep));
   }
   (void)index_robot(model.get());  // fail now, with the missing name, rather than in prepare()
+  if (!params_.table_geom.empty()) {
+    table_geom_ = mj_name2id(model.get(), mjOBJ_GEOM, params_.table_geom.c_str());
+    if (table_geom_ < 0) {
+      throw std::invalid_argument("the scene has no geom named '" + params_.table_geom + "'");
+    }
+  }
   model_ = std::move(model);
 }
 
@@ -71,39 +63,48 @@ void MujocoPhysics::run(SystemContext& context) const {
     mjData* d = states[e].data.get();
     PhysicsStatus& status = statuses[e];
     status = PhysicsStatus{};
-    const WarningCounts before = warnings_of(d);
+    auto fail = [&](const std::string& what) {
+      throw RuntimeError(what + " at entity " + std::to_string(e) + ", tick " +
+                         std::to_string(context.tick()) + " (" + scene.path + ")");
+    };
     for (int s = 0; s < substeps_; ++s) {
+      const double time = d->time;
+      const int contact_full = d->warning[mjWARN_CONTACTFULL].number;
+      const int constraint_full = d->warning[mjWARN_CNSTRFULL].number;
       mj_step1(m, d);
       const OpspaceTorque tau = opspace_torque(m, d, robot, targets[e], gains);
+      if (!tau.finite) fail("the impedance law produced a non-finite torque");
       for (int i = 0; i < 7; ++i) d->ctrl[robot.actuator[i]] = tau.torque[i];
       d->ctrl[robot.gripper_actuator] = targets[e].gripper_ctrl;
       status.max_torque_ratio = std::max(status.max_torque_ratio, tau.max_ratio);
       status.saturated_substeps += tau.saturated ? 1 : 0;
       mj_step2(m, d);
+      // MuJoCo resets the data (time back to 0) on a bad qpos, qvel or qacc: never go on
+      if (!(d->time > time)) {
+        fail("the simulation became unstable (MuJoCo reset the state after a bad position, "
+             "velocity or acceleration); lower the timestep or check the scene");
+      }
+      const bool overflow = d->warning[mjWARN_CONTACTFULL].number > contact_full ||
+                            d->warning[mjWARN_CNSTRFULL].number > constraint_full;
+      if (overflow) {
+        ++status.overflow_substeps;
+        if (params_.fail_on_overflow) {
+          fail(d->warning[mjWARN_CONTACTFULL].number > contact_full
+                   ? "MuJoCo's contact buffer is full (nconmax " + std::to_string(m->nconmax) +
+                         "): contacts were dropped; raise <size nconmax> in the scene"
+                   : "MuJoCo's constraint buffer is full (njmax " + std::to_string(m->njmax) +
+                         "): constraints were dropped; raise <size njmax> in the scene");
+        }
+      }
       status.max_contacts = std::max(status.max_contacts, d->ncon);
       status.max_constraints = std::max(status.max_constraints, d->nefc);
+      if (table_geom_ >= 0) {
+        status.max_table_force =
+            std::max(status.max_table_force, arm_contact_force(m, d, table_geom_, robot.arm_root));
+      }
     }
     mj_forward(m, d);
     status.contacts = d->ncon;
-
-    const WarningCounts after = warnings_of(d);
-    if (!params_.fail_on_overflow) return;
-    const std::string where = "entity " + std::to_string(e) + ", tick " +
-                              std::to_string(context.tick()) + " (" + scene.path + ")";
-    if (after.contact_full > before.contact_full) {
-      throw RuntimeError("MuJoCo's contact buffer is full (nconmax " + std::to_string(m->nconmax) +
-                         "): contacts were dropped at " + where +
-                         "; raise <size nconmax> in the scene");
-    }
-    if (after.constraint_full > before.constraint_full) {
-      throw RuntimeError("MuJoCo's constraint buffer is full (njmax " + std::to_string(m->njmax) +
-                         "): constraints were dropped at " + where +
-                         "; raise <size njmax> in the scene");
-    }
-    if (after.bad_qacc > before.bad_qacc) {
-      throw RuntimeError("the simulation became unstable (bad qacc; MuJoCo reset the state) at " +
-                         where + "; lower the timestep or check the scene");
-    }
   });
 }
 

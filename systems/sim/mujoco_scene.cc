@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <atomic>
 #include <mutex>
 #include <stdexcept>
 
@@ -47,6 +49,7 @@ std::string assets_directory() {
 }
 
 std::string resolve_asset(const std::string& path) {
+  install_mujoco_handlers();
   const fs::path given(path);
   const fs::path full = given.is_absolute() ? given : fs::path(assets_directory()) / given;
   std::error_code error;
@@ -72,8 +75,13 @@ std::shared_ptr<mjModel> load_scene(const std::string& resolved_path) {
 
 std::shared_ptr<mjModel> load_scene_text(const std::string& xml, const std::string& directory) {
   // MuJoCo 2.2.2 loads from files (or a VFS); a temporary file beside the includes is simplest
-  const fs::path path = fs::path(directory) / (".ohprl-scene-" + std::to_string(::getpid()) + ".xml");
-  std::ofstream(path) << xml;
+  static std::atomic<int> serial{0};
+  const fs::path path = fs::path(directory) / (".ohprl-scene-" + std::to_string(::getpid()) + "-" +
+                                               std::to_string(serial++) + ".xml");
+  std::ofstream out(path);
+  out << xml;
+  out.close();
+  if (!out) throw RuntimeError("cannot write the temporary scene '" + path.string() + "'");
   try {
     auto model = load_scene(path.string());
     fs::remove(path);
@@ -85,17 +93,26 @@ std::shared_ptr<mjModel> load_scene_text(const std::string& xml, const std::stri
 }
 
 RobotIndex index_robot(const mjModel* m) {
+  install_mujoco_handlers();
   RobotIndex r;
   for (int i = 0; i < 7; ++i) {
     const std::string n = std::to_string(i + 1);
     const int joint = find(m, mjOBJ_JOINT, "joint" + n, "joint");
     r.qpos[i] = m->jnt_qposadr[joint];
     r.dof[i] = m->jnt_dofadr[joint];
-    r.actuator[i] = find(m, mjOBJ_ACTUATOR, "actuator" + n, "actuator");
-    if (!m->actuator_ctrllimited[r.actuator[i]]) {
-      throw std::invalid_argument("actuator" + n + " needs a ctrlrange (the joint's torque limit)");
+    const int a = r.actuator[i] = find(m, mjOBJ_ACTUATOR, "actuator" + n, "actuator");
+    // the law writes torques straight into ctrl: a unit-gear motor on its own joint
+    if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_trnid[2 * a] != joint ||
+        m->actuator_gear[6 * a] != 1.0 || m->actuator_gainprm[mjNGAIN * a] != 1.0 ||
+        m->actuator_biastype[a] != mjBIAS_NONE) {
+      throw std::invalid_argument("actuator" + n + " must be a <motor> with gear 1 on joint" + n);
     }
-    r.torque_limit[i] = m->actuator_ctrlrange[2 * r.actuator[i] + 1];
+    const double low = m->actuator_ctrlrange[2 * a], high = m->actuator_ctrlrange[2 * a + 1];
+    if (!m->actuator_ctrllimited[a] || !(high > 0.0) || low != -high) {
+      throw std::invalid_argument("actuator" + n +
+                                  " needs a symmetric ctrlrange (the joint's torque limit)");
+    }
+    r.torque_limit[i] = high;
   }
   for (int i = 0; i < 2; ++i) {
     const int joint = find(m, mjOBJ_JOINT, "finger_joint" + std::to_string(i + 1), "joint");
@@ -103,12 +120,28 @@ RobotIndex index_robot(const mjModel* m) {
   }
   r.gripper_actuator = find(m, mjOBJ_ACTUATOR, "gripper", "actuator");
   r.tcp_site = find(m, mjOBJ_SITE, "tcp", "site");
+  r.arm_root = find(m, mjOBJ_BODY, "link0", "body");
   r.flange_site = find(m, mjOBJ_SITE, "flange", "site");
   r.force_sensor = m->sensor_adr[find(m, mjOBJ_SENSOR, "flange_force", "sensor")];
   r.torque_sensor = m->sensor_adr[find(m, mjOBJ_SENSOR, "flange_torque", "sensor")];
   r.arm_index_of_dof.assign(static_cast<std::size_t>(m->nv), -1);
   for (int i = 0; i < 7; ++i) r.arm_index_of_dof[static_cast<std::size_t>(r.dof[i])] = i;
   return r;
+}
+
+double arm_contact_force(const mjModel* model, const mjData* data, int geom, int arm_root) {
+  double total = 0.0;
+  for (int i = 0; i < data->ncon; ++i) {
+    const mjContact& c = data->contact[i];
+    int other = -1;
+    if (c.geom1 == geom) other = c.geom2;
+    if (c.geom2 == geom) other = c.geom1;
+    if (other < 0 || !is_arm_body(model, model->geom_bodyid[other], arm_root)) continue;
+    mjtNum force[6];
+    mj_contactForce(model, data, i, force);
+    total += std::abs(force[0]);
+  }
+  return total;
 }
 
 void reset_to_home(const mjModel* model, const RobotIndex& robot, mjData* data) {

@@ -1,6 +1,7 @@
 // Loading MuJoCo scenes and the facts the systems need about them. MuJoCo 2.2.2's default error
 // handler waits for Enter and writes MUJOCO_LOG.TXT; install_mujoco_handlers() replaces it with
-// one that throws, and prints warnings to stderr instead of logging to a file.
+// one that throws, and prints warnings to stderr instead of logging to a file. Everything here
+// that calls into MuJoCo installs them first.
 #pragma once
 
 #include <array>
@@ -21,7 +22,8 @@ class MujocoError : public RuntimeError {
   using RuntimeError::RuntimeError;
 };
 
-/// Idempotent and thread-safe; every function below calls it.
+/// Idempotent and thread-safe. The handlers are process-wide: load scenes before stepping starts
+/// (MuJoCo's compiler swaps the error handler while it runs).
 void install_mujoco_handlers();
 
 /// The assets directory: $OHPRL_ASSETS when set, else the source tree's assets/.
@@ -40,6 +42,15 @@ void install_mujoco_handlers();
 /// Finds the arm by its names (joint1..7, finger_joint1/2, actuator1..7, gripper, tcp, flange,
 /// flange_force, flange_torque). Throws std::invalid_argument naming what is missing.
 [[nodiscard]] RobotIndex index_robot(const mjModel* model);
+
+/// Whether a body belongs to the arm: its top-level body is the arm's root (link0).
+[[nodiscard]] inline bool is_arm_body(const mjModel* model, int body, int arm_root) {
+  return model->body_rootid[body] == arm_root;
+}
+
+/// The total normal force between the arm and one geom (the table) in the current contacts, N.
+[[nodiscard]] double arm_contact_force(const mjModel* model, const mjData* data, int geom,
+                                       int arm_root);
 
 /// A fresh mjData with the arm at home, the gripper open and mj_forward done.
 [[nodiscard]] MjDataPtr make_data_at_home(const mjModel* model, const RobotIndex& robot);

@@ -30,20 +30,32 @@ SceneRenderer::SceneRenderer(const mjModel* model, int width, int height)
   gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (gl_->context == nullptr) throw RuntimeError("OSMesa could not create a GL context");
   gl_->buffer.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  if (!OSMesaMakeCurrent(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
-    OSMesaDestroyContext(gl_->context);
-    throw RuntimeError("OSMesa could not make its GL context current");
-  }
   mjv_defaultScene(&gl_->scene);
   mjv_defaultCamera(&gl_->camera);
   mjv_defaultOption(&gl_->option);
   mjr_defaultContext(&gl_->render);
-  mjv_makeScene(model, &gl_->scene, 2000);
-  mjr_makeContext(model, &gl_->render, mjFONTSCALE_100);
-  mjr_setBuffer(mjFB_OFFSCREEN, &gl_->render);
+  try {
+    make_current();
+    mjv_makeScene(model, &gl_->scene, 2000);
+    mjr_makeContext(model, &gl_->render, mjFONTSCALE_100);
+    mjr_setBuffer(mjFB_OFFSCREEN, &gl_->render);
+  } catch (...) {
+    release();
+    throw;
+  }
 }
 
-SceneRenderer::~SceneRenderer() {
+SceneRenderer::~SceneRenderer() { release(); }
+
+void SceneRenderer::make_current() {
+  if (!OSMesaMakeCurrent(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+    throw RuntimeError("OSMesa could not make its GL context current");
+  }
+}
+
+void SceneRenderer::release() noexcept {
+  // the free functions need this renderer's context current (several renderers may exist)
+  OSMesaMakeCurrent(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_);
   mjr_freeContext(&gl_->render);
   mjv_freeScene(&gl_->scene);
   OSMesaDestroyContext(gl_->context);
@@ -53,6 +65,7 @@ void SceneRenderer::render(const mjData* data, const std::string& camera,
                            std::vector<unsigned char>& rgb) {
   const int id = mj_name2id(model_, mjOBJ_CAMERA, camera.c_str());
   if (id < 0) throw std::invalid_argument("the scene has no camera named '" + camera + "'");
+  make_current();
   gl_->camera.type = mjCAMERA_FIXED;
   gl_->camera.fixedcamid = id;
   mjv_updateScene(model_, const_cast<mjData*>(data), &gl_->option, nullptr, &gl_->camera,

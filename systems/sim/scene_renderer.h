@@ -29,6 +29,8 @@ class SceneRenderer {
 
  private:
   struct Gl;
+  void make_current();
+  void release() noexcept;
   const mjModel* model_;
   int width_;
   int height_;

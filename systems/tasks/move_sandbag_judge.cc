@@ -14,6 +14,7 @@ void MoveSandbagJudge::declare(Declaration& d) const {
   d.in_phase(Phase::judge)
       .read<MujocoScene>()
       .read<SimState>()
+      .read<PhysicsStatus>()
       .write<StepOutcome>()
       .write<EpisodeClock>()
       .write<TaskStatus>()
@@ -25,6 +26,7 @@ void MoveSandbagJudge::run(SystemContext& context) const {
   const mjModel* m = scene.model.get();
   const task::SandbagIndex bag = task::index_sandbag(m);
   const auto states = context.read<SimState>();
+  const auto physics = context.read<PhysicsStatus>();
   const auto outcomes = context.write<StepOutcome>();
   const auto clocks = context.write<EpisodeClock>();
   const auto statuses = context.write<TaskStatus>();
@@ -35,11 +37,13 @@ void MoveSandbagJudge::run(SystemContext& context) const {
   context.for_each_entity([&](Entity e) {
     const mjData* d = states[e].data.get();
     TaskStatus& status = statuses[e];
-    const double table_force = task::arm_table_force(m, d, bag.table_geom, bag.arm_root);
+    const double table_force = physics[e].max_table_force;  // peak over the substeps
     status.max_table_force = std::max(status.max_table_force, table_force);
     const double height = d->xpos[3 * bag.bag.body + 2];
     if (height > params_.lift_height) progress[e].lifted = true;
-    const bool resting = height < params_.rest_height;
+    const mjtNum* v = d->qvel + bag.bag.dof;  // free joint: linear velocity first
+    const bool resting = height < params_.rest_height &&
+                         std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) < params_.rest_speed;
     const bool touched = task::arm_touches_bag(m, d, bag);
     const bool in_bin = task::over_bin(d, bag, 0.005);
 

@@ -1,10 +1,10 @@
 // @system move_sandbag_judge
 // phase:  judge
-// reads:  MujocoScene, SimState
+// reads:  MujocoScene, SimState, PhysicsStatus
 // writes: StepOutcome, EpisodeClock, TaskStatus, TaskProgress
-// params: lift_height, rest_height, max_table_force, time_limit_s
-// Success: the bag rests inside the bin (its centre over the bin's footprint, below rest_height)
-// and the arm no longer touches it. Failure: once lifted above lift_height, the bag came to rest
+// params: lift_height, rest_height, rest_speed, max_table_force, time_limit_s
+// Success: the bag rests inside the bin (its centre over the bin's footprint, below rest_height,
+// slower than rest_speed) and the arm no longer touches it. Failure: once lifted above lift_height, the bag came to rest
 // on the table outside the bin (dropped), or the arm pressed the table harder than
 // max_table_force. Sparse reward 1 on success.
 #pragma once
@@ -19,12 +19,14 @@ class MoveSandbagJudge final : public System {
   struct Params {
     double lift_height = 0.08;
     double rest_height = 0.05;
+    double rest_speed = 0.05;
     double max_table_force = 60.0;
     double time_limit_s = 15.0;
     template <class V>
     void visit(V& v) {
       v("lift_height", lift_height, Spec("bag centre height that counts as lifted, m").above(0));
       v("rest_height", rest_height, Spec("bag centre below this is resting, m").above(0));
+      v("rest_speed", rest_speed, Spec("bag centre slower than this is resting, m/s").above(0));
       v("max_table_force", max_table_force, Spec("arm-on-table force that fails, N").above(0));
       v("time_limit_s", time_limit_s, Spec("episode length limit, s").above(0));
     }

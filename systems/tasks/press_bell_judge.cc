@@ -14,6 +14,7 @@ void PressBellJudge::declare(Declaration& d) const {
   d.in_phase(Phase::judge)
       .read<MujocoScene>()
       .read<SimState>()
+      .read<PhysicsStatus>()
       .read<TaskLayout>()
       .write<StepOutcome>()
       .write<EpisodeClock>()
@@ -25,6 +26,7 @@ void PressBellJudge::run(SystemContext& context) const {
   const mjModel* m = scene.model.get();
   const task::BellIndex bell = task::index_bell(m);
   const auto states = context.read<SimState>();
+  const auto physics = context.read<PhysicsStatus>();
   const auto layouts = context.read<TaskLayout>();
   const auto outcomes = context.write<StepOutcome>();
   const auto clocks = context.write<EpisodeClock>();
@@ -35,7 +37,7 @@ void PressBellJudge::run(SystemContext& context) const {
   context.for_each_entity([&](Entity e) {
     const mjData* d = states[e].data.get();
     TaskStatus& status = statuses[e];
-    const double table_force = task::arm_table_force(m, d, bell.table_geom, bell.arm_root);
+    const double table_force = physics[e].max_table_force;  // peak over the substeps
     status.max_table_force = std::max(status.max_table_force, table_force);
     const mjtNum* at = d->xpos + 3 * bell.bell.body;
     const auto& start = layouts[e].object_start;

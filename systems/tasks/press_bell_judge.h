@@ -1,6 +1,6 @@
 // @system press_bell_judge
 // phase:  judge
-// reads:  MujocoScene, SimState, TaskLayout
+// reads:  MujocoScene, SimState, PhysicsStatus, TaskLayout
 // writes: StepOutcome, EpisodeClock, TaskStatus
 // params: success_travel, max_tilt_deg, max_displacement, max_table_force, time_limit_s
 // Success: the button pressed in further than success_travel while the bell stays upright.

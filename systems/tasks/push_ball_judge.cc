@@ -14,6 +14,7 @@ void PushBallJudge::declare(Declaration& d) const {
   d.in_phase(Phase::judge)
       .read<MujocoScene>()
       .read<SimState>()
+      .read<PhysicsStatus>()
       .read<TaskLayout>()
       .write<StepOutcome>()
       .write<EpisodeClock>()
@@ -25,6 +26,7 @@ void PushBallJudge::run(SystemContext& context) const {
   const mjModel* m = scene.model.get();
   const task::BallIndex ball = task::index_ball(m);
   const auto states = context.read<SimState>();
+  const auto physics = context.read<PhysicsStatus>();
   const auto layouts = context.read<TaskLayout>();
   const auto outcomes = context.write<StepOutcome>();
   const auto clocks = context.write<EpisodeClock>();
@@ -35,7 +37,7 @@ void PushBallJudge::run(SystemContext& context) const {
   context.for_each_entity([&](Entity e) {
     const mjData* d = states[e].data.get();
     TaskStatus& status = statuses[e];
-    const double table_force = task::arm_table_force(m, d, ball.table_geom, ball.arm_root);
+    const double table_force = physics[e].max_table_force;  // peak over the substeps
     status.max_table_force = std::max(status.max_table_force, table_force);
     const mjtNum* at = d->xpos + 3 * ball.ball.body;
     const bool on_table = at[0] > ball.table_low[0] && at[0] < ball.table_high[0] &&

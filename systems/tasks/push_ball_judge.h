@@ -1,6 +1,6 @@
 // @system push_ball_judge
 // phase:  judge
-// reads:  MujocoScene, SimState, TaskLayout
+// reads:  MujocoScene, SimState, PhysicsStatus, TaskLayout
 // writes: StepOutcome, EpisodeClock, TaskStatus
 // params: max_table_force, time_limit_s
 // Success: the ball's centre inside the goal zone (TaskLayout.goal, goal_radius). Failure: the

@@ -17,12 +17,6 @@ PushBallReset::PushBallReset(Params params) : params_(std::move(params)) {
                             &params_.goal_x_range, &params_.goal_y_range}) {
     if ((*range)[0] > (*range)[1]) throw std::invalid_argument("ranges are [low, high]");
   }
-  // some goal must be reachable from every ball start: the ball patch's corners included
-  const double reach = params_.goal_distance[0];
-  if (params_.goal_x_range[1] - params_.goal_x_range[0] < reach &&
-      params_.goal_y_range[1] - params_.goal_y_range[0] < reach) {
-    throw std::invalid_argument("the goal patch is too small for goal_distance");
-  }
 }
 
 void PushBallReset::declare(Declaration& d) const {
@@ -35,7 +29,14 @@ void PushBallReset::declare(Declaration& d) const {
       .write<TaskStatus>();
 }
 
-void PushBallReset::prepare(SystemContext& context) const { reset(context, true); }
+void PushBallReset::prepare(SystemContext& context) const {
+  const task::BallIndex ball = task::index_ball(context.read<MujocoScene>().model.get());
+  if (params_.goal_distance[0] <= ball.goal_radius + ball.radius) {
+    throw std::invalid_argument("goal_distance must start beyond the goal zone's radius plus the "
+                                "ball's, or episodes begin already solved");
+  }
+  reset(context, true);
+}
 
 void PushBallReset::run(SystemContext& context) const { reset(context, false); }
 
@@ -71,7 +72,11 @@ void PushBallReset::reset(SystemContext& context, bool first) const {
         found = layout.goal[0] >= params_.goal_x_range[0] && layout.goal[0] <= params_.goal_x_range[1] &&
                 layout.goal[1] >= params_.goal_y_range[0] && layout.goal[1] <= params_.goal_y_range[1];
       }
-      if (found || attempt > 100) break;
+      if (found) break;
+      if (attempt == 100) {
+        throw RuntimeError("push_ball_reset drew no goal inside goal_x_range x goal_y_range at "
+                           "goal_distance from the ball in 100 tries; widen the goal patch");
+      }
     }
     task::place(m, d, ball.ball, layout.object_start, 0.0);
     d->mocap_pos[3 * ball.goal_mocap + 0] = layout.goal[0];

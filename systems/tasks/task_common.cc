@@ -41,25 +41,6 @@ void place(const mjModel* model, mjData* data, const FreeBody& body,
   for (int k = 0; k < 6; ++k) data->qvel[body.dof + k] = 0.0;
 }
 
-bool is_arm_body(const mjModel* model, int body, int arm_root) {
-  return model->body_rootid[body] == arm_root;
-}
-
-double arm_table_force(const mjModel* model, const mjData* data, int table_geom, int arm_root) {
-  double total = 0.0;
-  for (int i = 0; i < data->ncon; ++i) {
-    const mjContact& c = data->contact[i];
-    int other = -1;
-    if (c.geom1 == table_geom) other = c.geom2;
-    if (c.geom2 == table_geom) other = c.geom1;
-    if (other < 0 || !is_arm_body(model, model->geom_bodyid[other], arm_root)) continue;
-    mjtNum force[6];
-    mj_contactForce(model, data, i, force);
-    total += std::abs(force[0]);
-  }
-  return total;
-}
-
 double yaw_of(const mjData* data, int body) {
   const mjtNum* r = data->xmat + 9 * body;
   return std::atan2(r[3], r[0]);

@@ -10,6 +10,7 @@
 #include "components/arm.h"
 #include "components/episode.h"
 #include "components/task.h"
+#include "systems/sim/mujoco_scene.h"
 
 namespace ohprl::task {
 
@@ -28,12 +29,6 @@ struct FreeBody {
 void place(const mjModel* model, mjData* data, const FreeBody& body,
            const std::array<double, 3>& position, double yaw);
 
-/// Whether a body belongs to the arm: its top-level body is `arm_root` (link0).
-[[nodiscard]] bool is_arm_body(const mjModel* model, int body, int arm_root);
-
-/// The total normal force between the arm and the geom `table_geom`, N.
-[[nodiscard]] double arm_table_force(const mjModel* model, const mjData* data, int table_geom,
-                                     int arm_root);
 
 /// Yaw (rotation about world z) of a body's frame.
 [[nodiscard]] double yaw_of(const mjData* data, int body);

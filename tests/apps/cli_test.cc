@@ -13,6 +13,9 @@
 #include <sstream>
 #include <thread>
 
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -193,7 +196,21 @@ TEST_F(Cli, ExpertEpisodesWithJsonVideoAndAnExactRepeat) {
   const std::string summary = read_file(json);
   EXPECT_EQ(summary.rfind("{\"episodes\": 3, \"success_rate\": 1.0, \"mean_time_s\": ", 0), 0u)
       << summary;
-  EXPECT_GT(fs::file_size(video), 10000u);
+  // one frame per control step plus the first, rendered (not blank)
+  cv::VideoCapture capture(video);
+  ASSERT_TRUE(capture.isOpened());
+  int frames = 0;
+  double brightest = 0;
+  for (cv::Mat frame; capture.read(frame); ++frames) {
+    double low, high;
+    cv::minMaxLoc(frame.reshape(1), &low, &high);
+    brightest = std::max(brightest, high - low);
+  }
+  const std::string ticks = read_file(out + "/summary.json");
+  const auto at = ticks.find("\"ticks\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(frames, std::stoi(ticks.substr(at + 9)) + 1);
+  EXPECT_GT(brightest, 100.0) << "the frames are flat";
   EXPECT_FALSE(fs::exists(dir_ + "/bell.partial.mp4"));
   // the resolved file keeps the policies, the chosen one and the episode count
   const std::string resolved = read_file(out + "/pipeline.yaml");

@@ -87,6 +87,12 @@ TEST(FlangeWrenchSensor, HeldStillItCarriesTheHandsWeight) {
   const int hand = mj_name2id(m, mjOBJ_BODY, "hand");
   const double weight = m->body_subtreemass[hand] * 9.81;
   EXPECT_NEAR(std::hypot(w.force[0], w.force[1], w.force[2]), weight, 0.02 * weight);
+  // in the world frame: vertical, pointing up
+  const mjtNum* r = d->site_xmat + 9 * h->resource<MujocoScene>().robot.flange_site;
+  double world[3];
+  for (int k = 0; k < 3; ++k) world[k] = r[3 * k] * w.force[0] + r[3 * k + 1] * w.force[1] + r[3 * k + 2] * w.force[2];
+  EXPECT_NEAR(world[2], 1.0 * weight, 0.02 * weight) << world[0] << " " << world[1] << " " << world[2];
+  EXPECT_LT(std::hypot(world[0], world[1]), 0.02 * weight);
 }
 
 TEST(GripperSensor, WidthIsTheSumOfTheFingerOpenings) {

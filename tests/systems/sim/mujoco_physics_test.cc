@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "components/arm.h"
 #include "components/sim.h"
 #include "engine/testing/system_harness.h"
 #include "systems/sim/mujoco_scene.h"
@@ -124,7 +125,47 @@ TEST_F(ScratchAssets, AFullContactBufferFailsTheRunNamingTheFix) {
   p.fail_on_overflow = false;  // counted instead
   auto counted = testing::SystemHarness::of<MujocoPhysics>(p);
   counted.run();
-  EXPECT_EQ(counted.component<PhysicsStatus>(0).max_contacts, 2);
+  const int overflowed = counted.component<PhysicsStatus>(0).overflow_substeps;
+  EXPECT_GT(overflowed, 0);
+  EXPECT_LE(overflowed, 50);
+}
+
+TEST_F(ScratchAssets, AnUnstableStepFailsTheRunInsteadOfResettingTheEntity) {
+  MujocoPhysics::Params p;
+  p.scene = "tasks/reach.xml";
+  auto h = testing::SystemHarness::of<MujocoPhysics>(p);
+  h.run();
+  h.component<SimState>(0).data->qvel[0] = 1e300;  // blows up in the next substep
+  try {
+    h.run();
+    FAIL() << "expected the run to stop";
+  } catch (const RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("became unstable"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ScratchAssets, PeakArmOnTableForceIsTrackedOverTheSubsteps) {
+  MujocoPhysics::Params p;
+  p.scene = "tasks/reach.xml";
+  auto h = testing::SystemHarness::of<MujocoPhysics>(p);
+  const mjData* d = h.component<SimState>(0).data.get();
+  const int site = h.resource<MujocoScene>().robot.tcp_site;
+  ImpedanceTarget& target = h.component<ImpedanceTarget>(0);
+  target.position = {d->site_xpos[3 * site], d->site_xpos[3 * site + 1], -0.05};  // into the table
+  mju_mat2Quat(target.orientation.data(), d->site_xmat + 9 * site);
+  target.active = true;
+  double peak = 0.0;
+  for (int t = 0; t < 15; ++t) {
+    h.run();
+    peak = std::max(peak, h.component<PhysicsStatus>(0).max_table_force);
+  }
+  EXPECT_GT(peak, 5.0);
+  p.table_geom = "";
+  auto untracked = testing::SystemHarness::of<MujocoPhysics>(p);
+  untracked.run();
+  EXPECT_EQ(untracked.component<PhysicsStatus>(0).max_table_force, 0.0);
+  p.table_geom = "desk";
+  EXPECT_THROW(MujocoPhysics{p}, std::invalid_argument);
 }
 
 TEST_F(ScratchAssets, EveryEntityGetsItsOwnDataAtHome) {

@@ -62,6 +62,16 @@ TEST(MoveSandbagJudge, BagDroppedOutsideTheBinAfterALiftFails) {
   EXPECT_EQ(h->component<TaskStatus>(0).event, TaskEvent::dropped);
 }
 
+TEST(MoveSandbagJudge, AFallingBagIsNotYetResting) {
+  auto h = harness_on_scene<MoveSandbagJudge>(kScene);
+  put_bin(*h, 0.5, 0.2);
+  put_bag(*h, 0.5, 0.2, 0.04);
+  const task::SandbagIndex bag = task::index_sandbag(h->resource<MujocoScene>().model.get());
+  h->component<SimState>(0).data->qvel[bag.bag.dof + 2] = -0.5;  // still falling
+  h->run();
+  EXPECT_FALSE(h->component<StepOutcome>(0).done());
+}
+
 TEST(MoveSandbagJudge, BagOnTheBinWallIsNotInside) {
   auto h = harness_on_scene<MoveSandbagJudge>(kScene);
   put_bin(*h, 0.5, 0.2);
@@ -77,8 +87,14 @@ TEST(MoveSandbagReset, BagAndBinWithinTheirPatchesAndTheBagAtRest) {
   for (Entity e = 0; e < 6; ++e) {
     const TaskLayout& l = h->component<TaskLayout>(e);
     EXPECT_GE(l.object_start[0], p.bag_x_range[0]);
+    EXPECT_LE(l.object_start[0], p.bag_x_range[1]);
+    EXPECT_GE(l.object_start[1], p.bag_y_range[0]);
     EXPECT_LE(l.object_start[1], p.bag_y_range[1]);
     EXPECT_GE(l.object_yaw, p.bag_yaw_range[0]);
+    EXPECT_LE(l.object_yaw, p.bag_yaw_range[1]);
+    EXPECT_GE(l.goal[0], p.bin_x_range[0]);
+    EXPECT_LE(l.goal[0], p.bin_x_range[1]);
+    EXPECT_GE(l.goal[1], p.bin_y_range[0]);
     EXPECT_LE(l.goal[1], p.bin_y_range[1]);
     const mjData* d = h->component<SimState>(e).data.get();
     EXPECT_NEAR(task::yaw_of(d, bag.bag.body), l.object_yaw, 1e-9);

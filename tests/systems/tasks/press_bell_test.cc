@@ -89,6 +89,16 @@ TEST(PressBell, ResetPlacesTheBellWithinItsPatchDifferentlyPerEntityAndEpisode) 
     EXPECT_NEAR(states[e].data->xpos[3 * bell.bell.body], start[0], 1e-9);
     for (Entity f = 0; f < e; ++f) EXPECT_NE(layouts[f].object_start[0], start[0]);
   }
+  // after an episode ends, the next one is placed anew (a 1 s time limit ends it quickly)
+  const Pipeline short_episodes = task_pipeline(
+      "press_bell", "systems:\n  - name: judge\n    params: {time_limit_s: 1.0}\n");
+  PipelineRun again(short_episodes, nullptr);
+  const auto first = again.world().components<TaskLayout>()[0].object_start;
+  again.run(10);
+  ASSERT_EQ(again.world().resource<EpisodeLog>().records.size(), 1u);
+  const auto second = again.world().components<TaskLayout>()[0].object_start;
+  EXPECT_NE(first[0], second[0]);
+  EXPECT_EQ(again.world().components<EpisodeClock>()[0].episode, 1);
 }
 
 // the judge alone, on bell states set by hand

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "engine/core/errors.h"
 #include "systems/tasks/push_ball_expert.h"
 #include "systems/tasks/push_ball_judge.h"
 #include "systems/tasks/push_ball_reset.h"
@@ -63,11 +64,27 @@ TEST(PushBallReset, GoalAtTheRequestedDistanceInsideItsPatch) {
     EXPECT_GE(r, p.goal_distance[0] - 1e-9);
     EXPECT_LE(r, p.goal_distance[1] + 1e-9);
     EXPECT_GE(l.goal[0], p.goal_x_range[0]);
+    EXPECT_LE(l.goal[0], p.goal_x_range[1]);
+    EXPECT_GE(l.goal[1], p.goal_y_range[0]);
     EXPECT_LE(l.goal[1], p.goal_y_range[1]);
+    EXPECT_GE(l.object_start[0], p.ball_x_range[0]);
+    EXPECT_LE(l.object_start[0], p.ball_x_range[1]);
+    EXPECT_GE(l.object_start[1], p.ball_y_range[0]);
+    EXPECT_LE(l.object_start[1], p.ball_y_range[1]);
     const mjData* d = h->component<SimState>(e).data.get();
     EXPECT_NEAR(d->mocap_pos[3 * ball.goal_mocap], l.goal[0], 1e-12);  // the marker moved
     EXPECT_NEAR(d->xpos[3 * ball.ball.body + 1], l.object_start[1], 1e-9);
   }
+}
+
+TEST(PushBallReset, AnUnreachableGoalPatchIsAnErrorNotASilentBadGoal) {
+  PushBallReset::Params p;
+  p.goal_x_range = {0.85, 0.86};  // far from every ball start
+  p.goal_y_range = {0.4, 0.41};
+  EXPECT_THROW(harness_on_scene<PushBallReset>(kScene, p), RuntimeError);
+  PushBallReset::Params solved;
+  solved.goal_distance = {0.05, 0.1};  // inside the goal zone's radius plus the ball's
+  EXPECT_THROW(harness_on_scene<PushBallReset>(kScene, solved), ConfigError);
 }
 
 TEST(PushBallExpert, LinesUpBehindTheBallBeforePushing) {
