@@ -6,6 +6,7 @@
 #include "components/sim.h"
 #include "systems/tasks/press_bell_expert.h"
 #include "systems/tasks/press_bell_judge.h"
+#include "systems/tasks/press_bell_reset.h"
 #include "tests/systems/tasks/scene_fixture.h"
 #include "systems/tasks/press_bell_scene.h"
 #include "tests/systems/tasks/task_test_support.h"
@@ -75,20 +76,29 @@ TEST(PressBell, DoingNothingRunsIntoTheTimeLimit) {
 }
 
 TEST(PressBell, ResetPlacesTheBellWithinItsPatchDifferentlyPerEntityAndEpisode) {
-  const Pipeline p = task_pipeline("press_bell", "run: {entities: 4}\n");
-  PipelineRun run(p, nullptr);
-  const auto layouts = run.world().components<TaskLayout>();
-  const auto states = run.world().components<SimState>();
-  const task::BellIndex bell = task::index_bell(run.world().resource<MujocoScene>().model.get());
+  // the reset alone
+  PressBellReset::Params params;
+  auto h = harness_on_scene<PressBellReset>("tasks/press_bell.xml", params, 4, 9);
+  const auto layouts = h->components<TaskLayout>();
+  const auto states = h->components<SimState>();
+  const task::BellIndex bell = task::index_bell(h->resource<MujocoScene>().model.get());
   for (Entity e = 0; e < 4; ++e) {
     const auto& start = layouts[e].object_start;
-    EXPECT_GE(start[0], 0.45);
-    EXPECT_LE(start[0], 0.6);
-    EXPECT_GE(start[1], -0.15);
-    EXPECT_LE(start[1], 0.15);
+    EXPECT_GE(start[0], params.x_range[0]);
+    EXPECT_LE(start[0], params.x_range[1]);
+    EXPECT_GE(start[1], params.y_range[0]);
+    EXPECT_LE(start[1], params.y_range[1]);
     EXPECT_NEAR(states[e].data->xpos[3 * bell.bell.body], start[0], 1e-9);
+    EXPECT_NEAR(task::bell_uprightness(states[e].data.get(), bell), 1.0, 1e-12);
     for (Entity f = 0; f < e; ++f) EXPECT_NE(layouts[f].object_start[0], start[0]);
   }
+  h->component<StepOutcome>(2).terminated = true;  // only entity 2's episode ended
+  const auto kept = layouts[1].object_start;
+  const auto old = layouts[2].object_start;
+  h->run();
+  EXPECT_EQ(layouts[1].object_start, kept);
+  EXPECT_NE(layouts[2].object_start, old);
+  EXPECT_EQ(h->component<EpisodeClock>(2).episode, 1);
   // after an episode ends, the next one is placed anew (a 1 s time limit ends it quickly)
   const Pipeline short_episodes = task_pipeline(
       "press_bell", "systems:\n  - name: judge\n    params: {time_limit_s: 1.0}\n");
