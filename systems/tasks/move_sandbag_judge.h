@@ -1,6 +1,6 @@
 // @system move_sandbag_judge
 // phase:  judge
-// reads:  MujocoScene, SimState, PhysicsStatus
+// reads:  MujocoScene, SimState, PhysicsStatus, TaskLayout
 // writes: StepOutcome, EpisodeClock, TaskStatus, TaskProgress
 // params: lift_height, rest_height, rest_speed, max_table_force, time_limit_s
 // Success: the bag rests inside the bin (its centre over the bin's footprint, below rest_height,

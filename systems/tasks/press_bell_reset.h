@@ -1,7 +1,7 @@
 // @system press_bell_reset
 // phase:  record
 // reads:  MujocoScene, StepOutcome
-// writes: SimState, EpisodeClock, TaskLayout, TaskStatus
+// writes: SimState, EpisodeClock, TaskLayout, TaskStatus, TaskProgress
 // params: x_range, y_range, arm_jitter
 // Starts a new episode for every entity whose episode ended (prepare() starts the first ones):
 // the arm at home with joint noise of std arm_jitter, the gripper open, the bell upright at a

@@ -1,7 +1,7 @@
 // @system push_ball_reset
 // phase:  record
 // reads:  MujocoScene, StepOutcome
-// writes: SimState, EpisodeClock, TaskLayout, TaskStatus
+// writes: SimState, EpisodeClock, TaskLayout, TaskStatus, TaskProgress
 // params: ball_x_range, ball_y_range, goal_distance, goal_x_range, goal_y_range, arm_jitter
 // Starts a new episode for every entity whose episode ended (prepare() starts the first ones):
 // the arm at home (joint noise arm_jitter), the ball at rest at a random point of its patch, the
@@ -11,7 +11,10 @@
 
 #include <vector>
 
+#include "components/task.h"
+#include "engine/core/random.h"
 #include "engine/core/system.h"
+#include "systems/tasks/push_ball_scene.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
@@ -42,6 +45,7 @@ class PushBallReset final : public System {
 
  private:
   void reset(SystemContext& context, bool first) const;
+  void draw_layout(RandomStream& rng, const task::BallIndex& ball, TaskLayout& layout) const;
   Params params_;
 };
 
