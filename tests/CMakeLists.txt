@@ -23,6 +23,10 @@ ohprl_test(engine_pipeline_test
           engine/pipeline/params_test.cc
   LIBS ohprl_pipeline ohprl_testing ohprl_systems)
 
+ohprl_test(engine_nn_test
+  SOURCES engine/nn/layers_gradient_test.cc
+  LIBS ohprl_core Eigen3::Eigen)
+
 ohprl_test(engine_math_test
   SOURCES engine/math/rotation_test.cc
   LIBS ohprl_core)

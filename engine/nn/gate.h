@@ -1,0 +1,40 @@
+// The preference gate beta_psi(s) in (0, 1): an MLP with one output through a sigmoid.
+#pragma once
+
+#include <string>
+
+#include "engine/nn/mlp.h"
+
+namespace ohprl::nn {
+
+template <class T>
+struct GateTape {
+  MlpTape<T> mlp;
+  Matrix<T> beta;  // 1 x B
+};
+
+template <class T>
+class Gate {
+ public:
+  Gate(Parameters<T>& params, const std::string& name, Eigen::Index observations,
+       std::vector<Eigen::Index> hidden, bool layer_norm = true)
+      : mlp_(params, name, MlpShape{observations, std::move(hidden), 1, layer_norm}) {}
+
+  void initialize(Parameters<T>& params, RandomStream& rng) const { mlp_.initialize(params, rng); }
+
+  void forward(const Parameters<T>& params, const Matrix<T>& obs, GateTape<T>& tape) const {
+    mlp_.forward(params, obs, tape.mlp);
+    tape.beta = (T(1) / (T(1) + (-tape.mlp.output.array()).exp())).matrix();
+  }
+
+  /// Accumulates parameter gradients from d(loss)/d(beta) (1 x B).
+  void backward(Parameters<T>& params, const GateTape<T>& tape, const Matrix<T>& d_beta) const {
+    const Matrix<T> d_logit = d_beta.array() * tape.beta.array() * (T(1) - tape.beta.array());
+    mlp_.backward(params, tape.mlp, d_logit, nullptr);
+  }
+
+ private:
+  Mlp<T> mlp_;
+};
+
+}  // namespace ohprl::nn

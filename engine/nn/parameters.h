@@ -1,0 +1,94 @@
+// All of a network's parameters and gradients in two flat, contiguous vectors: a snapshot is one
+// copy, a Polyak update one pass, a checkpoint one tensor per named block.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ohprl::nn {
+
+template <class T>
+using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;  // column-major: columns = batch
+template <class T>
+using MatrixMap = Eigen::Map<Matrix<T>>;
+template <class T>
+using ConstMatrixMap = Eigen::Map<const Matrix<T>>;
+
+/// One named parameter tensor inside the flat buffer.
+struct ParameterBlock {
+  std::string name;
+  Eigen::Index rows = 0;
+  Eigen::Index cols = 0;
+  std::size_t offset = 0;
+  [[nodiscard]] std::size_t size() const {
+    return static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  }
+};
+
+template <class T>
+class Parameters {
+ public:
+  /// Adds a block (only before the first use of the views). Returns its index.
+  std::size_t add(std::string name, Eigen::Index rows, Eigen::Index cols) {
+    ParameterBlock block{std::move(name), rows, cols, values_.size()};
+    values_.resize(values_.size() + block.size(), T(0));
+    grads_.resize(values_.size(), T(0));
+    blocks_.push_back(std::move(block));
+    return blocks_.size() - 1;
+  }
+
+  [[nodiscard]] MatrixMap<T> value(std::size_t block) {
+    const ParameterBlock& b = blocks_[block];
+    return MatrixMap<T>(values_.data() + b.offset, b.rows, b.cols);
+  }
+  [[nodiscard]] ConstMatrixMap<T> value(std::size_t block) const {
+    const ParameterBlock& b = blocks_[block];
+    return ConstMatrixMap<T>(values_.data() + b.offset, b.rows, b.cols);
+  }
+  [[nodiscard]] MatrixMap<T> grad(std::size_t block) {
+    const ParameterBlock& b = blocks_[block];
+    return MatrixMap<T>(grads_.data() + b.offset, b.rows, b.cols);
+  }
+
+  void zero_grad() { std::fill(grads_.begin(), grads_.end(), T(0)); }
+  /// this <- (1 - tau) this + tau source (target networks).
+  void polyak_from(const Parameters& source, T tau) {
+    check_same_layout(source);
+    for (std::size_t i = 0; i < values_.size(); ++i) {
+      values_[i] = (T(1) - tau) * values_[i] + tau * source.values_[i];
+    }
+  }
+  void copy_values_from(const Parameters& source) {
+    check_same_layout(source);
+    values_ = source.values_;
+  }
+  /// Whether every gradient is finite (a NaN or Inf skips the update).
+  [[nodiscard]] bool grads_finite() const {
+    for (T g : grads_) {
+      if (!std::isfinite(g)) return false;
+    }
+    return true;
+  }
+
+  [[nodiscard]] std::vector<T>& values() noexcept { return values_; }
+  [[nodiscard]] const std::vector<T>& values() const noexcept { return values_; }
+  [[nodiscard]] std::vector<T>& grads() noexcept { return grads_; }
+  [[nodiscard]] const std::vector<T>& grads() const noexcept { return grads_; }
+  [[nodiscard]] const std::vector<ParameterBlock>& blocks() const noexcept { return blocks_; }
+  [[nodiscard]] std::size_t size() const noexcept { return values_.size(); }
+
+ private:
+  void check_same_layout(const Parameters& other) const {
+    if (other.values_.size() != values_.size()) {
+      throw std::logic_error("parameter buffers of different layouts");
+    }
+  }
+  std::vector<T> values_;
+  std::vector<T> grads_;
+  std::vector<ParameterBlock> blocks_;
+};
+
+}  // namespace ohprl::nn
