@@ -27,6 +27,10 @@ ohprl_test(engine_nn_test
   SOURCES engine/nn/layers_gradient_test.cc
   LIBS ohprl_core Eigen3::Eigen)
 
+ohprl_test(systems_learn_test
+  SOURCES systems/learn/losses_gradient_test.cc
+  LIBS ohprl_core Eigen3::Eigen)
+
 ohprl_test(engine_math_test
   SOURCES engine/math/rotation_test.cc
   LIBS ohprl_core)

@@ -48,15 +48,16 @@ class CriticEnsemble {
     }
   }
 
-  /// Accumulates parameter gradients from d(loss)/d(q) (N x B); writes d(loss)/d(action)
-  /// (A x B, summed over members) when d_action is not null.
+  /// Accumulates parameter gradients from d(loss)/d(q) (N x B), unless param_grads is false;
+  /// writes d(loss)/d(action) (A x B, summed over members) when d_action is not null.
   void backward(Parameters<T>& params, const CriticTapes<T>& tapes, const Matrix<T>& d_q,
-                Matrix<T>* d_action) const {
+                Matrix<T>* d_action, bool param_grads = true) const {
     if (d_action != nullptr) d_action->setZero(actions_, d_q.cols());
     Matrix<T> d_input;
     for (std::size_t i = 0; i < members_.size(); ++i) {
       const Matrix<T> d_out = d_q.row(static_cast<Eigen::Index>(i));
-      members_[i].backward(params, tapes.members[i], d_out, d_action ? &d_input : nullptr);
+      members_[i].backward(params, tapes.members[i], d_out, d_action ? &d_input : nullptr,
+                           param_grads);
       if (d_action != nullptr) *d_action += d_input.bottomRows(actions_);
     }
   }

@@ -116,13 +116,16 @@ class Mlp {
     tape.output.colwise() += params.value(out_bias_).col(0);
   }
 
-  /// Accumulates d(loss)/d(parameters) into params' gradients from d(loss)/d(output); writes
-  /// d(loss)/d(input) into *dx when dx is not null.
+  /// Accumulates d(loss)/d(parameters) into params' gradients from d(loss)/d(output) (unless
+  /// param_grads is false: only the input gradient is wanted); writes d(loss)/d(input) into *dx
+  /// when dx is not null.
   void backward(Parameters<T>& params, const MlpTape<T>& tape, const Matrix<T>& d_output,
-                Matrix<T>* dx) const {
+                Matrix<T>* dx, bool param_grads = true) const {
     const Matrix<T>& top_input = layers_.empty() ? tape.input : tape.hidden.back().output;
-    params.grad(out_weight_) += d_output * top_input.transpose();
-    params.grad(out_bias_) += d_output.rowwise().sum();
+    if (param_grads) {
+      params.grad(out_weight_) += d_output * top_input.transpose();
+      params.grad(out_bias_) += d_output.rowwise().sum();
+    }
     Matrix<T> d = params.value(out_weight_).transpose() * d_output;
     for (std::size_t k = layers_.size(); k-- > 0;) {
       const Layer& l = layers_[k];
@@ -132,8 +135,10 @@ class Mlp {
                          ? Matrix<T>(d.array() * (T(1) - h.output.array().square()))
                          : Matrix<T>(d.array() * (h.output.array() > T(0)).template cast<T>());
       if (shape_.layer_norm) {
-        params.grad(l.scale) += (dz.array() * h.normalized.array()).rowwise().sum().matrix();
-        params.grad(l.shift) += dz.rowwise().sum();
+        if (param_grads) {
+          params.grad(l.scale) += (dz.array() * h.normalized.array()).rowwise().sum().matrix();
+          params.grad(l.shift) += dz.rowwise().sum();
+        }
         const Matrix<T> dxhat = (dz.array().colwise() * params.value(l.scale).col(0).array()).matrix();
         const T n = T(dz.rows());
         for (Eigen::Index c = 0; c < dz.cols(); ++c) {
@@ -143,8 +148,10 @@ class Mlp {
                       (n * dxhat.col(c).array() - sum - h.normalized.col(c).array() * dot).matrix();
         }
       }
-      params.grad(l.weight) += dz * h.input.transpose();
-      params.grad(l.bias) += dz.rowwise().sum();
+      if (param_grads) {
+        params.grad(l.weight) += dz * h.input.transpose();
+        params.grad(l.bias) += dz.rowwise().sum();
+      }
       if (k > 0 || dx != nullptr) d = params.value(l.weight).transpose() * dz;
     }
     if (dx != nullptr) *dx = std::move(d);

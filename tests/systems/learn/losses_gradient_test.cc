@@ -1,0 +1,149 @@
+// Every OHP-RL loss's gradient against central finite differences (double precision, relative
+// error under 1e-6), with respect to the parameters it trains.
+#include <gtest/gtest.h>
+
+#include "systems/learn/ohp_losses.h"
+#include "tests/engine/nn/gradient_check.h"
+
+namespace ohprl::learn {
+namespace {
+
+using nn::testing::expect_gradient;
+using nn::testing::random_matrix;
+
+constexpr Eigen::Index kObs = 4, kAct = 2, kBatch = 6;
+
+struct Fixture {
+  RandomStream rng{21};
+  Parameters<double> actor_params, critic_params, target_params, gate_params;
+  nn::TanhGaussianPolicy<double> actor{actor_params, "pi", kObs, kAct, {5, 4}};
+  nn::CriticEnsemble<double> critic{critic_params, "q", kObs, kAct, 2, {5, 4}};
+  nn::CriticEnsemble<double> target_layout{target_params, "q", kObs, kAct, 2, {5, 4}};
+  nn::Gate<double> gate{gate_params, "beta", kObs, {5, 4}};
+  Networks<double> nets{actor, actor_params, critic, critic_params, target_params, gate, gate_params};
+  Transitions<double> batch;
+  Matrix<double> noise, next_noise;
+
+  Fixture() {
+    actor.initialize(actor_params, rng);
+    critic.initialize(critic_params, rng);
+    critic.initialize(target_params, rng);
+    gate.initialize(gate_params, rng);
+    for (auto* p : {&actor_params, &critic_params, &target_params, &gate_params}) {
+      for (double& v : p->values()) v += rng.uniform(-0.1, 0.1);
+    }
+    batch.obs = random_matrix(rng, kObs, kBatch);
+    batch.action = random_matrix(rng, kAct, kBatch, 0.9);
+    batch.weak_action = random_matrix(rng, kAct, kBatch, 0.9);
+    batch.reward = random_matrix(rng, 1, kBatch);
+    batch.done = Matrix<double>::Zero(1, kBatch);
+    batch.done(0, 2) = 1.0;
+    batch.next_obs = random_matrix(rng, kObs, kBatch);
+    noise = Matrix<double>(kAct, kBatch);
+    next_noise = Matrix<double>(kAct, kBatch);
+    for (Eigen::Index k = 0; k < noise.size(); ++k) {
+      noise.data()[k] = rng.normal();
+      next_noise.data()[k] = rng.normal();
+    }
+  }
+};
+
+TEST(LossGradient, CriticWithAndWithoutTheEntropyBackup) {
+  for (bool backup : {true, false}) {
+    Fixture f;
+    auto loss = [&] {
+      f.critic_params.zero_grad();
+      return critic_loss(f.nets, f.batch, 0.2, 0.97, backup, f.next_noise);
+    };
+    loss();
+    const std::vector<double> analytic = f.critic_params.grads();
+    expect_gradient(f.critic_params.values(), analytic, loss, backup ? "critic+entropy" : "critic");
+  }
+}
+
+TEST(LossGradient, CriticTargetHasNoGradientAndTerminalStatesHaveNoBootstrap) {
+  Fixture f;
+  f.actor_params.zero_grad();
+  f.critic_params.zero_grad();
+  (void)critic_loss(f.nets, f.batch, 0.2, 0.97, true, f.next_noise);
+  for (double g : f.actor_params.grads()) EXPECT_EQ(g, 0.0);
+  // with gamma 0 the target is the reward alone: the loss is mean (Q - r)^2
+  nn::CriticTapes<double> tapes;
+  f.critic.forward(f.critic_params, f.batch.obs, f.batch.action, tapes);
+  const double expected = (tapes.q.rowwise() - f.batch.reward.row(0)).squaredNorm() / tapes.q.size();
+  EXPECT_NEAR(critic_loss(f.nets, f.batch, 0.2, 0.0, true, f.next_noise), expected, 1e-12);
+}
+
+TEST(LossGradient, Actor) {
+  Fixture f;
+  auto loss = [&] {
+    f.actor_params.zero_grad();
+    return actor_loss(f.nets, f.batch.obs, 0.3, f.noise);
+  };
+  loss();
+  const std::vector<double> analytic = f.actor_params.grads();
+  expect_gradient(f.actor_params.values(), analytic, loss, "actor");
+  // the critic is not trained by the actor's loss
+  f.critic_params.zero_grad();
+  (void)actor_loss(f.nets, f.batch.obs, 0.3, f.noise);
+  for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
+}
+
+TEST(LossGradient, Temperature) {
+  std::vector<double> rho = {-1.3};
+  double d = 0;
+  (void)temperature_loss(rho[0], 0.4, -1.0, &d);
+  expect_gradient(rho, {d}, [&] {
+    double unused = 0;
+    return temperature_loss(rho[0], 0.4, -1.0, &unused);
+  }, "temperature");
+  // entropy above target: the gradient raises rho's cost, so descent lowers alpha
+  EXPECT_GT(d, 0.0);
+}
+
+TEST(LossGradient, OnlineGate) {
+  Fixture f;
+  auto loss = [&] {
+    f.gate_params.zero_grad();
+    return online_gate_loss(f.nets, f.batch.obs);
+  };
+  loss();
+  const std::vector<double> analytic = f.gate_params.grads();
+  expect_gradient(f.gate_params.values(), analytic, loss, "online gate");
+}
+
+TEST(LossGradient, PreferenceGateWithADetachedTarget) {
+  Fixture f;
+  auto loss = [&] {
+    f.gate_params.zero_grad();
+    return preference_gate_loss(f.nets, f.batch, f.noise);
+  };
+  loss();
+  const std::vector<double> analytic = f.gate_params.grads();
+  expect_gradient(f.gate_params.values(), analytic, loss, "preference gate");
+  f.actor_params.zero_grad();
+  f.critic_params.zero_grad();
+  Matrix<double> target;
+  (void)preference_gate_loss(f.nets, f.batch, f.noise, &target);
+  for (double g : f.actor_params.grads()) EXPECT_EQ(g, 0.0);
+  for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
+  EXPECT_GT(target.minCoeff(), 0.0);
+  EXPECT_LT(target.maxCoeff(), 1.0);
+}
+
+TEST(LossGradient, GateGuidedActorWithADetachedGate) {
+  Fixture f;
+  auto loss = [&] {
+    f.actor_params.zero_grad();
+    return preference_actor_loss(f.nets, f.batch, 0.7, f.noise);
+  };
+  loss();
+  const std::vector<double> analytic = f.actor_params.grads();
+  expect_gradient(f.actor_params.values(), analytic, loss, "gate-guided actor");
+  f.gate_params.zero_grad();
+  (void)preference_actor_loss(f.nets, f.batch, 0.7, f.noise);
+  for (double g : f.gate_params.grads()) EXPECT_EQ(g, 0.0);
+}
+
+}  // namespace
+}  // namespace ohprl::learn
