@@ -42,6 +42,9 @@ add_library(ohprl_run
   run/stop_signal.cc)
 target_link_libraries(ohprl_run PUBLIC ohprl_pipeline)
 
+add_library(ohprl_nn nn/safetensors.cc)
+target_link_libraries(ohprl_nn PUBLIC ohprl_core Eigen3::Eigen PRIVATE yaml-cpp)
+
 add_library(ohprl_plot plot/line_plot.cc)
 target_link_libraries(ohprl_plot PUBLIC ohprl_core PRIVATE ${OpenCV_LIBS})
 target_include_directories(ohprl_plot PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -8,6 +8,17 @@ add_library(ohprl_systems
   demo/reach_judge.cc
   demo/reach_observe.cc
   demo/reach_reset.cc
+  learn/base_rl_update.cc
+  learn/demonstrations.cc
+  learn/gate_guided_actor_update.cc
+  learn/learner_networks.cc
+  learn/learner_setup.cc
+  learn/online_gate_update.cc
+  learn/policy_publish.cc
+  learn/preference_gate_update.cc
+  learn/replay_buffers.cc
+  learn/replay_ring.cc
+  learn/replay_sample.cc
   metrics/episode_log.cc
   register_builtin.cc
   sensors/arm_sensors.cc
@@ -28,8 +39,8 @@ add_library(ohprl_systems
   tasks/push_ball_reset.cc
   tasks/push_ball_scene.cc
   tasks/task_common.cc)
-target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components mujoco::mujoco
-                                            Eigen3::Eigen)
+target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components ohprl_nn
+                                            mujoco::mujoco Eigen3::Eigen)
 # offscreen rendering: the only GL library in a binary must be OSMesa (see scene_renderer.h)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(ohprl_render sim/scene_renderer.cc)

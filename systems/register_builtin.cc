@@ -7,6 +7,14 @@
 #include "systems/demo/reach_reset.h"
 #include "systems/arbiter/intervention_arbiter.h"
 #include "systems/control/cartesian_impedance.h"
+#include "systems/learn/base_rl_update.h"
+#include "systems/learn/gate_guided_actor_update.h"
+#include "systems/learn/learner_setup.h"
+#include "systems/learn/online_gate_update.h"
+#include "systems/learn/policy_publish.h"
+#include "systems/learn/preference_gate_update.h"
+#include "systems/learn/replay_buffers.h"
+#include "systems/learn/replay_sample.h"
 #include "systems/metrics/episode_log.h"
 #include "systems/sensors/arm_sensors.h"
 #include "systems/sensors/body_state_sensor.h"
@@ -51,6 +59,15 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<MoveSandbagJudge>("move_sandbag_judge", "bag resting in the bin, bag dropped");
   registry.add<MoveSandbagReset>("move_sandbag_reset", "arm home, bag and bin at random spots");
   registry.add<MoveSandbagExpert>("move_sandbag_expert", "scripted grasp, carry, place");
+  // learner
+  registry.add<LearnerSetup>("learner_setup", "actor, critic ensemble, gate, optimisers");
+  registry.add<ReplayBuffers>("replay_buffers", "D_online and D_p, D_p prefilled from demos");
+  registry.add<ReplaySample>("replay_sample", "seeded 1:1 mini-batches from both buffers");
+  registry.add<BaseRlUpdate>("base_rl_update", "SAC critic, actor and temperature on B_base");
+  registry.add<OnlineGateUpdate>("online_gate_update", "gate toward 0 on online states");
+  registry.add<PreferenceGateUpdate>("preference_gate_update", "gate toward sigma(A) on D_p");
+  registry.add<GateGuidedActorUpdate>("gate_guided_actor_update", "gated pull toward a_p");
+  registry.add<PolicyPublish>("policy_publish", "actor parameters to the acting pipeline");
   // metrics
   registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
 }

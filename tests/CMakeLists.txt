@@ -28,8 +28,8 @@ ohprl_test(engine_nn_test
   LIBS ohprl_core Eigen3::Eigen)
 
 ohprl_test(systems_learn_test
-  SOURCES systems/learn/losses_gradient_test.cc
-  LIBS ohprl_core Eigen3::Eigen)
+  SOURCES systems/learn/losses_gradient_test.cc systems/learn/learning_sanity_test.cc
+  LIBS ohprl_systems ohprl_run)
 
 ohprl_test(engine_math_test
   SOURCES engine/math/rotation_test.cc

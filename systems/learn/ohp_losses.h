@@ -94,13 +94,15 @@ T temperature_loss(T rho, T entropy, T target_entropy, T* d_rho) {
   return alpha * (entropy - target_entropy);
 }
 
-/// Online gate regularisation: mean beta(s)^2 over online states.
+/// Online gate regularisation: mean beta(s)^2 over online states. `mean_beta` receives mean
+/// beta when not null.
 template <class T>
-T online_gate_loss(const Networks<T>& n, const Matrix<T>& obs) {
+T online_gate_loss(const Networks<T>& n, const Matrix<T>& obs, T* mean_beta = nullptr) {
   nn::GateTape<T> tape;
   n.gate.forward(n.gate_params, obs, tape);
   const T batch = T(obs.cols());
   n.gate.backward(n.gate_params, tape, T(2) / batch * tape.beta);
+  if (mean_beta != nullptr) *mean_beta = tape.beta.mean();
   return tape.beta.squaredNorm() / batch;
 }
 
@@ -110,7 +112,7 @@ T online_gate_loss(const Networks<T>& n, const Matrix<T>& obs) {
 /// carries no gradient. `target` receives the targets (1 x B) when not null.
 template <class T>
 T preference_gate_loss(const Networks<T>& n, const Transitions<T>& prefs, const Matrix<T>& noise,
-                       Matrix<T>* target = nullptr) {
+                       Matrix<T>* target = nullptr, T* mean_beta = nullptr) {
   nn::PolicySample<T> s;
   n.actor.sample(n.actor_params, prefs.obs, noise, s);
   nn::CriticTapes<T> preferred, proposed;
@@ -124,6 +126,7 @@ T preference_gate_loss(const Networks<T>& n, const Transitions<T>& prefs, const 
   const Matrix<T> error = tape.beta - goal;
   n.gate.backward(n.gate_params, tape, T(2) / batch * error);
   if (target != nullptr) *target = goal;
+  if (mean_beta != nullptr) *mean_beta = tape.beta.mean();
   return error.squaredNorm() / batch;
 }
 

@@ -1,0 +1,225 @@
+#include "engine/nn/safetensors.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "engine/core/atomic_file.h"
+#include "engine/core/errors.h"
+#include "engine/core/text_format.h"
+
+namespace ohprl::nn {
+namespace {
+
+static_assert(sizeof(float) == 4 && sizeof(double) == 8, "IEEE 754 floats");
+
+template <class T>
+TensorRecord make(std::string name, DType dtype, const std::vector<T>& values,
+                  std::vector<std::int64_t> shape) {
+  TensorRecord r;
+  r.name = std::move(name);
+  r.dtype = dtype;
+  r.shape = shape.empty() ? std::vector<std::int64_t>{static_cast<std::int64_t>(values.size())}
+                          : std::move(shape);
+  const auto count = std::accumulate(r.shape.begin(), r.shape.end(), std::int64_t{1},
+                                     std::multiplies<std::int64_t>());
+  if (count != static_cast<std::int64_t>(values.size())) {
+    throw std::logic_error("tensor '" + r.name + "': shape does not match its values");
+  }
+  r.bytes.resize(values.size() * sizeof(T));
+  if (!values.empty()) std::memcpy(r.bytes.data(), values.data(), r.bytes.size());  // x86: LE
+  return r;
+}
+
+DType parse_dtype(const std::string& text, const std::string& where) {
+  if (text == "F32") return DType::f32;
+  if (text == "F64") return DType::f64;
+  if (text == "I64") return DType::i64;
+  if (text == "U8") return DType::u8;
+  throw RuntimeError(where + ": unsupported dtype '" + text + "'");
+}
+
+template <class T>
+std::vector<T> values_of(const TensorRecord& r, DType want, std::size_t expected,
+                         const std::string& file) {
+  if (r.dtype != want) {
+    throw RuntimeError(file + ": tensor '" + r.name + "' is " + to_string(r.dtype) +
+                       ", expected " + to_string(want));
+  }
+  const std::size_t count = r.bytes.size() / sizeof(T);
+  if (expected != 0 && count != expected) {
+    throw RuntimeError(file + ": tensor '" + r.name + "' has " + std::to_string(count) +
+                       " values, expected " + std::to_string(expected) +
+                       " (a checkpoint of a different configuration?)");
+  }
+  std::vector<T> out(count);
+  if (count > 0) std::memcpy(out.data(), r.bytes.data(), r.bytes.size());
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(DType dtype) {
+  switch (dtype) {
+    case DType::f32: return "F32";
+    case DType::f64: return "F64";
+    case DType::i64: return "I64";
+    case DType::u8: return "U8";
+  }
+  return "?";
+}
+
+std::size_t dtype_size(DType dtype) {
+  switch (dtype) {
+    case DType::f32: return 4;
+    case DType::f64: return 8;
+    case DType::i64: return 8;
+    case DType::u8: return 1;
+  }
+  return 0;
+}
+
+TensorRecord tensor(std::string name, const std::vector<float>& values, std::vector<std::int64_t> shape) {
+  return make(std::move(name), DType::f32, values, std::move(shape));
+}
+TensorRecord tensor(std::string name, const std::vector<double>& values, std::vector<std::int64_t> shape) {
+  return make(std::move(name), DType::f64, values, std::move(shape));
+}
+TensorRecord tensor(std::string name, const std::vector<std::int64_t>& values,
+                    std::vector<std::int64_t> shape) {
+  return make(std::move(name), DType::i64, values, std::move(shape));
+}
+
+void write_safetensors(const std::string& path, const std::vector<TensorRecord>& tensors,
+                       const std::map<std::string, std::string>& metadata) {
+  std::string header = "{";
+  if (!metadata.empty()) {
+    header += "\"__metadata__\":{";
+    bool first = true;
+    for (const auto& [k, v] : metadata) {
+      header += (first ? "" : ",") + json_quote(k) + ":" + json_quote(v);
+      first = false;
+    }
+    header += "}";
+  }
+  std::size_t offset = 0;
+  for (const TensorRecord& t : tensors) {
+    if (header.size() > 1) header += ",";
+    header += json_quote(t.name) + ":{\"dtype\":\"" + to_string(t.dtype) + "\",\"shape\":[";
+    for (std::size_t i = 0; i < t.shape.size(); ++i) {
+      header += (i ? "," : "") + std::to_string(t.shape[i]);
+    }
+    header += "],\"data_offsets\":[" + std::to_string(offset) + "," +
+              std::to_string(offset + t.bytes.size()) + "]}";
+    offset += t.bytes.size();
+  }
+  header += "}";
+  while (header.size() % 8 != 0) header += ' ';  // the data starts 8-byte aligned
+  std::string out(8, '\0');
+  const std::uint64_t n = header.size();
+  for (int i = 0; i < 8; ++i) out[static_cast<std::size_t>(i)] = static_cast<char>((n >> (8 * i)) & 0xff);
+  out += header;
+  out.reserve(out.size() + offset);
+  for (const TensorRecord& t : tensors) out.append(t.bytes.begin(), t.bytes.end());
+  write_file_atomically(path, out);
+}
+
+SafetensorsFile::SafetensorsFile(const std::string& path) : path_(path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RuntimeError("cannot open '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string data = buffer.str();
+  if (data.size() < 8) throw RuntimeError(path + ": truncated (no header length)");
+  std::uint64_t n = 0;
+  for (int i = 7; i >= 0; --i) n = (n << 8) | static_cast<unsigned char>(data[static_cast<std::size_t>(i)]);
+  if (n > data.size() - 8) {
+    throw RuntimeError(path + ": truncated (header of " + std::to_string(n) + " bytes, file of " +
+                       std::to_string(data.size()) + ")");
+  }
+  const std::size_t start = 8 + static_cast<std::size_t>(n);
+  const std::size_t available = data.size() - start;
+  YAML::Node header;
+  try {
+    header = YAML::Load(data.substr(8, static_cast<std::size_t>(n)));
+  } catch (const YAML::Exception& e) {
+    throw RuntimeError(path + ": corrupted header (" + e.msg + ")");
+  }
+  if (!header.IsMap()) throw RuntimeError(path + ": corrupted header (not a JSON object)");
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  try {
+    for (auto it = header.begin(); it != header.end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      if (name == "__metadata__") {
+        for (auto m = it->second.begin(); m != it->second.end(); ++m) {
+          metadata_[m->first.as<std::string>()] = m->second.as<std::string>();
+        }
+        continue;
+      }
+      const std::string where = path + ": tensor '" + name + "'";
+      TensorRecord r;
+      r.name = name;
+      r.dtype = parse_dtype(it->second["dtype"].as<std::string>(), where);
+      std::int64_t count = 1;
+      for (const YAML::Node& d : it->second["shape"]) {
+        const auto dim = d.as<std::int64_t>();
+        if (dim < 0) throw RuntimeError(where + ": negative dimension");
+        r.shape.push_back(dim);
+        count *= dim;
+      }
+      const auto begin = it->second["data_offsets"][0].as<std::uint64_t>();
+      const auto end = it->second["data_offsets"][1].as<std::uint64_t>();
+      if (end < begin || end > available) {
+        throw RuntimeError(where + ": data beyond the end of the file (truncated?)");
+      }
+      if (end - begin != static_cast<std::uint64_t>(count) * dtype_size(r.dtype)) {
+        throw RuntimeError(where + ": " + std::to_string(end - begin) + " bytes for shape of " +
+                           std::to_string(count) + " " + to_string(r.dtype) + " values");
+      }
+      r.bytes.assign(data.begin() + static_cast<std::ptrdiff_t>(start + begin),
+                     data.begin() + static_cast<std::ptrdiff_t>(start + end));
+      spans.emplace_back(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+      tensors_.push_back(std::move(r));
+    }
+  } catch (const YAML::Exception& e) {
+    throw RuntimeError(path + ": corrupted header (" + e.msg + ")");
+  }
+  std::sort(spans.begin(), spans.end());
+  for (std::size_t i = 1; i < spans.size(); ++i) {
+    if (spans[i].first < spans[i - 1].second) throw RuntimeError(path + ": overlapping tensors");
+  }
+}
+
+bool SafetensorsFile::has(const std::string& name) const {
+  return std::any_of(tensors_.begin(), tensors_.end(),
+                     [&](const TensorRecord& r) { return r.name == name; });
+}
+
+std::vector<std::string> SafetensorsFile::names() const {
+  std::vector<std::string> out;
+  for (const TensorRecord& r : tensors_) out.push_back(r.name);
+  return out;
+}
+
+const TensorRecord& SafetensorsFile::record(const std::string& name) const {
+  for (const TensorRecord& r : tensors_) {
+    if (r.name == name) return r;
+  }
+  throw RuntimeError(path_ + ": no tensor named '" + name + "' (a file of another kind or version?)");
+}
+
+std::vector<float> SafetensorsFile::f32(const std::string& name, std::size_t expected) const {
+  return values_of<float>(record(name), DType::f32, expected, path_);
+}
+std::vector<double> SafetensorsFile::f64(const std::string& name, std::size_t expected) const {
+  return values_of<double>(record(name), DType::f64, expected, path_);
+}
+std::vector<std::int64_t> SafetensorsFile::i64(const std::string& name, std::size_t expected) const {
+  return values_of<std::int64_t>(record(name), DType::i64, expected, path_);
+}
+
+}  // namespace ohprl::nn

@@ -1,0 +1,66 @@
+// The safetensors format (https://github.com/huggingface/safetensors): an 8-byte little-endian
+// header length N, N bytes of JSON {"name": {"dtype", "shape", "data_offsets": [begin, end]},
+// "__metadata__": {string: string}}, then the raw little-endian tensor bytes. Python's
+// safetensors and numpy read it. Writing is atomic (temporary file, fsync, rename); reading
+// checks every offset and size and fails with a message naming the file.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ohprl::nn {
+
+enum class DType { f32, f64, i64, u8 };
+
+[[nodiscard]] const char* to_string(DType dtype);
+[[nodiscard]] std::size_t dtype_size(DType dtype);
+
+struct TensorRecord {
+  std::string name;
+  DType dtype = DType::f32;
+  std::vector<std::int64_t> shape;
+  std::vector<unsigned char> bytes;  // little-endian, row-major (C order)
+};
+
+/// Helpers to build records from typed data.
+TensorRecord tensor(std::string name, const std::vector<float>& values,
+                    std::vector<std::int64_t> shape = {});
+TensorRecord tensor(std::string name, const std::vector<double>& values,
+                    std::vector<std::int64_t> shape = {});
+TensorRecord tensor(std::string name, const std::vector<std::int64_t>& values,
+                    std::vector<std::int64_t> shape = {});
+
+/// Writes the tensors and metadata to `path` atomically. Throws RuntimeError on failure.
+void write_safetensors(const std::string& path, const std::vector<TensorRecord>& tensors,
+                       const std::map<std::string, std::string>& metadata);
+
+class SafetensorsFile {
+ public:
+  /// Reads and validates the whole file. Throws RuntimeError naming the file and what is wrong
+  /// (truncated, bad header, overlapping or out-of-range tensors, wrong sizes).
+  explicit SafetensorsFile(const std::string& path);
+
+  [[nodiscard]] const std::string& path() const noexcept { return path_; }
+  [[nodiscard]] const std::map<std::string, std::string>& metadata() const noexcept {
+    return metadata_;
+  }
+  [[nodiscard]] bool has(const std::string& name) const;
+  [[nodiscard]] std::vector<std::string> names() const;
+  [[nodiscard]] const TensorRecord& record(const std::string& name) const;
+
+  /// The tensor's values; throws when the name is missing or dtype or size differ from what the
+  /// caller expects (`expected_size` 0: any).
+  [[nodiscard]] std::vector<float> f32(const std::string& name, std::size_t expected_size) const;
+  [[nodiscard]] std::vector<double> f64(const std::string& name, std::size_t expected_size) const;
+  [[nodiscard]] std::vector<std::int64_t> i64(const std::string& name,
+                                              std::size_t expected_size) const;
+
+ private:
+  std::string path_;
+  std::map<std::string, std::string> metadata_;
+  std::vector<TensorRecord> tensors_;
+};
+
+}  // namespace ohprl::nn

@@ -1,0 +1,64 @@
+#include "systems/learn/base_rl_update.h"
+
+#include <cmath>
+
+#include "components/learner.h"
+#include "components/replay.h"
+#include "engine/core/system_context.h"
+#include "systems/learn/learn_support.h"
+
+namespace ohprl {
+
+void BaseRlUpdate::declare(Declaration& d) const {
+  d.in_phase(Phase::update).read<LearnerBatch>().write<LearnerNetworks>();
+}
+
+void BaseRlUpdate::run(SystemContext& context) const {
+  using T = LearnerNetworks::T;
+  const LearnerBatch& batch = context.read<LearnerBatch>();
+  LearnerNetworks& net = context.write<LearnerNetworks>();
+  const learn::Networks<T> n = net.networks();
+  const Eigen::Index actions = net.config.action_size;
+  const T alpha = net.temperature();
+
+  for (std::size_t k = 0; k < batch.batches.size(); ++k) {
+    const learn::Transitions<T>& b = batch.batches[k];
+    net.critic_params.zero_grad();
+    const T loss = learn::critic_loss(n, b, alpha, T(params_.gamma), params_.backup_entropy,
+                                      learn::normal_noise(context.rng_global(100 + k), actions, b.size()));
+    if (std::isfinite(loss) && net.critic_optimizer.step(net.critic_params)) {
+      net.target_params.polyak_from(net.critic_params, T(params_.tau));
+      ++net.critic_updates;
+      net.stats.critic_loss = loss;
+    } else {
+      ++net.skipped_updates;
+    }
+  }
+
+  const learn::Transitions<T>& last = batch.batches.back();
+  net.actor_params.zero_grad();
+  T entropy = 0;
+  const T actor_loss = learn::actor_loss(
+      n, last.obs, alpha, learn::normal_noise(context.rng_global(200), actions, last.size()), &entropy);
+  if (!std::isfinite(actor_loss)) {
+    net.actor_params.zero_grad();  // a later preference step must not inherit NaN
+    ++net.skipped_updates;
+  } else {
+    net.stats.actor_loss = actor_loss;
+    net.stats.entropy = entropy;
+    if (params_.step_actor && !net.actor_optimizer.step(net.actor_params)) ++net.skipped_updates;
+  }
+  net.actor_gradient_pending = !params_.step_actor;
+
+  T d_rho = 0;
+  const T target = T(params_.target_entropy_per_dimension * static_cast<double>(actions));
+  (void)learn::temperature_loss(net.temperature_param.values()[0], entropy, target, &d_rho);
+  net.temperature_param.grads()[0] = d_rho;
+  if (std::isfinite(actor_loss) && !net.temperature_optimizer.step(net.temperature_param)) {
+    ++net.skipped_updates;
+  }
+  net.stats.temperature = net.temperature();
+  ++net.iterations;
+}
+
+}  // namespace ohprl

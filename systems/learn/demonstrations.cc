@@ -1,0 +1,83 @@
+#include "systems/learn/demonstrations.h"
+
+#include "engine/core/errors.h"
+#include "engine/nn/safetensors.h"
+
+namespace ohprl::learn {
+
+void Demonstrations::append(const double* o, const double* a, double r, bool d,
+                            const double* next) {
+  obs.insert(obs.end(), o, o + observation_size);
+  next_obs.insert(next_obs.end(), next, next + observation_size);
+  action.insert(action.end(), a, a + action_size);
+  reward.push_back(static_cast<float>(r));
+  done.push_back(d ? 1.0f : 0.0f);
+}
+
+std::string describe_layout(const ObservationLayout& layout) {
+  std::string out;
+  for (const auto& f : layout.features) {
+    out += (out.empty() ? "" : ",") + f.name + ":" + std::to_string(f.size);
+  }
+  return out;
+}
+
+void write_demonstrations(const std::string& path, const Demonstrations& d) {
+  const auto n = static_cast<std::int64_t>(d.count());
+  const auto s = static_cast<std::int64_t>(d.observation_size);
+  const auto a = static_cast<std::int64_t>(d.action_size);
+  nn::write_safetensors(path,
+                        {nn::tensor("obs", d.obs, {n, s}), nn::tensor("action", d.action, {n, a}),
+                         nn::tensor("reward", d.reward, {n}), nn::tensor("done", d.done, {n}),
+                         nn::tensor("next_obs", d.next_obs, {n, s})},
+                        {{"format", kDemonstrationFormat},
+                         {"version", std::to_string(kDemonstrationVersion)},
+                         {"observation_layout", d.observation_layout},
+                         {"observation_size", std::to_string(d.observation_size)},
+                         {"action_size", std::to_string(d.action_size)}});
+}
+
+Demonstrations read_demonstrations(const std::string& path, const std::string& expected_layout,
+                                   std::size_t expected_observation_size,
+                                   std::size_t expected_action_size) {
+  const nn::SafetensorsFile file(path);
+  auto meta = [&](const std::string& key) {
+    auto it = file.metadata().find(key);
+    if (it == file.metadata().end()) {
+      throw RuntimeError(path + ": not a demonstrations file (no '" + key + "' in its metadata)");
+    }
+    return it->second;
+  };
+  if (meta("format") != kDemonstrationFormat) {
+    throw RuntimeError(path + ": not a demonstrations file (format '" + meta("format") + "')");
+  }
+  if (meta("version") != std::to_string(kDemonstrationVersion)) {
+    throw RuntimeError(path + ": demonstrations format version " + meta("version") +
+                       ", this ohprl reads version " + std::to_string(kDemonstrationVersion));
+  }
+  Demonstrations d;
+  d.observation_layout = meta("observation_layout");
+  d.observation_size = std::stoul(meta("observation_size"));
+  d.action_size = std::stoul(meta("action_size"));
+  if (!expected_layout.empty() && d.observation_layout != expected_layout) {
+    throw RuntimeError(path + ": recorded with observations [" + d.observation_layout +
+                       "], but this pipeline observes [" + expected_layout + "]");
+  }
+  if (d.observation_size != expected_observation_size) {
+    throw RuntimeError(path + ": observations of " + std::to_string(d.observation_size) +
+                       " values, this pipeline's have " + std::to_string(expected_observation_size));
+  }
+  if (d.action_size != expected_action_size) {
+    throw RuntimeError(path + ": actions of " + std::to_string(d.action_size) +
+                       " values, this pipeline's have " + std::to_string(expected_action_size));
+  }
+  const std::size_t n = file.record("reward").bytes.size() / sizeof(float);
+  d.obs = file.f32("obs", n * d.observation_size);
+  d.action = file.f32("action", n * d.action_size);
+  d.reward = file.f32("reward", n);
+  d.done = file.f32("done", n);
+  d.next_obs = file.f32("next_obs", n * d.observation_size);
+  return d;
+}
+
+}  // namespace ohprl::learn

@@ -1,0 +1,35 @@
+// @system gate_guided_actor_update
+// phase:  update (after the gate updates)
+// reads:  LearnerBatch
+// writes: LearnerNetworks
+// params: lambda_pref
+// Adds lambda_pref times the gradient of mean beta(s) (||a~ - a_p|| - ||a~ - a_w||) over the
+// last batch's preference states (a~ ~ pi(.|s) reparameterised, beta detached) to the actor's
+// gradient that base_rl_update left (step_actor false there), and takes the actor's step.
+// lambda_pref defaults to 1: the paper gives no value and leaves the state-dependent strength
+// to the gate.
+#pragma once
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class GateGuidedActorUpdate final : public System {
+ public:
+  struct Params {
+    double lambda_pref = 1.0;
+    template <class V>
+    void visit(V& v) {
+      v("lambda_pref", lambda_pref, Spec("weight of the preference term").min(0));
+    }
+  };
+  explicit GateGuidedActorUpdate(Params params) : params_(params) {}
+  void declare(Declaration& d) const override;
+  void run(SystemContext& context) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl

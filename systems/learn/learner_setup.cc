@@ -1,0 +1,30 @@
+#include "systems/learn/learner_setup.h"
+
+#include <stdexcept>
+
+#include "components/arm.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+
+LearnerSetup::LearnerSetup(Params params) : params_(std::move(params)) {
+  if (params_.config.hidden.empty()) throw std::invalid_argument("hidden lists at least one width");
+  for (std::int64_t width : params_.config.hidden) {
+    if (width < 1) throw std::invalid_argument("hidden widths are at least 1");
+  }
+}
+
+void LearnerSetup::declare(Declaration& d) const {
+  d.in_phase(Phase::update).create<LearnerNetworks>();
+  if (params_.config.observation_size == 0) d.read<ObservationLayout>();
+}
+
+void LearnerSetup::prepare(SystemContext& context) const {
+  LearnerConfig config = params_.config;
+  if (config.observation_size == 0) {
+    config.observation_size = static_cast<std::int64_t>(context.read<ObservationLayout>().size);
+  }
+  context.emplace<LearnerNetworks>(config);
+}
+
+}  // namespace ohprl

@@ -1,0 +1,49 @@
+// @system learner_setup
+// phase:   update
+// reads:   ObservationLayout (when observation_size is 0)
+// creates: LearnerNetworks
+// params:  observation_size, action_size, hidden, layer_norm, critics, learning rates,
+//          initial_temperature, seed
+// Builds the actor, the critic ensemble and its target, the gate, their optimisers and the
+// temperature, initialised from `seed`. It does nothing per tick.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "components/learner.h"
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class LearnerSetup final : public System {
+ public:
+  struct Params {
+    LearnerConfig config;
+    template <class V>
+    void visit(V& v) {
+      v("observation_size", config.observation_size,
+        Spec("observation vector size; 0: from the pipeline's ObservationLayout").min(0));
+      v("action_size", config.action_size, Spec("action vector size").min(1));
+      v("hidden", config.hidden, Spec("hidden layer widths of every network"));
+      v("layer_norm", config.layer_norm, Spec("LayerNorm after each hidden Dense (HIL-SERL)"));
+      v("critics", config.critics, Spec("critic ensemble size").range(1, 16));
+      v("actor_learning_rate", config.actor_learning_rate, Spec("Adam step size").above(0));
+      v("critic_learning_rate", config.critic_learning_rate, Spec("Adam step size").above(0));
+      v("gate_learning_rate", config.gate_learning_rate, Spec("Adam step size").above(0));
+      v("temperature_learning_rate", config.temperature_learning_rate, Spec("Adam step size").above(0));
+      v("initial_temperature", config.initial_temperature, Spec("alpha at the start").above(0));
+      v("seed", config.seed, Spec("network initialisation seed"));
+    }
+  };
+  explicit LearnerSetup(Params params);
+  void declare(Declaration& d) const override;
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& /*context*/) const override {}
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl

@@ -1,0 +1,48 @@
+#include "systems/learn/replay_sample.h"
+
+#include <cmath>
+
+#include "components/replay.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+
+void ReplaySample::declare(Declaration& d) const {
+  d.in_phase(Phase::sample).read<OnlineBuffer>().read<PreferenceBuffer>().write<LearnerBatch>();
+}
+
+void ReplaySample::run(SystemContext& context) const {
+  const ReplayRing& online = context.read<OnlineBuffer>().ring;
+  const ReplayRing& prefs = context.read<PreferenceBuffer>().ring;
+  LearnerBatch& out = context.write<LearnerBatch>();
+  const auto size = static_cast<Eigen::Index>(params_.batch_size);
+  Eigen::Index from_online = static_cast<Eigen::Index>(std::lround(params_.online_fraction * size));
+  if (prefs.size() == 0) from_online = size;
+  if (online.size() == 0) from_online = 0;
+  if (online.size() == 0 && prefs.size() == 0) {
+    throw std::logic_error("replay_sample: both replay buffers are empty (prefill them first)");
+  }
+  out.online = from_online;
+  out.preference = size - from_online;
+  out.batches.resize(static_cast<std::size_t>(params_.batches));
+  const auto obs = static_cast<Eigen::Index>(online.observation_size());
+  const auto act = static_cast<Eigen::Index>(online.action_size());
+  for (std::size_t k = 0; k < out.batches.size(); ++k) {
+    learn::Transitions<float>& b = out.batches[k];
+    b.obs.resize(obs, size);  // no-ops after the first iteration
+    b.next_obs.resize(obs, size);
+    b.action.resize(act, size);
+    b.weak_action.resize(act, size);
+    b.reward.resize(1, size);
+    b.done.resize(1, size);
+    RandomStream rng = context.rng_global(k);
+    if (from_online > 0) online.sample_into(rng, static_cast<std::size_t>(from_online), b, 0);
+    if (from_online < size) {
+      prefs.sample_into(rng, static_cast<std::size_t>(size - from_online), b, from_online);
+    }
+    // online columns have no weak action; keep them defined
+    b.weak_action.leftCols(from_online).setZero();
+  }
+}
+
+}  // namespace ohprl

@@ -1,0 +1,40 @@
+// @system replay_sample
+// phase:  sample
+// reads:  OnlineBuffer, PreferenceBuffer
+// writes: LearnerBatch
+// params: batch_size, online_fraction, batches
+// Draws one learner iteration's mini-batches, uniformly with replacement and seeded: `batches`
+// of them (one per critic update), each online_fraction from D_online and the rest from D_p
+// (default 1:1, 256 = 128 + 128, as RLPD and HIL-SERL). While one buffer is empty the other
+// fills the whole batch.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class ReplaySample final : public System {
+ public:
+  struct Params {
+    std::int64_t batch_size = 256;
+    double online_fraction = 0.5;
+    std::int64_t batches = 2;
+    template <class V>
+    void visit(V& v) {
+      v("batch_size", batch_size, Spec("transitions per batch").min(2));
+      v("online_fraction", online_fraction, Spec("share drawn from D_online").range(0, 1));
+      v("batches", batches, Spec("batches per iteration: the critic updates per actor update").min(1));
+    }
+  };
+  explicit ReplaySample(Params params) : params_(params) {}
+  void declare(Declaration& d) const override;
+  void run(SystemContext& context) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl
