@@ -9,6 +9,7 @@ add_library(ohprl_systems
   demo/reach_observe.cc
   demo/reach_reset.cc
   learn/base_rl_update.cc
+  learn/checkpoint.cc
   learn/demonstrations.cc
   learn/gate_guided_actor_update.cc
   learn/learner_networks.cc

@@ -1,0 +1,194 @@
+#include "systems/learn/checkpoint.h"
+
+#include <functional>
+
+#include "components/learner.h"
+#include "components/replay.h"
+#include "engine/core/errors.h"
+#include "engine/nn/safetensors.h"
+
+namespace ohprl::learn {
+namespace {
+
+using nn::TensorRecord;
+
+std::string describe(const LearnerConfig& c) {
+  std::string hidden;
+  for (std::int64_t h : c.hidden) hidden += (hidden.empty() ? "" : "x") + std::to_string(h);
+  return "obs " + std::to_string(c.observation_size) + ", actions " + std::to_string(c.action_size) +
+         ", hidden " + hidden + ", critics " + std::to_string(c.critics) +
+         (c.layer_norm ? ", layer norm" : "");
+}
+
+// one tensor per block of a flat buffer (values, or an optimiser's moment laid out alike)
+void add_blocks(std::vector<TensorRecord>& out, const std::string& group,
+                const nn::Parameters<float>& layout, const std::vector<float>& flat) {
+  for (const nn::ParameterBlock& b : layout.blocks()) {
+    std::vector<float> v(flat.begin() + static_cast<std::ptrdiff_t>(b.offset),
+                         flat.begin() + static_cast<std::ptrdiff_t>(b.offset + b.size()));
+    out.push_back(nn::tensor(group + "/" + b.name, v, {b.cols, b.rows}));
+  }
+}
+
+// the reverse, into a staging copy
+void read_blocks(const nn::SafetensorsFile& file, const std::string& group,
+                 const nn::Parameters<float>& layout, std::vector<float>& flat) {
+  flat.resize(layout.size());
+  for (const nn::ParameterBlock& b : layout.blocks()) {
+    const std::string name = group + "/" + b.name;
+    const TensorRecord& r = file.record(name);
+    if (r.shape != std::vector<std::int64_t>{b.cols, b.rows}) {
+      throw RuntimeError(file.path() + ": tensor '" + name + "' has another shape than this "
+                         "pipeline's network (a checkpoint of a different configuration?)");
+    }
+    const std::vector<float> v = file.f32(name, b.size());
+    std::copy(v.begin(), v.end(), flat.begin() + static_cast<std::ptrdiff_t>(b.offset));
+  }
+}
+
+struct OptimizerGroup {
+  const char* name;
+  nn::Parameters<float> LearnerNetworks::*params;
+  nn::Adam<float> LearnerNetworks::*optimizer;
+};
+
+const OptimizerGroup kGroups[] = {
+    {"actor", &LearnerNetworks::actor_params, &LearnerNetworks::actor_optimizer},
+    {"critic", &LearnerNetworks::critic_params, &LearnerNetworks::critic_optimizer},
+    {"gate", &LearnerNetworks::gate_params, &LearnerNetworks::gate_optimizer},
+    {"temperature", &LearnerNetworks::temperature_param, &LearnerNetworks::temperature_optimizer},
+};
+
+void add_ring(std::vector<TensorRecord>& out, const std::string& name, const ReplayRing& r) {
+  const auto cap = static_cast<std::int64_t>(r.capacity());
+  const auto obs = static_cast<std::int64_t>(r.observation_size());
+  const auto act = static_cast<std::int64_t>(r.action_size());
+  out.push_back(nn::tensor(name + "/obs", r.obs, {cap, obs}));
+  out.push_back(nn::tensor(name + "/action", r.action, {cap, act}));
+  if (r.has_weak_action()) out.push_back(nn::tensor(name + "/weak_action", r.weak, {cap, act}));
+  out.push_back(nn::tensor(name + "/reward", r.reward, {cap}));
+  out.push_back(nn::tensor(name + "/done", r.done, {cap}));
+  out.push_back(nn::tensor(name + "/next_obs", r.next_obs, {cap, obs}));
+  out.push_back(nn::tensor(name + "/position",
+                           std::vector<std::int64_t>{static_cast<std::int64_t>(r.size()),
+                                                     static_cast<std::int64_t>(r.next_slot()),
+                                                     static_cast<std::int64_t>(r.inserted())}));
+}
+
+// checks everything first; returns the assignment to run once all of the file has checked out
+std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string& name,
+                                ReplayRing& r) {
+  const std::size_t cap = r.capacity(), obs = r.observation_size(), act = r.action_size();
+  auto staged = std::make_shared<ReplayRing>(r);
+  staged->obs = f.f32(name + "/obs", cap * obs);
+  staged->action = f.f32(name + "/action", cap * act);
+  if (r.has_weak_action()) staged->weak = f.f32(name + "/weak_action", cap * act);
+  staged->reward = f.f32(name + "/reward", cap);
+  staged->done = f.f32(name + "/done", cap);
+  staged->next_obs = f.f32(name + "/next_obs", cap * obs);
+  const std::vector<std::int64_t> pos = f.i64(name + "/position", 3);
+  staged->restore(static_cast<std::size_t>(pos[0]), static_cast<std::size_t>(pos[1]),
+                  static_cast<std::uint64_t>(pos[2]));
+  return [&r, staged] { r = *staged; };
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, const World& world) {
+  const LearnerNetworks& net = world.resource<LearnerNetworks>();
+  std::vector<TensorRecord> tensors;
+  for (const OptimizerGroup& g : kGroups) {
+    const nn::Parameters<float>& p = net.*g.params;
+    nn::Adam<float>& adam = const_cast<nn::Adam<float>&>(net.*g.optimizer);
+    add_blocks(tensors, g.name, p, p.values());
+    add_blocks(tensors, std::string(g.name) + ".adam_m", p, adam.first_moment());
+    add_blocks(tensors, std::string(g.name) + ".adam_v", p, adam.second_moment());
+    tensors.push_back(nn::tensor(std::string(g.name) + ".adam_counts",
+                                 std::vector<std::int64_t>{adam.steps(), adam.skipped()}));
+  }
+  add_blocks(tensors, "target", net.target_params, net.target_params.values());
+  tensors.push_back(nn::tensor(
+      "learner.counters", std::vector<std::int64_t>{net.iterations, net.critic_updates,
+                                                    net.skipped_updates,
+                                                    net.actor_gradient_pending ? 1 : 0}));
+  if (world.has<OnlineBuffer>()) add_ring(tensors, "online", world.resource<OnlineBuffer>().ring);
+  if (world.has<PreferenceBuffer>()) {
+    add_ring(tensors, "preference", world.resource<PreferenceBuffer>().ring);
+  }
+  if (world.has<PolicySnapshot>()) {
+    const PolicySnapshot& s = world.resource<PolicySnapshot>();
+    tensors.push_back(nn::tensor("snapshot.actor", s.actor_values));
+    tensors.push_back(nn::tensor("snapshot.version", std::vector<std::int64_t>{s.version}));
+  }
+  tensors.push_back(nn::tensor("world.tick", std::vector<std::int64_t>{
+                                                 static_cast<std::int64_t>(world.tick())}));
+  nn::write_safetensors(path, tensors,
+                        {{"format", kCheckpointFormat},
+                         {"version", std::to_string(kCheckpointVersion)},
+                         {"learner", describe(net.config)}});
+}
+
+void load_checkpoint(const std::string& path, World& world) {
+  const nn::SafetensorsFile f(path);
+  auto meta = [&](const std::string& key) -> std::string {
+    auto it = f.metadata().find(key);
+    if (it == f.metadata().end()) throw RuntimeError(path + ": not an ohprl checkpoint (no '" + key + "')");
+    return it->second;
+  };
+  if (meta("format") != kCheckpointFormat) throw RuntimeError(path + ": not an ohprl checkpoint");
+  if (meta("version") != std::to_string(kCheckpointVersion)) {
+    throw RuntimeError(path + ": checkpoint version " + meta("version") + ", this ohprl reads " +
+                       std::to_string(kCheckpointVersion));
+  }
+  LearnerNetworks& net = world.resource<LearnerNetworks>();
+  if (meta("learner") != describe(net.config)) {
+    throw RuntimeError(path + ": saved from a learner with " + meta("learner") +
+                       ", this pipeline's has " + describe(net.config));
+  }
+  // stage everything, then commit: a bad file leaves the world as it was
+  std::vector<std::function<void()>> commit;
+  for (const OptimizerGroup& g : kGroups) {
+    nn::Parameters<float>& p = net.*g.params;
+    nn::Adam<float>& adam = net.*g.optimizer;
+    auto values = std::make_shared<std::vector<float>>(), m = std::make_shared<std::vector<float>>(),
+         v = std::make_shared<std::vector<float>>();
+    read_blocks(f, g.name, p, *values);
+    read_blocks(f, std::string(g.name) + ".adam_m", p, *m);
+    read_blocks(f, std::string(g.name) + ".adam_v", p, *v);
+    const std::vector<std::int64_t> counts = f.i64(std::string(g.name) + ".adam_counts", 2);
+    commit.push_back([&p, &adam, values, m, v, counts] {
+      p.values() = *values;
+      adam.first_moment() = *m;
+      adam.second_moment() = *v;
+      adam.set_counts(counts[0], counts[1]);
+    });
+  }
+  auto target = std::make_shared<std::vector<float>>();
+  read_blocks(f, "target", net.target_params, *target);
+  const std::vector<std::int64_t> counters = f.i64("learner.counters", 4);
+  commit.push_back([&net, target, counters] {
+    net.target_params.values() = *target;
+    net.iterations = counters[0];
+    net.critic_updates = counters[1];
+    net.skipped_updates = counters[2];
+    net.actor_gradient_pending = counters[3] != 0;
+  });
+  if (world.has<OnlineBuffer>()) commit.push_back(read_ring(f, "online", world.resource<OnlineBuffer>().ring));
+  if (world.has<PreferenceBuffer>()) {
+    commit.push_back(read_ring(f, "preference", world.resource<PreferenceBuffer>().ring));
+  }
+  if (world.has<PolicySnapshot>() && f.has("snapshot.actor")) {
+    auto values = std::make_shared<std::vector<float>>(f.f32("snapshot.actor", net.actor_params.size()));
+    const std::int64_t version = f.i64("snapshot.version", 1)[0];
+    PolicySnapshot& s = world.resource<PolicySnapshot>();
+    commit.push_back([&s, values, version] {
+      s.actor_values = *values;
+      s.version = version;
+    });
+  }
+  const std::int64_t tick = f.i64("world.tick", 1)[0];
+  for (auto& apply : commit) apply();
+  world.set_tick(static_cast<std::uint64_t>(tick));
+}
+
+}  // namespace ohprl::learn

@@ -1,0 +1,208 @@
+// Checkpoints restore the learner exactly, and refuse truncated, corrupted or mismatched files
+// without touching the world; non-finite losses skip their update.
+#include "systems/learn/checkpoint.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "components/learner.h"
+#include "components/replay.h"
+#include "engine/core/errors.h"
+#include "engine/pipeline/pipeline.h"
+#include "engine/run/run_loop.h"
+#include "systems/register_builtin.h"
+
+namespace ohprl {
+namespace {
+
+namespace fs = std::filesystem;
+
+// the whole OHP-RL learner on a small problem
+Pipeline ohp_learner(const std::string& hidden = "[16, 16]") {
+  return load_pipeline_text(
+      "run: {entities: 0, ticks: 1, seed: 9}\n"
+      "systems:\n"
+      "  - {name: setup, type: learner_setup, params: {observation_size: 3, action_size: 2,\n"
+      "     hidden: " + hidden + ", seed: 4}}\n"
+      "  - {name: buffers, type: replay_buffers, params: {observation_size: 3, action_size: 2,\n"
+      "     online_capacity: 500, preference_capacity: 500}}\n"
+      "  - {name: sample, type: replay_sample, params: {batch_size: 32, batches: 2}}\n"
+      "  - {name: base, type: base_rl_update, params: {step_actor: false}}\n"
+      "  - {name: online_gate, type: online_gate_update}\n"
+      "  - {name: preference_gate, type: preference_gate_update}\n"
+      "  - {name: guided, type: gate_guided_actor_update}\n"
+      "  - {name: publish, type: policy_publish, period: 10}\n",
+      "ohp-learner.yaml", builtin_registry());
+}
+
+void fill(World& world, double reward_override = std::numeric_limits<double>::quiet_NaN(),
+          bool override_reward = false) {
+  RandomStream rng(17);
+  ReplayRing& online = world.resource<OnlineBuffer>().ring;
+  ReplayRing& prefs = world.resource<PreferenceBuffer>().ring;
+  for (int i = 0; i < 300; ++i) {
+    double s[3], n[3], a[2], w[2];
+    for (double& x : s) x = rng.uniform(-1, 1);
+    for (double& x : n) x = rng.uniform(-1, 1);
+    for (double& x : a) x = rng.uniform(-1, 1);
+    for (double& x : w) x = rng.uniform(-1, 1);
+    const double r = override_reward ? reward_override : rng.uniform();
+    online.push(s, a, nullptr, r, i % 17 == 0, n);
+    prefs.push(s, a, w, r, false, n);
+  }
+}
+
+struct LearnerState {
+  std::vector<float> actor, critic, target, gate, temperature, actor_m, critic_v, snapshot;
+  std::int64_t iterations, critic_updates, actor_steps;
+  std::size_t online_size;
+  bool operator==(const LearnerState& o) const {
+    return actor == o.actor && critic == o.critic && target == o.target && gate == o.gate &&
+           temperature == o.temperature && actor_m == o.actor_m && critic_v == o.critic_v &&
+           snapshot == o.snapshot && iterations == o.iterations &&
+           critic_updates == o.critic_updates && actor_steps == o.actor_steps &&
+           online_size == o.online_size;
+  }
+};
+
+LearnerState state_of(World& world) {
+  LearnerNetworks& n = world.resource<LearnerNetworks>();
+  return {n.actor_params.values(), n.critic_params.values(), n.target_params.values(),
+          n.gate_params.values(), n.temperature_param.values(), n.actor_optimizer.first_moment(),
+          n.critic_optimizer.second_moment(), world.resource<PolicySnapshot>().actor_values,
+          n.iterations, n.critic_updates, n.actor_optimizer.steps(),
+          world.resource<OnlineBuffer>().ring.size()};
+}
+
+class Checkpoints : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ohprl-ckpt-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Checkpoints, ResumeIsExact) {
+  const Pipeline pipeline = ohp_learner();
+  const std::string file = (dir_ / "half.safetensors").string();
+
+  PipelineRun straight(pipeline, nullptr);
+  fill(straight.world());
+  straight.run(400);
+
+  PipelineRun first(pipeline, nullptr);
+  fill(first.world());
+  first.run(200);
+  learn::save_checkpoint(file, first.world());
+
+  PipelineRun resumed(pipeline, nullptr);  // empty buffers, fresh networks
+  learn::load_checkpoint(file, resumed.world());
+  EXPECT_EQ(resumed.world().tick(), 200u);
+  EXPECT_TRUE(state_of(resumed.world()) == state_of(first.world()));
+  resumed.run(200);
+
+  const LearnerState a = state_of(straight.world()), b = state_of(resumed.world());
+  EXPECT_EQ(a.iterations, 400);
+  EXPECT_EQ(a.critic_updates, 800);
+  EXPECT_TRUE(a == b) << "200 + checkpoint + 200 differs from 400 straight";
+  EXPECT_EQ(a.actor, b.actor);  // bit for bit, reported separately for a readable failure
+  EXPECT_EQ(a.critic, b.critic);
+  EXPECT_EQ(a.gate, b.gate);
+}
+
+TEST_F(Checkpoints, TheFileIsPlainSafetensors) {
+  const Pipeline pipeline = ohp_learner();
+  PipelineRun run(pipeline, nullptr);
+  fill(run.world());
+  run.run(3);
+  const std::string file = (dir_ / "c.safetensors").string();
+  learn::save_checkpoint(file, run.world());
+  std::ifstream in(file, std::ios::binary);
+  unsigned char length[8];
+  in.read(reinterpret_cast<char*>(length), 8);
+  std::uint64_t n = 0;
+  for (int i = 7; i >= 0; --i) n = (n << 8) | length[i];
+  std::string header(n, '\0');
+  in.read(header.data(), static_cast<std::streamsize>(n));
+  EXPECT_EQ(header.front(), '{');
+  EXPECT_EQ(n % 8, 0u);
+  EXPECT_NE(header.find("\"actor/actor.hidden0.weight\":{\"dtype\":\"F32\",\"shape\":[3,16]"),
+            std::string::npos)
+      << header.substr(0, 300);
+  EXPECT_NE(header.find("\"format\":\"ohprl-checkpoint\""), std::string::npos);
+}
+
+std::string load_error(const std::string& file, World& world) {
+  try {
+    learn::load_checkpoint(file, world);
+  } catch (const RuntimeError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(Checkpoints, TruncatedCorruptedAndMismatchedFilesAreRefusedAndChangeNothing) {
+  const Pipeline pipeline = ohp_learner();
+  PipelineRun run(pipeline, nullptr);
+  fill(run.world());
+  run.run(5);
+  const std::string good = (dir_ / "good.safetensors").string();
+  learn::save_checkpoint(good, run.world());
+
+  PipelineRun other(pipeline, nullptr);
+  fill(other.world());
+  const LearnerState before = state_of(other.world());
+
+  const std::string truncated = (dir_ / "truncated.safetensors").string();
+  fs::copy_file(good, truncated);
+  fs::resize_file(truncated, fs::file_size(good) - 100);
+  EXPECT_NE(load_error(truncated, other.world()).find("beyond the end of the file (truncated?)"),
+            std::string::npos)
+      << load_error(truncated, other.world());
+
+  const std::string corrupted = (dir_ / "corrupted.safetensors").string();
+  fs::copy_file(good, corrupted);
+  {
+    std::fstream f(corrupted, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(9);
+    f.write("}}}}", 4);
+  }
+  EXPECT_NE(load_error(corrupted, other.world()).find("corrupted header"), std::string::npos)
+      << load_error(corrupted, other.world());
+
+  const std::string tiny = (dir_ / "tiny.safetensors").string();
+  std::ofstream(tiny) << "abc";
+  EXPECT_NE(load_error(tiny, other.world()).find("truncated"), std::string::npos);
+
+  const Pipeline wider = ohp_learner("[16, 32]");
+  PipelineRun mismatched(wider, nullptr);
+  const std::string message = load_error(good, mismatched.world());
+  EXPECT_NE(message.find("saved from a learner with obs 3, actions 2, hidden 16x16"),
+            std::string::npos)
+      << message;
+
+  EXPECT_TRUE(state_of(other.world()) == before) << "a refused file changed the learner";
+}
+
+TEST(NumericalSafety, NonFiniteLossesSkipTheirUpdateAndLeaveTheParametersIntact) {
+  const Pipeline pipeline = ohp_learner();
+  PipelineRun run(pipeline, nullptr);
+  fill(run.world(), std::numeric_limits<double>::quiet_NaN(), true);  // every reward NaN
+  LearnerNetworks& net = run.world().resource<LearnerNetworks>();
+  const std::vector<float> critic = net.critic_params.values();
+  run.run(10);
+  EXPECT_EQ(net.critic_params.values(), critic);
+  EXPECT_EQ(net.critic_updates, 0);
+  EXPECT_GE(net.skipped_updates, 20);  // two critic batches per iteration
+  for (float v : net.actor_params.values()) ASSERT_TRUE(std::isfinite(v));
+  for (float v : net.gate_params.values()) ASSERT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+}  // namespace ohprl
