@@ -6,3 +6,6 @@ target_link_libraries(scheduler_overhead_bench PRIVATE ohprl_testing benchmark::
 add_executable(sim_bench sim_bench.cc)
 target_link_libraries(sim_bench PRIVATE ohprl_run ohprl_systems benchmark::benchmark)
 target_compile_definitions(sim_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(learner_bench learner_bench.cc)
+target_link_libraries(learner_bench PRIVATE ohprl_run ohprl_systems benchmark::benchmark)

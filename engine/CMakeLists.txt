@@ -42,8 +42,13 @@ add_library(ohprl_run
   run/stop_signal.cc)
 target_link_libraries(ohprl_run PUBLIC ohprl_pipeline)
 
-add_library(ohprl_nn nn/safetensors.cc)
+add_library(ohprl_nn nn/blas.cc nn/safetensors.cc)
 target_link_libraries(ohprl_nn PUBLIC ohprl_core Eigen3::Eigen PRIVATE yaml-cpp)
+# Eigen's matrix products through OpenBLAS, which picks AVX2/AVX-512 kernels at run time
+# (Eigen alone is built for the baseline x86-64 here: SSE2)
+find_library(OPENBLAS_LIBRARY openblas REQUIRED)
+target_compile_definitions(ohprl_nn PUBLIC EIGEN_USE_BLAS)
+target_link_libraries(ohprl_nn PUBLIC ${OPENBLAS_LIBRARY})
 
 add_library(ohprl_plot plot/line_plot.cc)
 target_link_libraries(ohprl_plot PUBLIC ohprl_core PRIVATE ${OpenCV_LIBS})

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "engine/nn/blas.h"
+
 namespace ohprl {
 namespace {
 
@@ -22,6 +24,7 @@ LearnerNetworks::LearnerNetworks(const LearnerConfig& c)
   if (c.observation_size < 1 || c.action_size < 1) {
     throw std::invalid_argument("the learner needs observation and action sizes of at least 1");
   }
+  nn::configure_blas_threads();
   temperature_param.add("temperature.rho", 1, 1);
   RandomStream rng(c.seed);
   actor.initialize(actor_params, rng);
