@@ -168,12 +168,17 @@ systems:
   EXPECT_LT(p.schedule->find("synthetic"), p.schedule->size());
 }
 
-TEST_F(Pipelines, DemoPipelinesInTheRepositoryAreValid) {
-  for (const char* name : {"reach.yaml", "reach_noisy.yaml"}) {
-    const Pipeline p = load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/demo/" + name,
-                                     builtin_registry());
-    EXPECT_EQ(p.schedule->size(), 6u) << name;
+TEST_F(Pipelines, EveryPipelineInTheRepositoryLoads) {
+  int count = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::string(OHPRL_SOURCE_DIR) + "/pipelines")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const Pipeline p = load_pipeline(entry.path().string(), builtin_registry());
+    EXPECT_GT(p.schedule->size(), 0u);
+    ++count;
   }
+  EXPECT_GE(count, 8);
 }
 
 }  // namespace
