@@ -173,6 +173,8 @@ TEST_F(Pipelines, EveryPipelineInTheRepositoryLoads) {
   for (const auto& entry :
        std::filesystem::recursive_directory_iterator(std::string(OHPRL_SOURCE_DIR) + "/pipelines")) {
     if (entry.path().extension() != ".yaml") continue;
+    // pipelines/base/ holds fragments that other files include, not pipelines of their own
+    if (entry.path().parent_path().filename() == "base") continue;
     SCOPED_TRACE(entry.path().string());
     const Pipeline p = load_pipeline(entry.path().string(), builtin_registry());
     EXPECT_GT(p.schedule->size(), 0u);
