@@ -180,7 +180,7 @@ TEST_F(Pipelines, EveryPipelineInTheRepositoryLoads) {
     EXPECT_GT(p.schedule->size(), 0u);
     ++count;
   }
-  EXPECT_GE(count, 8);
+  EXPECT_GE(count, 7);  // demo (3), tasks (3), learn (1)
 }
 
 }  // namespace
