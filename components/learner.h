@@ -68,7 +68,10 @@ struct LearnerNetworks {
   nn::Adam<T> actor_optimizer, critic_optimizer, gate_optimizer, temperature_optimizer;
 
   std::int64_t iterations = 0;      // learner iterations completed
-  bool actor_gradient_pending = false;  // base_rl_update left its actor gradient for a later step
+  /// What base_rl_update did with this iteration's actor gradient.
+  enum class ActorGradient : std::int64_t { none, pending, stepped, skipped };
+  ActorGradient actor_gradient = ActorGradient::none;  // pending: left for gate_guided_actor_update
+  std::vector<float> actor_gradient_copy;              // scratch: the base gradient, kept
   std::int64_t critic_updates = 0;
   std::int64_t skipped_updates = 0;  // non-finite losses or gradients
   LearnerStats stats;

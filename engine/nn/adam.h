@@ -33,15 +33,16 @@ class Adam {
     }
     ++steps_;
     const double b1 = settings_.beta1, b2 = settings_.beta2;
-    const double correction1 = 1.0 - std::pow(b1, static_cast<double>(steps_));
-    const double correction2 = 1.0 - std::pow(b2, static_cast<double>(steps_));
-    const T rate = T(settings_.learning_rate * std::sqrt(correction2) / correction1);
+    // the standard form: lr * m_hat / (sqrt(v_hat) + eps), as PyTorch and Optax
+    const T c1 = T(1.0 / (1.0 - std::pow(b1, static_cast<double>(steps_))));
+    const T c2 = T(1.0 / (1.0 - std::pow(b2, static_cast<double>(steps_))));
+    const T rate = T(settings_.learning_rate), eps = T(settings_.epsilon);
     std::vector<T>& values = params.values();
     const std::vector<T>& grads = params.grads();
     for (std::size_t i = 0; i < values.size(); ++i) {
       first_[i] = T(b1) * first_[i] + T(1 - b1) * grads[i];
       second_[i] = T(b2) * second_[i] + T(1 - b2) * grads[i] * grads[i];
-      values[i] -= rate * first_[i] / (std::sqrt(second_[i]) + T(settings_.epsilon));
+      values[i] -= rate * (first_[i] * c1) / (std::sqrt(second_[i] * c2) + eps);
     }
     return true;
   }

@@ -16,6 +16,7 @@ namespace ohprl::nn {
 namespace {
 
 static_assert(sizeof(float) == 4 && sizeof(double) == 8, "IEEE 754 floats");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "safetensors data is little-endian");
 
 template <class T>
 TensorRecord make(std::string name, DType dtype, const std::vector<T>& values,
@@ -143,9 +144,14 @@ SafetensorsFile::SafetensorsFile(const std::string& path) : path_(path) {
   }
   const std::size_t start = 8 + static_cast<std::size_t>(n);
   const std::size_t available = data.size() - start;
+  const std::string text = data.substr(8, static_cast<std::size_t>(n));
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos ||
+      text[text.find_first_not_of(" \t\r\n")] != '{') {
+    throw RuntimeError(path + ": corrupted header (not a JSON object)");
+  }
   YAML::Node header;
   try {
-    header = YAML::Load(data.substr(8, static_cast<std::size_t>(n)));
+    header = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw RuntimeError(path + ": corrupted header (" + e.msg + ")");
   }
@@ -161,22 +167,30 @@ SafetensorsFile::SafetensorsFile(const std::string& path) : path_(path) {
         continue;
       }
       const std::string where = path + ": tensor '" + name + "'";
+      if (has(name)) throw RuntimeError(where + " appears twice");
+      if (!it->second["dtype"] || !it->second["shape"] || !it->second["data_offsets"] ||
+          !it->second["shape"].IsSequence() || it->second["data_offsets"].size() != 2) {
+        throw RuntimeError(where + ": needs dtype, shape and two data_offsets");
+      }
       TensorRecord r;
       r.name = name;
       r.dtype = parse_dtype(it->second["dtype"].as<std::string>(), where);
-      std::int64_t count = 1;
+      std::uint64_t count = 1;
       for (const YAML::Node& d : it->second["shape"]) {
         const auto dim = d.as<std::int64_t>();
         if (dim < 0) throw RuntimeError(where + ": negative dimension");
+        if (dim != 0 && count > available / static_cast<std::uint64_t>(dim)) {
+          throw RuntimeError(where + ": shape larger than the file");
+        }
         r.shape.push_back(dim);
-        count *= dim;
+        count *= static_cast<std::uint64_t>(dim);
       }
       const auto begin = it->second["data_offsets"][0].as<std::uint64_t>();
       const auto end = it->second["data_offsets"][1].as<std::uint64_t>();
       if (end < begin || end > available) {
         throw RuntimeError(where + ": data beyond the end of the file (truncated?)");
       }
-      if (end - begin != static_cast<std::uint64_t>(count) * dtype_size(r.dtype)) {
+      if (end - begin != count * dtype_size(r.dtype)) {
         throw RuntimeError(where + ": " + std::to_string(end - begin) + " bytes for shape of " +
                            std::to_string(count) + " " + to_string(r.dtype) + " values");
       }
@@ -188,9 +202,18 @@ SafetensorsFile::SafetensorsFile(const std::string& path) : path_(path) {
   } catch (const YAML::Exception& e) {
     throw RuntimeError(path + ": corrupted header (" + e.msg + ")");
   }
+  // the tensors must tile the data exactly: no overlaps, no holes, nothing after the last
   std::sort(spans.begin(), spans.end());
-  for (std::size_t i = 1; i < spans.size(); ++i) {
-    if (spans[i].first < spans[i - 1].second) throw RuntimeError(path + ": overlapping tensors");
+  std::size_t covered = 0;
+  for (const auto& [begin, end] : spans) {
+    if (begin != covered) {
+      throw RuntimeError(path + (begin < covered ? ": overlapping tensors" : ": a gap between tensors"));
+    }
+    covered = end;
+  }
+  if (covered != available) {
+    throw RuntimeError(path + ": " + std::to_string(available - covered) +
+                       " bytes after the last tensor (damaged file?)");
   }
 }
 

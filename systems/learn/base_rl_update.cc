@@ -5,9 +5,16 @@
 #include "components/learner.h"
 #include "components/replay.h"
 #include "engine/core/system_context.h"
+#include "engine/core/errors.h"
 #include "systems/learn/learn_support.h"
 
 namespace ohprl {
+namespace {
+
+// random stream indices: critic batch k uses k, the actor this one
+constexpr std::uint64_t kActorStream = 1u << 20;
+
+}  // namespace
 
 void BaseRlUpdate::declare(Declaration& d) const {
   d.in_phase(Phase::update).read<LearnerBatch>().write<LearnerNetworks>();
@@ -20,12 +27,26 @@ void BaseRlUpdate::run(SystemContext& context) const {
   const learn::Networks<T> n = net.networks();
   const Eigen::Index actions = net.config.action_size;
   const T alpha = net.temperature();
+  if (net.actor_gradient == LearnerNetworks::ActorGradient::pending) {
+    throw RuntimeError("base_rl_update left the actor's gradient for a later step (step_actor: "
+                       "false), but nothing took it: add gate_guided_actor_update after it, or "
+                       "set step_actor: true");
+  }
+  for (const learn::Transitions<T>& b : batch.batches) {
+    if (b.obs.rows() != net.config.observation_size || b.action.rows() != actions) {
+      throw RuntimeError("the replay buffers hold observations of " +
+                         std::to_string(b.obs.rows()) + " and actions of " +
+                         std::to_string(b.action.rows()) + " values, the learner's networks take " +
+                         std::to_string(net.config.observation_size) + " and " +
+                         std::to_string(actions));
+    }
+  }
 
   for (std::size_t k = 0; k < batch.batches.size(); ++k) {
     const learn::Transitions<T>& b = batch.batches[k];
     net.critic_params.zero_grad();
     const T loss = learn::critic_loss(n, b, alpha, T(params_.gamma), params_.backup_entropy,
-                                      learn::normal_noise(context.rng_global(100 + k), actions, b.size()));
+                                      learn::normal_noise(context.rng_global(k), actions, b.size()));
     if (std::isfinite(loss) && net.critic_optimizer.step(net.critic_params)) {
       net.target_params.polyak_from(net.critic_params, T(params_.tau));
       ++net.critic_updates;
@@ -39,16 +60,23 @@ void BaseRlUpdate::run(SystemContext& context) const {
   net.actor_params.zero_grad();
   T entropy = 0;
   const T actor_loss = learn::actor_loss(
-      n, last.obs, alpha, learn::normal_noise(context.rng_global(200), actions, last.size()), &entropy);
-  if (!std::isfinite(actor_loss)) {
-    net.actor_params.zero_grad();  // a later preference step must not inherit NaN
+      n, last.obs, alpha, learn::normal_noise(context.rng_global(kActorStream), actions, last.size()),
+      &entropy);
+  using Hand = LearnerNetworks::ActorGradient;
+  if (!std::isfinite(actor_loss) || !net.actor_params.grads_finite()) {
+    net.actor_params.zero_grad();  // no step this iteration, and nothing left for a later one
+    net.actor_gradient = Hand::skipped;
     ++net.skipped_updates;
   } else {
     net.stats.actor_loss = actor_loss;
     net.stats.entropy = entropy;
-    if (params_.step_actor && !net.actor_optimizer.step(net.actor_params)) ++net.skipped_updates;
+    if (params_.step_actor) {
+      net.actor_optimizer.step(net.actor_params);
+      net.actor_gradient = Hand::stepped;
+    } else {
+      net.actor_gradient = Hand::pending;
+    }
   }
-  net.actor_gradient_pending = !params_.step_actor;
 
   T d_rho = 0;
   const T target = T(params_.target_entropy_per_dimension * static_cast<double>(actions));

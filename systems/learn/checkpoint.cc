@@ -26,7 +26,10 @@ void add_blocks(std::vector<TensorRecord>& out, const std::string& group,
   for (const nn::ParameterBlock& b : layout.blocks()) {
     std::vector<float> v(flat.begin() + static_cast<std::ptrdiff_t>(b.offset),
                          flat.begin() + static_cast<std::ptrdiff_t>(b.offset + b.size()));
-    out.push_back(nn::tensor(group + "/" + b.name, v, {b.cols, b.rows}));
+    // a column vector is stored as a plain vector, a matrix as [inputs, outputs]
+    out.push_back(nn::tensor(group + "/" + b.name, v,
+                             b.cols == 1 ? std::vector<std::int64_t>{b.rows}
+                                         : std::vector<std::int64_t>{b.cols, b.rows}));
   }
 }
 
@@ -37,7 +40,9 @@ void read_blocks(const nn::SafetensorsFile& file, const std::string& group,
   for (const nn::ParameterBlock& b : layout.blocks()) {
     const std::string name = group + "/" + b.name;
     const TensorRecord& r = file.record(name);
-    if (r.shape != std::vector<std::int64_t>{b.cols, b.rows}) {
+    const std::vector<std::int64_t> shape = b.cols == 1 ? std::vector<std::int64_t>{b.rows}
+                                                        : std::vector<std::int64_t>{b.cols, b.rows};
+    if (r.shape != shape) {
       throw RuntimeError(file.path() + ": tensor '" + name + "' has another shape than this "
                          "pipeline's network (a checkpoint of a different configuration?)");
     }
@@ -79,6 +84,13 @@ void add_ring(std::vector<TensorRecord>& out, const std::string& name, const Rep
 std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string& name,
                                 ReplayRing& r) {
   const std::size_t cap = r.capacity(), obs = r.observation_size(), act = r.action_size();
+  const auto expect_shape = [&](const std::string& tensor, std::vector<std::int64_t> shape) {
+    if (f.record(name + "/" + tensor).shape != shape) {
+      throw RuntimeError(f.path() + ": replay buffer '" + name + "' of another capacity or size");
+    }
+  };
+  expect_shape("obs", {static_cast<std::int64_t>(cap), static_cast<std::int64_t>(obs)});
+  expect_shape("action", {static_cast<std::int64_t>(cap), static_cast<std::int64_t>(act)});
   auto staged = std::make_shared<ReplayRing>(r);
   staged->obs = f.f32(name + "/obs", cap * obs);
   staged->action = f.f32(name + "/action", cap * act);
@@ -87,6 +99,10 @@ std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string&
   staged->done = f.f32(name + "/done", cap);
   staged->next_obs = f.f32(name + "/next_obs", cap * obs);
   const std::vector<std::int64_t> pos = f.i64(name + "/position", 3);
+  if (pos[0] < 0 || pos[1] < 0 || pos[2] < 0 || static_cast<std::size_t>(pos[0]) > cap ||
+      static_cast<std::size_t>(pos[1]) >= cap) {
+    throw RuntimeError(f.path() + ": replay buffer '" + name + "' has an impossible position");
+  }
   staged->restore(static_cast<std::size_t>(pos[0]), static_cast<std::size_t>(pos[1]),
                   static_cast<std::uint64_t>(pos[2]));
   return [&r, staged] { r = *staged; };
@@ -96,6 +112,10 @@ std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string&
 
 void save_checkpoint(const std::string& path, const World& world) {
   const LearnerNetworks& net = world.resource<LearnerNetworks>();
+  if (net.actor_gradient == LearnerNetworks::ActorGradient::pending) {
+    throw RuntimeError("cannot checkpoint in the middle of a learner iteration (an actor gradient "
+                       "is pending); checkpoint between ticks");
+  }
   std::vector<TensorRecord> tensors;
   for (const OptimizerGroup& g : kGroups) {
     const nn::Parameters<float>& p = net.*g.params;
@@ -109,8 +129,7 @@ void save_checkpoint(const std::string& path, const World& world) {
   add_blocks(tensors, "target", net.target_params, net.target_params.values());
   tensors.push_back(nn::tensor(
       "learner.counters", std::vector<std::int64_t>{net.iterations, net.critic_updates,
-                                                    net.skipped_updates,
-                                                    net.actor_gradient_pending ? 1 : 0}));
+                                                    net.skipped_updates}));
   if (world.has<OnlineBuffer>()) add_ring(tensors, "online", world.resource<OnlineBuffer>().ring);
   if (world.has<PreferenceBuffer>()) {
     add_ring(tensors, "preference", world.resource<PreferenceBuffer>().ring);
@@ -165,13 +184,13 @@ void load_checkpoint(const std::string& path, World& world) {
   }
   auto target = std::make_shared<std::vector<float>>();
   read_blocks(f, "target", net.target_params, *target);
-  const std::vector<std::int64_t> counters = f.i64("learner.counters", 4);
+  const std::vector<std::int64_t> counters = f.i64("learner.counters", 3);
   commit.push_back([&net, target, counters] {
     net.target_params.values() = *target;
     net.iterations = counters[0];
     net.critic_updates = counters[1];
     net.skipped_updates = counters[2];
-    net.actor_gradient_pending = counters[3] != 0;
+    net.actor_gradient = LearnerNetworks::ActorGradient::none;
   });
   if (world.has<OnlineBuffer>()) commit.push_back(read_ring(f, "online", world.resource<OnlineBuffer>().ring));
   if (world.has<PreferenceBuffer>()) {

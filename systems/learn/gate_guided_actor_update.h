@@ -10,6 +10,8 @@
 // to the gate.
 #pragma once
 
+#include <vector>
+
 #include "engine/core/system.h"
 #include "engine/pipeline/params.h"
 

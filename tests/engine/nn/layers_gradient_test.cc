@@ -91,6 +91,43 @@ TEST(PolicyGradient, ActionAndLogProbabilityMatchFiniteDifferences) {
   expect_gradient(xs, flatten(d_obs), input_loss, "policy obs");
 }
 
+TEST(PolicyGradient, ClippedSigmaPassesNoGradientToItsLogAndMatchesFiniteDifferences) {
+  RandomStream rng(16);
+  Parameters<double> params;
+  const TanhGaussianPolicy<double> policy(params, "pi", 3, 2, {5});
+  policy.initialize(params, rng);
+  // log sigma of the first action far above log 5: clipped; the second inside the range
+  for (std::size_t i = 0; i < params.blocks().size(); ++i) {
+    if (params.blocks()[i].name == "pi.output.bias") {
+      params.value(i)(2, 0) = 4.0;
+      params.value(i)(3, 0) = -0.5;
+    }
+  }
+  const Matrix<double> obs = random_matrix(rng, 3, 4, 0.1);
+  Matrix<double> noise(2, 4);
+  for (Eigen::Index k = 0; k < noise.size(); ++k) noise.data()[k] = rng.normal();
+  const Matrix<double> wa = random_matrix(rng, 2, 4), wl = random_matrix(rng, 1, 4);
+  auto loss = [&] {
+    PolicySample<double> s;
+    policy.sample(params, obs, noise, s);
+    return (s.action.array() * wa.array()).sum() + (s.log_prob.array() * wl.array()).sum();
+  };
+  PolicySample<double> s;
+  policy.sample(params, obs, noise, s);
+  ASSERT_EQ(s.clipped.row(0).sum(), 4.0);
+  ASSERT_EQ(s.clipped.row(1).sum(), 0.0);
+  EXPECT_DOUBLE_EQ(s.sigma(0, 0), TanhGaussianPolicy<double>::kMaxSigma);
+  params.zero_grad();
+  policy.backward(params, s, wa, wl);
+  for (std::size_t i = 0; i < params.blocks().size(); ++i) {
+    if (params.blocks()[i].name == "pi.output.bias") {
+      EXPECT_EQ(params.grad(i)(2, 0), 0.0);  // the clipped log sigma
+      EXPECT_NE(params.grad(i)(3, 0), 0.0);
+    }
+  }
+  expect_gradient(params.values(), params.grads(), loss, "clipped policy params");
+}
+
 TEST(PolicyGradient, LogProbabilityIsTheDensityOfTheSquashedGaussian) {
   // one dimension, one sample: compare with the change-of-variables formula computed directly
   RandomStream rng(13);

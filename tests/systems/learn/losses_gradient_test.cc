@@ -61,17 +61,41 @@ TEST(LossGradient, CriticWithAndWithoutTheEntropyBackup) {
   }
 }
 
-TEST(LossGradient, CriticTargetHasNoGradientAndTerminalStatesHaveNoBootstrap) {
+TEST(LossGradient, CriticTargetIsTheMinOverTargetCriticsWithTheEntropyTermAndNoBootstrapAtEnds) {
   Fixture f;
   f.actor_params.zero_grad();
   f.critic_params.zero_grad();
   (void)critic_loss(f.nets, f.batch, 0.2, 0.97, true, f.next_noise);
   for (double g : f.actor_params.grads()) EXPECT_EQ(g, 0.0);
-  // with gamma 0 the target is the reward alone: the loss is mean (Q - r)^2
-  nn::CriticTapes<double> tapes;
-  f.critic.forward(f.critic_params, f.batch.obs, f.batch.action, tapes);
-  const double expected = (tapes.q.rowwise() - f.batch.reward.row(0)).squaredNorm() / tapes.q.size();
-  EXPECT_NEAR(critic_loss(f.nets, f.batch, 0.2, 0.0, true, f.next_noise), expected, 1e-12);
+  // the target by hand, column by column
+  nn::PolicySample<double> next;
+  f.actor.sample(f.actor_params, f.batch.next_obs, f.next_noise, next);
+  nn::CriticTapes<double> target, online;
+  f.critic.forward(f.target_params, f.batch.next_obs, next.action, target);
+  f.critic.forward(f.critic_params, f.batch.obs, f.batch.action, online);
+  ASSERT_GT((target.q.row(0) - target.q.row(1)).cwiseAbs().minCoeff(), 1e-6) << "members differ";
+  const double alpha = 0.2, gamma = 0.97;
+  auto loss_by_hand = [&](bool entropy, bool use_min) {
+    double sum = 0;
+    for (Eigen::Index b = 0; b < kBatch; ++b) {
+      const double q_next = use_min ? target.q.col(b).minCoeff() : target.q.col(b).mean();
+      const double v = q_next - (entropy ? alpha * next.log_prob(0, b) : 0.0);
+      const double y = f.batch.reward(0, b) + gamma * (1.0 - f.batch.done(0, b)) * v;
+      for (Eigen::Index i = 0; i < 2; ++i) sum += std::pow(online.q(i, b) - y, 2);
+    }
+    return sum / (2.0 * kBatch);
+  };
+  const double with_entropy = critic_loss(f.nets, f.batch, alpha, gamma, true, f.next_noise);
+  const double without = critic_loss(f.nets, f.batch, alpha, gamma, false, f.next_noise);
+  EXPECT_NEAR(with_entropy, loss_by_hand(true, true), 1e-12);
+  EXPECT_NEAR(without, loss_by_hand(false, true), 1e-12);
+  EXPECT_GT(std::abs(with_entropy - without), 1e-6) << "the entropy switch changes the target";
+  EXPECT_GT(std::abs(without - loss_by_hand(false, false)), 1e-9) << "min, not mean";
+  // the terminal column (done = 1) has y = r whatever gamma is
+  Transitions<double> ends = f.batch;
+  ends.done.setOnes();
+  const double r_only = (online.q.rowwise() - f.batch.reward.row(0)).squaredNorm() / online.q.size();
+  EXPECT_NEAR(critic_loss(f.nets, ends, alpha, gamma, true, f.next_noise), r_only, 1e-12);
 }
 
 TEST(LossGradient, Actor) {
@@ -127,8 +151,16 @@ TEST(LossGradient, PreferenceGateWithADetachedTarget) {
   (void)preference_gate_loss(f.nets, f.batch, f.noise, &target);
   for (double g : f.actor_params.grads()) EXPECT_EQ(g, 0.0);
   for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
-  EXPECT_GT(target.minCoeff(), 0.0);
-  EXPECT_LT(target.maxCoeff(), 1.0);
+  // sigma(mean_i Q_i(s, a_p) - mean_i Q_i(s, a~_w)), by hand
+  nn::PolicySample<double> s;
+  f.actor.sample(f.actor_params, f.batch.obs, f.noise, s);
+  nn::CriticTapes<double> preferred, proposed;
+  f.critic.forward(f.critic_params, f.batch.obs, f.batch.action, preferred);
+  f.critic.forward(f.critic_params, f.batch.obs, s.action, proposed);
+  for (Eigen::Index b = 0; b < kBatch; ++b) {
+    const double advantage = preferred.q.col(b).mean() - proposed.q.col(b).mean();
+    EXPECT_NEAR(target(0, b), 1.0 / (1.0 + std::exp(-advantage)), 1e-12);
+  }
 }
 
 TEST(LossGradient, GateGuidedActorWithADetachedGate) {
