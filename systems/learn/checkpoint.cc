@@ -100,7 +100,9 @@ std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string&
   staged->next_obs = f.f32(name + "/next_obs", cap * obs);
   const std::vector<std::int64_t> pos = f.i64(name + "/position", 3);
   if (pos[0] < 0 || pos[1] < 0 || pos[2] < 0 || static_cast<std::size_t>(pos[0]) > cap ||
-      static_cast<std::size_t>(pos[1]) >= cap) {
+      static_cast<std::size_t>(pos[1]) >= cap ||
+      (static_cast<std::size_t>(pos[0]) < cap && pos[1] != pos[0]) ||  // not yet wrapped
+      pos[2] < pos[0]) {
     throw RuntimeError(f.path() + ": replay buffer '" + name + "' has an impossible position");
   }
   staged->restore(static_cast<std::size_t>(pos[0]), static_cast<std::size_t>(pos[1]),

@@ -12,6 +12,7 @@
 #include "components/learner.h"
 #include "components/replay.h"
 #include "engine/core/errors.h"
+#include "engine/nn/safetensors.h"
 #include "engine/pipeline/pipeline.h"
 #include "engine/run/run_loop.h"
 #include "systems/register_builtin.h"
@@ -40,8 +41,8 @@ Pipeline ohp_learner(const std::string& hidden = "[16, 16]") {
 }
 
 void fill(World& world, double reward_override = std::numeric_limits<double>::quiet_NaN(),
-          bool override_reward = false) {
-  RandomStream rng(17);
+          bool override_reward = false, std::uint64_t seed = 17) {
+  RandomStream rng(seed);
   ReplayRing& online = world.resource<OnlineBuffer>().ring;
   ReplayRing& prefs = world.resource<PreferenceBuffer>().ring;
   for (int i = 0; i < 300; ++i) {
@@ -59,13 +60,13 @@ void fill(World& world, double reward_override = std::numeric_limits<double>::qu
 struct LearnerState {
   std::vector<float> actor, critic, target, gate, temperature, actor_m, critic_v, snapshot;
   std::int64_t iterations, critic_updates, actor_steps;
-  std::size_t online_size;
+  std::size_t online_size, preference_size;
   bool operator==(const LearnerState& o) const {
     return actor == o.actor && critic == o.critic && target == o.target && gate == o.gate &&
            temperature == o.temperature && actor_m == o.actor_m && critic_v == o.critic_v &&
            snapshot == o.snapshot && iterations == o.iterations &&
            critic_updates == o.critic_updates && actor_steps == o.actor_steps &&
-           online_size == o.online_size;
+           online_size == o.online_size && preference_size == o.preference_size;
   }
 };
 
@@ -75,7 +76,8 @@ LearnerState state_of(World& world) {
           n.gate_params.values(), n.temperature_param.values(), n.actor_optimizer.first_moment(),
           n.critic_optimizer.second_moment(), world.resource<PolicySnapshot>().actor_values,
           n.iterations, n.critic_updates, n.actor_optimizer.steps(),
-          world.resource<OnlineBuffer>().ring.size()};
+          world.resource<OnlineBuffer>().ring.size(),
+          world.resource<PreferenceBuffer>().ring.size()};
 }
 
 class Checkpoints : public ::testing::Test {
@@ -202,6 +204,122 @@ TEST(NumericalSafety, NonFiniteLossesSkipTheirUpdateAndLeaveTheParametersIntact)
   EXPECT_GE(net.skipped_updates, 20);  // two critic batches per iteration
   for (float v : net.actor_params.values()) ASSERT_TRUE(std::isfinite(v));
   for (float v : net.gate_params.values()) ASSERT_TRUE(std::isfinite(v));
+}
+
+// The ring positions come back too: transitions pushed after a resume land where they would have.
+TEST_F(Checkpoints, TransitionsPushedAfterAResumeLandInTheSameSlots) {
+  const Pipeline pipeline = ohp_learner();
+  const std::string file = (dir_ / "ring.safetensors").string();
+  const auto second_half = [](PipelineRun& run) {
+    fill(run.world(), 0, false, 23);  // 300 more: the 500-slot rings wrap
+    run.run(50);
+  };
+
+  PipelineRun straight(pipeline, nullptr);
+  fill(straight.world());
+  straight.run(50);
+  second_half(straight);
+
+  PipelineRun first(pipeline, nullptr);
+  fill(first.world());
+  first.run(50);
+  learn::save_checkpoint(file, first.world());
+  PipelineRun resumed(pipeline, nullptr);
+  learn::load_checkpoint(file, resumed.world());
+  second_half(resumed);
+
+  EXPECT_EQ(straight.world().resource<OnlineBuffer>().ring.next_slot(), 100u);
+  EXPECT_EQ(resumed.world().resource<OnlineBuffer>().ring.next_slot(), 100u);
+  EXPECT_EQ(straight.world().resource<OnlineBuffer>().ring.obs,
+            resumed.world().resource<OnlineBuffer>().ring.obs);
+  EXPECT_TRUE(state_of(straight.world()) == state_of(resumed.world()));
+}
+
+// A fault found in the last tensor read must still leave every earlier part untouched.
+TEST_F(Checkpoints, AFaultInTheLastBufferLeavesTheNetworksUntouched) {
+  const Pipeline pipeline = ohp_learner();
+  PipelineRun run(pipeline, nullptr);
+  fill(run.world());
+  run.run(5);
+  const std::string good = (dir_ / "good.safetensors").string();
+  learn::save_checkpoint(good, run.world());
+
+  const nn::SafetensorsFile original(good);
+  std::vector<nn::TensorRecord> records;
+  for (const std::string& name : original.names()) records.push_back(original.record(name));
+  bool edited = false;
+  for (nn::TensorRecord& r : records) {
+    if (r.name != "preference/position") continue;
+    r = nn::tensor(r.name, std::vector<std::int64_t>{300, 7, 300});  // not wrapped, slot 7?
+    edited = true;
+  }
+  ASSERT_TRUE(edited);
+  const std::string bad = (dir_ / "bad.safetensors").string();
+  nn::write_safetensors(bad, records, original.metadata());
+
+  PipelineRun other(pipeline, nullptr);
+  const LearnerState before = state_of(other.world());
+  const std::string message = load_error(bad, other.world());
+  EXPECT_NE(message.find("replay buffer 'preference' has an impossible position"),
+            std::string::npos)
+      << message;
+  EXPECT_TRUE(state_of(other.world()) == before) << "a refused file changed the learner";
+  EXPECT_EQ(other.world().tick(), 0u);
+}
+
+TEST_F(Checkpoints, SavingWhileAnActorGradientIsPendingIsRefused) {
+  const Pipeline pipeline = ohp_learner();
+  PipelineRun run(pipeline, nullptr);
+  run.world().resource<LearnerNetworks>().actor_gradient =
+      LearnerNetworks::ActorGradient::pending;
+  const std::string file = (dir_ / "mid.safetensors").string();
+  try {
+    learn::save_checkpoint(file, run.world());
+    ADD_FAILURE() << "saved in the middle of an iteration";
+  } catch (const RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("an actor gradient is pending"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(file));
+}
+
+std::string run_error(const std::string& base_params, bool with_guided) {
+  std::string text =
+      "run: {entities: 0, ticks: 1, seed: 9}\n"
+      "systems:\n"
+      "  - {name: setup, type: learner_setup, params: {observation_size: 3, action_size: 2,\n"
+      "     hidden: [8], seed: 4}}\n"
+      "  - {name: buffers, type: replay_buffers, params: {observation_size: 3, action_size: 2,\n"
+      "     online_capacity: 500, preference_capacity: 500}}\n"
+      "  - {name: sample, type: replay_sample, params: {batch_size: 16}}\n"
+      "  - {name: base, type: base_rl_update, params: " + base_params + "}\n";
+  if (with_guided) text += "  - {name: guided, type: gate_guided_actor_update}\n";
+  const Pipeline pipeline = load_pipeline_text(text, "handoff.yaml", builtin_registry());
+  PipelineRun run(pipeline, nullptr);
+  fill(run.world());
+  try {
+    run.run(3);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ActorGradientHandOff, AGradientLeftForNobodyIsAnError) {
+  EXPECT_NE(run_error("{step_actor: false}", false).find("but nothing took it"),
+            std::string::npos)
+      << run_error("{step_actor: false}", false);
+}
+
+TEST(ActorGradientHandOff, TwoActorStepsInOneIterationAreAnError) {
+  EXPECT_NE(run_error("{step_actor: true}", true).find("set its step_actor to false"),
+            std::string::npos)
+      << run_error("{step_actor: true}", true);
+}
+
+TEST(ActorGradientHandOff, BothValidWiringsRun) {
+  EXPECT_EQ(run_error("{step_actor: true}", false), "");
+  EXPECT_EQ(run_error("{step_actor: false}", true), "");
 }
 
 }  // namespace
