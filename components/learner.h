@@ -49,8 +49,11 @@ struct LearnerNetworks {
   using T = float;
   explicit LearnerNetworks(const LearnerConfig& config);
 
-  [[nodiscard]] learn::Networks<T> networks() {
-    return {actor, actor_params, critic, critic_params, target_params, gate, gate_params};
+  /// The networks as the losses take them, with the learner's workspace; `parallel` (the
+  /// executor's workers, or null) runs the critic ensemble's members as parallel jobs.
+  [[nodiscard]] learn::Networks<T> networks(const ParallelFor* parallel = nullptr) {
+    return {actor,  actor_params, critic,     critic_params, target_params,
+            gate,   gate_params,  &workspace, parallel};
   }
   /// alpha = softplus(rho).
   [[nodiscard]] T temperature() const {
@@ -72,6 +75,7 @@ struct LearnerNetworks {
   enum class ActorGradient : std::int64_t { none, pending, stepped, skipped };
   ActorGradient actor_gradient = ActorGradient::none;  // pending: left for gate_guided_actor_update
   std::vector<float> actor_gradient_copy;              // scratch: the base gradient, kept
+  learn::LossWorkspace<T> workspace;                   // scratch: the losses' tapes
   std::int64_t critic_updates = 0;
   std::int64_t skipped_updates = 0;  // non-finite losses or gradients
   LearnerStats stats;

@@ -25,7 +25,7 @@ ohprl_test(engine_pipeline_test
 
 ohprl_test(engine_nn_test
   SOURCES engine/nn/layers_gradient_test.cc
-  LIBS ohprl_core Eigen3::Eigen)
+  LIBS ohprl_nn)
 
 ohprl_test(systems_learn_test
   SOURCES systems/learn/losses_gradient_test.cc systems/learn/learning_sanity_test.cc

@@ -10,6 +10,7 @@
 
 #include "engine/core/declaration.h"
 #include "engine/core/function_ref.h"
+#include "engine/core/parallel_for.h"
 #include "engine/core/random.h"
 #include "engine/core/span.h"
 #include "engine/core/world.h"
@@ -31,13 +32,6 @@ struct SystemBinding {
   }
 };
 
-/// Runs [0, n) in chunks of at least `grain`, possibly on several workers.
-class ParallelFor {
- public:
-  virtual ~ParallelFor() = default;
-  virtual void run(std::size_t n, std::size_t grain,
-                   FunctionRef<void(std::size_t, std::size_t)> chunk) const = 0;
-};
 
 /// The tick value a context reports during prepare().
 inline constexpr std::uint64_t kPrepareTick = ~std::uint64_t{0};
@@ -97,6 +91,9 @@ class SystemContext {
   [[nodiscard]] RandomStream rng_global(std::uint64_t index = 0) const noexcept {
     return rng(~Entity{0}, index);
   }
+
+  /// The executor's workers for data-parallel work inside a system (null: run serially).
+  [[nodiscard]] const ParallelFor* parallel() const noexcept { return parallel_for_; }
 
   /// Calls body(entity) for every entity; chunks may run on several workers under the tbb
   /// executor. Each call must only touch its own entity's elements.

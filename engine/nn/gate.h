@@ -28,7 +28,7 @@ class Gate {
   }
 
   /// Accumulates parameter gradients from d(loss)/d(beta) (1 x B).
-  void backward(Parameters<T>& params, const GateTape<T>& tape, const Matrix<T>& d_beta) const {
+  void backward(Parameters<T>& params, GateTape<T>& tape, const Matrix<T>& d_beta) const {
     const Matrix<T> d_logit = d_beta.array() * tape.beta.array() * (T(1) - tape.beta.array());
     mlp_.backward(params, tape.mlp, d_logit, nullptr);
   }

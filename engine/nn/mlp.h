@@ -2,7 +2,9 @@
 // Dense -> LayerNorm (optional) -> tanh or ReLU, then a linear output layer (HIL-SERL's MLP:
 // LayerNorm after each Dense, before the activation). Activations are columns: X is
 // (features x batch). The network keeps no activations itself; a Tape per forward pass does,
-// so one network can be evaluated on several batches before any backward pass.
+// so one network can be evaluated on several batches before any backward pass. Products go
+// through gemm() into the tape's own buffers, so a tape reused on batches of one size
+// allocates nothing after its first use.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "engine/core/random.h"
+#include "engine/nn/gemm.h"
 #include "engine/nn/parameters.h"
 
 namespace ohprl::nn {
@@ -28,14 +31,14 @@ struct MlpShape {
 template <class T>
 struct MlpTape {
   struct Hidden {
-    Matrix<T> input;       // x
-    Matrix<T> normalized;  // LayerNorm's x-hat (or the Dense output without LayerNorm)
+    Matrix<T> normalized;  // LayerNorm's x-hat (empty without LayerNorm)
     Matrix<T> inv_std;     // 1 x batch
     Matrix<T> output;      // activation(...)
   };
+  Matrix<T> input;  // x
   std::vector<Hidden> hidden;
-  Matrix<T> input;   // x, kept only when there are no hidden layers
   Matrix<T> output;  // the linear output layer's result
+  Matrix<T> gradient[2];  // backward's scratch: a tape reused on same-sized batches allocates nothing
 };
 
 template <class T>
@@ -84,83 +87,120 @@ class Mlp {
 
   /// tape.output = f(x), with everything backward() needs kept in the tape.
   void forward(const Parameters<T>& params, const Matrix<T>& x, MlpTape<T>& tape) const {
+    const Eigen::Index batch = x.cols();
+    tape.input = x;
     tape.hidden.resize(layers_.size());
-    const Matrix<T>* in = &x;
+    const Matrix<T>* in = &tape.input;
     for (std::size_t i = 0; i < layers_.size(); ++i) {
       const Layer& l = layers_[i];
       auto& h = tape.hidden[i];
-      h.input = *in;
-      Matrix<T> z = params.value(l.weight) * h.input;
-      z.colwise() += params.value(l.bias).col(0);
-      if (shape_.layer_norm) {
-        const Eigen::Index n = z.rows();
-        h.inv_std.resize(1, z.cols());
-        h.normalized.resize(z.rows(), z.cols());
-        for (Eigen::Index c = 0; c < z.cols(); ++c) {
-          const T mean = z.col(c).mean();
-          const T var = (z.col(c).array() - mean).square().sum() / T(n);
-          h.inv_std(0, c) = T(1) / std::sqrt(var + kLayerNormEpsilon);
-          h.normalized.col(c) = (z.col(c).array() - mean) * h.inv_std(0, c);
-        }
-        z = (h.normalized.array().colwise() * params.value(l.scale).col(0).array()).matrix();
-        z.colwise() += params.value(l.shift).col(0);
+      h.output.resize(shape_.hidden[i], batch);
+      gemm<T>(Op::none, Op::none, T(1), params.value(l.weight), *in, T(0), h.output);
+      h.output.colwise() += params.value(l.bias).col(0);
+      if (shape_.layer_norm) normalize(params, l, h);
+      if (shape_.activation == Activation::tanh) {
+        h.output.array() = h.output.array().tanh();
       } else {
-        h.normalized = z;
+        h.output.array() = h.output.array().max(T(0));
       }
-      h.output = shape_.activation == Activation::tanh ? Matrix<T>(z.array().tanh())
-                                                       : Matrix<T>(z.array().max(T(0)));
       in = &h.output;
     }
-    if (layers_.empty()) tape.input = x;
-    tape.output = params.value(out_weight_) * (*in);
+    tape.output.resize(shape_.outputs, batch);
+    gemm<T>(Op::none, Op::none, T(1), params.value(out_weight_), *in, T(0), tape.output);
     tape.output.colwise() += params.value(out_bias_).col(0);
   }
 
   /// Accumulates d(loss)/d(parameters) into params' gradients from d(loss)/d(output) (unless
   /// param_grads is false: only the input gradient is wanted); writes d(loss)/d(input) into *dx
-  /// when dx is not null.
-  void backward(Parameters<T>& params, const MlpTape<T>& tape, const Matrix<T>& d_output,
+  /// when dx is not null. The tape's scratch is reused.
+  void backward(Parameters<T>& params, MlpTape<T>& tape, const Matrix<T>& d_output,
                 Matrix<T>* dx, bool param_grads = true) const {
     const Matrix<T>& top_input = layers_.empty() ? tape.input : tape.hidden.back().output;
-    if (param_grads) {
-      params.grad(out_weight_) += d_output * top_input.transpose();
-      params.grad(out_bias_) += d_output.rowwise().sum();
+    if (param_grads) accumulate(params, out_weight_, out_bias_, d_output, top_input);
+    if (layers_.empty()) {
+      if (dx != nullptr) input_gradient(params, out_weight_, d_output, *dx);
+      return;
     }
-    Matrix<T> d = params.value(out_weight_).transpose() * d_output;
+    Matrix<T>* d = &tape.gradient[0];
+    Matrix<T>* below = &tape.gradient[1];
+    input_gradient(params, out_weight_, d_output, *d);
     for (std::size_t k = layers_.size(); k-- > 0;) {
       const Layer& l = layers_[k];
       const auto& h = tape.hidden[k];
-      // through the activation
-      Matrix<T> dz = shape_.activation == Activation::tanh
-                         ? Matrix<T>(d.array() * (T(1) - h.output.array().square()))
-                         : Matrix<T>(d.array() * (h.output.array() > T(0)).template cast<T>());
-      if (shape_.layer_norm) {
-        if (param_grads) {
-          params.grad(l.scale) += (dz.array() * h.normalized.array()).rowwise().sum().matrix();
-          params.grad(l.shift) += dz.rowwise().sum();
-        }
-        const Matrix<T> dxhat = (dz.array().colwise() * params.value(l.scale).col(0).array()).matrix();
-        const T n = T(dz.rows());
-        for (Eigen::Index c = 0; c < dz.cols(); ++c) {
-          const T sum = dxhat.col(c).sum();
-          const T dot = dxhat.col(c).dot(h.normalized.col(c));
-          dz.col(c) = (h.inv_std(0, c) / n) *
-                      (n * dxhat.col(c).array() - sum - h.normalized.col(c).array() * dot).matrix();
-        }
+      // through the activation, in place: d becomes d(loss)/d(pre-activation)
+      if (shape_.activation == Activation::tanh) {
+        d->array() *= T(1) - h.output.array().square();
+      } else {
+        d->array() *= (h.output.array() > T(0)).template cast<T>();
       }
-      if (param_grads) {
-        params.grad(l.weight) += dz * h.input.transpose();
-        params.grad(l.bias) += dz.rowwise().sum();
+      if (shape_.layer_norm) normalize_backward(params, l, h, *d, param_grads);
+      const Matrix<T>& input = k == 0 ? tape.input : tape.hidden[k - 1].output;
+      if (param_grads) accumulate(params, l.weight, l.bias, *d, input);
+      if (k > 0) {
+        input_gradient(params, l.weight, *d, *below);
+        std::swap(d, below);
+      } else if (dx != nullptr) {
+        input_gradient(params, l.weight, *d, *dx);
       }
-      if (k > 0 || dx != nullptr) d = params.value(l.weight).transpose() * dz;
     }
-    if (dx != nullptr) *dx = std::move(d);
   }
 
  private:
   struct Layer {
     std::size_t weight = 0, bias = 0, scale = 0, shift = 0;
   };
+  // z <- LayerNorm(z) scale + shift, keeping x-hat and 1/std for backward
+  void normalize(const Parameters<T>& params, const Layer& l,
+                 typename MlpTape<T>::Hidden& h) const {
+    const Eigen::Index n = h.output.rows(), batch = h.output.cols();
+    h.normalized.resize(n, batch);
+    h.inv_std.resize(1, batch);
+    const auto scale = params.value(l.scale).col(0).array();
+    const auto shift = params.value(l.shift).col(0).array();
+    for (Eigen::Index c = 0; c < batch; ++c) {
+      const T mean = h.output.col(c).mean();
+      h.normalized.col(c).array() = h.output.col(c).array() - mean;
+      const T var = h.normalized.col(c).squaredNorm() / T(n);
+      h.inv_std(0, c) = T(1) / std::sqrt(var + kLayerNormEpsilon);
+      h.normalized.col(c) *= h.inv_std(0, c);
+      h.output.col(c).array() = h.normalized.col(c).array() * scale + shift;
+    }
+  }
+
+  // d: d(loss)/d(LayerNorm output) in, d(loss)/d(z) out
+  void normalize_backward(Parameters<T>& params, const Layer& l,
+                          const typename MlpTape<T>::Hidden& h, Matrix<T>& d,
+                          bool param_grads) const {
+    if (param_grads) {
+      params.grad(l.scale) += (d.array() * h.normalized.array()).rowwise().sum().matrix();
+      params.grad(l.shift) += d.rowwise().sum();
+    }
+    d.array().colwise() *= params.value(l.scale).col(0).array();  // d(loss)/d(x-hat)
+    const T n = T(d.rows());
+    for (Eigen::Index c = 0; c < d.cols(); ++c) {
+      const T sum = d.col(c).sum();
+      const T dot = d.col(c).dot(h.normalized.col(c));
+      d.col(c).array() = (h.inv_std(0, c) / n) *
+                         (n * d.col(c).array() - sum - h.normalized.col(c).array() * dot);
+    }
+  }
+
+  // weight gradient += d input^T, bias gradient += row sums of d
+  static void accumulate(Parameters<T>& params, std::size_t weight, std::size_t bias,
+                         const Matrix<T>& d, const Matrix<T>& input) {
+    MatrixMap<T> weight_grad = params.grad(weight);
+    gemm<T>(Op::none, Op::transpose, T(1), d, input, T(1), weight_grad);
+    params.grad(bias) += d.rowwise().sum();
+  }
+
+  // out = W^T d
+  static void input_gradient(const Parameters<T>& params, std::size_t weight, const Matrix<T>& d,
+                             Matrix<T>& out) {
+    const ConstMatrixMap<T> w = params.value(weight);
+    out.resize(w.cols(), d.cols());
+    gemm<T>(Op::transpose, Op::none, T(1), w, d, T(0), out);
+  }
+
   MlpShape shape_;
   std::vector<Layer> layers_;
   std::size_t out_weight_ = 0;

@@ -58,16 +58,21 @@ class TanhGaussianPolicy {
     out.log_prob = (gaussian - log_one_minus_tanh2).colwise().sum();
   }
 
-  /// The mean action tanh(mu): the deterministic policy used for evaluation.
-  void mean_action(const Parameters<T>& params, const Matrix<T>& obs, Matrix<T>& action) const {
-    MlpTape<T> tape;
+  /// The mean action tanh(mu): the deterministic policy used for evaluation. Reusing `tape`
+  /// across calls avoids allocating.
+  void mean_action(const Parameters<T>& params, const Matrix<T>& obs, Matrix<T>& action,
+                   MlpTape<T>& tape) const {
     trunk_.forward(params, obs, tape);
     action = tape.output.topRows(actions_).array().tanh();
+  }
+  void mean_action(const Parameters<T>& params, const Matrix<T>& obs, Matrix<T>& action) const {
+    MlpTape<T> tape;
+    mean_action(params, obs, action, tape);
   }
 
   /// Accumulates parameter gradients from d(loss)/d(action) (A x B) and d(loss)/d(log_prob)
   /// (1 x B), through the reparameterisation; writes d(loss)/d(obs) when d_obs is not null.
-  void backward(Parameters<T>& params, const PolicySample<T>& s, const Matrix<T>& d_action,
+  void backward(Parameters<T>& params, PolicySample<T>& s, const Matrix<T>& d_action,
                 const Matrix<T>& d_log_prob, Matrix<T>* d_obs = nullptr) const {
     const auto a = s.action.array();
     const auto dlp = d_log_prob.replicate(actions_, 1).array();

@@ -24,7 +24,7 @@ void BaseRlUpdate::run(SystemContext& context) const {
   using T = LearnerNetworks::T;
   const LearnerBatch& batch = context.read<LearnerBatch>();
   LearnerNetworks& net = context.write<LearnerNetworks>();
-  const learn::Networks<T> n = net.networks();
+  const learn::Networks<T> n = net.networks(context.parallel());
   const Eigen::Index actions = net.config.action_size;
   const T alpha = net.temperature();
   if (net.actor_gradient == LearnerNetworks::ActorGradient::pending) {

@@ -30,7 +30,7 @@ void GateGuidedActorUpdate::run(SystemContext& context) const {
     net.actor_gradient_copy = net.actor_params.grads();  // in case the preference term fails
     const learn::Transitions<T> prefs = batch.preference_part();
     const T loss = learn::preference_actor_loss(
-        net.networks(), prefs, T(params_.lambda_pref),
+        net.networks(context.parallel()), prefs, T(params_.lambda_pref),
         learn::normal_noise(context.rng_global(), net.config.action_size, prefs.size()));
     if (std::isfinite(loss) && net.actor_params.grads_finite()) {
       net.stats.preference_actor_loss = loss;

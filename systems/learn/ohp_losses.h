@@ -26,6 +26,17 @@ struct Transitions {
   [[nodiscard]] Eigen::Index size() const { return obs.cols(); }
 };
 
+/// The tapes every loss keeps between its forward and backward passes. Held by the learner and
+/// reused every iteration, the networks allocate nothing in steady state; a loss called without
+/// one uses a temporary.
+template <class T>
+struct LossWorkspace {
+  nn::PolicySample<T> next, actor, proposal, guided;
+  nn::CriticTapes<T> target, current, actor_q, preferred, proposed;
+  nn::GateTape<T> online_gate, preference_gate, guided_gate;
+  Matrix<T> d_action;
+};
+
 template <class T>
 struct Networks {
   const nn::TanhGaussianPolicy<T>& actor;
@@ -35,7 +46,15 @@ struct Networks {
   const Parameters<T>& target_params;
   const nn::Gate<T>& gate;
   Parameters<T>& gate_params;
+  LossWorkspace<T>* workspace = nullptr;
+  const ParallelFor* parallel = nullptr;  // critic ensemble members as parallel jobs
 };
+
+// the caller's workspace, or `local` when it gave none
+template <class T>
+LossWorkspace<T>& workspace_of(const Networks<T>& n, LossWorkspace<T>& local) {
+  return n.workspace != nullptr ? *n.workspace : local;
+}
 
 template <class T>
 Matrix<T> ensemble_mean(const Matrix<T>& q) {
@@ -49,19 +68,21 @@ Matrix<T> ensemble_mean(const Matrix<T>& q) {
 template <class T>
 T critic_loss(const Networks<T>& n, const Transitions<T>& batch, T alpha, T gamma,
               bool backup_entropy, const Matrix<T>& next_noise) {
-  nn::PolicySample<T> next;
+  LossWorkspace<T> local;
+  LossWorkspace<T>& ws = workspace_of(n, local);
+  nn::PolicySample<T>& next = ws.next;
   n.actor.sample(n.actor_params, batch.next_obs, next_noise, next);
-  nn::CriticTapes<T> target;
-  n.critic.forward(n.target_params, batch.next_obs, next.action, target);
+  nn::CriticTapes<T>& target = ws.target;
+  n.critic.forward(n.target_params, batch.next_obs, next.action, target, n.parallel);
   Matrix<T> next_value = target.q.colwise().minCoeff();
   if (backup_entropy) next_value -= alpha * next.log_prob;
   const Matrix<T> y = batch.reward.array() + gamma * (T(1) - batch.done.array()) * next_value.array();
 
-  nn::CriticTapes<T> tapes;
-  n.critic.forward(n.critic_params, batch.obs, batch.action, tapes);
+  nn::CriticTapes<T>& tapes = ws.current;
+  n.critic.forward(n.critic_params, batch.obs, batch.action, tapes, n.parallel);
   const Matrix<T> error = tapes.q.rowwise() - y.row(0);
   const T count = T(tapes.q.size());
-  n.critic.backward(n.critic_params, tapes, T(2) / count * error, nullptr);
+  n.critic.backward(n.critic_params, tapes, T(2) / count * error, nullptr, true, n.parallel);
   return error.squaredNorm() / count;
 }
 
@@ -71,14 +92,16 @@ T critic_loss(const Networks<T>& n, const Transitions<T>& batch, T alpha, T gamm
 template <class T>
 T actor_loss(const Networks<T>& n, const Matrix<T>& obs, T alpha, const Matrix<T>& noise,
              T* entropy = nullptr) {
-  nn::PolicySample<T> s;
+  LossWorkspace<T> local;
+  LossWorkspace<T>& ws = workspace_of(n, local);
+  nn::PolicySample<T>& s = ws.actor;
   n.actor.sample(n.actor_params, obs, noise, s);
-  nn::CriticTapes<T> tapes;
-  n.critic.forward(n.critic_params, obs, s.action, tapes);
+  nn::CriticTapes<T>& tapes = ws.actor_q;
+  n.critic.forward(n.critic_params, obs, s.action, tapes, n.parallel);
   const T batch = T(obs.cols());
   const Matrix<T> d_q = Matrix<T>::Constant(tapes.q.rows(), tapes.q.cols(), -T(1) / T(tapes.q.size()));
-  Matrix<T> d_action;
-  n.critic.backward(n.critic_params, tapes, d_q, &d_action, /*param_grads=*/false);
+  Matrix<T>& d_action = ws.d_action;
+  n.critic.backward(n.critic_params, tapes, d_q, &d_action, /*param_grads=*/false, n.parallel);
   n.actor.backward(n.actor_params, s, d_action, Matrix<T>::Constant(1, obs.cols(), alpha / batch));
   if (entropy != nullptr) *entropy = -s.log_prob.mean();
   return alpha * s.log_prob.mean() - tapes.q.mean();
@@ -98,7 +121,8 @@ T temperature_loss(T rho, T entropy, T target_entropy, T* d_rho) {
 /// beta when not null.
 template <class T>
 T online_gate_loss(const Networks<T>& n, const Matrix<T>& obs, T* mean_beta = nullptr) {
-  nn::GateTape<T> tape;
+  LossWorkspace<T> local;
+  nn::GateTape<T>& tape = workspace_of(n, local).online_gate;
   n.gate.forward(n.gate_params, obs, tape);
   const T batch = T(obs.cols());
   n.gate.backward(n.gate_params, tape, T(2) / batch * tape.beta);
@@ -113,14 +137,17 @@ T online_gate_loss(const Networks<T>& n, const Matrix<T>& obs, T* mean_beta = nu
 template <class T>
 T preference_gate_loss(const Networks<T>& n, const Transitions<T>& prefs, const Matrix<T>& noise,
                        Matrix<T>* target = nullptr, T* mean_beta = nullptr) {
-  nn::PolicySample<T> s;
+  LossWorkspace<T> local;
+  LossWorkspace<T>& ws = workspace_of(n, local);
+  nn::PolicySample<T>& s = ws.proposal;
   n.actor.sample(n.actor_params, prefs.obs, noise, s);
-  nn::CriticTapes<T> preferred, proposed;
-  n.critic.forward(n.critic_params, prefs.obs, prefs.action, preferred);
-  n.critic.forward(n.critic_params, prefs.obs, s.action, proposed);
+  nn::CriticTapes<T>& preferred = ws.preferred;
+  nn::CriticTapes<T>& proposed = ws.proposed;
+  n.critic.forward(n.critic_params, prefs.obs, prefs.action, preferred, n.parallel);
+  n.critic.forward(n.critic_params, prefs.obs, s.action, proposed, n.parallel);
   const Matrix<T> advantage = ensemble_mean(preferred.q) - ensemble_mean(proposed.q);
   const Matrix<T> goal = (T(1) / (T(1) + (-advantage.array()).exp())).matrix();
-  nn::GateTape<T> tape;
+  nn::GateTape<T>& tape = ws.preference_gate;
   n.gate.forward(n.gate_params, prefs.obs, tape);
   const T batch = T(prefs.size());
   const Matrix<T> error = tape.beta - goal;
@@ -136,9 +163,11 @@ T preference_gate_loss(const Networks<T>& n, const Transitions<T>& prefs, const 
 template <class T>
 T preference_actor_loss(const Networks<T>& n, const Transitions<T>& prefs, T lambda,
                         const Matrix<T>& noise, T epsilon = T(1e-6)) {
-  nn::PolicySample<T> s;
+  LossWorkspace<T> local;
+  LossWorkspace<T>& ws = workspace_of(n, local);
+  nn::PolicySample<T>& s = ws.guided;
   n.actor.sample(n.actor_params, prefs.obs, noise, s);
-  nn::GateTape<T> gate;
+  nn::GateTape<T>& gate = ws.guided_gate;
   n.gate.forward(n.gate_params, prefs.obs, gate);
   const Matrix<T> to_preferred = s.action - prefs.action;
   const Matrix<T> to_weak = s.action - prefs.weak_action;

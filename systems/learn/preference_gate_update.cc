@@ -23,7 +23,7 @@ void PreferenceGateUpdate::run(SystemContext& context) const {
   nn::Matrix<T> target;
   T mean_beta = 0;
   const T loss = learn::preference_gate_loss(
-      net.networks(), prefs,
+      net.networks(context.parallel()), prefs,
       learn::normal_noise(context.rng_global(), net.config.action_size, prefs.size()), &target,
       &mean_beta);
   if (std::isfinite(loss) && net.gate_optimizer.step(net.gate_params)) {
