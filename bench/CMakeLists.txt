@@ -7,5 +7,7 @@ add_executable(sim_bench sim_bench.cc)
 target_link_libraries(sim_bench PRIVATE ohprl_run ohprl_systems benchmark::benchmark)
 target_compile_definitions(sim_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# a plain program: it interleaves its configurations in rounds and prints their ratios
 add_executable(learner_bench learner_bench.cc)
-target_link_libraries(learner_bench PRIVATE ohprl_run ohprl_systems benchmark::benchmark)
+target_link_libraries(learner_bench PRIVATE ohprl_run ohprl_systems)
+target_compile_definitions(learner_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

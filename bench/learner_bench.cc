@@ -1,12 +1,31 @@
-// Learner speed: full OHP-RL iterations per second (2 critic updates, actor, both gates, the
-// gate-guided step) on one core, with HIL-SERL's sizes: hidden 256x256 with LayerNorm, batch
-// 256 = 128 + 128, an ensemble of 2, a 27-value observation (press_bell's) and 7-value actions.
-#include <benchmark/benchmark.h>
-
+// Learner speed at the reference size: one full OHP-RL iteration of the shipped learner pipeline
+// (pipelines/learn/ohp_learner.yaml: 2 critic updates on batches of 256 = 128 online + 128
+// preference, the actor and temperature, both gates, the gate-guided step) with observations of
+// 32, actions of 7, MLPs of 256x256 with LayerNorm, 2 critics and a 256x256 gate.
+//
+// Everything below is measured in this one run, in interleaved rounds so that the machine's noise
+// falls on every configuration alike (medians over rounds):
+//   - ms per step on the serial executor and on tbb with 1 and 2 workers;
+//   - the step's GEMM FLOPs (every product the networks ran, recorded through nn::gemm), the
+//     achieved GFLOP/s, and the ratio of the step to the same GEMMs replayed alone through BLAS;
+//   - the speedup of 2 workers over 1;
+//   - batch-1 policy inference (the mean action, tape reused);
+//   - with python3-torch installed, the same step written plainly in PyTorch
+//     (bench/torch_learner_step.py, one thread), and the ratio.
+// Goals (issue 4): step under 1.3x its GEMM time on one worker; 2 workers at least 1.7x faster
+// than one; at least 2x faster than the PyTorch step; inference under 20 us.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "components/learner.h"
 #include "components/replay.h"
+#include "engine/nn/gemm.h"
 #include "engine/pipeline/pipeline.h"
 #include "engine/run/run_loop.h"
 #include "systems/register_builtin.h"
@@ -14,46 +33,150 @@
 namespace ohprl {
 namespace {
 
-Pipeline learner(int hidden, int batch) {
-  const std::string h = std::to_string(hidden);
-  return load_pipeline_text(
-      "run: {entities: 0, ticks: 1}\n"
-      "systems:\n"
-      "  - {name: setup, type: learner_setup, params: {observation_size: 27, action_size: 7,\n"
-      "     hidden: [" + h + ", " + h + "]}}\n"
-      "  - {name: buffers, type: replay_buffers, params: {observation_size: 27, action_size: 7,\n"
-      "     online_capacity: 5000, preference_capacity: 5000}}\n"
-      "  - {name: sample, type: replay_sample, params: {batch_size: " + std::to_string(batch) +
-          ", batches: 2}}\n"
-      "  - {name: base, type: base_rl_update, params: {step_actor: false}}\n"
-      "  - {name: online_gate, type: online_gate_update}\n"
-      "  - {name: preference_gate, type: preference_gate_update}\n"
-      "  - {name: guided, type: gate_guided_actor_update}\n",
-      "learner-bench.yaml", builtin_registry());
+constexpr int kObservation = 32, kAction = 7;
+constexpr int kRounds = 15, kStepsPerRound = 8;
+
+Pipeline reference_learner(const std::string& executor, int workers) {
+  const std::string obs = std::to_string(kObservation);
+  return load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/learn/ohp_learner.yaml",
+                       builtin_registry(),
+                       {{"run.executor", executor, ""},
+                        {"run.workers", std::to_string(workers), ""},
+                        {"systems.learner.params.observation_size", obs, ""},
+                        {"systems.learner.params.action_size", std::to_string(kAction), ""},
+                        {"systems.buffers.params.observation_size", obs, ""},
+                        {"systems.buffers.params.online_capacity", "5000", ""},
+                        {"systems.buffers.params.preference_capacity", "5000", ""}});
 }
 
-void BM_OhpIteration(benchmark::State& state) {
-  const Pipeline p = learner(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  PipelineRun run(p, nullptr);
+void fill_buffers(World& world) {
   RandomStream rng(1);
-  for (int i = 0; i < 2000; ++i) {
-    double s[27], n[27], a[7], w[7];
+  for (int i = 0; i < 5000; ++i) {
+    double s[kObservation], n[kObservation], a[kAction], w[kAction];
     for (double& x : s) x = rng.uniform(-1, 1);
     for (double& x : n) x = rng.uniform(-1, 1);
     for (double& x : a) x = rng.uniform(-1, 1);
     for (double& x : w) x = rng.uniform(-1, 1);
-    run.world().resource<OnlineBuffer>().ring.push(s, a, nullptr, rng.uniform(), false, n);
-    run.world().resource<PreferenceBuffer>().ring.push(s, a, w, rng.uniform(), false, n);
+    world.resource<OnlineBuffer>().ring.push(s, a, nullptr, rng.uniform(), false, n);
+    world.resource<PreferenceBuffer>().ring.push(s, a, w, rng.uniform(), false, n);
   }
-  for (auto _ : state) run.run(1);
-  state.counters["iterations_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_OhpIteration)->Args({256, 256})->Args({64, 256})->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->MinTime(2.0);
+struct Learner {
+  std::string label;
+  Pipeline pipeline;
+  std::unique_ptr<PipelineRun> run;
+  Learner(std::string l, const std::string& executor, int workers)
+      : label(std::move(l)), pipeline(reference_learner(executor, workers)) {
+    run = std::make_unique<PipelineRun>(pipeline, nullptr);
+    fill_buffers(run->world());
+    run->run(2);  // warm: tapes and workspaces take their sizes
+  }
+};
+
+double seconds(const std::function<void()>& body) {
+  const auto t0 = std::chrono::steady_clock::now();
+  body();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The same step in plain PyTorch, one thread; a negative value when it could not run.
+double torch_step_ms() {
+  const std::string command = "OMP_NUM_THREADS=1 python3 " + std::string(OHPRL_SOURCE_DIR) +
+                              "/bench/torch_learner_step.py 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  char line[512];
+  double ms = -1;
+  std::string output;
+  while (std::fgets(line, sizeof line, pipe) != nullptr) {
+    output += line;
+    std::sscanf(line, "torch_ms_per_step=%lf", &ms);
+  }
+  if (::pclose(pipe) != 0 || ms <= 0) {
+    std::printf("PyTorch comparison skipped: %s", output.empty() ? "no output\n" : output.c_str());
+    std::printf("(it needs Debian's python3-torch: apt-get install python3-torch)\n");
+    return -1;
+  }
+  return ms;
+}
+
+const char* verdict(bool met) { return met ? "goal met" : "goal MISSED"; }
 
 }  // namespace
 }  // namespace ohprl
 
-BENCHMARK_MAIN();
+int main() {
+  using namespace ohprl;
+  Learner serial("serial", "serial", 1), tbb1("tbb, 1 worker", "tbb", 1),
+      tbb2("tbb, 2 workers", "tbb", 2);
+
+  // the step's products, recorded on the serial executor (it runs every system on this thread)
+  std::vector<nn::GemmShape> shapes;
+  {
+    nn::GemmRecorder recorder;
+    serial.run->run(1);
+    shapes = recorder.shapes();
+  }
+  nn::GemmReplay replay(shapes);
+  replay.run();
+
+  // batch-1 inference: the actor's mean action on one observation, tape reused
+  LearnerNetworks& net = serial.run->world().resource<LearnerNetworks>();
+  const nn::Matrix<float> one_obs = nn::Matrix<float>::Random(kObservation, 1);
+  nn::Matrix<float> action;
+  nn::MlpTape<float> tape;
+  net.actor.mean_action(net.actor_params, one_obs, action, tape);
+
+  std::vector<double> t_serial, t_tbb1, t_tbb2, t_gemm, t_infer;
+  for (int round = 0; round < kRounds; ++round) {
+    t_serial.push_back(seconds([&] { serial.run->run(kStepsPerRound); }) / kStepsPerRound);
+    t_tbb1.push_back(seconds([&] { tbb1.run->run(kStepsPerRound); }) / kStepsPerRound);
+    t_tbb2.push_back(seconds([&] { tbb2.run->run(kStepsPerRound); }) / kStepsPerRound);
+    t_gemm.push_back(seconds([&] {
+                       for (int i = 0; i < kStepsPerRound; ++i) replay.run();
+                     }) / kStepsPerRound);
+    constexpr int kCalls = 2000;
+    t_infer.push_back(seconds([&] {
+                        for (int i = 0; i < kCalls; ++i) {
+                          net.actor.mean_action(net.actor_params, one_obs, action, tape);
+                        }
+                      }) / kCalls);
+  }
+  const double serial_s = median(t_serial), tbb1_s = median(t_tbb1), tbb2_s = median(t_tbb2),
+               gemm_s = median(t_gemm), infer_s = median(t_infer);
+  const double flops = replay.flops();
+
+  std::printf("\nOHP-RL learner step at the reference size (obs %d, actions %d, 256x256 + "
+              "LayerNorm, 2 critics, gate 256x256, batch 256 = 128 + 128, 2 critic updates)\n",
+              kObservation, kAction);
+  std::printf("%zu GEMMs per step, %.3f GFLOP per step; medians of %d rounds of %d steps\n\n",
+              shapes.size(), flops / 1e9, kRounds, kStepsPerRound);
+  std::printf("%-26s %10s %10s %14s\n", "", "ms/step", "GFLOP/s", "x GEMM alone");
+  const auto row = [&](const char* label, double s) {
+    std::printf("%-26s %10.2f %10.1f %14.2f\n", label, 1e3 * s, flops / s / 1e9, s / gemm_s);
+  };
+  row("GEMMs alone through BLAS", gemm_s);
+  row("serial executor", serial_s);
+  row("tbb, 1 worker", tbb1_s);
+  row("tbb, 2 workers", tbb2_s);
+  std::printf("\none worker vs its GEMMs alone: %.2fx (goal under 1.3x)  %s\n", tbb1_s / gemm_s,
+              verdict(tbb1_s / gemm_s < 1.3));
+  std::printf("2 workers vs 1:               %.2fx faster (goal at least 1.7x)  %s\n",
+              tbb1_s / tbb2_s, verdict(tbb1_s / tbb2_s >= 1.7));
+  std::printf("batch-1 policy inference:     %.2f us (goal under 20 us)  %s\n", 1e6 * infer_s,
+              verdict(infer_s < 20e-6));
+  const double torch_ms = torch_step_ms();
+  if (torch_ms > 0) {
+    const double ratio = torch_ms / (1e3 * serial_s);
+    std::printf("PyTorch step, one thread:     %.2f ms; ohprl serial is %.2fx faster (goal at "
+                "least 2x)  %s\n",
+                torch_ms, ratio, verdict(ratio >= 2.0));
+  }
+  return 0;
+}

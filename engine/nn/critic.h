@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/parallel_for.h"
 #include "engine/nn/mlp.h"
 
 namespace ohprl::nn {
@@ -41,13 +40,13 @@ class CriticEnsemble {
 
   /// tapes.q(i, b) = Q_i(obs_b, action_b).
   void forward(const Parameters<T>& params, const Matrix<T>& obs, const Matrix<T>& action,
-               CriticTapes<T>& tapes, const ParallelFor* parallel = nullptr) const {
+               CriticTapes<T>& tapes, const Execution& execution = {}) const {
     tapes.input.resize(observations_ + actions_, obs.cols());
     tapes.input.topRows(observations_) = obs;
     tapes.input.bottomRows(actions_) = action;
     tapes.members.resize(members_.size());
-    for_each_index(parallel, members_.size(), [&](std::size_t i) {
-      members_[i].forward(params, tapes.input, tapes.members[i]);
+    for_each_index(execution.parallel, members_.size(), [&](std::size_t i) {
+      members_[i].forward(params, tapes.input, tapes.members[i], execution);
     });
     tapes.q.resize(static_cast<Eigen::Index>(members_.size()), obs.cols());
     for (std::size_t i = 0; i < members_.size(); ++i) {
@@ -59,13 +58,14 @@ class CriticEnsemble {
   /// writes d(loss)/d(action) (A x B, summed over members) when d_action is not null.
   void backward(Parameters<T>& params, CriticTapes<T>& tapes, const Matrix<T>& d_q,
                 Matrix<T>* d_action, bool param_grads = true,
-                const ParallelFor* parallel = nullptr) const {
+                const Execution& execution = {}) const {
     tapes.d_q.resize(members_.size());
     tapes.d_input.resize(members_.size());
-    for_each_index(parallel, members_.size(), [&](std::size_t i) {
+    for_each_index(execution.parallel, members_.size(), [&](std::size_t i) {
       tapes.d_q[i] = d_q.row(static_cast<Eigen::Index>(i));
       members_[i].backward(params, tapes.members[i], tapes.d_q[i],
-                           d_action != nullptr ? &tapes.d_input[i] : nullptr, param_grads);
+                           d_action != nullptr ? &tapes.d_input[i] : nullptr, param_grads,
+                           execution);
     });
     if (d_action == nullptr) return;
     d_action->setZero(actions_, d_q.cols());

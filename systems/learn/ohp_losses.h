@@ -47,7 +47,7 @@ struct Networks {
   const nn::Gate<T>& gate;
   Parameters<T>& gate_params;
   LossWorkspace<T>* workspace = nullptr;
-  const ParallelFor* parallel = nullptr;  // critic ensemble members as parallel jobs
+  nn::Execution execution;  // critic members and batch column blocks as parallel jobs
 };
 
 // the caller's workspace, or `local` when it gave none
@@ -71,18 +71,18 @@ T critic_loss(const Networks<T>& n, const Transitions<T>& batch, T alpha, T gamm
   LossWorkspace<T> local;
   LossWorkspace<T>& ws = workspace_of(n, local);
   nn::PolicySample<T>& next = ws.next;
-  n.actor.sample(n.actor_params, batch.next_obs, next_noise, next);
+  n.actor.sample(n.actor_params, batch.next_obs, next_noise, next, n.execution);
   nn::CriticTapes<T>& target = ws.target;
-  n.critic.forward(n.target_params, batch.next_obs, next.action, target, n.parallel);
+  n.critic.forward(n.target_params, batch.next_obs, next.action, target, n.execution);
   Matrix<T> next_value = target.q.colwise().minCoeff();
   if (backup_entropy) next_value -= alpha * next.log_prob;
   const Matrix<T> y = batch.reward.array() + gamma * (T(1) - batch.done.array()) * next_value.array();
 
   nn::CriticTapes<T>& tapes = ws.current;
-  n.critic.forward(n.critic_params, batch.obs, batch.action, tapes, n.parallel);
+  n.critic.forward(n.critic_params, batch.obs, batch.action, tapes, n.execution);
   const Matrix<T> error = tapes.q.rowwise() - y.row(0);
   const T count = T(tapes.q.size());
-  n.critic.backward(n.critic_params, tapes, T(2) / count * error, nullptr, true, n.parallel);
+  n.critic.backward(n.critic_params, tapes, T(2) / count * error, nullptr, true, n.execution);
   return error.squaredNorm() / count;
 }
 
@@ -95,14 +95,15 @@ T actor_loss(const Networks<T>& n, const Matrix<T>& obs, T alpha, const Matrix<T
   LossWorkspace<T> local;
   LossWorkspace<T>& ws = workspace_of(n, local);
   nn::PolicySample<T>& s = ws.actor;
-  n.actor.sample(n.actor_params, obs, noise, s);
+  n.actor.sample(n.actor_params, obs, noise, s, n.execution);
   nn::CriticTapes<T>& tapes = ws.actor_q;
-  n.critic.forward(n.critic_params, obs, s.action, tapes, n.parallel);
+  n.critic.forward(n.critic_params, obs, s.action, tapes, n.execution);
   const T batch = T(obs.cols());
   const Matrix<T> d_q = Matrix<T>::Constant(tapes.q.rows(), tapes.q.cols(), -T(1) / T(tapes.q.size()));
   Matrix<T>& d_action = ws.d_action;
-  n.critic.backward(n.critic_params, tapes, d_q, &d_action, /*param_grads=*/false, n.parallel);
-  n.actor.backward(n.actor_params, s, d_action, Matrix<T>::Constant(1, obs.cols(), alpha / batch));
+  n.critic.backward(n.critic_params, tapes, d_q, &d_action, /*param_grads=*/false, n.execution);
+  n.actor.backward(n.actor_params, s, d_action, Matrix<T>::Constant(1, obs.cols(), alpha / batch),
+                   nullptr, n.execution);
   if (entropy != nullptr) *entropy = -s.log_prob.mean();
   return alpha * s.log_prob.mean() - tapes.q.mean();
 }
@@ -123,9 +124,9 @@ template <class T>
 T online_gate_loss(const Networks<T>& n, const Matrix<T>& obs, T* mean_beta = nullptr) {
   LossWorkspace<T> local;
   nn::GateTape<T>& tape = workspace_of(n, local).online_gate;
-  n.gate.forward(n.gate_params, obs, tape);
+  n.gate.forward(n.gate_params, obs, tape, n.execution);
   const T batch = T(obs.cols());
-  n.gate.backward(n.gate_params, tape, T(2) / batch * tape.beta);
+  n.gate.backward(n.gate_params, tape, T(2) / batch * tape.beta, n.execution);
   if (mean_beta != nullptr) *mean_beta = tape.beta.mean();
   return tape.beta.squaredNorm() / batch;
 }
@@ -140,18 +141,18 @@ T preference_gate_loss(const Networks<T>& n, const Transitions<T>& prefs, const 
   LossWorkspace<T> local;
   LossWorkspace<T>& ws = workspace_of(n, local);
   nn::PolicySample<T>& s = ws.proposal;
-  n.actor.sample(n.actor_params, prefs.obs, noise, s);
+  n.actor.sample(n.actor_params, prefs.obs, noise, s, n.execution);
   nn::CriticTapes<T>& preferred = ws.preferred;
   nn::CriticTapes<T>& proposed = ws.proposed;
-  n.critic.forward(n.critic_params, prefs.obs, prefs.action, preferred, n.parallel);
-  n.critic.forward(n.critic_params, prefs.obs, s.action, proposed, n.parallel);
+  n.critic.forward(n.critic_params, prefs.obs, prefs.action, preferred, n.execution);
+  n.critic.forward(n.critic_params, prefs.obs, s.action, proposed, n.execution);
   const Matrix<T> advantage = ensemble_mean(preferred.q) - ensemble_mean(proposed.q);
   const Matrix<T> goal = (T(1) / (T(1) + (-advantage.array()).exp())).matrix();
   nn::GateTape<T>& tape = ws.preference_gate;
-  n.gate.forward(n.gate_params, prefs.obs, tape);
+  n.gate.forward(n.gate_params, prefs.obs, tape, n.execution);
   const T batch = T(prefs.size());
   const Matrix<T> error = tape.beta - goal;
-  n.gate.backward(n.gate_params, tape, T(2) / batch * error);
+  n.gate.backward(n.gate_params, tape, T(2) / batch * error, n.execution);
   if (target != nullptr) *target = goal;
   if (mean_beta != nullptr) *mean_beta = tape.beta.mean();
   return error.squaredNorm() / batch;
@@ -166,9 +167,9 @@ T preference_actor_loss(const Networks<T>& n, const Transitions<T>& prefs, T lam
   LossWorkspace<T> local;
   LossWorkspace<T>& ws = workspace_of(n, local);
   nn::PolicySample<T>& s = ws.guided;
-  n.actor.sample(n.actor_params, prefs.obs, noise, s);
+  n.actor.sample(n.actor_params, prefs.obs, noise, s, n.execution);
   nn::GateTape<T>& gate = ws.guided_gate;
-  n.gate.forward(n.gate_params, prefs.obs, gate);
+  n.gate.forward(n.gate_params, prefs.obs, gate, n.execution);
   const Matrix<T> to_preferred = s.action - prefs.action;
   const Matrix<T> to_weak = s.action - prefs.weak_action;
   const Matrix<T> norm_p = (to_preferred.colwise().squaredNorm().array() + epsilon * epsilon).sqrt();
@@ -179,7 +180,8 @@ T preference_actor_loss(const Networks<T>& n, const Transitions<T>& prefs, T lam
       (to_preferred.array().rowwise() * (weight.array() / norm_p.array()).row(0) -
        to_weak.array().rowwise() * (weight.array() / norm_w.array()).row(0))
           .matrix();
-  n.actor.backward(n.actor_params, s, d_action, Matrix<T>::Zero(1, prefs.size()));
+  n.actor.backward(n.actor_params, s, d_action, Matrix<T>::Zero(1, prefs.size()), nullptr,
+                   n.execution);
   return (weight.array() * (norm_p.array() - norm_w.array())).sum();
 }
 

@@ -9,10 +9,20 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/parallel_for.h"
 #include "engine/core/random.h"
 #include "engine/nn/parameters.h"
 
 namespace ohprl::nn::testing {
+
+/// Runs every index as its own job, last first: a result that depends on job order shows.
+class ReversedParallelFor final : public ParallelFor {
+ public:
+  void run(std::size_t n, std::size_t /*grain*/,
+           FunctionRef<void(std::size_t, std::size_t)> chunk) const override {
+    for (std::size_t i = n; i-- > 0;) chunk(i, i + 1);
+  }
+};
 
 inline constexpr double kStep = 1e-6;
 inline constexpr double kTolerance = 1e-6;

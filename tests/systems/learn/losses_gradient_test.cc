@@ -2,6 +2,9 @@
 // error under 1e-6), with respect to the parameters it trains.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <string>
+
 #include "systems/learn/ohp_losses.h"
 #include "tests/engine/nn/gradient_check.h"
 
@@ -20,7 +23,8 @@ struct Fixture {
   nn::CriticEnsemble<double> critic{critic_params, "q", kObs, kAct, 2, {5, 4}};
   nn::CriticEnsemble<double> target_layout{target_params, "q", kObs, kAct, 2, {5, 4}};
   nn::Gate<double> gate{gate_params, "beta", kObs, {5, 4}};
-  Networks<double> nets{actor, actor_params, critic, critic_params, target_params, gate, gate_params};
+  Networks<double> nets{actor, actor_params, critic,  critic_params, target_params,
+                        gate,  gate_params,  nullptr, {}};
   Transitions<double> batch;
   Matrix<double> noise, next_noise;
 
@@ -175,6 +179,45 @@ TEST(LossGradient, GateGuidedActorWithADetachedGate) {
   f.gate_params.zero_grad();
   (void)preference_actor_loss(f.nets, f.batch, 0.7, f.noise);
   for (double g : f.gate_params.grads()) EXPECT_EQ(g, 0.0);
+}
+
+// The learner cuts its batches into column blocks run as parallel jobs (learner_setup's
+// batch_chunks); the losses' gradients must still be exact, and must not depend on job order.
+TEST(LossGradient, InColumnBlocksRunInAnyOrder) {
+  const nn::testing::ReversedParallelFor reversed;
+  Fixture f;
+  f.nets.execution = {&reversed, 4};  // blocks of 1, 2, 1, 2 columns
+  LossWorkspace<double> workspace;
+  f.nets.workspace = &workspace;  // reused between calls, as the learner does
+  const auto check = [&](Parameters<double>& params, const std::function<double()>& compute,
+                         const std::string& what) {
+    auto loss = [&] {
+      params.zero_grad();
+      return compute();
+    };
+    loss();
+    const std::vector<double> analytic = params.grads();
+    expect_gradient(params.values(), analytic, loss, what);
+  };
+  check(f.critic_params, [&] { return critic_loss(f.nets, f.batch, 0.2, 0.97, true, f.next_noise); },
+        "critic in blocks");
+  check(f.actor_params, [&] { return actor_loss(f.nets, f.batch.obs, 0.3, f.noise); },
+        "actor in blocks");
+  check(f.gate_params, [&] { return preference_gate_loss(f.nets, f.batch, f.noise); },
+        "preference gate in blocks");
+  check(f.actor_params, [&] { return preference_actor_loss(f.nets, f.batch, 0.7, f.noise); },
+        "gate-guided actor in blocks");
+
+  // the same losses in one block agree to rounding
+  f.actor_params.zero_grad();
+  const double blocked = actor_loss(f.nets, f.batch.obs, 0.3, f.noise);
+  const std::vector<double> blocked_grads = f.actor_params.grads();
+  f.nets.execution = {};
+  f.actor_params.zero_grad();
+  EXPECT_NEAR(actor_loss(f.nets, f.batch.obs, 0.3, f.noise), blocked, 1e-12);
+  for (std::size_t i = 0; i < blocked_grads.size(); ++i) {
+    EXPECT_NEAR(f.actor_params.grads()[i], blocked_grads[i], 1e-12);
+  }
 }
 
 }  // namespace
