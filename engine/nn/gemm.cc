@@ -12,6 +12,10 @@ void cblas_sgemm(int order, int trans_a, int trans_b, int m, int n, int k, float
 void cblas_dgemm(int order, int trans_a, int trans_b, int m, int n, int k, double alpha,
                  const double* a, int lda, const double* b, int ldb, double beta, double* c,
                  int ldc);
+void cblas_sgemv(int order, int trans, int m, int n, float alpha, const float* a, int lda,
+                 const float* x, int incx, float beta, float* y, int incy);
+void cblas_dgemv(int order, int trans, int m, int n, double alpha, const double* a, int lda,
+                 const double* x, int incx, double beta, double* y, int incy);
 }
 
 namespace ohprl::nn {
@@ -27,6 +31,15 @@ void blas(int ta, int tb, int m, int n, int k, float alpha, const float* a, int 
 void blas(int ta, int tb, int m, int n, int k, double alpha, const double* a, int lda,
           const double* b, int ldb, double beta, double* c, int ldc) {
   cblas_dgemm(kColumnMajor, ta, tb, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
+}
+
+void blas_gemv(int trans, int m, int n, float alpha, const float* a, int lda, const float* x,
+               int incx, float beta, float* y, int incy) {
+  cblas_sgemv(kColumnMajor, trans, m, n, alpha, a, lda, x, incx, beta, y, incy);
+}
+void blas_gemv(int trans, int m, int n, double alpha, const double* a, int lda, const double* x,
+               int incx, double beta, double* y, int incy) {
+  cblas_dgemv(kColumnMajor, trans, m, n, alpha, a, lda, x, incx, beta, y, incy);
 }
 
 }  // namespace
@@ -56,6 +69,21 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
   const auto ld = [](Eigen::Index stride, Eigen::Index rows) {
     return static_cast<int>(std::max<Eigen::Index>({stride, rows, 1}));
   };
+  // one column or one row: a matrix-vector product (sgemm's packing costs more than it saves)
+  if (n == 1 && c.cols() == 1) {  // c = alpha op(a) x + beta c, x a column of b or a row of b^T
+    const int incx = op_b == Op::none ? 1 : static_cast<int>(std::max<Eigen::Index>(b.outerStride(), 1));
+    blas_gemv(op_a == Op::none ? kNoTrans : kTrans, static_cast<int>(a.rows()),
+              static_cast<int>(a.cols()), alpha, a.data(), ld(a.outerStride(), a.rows()),
+              b.data(), incx, beta, c.data(), 1);
+    return;
+  }
+  if (m == 1) {  // c^T = alpha op(b)^T x + beta c^T, x the row op(a)
+    const int incx = op_a == Op::none ? static_cast<int>(std::max<Eigen::Index>(a.outerStride(), 1)) : 1;
+    blas_gemv(op_b == Op::none ? kTrans : kNoTrans, static_cast<int>(b.rows()),
+              static_cast<int>(b.cols()), alpha, b.data(), ld(b.outerStride(), b.rows()),
+              a.data(), incx, beta, c.data(), static_cast<int>(ld(c.outerStride(), c.rows())));
+    return;
+  }
   blas(op_a == Op::none ? kNoTrans : kTrans, op_b == Op::none ? kNoTrans : kTrans,
        static_cast<int>(m), static_cast<int>(n), static_cast<int>(k), alpha, a.data(),
        ld(a.outerStride(), a.rows()), b.data(), ld(b.outerStride(), b.rows()), beta, c.data(),
