@@ -12,6 +12,7 @@
 //   - batch-1 policy inference (the mean action, tape reused);
 //   - with python3-torch installed, the same step written plainly in PyTorch
 //     (bench/torch_learner_step.py, one thread), and the ratio.
+// Arguments path=value override the learner pipeline (systems.learner.params.batch_blocks=4).
 // Goals (issue 4): step under 1.3x its GEMM time on one worker; 2 workers at least 1.7x faster
 // than one; at least 2x faster than the PyTorch step; inference under 20 us.
 #include <algorithm>
@@ -28,6 +29,7 @@
 #include "engine/nn/gemm.h"
 #include "engine/pipeline/pipeline.h"
 #include "engine/run/run_loop.h"
+#include "engine/schedule/profiler.h"
 #include "systems/register_builtin.h"
 
 namespace ohprl {
@@ -36,17 +38,20 @@ namespace {
 constexpr int kObservation = 32, kAction = 7;
 constexpr int kRounds = 15, kStepsPerRound = 8;
 
+std::vector<ConfigOverride> user_overrides;  // path=value arguments, applied to every run
+
 Pipeline reference_learner(const std::string& executor, int workers) {
   const std::string obs = std::to_string(kObservation);
-  return load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/learn/ohp_learner.yaml",
-                       builtin_registry(),
-                       {{"run.executor", executor, ""},
+  std::vector<ConfigOverride> overrides = {{"run.executor", executor, ""},
                         {"run.workers", std::to_string(workers), ""},
                         {"systems.learner.params.observation_size", obs, ""},
                         {"systems.learner.params.action_size", std::to_string(kAction), ""},
                         {"systems.buffers.params.observation_size", obs, ""},
                         {"systems.buffers.params.online_capacity", "5000", ""},
-                        {"systems.buffers.params.preference_capacity", "5000", ""}});
+                        {"systems.buffers.params.preference_capacity", "5000", ""}};
+  overrides.insert(overrides.end(), user_overrides.begin(), user_overrides.end());
+  return load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/learn/ohp_learner.yaml",
+                       builtin_registry(), overrides);
 }
 
 void fill_buffers(World& world) {
@@ -65,10 +70,13 @@ void fill_buffers(World& world) {
 struct Learner {
   std::string label;
   Pipeline pipeline;
+  Profiler profiler;
   std::unique_ptr<PipelineRun> run;
   Learner(std::string l, const std::string& executor, int workers)
-      : label(std::move(l)), pipeline(reference_learner(executor, workers)) {
-    run = std::make_unique<PipelineRun>(pipeline, nullptr);
+      : label(std::move(l)),
+        pipeline(reference_learner(executor, workers)),
+        profiler(pipeline.schedule->size(), workers) {
+    run = std::make_unique<PipelineRun>(pipeline, &profiler);
     fill_buffers(run->world());
     run->run(2);  // warm: tapes and workspaces take their sizes
   }
@@ -111,8 +119,11 @@ const char* verdict(bool met) { return met ? "goal met" : "goal MISSED"; }
 }  // namespace
 }  // namespace ohprl
 
-int main() {
+int main(int argc, char** argv) {
   using namespace ohprl;
+  for (int i = 1; i < argc; ++i) {  // e.g. systems.learner.params.batch_blocks=4
+    user_overrides.push_back(parse_override(argv[i]));
+  }
   Learner serial("serial", "serial", 1), tbb1("tbb, 1 worker", "tbb", 1),
       tbb2("tbb, 2 workers", "tbb", 2);
 
@@ -171,6 +182,17 @@ int main() {
               tbb1_s / tbb2_s, verdict(tbb1_s / tbb2_s >= 1.7));
   std::printf("batch-1 policy inference:     %.2f us (goal under 20 us)  %s\n", 1e6 * infer_s,
               verdict(infer_s < 20e-6));
+
+  std::printf("\nwhere a step's time goes (mean ms per run, over all rounds)\n");
+  std::printf("%-18s %14s %14s %9s\n", "system", "tbb, 1 worker", "tbb, 2 workers", "speedup");
+  const Schedule& schedule = tbb1.run->schedule();
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    const double one = tbb1.profiler.system(i).mean_ns() / 1e6;
+    const double two = tbb2.profiler.system(i).mean_ns() / 1e6;
+    std::printf("%-18s %14.3f %14.3f %8.2fx\n", schedule.entry(i).name.c_str(), one, two,
+                two > 0 ? one / two : 0.0);
+  }
+
   const double torch_ms = torch_step_ms();
   if (torch_ms > 0) {
     const double ratio = torch_ms / (1e3 * serial_s);

@@ -28,7 +28,7 @@ struct LearnerConfig {
   double temperature_learning_rate = 3e-4;
   double initial_temperature = 0.01;
   std::uint64_t seed = 0;  // network initialisation
-  std::int64_t batch_chunks = 2;  // column blocks of a batch, each a parallel job
+  std::int64_t batch_blocks = 2;  // column blocks of a batch, each a parallel job
 };
 
 /// What the last learner iteration measured.
@@ -51,11 +51,11 @@ struct LearnerNetworks {
   explicit LearnerNetworks(const LearnerConfig& config);
 
   /// The networks as the losses take them, with the learner's workspace; `parallel` (the
-  /// executor's workers, or null) runs critic members and batch column blocks as parallel jobs.
+  /// executor's workers, or null) runs column blocks and critic members as parallel jobs.
   [[nodiscard]] learn::Networks<T> networks(const ParallelFor* parallel = nullptr) {
-    return {actor,      actor_params, critic,
-            critic_params, target_params, gate,
-            gate_params, &workspace, {parallel, static_cast<int>(config.batch_chunks)}};
+    return {actor,       actor_params, critic,   critic_params,
+            target_params, gate,       gate_params, &workspace,
+            parallel,    static_cast<int>(config.batch_blocks)};
   }
   /// alpha = softplus(rho).
   [[nodiscard]] T temperature() const {

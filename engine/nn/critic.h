@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/parallel_for.h"
 #include "engine/nn/mlp.h"
 
 namespace ohprl::nn {
@@ -40,13 +41,13 @@ class CriticEnsemble {
 
   /// tapes.q(i, b) = Q_i(obs_b, action_b).
   void forward(const Parameters<T>& params, const Matrix<T>& obs, const Matrix<T>& action,
-               CriticTapes<T>& tapes, const Execution& execution = {}) const {
+               CriticTapes<T>& tapes, const ParallelFor* parallel = nullptr) const {
     tapes.input.resize(observations_ + actions_, obs.cols());
     tapes.input.topRows(observations_) = obs;
     tapes.input.bottomRows(actions_) = action;
     tapes.members.resize(members_.size());
-    for_each_index(execution.parallel, members_.size(), [&](std::size_t i) {
-      members_[i].forward(params, tapes.input, tapes.members[i], execution);
+    for_each_index(parallel, members_.size(), [&](std::size_t i) {
+      members_[i].forward(params, tapes.input, tapes.members[i]);
     });
     tapes.q.resize(static_cast<Eigen::Index>(members_.size()), obs.cols());
     for (std::size_t i = 0; i < members_.size(); ++i) {
@@ -54,18 +55,19 @@ class CriticEnsemble {
     }
   }
 
-  /// Accumulates parameter gradients from d(loss)/d(q) (N x B), unless param_grads is false;
-  /// writes d(loss)/d(action) (A x B, summed over members) when d_action is not null.
+  /// Accumulates parameter gradients from d(loss)/d(q) (N x B) into `gradient` (null: the
+  /// parameters' own), unless param_grads is false; writes d(loss)/d(action) (A x B, summed
+  /// over members) when d_action is not null.
   void backward(Parameters<T>& params, CriticTapes<T>& tapes, const Matrix<T>& d_q,
                 Matrix<T>* d_action, bool param_grads = true,
-                const Execution& execution = {}) const {
+                const ParallelFor* parallel = nullptr, std::vector<T>* gradient = nullptr) const {
     tapes.d_q.resize(members_.size());
     tapes.d_input.resize(members_.size());
-    for_each_index(execution.parallel, members_.size(), [&](std::size_t i) {
+    for_each_index(parallel, members_.size(), [&](std::size_t i) {
       tapes.d_q[i] = d_q.row(static_cast<Eigen::Index>(i));
       members_[i].backward(params, tapes.members[i], tapes.d_q[i],
                            d_action != nullptr ? &tapes.d_input[i] : nullptr, param_grads,
-                           execution);
+                           gradient);
     });
     if (d_action == nullptr) return;
     d_action->setZero(actions_, d_q.cols());

@@ -22,17 +22,17 @@ class Gate {
 
   void initialize(Parameters<T>& params, RandomStream& rng) const { mlp_.initialize(params, rng); }
 
-  void forward(const Parameters<T>& params, const Matrix<T>& obs, GateTape<T>& tape,
-               const Execution& execution = {}) const {
-    mlp_.forward(params, obs, tape.mlp, execution);
+  void forward(const Parameters<T>& params, const Matrix<T>& obs, GateTape<T>& tape) const {
+    mlp_.forward(params, obs, tape.mlp);
     tape.beta = (T(1) / (T(1) + (-tape.mlp.output.array()).exp())).matrix();
   }
 
-  /// Accumulates parameter gradients from d(loss)/d(beta) (1 x B).
+  /// Accumulates parameter gradients from d(loss)/d(beta) (1 x B) into `gradient` (null: the
+  /// parameters' own).
   void backward(Parameters<T>& params, GateTape<T>& tape, const Matrix<T>& d_beta,
-                const Execution& execution = {}) const {
+                std::vector<T>* gradient = nullptr) const {
     const Matrix<T> d_logit = d_beta.array() * tape.beta.array() * (T(1) - tape.beta.array());
-    mlp_.backward(params, tape.mlp, d_logit, nullptr, true, execution);
+    mlp_.backward(params, tape.mlp, d_logit, nullptr, true, gradient);
   }
 
  private:

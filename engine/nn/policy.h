@@ -38,8 +38,8 @@ class TanhGaussianPolicy {
 
   /// Samples actions for the observation columns with the given standard-normal noise (A x B).
   void sample(const Parameters<T>& params, const Matrix<T>& obs, const Matrix<T>& noise,
-              PolicySample<T>& out, const Execution& execution = {}) const {
-    trunk_.forward(params, obs, out.tape, execution);
+              PolicySample<T>& out) const {
+    trunk_.forward(params, obs, out.tape);
     out.mean = out.tape.output.topRows(actions_);
     const Matrix<T> log_sigma = out.tape.output.bottomRows(actions_);
     out.sigma = log_sigma.array().exp();
@@ -71,10 +71,11 @@ class TanhGaussianPolicy {
   }
 
   /// Accumulates parameter gradients from d(loss)/d(action) (A x B) and d(loss)/d(log_prob)
-  /// (1 x B), through the reparameterisation; writes d(loss)/d(obs) when d_obs is not null.
+  /// (1 x B), through the reparameterisation, into `gradient` (null: the parameters' own);
+  /// writes d(loss)/d(obs) when d_obs is not null.
   void backward(Parameters<T>& params, PolicySample<T>& s, const Matrix<T>& d_action,
                 const Matrix<T>& d_log_prob, Matrix<T>* d_obs = nullptr,
-                const Execution& execution = {}) const {
+                std::vector<T>* gradient = nullptr) const {
     const auto a = s.action.array();
     const auto dlp = d_log_prob.replicate(actions_, 1).array();
     // d/du of tanh(u) is 1 - a^2; of -log(1 - tanh(u)^2) is 2a
@@ -84,7 +85,7 @@ class TanhGaussianPolicy {
     Matrix<T> d_out(2 * actions_, s.mean.cols());
     d_out.topRows(actions_) = du;
     d_out.bottomRows(actions_) = d_sigma.array() * s.sigma.array() * (T(1) - s.clipped.array());
-    trunk_.backward(params, s.tape, d_out, d_obs, true, execution);
+    trunk_.backward(params, s.tape, d_out, d_obs, true, gradient);
   }
 
  private:

@@ -3,7 +3,7 @@
 // reads:   ObservationLayout (when observation_size is 0)
 // creates: LearnerNetworks
 // params:  observation_size, action_size, hidden, layer_norm, critics, learning rates,
-//          initial_temperature, seed, batch_chunks
+//          initial_temperature, seed, batch_blocks
 // Builds the actor, the critic ensemble and its target, the gate, their optimisers and the
 // temperature, initialised from `seed`. It does nothing per tick.
 #pragma once
@@ -35,7 +35,7 @@ class LearnerSetup final : public System {
       v("temperature_learning_rate", config.temperature_learning_rate, Spec("Adam step size").above(0));
       v("initial_temperature", config.initial_temperature, Spec("alpha at the start").above(0));
       v("seed", config.seed, Spec("network initialisation seed"));
-      v("batch_chunks", config.batch_chunks,
+      v("batch_blocks", config.batch_blocks,
         Spec("column blocks each batch is cut into, run as parallel jobs; results depend on "
              "this, not on the worker count")
             .range(1, 64));

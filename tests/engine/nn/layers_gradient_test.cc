@@ -21,70 +21,42 @@ struct MlpCase {
 
 class MlpGradient : public ::testing::TestWithParam<MlpCase> {};
 
-// one column block in order, and three uneven blocks (of a batch of 5) run last first
-const ReversedParallelFor kReversed;
-const Execution kExecutions[] = {{nullptr, 1}, {&kReversed, 3}};
-
 TEST_P(MlpGradient, ParametersAndInputsMatchFiniteDifferences) {
   const MlpCase c = GetParam();
-  for (const Execution& execution : kExecutions) {
-    RandomStream rng(11);
-    Parameters<double> params;
-    const Mlp<double> mlp(params, "m", MlpShape{4, c.hidden, 3, c.layer_norm, c.activation});
-    mlp.initialize(params, rng);
-    // perturb LayerNorm's scale and shift too, so their gradients are exercised
-    for (double& v : params.values()) v += rng.uniform(-0.2, 0.2);
-    Matrix<double> x = random_matrix(rng, 4, 5);
-    const Matrix<double> w = random_matrix(rng, 3, 5);
-
-    auto loss = [&] {
-      MlpTape<double> tape;
-      mlp.forward(params, x, tape, execution);
-      return (tape.output.array() * w.array()).sum();
-    };
-    MlpTape<double> tape;
-    mlp.forward(params, x, tape, execution);
-    params.zero_grad();
-    Matrix<double> dx;
-    mlp.backward(params, tape, w, &dx, true, execution);
-    const std::string what = std::string(c.name) + " in " + std::to_string(execution.chunks);
-    expect_gradient(params.values(), params.grads(), loss, what + " block(s), params");
-
-    std::vector<double> xs = flatten(x);
-    auto input_loss = [&] {
-      x = Eigen::Map<Matrix<double>>(xs.data(), 4, 5);
-      return loss();
-    };
-    expect_gradient(xs, flatten(dx), input_loss, what + " block(s), input");
-  }
-}
-
-// Blocks change only the order of floating-point sums; the job order changes nothing.
-TEST(MlpColumnBlocks, AgreeWithOneBlockToRoundingAndDoNotDependOnJobOrder) {
-  RandomStream rng(17);
+  RandomStream rng(11);
   Parameters<double> params;
-  const Mlp<double> mlp(params, "m", MlpShape{4, {9, 8}, 3, true, Activation::tanh});
+  const Mlp<double> mlp(params, "m", MlpShape{4, c.hidden, 3, c.layer_norm, c.activation});
   mlp.initialize(params, rng);
-  const Matrix<double> x = random_matrix(rng, 4, 11), w = random_matrix(rng, 3, 11);
-  const auto run = [&](const Execution& execution, Matrix<double>& out, Matrix<double>& dx) {
+  // perturb LayerNorm's scale and shift too, so their gradients are exercised
+  for (double& v : params.values()) v += rng.uniform(-0.2, 0.2);
+  Matrix<double> x = random_matrix(rng, 4, 5);
+  const Matrix<double> w = random_matrix(rng, 3, 5);
+
+  auto loss = [&] {
     MlpTape<double> tape;
-    mlp.forward(params, x, tape, execution);
-    out = tape.output;
-    params.zero_grad();
-    mlp.backward(params, tape, w, &dx, true, execution);
-    return params.grads();
+    mlp.forward(params, x, tape);
+    return (tape.output.array() * w.array()).sum();
   };
-  Matrix<double> out1, dx1, out_in_order, dx_in_order, out_reversed, dx_reversed;
-  const std::vector<double> one = run({nullptr, 1}, out1, dx1);
-  const std::vector<double> in_order = run({nullptr, 4}, out_in_order, dx_in_order);
-  const std::vector<double> reversed = run({&kReversed, 4}, out_reversed, dx_reversed);
-  EXPECT_EQ(in_order, reversed);
-  EXPECT_EQ(out_in_order, out_reversed);
-  EXPECT_EQ(dx_in_order, dx_reversed);
-  // BLAS may sum a column's products in another order in a narrower block: rounding only
-  EXPECT_LT((out1 - out_in_order).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LT((dx1 - dx_in_order).cwiseAbs().maxCoeff(), 1e-12);
-  for (std::size_t i = 0; i < one.size(); ++i) EXPECT_NEAR(one[i], in_order[i], 1e-12);
+  MlpTape<double> tape;
+  mlp.forward(params, x, tape);
+  params.zero_grad();
+  Matrix<double> dx;
+  mlp.backward(params, tape, w, &dx);
+  expect_gradient(params.values(), params.grads(), loss, std::string(c.name) + " params");
+
+  std::vector<double> xs = flatten(x);
+  auto input_loss = [&] {
+    x = Eigen::Map<Matrix<double>>(xs.data(), 4, 5);
+    return loss();
+  };
+  expect_gradient(xs, flatten(dx), input_loss, std::string(c.name) + " input");
+
+  // into another buffer of the same layout: the same gradient, the parameters' own untouched
+  std::vector<double> elsewhere(params.size(), 0.0);
+  const std::vector<double> own = params.grads();
+  mlp.backward(params, tape, w, nullptr, true, &elsewhere);
+  EXPECT_EQ(params.grads(), own);
+  for (std::size_t i = 0; i < own.size(); ++i) EXPECT_NEAR(elsewhere[i], own[i], 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -186,8 +158,12 @@ TEST(PolicyGradient, LogProbabilityIsTheDensityOfTheSquashedGaussian) {
   EXPECT_TRUE(std::isfinite(s.log_prob(0, 0)));
 }
 
+// members in order, and as jobs run last first
+const ReversedParallelFor kReversed;
+const ParallelFor* const kMemberOrders[] = {nullptr, &kReversed};
+
 TEST(CriticGradient, EnsembleParametersAndActionMatchFiniteDifferences) {
- for (const Execution& execution : kExecutions) {
+ for (const ParallelFor* parallel : kMemberOrders) {
   RandomStream rng(14);
   Parameters<double> params;
   const CriticEnsemble<double> critic(params, "q", 4, 3, 2, {6, 5});
@@ -198,15 +174,15 @@ TEST(CriticGradient, EnsembleParametersAndActionMatchFiniteDifferences) {
   const Matrix<double> w = random_matrix(rng, 2, 5);
   auto loss = [&] {
     CriticTapes<double> t;
-    critic.forward(params, obs, action, t, execution);
+    critic.forward(params, obs, action, t, parallel);
     return (t.q.array() * w.array()).sum();
   };
   CriticTapes<double> tapes;
-  critic.forward(params, obs, action, tapes, execution);
+  critic.forward(params, obs, action, tapes, parallel);
   params.zero_grad();
   Matrix<double> d_action;
-  critic.backward(params, tapes, w, &d_action, true, execution);
-  const std::string what = "critic in " + std::to_string(execution.chunks) + " block(s), ";
+  critic.backward(params, tapes, w, &d_action, true, parallel);
+  const std::string what = parallel == nullptr ? "critic, " : "critic members reversed, ";
   expect_gradient(params.values(), params.grads(), loss, what + "params");
   std::vector<double> as = flatten(action);
   auto action_loss = [&] {

@@ -23,7 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // the whole OHP-RL learner on a small problem
-Pipeline ohp_learner(const std::string& hidden = "[16, 16]") {
+Pipeline ohp_learner(const std::string& hidden = "[16, 16]",
+                     const std::vector<ConfigOverride>& overrides = {}) {
   return load_pipeline_text(
       "run: {entities: 0, ticks: 1, seed: 9}\n"
       "systems:\n"
@@ -37,7 +38,7 @@ Pipeline ohp_learner(const std::string& hidden = "[16, 16]") {
       "  - {name: preference_gate, type: preference_gate_update}\n"
       "  - {name: guided, type: gate_guided_actor_update}\n"
       "  - {name: publish, type: policy_publish, period: 10}\n",
-      "ohp-learner.yaml", builtin_registry());
+      "ohp-learner.yaml", builtin_registry(), overrides);
 }
 
 void fill(World& world, double reward_override = std::numeric_limits<double>::quiet_NaN(),
@@ -320,6 +321,26 @@ TEST(ActorGradientHandOff, TwoActorStepsInOneIterationAreAnError) {
 TEST(ActorGradientHandOff, BothValidWiringsRun) {
   EXPECT_EQ(run_error("{step_actor: true}", false), "");
   EXPECT_EQ(run_error("{step_actor: false}", true), "");
+}
+
+// Column blocks and critic members run as parallel jobs under tbb; the result must be the
+// serial executor's, bit for bit, whatever the worker count.
+TEST(LearnerWorkers, TwoWorkersGiveTheSerialResultBitForBit) {
+  const std::vector<ConfigOverride> blocks = {{"systems.setup.params.batch_blocks", "3", ""}};
+  std::vector<ConfigOverride> parallel = blocks;
+  parallel.push_back({"run.executor", "tbb", ""});
+  parallel.push_back({"run.workers", "2", ""});
+  const Pipeline serial_pipeline = ohp_learner("[16, 16]", blocks);
+  const Pipeline parallel_pipeline = ohp_learner("[16, 16]", parallel);
+  PipelineRun serial(serial_pipeline, nullptr), two(parallel_pipeline, nullptr);
+  fill(serial.world());
+  fill(two.world());
+  serial.run(30);
+  two.run(30);
+  EXPECT_EQ(serial.world().resource<LearnerNetworks>().iterations, 30);
+  EXPECT_TRUE(state_of(serial.world()) == state_of(two.world()));
+  EXPECT_EQ(state_of(serial.world()).actor, state_of(two.world()).actor);
+  EXPECT_EQ(state_of(serial.world()).critic, state_of(two.world()).critic);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ struct Fixture {
   nn::CriticEnsemble<double> target_layout{target_params, "q", kObs, kAct, 2, {5, 4}};
   nn::Gate<double> gate{gate_params, "beta", kObs, {5, 4}};
   Networks<double> nets{actor, actor_params, critic,  critic_params, target_params,
-                        gate,  gate_params,  nullptr, {}};
+                        gate,  gate_params,  nullptr, nullptr, 1};
   Transitions<double> batch;
   Matrix<double> noise, next_noise;
 
@@ -182,41 +182,62 @@ TEST(LossGradient, GateGuidedActorWithADetachedGate) {
 }
 
 // The learner cuts its batches into column blocks run as parallel jobs (learner_setup's
-// batch_chunks); the losses' gradients must still be exact, and must not depend on job order.
+// batch_blocks); the losses' gradients must still be exact, their values and gradients must agree
+// with one block to rounding, and the order the blocks run in must change nothing at all.
 TEST(LossGradient, InColumnBlocksRunInAnyOrder) {
   const nn::testing::ReversedParallelFor reversed;
-  Fixture f;
-  f.nets.execution = {&reversed, 4};  // blocks of 1, 2, 1, 2 columns
-  LossWorkspace<double> workspace;
-  f.nets.workspace = &workspace;  // reused between calls, as the learner does
-  const auto check = [&](Parameters<double>& params, const std::function<double()>& compute,
-                         const std::string& what) {
+  const auto configure = [&](Fixture& f, LossWorkspace<double>& ws, const ParallelFor* parallel,
+                             int blocks) {
+    f.nets.workspace = &ws;  // reused between calls, as the learner does
+    f.nets.parallel = parallel;
+    f.nets.blocks = blocks;
+  };
+  struct Case {
+    const char* name;
+    Parameters<double>& (*trained)(Fixture&);
+    double (*loss)(Fixture&);
+  };
+  const Case cases[] = {
+      {"critic", [](Fixture& f) -> Parameters<double>& { return f.critic_params; },
+       [](Fixture& f) { return critic_loss(f.nets, f.batch, 0.2, 0.97, true, f.next_noise); }},
+      {"actor", [](Fixture& f) -> Parameters<double>& { return f.actor_params; },
+       [](Fixture& f) { return actor_loss(f.nets, f.batch.obs, 0.3, f.noise); }},
+      {"online gate", [](Fixture& f) -> Parameters<double>& { return f.gate_params; },
+       [](Fixture& f) { return online_gate_loss(f.nets, f.batch.obs); }},
+      {"preference gate", [](Fixture& f) -> Parameters<double>& { return f.gate_params; },
+       [](Fixture& f) { return preference_gate_loss(f.nets, f.batch, f.noise); }},
+      {"gate-guided actor", [](Fixture& f) -> Parameters<double>& { return f.actor_params; },
+       [](Fixture& f) { return preference_actor_loss(f.nets, f.batch, 0.7, f.noise); }},
+  };
+  for (const Case& c : cases) {
+    const auto run = [&](const ParallelFor* parallel, int blocks, std::vector<double>& grads) {
+      Fixture f;
+      LossWorkspace<double> ws;
+      configure(f, ws, parallel, blocks);
+      c.trained(f).zero_grad();
+      const double value = c.loss(f);
+      grads = c.trained(f).grads();
+      return value;
+    };
+    std::vector<double> one, in_order, last_first;
+    const double v1 = run(nullptr, 1, one);
+    const double v4 = run(nullptr, 4, in_order);  // blocks of 1, 2, 1, 2 columns
+    const double v4r = run(&reversed, 4, last_first);
+    EXPECT_EQ(v4, v4r) << c.name;
+    EXPECT_EQ(in_order, last_first) << c.name;
+    EXPECT_NEAR(v1, v4, 1e-12) << c.name;
+    for (std::size_t i = 0; i < one.size(); ++i) EXPECT_NEAR(one[i], in_order[i], 1e-12) << c.name;
+
+    Fixture f;
+    LossWorkspace<double> ws;
+    configure(f, ws, &reversed, 4);
     auto loss = [&] {
-      params.zero_grad();
-      return compute();
+      c.trained(f).zero_grad();
+      return c.loss(f);
     };
     loss();
-    const std::vector<double> analytic = params.grads();
-    expect_gradient(params.values(), analytic, loss, what);
-  };
-  check(f.critic_params, [&] { return critic_loss(f.nets, f.batch, 0.2, 0.97, true, f.next_noise); },
-        "critic in blocks");
-  check(f.actor_params, [&] { return actor_loss(f.nets, f.batch.obs, 0.3, f.noise); },
-        "actor in blocks");
-  check(f.gate_params, [&] { return preference_gate_loss(f.nets, f.batch, f.noise); },
-        "preference gate in blocks");
-  check(f.actor_params, [&] { return preference_actor_loss(f.nets, f.batch, 0.7, f.noise); },
-        "gate-guided actor in blocks");
-
-  // the same losses in one block agree to rounding
-  f.actor_params.zero_grad();
-  const double blocked = actor_loss(f.nets, f.batch.obs, 0.3, f.noise);
-  const std::vector<double> blocked_grads = f.actor_params.grads();
-  f.nets.execution = {};
-  f.actor_params.zero_grad();
-  EXPECT_NEAR(actor_loss(f.nets, f.batch.obs, 0.3, f.noise), blocked, 1e-12);
-  for (std::size_t i = 0; i < blocked_grads.size(); ++i) {
-    EXPECT_NEAR(f.actor_params.grads()[i], blocked_grads[i], 1e-12);
+    const std::vector<double> analytic = c.trained(f).grads();
+    expect_gradient(c.trained(f).values(), analytic, loss, std::string(c.name) + " in blocks");
   }
 }
 
