@@ -12,10 +12,17 @@ option(OHPRL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OHPRL_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(OHPRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OHPRL_WERROR "Treat compiler warnings as errors" OFF)
+option(OHPRL_NATIVE "Tune for this machine's CPU (-march=native); off for portable binaries" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(OHPRL_WERROR)
   add_compile_options(-Werror)
+endif()
+if(OHPRL_NATIVE)
+  # AVX2/FMA kernels in Eigen's element-wise passes: the learner step is ~20% faster (issue 4).
+  # GCC 12's AVX-512 headers trip -Wmaybe-uninitialized on _mm512_undefined_ps (GCC bug 105593,
+  # fixed in 13); the portable and sanitizer builds keep the warning.
+  add_compile_options(-march=native -Wno-maybe-uninitialized)
 endif()
 if(OHPRL_SANITIZE)
   # -O1 keeps the sanitized tests fast enough; no recovery so CI fails on the first report.

@@ -95,8 +95,11 @@ double median(std::vector<double> v) {
 
 // The same step in plain PyTorch, one thread; a negative value when it could not run.
 double torch_step_ms() {
-  const std::string command = "OMP_NUM_THREADS=1 python3 " + std::string(OHPRL_SOURCE_DIR) +
-                              "/bench/torch_learner_step.py 2>&1";
+  // Debian's python3-torch lives under /usr/bin/python3, which a pyenv python3 on PATH may hide
+  const char* python = std::getenv("OHPRL_PYTHON");
+  const std::string command = "OMP_NUM_THREADS=1 " +
+                              std::string(python != nullptr ? python : "/usr/bin/python3") + " " +
+                              std::string(OHPRL_SOURCE_DIR) + "/bench/torch_learner_step.py 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return -1;
   char line[512];

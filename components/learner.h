@@ -76,7 +76,7 @@ struct LearnerNetworks {
   /// What base_rl_update did with this iteration's actor gradient.
   enum class ActorGradient : std::int64_t { none, pending, stepped, skipped };
   ActorGradient actor_gradient = ActorGradient::none;  // pending: left for gate_guided_actor_update
-  std::vector<float> actor_gradient_copy;              // scratch: the base gradient, kept
+  nn::Buffer<float> actor_gradient_copy;              // scratch: the base gradient, kept
   learn::LossWorkspace<T> workspace;                   // scratch: the losses' tapes
   std::int64_t critic_updates = 0;
   std::int64_t skipped_updates = 0;  // non-finite losses or gradients
@@ -86,7 +86,7 @@ struct LearnerNetworks {
 /// The actor's parameters as last published to the acting pipeline.
 struct PolicySnapshot {
   OHPRL_RESOURCE(PolicySnapshot);
-  std::vector<float> actor_values;
+  nn::Buffer<float> actor_values;
   std::int64_t version = 0;  // learner iterations at publication; 0: never published
 };
 

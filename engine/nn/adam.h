@@ -37,8 +37,8 @@ class Adam {
     const T c1 = T(1.0 / (1.0 - std::pow(b1, static_cast<double>(steps_))));
     const T c2 = T(1.0 / (1.0 - std::pow(b2, static_cast<double>(steps_))));
     const T rate = T(settings_.learning_rate), eps = T(settings_.epsilon);
-    std::vector<T>& values = params.values();
-    const std::vector<T>& grads = params.grads();
+    Buffer<T>& values = params.values();
+    const Buffer<T>& grads = params.grads();
     for (std::size_t i = 0; i < values.size(); ++i) {
       first_[i] = T(b1) * first_[i] + T(1 - b1) * grads[i];
       second_[i] = T(b2) * second_[i] + T(1 - b2) * grads[i] * grads[i];
@@ -51,8 +51,8 @@ class Adam {
   [[nodiscard]] std::int64_t skipped() const noexcept { return skipped_; }
   [[nodiscard]] const Settings& settings() const noexcept { return settings_; }
   // for checkpoints
-  std::vector<T>& first_moment() noexcept { return first_; }
-  std::vector<T>& second_moment() noexcept { return second_; }
+  Buffer<T>& first_moment() noexcept { return first_; }
+  Buffer<T>& second_moment() noexcept { return second_; }
   void set_counts(std::int64_t steps, std::int64_t skipped) noexcept {
     steps_ = steps;
     skipped_ = skipped;
@@ -60,8 +60,8 @@ class Adam {
 
  private:
   Settings settings_;
-  std::vector<T> first_;
-  std::vector<T> second_;
+  Buffer<T> first_;
+  Buffer<T> second_;
   std::int64_t steps_ = 0;
   std::int64_t skipped_ = 0;
 };

@@ -60,7 +60,7 @@ class CriticEnsemble {
   /// over members) when d_action is not null.
   void backward(Parameters<T>& params, CriticTapes<T>& tapes, const Matrix<T>& d_q,
                 Matrix<T>* d_action, bool param_grads = true,
-                const ParallelFor* parallel = nullptr, std::vector<T>* gradient = nullptr) const {
+                const ParallelFor* parallel = nullptr, Buffer<T>* gradient = nullptr) const {
     tapes.d_q.resize(members_.size());
     tapes.d_input.resize(members_.size());
     for_each_index(parallel, members_.size(), [&](std::size_t i) {

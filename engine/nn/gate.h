@@ -30,7 +30,7 @@ class Gate {
   /// Accumulates parameter gradients from d(loss)/d(beta) (1 x B) into `gradient` (null: the
   /// parameters' own).
   void backward(Parameters<T>& params, GateTape<T>& tape, const Matrix<T>& d_beta,
-                std::vector<T>* gradient = nullptr) const {
+                Buffer<T>* gradient = nullptr) const {
     const Matrix<T> d_logit = d_beta.array() * tape.beta.array() * (T(1) - tape.beta.array());
     mlp_.backward(params, tape.mlp, d_logit, nullptr, true, gradient);
   }

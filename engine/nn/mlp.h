@@ -125,10 +125,10 @@ class Mlp {
   /// input gradient is wanted); writes d(loss)/d(input) into *dx when dx is not null.
   void backward(Parameters<T>& params, MlpTape<T>& tape, const Matrix<T>& d_output,
                 Matrix<T>* dx, bool param_grads = true,
-                std::vector<T>* gradient = nullptr) const {
+                Buffer<T>* gradient = nullptr) const {
     T* sink = nullptr;
     if (param_grads) {
-      std::vector<T>& into = gradient != nullptr ? *gradient : params.grads();
+      Buffer<T>& into = gradient != nullptr ? *gradient : params.grads();
       if (into.size() != params.size()) throw std::logic_error("gradient buffer of another layout");
       sink = into.data() + param_begin_;
     }

@@ -10,6 +10,11 @@
 
 namespace ohprl::nn {
 
+/// Flat parameter, gradient and moment storage, aligned like Eigen's own matrices: Eigen's
+/// vectorised loops peel their first elements by address, so an allocation whose alignment
+/// varied from run to run would change results in the last bit (and break exact resume).
+template <class T>
+using Buffer = std::vector<T, Eigen::aligned_allocator<T>>;
 template <class T>
 using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;  // column-major: columns = batch
 template <class T>
@@ -73,10 +78,10 @@ class Parameters {
     return true;
   }
 
-  [[nodiscard]] std::vector<T>& values() noexcept { return values_; }
-  [[nodiscard]] const std::vector<T>& values() const noexcept { return values_; }
-  [[nodiscard]] std::vector<T>& grads() noexcept { return grads_; }
-  [[nodiscard]] const std::vector<T>& grads() const noexcept { return grads_; }
+  [[nodiscard]] Buffer<T>& values() noexcept { return values_; }
+  [[nodiscard]] const Buffer<T>& values() const noexcept { return values_; }
+  [[nodiscard]] Buffer<T>& grads() noexcept { return grads_; }
+  [[nodiscard]] const Buffer<T>& grads() const noexcept { return grads_; }
   [[nodiscard]] const std::vector<ParameterBlock>& blocks() const noexcept { return blocks_; }
   [[nodiscard]] std::size_t size() const noexcept { return values_.size(); }
 
@@ -86,8 +91,8 @@ class Parameters {
       throw std::logic_error("parameter buffers of different layouts");
     }
   }
-  std::vector<T> values_;
-  std::vector<T> grads_;
+  Buffer<T> values_;
+  Buffer<T> grads_;
   std::vector<ParameterBlock> blocks_;
 };
 

@@ -75,7 +75,7 @@ class TanhGaussianPolicy {
   /// writes d(loss)/d(obs) when d_obs is not null.
   void backward(Parameters<T>& params, PolicySample<T>& s, const Matrix<T>& d_action,
                 const Matrix<T>& d_log_prob, Matrix<T>* d_obs = nullptr,
-                std::vector<T>* gradient = nullptr) const {
+                Buffer<T>* gradient = nullptr) const {
     const auto a = s.action.array();
     const auto dlp = d_log_prob.replicate(actions_, 1).array();
     // d/du of tanh(u) is 1 - a^2; of -log(1 - tanh(u)^2) is 2a

@@ -22,7 +22,7 @@ std::string describe(const LearnerConfig& c) {
 
 // one tensor per block of a flat buffer (values, or an optimiser's moment laid out alike)
 void add_blocks(std::vector<TensorRecord>& out, const std::string& group,
-                const nn::Parameters<float>& layout, const std::vector<float>& flat) {
+                const nn::Parameters<float>& layout, const nn::Buffer<float>& flat) {
   for (const nn::ParameterBlock& b : layout.blocks()) {
     std::vector<float> v(flat.begin() + static_cast<std::ptrdiff_t>(b.offset),
                          flat.begin() + static_cast<std::ptrdiff_t>(b.offset + b.size()));
@@ -138,7 +138,8 @@ void save_checkpoint(const std::string& path, const World& world) {
   }
   if (world.has<PolicySnapshot>()) {
     const PolicySnapshot& s = world.resource<PolicySnapshot>();
-    tensors.push_back(nn::tensor("snapshot.actor", s.actor_values));
+    tensors.push_back(nn::tensor(
+        "snapshot.actor", std::vector<float>(s.actor_values.begin(), s.actor_values.end())));
     tensors.push_back(nn::tensor("snapshot.version", std::vector<std::int64_t>{s.version}));
   }
   tensors.push_back(nn::tensor("world.tick", std::vector<std::int64_t>{
@@ -178,9 +179,9 @@ void load_checkpoint(const std::string& path, World& world) {
     read_blocks(f, std::string(g.name) + ".adam_v", p, *v);
     const std::vector<std::int64_t> counts = f.i64(std::string(g.name) + ".adam_counts", 2);
     commit.push_back([&p, &adam, values, m, v, counts] {
-      p.values() = *values;
-      adam.first_moment() = *m;
-      adam.second_moment() = *v;
+      p.values().assign(values->begin(), values->end());
+      adam.first_moment().assign(m->begin(), m->end());
+      adam.second_moment().assign(v->begin(), v->end());
       adam.set_counts(counts[0], counts[1]);
     });
   }
@@ -188,7 +189,7 @@ void load_checkpoint(const std::string& path, World& world) {
   read_blocks(f, "target", net.target_params, *target);
   const std::vector<std::int64_t> counters = f.i64("learner.counters", 3);
   commit.push_back([&net, target, counters] {
-    net.target_params.values() = *target;
+    net.target_params.values().assign(target->begin(), target->end());
     net.iterations = counters[0];
     net.critic_updates = counters[1];
     net.skipped_updates = counters[2];
@@ -203,7 +204,7 @@ void load_checkpoint(const std::string& path, World& world) {
     const std::int64_t version = f.i64("snapshot.version", 1)[0];
     PolicySnapshot& s = world.resource<PolicySnapshot>();
     commit.push_back([&s, values, version] {
-      s.actor_values = *values;
+      s.actor_values.assign(values->begin(), values->end());
       s.version = version;
     });
   }

@@ -21,6 +21,7 @@
 
 namespace ohprl::learn {
 
+using nn::Buffer;
 using nn::Matrix;
 using nn::Parameters;
 
@@ -62,7 +63,7 @@ struct BlockWorkspace {
   Transitions<T> batch;  // the block's columns
   Matrix<T> obs, noise, d_action;
   Matrix<T> per_column;     // a per-column result the loss reads back (targets, beta, Q sums)
-  std::vector<T> gradient;  // blocks after the first: their share of the trained gradient
+  Buffer<T> gradient;  // blocks after the first: their share of the trained gradient
   T statistic = T(0);       // what the block's body returned
 };
 
@@ -111,7 +112,7 @@ T over_column_blocks(const Networks<T>& n, LossWorkspace<T>& ws, Parameters<T>& 
     const Eigen::Index end = columns * static_cast<Eigen::Index>(c + 1) /
                              static_cast<Eigen::Index>(count);
     BlockWorkspace<T>& block = ws.blocks[c];
-    std::vector<T>* gradient = nullptr;
+    Buffer<T>* gradient = nullptr;
     if (c > 0) {
       block.gradient.assign(trained.size(), T(0));
       gradient = &block.gradient;
@@ -121,8 +122,8 @@ T over_column_blocks(const Networks<T>& n, LossWorkspace<T>& ws, Parameters<T>& 
   T total = ws.blocks[0].statistic;
   for (std::size_t c = 1; c < count; ++c) {
     total += ws.blocks[c].statistic;
-    std::vector<T>& into = trained.grads();
-    const std::vector<T>& part = ws.blocks[c].gradient;
+    Buffer<T>& into = trained.grads();
+    const Buffer<T>& part = ws.blocks[c].gradient;
     for (std::size_t i = 0; i < into.size(); ++i) into[i] += part[i];
   }
   return total;
@@ -144,7 +145,7 @@ T critic_loss(const Networks<T>& n, const Transitions<T>& batch, T alpha, T gamm
   const T count = T(n.critic.size()) * T(batch.size());
   return over_column_blocks(
       n, workspace_of(n, local), n.critic_params, batch.size(),
-      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, std::vector<T>* gradient) {
+      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, Buffer<T>* gradient) {
         batch.slice(begin, size, w.batch);
         const Transitions<T>& b = w.batch;
         w.noise = next_noise.middleCols(begin, size);
@@ -174,7 +175,7 @@ T actor_loss(const Networks<T>& n, const Matrix<T>& obs, T alpha, const Matrix<T
   const T q_count = T(n.critic.size()) * batch;
   const T log_prob_sum = over_column_blocks(
       n, ws, n.actor_params, obs.cols(),
-      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, std::vector<T>* gradient) {
+      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, Buffer<T>* gradient) {
         w.obs = obs.middleCols(begin, size);
         w.noise = noise.middleCols(begin, size);
         n.actor.sample(n.actor_params, w.obs, w.noise, w.actor);
@@ -213,7 +214,7 @@ T online_gate_loss(const Networks<T>& n, const Matrix<T>& obs, T* mean_beta = nu
   const T batch = T(obs.cols());
   const T loss = over_column_blocks(
       n, ws, n.gate_params, obs.cols(),
-      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, std::vector<T>* gradient) {
+      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, Buffer<T>* gradient) {
         w.obs = obs.middleCols(begin, size);
         n.gate.forward(n.gate_params, w.obs, w.gate);
         n.gate.backward(n.gate_params, w.gate, T(2) / batch * w.gate.beta, gradient);
@@ -242,7 +243,7 @@ T preference_gate_loss(const Networks<T>& n, const Transitions<T>& prefs, const 
   const T batch = T(prefs.size());
   const T loss = over_column_blocks(
       n, ws, n.gate_params, prefs.size(),
-      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, std::vector<T>* gradient) {
+      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, Buffer<T>* gradient) {
         prefs.slice(begin, size, w.batch);
         const Matrix<T>& obs = w.batch.obs;
         w.noise = noise.middleCols(begin, size);
@@ -283,7 +284,7 @@ T preference_actor_loss(const Networks<T>& n, const Transitions<T>& prefs, T lam
   const T batch = T(prefs.size());
   return over_column_blocks(
       n, workspace_of(n, local), n.actor_params, prefs.size(),
-      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, std::vector<T>* gradient) {
+      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, Buffer<T>* gradient) {
         prefs.slice(begin, size, w.batch);
         w.noise = noise.middleCols(begin, size);
         n.actor.sample(n.actor_params, w.batch.obs, w.noise, w.guided);

@@ -34,8 +34,9 @@ inline double relative_error(double analytic, double numeric) {
 
 /// Checks d loss / d values[i] for every i against central differences. `loss` must recompute
 /// everything from `values`.
-inline void expect_gradient(std::vector<double>& values, const std::vector<double>& analytic,
-                            const std::function<double()>& loss, const std::string& what) {
+template <class Values, class Analytic>
+void expect_gradient(Values& values, const Analytic& analytic,
+                     const std::function<double()>& loss, const std::string& what) {
   ASSERT_EQ(values.size(), analytic.size());
   double worst = 0;
   std::size_t worst_index = 0;

@@ -52,8 +52,8 @@ TEST_P(MlpGradient, ParametersAndInputsMatchFiniteDifferences) {
   expect_gradient(xs, flatten(dx), input_loss, std::string(c.name) + " input");
 
   // into another buffer of the same layout: the same gradient, the parameters' own untouched
-  std::vector<double> elsewhere(params.size(), 0.0);
-  const std::vector<double> own = params.grads();
+  Buffer<double> elsewhere(params.size(), 0.0);
+  const auto own = params.grads();
   mlp.backward(params, tape, w, nullptr, true, &elsewhere);
   EXPECT_EQ(params.grads(), own);
   for (std::size_t i = 0; i < own.size(); ++i) EXPECT_NEAR(elsewhere[i], own[i], 1e-12);

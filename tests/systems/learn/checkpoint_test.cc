@@ -59,7 +59,7 @@ void fill(World& world, double reward_override = std::numeric_limits<double>::qu
 }
 
 struct LearnerState {
-  std::vector<float> actor, critic, target, gate, temperature, actor_m, critic_v, snapshot;
+  nn::Buffer<float> actor, critic, target, gate, temperature, actor_m, critic_v, snapshot;
   std::int64_t iterations, critic_updates, actor_steps;
   std::size_t online_size, preference_size;
   bool operator==(const LearnerState& o) const {
@@ -198,7 +198,7 @@ TEST(NumericalSafety, NonFiniteLossesSkipTheirUpdateAndLeaveTheParametersIntact)
   PipelineRun run(pipeline, nullptr);
   fill(run.world(), std::numeric_limits<double>::quiet_NaN(), true);  // every reward NaN
   LearnerNetworks& net = run.world().resource<LearnerNetworks>();
-  const std::vector<float> critic = net.critic_params.values();
+  const auto critic = net.critic_params.values();
   run.run(10);
   EXPECT_EQ(net.critic_params.values(), critic);
   EXPECT_EQ(net.critic_updates, 0);

@@ -84,7 +84,7 @@ double train_actor(double gate_bias, double lambda) {
   }
   LearnerNetworks& net = run.world().resource<LearnerNetworks>();
   net.gate_params.value(block(net.gate_params, "gate.output.bias"))(0, 0) = float(gate_bias);
-  const std::vector<float> critic = net.critic_params.values();
+  const auto critic = net.critic_params.values();
   run.run(300);
   for (std::size_t i = 0; i < critic.size(); ++i) {
     EXPECT_NEAR(net.critic_params.values()[i], critic[i], 1e-6) << "the critic stays fixed";

@@ -60,7 +60,7 @@ TEST(LossGradient, CriticWithAndWithoutTheEntropyBackup) {
       return critic_loss(f.nets, f.batch, 0.2, 0.97, backup, f.next_noise);
     };
     loss();
-    const std::vector<double> analytic = f.critic_params.grads();
+    const auto analytic = f.critic_params.grads();
     expect_gradient(f.critic_params.values(), analytic, loss, backup ? "critic+entropy" : "critic");
   }
 }
@@ -109,7 +109,7 @@ TEST(LossGradient, Actor) {
     return actor_loss(f.nets, f.batch.obs, 0.3, f.noise);
   };
   loss();
-  const std::vector<double> analytic = f.actor_params.grads();
+  const auto analytic = f.actor_params.grads();
   expect_gradient(f.actor_params.values(), analytic, loss, "actor");
   // the critic is not trained by the actor's loss
   f.critic_params.zero_grad();
@@ -121,7 +121,7 @@ TEST(LossGradient, Temperature) {
   std::vector<double> rho = {-1.3};
   double d = 0;
   (void)temperature_loss(rho[0], 0.4, -1.0, &d);
-  expect_gradient(rho, {d}, [&] {
+  expect_gradient(rho, std::vector<double>{d}, [&] {
     double unused = 0;
     return temperature_loss(rho[0], 0.4, -1.0, &unused);
   }, "temperature");
@@ -136,7 +136,7 @@ TEST(LossGradient, OnlineGate) {
     return online_gate_loss(f.nets, f.batch.obs);
   };
   loss();
-  const std::vector<double> analytic = f.gate_params.grads();
+  const auto analytic = f.gate_params.grads();
   expect_gradient(f.gate_params.values(), analytic, loss, "online gate");
 }
 
@@ -147,7 +147,7 @@ TEST(LossGradient, PreferenceGateWithADetachedTarget) {
     return preference_gate_loss(f.nets, f.batch, f.noise);
   };
   loss();
-  const std::vector<double> analytic = f.gate_params.grads();
+  const auto analytic = f.gate_params.grads();
   expect_gradient(f.gate_params.values(), analytic, loss, "preference gate");
   f.actor_params.zero_grad();
   f.critic_params.zero_grad();
@@ -174,7 +174,7 @@ TEST(LossGradient, GateGuidedActorWithADetachedGate) {
     return preference_actor_loss(f.nets, f.batch, 0.7, f.noise);
   };
   loss();
-  const std::vector<double> analytic = f.actor_params.grads();
+  const auto analytic = f.actor_params.grads();
   expect_gradient(f.actor_params.values(), analytic, loss, "gate-guided actor");
   f.gate_params.zero_grad();
   (void)preference_actor_loss(f.nets, f.batch, 0.7, f.noise);
@@ -210,7 +210,7 @@ TEST(LossGradient, InColumnBlocksRunInAnyOrder) {
        [](Fixture& f) { return preference_actor_loss(f.nets, f.batch, 0.7, f.noise); }},
   };
   for (const Case& c : cases) {
-    const auto run = [&](const ParallelFor* parallel, int blocks, std::vector<double>& grads) {
+    const auto run = [&](const ParallelFor* parallel, int blocks, Buffer<double>& grads) {
       Fixture f;
       LossWorkspace<double> ws;
       configure(f, ws, parallel, blocks);
@@ -219,7 +219,7 @@ TEST(LossGradient, InColumnBlocksRunInAnyOrder) {
       grads = c.trained(f).grads();
       return value;
     };
-    std::vector<double> one, in_order, last_first;
+    Buffer<double> one, in_order, last_first;
     const double v1 = run(nullptr, 1, one);
     const double v4 = run(nullptr, 4, in_order);  // blocks of 1, 2, 1, 2 columns
     const double v4r = run(&reversed, 4, last_first);
@@ -236,7 +236,7 @@ TEST(LossGradient, InColumnBlocksRunInAnyOrder) {
       return c.loss(f);
     };
     loss();
-    const std::vector<double> analytic = c.trained(f).grads();
+    const auto analytic = c.trained(f).grads();
     expect_gradient(c.trained(f).values(), analytic, loss, std::string(c.name) + " in blocks");
   }
 }

@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""The OHP-RL learner step of bench/learner_bench.cc written plainly in PyTorch, for comparison.
+
+Same sizes and the same work per step as pipelines/learn/ohp_learner.yaml at the reference size:
+two batches of 256 (128 online + 128 preference) sampled from buffers of 5000, two critic updates
+(ensemble of 2, min target, entropy backup, Polyak 0.005), the actor loss on the last batch with
+its gradient handed to the gate-guided term, the temperature, the online gate, the preference gate
+and one actor step. MLPs 256x256, LayerNorm then tanh, float32, one thread. The critics are frozen
+while the actor's loss is differentiated (the usual PyTorch SAC idiom), so no wasted gradients.
+
+Prints torch_ms_per_step=<median ms>. Needs Debian's python3-torch (run with /usr/bin/python3).
+"""
+import statistics
+import time
+
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+OBS, ACT, HIDDEN, BATCH, CAPACITY = 32, 7, 256, 256, 5000
+GAMMA, TAU, LR, LAMBDA = 0.97, 0.005, 3e-4, 1.0
+TARGET_ENTROPY = -0.5 * ACT
+
+
+def mlp(inputs, outputs):
+    return nn.Sequential(nn.Linear(inputs, HIDDEN), nn.LayerNorm(HIDDEN), nn.Tanh(),
+                         nn.Linear(HIDDEN, HIDDEN), nn.LayerNorm(HIDDEN), nn.Tanh(),
+                         nn.Linear(HIDDEN, outputs))
+
+
+class Policy(nn.Module):
+    def __init__(self):
+        super().__init__()
+        self.trunk = mlp(OBS, 2 * ACT)
+
+    def sample(self, obs):
+        mean, log_sigma = self.trunk(obs).chunk(2, dim=-1)
+        sigma = log_sigma.exp().clamp(1e-5, 5.0)
+        noise = torch.randn_like(mean)
+        u = mean + sigma * noise
+        gaussian = -0.5 * noise.pow(2) - sigma.log() - 0.5 * torch.log(torch.tensor(2 * torch.pi))
+        log_one_minus_tanh2 = 2 * (torch.log(torch.tensor(2.0)) - u - F.softplus(-2 * u))
+        return torch.tanh(u), (gaussian - log_one_minus_tanh2).sum(-1)
+
+
+def q_values(critics, obs, action):
+    x = torch.cat([obs, action], dim=-1)
+    return torch.stack([c(x).squeeze(-1) for c in critics])  # critics x batch
+
+
+def main():
+    torch.set_num_threads(1)
+    torch.manual_seed(0)
+    actor = Policy()
+    critics = nn.ModuleList([mlp(OBS + ACT, 1) for _ in range(2)])
+    targets = nn.ModuleList([mlp(OBS + ACT, 1) for _ in range(2)])
+    targets.load_state_dict(critics.state_dict())
+    gate = mlp(OBS, 1)
+    rho = torch.zeros(1, requires_grad=True)  # alpha = softplus(rho)
+    actor_opt = torch.optim.Adam(actor.parameters(), lr=LR)
+    critic_opt = torch.optim.Adam(critics.parameters(), lr=LR)
+    gate_opt = torch.optim.Adam(gate.parameters(), lr=LR)
+    rho_opt = torch.optim.Adam([rho], lr=LR)
+
+    def buffer(with_weak):
+        b = {"obs": torch.rand(CAPACITY, OBS) * 2 - 1, "action": torch.rand(CAPACITY, ACT) * 2 - 1,
+             "reward": torch.rand(CAPACITY), "done": torch.zeros(CAPACITY),
+             "next_obs": torch.rand(CAPACITY, OBS) * 2 - 1}
+        if with_weak:
+            b["weak"] = torch.rand(CAPACITY, ACT) * 2 - 1
+        return b
+
+    online, preference = buffer(False), buffer(True)
+
+    def sample_batch():
+        i = torch.randint(CAPACITY, (BATCH // 2,))
+        j = torch.randint(CAPACITY, (BATCH // 2,))
+        batch = {k: torch.cat([online[k][i], preference[k][j]]) for k in online}
+        batch["weak"] = preference["weak"][j]
+        return batch
+
+    def step():
+        batches = [sample_batch() for _ in range(2)]
+        alpha = F.softplus(rho).detach()
+        for b in batches:  # critic updates
+            with torch.no_grad():
+                next_action, next_log_prob = actor.sample(b["next_obs"])
+                next_value = q_values(targets, b["next_obs"], next_action).min(0).values
+                y = b["reward"] + GAMMA * (1 - b["done"]) * (next_value - alpha * next_log_prob)
+            loss = (q_values(critics, b["obs"], b["action"]) - y).pow(2).mean()
+            critic_opt.zero_grad()
+            loss.backward()
+            critic_opt.step()
+            with torch.no_grad():
+                for t, c in zip(targets.parameters(), critics.parameters()):
+                    t.mul_(1 - TAU).add_(c, alpha=TAU)
+
+        last = batches[-1]
+        critics.requires_grad_(False)
+        action, log_prob = actor.sample(last["obs"])
+        actor_loss = alpha * log_prob.mean() - q_values(critics, last["obs"], action).mean()
+        actor_opt.zero_grad()
+        actor_loss.backward()  # kept: the gate-guided term adds to it below
+
+        entropy = -log_prob.detach().mean()
+        rho_loss = F.softplus(rho) * (entropy - TARGET_ENTROPY)
+        rho_opt.zero_grad()
+        rho_loss.backward()
+        rho_opt.step()
+
+        half = BATCH // 2
+        gate_loss = torch.sigmoid(gate(last["obs"][:half])).pow(2).mean()  # online gate
+        gate_opt.zero_grad()
+        gate_loss.backward()
+        gate_opt.step()
+
+        p_obs, p_action = last["obs"][half:], last["action"][half:]
+        with torch.no_grad():  # preference gate target
+            proposal, _ = actor.sample(p_obs)
+            advantage = (q_values(critics, p_obs, p_action).mean(0) -
+                         q_values(critics, p_obs, proposal).mean(0))
+            target = torch.sigmoid(advantage)
+        gate_loss = (torch.sigmoid(gate(p_obs)).squeeze(-1) - target).pow(2).mean()
+        gate_opt.zero_grad()
+        gate_loss.backward()
+        gate_opt.step()
+        critics.requires_grad_(True)
+
+        with torch.no_grad():
+            beta = torch.sigmoid(gate(p_obs)).squeeze(-1)
+        guided, _ = actor.sample(p_obs)  # gate-guided actor term, added to the base gradient
+        guided_loss = LAMBDA * (beta * ((guided - p_action).norm(dim=-1) -
+                                        (guided - last["weak"]).norm(dim=-1))).mean()
+        guided_loss.backward()
+        actor_opt.step()
+
+    for _ in range(5):
+        step()
+    rounds = []
+    for _ in range(15):
+        start = time.perf_counter()
+        for _ in range(8):
+            step()
+        rounds.append((time.perf_counter() - start) / 8 * 1e3)
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} thread")
+    print(f"torch_ms_per_step={statistics.median(rounds):.3f}")
+
+
+if __name__ == "__main__":
+    main()
