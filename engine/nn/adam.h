@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/core/parallel_for.h"
 #include "engine/nn/parameters.h"
 
 namespace ohprl::nn {
@@ -25,8 +26,8 @@ class Adam {
       : settings_(settings), first_(size, T(0)), second_(size, T(0)) {}
 
   /// Applies one step from params' gradients; returns false (and changes nothing) when they
-  /// are not all finite.
-  bool step(Parameters<T>& params) {
+  /// are not all finite. Element-wise, so chunks on `parallel`'s workers give the same bits.
+  bool step(Parameters<T>& params, const ParallelFor* parallel = nullptr) {
     if (!params.grads_finite()) {
       ++skipped_;
       return false;
@@ -37,13 +38,15 @@ class Adam {
     const T c1 = T(1.0 / (1.0 - std::pow(b1, static_cast<double>(steps_))));
     const T c2 = T(1.0 / (1.0 - std::pow(b2, static_cast<double>(steps_))));
     const T rate = T(settings_.learning_rate), eps = T(settings_.epsilon);
-    Buffer<T>& values = params.values();
-    const Buffer<T>& grads = params.grads();
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      first_[i] = T(b1) * first_[i] + T(1 - b1) * grads[i];
-      second_[i] = T(b2) * second_[i] + T(1 - b2) * grads[i] * grads[i];
-      values[i] -= rate * (first_[i] * c1) / (std::sqrt(second_[i] * c2) + eps);
-    }
+    const T decay1 = T(b1), keep1 = T(1 - b1), decay2 = T(b2), keep2 = T(1 - b2);
+    for_each_chunk(parallel, params.size(), [&](std::size_t begin, std::size_t size) {
+      auto m = chunk(first_, begin, size), v = chunk(second_, begin, size);
+      auto values = chunk(params.values(), begin, size);
+      const auto g = chunk(params.grads(), begin, size);
+      m = decay1 * m + keep1 * g;
+      v = decay2 * v + keep2 * g * g;
+      values -= rate * (m * c1) / ((v * c2).sqrt() + eps);  // Eigen's sqrt vectorises
+    });
     return true;
   }
 

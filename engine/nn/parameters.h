@@ -3,10 +3,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "engine/core/parallel_for.h"
 
 namespace ohprl::nn {
 
@@ -21,6 +24,29 @@ template <class T>
 using MatrixMap = Eigen::Map<Matrix<T>>;
 template <class T>
 using ConstMatrixMap = Eigen::Map<const Matrix<T>>;
+
+/// A stretch of a flat buffer as an Eigen array, for vectorised element-wise passes.
+template <class T>
+Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>> chunk(Buffer<T>& buffer, std::size_t begin,
+                                                     std::size_t size) {
+  return {buffer.data() + begin, static_cast<Eigen::Index>(size)};
+}
+template <class T>
+Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>> chunk(const Buffer<T>& buffer,
+                                                           std::size_t begin, std::size_t size) {
+  return {buffer.data() + begin, static_cast<Eigen::Index>(size)};
+}
+
+/// Calls body(begin, size) over [0, n) in chunks of a fixed size, on `parallel`'s workers when
+/// given. The chunks do not depend on the worker count.
+template <class Body>
+void for_each_chunk(const ParallelFor* parallel, std::size_t n, Body&& body) {
+  constexpr std::size_t kChunk = 16384;
+  for_each_index(parallel, (n + kChunk - 1) / kChunk, [&](std::size_t c) {
+    const std::size_t begin = c * kChunk;
+    body(begin, std::min(kChunk, n - begin));
+  });
+}
 
 /// One named parameter tensor inside the flat buffer.
 struct ParameterBlock {
@@ -59,12 +85,13 @@ class Parameters {
   }
 
   void zero_grad() { std::fill(grads_.begin(), grads_.end(), T(0)); }
-  /// this <- (1 - tau) this + tau source (target networks).
-  void polyak_from(const Parameters& source, T tau) {
+  /// this <- (1 - tau) this + tau source (target networks), chunked on `parallel`'s workers.
+  void polyak_from(const Parameters& source, T tau, const ParallelFor* parallel = nullptr) {
     check_same_layout(source);
-    for (std::size_t i = 0; i < values_.size(); ++i) {
-      values_[i] = (T(1) - tau) * values_[i] + tau * source.values_[i];
-    }
+    for_each_chunk(parallel, size(), [&](std::size_t begin, std::size_t size) {
+      chunk(values_, begin, size) = (T(1) - tau) * chunk(values_, begin, size) +
+                                    tau * chunk(source.values_, begin, size);
+    });
   }
   void copy_values_from(const Parameters& source) {
     check_same_layout(source);
@@ -72,10 +99,7 @@ class Parameters {
   }
   /// Whether every gradient is finite (a NaN or Inf skips the update).
   [[nodiscard]] bool grads_finite() const {
-    for (T g : grads_) {
-      if (!std::isfinite(g)) return false;
-    }
-    return true;
+    return chunk(grads_, 0, grads_.size()).allFinite();
   }
 
   [[nodiscard]] Buffer<T>& values() noexcept { return values_; }

@@ -47,8 +47,8 @@ void BaseRlUpdate::run(SystemContext& context) const {
     net.critic_params.zero_grad();
     const T loss = learn::critic_loss(n, b, alpha, T(params_.gamma), params_.backup_entropy,
                                       learn::normal_noise(context.rng_global(k), actions, b.size()));
-    if (std::isfinite(loss) && net.critic_optimizer.step(net.critic_params)) {
-      net.target_params.polyak_from(net.critic_params, T(params_.tau));
+    if (std::isfinite(loss) && net.critic_optimizer.step(net.critic_params, context.parallel())) {
+      net.target_params.polyak_from(net.critic_params, T(params_.tau), context.parallel());
       ++net.critic_updates;
       net.stats.critic_loss = loss;
     } else {
@@ -71,7 +71,7 @@ void BaseRlUpdate::run(SystemContext& context) const {
     net.stats.actor_loss = actor_loss;
     net.stats.entropy = entropy;
     if (params_.step_actor) {
-      net.actor_optimizer.step(net.actor_params);
+      net.actor_optimizer.step(net.actor_params, context.parallel());
       net.actor_gradient = Hand::stepped;
     } else {
       net.actor_gradient = Hand::pending;

@@ -39,7 +39,7 @@ void GateGuidedActorUpdate::run(SystemContext& context) const {
       ++net.skipped_updates;
     }
   }
-  net.actor_optimizer.step(net.actor_params);
+  net.actor_optimizer.step(net.actor_params, context.parallel());
 }
 
 }  // namespace ohprl

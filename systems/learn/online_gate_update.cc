@@ -20,7 +20,7 @@ void OnlineGateUpdate::run(SystemContext& context) const {
   net.gate_params.zero_grad();
   T mean_beta = 0;
   const T loss = learn::online_gate_loss(net.networks(context.parallel()), batch.online_part().obs, &mean_beta);
-  if (std::isfinite(loss) && net.gate_optimizer.step(net.gate_params)) {
+  if (std::isfinite(loss) && net.gate_optimizer.step(net.gate_params, context.parallel())) {
     net.stats.online_gate_loss = loss;
     net.stats.beta_online = mean_beta;
   } else {

@@ -26,7 +26,7 @@ void PreferenceGateUpdate::run(SystemContext& context) const {
       net.networks(context.parallel()), prefs,
       learn::normal_noise(context.rng_global(), net.config.action_size, prefs.size()), &target,
       &mean_beta);
-  if (std::isfinite(loss) && net.gate_optimizer.step(net.gate_params)) {
+  if (std::isfinite(loss) && net.gate_optimizer.step(net.gate_params, context.parallel())) {
     net.stats.preference_gate_loss = loss;
     net.stats.beta_preference = mean_beta;
     net.stats.beta_target = target.mean();

@@ -1,0 +1,84 @@
+// Adam and the Polyak update: the textbook step, the refusal of non-finite gradients, and
+// chunks on workers giving the serial result bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "engine/core/random.h"
+#include "engine/nn/adam.h"
+#include "tests/engine/nn/gradient_check.h"
+
+namespace ohprl::nn::testing {
+namespace {
+
+Parameters<float> random_parameters(std::size_t size, std::uint64_t seed) {
+  Parameters<float> p;
+  p.add("w", static_cast<Eigen::Index>(size), 1);
+  RandomStream rng(seed);
+  for (float& v : p.values()) v = float(rng.uniform(-1, 1));
+  for (float& g : p.grads()) g = float(rng.uniform(-1, 1));
+  return p;
+}
+
+TEST(Adam, TwoStepsFollowTheTextbookFormula) {
+  Parameters<float> p = random_parameters(40000, 1);  // three chunks
+  Adam<float> adam(p.size(), {1e-2, 0.9, 0.999, 1e-8});
+  std::vector<double> value(p.values().begin(), p.values().end()), m(40000, 0), v(40000, 0);
+  for (int t = 1; t <= 2; ++t) {
+    ASSERT_TRUE(adam.step(p));
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const double g = p.grads()[i];
+      m[i] = 0.9 * m[i] + 0.1 * g;
+      v[i] = 0.999 * v[i] + 0.001 * g * g;
+      const double m_hat = m[i] / (1 - std::pow(0.9, t)), v_hat = v[i] / (1 - std::pow(0.999, t));
+      value[i] -= 1e-2 * m_hat / (std::sqrt(v_hat) + 1e-8);
+      EXPECT_NEAR(p.values()[i], value[i], 1e-6) << "step " << t << ", element " << i;
+    }
+  }
+  EXPECT_EQ(adam.steps(), 2);
+}
+
+TEST(Adam, ANonFiniteGradientChangesNothingAndIsCounted) {
+  for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    Parameters<float> p = random_parameters(40000, 2);
+    Adam<float> adam(p.size(), {});
+    ASSERT_TRUE(adam.step(p));
+    const Buffer<float> values = p.values(), m = adam.first_moment(), v = adam.second_moment();
+    p.grads()[33333] = bad;
+    EXPECT_FALSE(adam.step(p));
+    EXPECT_EQ(p.values(), values);
+    EXPECT_EQ(adam.first_moment(), m);
+    EXPECT_EQ(adam.second_moment(), v);
+    EXPECT_EQ(adam.steps(), 1);
+    EXPECT_EQ(adam.skipped(), 1);
+  }
+}
+
+TEST(Adam, ChunksOnWorkersInAnyOrderGiveTheSerialBits) {
+  const ReversedParallelFor reversed;
+  Parameters<float> serial = random_parameters(40000, 3), chunked = random_parameters(40000, 3);
+  Adam<float> a(serial.size(), {}), b(chunked.size(), {});
+  for (int t = 0; t < 3; ++t) {
+    ASSERT_TRUE(a.step(serial));
+    ASSERT_TRUE(b.step(chunked, &reversed));
+  }
+  EXPECT_EQ(serial.values(), chunked.values());
+  EXPECT_EQ(a.second_moment(), b.second_moment());
+}
+
+TEST(Polyak, MovesTauOfTheWayInAnyChunkOrder) {
+  const ReversedParallelFor reversed;
+  Parameters<float> source = random_parameters(40000, 4), target = random_parameters(40000, 5);
+  Parameters<float> other = random_parameters(40000, 5);
+  const Buffer<float> before = target.values();
+  target.polyak_from(source, 0.25f);
+  other.polyak_from(source, 0.25f, &reversed);
+  EXPECT_EQ(target.values(), other.values());
+  for (std::size_t i = 0; i < before.size(); i += 997) {
+    EXPECT_NEAR(target.values()[i], 0.75 * before[i] + 0.25 * source.values()[i], 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace ohprl::nn::testing
