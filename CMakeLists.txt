@@ -37,6 +37,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(mujoco 2.2 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(octomap REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(components)

@@ -50,6 +50,16 @@ find_library(OPENBLAS_LIBRARY openblas REQUIRED)
 target_compile_definitions(ohprl_nn PUBLIC EIGEN_USE_BLAS)
 target_link_libraries(ohprl_nn PUBLIC ${OPENBLAS_LIBRARY})
 
+# Ray casting (Embree), occupancy (OctoMap) and the unsafe-region grid, for workspace safety.
+add_library(ohprl_geometry
+  geometry/occupancy_map.cc
+  geometry/ray_scene.cc
+  geometry/triangle_mesh.cc
+  geometry/unsafe_grid.cc)
+target_include_directories(ohprl_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ohprl_geometry SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(ohprl_geometry PUBLIC Eigen3::Eigen PRIVATE embree ${OCTOMAP_LIBRARIES})
+
 add_library(ohprl_plot plot/line_plot.cc)
 target_link_libraries(ohprl_plot PUBLIC ohprl_core PRIVATE ${OpenCV_LIBS})
 target_include_directories(ohprl_plot PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -22,6 +22,11 @@ add_library(ohprl_systems
   learn/replay_sample.cc
   metrics/episode_log.cc
   register_builtin.cc
+  safety/depth_camera.cc
+  safety/mujoco_ray_scene.cc
+  safety/ray_scene_update.cc
+  safety/unsafe_check.cc
+  safety/workspace_map.cc
   sensors/arm_sensors.cc
   sensors/body_state_sensor.cc
   sensors/observation_builder.cc

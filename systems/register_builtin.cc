@@ -16,6 +16,10 @@
 #include "systems/learn/replay_buffers.h"
 #include "systems/learn/replay_sample.h"
 #include "systems/metrics/episode_log.h"
+#include "systems/safety/depth_camera.h"
+#include "systems/safety/ray_scene_update.h"
+#include "systems/safety/unsafe_check.h"
+#include "systems/safety/workspace_map.h"
 #include "systems/sensors/arm_sensors.h"
 #include "systems/sensors/body_state_sensor.h"
 #include "systems/sensors/observation_builder.h"
@@ -49,6 +53,10 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<BodyStateSensor>("body_state_sensor", "pose and twist of the task's objects");
   registry.add<ObservationBuilder>("observation_builder", "named features into one vector");
   registry.add<InterventionArbiter>("intervention_arbiter", "executed action within hard limits");
+  registry.add<RaySceneUpdate>("ray_scene", "Embree scene of the MuJoCo geoms, posed every tick");
+  registry.add<DepthCamera>("depth_camera", "depth images by ray packets, as point clouds");
+  registry.add<WorkspaceMapUpdate>("workspace_map", "OctoMap occupancy and the unsafe region");
+  registry.add<UnsafeCheck>("unsafe_check", "the proposed motion's sweep against the unsafe region");
   // tasks
   registry.add<PressBellJudge>("press_bell_judge", "button pressed, bell tipped or pushed away");
   registry.add<PressBellReset>("press_bell_reset", "arm home, bell at a random spot");

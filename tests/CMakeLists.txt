@@ -64,3 +64,7 @@ ohprl_test(apps_cli_test
   LIBS ohprl_core opencv_videoio opencv_core)
 target_compile_definitions(apps_cli_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
 add_dependencies(apps_cli_test ohprl)
+
+ohprl_test(systems_safety_test
+  SOURCES systems/safety/ray_scene_test.cc
+  LIBS ohprl_systems ohprl_testing ohprl_run)

@@ -1,0 +1,47 @@
+// @system depth_camera
+// phase:  sense
+// reads:  RayScenes, MujocoScene, SimState, EpisodeClock
+// writes: DepthScans
+// params: cameras, width, height, max_range, period
+// Depth images of the scene's MuJoCo cameras (the wrist and the fixed front camera by default)
+// by Embree ray packets of 16 (rtcIntersect16), turned into world-frame point clouds. Every
+// `period` ticks, and on the first step of every episode, so the map built at a reset sees the
+// new scene. The rays see only ray_mask::kMapped bodies: the arm and the handled objects are
+// filtered out (as MoveIt's self-filter does), so they neither occlude nor enter the map.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class DepthCamera final : public System {
+ public:
+  struct Params {
+    std::vector<std::string> cameras = {"wrist", "front"};
+    int width = 64;
+    int height = 48;
+    double max_range = 1.5;
+    int period = 5;
+    template <class V>
+    void visit(V& v) {
+      v("cameras", cameras, Spec("MuJoCo camera names").required());
+      v("width", width, Spec("pixels").range(1, 4096));
+      v("height", height, Spec("pixels").range(1, 4096));
+      v("max_range", max_range, Spec("farthest depth reading, m").above(0));
+      v("period", period, Spec("ticks between scans (and at every episode start)").min(1));
+    }
+  };
+  explicit DepthCamera(Params params);
+  void declare(Declaration& d) const override;
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& context) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl

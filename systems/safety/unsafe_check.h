@@ -1,0 +1,45 @@
+// @system unsafe_check
+// phase:  decide (after the policy)
+// reads:  PolicyAction, TcpState, WorkspaceMaps
+// writes: SafetyStatus
+// params: gripper_points, gripper_radius, horizon, max_clearance
+// Predicts where the proposed action takes the gripper, repeating it for `horizon` control steps
+// (the motion the arm would make if nobody intervened), and tests the swept volume against the
+// unsafe region: the gripper is a chain of spheres of `gripper_radius` at `gripper_points`
+// (distances from the TCP back along the hand's approach axis), swept along each step's segment
+// in sub-voxel increments. unsafe: the gripper is in the region now or the next step enters it;
+// imminent: a later step within the horizon does; clearance: from the spheres to the region.
+#pragma once
+
+#include <vector>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class UnsafeCheck final : public System {
+ public:
+  struct Params {
+    std::vector<double> gripper_points = {0.0, 0.04, 0.08};
+    double gripper_radius = 0.025;
+    int horizon = 5;
+    double max_clearance = 0.2;
+    template <class V>
+    void visit(V& v) {
+      v("gripper_points", gripper_points,
+        Spec("sphere centres behind the TCP along the hand axis, m").required());
+      v("gripper_radius", gripper_radius, Spec("sphere radius, m").min(0));
+      v("horizon", horizon, Spec("control steps the proposed motion is followed").range(1, 100));
+      v("max_clearance", max_clearance, Spec("clearances beyond this read as this, m").above(0));
+    }
+  };
+  explicit UnsafeCheck(Params params);
+  void declare(Declaration& d) const override;
+  void run(SystemContext& context) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl
