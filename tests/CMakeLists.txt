@@ -66,5 +66,5 @@ target_compile_definitions(apps_cli_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohp
 add_dependencies(apps_cli_test ohprl)
 
 ohprl_test(systems_safety_test
-  SOURCES systems/safety/ray_scene_test.cc
+  SOURCES systems/safety/ray_scene_test.cc systems/safety/unsafe_region_test.cc
   LIBS ohprl_systems ohprl_testing ohprl_run)

@@ -70,7 +70,7 @@
                       <geom fromto="0 -0.05 0.04 0 0.05 0.04" size="0.04"/>
                       <site name="flange" pos="0 0 0" size="0.005"/>
                       <site name="tcp" pos="0 0 0.1034" size="0.005" rgba="1 0 0 1"/>
-                      <camera name="wrist" pos="0.05 0 0.05" xyaxes="0 -1 0 1 0 0" fovy="60"/>
+                      <camera name="wrist" pos="0.05 0 0.05" xyaxes="0 -1 0 -1 0 0" fovy="60"/>
                       <body name="left_finger" pos="0 0 0.0584">
                         <inertial pos="0 0 0" mass="0.015" diaginertia="2.375e-6 2.375e-6 7.5e-7"/>
                         <joint name="finger_joint1" class="finger"/>

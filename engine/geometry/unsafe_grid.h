@@ -1,7 +1,8 @@
 // The unsafe region as a dense voxel grid over the workspace bounds: each cell holds 0 (safe) or
 // a label saying why it is unsafe (an obstacle's inflated occupancy, or keep-out volume k).
 // Dense because it is rebuilt at every map update and queried many times per tick: a cell
-// lookup is an index computation, and a clearance query visits cells in growing shells.
+// lookup is an index computation. Cells are grouped in blocks of 4 x 4 x 4 that count their
+// unsafe cells, so a clearance query skips empty space a block at a time.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +24,8 @@ class UnsafeGrid {
 
   void clear();
   /// Marks every cell whose centre lies within `margin` of the cube (centre, size) as an obstacle.
+  /// A cube centred on a cell centre (a map voxel, when the bounds are whole voxels from the
+  /// origin) takes a precomputed stencil.
   void mark_inflated(const Eigen::Vector3d& centre, double size, double margin);
   /// Gives every cell whose centre lies inside `volume` the label (kSafe clears it).
   void mark(const Volume& volume, std::uint8_t label);
@@ -43,17 +46,25 @@ class UnsafeGrid {
   [[nodiscard]] bool inside(const Eigen::Vector3i& c) const {
     return (c.array() >= 0).all() && (c.array() < size_.array()).all();
   }
-  [[nodiscard]] std::size_t index(const Eigen::Vector3i& c) const {
+  [[nodiscard]] static std::size_t flat(const Eigen::Vector3i& c, const Eigen::Vector3i& size) {
     return static_cast<std::size_t>(c.x()) +
-           static_cast<std::size_t>(size_.x()) *
+           static_cast<std::size_t>(size.x()) *
                (static_cast<std::size_t>(c.y()) +
-                static_cast<std::size_t>(size_.y()) * static_cast<std::size_t>(c.z()));
+                static_cast<std::size_t>(size.y()) * static_cast<std::size_t>(c.z()));
   }
+  [[nodiscard]] std::size_t index(const Eigen::Vector3i& c) const { return flat(c, size_); }
+  void set(const Eigen::Vector3i& c, std::uint8_t label);
+  void mark_inflated_exact(const Eigen::Vector3d& centre, double size, double margin);
 
+  static constexpr int kBlock = 4;
   Bounds bounds_;
   double resolution_;
   Eigen::Vector3i size_;
+  Eigen::Vector3i blocks_;
   std::vector<std::uint8_t> labels_;
+  std::vector<std::uint16_t> block_unsafe_;  // unsafe cells per block
+  std::vector<Eigen::Vector3i> stencil_;      // mark_inflated's cell offsets, for:
+  double stencil_size_ = -1.0, stencil_margin_ = -1.0;
 };
 
 }  // namespace ohprl::geometry

@@ -12,8 +12,8 @@ namespace ohprl {
 namespace {
 
 // Casts the camera's image, 16 pixels per packet, and keeps the hits as world points.
-void scan(const mjModel* m, const mjData* d, int camera, const DepthCamera::Params& p,
-          const geometry::RayScene& scene, DepthScan& out) {
+void scan(const mjModel* m, const mjData* d, int camera, const DepthCamera::CameraParams& p,
+          double max_range, const geometry::RayScene& scene, DepthScan& out) {
   Eigen::Matrix3f rotation;  // columns: the camera's axes in the world; it looks along -z
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) rotation(i, j) = static_cast<float>(d->cam_xmat[9 * camera + 3 * i + j]);
@@ -44,7 +44,7 @@ void scan(const mjModel* m, const mjData* d, int camera, const DepthCamera::Para
       packet.dx[i] = directions[i].x();
       packet.dy[i] = directions[i].y();
       packet.dz[i] = directions[i].z();
-      packet.max_distance[i] = static_cast<float>(p.max_range);
+      packet.max_distance[i] = static_cast<float>(max_range);
     }
     scene.cast16(packet, ray_mask::kMapped, hits);
     for (std::size_t i = 0; i < 16; ++i) {
@@ -70,17 +70,18 @@ void DepthCamera::declare(Declaration& d) const {
 
 void DepthCamera::prepare(SystemContext& context) const {
   const mjModel* m = context.read<MujocoScene>().model.get();
-  for (const std::string& name : params_.cameras) {
-    if (mj_name2id(m, mjOBJ_CAMERA, name.c_str()) < 0) {
-      throw std::invalid_argument("cameras: the scene has no camera named '" + name + "'");
+  for (const CameraParams& c : params_.cameras) {
+    if (mj_name2id(m, mjOBJ_CAMERA, c.name.c_str()) < 0) {
+      throw std::invalid_argument("cameras: the scene has no camera named '" + c.name + "'");
     }
   }
   const auto scans = context.write<DepthScans>();
   for (Entity e = 0; e < context.entities(); ++e) {
     scans[e].cameras.assign(params_.cameras.size(), DepthScan{});
     for (std::size_t c = 0; c < params_.cameras.size(); ++c) {
-      scans[e].cameras[c].camera = params_.cameras[c];
-      scans[e].cameras[c].points.reserve(static_cast<std::size_t>(params_.width * params_.height));
+      scans[e].cameras[c].camera = params_.cameras[c].name;
+      scans[e].cameras[c].points.reserve(
+          static_cast<std::size_t>(params_.cameras[c].width * params_.cameras[c].height));
     }
   }
 }
@@ -95,9 +96,10 @@ void DepthCamera::run(SystemContext& context) const {
   context.for_each_entity([&](Entity e) {
     if (clocks[e].step != 0 && tick % static_cast<std::uint64_t>(params_.period) != 0) return;
     for (std::size_t c = 0; c < params_.cameras.size(); ++c) {
-      const int camera = mj_name2id(m, mjOBJ_CAMERA, params_.cameras[c].c_str());
+      const CameraParams& p = params_.cameras[c];
+      const int camera = mj_name2id(m, mjOBJ_CAMERA, p.name.c_str());
       DepthScan& out = scans[e].cameras[c];
-      scan(m, states[e].data.get(), camera, params_, scenes.entities[e].scene, out);
+      scan(m, states[e].data.get(), camera, p, params_.max_range, scenes.entities[e].scene, out);
       out.tick = tick;
     }
   });

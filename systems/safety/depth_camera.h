@@ -2,7 +2,7 @@
 // phase:  sense
 // reads:  RayScenes, MujocoScene, SimState, EpisodeClock
 // writes: DepthScans
-// params: cameras, width, height, max_range, period
+// params: cameras (name, width, height), max_range, period
 // Depth images of the scene's MuJoCo cameras (the wrist and the fixed front camera by default)
 // by Embree ray packets of 16 (rtcIntersect16), turned into world-frame point clouds. Every
 // `period` ticks, and on the first step of every episode, so the map built at a reset sees the
@@ -20,17 +20,24 @@ namespace ohprl {
 
 class DepthCamera final : public System {
  public:
-  struct Params {
-    std::vector<std::string> cameras = {"wrist", "front"};
-    int width = 64;
-    int height = 48;
-    double max_range = 1.5;
-    int period = 5;
+  struct CameraParams {
+    std::string name;
+    int width = 32;
+    int height = 24;
     template <class V>
     void visit(V& v) {
-      v("cameras", cameras, Spec("MuJoCo camera names").required());
+      v("name", name, Spec("MuJoCo camera name").required());
       v("width", width, Spec("pixels").range(1, 4096));
       v("height", height, Spec("pixels").range(1, 4096));
+    }
+  };
+  struct Params {
+    std::vector<CameraParams> cameras = {{"wrist", 24, 18}, {"front", 40, 30}};
+    double max_range = 1.5;
+    int period = 10;
+    template <class V>
+    void visit(V& v) {
+      v("cameras", cameras, Spec("MuJoCo cameras and their resolutions").required());
       v("max_range", max_range, Spec("farthest depth reading, m").above(0));
       v("period", period, Spec("ticks between scans (and at every episode start)").min(1));
     }

@@ -62,28 +62,35 @@ void UnsafeCheck::run(SystemContext& context) const {
     const Eigen::Vector3d position(tcp.position[0], tcp.position[1], tcp.position[2]);
     const Eigen::Quaterniond q(tcp.orientation[0], tcp.orientation[1], tcp.orientation[2], tcp.orientation[3]);
     const Eigen::Vector3d back = -(q * Eigen::Vector3d::UnitZ());  // the TCP's z points out of the hand
-    const Eigen::Vector3d step(actions[e].action.delta_position[0], actions[e].action.delta_position[1],
-                               actions[e].action.delta_position[2]);
+    Eigen::Vector3d step(actions[e].action.delta_position[0], actions[e].action.delta_position[1],
+                         actions[e].action.delta_position[2]);
+    if (step.norm() > params_.max_position_step) step *= params_.max_position_step / step.norm();
     SafetyStatus s;
     const Contact now = gripper_clearance(grid, position, back, params_, params_.max_clearance);
     s.clearance = now.clearance;
     if (now.label != UnsafeGrid::kSafe && now.clearance <= 0.0) {
       s.steps_to_violation = 0;
       set_reason(s, now.label);
-    } else {
-      // sweep: samples no farther apart than half a voxel
-      const double spacing = 0.5 * grid.resolution();
-      const int samples = std::max(1, static_cast<int>(std::ceil(step.norm() / spacing)));
-      for (int k = 1; k <= params_.horizon && s.steps_to_violation < 0; ++k) {
-        for (int i = 1; i <= samples; ++i) {
-          const Eigen::Vector3d at = position + (k - 1 + double(i) / samples) * step;
-          const Contact c = gripper_clearance(grid, at, back, params_, spacing);
-          if (c.label != UnsafeGrid::kSafe && c.clearance <= 0.0) {
-            s.steps_to_violation = k;
-            set_reason(s, c.label);
-            break;
-          }
+    } else if (const double length = step.norm(); length > 0.0) {
+      // sphere tracing along the repeated step: nothing unsafe lies within the clearance c of
+      // the gripper, so it can advance by c (at least half a voxel) without entering
+      const double horizon = params_.horizon, min_advance = 0.5 * grid.resolution();
+      const Eigen::Vector3d low(params_.workspace_low[0], params_.workspace_low[1], params_.workspace_low[2]);
+      const Eigen::Vector3d high(params_.workspace_high[0], params_.workspace_high[1], params_.workspace_high[2]);
+      double t = 0.0, c = now.clearance;
+      while (true) {
+        t += std::max(c, min_advance) / length;
+        if (t > horizon) break;
+        const double rest = (horizon - t) * length + min_advance;
+        const Eigen::Vector3d at_tcp = (position + t * step).cwiseMax(low).cwiseMin(high);
+        const Contact at = gripper_clearance(grid, at_tcp, back, params_, rest);
+        if (at.label == UnsafeGrid::kSafe) break;  // nothing within the rest of the path
+        if (at.clearance <= 0.0) {
+          s.steps_to_violation = static_cast<int>(std::ceil(t - 1e-9));
+          set_reason(s, at.label);
+          break;
         }
+        c = at.clearance;
       }
     }
     s.unsafe = s.steps_to_violation == 0 || s.steps_to_violation == 1;

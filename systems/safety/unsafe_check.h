@@ -2,9 +2,12 @@
 // phase:  decide (after the policy)
 // reads:  PolicyAction, TcpState, WorkspaceMaps
 // writes: SafetyStatus
-// params: gripper_points, gripper_radius, horizon, max_clearance
+// params: gripper_points, gripper_radius, horizon, max_clearance, max_position_step,
+//         workspace_low, workspace_high
 // Predicts where the proposed action takes the gripper, repeating it for `horizon` control steps
-// (the motion the arm would make if nobody intervened), and tests the swept volume against the
+// (the motion the arm would make if nobody intervened; a step longer than the arbiter's
+// max_position_step is shortened to it, as the arbiter will, and the TCP stays in the
+// controller's workspace box), and tests the swept volume against the
 // unsafe region: the gripper is a chain of spheres of `gripper_radius` at `gripper_points`
 // (distances from the TCP back along the hand's approach axis), swept along each step's segment
 // in sub-voxel increments. unsafe: the gripper is in the region now or the next step enters it;
@@ -25,6 +28,9 @@ class UnsafeCheck final : public System {
     double gripper_radius = 0.025;
     int horizon = 5;
     double max_clearance = 0.2;
+    double max_position_step = 0.05;
+    std::vector<double> workspace_low = {0.25, -0.35, 0.005};
+    std::vector<double> workspace_high = {0.8, 0.35, 0.5};
     template <class V>
     void visit(V& v) {
       v("gripper_points", gripper_points,
@@ -32,6 +38,10 @@ class UnsafeCheck final : public System {
       v("gripper_radius", gripper_radius, Spec("sphere radius, m").min(0));
       v("horizon", horizon, Spec("control steps the proposed motion is followed").range(1, 100));
       v("max_clearance", max_clearance, Spec("clearances beyond this read as this, m").above(0));
+      v("max_position_step", max_position_step,
+        Spec("the arbiter's largest TCP move per step, m").above(0));
+      v("workspace_low", workspace_low, Spec("the controller's TCP box, lower corner, m").length(3));
+      v("workspace_high", workspace_high, Spec("the controller's TCP box, upper corner, m").length(3));
     }
   };
   explicit UnsafeCheck(Params params);

@@ -86,7 +86,8 @@ void WorkspaceMapUpdate::prepare(SystemContext& context) const {
   }
   WorkspaceMaps& maps = context.emplace<WorkspaceMaps>();
   for (Entity e = 0; e < context.entities(); ++e) {
-    WorkspaceMap map{geometry::OccupancyMap(params_.resolution, bounds_of(params_), params_.max_range),
+    WorkspaceMap map{geometry::OccupancyMap(params_.resolution, bounds_of(params_), params_.max_range,
+                                            params_.carve_depth),
                      geometry::UnsafeGrid(bounds_of(params_), params_.resolution), {}, 0, 0};
     for (const VolumeParams& v : params_.keep_out) map.keep_out_names.push_back(v.name);
     maps.entities.push_back(std::move(map));

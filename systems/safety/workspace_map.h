@@ -3,7 +3,7 @@
 // creates: WorkspaceMaps (per entity: OctoMap occupancy and the unsafe-region grid)
 // reads:   DepthScans, EpisodeClock, MujocoScene, SimState
 // params:  resolution, bounds_low, bounds_high, max_range, inflation, update_period, keep_out,
-//          allowed
+//          allowed, carve_depth
 // Builds each entity's occupancy map from the depth scans on the first step of an episode (a
 // fresh map: the scene was just reset) and adds new scans to it every `update_period` ticks
 // (0: only at resets). After each change it rebuilds the unsafe region: occupied space inflated
@@ -51,6 +51,7 @@ class WorkspaceMapUpdate final : public System {
     std::vector<double> bounds_high = {0.9, 0.45, 0.5};
     double max_range = 1.5;
     double inflation = 0.01;
+    double carve_depth = 0.2;
     int update_period = 5;
     std::vector<VolumeParams> keep_out;
     std::vector<VolumeParams> allowed;
@@ -61,6 +62,8 @@ class WorkspaceMapUpdate final : public System {
       v("bounds_high", bounds_high, Spec("upper corner of the mapped box, m").length(3));
       v("max_range", max_range, Spec("depth readings beyond this only clear space, m").above(0));
       v("inflation", inflation, Spec("margin added around occupied space, m").min(0));
+      v("carve_depth", carve_depth,
+        Spec("free space cleared along the last this much of each ray, m; 0: the whole ray").min(0));
       v("update_period", update_period, Spec("ticks between map updates; 0: only at resets").min(0));
       v("keep_out", keep_out, Spec("regions unsafe whatever the scans say"));
       v("allowed", allowed, Spec("regions never unsafe: the contacts the task needs"));
