@@ -11,3 +11,7 @@ target_compile_definitions(sim_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_
 add_executable(learner_bench learner_bench.cc)
 target_link_libraries(learner_bench PRIVATE ohprl_run ohprl_systems)
 target_compile_definitions(learner_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(safety_bench safety_bench.cc)
+target_link_libraries(safety_bench PRIVATE ohprl_run ohprl_systems)
+target_compile_definitions(safety_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -23,11 +23,16 @@ namespace {
 constexpr double kGoalOverhead = 0.15;
 const char* const kTasks[] = {"press_bell", "push_ball", "move_sandbag"};
 
+// The safety systems (depth scans, map, unsafe check) are real work beside the simulation, not
+// the pipeline's overhead: they are off here and timed by safety_bench.
 Pipeline task_pipeline(const std::string& task) {
+  std::vector<ConfigOverride> overrides = {{"run.executor", "serial", ""}, {"run.workers", "1", ""},
+                                           {"run.entities", "1", ""}, {"run.policy", "expert", ""}};
+  for (const char* system : {"ray_scene", "depth_camera", "workspace_map", "unsafe_check"}) {
+    overrides.push_back({std::string("systems.") + system + ".enabled", "false", ""});
+  }
   return load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/tasks/" + task + ".yaml",
-                       builtin_registry(),
-                       {{"run.executor", "serial", ""}, {"run.workers", "1", ""},
-                        {"run.entities", "1", ""}, {"run.policy", "expert", ""}});
+                       builtin_registry(), overrides);
 }
 
 // Each iteration: from the live state, time the bare mj_step substeps on a copy (with that
