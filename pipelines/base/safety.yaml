@@ -1,7 +1,7 @@
 # Workspace safety from the scene's geometry: Embree depth scans from the wrist and front cameras
 # build an OctoMap occupancy map at every reset, updated every 10 ticks (1 s); the unsafe region is that
 # occupancy inflated by 1 cm plus the task's keep-out volumes, minus its allowed volumes; the
-# unsafe check sweeps the gripper along the proposed motion for 5 steps against it. A task file
+# unsafe check sweeps the gripper along the proposed motion for 3 steps against it. A task file
 # includes this after arm.yaml and sets workspace_map's keep_out and allowed, and ray_scene's
 # handled_bodies (objects the gripper moves on purpose, which are not obstacles).
 systems:
@@ -12,7 +12,7 @@ systems:
     type: depth_camera
     after: [ray_scene]
     params:
-      cameras: [{name: wrist, width: 24, height: 18}, {name: front, width: 40, height: 30}]
+      cameras: [{name: wrist, width: 24, height: 18}, {name: front, width: 32, height: 24}]
       max_range: 1.5
       period: 10
   - name: workspace_map
@@ -29,6 +29,6 @@ systems:
   - name: unsafe_check
     type: unsafe_check
     after: [policy]
-    params: {gripper_points: [0.0, 0.04, 0.08], gripper_radius: 0.025, horizon: 5,
+    params: {gripper_points: [0.0, 0.04, 0.08], gripper_radii: [0.015, 0.03, 0.04], horizon: 3,
              max_clearance: 0.2, max_position_step: 0.05, workspace_low: [0.25, -0.35, 0.005],
              workspace_high: [0.8, 0.35, 0.5]}

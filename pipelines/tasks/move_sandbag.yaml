@@ -1,5 +1,5 @@
 # Move Sand Bag: grasp a deformable bag and put it down inside a bin.
-include: ../base/arm.yaml
+include: [../base/arm.yaml, ../base/safety.yaml]
 description: "Move Sand Bag with the scripted expert"
 policies:
   expert:
@@ -31,3 +31,20 @@ systems:
       bin_x_range: [0.45, 0.6]
       bin_y_range: [0.14, 0.24]
       arm_jitter: 0.02
+  - name: ray_scene
+    params: {handled_bodies: [sandbag]}   # grasped and carried: not an obstacle
+  - name: workspace_map
+    params:
+      # the grasp runs on the table: its surface is the work surface, not an obstacle, so the
+      # map starts 1.2 cm above it
+      bounds_low: [0.2, -0.45, 0.012]
+      # the bin's walls, 2 cm thicker on each side and 1 cm higher: the bag goes in from above
+      keep_out:
+        - {name: bin_wall_xn, body: bin, shape: box, offset: [-0.105, 0.0, 0.03],
+           half_extents: [0.025, 0.115, 0.03]}
+        - {name: bin_wall_xp, body: bin, shape: box, offset: [0.105, 0.0, 0.03],
+           half_extents: [0.025, 0.115, 0.03]}
+        - {name: bin_wall_yn, body: bin, shape: box, offset: [0.0, -0.095, 0.03],
+           half_extents: [0.13, 0.025, 0.03]}
+        - {name: bin_wall_yp, body: bin, shape: box, offset: [0.0, 0.095, 0.03],
+           half_extents: [0.13, 0.025, 0.03]}

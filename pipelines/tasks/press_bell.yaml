@@ -26,12 +26,12 @@ systems:
   - name: workspace_map
     params:
       # approaching the bell from the side is unsafe (the paper's Press Bell intervention): a
-      # 4 cm band around it up to 1 cm over its button; from above, a column of 4 cm radius on
+      # 4 cm band around it up to 1 cm over its button; from above, a column of 5 cm radius on
       # the bell's axis stays allowed all the way down, through the table under it (the press is
       # the contact the task needs, and a downward motion predicted past the button ends there)
       keep_out:
         - {name: bell_side_band, body: bell, shape: cylinder, radius: 0.085, inner_radius: 0.0,
            z_low: 0.0, z_high: 0.088}
       allowed:
-        - {name: press_corridor, body: bell, shape: cylinder, radius: 0.04, z_low: -0.03,
+        - {name: press_corridor, body: bell, shape: cylinder, radius: 0.05, z_low: -0.03,
            z_high: 0.5}

@@ -1,5 +1,5 @@
 # Push Ball: push a rolling ball into a goal zone without losing it off the table.
-include: ../base/arm.yaml
+include: [../base/arm.yaml, ../base/safety.yaml]
 description: "Push Ball with the scripted expert"
 policies:
   expert:
@@ -29,3 +29,19 @@ systems:
       goal_x_range: [0.35, 0.68]
       goal_y_range: [-0.25, 0.25]
       arm_jitter: 0.02
+  - name: ray_scene
+    params: {handled_bodies: [ball]}   # pushed on purpose: not an obstacle
+  - name: workspace_map
+    params:
+      # the push runs on the table: its surface is the work surface, not an obstacle, so the
+      # map starts 1.2 cm above it
+      bounds_low: [0.2, -0.45, 0.012]
+      # pushing toward the table's far and side edges loses the ball: keep out of their last
+      # few centimetres the arm can reach (the goals lie inside x < 0.73, |y| < 0.3)
+      keep_out:
+        - {name: table_far_edge, shape: box, offset: [0.83, 0.0, 0.05],
+           half_extents: [0.07, 0.45, 0.07]}
+        - {name: table_left_edge, shape: box, offset: [0.5, 0.39, 0.05],
+           half_extents: [0.4, 0.06, 0.07]}
+        - {name: table_right_edge, shape: box, offset: [0.5, -0.39, 0.05],
+           half_extents: [0.4, 0.06, 0.07]}

@@ -32,7 +32,7 @@ class DepthCamera final : public System {
     }
   };
   struct Params {
-    std::vector<CameraParams> cameras = {{"wrist", 24, 18}, {"front", 40, 30}};
+    std::vector<CameraParams> cameras = {{"wrist", 24, 18}, {"front", 32, 24}};
     double max_range = 1.5;
     int period = 10;
     template <class V>

@@ -23,10 +23,11 @@ Contact gripper_clearance(const UnsafeGrid& grid, const Eigen::Vector3d& tcp,
                           const Eigen::Vector3d& back, const UnsafeCheck::Params& p,
                           double max_distance) {
   Contact best{max_distance, UnsafeGrid::kSafe};
-  for (double offset : p.gripper_points) {
+  for (std::size_t i = 0; i < p.gripper_points.size(); ++i) {
+    const double radius = p.gripper_radii[i];
     std::uint8_t label = UnsafeGrid::kSafe;
-    const double d = grid.clearance(tcp + offset * back, p.gripper_radius + best.clearance, &label) -
-                     p.gripper_radius;
+    const double d =
+        grid.clearance(tcp + p.gripper_points[i] * back, radius + best.clearance, &label) - radius;
     if (label != UnsafeGrid::kSafe && d < best.clearance) best = {std::max(d, 0.0), label};
   }
   return best;
@@ -45,6 +46,12 @@ void set_reason(SafetyStatus& s, std::uint8_t label) {
 
 UnsafeCheck::UnsafeCheck(Params params) : params_(std::move(params)) {
   if (params_.gripper_points.empty()) throw std::invalid_argument("gripper_points lists at least one point");
+  if (params_.gripper_radii.size() != params_.gripper_points.size()) {
+    throw std::invalid_argument("gripper_radii needs one radius per gripper point");
+  }
+  for (double r : params_.gripper_radii) {
+    if (r < 0) throw std::invalid_argument("gripper_radii must not be negative");
+  }
 }
 
 void UnsafeCheck::declare(Declaration& d) const {

@@ -133,3 +133,40 @@ TEST(PressBellUnsafeCheck, APressFromAboveIsNeverFlagged) {
 
 }  // namespace
 }  // namespace ohprl::testing
+
+namespace ohprl::testing {
+namespace {
+
+// The scripted experts do each task the safe way: the check rarely objects to them, and never
+// says unsafe (the operator would take over a demonstrator).
+class ExpertsAreSafe : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ExpertsAreSafe, RarelyFlaggedNeverUnsafe) {
+  const Pipeline p = task_pipeline(GetParam(), "run: {policy: expert}\n");
+  PipelineRun run(p, nullptr);
+  int ticks = 0, flagged = 0, unsafe = 0;
+  while (run.world().components<EpisodeClock>()[0].episode < 3 && ticks < 600) {
+    run.run(1);
+    ++ticks;
+    const SafetyStatus& s = run.world().components<SafetyStatus>()[0];
+    flagged += (s.unsafe || s.imminent) ? 1 : 0;
+    unsafe += s.unsafe ? 1 : 0;
+    if (std::getenv("OHPRL_DEBUG_SAFETY") && (s.unsafe || s.imminent)) {
+      const TcpState& tcp = run.world().components<TcpState>()[0];
+      const PolicyAction& act = run.world().components<PolicyAction>()[0];
+      std::fprintf(stderr, "tick %d tcp %.3f %.3f %.3f step %.3f %.3f %.3f: unsafe %d steps %d %s %d clearance %.3f\n",
+                   ticks, tcp.position[0], tcp.position[1], tcp.position[2], act.action.delta_position[0],
+                   act.action.delta_position[1], act.action.delta_position[2], s.unsafe, s.steps_to_violation,
+                   to_string(s.reason), s.keep_out, s.clearance);
+    }
+  }
+  std::printf("%s: %d of %d ticks flagged, %d unsafe\n", GetParam(), flagged, ticks, unsafe);
+  EXPECT_EQ(unsafe, 0);
+  EXPECT_LT(flagged, ticks / 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tasks, ExpertsAreSafe,
+                         ::testing::Values("press_bell", "push_ball", "move_sandbag"));
+
+}  // namespace
+}  // namespace ohprl::testing
