@@ -25,6 +25,13 @@ struct ArmAction {
 struct PolicyAction {
   OHPRL_COMPONENT(PolicyAction);
   ArmAction action;
+  bool prior = false;  // no trained policy yet: the proposal says nothing (a_w is drawn instead)
+};
+
+/// What the task's scripted expert would do: the simulated operator's corrections start here.
+struct ReferenceAction {
+  OHPRL_COMPONENT(ReferenceAction);
+  ArmAction action;
 };
 
 /// What the arm executes (the arbiter's choice, within the hard limits).

@@ -2,6 +2,8 @@
 // tuples (s, a_p, a_w, r, d, s'). Both are fixed-capacity rings of float32 columns, sized once.
 #pragma once
 
+#include <array>
+
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -45,6 +47,18 @@ class ReplayRing {
   bool with_weak_;
   std::size_t size_ = 0, next_ = 0;
   std::uint64_t inserted_ = 0;
+};
+
+/// A step waiting for its next observation before it becomes a transition.
+struct PendingTransition {
+  OHPRL_COMPONENT(PendingTransition);
+  bool staged = false;
+  std::vector<double> obs;
+  std::array<double, 7> action{};  // normalised (a_p on a takeover)
+  std::array<double, 7> weak{};    // normalised a_w, takeover steps only
+  bool takeover = false;
+  double reward = 0.0;
+  bool done = false;
 };
 
 struct OnlineBuffer {

@@ -1,6 +1,7 @@
 # Systems, one folder per concern, one system per file pair.
 add_library(ohprl_systems
   arbiter/intervention_arbiter.cc
+  buffers/transition_recorder.cc
   control/cartesian_impedance.cc
   control/opspace.cc
   demo/pd_policy.cc
@@ -8,6 +9,7 @@ add_library(ohprl_systems
   demo/reach_judge.cc
   demo/reach_observe.cc
   demo/reach_reset.cc
+  human/simulated_operator.cc
   learn/base_rl_update.cc
   learn/checkpoint.cc
   learn/demonstrations.cc

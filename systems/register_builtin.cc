@@ -6,7 +6,9 @@
 #include "systems/demo/reach_observe.h"
 #include "systems/demo/reach_reset.h"
 #include "systems/arbiter/intervention_arbiter.h"
+#include "systems/buffers/transition_recorder.h"
 #include "systems/control/cartesian_impedance.h"
+#include "systems/human/simulated_operator.h"
 #include "systems/learn/base_rl_update.h"
 #include "systems/learn/gate_guided_actor_update.h"
 #include "systems/learn/learner_setup.h"
@@ -53,6 +55,8 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<BodyStateSensor>("body_state_sensor", "pose and twist of the task's objects");
   registry.add<ObservationBuilder>("observation_builder", "named features into one vector");
   registry.add<InterventionArbiter>("intervention_arbiter", "executed action within hard limits");
+  registry.add<TransitionRecorder>("transition_recorder", "steps into D_online, takeovers into D_p");
+  registry.add<SimulatedOperator>("simulated_operator", "an imperfect person who takes over");
   registry.add<RaySceneUpdate>("ray_scene", "Embree scene of the MuJoCo geoms, posed every tick");
   registry.add<DepthCamera>("depth_camera", "depth images by ray packets, as point clouds");
   registry.add<WorkspaceMapUpdate>("workspace_map", "OctoMap occupancy and the unsafe region");

@@ -49,6 +49,7 @@ ohprl_test(systems_sim_test
   SOURCES systems/sim/mujoco_physics_test.cc systems/sensors/arm_sensors_test.cc
           systems/sensors/observation_test.cc
           systems/arbiter/intervention_arbiter_test.cc
+          systems/buffers/transition_recorder_test.cc
   LIBS ohprl_systems ohprl_testing)
 
 ohprl_test(engine_plot_test

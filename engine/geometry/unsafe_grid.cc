@@ -103,13 +103,14 @@ std::uint8_t UnsafeGrid::label_at(const Eigen::Vector3d& p) const {
   return inside(c) ? labels_[index(c)] : kSafe;
 }
 
-double UnsafeGrid::clearance(const Eigen::Vector3d& p, double max_distance,
-                             std::uint8_t* label) const {
+double UnsafeGrid::clearance(const Eigen::Vector3d& p, double max_distance, std::uint8_t* label,
+                             Eigen::Vector3d* nearest) const {
   const double block_edge = kBlock * resolution_;
   const Eigen::Vector3i home = cell_of(p).cwiseMax(0).cwiseMin(size_ - Eigen::Vector3i::Ones()) / kBlock;
   const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * resolution_);
   double best = max_distance;
   std::uint8_t best_label = kSafe;
+  Eigen::Vector3d best_point = p;
   // distance from p to an axis-aligned box
   const auto gap = [&p](const Eigen::Vector3d& low, const Eigen::Vector3d& high) {
     return (low - p).cwiseMax(p - high).cwiseMax(0.0).norm();
@@ -131,6 +132,7 @@ double UnsafeGrid::clearance(const Eigen::Vector3d& p, double max_distance,
           if (d < best) {
             best = d;
             best_label = l;
+            best_point = p.cwiseMax(centre - half).cwiseMin(centre + half);
           }
         }
       }
@@ -155,6 +157,7 @@ double UnsafeGrid::clearance(const Eigen::Vector3d& p, double max_distance,
     }
   }
   if (label != nullptr) *label = best_label;
+  if (nearest != nullptr) *nearest = best_point;
   return best;
 }
 

@@ -33,9 +33,11 @@ class UnsafeGrid {
   /// The label at p; kSafe outside the bounds (the workspace box is the arbiter's limit).
   [[nodiscard]] std::uint8_t label_at(const Eigen::Vector3d& p) const;
   /// Distance from p to the nearest unsafe cell (to the cell's surface, 0 inside one), at most
-  /// `max_distance`; `label` receives that cell's label when not null (kSafe when none).
+  /// `max_distance`; `label` receives that cell's label when not null (kSafe when none), and
+  /// `nearest` the closest point of that cell.
   [[nodiscard]] double clearance(const Eigen::Vector3d& p, double max_distance,
-                                 std::uint8_t* label = nullptr) const;
+                                 std::uint8_t* label = nullptr,
+                                 Eigen::Vector3d* nearest = nullptr) const;
   [[nodiscard]] std::size_t unsafe_cells() const;
   [[nodiscard]] double resolution() const noexcept { return resolution_; }
   [[nodiscard]] const Bounds& bounds() const noexcept { return bounds_; }

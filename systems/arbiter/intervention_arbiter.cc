@@ -1,26 +1,69 @@
 #include "systems/arbiter/intervention_arbiter.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "components/arm.h"
+#include "components/operator.h"
 #include "engine/core/system_context.h"
 #include "engine/math/rotation.h"
 
 namespace ohprl {
 
+InterventionArbiter::InterventionArbiter(Params params) : params_(std::move(params)) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (params_.workspace_high[k] <= params_.workspace_low[k]) {
+      throw std::invalid_argument("workspace_high must be above workspace_low on every axis");
+    }
+  }
+}
+
 void InterventionArbiter::declare(Declaration& d) const {
-  d.in_phase(Phase::arbitrate).read<PolicyAction>().write<ExecutedAction>();
+  d.in_phase(Phase::arbitrate)
+      .create<ActionScale>()
+      .read<PolicyAction>()
+      .read<TcpState>()
+      .write<ExecutedAction>()
+      .write<Intervention>();
+  if (params_.with_operator) d.read<OperatorAction>();
+}
+
+void InterventionArbiter::prepare(SystemContext& context) const {
+  context.emplace<ActionScale>(ActionScale{params_.max_position_step, params_.max_rotation_step});
 }
 
 void InterventionArbiter::run(SystemContext& context) const {
+  const ActionScale& scale = context.read<ActionScale>();
   const auto proposals = context.read<PolicyAction>();
+  const auto tcps = context.read<TcpState>();
   const auto executed = context.write<ExecutedAction>();
+  const auto interventions = context.write<Intervention>();
   context.for_each_entity([&](Entity e) {
-    const ArmAction& a = proposals[e].action;
+    const bool takeover = params_.with_operator && context.read<OperatorAction>()[e].takeover;
+    const ArmAction& a = takeover ? context.read<OperatorAction>()[e].action : proposals[e].action;
     ArmAction& out = executed[e].action;
     out.delta_position = math::clamp_norm(a.delta_position, params_.max_position_step);
+    for (std::size_t k = 0; k < 3; ++k) {  // the target stays in the box
+      const double p = tcps[e].position[k], target = p + out.delta_position[k];
+      if (target < params_.workspace_low[k]) out.delta_position[k] = params_.workspace_low[k] - p;
+      if (target > params_.workspace_high[k]) out.delta_position[k] = params_.workspace_high[k] - p;
+    }
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
+
+    Intervention& record = interventions[e];
+    record.segment_start = takeover && !record.takeover;
+    record.takeover = takeover;
+    if (!takeover) return;
+    record.preferred = out;
+    if (proposals[e].prior) {
+      RandomStream rng = context.rng(e);
+      double sample[kActionSize];
+      for (double& x : sample) x = rng.uniform(-1.0, 1.0);
+      record.weak = from_normalized(sample, scale);
+    } else {
+      record.weak = proposals[e].action;
+    }
   });
 }
 

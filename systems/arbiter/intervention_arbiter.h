@@ -1,13 +1,18 @@
 // @system intervention_arbiter
-// phase:  arbitrate
-// reads:  PolicyAction
-// writes: ExecutedAction
-// params: max_position_step, max_rotation_step
-// Picks the executed action and enforces the hard limits whoever commands: steps no longer than
-// max_position_step / max_rotation_step, gripper opening within [0, 1]. (The operator's takeover
-// and the preference record join here with the simulated operator; the workspace box is the
-// controller's.)
+// phase:   arbitrate
+// creates: ActionScale (the normalised action space: these limits are its units)
+// reads:   PolicyAction, TcpState, OperatorAction (with operator: true)
+// writes:  ExecutedAction, Intervention
+// params:  max_position_step, max_rotation_step, workspace_low, workspace_high, operator
+// Picks the executed action: the operator's while it takes over, else the policy's; then
+// enforces the hard limits whoever commands: steps no longer than max_position_step and
+// max_rotation_step, a TCP target inside the workspace box, a gripper opening in [0, 1]. On a
+// takeover step it records a_p (the operator's action as executed) and a_w (the policy's
+// proposal at that state, or a uniform sample of the action space while the policy is only a
+// prior), and marks the first step of each takeover segment.
 #pragma once
+
+#include <vector>
 
 #include "engine/core/system.h"
 #include "engine/pipeline/params.h"
@@ -19,14 +24,21 @@ class InterventionArbiter final : public System {
   struct Params {
     double max_position_step = 0.05;
     double max_rotation_step = 0.3;
+    std::vector<double> workspace_low = {0.25, -0.35, 0.005};
+    std::vector<double> workspace_high = {0.8, 0.35, 0.5};
+    bool with_operator = false;
     template <class V>
     void visit(V& v) {
       v("max_position_step", max_position_step, Spec("largest TCP move per step, m").above(0));
       v("max_rotation_step", max_rotation_step, Spec("largest TCP turn per step, rad").above(0));
+      v("workspace_low", workspace_low, Spec("lower corner of the TCP box, m").length(3));
+      v("workspace_high", workspace_high, Spec("upper corner of the TCP box, m").length(3));
+      v("operator", with_operator, Spec("an operator may take over (reads OperatorAction)"));
     }
   };
-  explicit InterventionArbiter(Params params) : params_(params) {}
+  explicit InterventionArbiter(Params params);
   void declare(Declaration& d) const override;
+  void prepare(SystemContext& context) const override;
   void run(SystemContext& context) const override;
 
  private:

@@ -5,6 +5,7 @@
 #include "components/episode.h"
 #include "components/sim.h"
 #include "engine/core/system_context.h"
+#include "systems/tasks/task_common.h"
 
 namespace ohprl {
 namespace {
@@ -31,8 +32,8 @@ void MoveSandbagExpert::declare(Declaration& d) const {
       .read<SimState>()
       .read<TcpState>()
       .read<EpisodeClock>()
-      .write<PolicyAction>()
       .write<ExpertMemory>();
+  task::declare_expert_output(d, params_.output);
 }
 
 ArmAction MoveSandbagExpert::act(const Params& p, const mjModel* m, const mjData* d,
@@ -105,11 +106,10 @@ void MoveSandbagExpert::run(SystemContext& context) const {
   const auto states = context.read<SimState>();
   const auto tcps = context.read<TcpState>();
   const auto clocks = context.read<EpisodeClock>();
-  const auto actions = context.write<PolicyAction>();
   const auto memories = context.write<ExpertMemory>();
   context.for_each_entity([&](Entity e) {
     if (clocks[e].step == 0) memories[e] = ExpertMemory{};  // a new episode
-    actions[e].action = act(params_, m, states[e].data.get(), bag, tcps[e], memories[e]);
+    task::store_expert_action(context, params_.output, e, act(params_, m, states[e].data.get(), bag, tcps[e], memories[e]));
   });
 }
 

@@ -1,12 +1,14 @@
 // @system move_sandbag_expert
 // phase:  decide
 // reads:  MujocoScene, SimState, TcpState, EpisodeClock
-// writes: PolicyAction, ExpertMemory
+// writes: PolicyAction (or ReferenceAction, with output: reference), ExpertMemory
 // params: travel_height, grasp_height, place_height, close_steps, release_steps, tolerance, gain
 // The scripted expert, from privileged simulator state, as a state machine kept in ExpertMemory:
 // above the bag with the fingers across it, down to grasp_height, close, lift, carry over the bin,
 // lower to place_height, open, rise. A lost grasp starts over.
 #pragma once
+
+#include <string>
 
 #include <cstdint>
 
@@ -28,6 +30,7 @@ class MoveSandbagExpert final : public System {
     std::int64_t release_steps = 4;
     double tolerance = 0.008;
     double gain = 0.6;
+    std::string output = "policy";
     template <class V>
     void visit(V& v) {
       v("travel_height", travel_height, Spec("TCP height while carrying, m").above(0.08));
@@ -37,6 +40,8 @@ class MoveSandbagExpert final : public System {
       v("release_steps", release_steps, Spec("steps to wait while they open").min(1));
       v("tolerance", tolerance, Spec("position error that counts as arrived, m").above(0));
       v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
+      v("output", output, Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
+                               "the simulated operator's corrections").one_of({"policy", "reference"}));
     }
   };
   enum Stage : int { approach, descend, close, lift, carry, lower, release, rise };

@@ -4,6 +4,7 @@
 
 #include "components/sim.h"
 #include "engine/core/system_context.h"
+#include "systems/tasks/task_common.h"
 
 namespace ohprl {
 
@@ -11,7 +12,8 @@ namespace ohprl {
 constexpr double kPadHalfHeight = 0.00925;
 
 void PressBellExpert::declare(Declaration& d) const {
-  d.in_phase(Phase::decide).read<MujocoScene>().read<SimState>().read<TcpState>().write<PolicyAction>();
+  d.in_phase(Phase::decide).read<MujocoScene>().read<SimState>().read<TcpState>();
+  task::declare_expert_output(d, params_.output);
 }
 
 ArmAction PressBellExpert::act(const Params& params, const mjData* data,
@@ -38,9 +40,8 @@ void PressBellExpert::run(SystemContext& context) const {
   const task::BellIndex bell = task::index_bell(scene.model.get());
   const auto states = context.read<SimState>();
   const auto tcps = context.read<TcpState>();
-  const auto actions = context.write<PolicyAction>();
   context.for_each_entity([&](Entity e) {
-    actions[e].action = act(params_, states[e].data.get(), bell, tcps[e]);
+    task::store_expert_action(context, params_.output, e, act(params_, states[e].data.get(), bell, tcps[e]));
   });
 }
 

@@ -1,13 +1,15 @@
 // @system press_bell_expert
 // phase:  decide
 // reads:  MujocoScene, SimState, TcpState
-// writes: PolicyAction
+// writes: PolicyAction (or ReferenceAction, with output: reference)
 // params: hover_height, press_depth, align_tolerance, gain
 // The scripted expert, from privileged simulator state: with the gripper closed into a flat
 // pusher, go above the button at hover_height, and only once aligned within align_tolerance,
 // descend to press_depth below the button's top. Its action is the source of demonstrations and
 // of the simulated operator's corrections.
 #pragma once
+
+#include <string>
 
 #include "components/arm.h"
 #include "engine/core/system.h"
@@ -23,12 +25,15 @@ class PressBellExpert final : public System {
     double press_depth = 0.012;
     double align_tolerance = 0.006;
     double gain = 0.6;
+    std::string output = "policy";
     template <class V>
     void visit(V& v) {
       v("hover_height", hover_height, Spec("TCP height while moving over, m").above(0.1));
       v("press_depth", press_depth, Spec("how far below the button's top to aim, m").above(0));
       v("align_tolerance", align_tolerance, Spec("horizontal error allowed before descending, m").above(0));
       v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
+      v("output", output, Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
+                               "the simulated operator's corrections").one_of({"policy", "reference"}));
     }
   };
   explicit PressBellExpert(Params params) : params_(params) {}

@@ -4,6 +4,7 @@
 
 #include "components/sim.h"
 #include "engine/core/system_context.h"
+#include "systems/tasks/task_common.h"
 
 namespace ohprl {
 
@@ -15,8 +16,8 @@ void PushBallExpert::declare(Declaration& d) const {
       .read<MujocoScene>()
       .read<SimState>()
       .read<TcpState>()
-      .read<TaskLayout>()
-      .write<PolicyAction>();
+      .read<TaskLayout>();
+  task::declare_expert_output(d, params_.output);
 }
 
 ArmAction PushBallExpert::act(const Params& p, const mjData* data, const task::BallIndex& ball,
@@ -64,9 +65,8 @@ void PushBallExpert::run(SystemContext& context) const {
   const auto states = context.read<SimState>();
   const auto tcps = context.read<TcpState>();
   const auto layouts = context.read<TaskLayout>();
-  const auto actions = context.write<PolicyAction>();
   context.for_each_entity([&](Entity e) {
-    actions[e].action = act(params_, states[e].data.get(), ball, layouts[e], tcps[e]);
+    task::store_expert_action(context, params_.output, e, act(params_, states[e].data.get(), ball, layouts[e], tcps[e]));
   });
 }
 

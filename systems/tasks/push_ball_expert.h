@@ -1,13 +1,15 @@
 // @system push_ball_expert
 // phase:  decide
 // reads:  MujocoScene, SimState, TcpState, TaskLayout
-// writes: PolicyAction
+// writes: PolicyAction (or ReferenceAction, with output: reference)
 // params: travel_height, push_height, standoff, push_gain, gain
 // The scripted expert, from privileged simulator state: with the gripper closed, get behind the
 // ball on the line from the goal through the ball (travelling at travel_height so as not to hit
 // it), lower to push_height, and push along that line; if the ball drifts off the line, lift and
 // line up again.
 #pragma once
+
+#include <string>
 
 #include "components/arm.h"
 #include "components/task.h"
@@ -25,6 +27,7 @@ class PushBallExpert final : public System {
     double standoff = 0.03;
     double push_gain = 0.35;
     double gain = 0.6;
+    std::string output = "policy";
     template <class V>
     void visit(V& v) {
       v("travel_height", travel_height, Spec("TCP height when moving around the ball, m").above(0.06));
@@ -32,6 +35,8 @@ class PushBallExpert final : public System {
       v("standoff", standoff, Spec("gap behind the ball before the push, m").above(0));
       v("push_gain", push_gain, Spec("fraction of the ball-to-goal error per push step").range(0.05, 1));
       v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
+      v("output", output, Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
+                               "the simulated operator's corrections").one_of({"policy", "reference"}));
     }
   };
   explicit PushBallExpert(Params params) : params_(params) {}

@@ -60,6 +60,25 @@ void end_step(bool success, TaskEvent failure, std::int64_t time_limit, StepOutc
                                 : (outcome.truncated ? TaskEvent::time_limit : TaskEvent::none));
 }
 
+void declare_expert_output(Declaration& d, const std::string& output) {
+  if (output == "reference") {
+    d.write<ReferenceAction>();
+  } else {
+    d.write<PolicyAction>();
+  }
+}
+
+void store_expert_action(const SystemContext& context, const std::string& output, Entity entity,
+                         const ArmAction& action) {
+  if (output == "reference") {
+    context.write<ReferenceAction>()[entity].action = action;
+  } else {
+    PolicyAction& p = context.write<PolicyAction>()[entity];
+    p.action = action;
+    p.prior = false;
+  }
+}
+
 void restart_clock(EpisodeClock& clock, bool first) {
   clock = EpisodeClock{first ? 0 : clock.episode + 1, 0, 0.0};
 }

@@ -10,6 +10,8 @@
 #include "components/arm.h"
 #include "components/episode.h"
 #include "components/task.h"
+#include "engine/core/declaration.h"
+#include "engine/core/system_context.h"
 #include "systems/sim/mujoco_scene.h"
 
 namespace ohprl::task {
@@ -40,6 +42,12 @@ void end_step(bool success, TaskEvent failure, std::int64_t time_limit, StepOutc
 
 /// Starts the next episode's clock (or the first, when `first`).
 void restart_clock(EpisodeClock& clock, bool first);
+
+/// An expert writes PolicyAction (it is the pipeline's policy), or ReferenceAction when its
+/// `output` is "reference" (it guides the simulated operator).
+void declare_expert_output(Declaration& d, const std::string& output);
+void store_expert_action(const SystemContext& context, const std::string& output, Entity entity,
+                         const ArmAction& action);
 
 /// The expert's move: a delta toward `position` with gain `gain` (per step), keeping the
 /// gripper pointing straight down with its fingers across `yaw`, and opening `gripper`.

@@ -3,14 +3,24 @@
 #include <gtest/gtest.h>
 
 #include "components/arm.h"
+#include "components/operator.h"
 #include "engine/math/rotation.h"
 #include "engine/testing/system_harness.h"
 
 namespace ohprl::testing {
 namespace {
 
+InterventionArbiter::Params limits(bool with_operator) {
+  InterventionArbiter::Params p;
+  p.max_position_step = 0.02;
+  p.max_rotation_step = 0.1;
+  p.with_operator = with_operator;
+  return p;
+}
+
 TEST(InterventionArbiter, ExecutesThePolicyWithinTheHardLimits) {
-  auto h = SystemHarness::of<InterventionArbiter>({0.02, 0.1}, 2);
+  auto h = SystemHarness::of<InterventionArbiter>(limits(false), 2);
+  for (Entity e = 0; e < 2; ++e) h.component<TcpState>(e).position = {0.5, 0.0, 0.2};
   h.component<PolicyAction>(0).action = {{0.01, 0.0, -0.01}, {0.0, 0.05, 0.0}, 0.7};
   h.component<PolicyAction>(1).action = {{0.3, 0.4, 0.0}, {0.0, 0.0, 1.0}, 3.0};
   h.run();
@@ -23,6 +33,82 @@ TEST(InterventionArbiter, ExecutesThePolicyWithinTheHardLimits) {
   EXPECT_NEAR(b.delta_position[0] / b.delta_position[1], 0.75, 1e-12);  // same direction
   EXPECT_NEAR(math::norm(b.delta_rotation), 0.1, 1e-12);
   EXPECT_DOUBLE_EQ(b.gripper, 1.0);
+  EXPECT_FALSE(h.component<Intervention>(0).takeover);
+  EXPECT_DOUBLE_EQ(h.resource<ActionScale>().position, 0.02);
+}
+
+TEST(InterventionArbiter, KeepsTheTargetInTheWorkspaceBox) {
+  auto h = SystemHarness::of<InterventionArbiter>(limits(false));
+  h.component<TcpState>(0).position = {0.79, 0.0, 0.01};  // box: x <= 0.8, z >= 0.005
+  h.component<PolicyAction>(0).action = {{0.015, 0.0, -0.015}, {}, 1.0};
+  h.run();
+  const ArmAction& a = h.component<ExecutedAction>(0).action;
+  EXPECT_NEAR(a.delta_position[0], 0.01, 1e-12);
+  EXPECT_NEAR(a.delta_position[2], -0.005, 1e-12);
+}
+
+TEST(InterventionArbiter, ATakeoverExecutesTheOperatorAndRecordsThePreferenceTuple) {
+  auto h = SystemHarness::of<InterventionArbiter>(limits(true));
+  h.component<TcpState>(0).position = {0.5, 0.0, 0.2};
+  const ArmAction policy{{0.01, 0.01, 0.0}, {0.0, 0.0, 0.02}, 1.0};
+  h.component<PolicyAction>(0).action = policy;
+  std::vector<bool> starts;
+  for (int t = 0; t < 4; ++t) {
+    OperatorAction& op = h.component<OperatorAction>(0);
+    op.takeover = t >= 1 && t <= 2;  // steps 1 and 2 are one segment
+    op.action = {{0.0, 0.0, 0.05}, {}, 0.0};  // up, fast: the step limit applies to it too
+    h.run();
+    const Intervention& rec = h.component<Intervention>(0);
+    const ArmAction& executed = h.component<ExecutedAction>(0).action;
+    EXPECT_EQ(rec.takeover, op.takeover) << t;
+    starts.push_back(rec.segment_start);
+    if (!op.takeover) {
+      EXPECT_DOUBLE_EQ(executed.delta_position[0], policy.delta_position[0]);
+      continue;
+    }
+    EXPECT_NEAR(executed.delta_position[2], 0.02, 1e-12);
+    EXPECT_DOUBLE_EQ(executed.gripper, 0.0);
+    EXPECT_EQ(rec.preferred.delta_position, executed.delta_position);  // a_p: as executed
+    EXPECT_EQ(rec.weak.delta_position, policy.delta_position);         // a_w: the proposal
+  }
+  EXPECT_EQ(starts, (std::vector<bool>{false, true, false, false}));
+}
+
+TEST(InterventionArbiter, BeforeThePolicyExistsTheWeakActionIsAPriorSample) {
+  auto h = SystemHarness::of<InterventionArbiter>(limits(true));
+  h.component<TcpState>(0).position = {0.5, 0.0, 0.2};
+  h.component<PolicyAction>(0) = PolicyAction{{{0.0, 0.0, 0.0}, {}, 1.0}, /*prior=*/true};
+  h.component<OperatorAction>(0) = OperatorAction{true, {{0.0, 0.0, 0.01}, {}, 1.0}};
+  double spread = 0;
+  for (int t = 0; t < 50; ++t) {
+    h.run();
+    const ArmAction& w = h.component<Intervention>(0).weak;
+    for (double x : w.delta_position) {
+      EXPECT_LE(std::abs(x), 0.02 + 1e-12);
+      spread = std::max(spread, std::abs(x));
+    }
+    EXPECT_GE(w.gripper, 0.0);
+    EXPECT_LE(w.gripper, 1.0);
+  }
+  EXPECT_GT(spread, 0.015);  // uniform over the whole range, not the (zero) proposal
+}
+
+TEST(ActionSpace, NormalisedActionsRoundTripAndClip) {
+  const ActionScale scale{0.05, 0.3};
+  const ArmAction a{{0.01, -0.05, 0.02}, {0.3, 0.0, -0.15}, 0.25};
+  std::array<double, kActionSize> n{};
+  to_normalized(a, scale, n);
+  const std::array<double, kActionSize> expected = {0.2, -1.0, 0.4, 1.0, 0.0, -0.5, -0.5};
+  for (int k = 0; k < kActionSize; ++k) EXPECT_NEAR(n[k], expected[k], 1e-15) << k;
+  const ArmAction back = from_normalized(n.data(), scale);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(back.delta_position[k], a.delta_position[k], 1e-15);
+    EXPECT_NEAR(back.delta_rotation[k], a.delta_rotation[k], 1e-15);
+  }
+  EXPECT_NEAR(back.gripper, 0.25, 1e-15);
+  to_normalized({{1.0, 0, 0}, {}, 2.0}, scale, n);
+  EXPECT_EQ(n[0], 1.0);
+  EXPECT_EQ(n[6], 1.0);
 }
 
 }  // namespace

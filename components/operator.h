@@ -1,0 +1,56 @@
+// The operator (a simulated person, or one at a SpaceMouse) and the interventions the arbiter
+// records, plus the normalised action space the learner and the buffers use.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "components/arm.h"
+#include "engine/core/data_registry.h"
+
+namespace ohprl {
+
+/// What the operator wants this step.
+struct OperatorAction {
+  OHPRL_COMPONENT(OperatorAction);
+  bool takeover = false;  // true: the operator commands this step
+  ArmAction action;       // meaningful only while takeover
+};
+
+/// The simulated operator's memory between ticks (systems keep none themselves).
+struct OperatorState {
+  OHPRL_COMPONENT(OperatorState);
+  int reaction_left = -1;  // steps until a noticed problem becomes a takeover; -1: none noticed
+  int segment_steps = 0;   // steps of the takeover under way; 0: not taking over
+  int stalled_steps = 0;   // consecutive steps with too little progress
+  Vec3 stall_anchor{};     // TCP position when the stall count last restarted
+  std::int64_t segments = 0;  // takeovers started this run
+};
+
+/// What the arbiter decided, for the transition recorder: a takeover step becomes a preference
+/// tuple (s, a_p, a_w), every other step an online transition.
+struct Intervention {
+  OHPRL_COMPONENT(Intervention);
+  bool takeover = false;
+  bool segment_start = false;  // the first step of a takeover segment
+  ArmAction preferred;         // a_p: the executed operator action (within the hard limits)
+  ArmAction weak;              // a_w: the policy's proposal, or a prior sample before it exists
+};
+
+/// The learner's actions are 7 numbers in [-1, 1]: the TCP move and turn scaled by the
+/// arbiter's largest step, then the gripper opening mapped from [0, 1].
+inline constexpr int kActionSize = 7;
+
+struct ActionScale {
+  OHPRL_RESOURCE(ActionScale);
+  double position = 0.05;  // m per unit
+  double rotation = 0.3;   // rad per unit
+};
+
+/// Normalises (and clips to [-1, 1]) an arm action.
+void to_normalized(const ArmAction& action, const ActionScale& scale,
+                   std::array<double, kActionSize>& out);
+/// The arm action of a normalised one (clipped to [-1, 1] first).
+[[nodiscard]] ArmAction from_normalized(const double* normalized, const ActionScale& scale);
+
+}  // namespace ohprl

@@ -1,0 +1,128 @@
+#include "systems/human/simulated_operator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "components/arm.h"
+#include "components/episode.h"
+#include "components/operator.h"
+#include "components/safety.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+namespace {
+
+Eigen::Vector3d vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// a person's version of the expert's move: biased, noisy, and coarse
+ArmAction human_correction(const SimulatedOperator::Params& p, const ArmAction& reference,
+                           RandomStream& rng) {
+  ArmAction a = reference;
+  for (std::size_t k = 0; k < 3; ++k) {
+    double move = reference.delta_position[k] + p.bias[k] + p.noise * rng.normal();
+    if (p.quantum > 0) move = p.quantum * std::round(move / p.quantum);
+    a.delta_position[k] = move;
+  }
+  return a;
+}
+
+// straight away from the nearest unsafe point (up when none is near)
+ArmAction away_from_danger(const SimulatedOperator::Params& p, const geometry::UnsafeGrid& grid,
+                           const TcpState& tcp, const ArmAction& proposal) {
+  const Eigen::Vector3d at = vec(tcp.position);
+  std::uint8_t label = geometry::UnsafeGrid::kSafe;
+  Eigen::Vector3d nearest = at;
+  (void)grid.clearance(at, 0.3, &label, &nearest);
+  Eigen::Vector3d away = at - nearest;
+  if (label == geometry::UnsafeGrid::kSafe || away.norm() < 1e-9) away = Eigen::Vector3d::UnitZ();
+  away = p.safe_step * away.normalized();
+  ArmAction a;
+  a.delta_position = {away.x(), away.y(), away.z()};
+  a.gripper = proposal.gripper;
+  return a;
+}
+
+}  // namespace
+
+SimulatedOperator::SimulatedOperator(Params params) : params_(std::move(params)) {
+  if (params_.max_segment < params_.min_segment) {
+    throw std::invalid_argument("max_segment must be at least min_segment");
+  }
+}
+
+void SimulatedOperator::declare(Declaration& d) const {
+  d.in_phase(Phase::decide)
+      .read<SafetyStatus>()
+      .read<PolicyAction>()
+      .read<TcpState>()
+      .read<EpisodeClock>()
+      .write<OperatorAction>()
+      .write<OperatorState>();
+  if (params_.mode == "trajectory") {
+    d.read<ReferenceAction>();
+  } else {
+    d.read<WorkspaceMaps>();
+  }
+}
+
+void SimulatedOperator::run(SystemContext& context) const {
+  const auto statuses = context.read<SafetyStatus>();
+  const auto proposals = context.read<PolicyAction>();
+  const auto tcps = context.read<TcpState>();
+  const auto clocks = context.read<EpisodeClock>();
+  const auto outputs = context.write<OperatorAction>();
+  const auto states = context.write<OperatorState>();
+  const bool trajectory = params_.mode == "trajectory";
+  context.for_each_entity([&](Entity e) {
+    OperatorState& st = states[e];
+    const TcpState& tcp = tcps[e];
+    if (clocks[e].step == 0) {  // a new episode: nothing noticed, nothing under way
+      const std::int64_t segments = st.segments;
+      st = OperatorState{};
+      st.segments = segments;
+      st.stall_anchor = tcp.position;
+    }
+    // progress: the TCP got somewhere since the anchor
+    if ((vec(tcp.position) - vec(st.stall_anchor)).norm() > params_.stall_distance) {
+      st.stall_anchor = tcp.position;
+      st.stalled_steps = 0;
+    } else {
+      ++st.stalled_steps;
+    }
+    const SafetyStatus& s = statuses[e];
+    const bool stalled = params_.stall_steps > 0 && st.stalled_steps >= params_.stall_steps;
+    const bool trouble = (params_.on_unsafe && s.unsafe) || (params_.on_imminent && s.imminent) || stalled;
+
+    bool active = st.segment_steps > 0;
+    if (active && (st.segment_steps >= params_.max_segment ||
+                   (st.segment_steps >= params_.min_segment && !trouble))) {
+      active = false;  // done: hand back
+      st.segment_steps = 0;
+      st.stalled_steps = 0;
+      st.stall_anchor = tcp.position;
+    }
+    if (!active) {
+      if (st.reaction_left < 0 && trouble) st.reaction_left = params_.reaction_delay;
+      if (st.reaction_left == 0) {
+        st.reaction_left = -1;
+        active = true;
+        ++st.segments;
+      } else if (st.reaction_left > 0) {
+        --st.reaction_left;
+      }
+    }
+    OperatorAction& out = outputs[e];
+    out.takeover = active;
+    if (!active) return;
+    ++st.segment_steps;
+    if (trajectory) {
+      RandomStream rng = context.rng(e);
+      out.action = human_correction(params_, context.read<ReferenceAction>()[e].action, rng);
+    } else {
+      out.action = away_from_danger(params_, context.read<WorkspaceMaps>().entities[e].unsafe, tcp,
+                                    proposals[e].action);
+    }
+  });
+}
+
+}  // namespace ohprl

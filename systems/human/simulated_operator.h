@@ -1,0 +1,64 @@
+// @system simulated_operator
+// phase:  decide (after unsafe_check and the reference expert)
+// reads:  SafetyStatus, ReferenceAction, PolicyAction, TcpState, EpisodeClock, WorkspaceMaps
+// writes: OperatorAction, OperatorState
+// params: on_unsafe, on_imminent, stall_steps, stall_distance, reaction_delay, min_segment,
+//         max_segment, mode, noise, bias, quantum, safe_step
+// A model of an imperfect person watching the arm. It notices trouble when the unsafe check says
+// unsafe or imminent, or when the TCP has moved less than stall_distance for stall_steps steps;
+// after reaction_delay steps it takes over, for at least min_segment and at most max_segment
+// steps, and lets go once min_segment is done and nothing is wrong any more. Its corrections:
+//   trajectory   the task expert's action (ReferenceAction) as a person would give it: moves
+//                rounded to `quantum`, with a constant `bias` and Gaussian `noise` (m per step);
+//   safe_region  only away from the unsafe region: safe_step straight away from its nearest
+//                point (the paper's SR variant), no noise, the policy's gripper command.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class SimulatedOperator final : public System {
+ public:
+  struct Params {
+    bool on_unsafe = true;
+    bool on_imminent = true;
+    int stall_steps = 15;
+    double stall_distance = 0.01;
+    int reaction_delay = 2;
+    int min_segment = 3;
+    int max_segment = 15;
+    std::string mode = "trajectory";
+    double noise = 0.003;
+    std::vector<double> bias = {0.002, -0.002, 0.0};
+    double quantum = 0.005;
+    double safe_step = 0.02;
+    template <class V>
+    void visit(V& v) {
+      v("on_unsafe", on_unsafe, Spec("take over when the check says unsafe"));
+      v("on_imminent", on_imminent, Spec("take over when the check says imminent"));
+      v("stall_steps", stall_steps, Spec("steps without progress that make it take over; 0: never").min(0));
+      v("stall_distance", stall_distance, Spec("TCP travel that counts as progress, m").above(0));
+      v("reaction_delay", reaction_delay, Spec("steps from noticing to taking over").min(0));
+      v("min_segment", min_segment, Spec("shortest takeover, steps").min(1));
+      v("max_segment", max_segment, Spec("longest takeover, steps").min(1));
+      v("mode", mode, Spec("intervention target").one_of({"trajectory", "safe_region"}));
+      v("noise", noise, Spec("trajectory: standard deviation of each move, m").min(0));
+      v("bias", bias, Spec("trajectory: constant offset of each move, m").length(3));
+      v("quantum", quantum, Spec("trajectory: moves rounded to multiples of this, m; 0: none").min(0));
+      v("safe_step", safe_step, Spec("safe_region: move away from the unsafe region, m").above(0));
+    }
+  };
+  explicit SimulatedOperator(Params params);
+  void declare(Declaration& d) const override;
+  void run(SystemContext& context) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl
