@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "components/arm.h"
 #include "components/episode.h"
@@ -26,18 +27,40 @@ ArmAction human_correction(const SimulatedOperator::Params& p, const ArmAction& 
   return a;
 }
 
-// straight away from the nearest unsafe point (up when none is near)
+// away from the unsafe region: straight away from its nearest point, or, where another part of
+// the region lies that way (between two obstacles), whichever of a few simple moves (away, away
+// and up, up, along an axis; full or half step) gains the most clearance
 ArmAction away_from_danger(const SimulatedOperator::Params& p, const geometry::UnsafeGrid& grid,
                            const TcpState& tcp, const ArmAction& proposal) {
+  constexpr double kLook = 0.3;
   const Eigen::Vector3d at = vec(tcp.position);
   std::uint8_t label = geometry::UnsafeGrid::kSafe;
   Eigen::Vector3d nearest = at;
-  (void)grid.clearance(at, 0.3, &label, &nearest);
+  const double now = grid.clearance(at, kLook, &label, &nearest);
   Eigen::Vector3d away = at - nearest;
   if (label == geometry::UnsafeGrid::kSafe || away.norm() < 1e-9) away = Eigen::Vector3d::UnitZ();
-  away = p.safe_step * away.normalized();
+  away.normalize();
+  Eigen::Vector3d best = p.safe_step * away;
+  double best_clearance = grid.clearance(at + best, kLook);
+  if (best_clearance <= now) {
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+    std::vector<Eigen::Vector3d> directions = {(away + up).normalized(), up};
+    for (int k = 0; k < 3; ++k) {
+      directions.push_back(Eigen::Vector3d::Unit(k));
+      directions.push_back(-Eigen::Vector3d::Unit(k));
+    }
+    for (const Eigen::Vector3d& d : directions) {
+      for (double length : {p.safe_step, 0.5 * p.safe_step}) {
+        const double c = grid.clearance(at + length * d, kLook);
+        if (c > best_clearance) {
+          best_clearance = c;
+          best = length * d;
+        }
+      }
+    }
+  }
   ArmAction a;
-  a.delta_position = {away.x(), away.y(), away.z()};
+  a.delta_position = {best.x(), best.y(), best.z()};
   a.gripper = proposal.gripper;
   return a;
 }

@@ -10,8 +10,9 @@
 // steps, and lets go once min_segment is done and nothing is wrong any more. Its corrections:
 //   trajectory   the task expert's action (ReferenceAction) as a person would give it: moves
 //                rounded to `quantum`, with a constant `bias` and Gaussian `noise` (m per step);
-//   safe_region  only away from the unsafe region: safe_step straight away from its nearest
-//                point (the paper's SR variant), no noise, the policy's gripper command.
+//   safe_region  only away from the unsafe region (the paper's SR variant): safe_step straight
+//                away from its nearest point, or the simple move that gains most clearance
+//                where that one would not; no noise, the policy's gripper command.
 #pragma once
 
 #include <string>

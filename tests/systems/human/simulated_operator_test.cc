@@ -1,0 +1,153 @@
+// The simulated operator: in the real Press Bell simulation it takes over a side approach and
+// leaves a press from above alone; alone, its timing (reaction delay, segment lengths) and, in
+// safe_region mode, corrections that only ever increase the clearance.
+#include "systems/human/simulated_operator.h"
+
+#include <gtest/gtest.h>
+
+#include "components/operator.h"
+#include "components/safety.h"
+#include "engine/core/random.h"
+#include "engine/run/run_loop.h"
+#include "engine/testing/system_harness.h"
+#include "tests/systems/tasks/task_test_support.h"
+
+namespace ohprl::testing {
+namespace {
+
+// press_bell with the bell at (0.5, 0), a scripted policy, the expert as the operator's
+// reference and the operator wired into the arbiter
+std::string with_operator(const std::string& waypoints, int steps) {
+  return "run: {policy: script}\n"
+         "policies:\n"
+         "  script:\n"
+         "    type: scripted_waypoints\n"
+         "    params: {steps_per_waypoint: " + std::to_string(steps) + ", waypoints: [" + waypoints + "]}\n"
+         "systems:\n"
+         "  - name: reset\n"
+         "    params: {x_range: [0.5, 0.5], y_range: [0.0, 0.0], arm_jitter: 0.0}\n"
+         "  - {name: reference, type: press_bell_expert, params: {output: reference}}\n"
+         "  - name: operator\n"
+         "    type: simulated_operator\n"
+         "    after: [unsafe_check, reference]\n"
+         "    params: {stall_steps: 0, reaction_delay: 1}\n"
+         "  - {name: arbiter, params: {operator: true}}\n";
+}
+
+struct Watch {
+  int first_flag = -1, first_takeover = -1, takeovers = 0, ticks = 0;
+  TaskEvent event = TaskEvent::none;
+};
+
+Watch watch(const std::string& waypoints, int steps, int ticks) {
+  const Pipeline p = task_pipeline("press_bell", with_operator(waypoints, steps));
+  PipelineRun run(p, nullptr);
+  World& w = run.world();
+  Watch out;
+  for (int t = 0; t < ticks && w.components<EpisodeClock>()[0].episode == 0; ++t) {
+    run.run(1);
+    const SafetyStatus& s = w.components<SafetyStatus>()[0];
+    if ((s.unsafe || s.imminent) && out.first_flag < 0) out.first_flag = t;
+    if (w.components<Intervention>()[0].takeover) {
+      ++out.takeovers;
+      if (out.first_takeover < 0) out.first_takeover = t;
+    }
+    out.ticks = t + 1;
+  }
+  const EpisodeLog& log = w.resource<EpisodeLog>();
+  if (!log.records.empty()) out.event = log.records[0].event;
+  return out;
+}
+
+TEST(SimulatedOperator, TakesOverASideApproachAfterItsReactionDelay) {
+  const Watch w = watch("0.5, -0.2, 0.16, 0.0,  0.5, -0.2, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0", 12, 80);
+  ASSERT_GE(w.first_flag, 0);
+  EXPECT_EQ(w.first_takeover, w.first_flag + 1);  // reaction_delay: 1
+  EXPECT_GT(w.takeovers, 3);
+  EXPECT_NE(w.event, TaskEvent::tipped) << "the operator should have kept the arm off the bell";
+}
+
+TEST(SimulatedOperator, LeavesAPressFromAboveAlone) {
+  const Watch w = watch("0.5, 0.0, 0.3, 0.0,  0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 20, 80);
+  EXPECT_EQ(w.takeovers, 0);
+  EXPECT_EQ(w.event, TaskEvent::success) << to_string(w.event) << " after " << w.ticks << " ticks";
+}
+
+// the operator alone, fed a scripted SafetyStatus
+struct Alone {
+  std::unique_ptr<SystemHarness> h;
+  explicit Alone(SimulatedOperator::Params p, std::function<void(World&)> before = {}) {
+    h = std::make_unique<SystemHarness>(std::make_shared<const SimulatedOperator>(p), 1, 0,
+                                        "operator", before);
+  }
+  bool step(bool unsafe) {
+    h->component<SafetyStatus>(0).unsafe = unsafe;
+    h->component<EpisodeClock>(0).step += 1;  // not a new episode
+    h->run();
+    return h->component<OperatorAction>(0).takeover;
+  }
+};
+
+TEST(SimulatedOperator, SegmentsLastBetweenTheirShortestAndLongest) {
+  SimulatedOperator::Params p;
+  p.stall_steps = 0;
+  p.reaction_delay = 2;
+  p.min_segment = 4;
+  p.max_segment = 6;
+  Alone a(p);
+  // trouble for one step: noticed, 2 steps later a takeover of the shortest length
+  std::vector<bool> seen;
+  for (int t = 0; t < 10; ++t) seen.push_back(a.step(t == 0));
+  EXPECT_EQ(seen, (std::vector<bool>{false, false, true, true, true, true, false, false, false, false}));
+  // trouble that persists: segments of the longest length, each after the delay again
+  seen.clear();
+  for (int t = 0; t < 12; ++t) seen.push_back(a.step(true));
+  EXPECT_EQ(seen, (std::vector<bool>{false, false, true, true, true, true, true, true, false, false,
+                                     true, true}));
+}
+
+TEST(SimulatedOperator, SafeRegionCorrectionsOnlyIncreaseClearance) {
+  SimulatedOperator::Params p;
+  p.mode = "safe_region";
+  p.stall_steps = 0;
+  p.reaction_delay = 0;
+  const geometry::Bounds bounds{{0.2, -0.3, 0.0}, {0.8, 0.3, 0.4}};
+  Alone a(p, [&](World& w) {
+    WorkspaceMaps& maps = w.emplace_resource<WorkspaceMaps>();
+    WorkspaceMap map{geometry::OccupancyMap(0.01, bounds, 1.0), geometry::UnsafeGrid(bounds, 0.01), {"box"}, 0, 0};
+    geometry::Volume box;
+    box.center = {0.5, 0.0, 0.05};
+    box.half_extents = {0.06, 0.04, 0.05};
+    map.unsafe.mark(box, geometry::UnsafeGrid::kFirstKeepOut);
+    geometry::Volume ring;
+    ring.shape = geometry::Volume::Shape::cylinder;
+    ring.center = {0.35, 0.15, 0.0};
+    ring.radius = 0.08;
+    ring.inner_radius = 0.05;
+    ring.z_low = 0.0;
+    ring.z_high = 0.15;
+    map.unsafe.mark(ring, geometry::UnsafeGrid::kFirstKeepOut);
+    maps.entities.push_back(std::move(map));
+  });
+  const geometry::UnsafeGrid& grid = a.h->resource<WorkspaceMaps>().entities[0].unsafe;
+  RandomStream rng(7);
+  int corrections = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector3d at(rng.uniform(0.25, 0.75), rng.uniform(-0.25, 0.25), rng.uniform(0.01, 0.3));
+    const double before = grid.clearance(at, 0.3);
+    if (before <= 0.0 || before >= 0.25) continue;  // inside, or nothing near
+    a.h->component<TcpState>(0).position = {at.x(), at.y(), at.z()};
+    ASSERT_TRUE(a.step(true));
+    const Vec3 d = a.h->component<OperatorAction>(0).action.delta_position;
+    const double after = grid.clearance(at + Eigen::Vector3d(d[0], d[1], d[2]), 0.3);
+    EXPECT_GT(after, before) << at.transpose();
+    ++corrections;
+    a.step(false);  // let go (the shortest segment) before the next position
+    a.step(false);
+    a.step(false);
+  }
+  EXPECT_GT(corrections, 100);
+}
+
+}  // namespace
+}  // namespace ohprl::testing
