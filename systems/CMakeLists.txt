@@ -12,6 +12,7 @@ add_library(ohprl_systems
   human/simulated_operator.cc
   learn/base_rl_update.cc
   learn/checkpoint.cc
+  learn/demo_collector.cc
   learn/demonstrations.cc
   learn/gate_guided_actor_update.cc
   learn/learner_networks.cc

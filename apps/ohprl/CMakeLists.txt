@@ -1,6 +1,7 @@
 # The command-line program: thin, it parses flags, loads a pipeline and runs it.
 add_library(ohprl_cli
   cli_args.cc
+  cmd_demos.cc
   cmd_profile.cc
   cmd_run.cc
   cmd_systems.cc

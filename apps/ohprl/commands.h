@@ -21,6 +21,7 @@ struct Command {
 };
 
 Command validate_command();
+Command demos_command();
 Command profile_command();
 Command run_command();
 Command systems_command();
