@@ -11,6 +11,8 @@ packages=(
   # simulation, geometry and learning (MuJoCo's CMake target needs libqhull-dev's include dir)
   libmujoco-dev libqhull-dev libosmesa6-dev libembree-dev liboctomap-dev libeigen3-dev
   libopenblas-dev
+  # a real SpaceMouse operator (spacenavd's client library)
+  libspnav-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -10,6 +10,8 @@ add_library(ohprl_systems
   demo/reach_observe.cc
   demo/reach_reset.cc
   human/simulated_operator.cc
+  human/spacemouse_operator.cc
+  human/spacenav_source.cc
   learn/base_rl_update.cc
   learn/checkpoint.cc
   learn/demo_collector.cc
@@ -48,8 +50,10 @@ add_library(ohprl_systems
   tasks/push_ball_reset.cc
   tasks/push_ball_scene.cc
   tasks/task_common.cc)
+# a real SpaceMouse through spacenavd (systems/human/spacenav_source.cc)
+find_library(SPNAV_LIBRARY spnav REQUIRED)
 target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components ohprl_nn
-                                            mujoco::mujoco Eigen3::Eigen)
+                                            mujoco::mujoco Eigen3::Eigen PRIVATE ${SPNAV_LIBRARY})
 # offscreen rendering: the only GL library in a binary must be OSMesa (see scene_renderer.h)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(ohprl_render sim/scene_renderer.cc)

@@ -9,6 +9,7 @@
 #include "systems/buffers/transition_recorder.h"
 #include "systems/control/cartesian_impedance.h"
 #include "systems/human/simulated_operator.h"
+#include "systems/human/spacemouse_operator.h"
 #include "systems/learn/base_rl_update.h"
 #include "systems/learn/gate_guided_actor_update.h"
 #include "systems/learn/learner_setup.h"
@@ -57,6 +58,7 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<InterventionArbiter>("intervention_arbiter", "executed action within hard limits");
   registry.add<TransitionRecorder>("transition_recorder", "steps into D_online, takeovers into D_p");
   registry.add<SimulatedOperator>("simulated_operator", "an imperfect person who takes over");
+  registry.add<SpaceMouseOperator>("spacemouse_operator", "a person at a SpaceMouse takes over");
   registry.add<RaySceneUpdate>("ray_scene", "Embree scene of the MuJoCo geoms, posed every tick");
   registry.add<DepthCamera>("depth_camera", "depth images by ray packets, as point clouds");
   registry.add<WorkspaceMapUpdate>("workspace_map", "OctoMap occupancy and the unsafe region");
