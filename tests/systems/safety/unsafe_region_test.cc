@@ -55,9 +55,10 @@ TEST(PressBellUnsafeRegion, MarksTheSideBandNotTheWayFromAbove) {
   for (double z : {0.3, 0.15, 0.1, 0.08, 0.06}) EXPECT_EQ(label(0, 0, z), UnsafeGrid::kSafe) << z;
   EXPECT_EQ(label(0.02, 0.0, 0.09), UnsafeGrid::kSafe);
   // the table was seen: voxels of its surface are occupied, and inflated into obstacles above
+  // (a hit on the surface z = 0 lands in the voxel below or above it, as rounding goes)
   int table = 0;
   map.occupancy.for_each_occupied([&](const Eigen::Vector3d& c, double) {
-    if (std::abs(c.z() + 0.005) > 1e-6 || (c.head<2>() - bell.head<2>()).norm() < 0.12) return;
+    if (std::abs(std::abs(c.z()) - 0.005) > 1e-6 || (c.head<2>() - bell.head<2>()).norm() < 0.12) return;
     ++table;
     EXPECT_EQ(map.unsafe.label_at(c + Eigen::Vector3d(0, 0, 0.009)), UnsafeGrid::kObstacle);
     EXPECT_EQ(map.unsafe.label_at(c + Eigen::Vector3d(0, 0, 0.04)), UnsafeGrid::kSafe);
