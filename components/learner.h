@@ -90,4 +90,18 @@ struct PolicySnapshot {
   std::int64_t version = 0;  // learner iterations at publication; 0: never published
 };
 
+/// The acting side's copy of the actor: its own parameters (refreshed from PolicySnapshot when a
+/// new version is published) and scratch for batch-1 inference, so acting never touches the
+/// learner's networks.
+struct ActingPolicy {
+  OHPRL_RESOURCE(ActingPolicy);
+  explicit ActingPolicy(const LearnerConfig& config);
+  nn::Parameters<float> params;
+  nn::TanhGaussianPolicy<float> policy;
+  nn::PolicySample<float> sample;
+  nn::MlpTape<float> tape;
+  nn::Matrix<float> obs, noise, action;
+  std::int64_t version = 0;  // the snapshot version in params; 0: the initial network
+};
+
 }  // namespace ohprl

@@ -17,6 +17,7 @@ add_library(ohprl_systems
   learn/demo_collector.cc
   learn/demonstrations.cc
   learn/gate_guided_actor_update.cc
+  learn/learned_policy.cc
   learn/learner_networks.cc
   learn/learner_setup.cc
   learn/online_gate_update.cc

@@ -12,6 +12,7 @@
 #include "systems/human/spacemouse_operator.h"
 #include "systems/learn/base_rl_update.h"
 #include "systems/learn/gate_guided_actor_update.h"
+#include "systems/learn/learned_policy.h"
 #include "systems/learn/learner_setup.h"
 #include "systems/learn/online_gate_update.h"
 #include "systems/learn/policy_publish.h"
@@ -57,6 +58,7 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<ObservationBuilder>("observation_builder", "named features into one vector");
   registry.add<InterventionArbiter>("intervention_arbiter", "executed action within hard limits");
   registry.add<TransitionRecorder>("transition_recorder", "steps into D_online, takeovers into D_p");
+  registry.add<LearnedPolicy>("learned_policy", "the learner's published actor as the policy");
   registry.add<SimulatedOperator>("simulated_operator", "an imperfect person who takes over");
   registry.add<SpaceMouseOperator>("spacemouse_operator", "a person at a SpaceMouse takes over");
   registry.add<RaySceneUpdate>("ray_scene", "Embree scene of the MuJoCo geoms, posed every tick");

@@ -30,6 +30,7 @@ ohprl_test(engine_nn_test
 ohprl_test(systems_learn_test
   SOURCES systems/learn/losses_gradient_test.cc systems/learn/learning_sanity_test.cc
           systems/learn/checkpoint_test.cc systems/learn/demo_collector_test.cc
+          systems/learn/learned_policy_test.cc
   LIBS ohprl_systems ohprl_run)
 
 ohprl_test(engine_math_test

@@ -23,6 +23,7 @@ void BaseRlUpdate::declare(Declaration& d) const {
 void BaseRlUpdate::run(SystemContext& context) const {
   using T = LearnerNetworks::T;
   const LearnerBatch& batch = context.read<LearnerBatch>();
+  if (batch.batches.empty()) return;  // replay_sample is still waiting for transitions
   LearnerNetworks& net = context.write<LearnerNetworks>();
   const learn::Networks<T> n = net.networks(context.parallel());
   const Eigen::Index actions = net.config.action_size;

@@ -39,4 +39,7 @@ LearnerNetworks::LearnerNetworks(const LearnerConfig& c)
   temperature_optimizer = nn::Adam<T>(1, {c.temperature_learning_rate});
 }
 
+ActingPolicy::ActingPolicy(const LearnerConfig& c)
+    : policy(params, "actor", c.observation_size, c.action_size, sizes(c.hidden), c.layer_norm) {}
+
 }  // namespace ohprl

@@ -19,6 +19,12 @@ void ReplaySample::run(SystemContext& context) const {
   Eigen::Index from_online = static_cast<Eigen::Index>(std::lround(params_.online_fraction * size));
   if (prefs.size() == 0) from_online = size;
   if (online.size() == 0) from_online = 0;
+  if (params_.start_after > 0 &&
+      online.size() + prefs.size() < static_cast<std::size_t>(params_.start_after)) {
+    out.online = out.preference = 0;
+    out.batches.clear();  // the updates skip this iteration
+    return;
+  }
   if (online.size() == 0 && prefs.size() == 0) {
     throw std::logic_error("replay_sample: both replay buffers are empty (prefill them first)");
   }

@@ -2,11 +2,12 @@
 // phase:  sample
 // reads:  OnlineBuffer, PreferenceBuffer
 // writes: LearnerBatch
-// params: batch_size, online_fraction, batches
+// params: batch_size, online_fraction, batches, start_after
 // Draws one learner iteration's mini-batches, uniformly with replacement and seeded: `batches`
 // of them (one per critic update), each online_fraction from D_online and the rest from D_p
 // (default 1:1, 256 = 128 + 128, as RLPD and HIL-SERL). While one buffer is empty the other
-// fills the whole batch.
+// fills the whole batch. Until the buffers hold start_after transitions together it draws
+// nothing and the learner's updates skip the iteration (HIL-SERL's training_starts).
 #pragma once
 
 #include <cstdint>
@@ -22,11 +23,14 @@ class ReplaySample final : public System {
     std::int64_t batch_size = 256;
     double online_fraction = 0.5;
     std::int64_t batches = 2;
+    std::int64_t start_after = 0;
     template <class V>
     void visit(V& v) {
       v("batch_size", batch_size, Spec("transitions per batch").min(2));
       v("online_fraction", online_fraction, Spec("share drawn from D_online").range(0, 1));
       v("batches", batches, Spec("batches per iteration: the critic updates per actor update").min(1));
+      v("start_after", start_after,
+        Spec("transitions both buffers must hold before the first batch; 0: fail when empty").min(0));
     }
   };
   explicit ReplaySample(Params params) : params_(params) {}

@@ -1,0 +1,32 @@
+# OHP-RL training, shared by the three tasks (pipelines/<task>.yaml include a task file and this).
+# One tick is one environment step followed by one learner iteration (sync mode: bit-for-bit
+# reproducible from the seed): the learned policy acts, the simulated operator watches through
+# the unsafe check and takes over, the arbiter executes and records a_p / a_w, the recorder
+# routes transitions to D_online and D_p, then the learner's systems (pipelines/learn) update
+# and publish. Settings follow the paper where it gives them, HIL-SERL elsewhere.
+include: learn/ohp_learner.yaml
+run:
+  entities: 1
+  ticks: 30000
+  policy: learned
+policies:
+  learned:
+    type: learned_policy
+    params: {mode: sample}
+systems:
+  - name: operator
+    type: simulated_operator
+    after: [unsafe_check, reference]
+    params: {mode: trajectory, reaction_delay: 2, min_segment: 3, max_segment: 15,
+             stall_steps: 20}
+  - name: arbiter
+    params: {operator: true}
+  - name: recorder
+    type: transition_recorder
+    before: [reset]
+  - name: learner
+    params: {observation_size: 0}        # from the task's observation layout
+  - name: buffers
+    params: {observation_size: 0, online_capacity: 200000, preference_capacity: 200000}
+  - name: sample
+    params: {start_after: 256}

@@ -1,0 +1,65 @@
+#include "systems/learn/learned_policy.h"
+
+#include "components/arm.h"
+#include "components/learner.h"
+#include "components/operator.h"
+#include "engine/core/errors.h"
+#include "engine/core/system_context.h"
+
+namespace ohprl {
+
+void LearnedPolicy::declare(Declaration& d) const {
+  d.in_phase(Phase::decide)
+      .create<ActingPolicy>()
+      .write<ActingPolicy>()
+      .read<Observation>()
+      .read<PolicySnapshot>()
+      .read<LearnerNetworks>()
+      .read<ActionScale>()
+      .write<PolicyAction>();
+}
+
+void LearnedPolicy::prepare(SystemContext& context) const {
+  const LearnerNetworks& net = context.read<LearnerNetworks>();
+  ActingPolicy& acting = context.emplace<ActingPolicy>(net.config);
+  acting.params.values() = net.actor_params.values();  // the initial network, as HIL-SERL acts
+}
+
+void LearnedPolicy::run(SystemContext& context) const {
+  ActingPolicy& acting = context.write<ActingPolicy>();
+  const PolicySnapshot& snapshot = context.read<PolicySnapshot>();
+  if (snapshot.version != acting.version && snapshot.version > 0) {
+    if (snapshot.actor_values.size() != acting.params.size()) {
+      throw RuntimeError("the published policy has " + std::to_string(snapshot.actor_values.size()) +
+                         " parameters, the acting actor " + std::to_string(acting.params.size()));
+    }
+    acting.params.values() = snapshot.actor_values;
+    acting.version = snapshot.version;
+  }
+  const ActionScale& scale = context.read<ActionScale>();
+  const auto observations = context.read<Observation>();
+  const auto actions = context.write<PolicyAction>();
+  const auto actions_size = acting.policy.actions();
+  // one entity at a time: the acting copy's scratch is shared, and batch-1 inference is ~4 us
+  for (Entity e = 0; e < context.entities(); ++e) {
+    const std::vector<double>& o = observations[e].values;
+    acting.obs.resize(static_cast<Eigen::Index>(o.size()), 1);
+    for (std::size_t k = 0; k < o.size(); ++k) acting.obs(static_cast<Eigen::Index>(k), 0) = static_cast<float>(o[k]);
+    if (params_.mode == "mean") {
+      acting.policy.mean_action(acting.params, acting.obs, acting.action, acting.tape);
+    } else {
+      RandomStream rng = context.rng(e);
+      acting.noise.resize(actions_size, 1);
+      for (Eigen::Index k = 0; k < actions_size; ++k) acting.noise(k, 0) = static_cast<float>(rng.normal());
+      acting.policy.sample(acting.params, acting.obs, acting.noise, acting.sample);
+      acting.action = acting.sample.action;
+    }
+    double normalized[kActionSize] = {0, 0, 0, 0, 0, 0, 0};
+    for (Eigen::Index k = 0; k < actions_size && k < kActionSize; ++k) normalized[k] = acting.action(k, 0);
+    PolicyAction& out = actions[e];
+    out.action = from_normalized(normalized, scale);
+    out.prior = snapshot.version == 0;
+  }
+}
+
+}  // namespace ohprl
