@@ -1,6 +1,6 @@
 # OHP-RL on Press Bell with the simulated operator (the paper's main setting: trajectory
 # corrections, a takeover when the arm heads for the bell's side).
-include: [tasks/press_bell.yaml, ohp_base.yaml]
+include: [tasks/press_bell.yaml, base/ohp.yaml]
 description: "OHP-RL on Press Bell, simulated operator"
 systems:
   - name: reference         # the operator's corrections come from the scripted expert

@@ -9,11 +9,15 @@
 #include "components/operator.h"
 #include "components/safety.h"
 #include "engine/core/system_context.h"
+#include "engine/math/rotation.h"
 
 namespace ohprl {
 namespace {
 
 Eigen::Vector3d vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// an expert move this small means it is where it wants to be: nothing to make progress on
+constexpr double kSettled = 0.002;
 
 // a person's version of the expert's move: biased, noisy, and coarse
 ArmAction human_correction(const SimulatedOperator::Params& p, const ArmAction& reference,
@@ -105,9 +109,15 @@ void SimulatedOperator::run(SystemContext& context) const {
       st.segments = segments;
       st.stall_anchor = tcp.position;
     }
-    // progress: the TCP got somewhere since the anchor
-    if ((vec(tcp.position) - vec(st.stall_anchor)).norm() > params_.stall_distance) {
+    // progress: toward where the expert would go (trajectory), or anywhere (safe_region)
+    const double remaining =
+        trajectory ? math::norm(context.read<ReferenceAction>()[e].action.delta_position) : 0.0;
+    const bool progress =
+        trajectory ? (remaining < kSettled || remaining < (1.0 - params_.stall_fraction) * st.remaining)
+                   : (vec(tcp.position) - vec(st.stall_anchor)).norm() > params_.stall_distance;
+    if (progress || clocks[e].step == 0) {
       st.stall_anchor = tcp.position;
+      st.remaining = remaining;
       st.stalled_steps = 0;
     } else {
       ++st.stalled_steps;
@@ -123,6 +133,7 @@ void SimulatedOperator::run(SystemContext& context) const {
       st.segment_steps = 0;
       st.stalled_steps = 0;
       st.stall_anchor = tcp.position;
+      st.remaining = remaining;
     }
     if (!active) {
       if (st.reaction_left < 0 && trouble) st.reaction_left = params_.reaction_delay;

@@ -5,7 +5,10 @@
 // params: on_unsafe, on_imminent, stall_steps, stall_distance, reaction_delay, min_segment,
 //         max_segment, mode, noise, bias, quantum, safe_step
 // A model of an imperfect person watching the arm. It notices trouble when the unsafe check says
-// unsafe or imminent, or when the TCP has moved less than stall_distance for stall_steps steps;
+// unsafe or imminent, or when progress stalls for stall_steps steps: in trajectory mode, when
+// the expert's remaining move (the reference action's size) has not shrunk by stall_fraction
+// (the arm is not getting where the expert would take it); in safe_region mode, when the TCP
+// has moved less than stall_distance;
 // after reaction_delay steps it takes over, for at least min_segment and at most max_segment
 // steps, and lets go once min_segment is done and nothing is wrong any more. Its corrections:
 //   trajectory   the task expert's action (ReferenceAction) as a person would give it: moves
@@ -30,6 +33,7 @@ class SimulatedOperator final : public System {
     bool on_imminent = true;
     int stall_steps = 15;
     double stall_distance = 0.01;
+    double stall_fraction = 0.1;
     int reaction_delay = 2;
     int min_segment = 3;
     int max_segment = 15;
@@ -43,7 +47,9 @@ class SimulatedOperator final : public System {
       v("on_unsafe", on_unsafe, Spec("take over when the check says unsafe"));
       v("on_imminent", on_imminent, Spec("take over when the check says imminent"));
       v("stall_steps", stall_steps, Spec("steps without progress that make it take over; 0: never").min(0));
-      v("stall_distance", stall_distance, Spec("TCP travel that counts as progress, m").above(0));
+      v("stall_distance", stall_distance, Spec("safe_region: TCP travel that counts as progress, m").above(0));
+      v("stall_fraction", stall_fraction,
+        Spec("trajectory: shrink of the expert's remaining move that counts as progress").range(0, 1));
       v("reaction_delay", reaction_delay, Spec("steps from noticing to taking over").min(0));
       v("min_segment", min_segment, Spec("shortest takeover, steps").min(1));
       v("max_segment", max_segment, Spec("longest takeover, steps").min(1));

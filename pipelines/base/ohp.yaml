@@ -4,7 +4,7 @@
 # the unsafe check and takes over, the arbiter executes and records a_p / a_w, the recorder
 # routes transitions to D_online and D_p, then the learner's systems (pipelines/learn) update
 # and publish. Settings follow the paper where it gives them, HIL-SERL elsewhere.
-include: learn/ohp_learner.yaml
+include: ../learn/ohp_learner.yaml
 run:
   entities: 1
   ticks: 30000
