@@ -50,6 +50,15 @@ struct EpisodeRecord {
   double episode_return = 0.0;
   bool success = false;
   TaskEvent event = TaskEvent::none;  // why it ended, when the pipeline's task says
+  std::int64_t takeover_steps = 0;     // steps the operator commanded (with interventions)
+  std::int64_t takeover_segments = 0;
+};
+
+/// Takeovers of the episode under way, counted by episode_log.
+struct EpisodeInterventions {
+  OHPRL_COMPONENT(EpisodeInterventions);
+  std::int64_t steps = 0;
+  std::int64_t segments = 0;
 };
 
 /// Every finished episode of the run, in the order they finished.

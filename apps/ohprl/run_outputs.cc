@@ -81,7 +81,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   EpisodeSummary summary;
   double length_sum = 0, success_steps = 0, return_sum = 0;
   std::ostringstream csv;
-  csv << "end_tick,entity,episode,length,return,success,event\n";
+  csv << "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments\n";
   for (const EpisodeRecord& r : records) {
     summary.successes += r.success ? 1 : 0;
     length_sum += static_cast<double>(r.length);
@@ -90,7 +90,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
     ++summary.events[to_string(r.event)];
     csv << r.end_tick << ',' << r.entity << ',' << r.episode << ',' << r.length << ','
         << format_double(r.episode_return) << ',' << (r.success ? 1 : 0) << ','
-        << to_string(r.event) << '\n';
+        << to_string(r.event) << ',' << r.takeover_steps << ',' << r.takeover_segments << '\n';
   }
   summary.episodes = records.size();
   const double n = static_cast<double>(records.size());
@@ -140,6 +140,24 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   write_line_plot(directory + "/plots/success_rate.png", rate_spec, {rate});
   PlotSpec length_spec{"Episode length", "tick", "steps", 0.0, std::nullopt};
   write_line_plot(directory + "/plots/episode_length.png", length_spec, {length});
+  // the operator's share of each episode's steps, as an exponential moving average (the paper's
+  // intervention rate); drawn when any episode had a takeover
+  const bool any_takeover = std::any_of(records.begin(), records.end(),
+                                        [](const EpisodeRecord& r) { return r.takeover_steps > 0; });
+  if (any_takeover) {
+    PlotSeries rate_of{"intervention rate (EMA, 0.1 per episode)", {}, {}};
+    double ema = 0.0;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      const double share = records[i].length > 0 ? static_cast<double>(records[i].takeover_steps) /
+                                                       static_cast<double>(records[i].length)
+                                                 : 0.0;
+      ema = i == 0 ? share : 0.9 * ema + 0.1 * share;
+      rate_of.x.push_back(static_cast<double>(records[i].end_tick));
+      rate_of.y.push_back(ema);
+    }
+    PlotSpec spec{"Intervention rate", "tick", "share of steps", 0.0, 1.05};
+    write_line_plot(directory + "/plots/intervention_rate.png", spec, {rate_of});
+  }
   return summary;
 }
 

@@ -21,6 +21,8 @@ systems:
              stall_steps: 20}
   - name: arbiter
     params: {operator: true}
+  - name: log
+    params: {interventions: true}
   - name: recorder
     type: transition_recorder
     before: [reset]

@@ -1,6 +1,7 @@
 #include "systems/metrics/episode_log.h"
 
 #include "components/episode.h"
+#include "components/operator.h"
 #include "components/task.h"
 #include "engine/core/system_context.h"
 
@@ -9,6 +10,7 @@ namespace ohprl {
 void EpisodeLogger::declare(Declaration& d) const {
   d.in_phase(Phase::record).read<StepOutcome>().read<EpisodeClock>().write<EpisodeLog>();
   if (params_.task_events) d.read<TaskStatus>();
+  if (params_.interventions) d.read<Intervention>().write<EpisodeInterventions>();
 }
 
 void EpisodeLogger::prepare(SystemContext& context) const {
@@ -23,10 +25,23 @@ void EpisodeLogger::run(SystemContext& context) const {
       params_.task_events ? context.read<TaskStatus>() : Span<const TaskStatus>();
   // entity order, on one thread: the log's order is part of the run's result
   for (Entity e = 0; e < context.entities(); ++e) {
+    EpisodeInterventions* counts = nullptr;
+    if (params_.interventions) {
+      counts = &context.write<EpisodeInterventions>()[e];
+      const Intervention& i = context.read<Intervention>()[e];
+      counts->steps += i.takeover ? 1 : 0;
+      counts->segments += i.segment_start ? 1 : 0;
+    }
     if (!outcomes[e].done()) continue;
-    log.records.push_back({context.tick(), e, clocks[e].episode, clocks[e].step,
-                           clocks[e].episode_return, outcomes[e].success,
-                           statuses.empty() ? TaskEvent::none : statuses[e].event});
+    EpisodeRecord record{context.tick(), e, clocks[e].episode, clocks[e].step,
+                         clocks[e].episode_return, outcomes[e].success,
+                         statuses.empty() ? TaskEvent::none : statuses[e].event};
+    if (counts != nullptr) {
+      record.takeover_steps = counts->steps;
+      record.takeover_segments = counts->segments;
+      *counts = EpisodeInterventions{};
+    }
+    log.records.push_back(record);
   }
 }
 

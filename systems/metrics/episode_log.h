@@ -1,8 +1,9 @@
 // @system episode_log
 // phase:  record
-// reads:  StepOutcome, EpisodeClock (and TaskStatus with task_events)
-// writes: EpisodeLog
-// params: reserve, task_events
+// reads:  StepOutcome, EpisodeClock (and TaskStatus with task_events, Intervention with
+//         interventions)
+// writes: EpisodeLog (and EpisodeInterventions with interventions)
+// params: reserve, task_events, interventions
 // Appends one record per finished episode. Space for `reserve` records is made in prepare(),
 // so the log does not allocate during a run of that many episodes.
 #pragma once
@@ -19,10 +20,13 @@ class EpisodeLogger final : public System {
   struct Params {
     std::int64_t reserve = 10000;
     bool task_events = false;
+    bool interventions = false;
     template <class V>
     void visit(V& v) {
       v("reserve", reserve, Spec("records preallocated").range(0, 1e8));
       v("task_events", task_events, Spec("record why episodes ended (needs a task's TaskStatus)"));
+      v("interventions", interventions,
+        Spec("count the operator's takeover steps and segments (needs the arbiter's Intervention)"));
     }
   };
   explicit EpisodeLogger(Params params) : params_(params) {}

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "components/episode.h"
+#include "components/operator.h"
 #include "engine/testing/system_harness.h"
 
 namespace ohprl {
@@ -29,6 +30,28 @@ TEST(EpisodeLog, RecordsFinishedEpisodesInEntityOrder) {
   h.component<StepOutcome>(2) = {};
   h.run();
   EXPECT_EQ(records.size(), 2u);  // nothing finished: nothing added
+}
+
+TEST(EpisodeLog, CountsEachEpisodesTakeoverStepsAndSegments) {
+  EpisodeLogger::Params p;
+  p.interventions = true;
+  auto h = testing::SystemHarness::of<EpisodeLogger>(p);
+  // episode 0: takeovers at steps 1-2 and 4 (two segments), ends at step 5; episode 1: none
+  const std::vector<bool> takeover = {false, true, true, false, true, false, false, false};
+  for (std::size_t t = 0; t < takeover.size(); ++t) {
+    Intervention& i = h.component<Intervention>(0);
+    i.segment_start = takeover[t] && !i.takeover;
+    i.takeover = takeover[t];
+    const bool end = t == 5 || t == 7;
+    h.component<StepOutcome>(0) = {0.0, false, false, end};
+    h.run();
+  }
+  const auto& records = h.resource<EpisodeLog>().records;
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0].takeover_steps, 3);
+  EXPECT_EQ(records[0].takeover_segments, 2);
+  EXPECT_EQ(records[1].takeover_steps, 0);
+  EXPECT_EQ(records[1].takeover_segments, 0);
 }
 
 }  // namespace
