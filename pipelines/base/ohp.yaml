@@ -17,8 +17,8 @@ systems:
   - name: operator
     type: simulated_operator
     after: [unsafe_check, reference]
-    params: {mode: trajectory, reaction_delay: 2, min_segment: 3, max_segment: 15,
-             stall_steps: 20}
+    params: {mode: trajectory, reaction_delay: 2, min_segment: 3, max_segment: 20,
+             agreement: 0.7, stall_steps: 10}
   - name: arbiter
     params: {operator: true}
   - name: log

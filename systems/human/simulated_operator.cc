@@ -19,6 +19,15 @@ Eigen::Vector3d vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
 // an expert move this small means it is where it wants to be: nothing to make progress on
 constexpr double kSettled = 0.002;
 
+// two moves head the same way: the cosine of their angle is at least `agreement`, or the
+// expert's is too small to say
+bool heads_alike(const ArmAction& policy, const ArmAction& reference, double agreement) {
+  const Eigen::Vector3d p = vec(policy.delta_position), r = vec(reference.delta_position);
+  if (r.norm() < kSettled) return true;
+  if (p.norm() < 1e-9) return false;
+  return p.dot(r) >= agreement * p.norm() * r.norm();
+}
+
 // a person's version of the expert's move: biased, noisy, and coarse
 ArmAction human_correction(const SimulatedOperator::Params& p, const ArmAction& reference,
                            RandomStream& rng) {
@@ -126,9 +135,14 @@ void SimulatedOperator::run(SystemContext& context) const {
     const bool stalled = params_.stall_steps > 0 && st.stalled_steps >= params_.stall_steps;
     const bool trouble = (params_.on_unsafe && s.unsafe) || (params_.on_imminent && s.imminent) || stalled;
 
+    // a person hands back once the arm would do the right thing itself: in trajectory mode the
+    // policy's own proposal heads where the expert's does
+    const bool agrees = !trajectory || heads_alike(proposals[e].action,
+                                                   context.read<ReferenceAction>()[e].action,
+                                                   params_.agreement);
     bool active = st.segment_steps > 0;
     if (active && (st.segment_steps >= params_.max_segment ||
-                   (st.segment_steps >= params_.min_segment && !trouble))) {
+                   (st.segment_steps >= params_.min_segment && !trouble && agrees))) {
       active = false;  // done: hand back
       st.segment_steps = 0;
       st.stalled_steps = 0;

@@ -10,7 +10,8 @@
 // (the arm is not getting where the expert would take it); in safe_region mode, when the TCP
 // has moved less than stall_distance;
 // after reaction_delay steps it takes over, for at least min_segment and at most max_segment
-// steps, and lets go once min_segment is done and nothing is wrong any more. Its corrections:
+// steps, and lets go once min_segment is done, nothing is wrong any more and (trajectory mode)
+// the policy's own proposal heads where the expert's does (cosine >= agreement). Its corrections:
 //   trajectory   the task expert's action (ReferenceAction) as a person would give it: moves
 //                rounded to `quantum`, with a constant `bias` and Gaussian `noise` (m per step);
 //   safe_region  only away from the unsafe region (the paper's SR variant): safe_step straight
@@ -37,6 +38,7 @@ class SimulatedOperator final : public System {
     int reaction_delay = 2;
     int min_segment = 3;
     int max_segment = 15;
+    double agreement = 0.7;
     std::string mode = "trajectory";
     double noise = 0.003;
     std::vector<double> bias = {0.002, -0.002, 0.0};
@@ -53,6 +55,8 @@ class SimulatedOperator final : public System {
       v("reaction_delay", reaction_delay, Spec("steps from noticing to taking over").min(0));
       v("min_segment", min_segment, Spec("shortest takeover, steps").min(1));
       v("max_segment", max_segment, Spec("longest takeover, steps").min(1));
+      v("agreement", agreement,
+        Spec("trajectory: hand back when the policy's move and the expert's have this cosine").range(-1, 1));
       v("mode", mode, Spec("intervention target").one_of({"trajectory", "safe_region"}));
       v("noise", noise, Spec("trajectory: standard deviation of each move, m").min(0));
       v("bias", bias, Spec("trajectory: constant offset of each move, m").length(3));
