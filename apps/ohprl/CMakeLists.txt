@@ -2,12 +2,15 @@
 add_library(ohprl_cli
   cli_args.cc
   cmd_demos.cc
+  cmd_eval.cc
   cmd_profile.cc
   cmd_run.cc
   cmd_systems.cc
+  cmd_train.cc
   cmd_validate.cc
   commands.cc
   run_outputs.cc
+  training.cc
   video_recorder.cc)
 target_link_libraries(ohprl_cli PUBLIC ohprl_run ohprl_systems ohprl_plot ohprl_render
                                 PRIVATE opencv_videoio opencv_imgproc)

@@ -10,7 +10,8 @@ namespace {
 
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {validate_command(), profile_command(),
-                                                run_command(), demos_command(), systems_command()};
+                                                run_command(), demos_command(), train_command(),
+                                                eval_command(), systems_command()};
   return commands;
 }
 

@@ -22,6 +22,8 @@ struct Command {
 
 Command validate_command();
 Command demos_command();
+Command train_command();
+Command eval_command();
 Command profile_command();
 Command run_command();
 Command systems_command();

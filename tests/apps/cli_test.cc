@@ -226,6 +226,34 @@ TEST_F(Cli, ExpertEpisodesWithJsonVideoAndAnExactRepeat) {
   EXPECT_NE(unknown.output.find("unknown policy 'oracle'"), std::string::npos) << unknown.output;
 }
 
+TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
+  const std::string base = "train " + pipeline("press_bell.yaml") + " --ticks 300 --demos 3 --workers 2";
+  const Result first = ohprl(base + " --seed 1 --out " + dir_ + "/a");
+  ASSERT_EQ(first.code, 0) << first.output;
+  for (const char* f : {"checkpoint.safetensors", "demos.safetensors", "pipeline.yaml", "metrics.csv",
+                        "plots/success_rate.png", "profile.txt"}) {
+    EXPECT_TRUE(fs::exists(dir_ + "/a/" + f)) << f;
+  }
+  // sync mode: the same seed gives the same run to the bit (2 workers included), another does not
+  const Result same = ohprl(base + " --seed 1 --out " + dir_ + "/b");
+  const Result other = ohprl(base + " --seed 2 --out " + dir_ + "/c");
+  ASSERT_EQ(same.code, 0) << same.output;
+  ASSERT_EQ(other.code, 0) << other.output;
+  EXPECT_TRUE(read_file(dir_ + "/a/checkpoint.safetensors") == read_file(dir_ + "/b/checkpoint.safetensors"));
+  EXPECT_FALSE(read_file(dir_ + "/a/checkpoint.safetensors") == read_file(dir_ + "/c/checkpoint.safetensors"));
+
+  const Result eval = ohprl("eval " + dir_ + "/a/checkpoint.safetensors --episodes 2 --json " + dir_ +
+                            "/eval.json --out " + dir_ + "/eval");
+  ASSERT_EQ(eval.code, 0) << eval.output;
+  EXPECT_NE(eval.output.find("2 episodes, success rate"), std::string::npos) << eval.output;
+  EXPECT_NE(read_file(dir_ + "/eval.json").find("\"success_rate\""), std::string::npos);
+
+  const Result resumed = ohprl("train --resume " + dir_ + "/a --ticks 400");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("400 ticks"), std::string::npos) << resumed.output;
+  EXPECT_EQ(ohprl("train --resume " + dir_ + "/nothing").code, 2);
+}
+
 TEST_F(Cli, SystemsListsTypesAndShowsParameters) {
   const Result list = ohprl("systems");
   EXPECT_EQ(list.code, 0);

@@ -1,0 +1,169 @@
+// ohprl train: demonstrations for D_p (recorded with the task's expert when the run has none),
+// then OHP-RL training with the simulated operator; a checkpoint at the end and on Ctrl-C, from
+// which --resume continues.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "apps/ohprl/commands.h"
+#include "apps/ohprl/run_outputs.h"
+#include "apps/ohprl/training.h"
+#include "components/episode.h"
+#include "components/sim.h"
+#include "engine/core/atomic_file.h"
+#include "engine/run/run_loop.h"
+#include "engine/run/stop_signal.h"
+#include "engine/schedule/profiler.h"
+#include "systems/learn/checkpoint.h"
+#include "systems/learn/demo_collector.h"
+#include "systems/register_builtin.h"
+
+namespace ohprl::cli {
+namespace {
+
+constexpr std::size_t kWindow = 20;  // episodes in the rolling rates
+
+// `wanted` successful expert episodes of the training pipeline's task into `path`
+void record_demonstrations(const std::string& file, std::vector<ConfigOverride> overrides,
+                           std::size_t wanted, const std::string& path) {
+  for (const ConfigOverride& o : demonstration_overrides()) overrides.push_back(o);
+  const Pipeline pipeline = load_pipeline(file, builtin_registry(), overrides);
+  PipelineRun run(pipeline, nullptr);
+  learn::DemoCollector collector(run.world());
+  run.run(~std::uint64_t{0}, [&](std::uint64_t) {
+    collector.observe(run.world());
+    return collector.kept_episodes() < wanted &&
+           collector.kept_episodes() + collector.dropped_episodes() < 5 * wanted;
+  });
+  if (collector.kept_episodes() < wanted) {
+    throw RuntimeError("the expert succeeded in only " + std::to_string(collector.kept_episodes()) +
+                       " of " + std::to_string(collector.kept_episodes() + collector.dropped_episodes()) +
+                       " episodes: not enough demonstrations");
+  }
+  learn::write_demonstrations(path, collector.demonstrations());
+  std::cerr << "demonstrations: " << collector.kept_episodes() << " successful episodes ("
+            << collector.demonstrations().count() << " transitions) in " << path << "\n";
+}
+
+std::string progress_line(const World& world, std::uint64_t total, double seconds,
+                          std::uint64_t first_tick) {
+  const auto& records = world.resource<EpisodeLog>().records;
+  const std::size_t from = records.size() > kWindow ? records.size() - kWindow : 0;
+  double successes = 0, takeovers = 0, steps = 0;
+  for (std::size_t i = from; i < records.size(); ++i) {
+    successes += records[i].success ? 1 : 0;
+    takeovers += static_cast<double>(records[i].takeover_steps);
+    steps += static_cast<double>(records[i].length);
+  }
+  const double n = static_cast<double>(records.size() - from);
+  const std::uint64_t tick = world.tick();
+  const double rate = seconds > 0 ? static_cast<double>(tick - first_tick) / seconds : 0.0;
+  const double eta = rate > 0 ? static_cast<double>(total - tick) / rate : 0.0;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "step %llu/%llu  episodes %zu  success %.0f%%  interventions %.0f%%  "
+                "%.0f updates/s  ETA %.0f:%02.0f",
+                static_cast<unsigned long long>(tick), static_cast<unsigned long long>(total),
+                records.size(), n > 0 ? 100.0 * successes / n : 0.0,
+                steps > 0 ? 100.0 * takeovers / steps : 0.0, rate, std::floor(eta / 60),
+                std::fmod(eta, 60.0));
+  return line;
+}
+
+int train(const Args& args) {
+  install_stop_handlers();
+  namespace fs = std::filesystem;
+  const auto resume = args.value("resume");
+  std::string directory, file;
+  std::vector<ConfigOverride> overrides = pipeline_overrides(args);
+  if (resume) {
+    directory = *resume;
+    file = directory + "/pipeline.yaml";
+    if (!fs::exists(directory + "/checkpoint.safetensors")) {
+      throw UsageError("--resume: no checkpoint.safetensors in '" + directory + "'");
+    }
+  } else {
+    if (args.positional_count() == 0) throw UsageError("name a training pipeline, or --resume DIR");
+    file = args.positional(0);
+    directory = args.value("out").value_or(default_run_directory(file));
+    prepare_run_directory(directory);
+    const std::string demos = directory + "/demos.safetensors";
+    const auto count = static_cast<std::size_t>(std::stoul(args.value("demos").value_or("20")));
+    record_demonstrations(file, overrides, count, demos);
+    overrides.push_back({"systems.buffers.params.demonstrations", demos, "ohprl train"});
+  }
+  const Pipeline pipeline = load_pipeline(file, builtin_registry(), overrides);
+  if (!resume) write_file_atomically(directory + "/pipeline.yaml", resolved_pipeline_yaml(pipeline));
+
+  Profiler profiler(pipeline.schedule->size(), static_cast<int>(pipeline.run.workers));
+  PipelineRun run(pipeline, &profiler);
+  World& world = run.world();
+  const std::string checkpoint = directory + "/checkpoint.safetensors";
+  if (resume) learn::load_checkpoint(checkpoint, world);
+  const auto total = static_cast<std::uint64_t>(pipeline.run.ticks);
+  const std::uint64_t first = world.tick();
+  RunInfo info;
+  info.pipeline = file;
+  if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start;
+  try {
+    run.run(first < total ? total - first : 0, [&](std::uint64_t) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last > std::chrono::seconds(terminal ? 1 : 30)) {
+        last = now;
+        std::fprintf(stderr, terminal ? "\r%s" : "%s\n",
+                     progress_line(world, total, std::chrono::duration<double>(now - start).count(), first).c_str());
+      }
+      return true;
+    });
+  } catch (const std::exception& e) {
+    info.failure = e.what();
+  }
+  if (terminal) std::fprintf(stderr, "\n");
+  info.ticks = world.tick();
+  info.interrupted = info.failure.empty() && world.tick() < total;
+  info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // what was learned is kept whatever stopped the run
+  if (info.failure.empty()) learn::save_checkpoint(checkpoint, world);
+  const EpisodeSummary summary = write_episode_outputs(directory, world, info);
+  write_profile_outputs(directory, run.schedule(), profiler);
+  std::cout << format_summary(summary, info) << "checkpoint and outputs in " << directory << "/\n";
+  if (!info.failure.empty()) {
+    std::cerr << "ohprl train: error: " << info.failure << "\n";
+    return kExitFailure;
+  }
+  if (info.interrupted) {
+    std::cerr << "ohprl train: stopped at step " << world.tick() << "; --resume " << directory
+              << " continues\n";
+    return kExitInterrupted;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command train_command() {
+  CommandSpec spec;
+  spec.name = "train";
+  spec.summary = "OHP-RL training with the simulated operator; checkpoint, metrics, plots";
+  spec.optional_positionals = {"PIPELINE"};  // not with --resume
+  spec.flags = pipeline_flags();
+  spec.flags.push_back({"out", "DIR", "run directory (default runs/<name>-<time>)"});
+  spec.flags.push_back({"resume", "DIR", "continue the run in DIR from its checkpoint"});
+  spec.flags.push_back({"demos", "N", "successful expert episodes recorded for D_p (default 20)"});
+  spec.details =
+      "Records --demos successful episodes of the task's expert into DIR/demos.safetensors (they\n"
+      "prefill D_p), then trains for run.ticks environment steps (sync mode: one learner\n"
+      "iteration per step). DIR receives pipeline.yaml, checkpoint.safetensors, metrics.csv,\n"
+      "summary.json, plots/*.png and profile.*. Ctrl-C or SIGTERM stops at the next step and\n"
+      "writes the checkpoint; `ohprl train --resume DIR` continues from it.\n"
+      "Example: ohprl train pipelines/press_bell.yaml --ticks 20000 --workers 2";
+  return {spec, train};
+}
+
+}  // namespace ohprl::cli
