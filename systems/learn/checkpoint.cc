@@ -1,5 +1,6 @@
 #include "systems/learn/checkpoint.h"
 
+#include <algorithm>
 #include <functional>
 
 #include "components/learner.h"
@@ -64,16 +65,22 @@ const OptimizerGroup kGroups[] = {
     {"temperature", &LearnerNetworks::temperature_param, &LearnerNetworks::temperature_optimizer},
 };
 
+// only the filled slots (the first size(): a ring fills from slot 0 and stays full once it wraps)
 void add_ring(std::vector<TensorRecord>& out, const std::string& name, const ReplayRing& r) {
-  const auto cap = static_cast<std::int64_t>(r.capacity());
+  const auto n = static_cast<std::int64_t>(r.size());
   const auto obs = static_cast<std::int64_t>(r.observation_size());
   const auto act = static_cast<std::int64_t>(r.action_size());
-  out.push_back(nn::tensor(name + "/obs", r.obs, {cap, obs}));
-  out.push_back(nn::tensor(name + "/action", r.action, {cap, act}));
-  if (r.has_weak_action()) out.push_back(nn::tensor(name + "/weak_action", r.weak, {cap, act}));
-  out.push_back(nn::tensor(name + "/reward", r.reward, {cap}));
-  out.push_back(nn::tensor(name + "/done", r.done, {cap}));
-  out.push_back(nn::tensor(name + "/next_obs", r.next_obs, {cap, obs}));
+  const auto head = [n](const std::vector<float>& v, std::int64_t width) {
+    return std::vector<float>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n * width));
+  };
+  out.push_back(nn::tensor(name + "/obs", head(r.obs, obs), {n, obs}));
+  out.push_back(nn::tensor(name + "/action", head(r.action, act), {n, act}));
+  if (r.has_weak_action()) out.push_back(nn::tensor(name + "/weak_action", head(r.weak, act), {n, act}));
+  out.push_back(nn::tensor(name + "/reward", head(r.reward, 1), {n}));
+  out.push_back(nn::tensor(name + "/done", head(r.done, 1), {n}));
+  out.push_back(nn::tensor(name + "/next_obs", head(r.next_obs, obs), {n, obs}));
+  out.push_back(nn::tensor(name + "/capacity",
+                           std::vector<std::int64_t>{static_cast<std::int64_t>(r.capacity())}));
   out.push_back(nn::tensor(name + "/position",
                            std::vector<std::int64_t>{static_cast<std::int64_t>(r.size()),
                                                      static_cast<std::int64_t>(r.next_slot()),
@@ -84,20 +91,11 @@ void add_ring(std::vector<TensorRecord>& out, const std::string& name, const Rep
 std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string& name,
                                 ReplayRing& r) {
   const std::size_t cap = r.capacity(), obs = r.observation_size(), act = r.action_size();
-  const auto expect_shape = [&](const std::string& tensor, std::vector<std::int64_t> shape) {
-    if (f.record(name + "/" + tensor).shape != shape) {
-      throw RuntimeError(f.path() + ": replay buffer '" + name + "' of another capacity or size");
-    }
-  };
-  expect_shape("obs", {static_cast<std::int64_t>(cap), static_cast<std::int64_t>(obs)});
-  expect_shape("action", {static_cast<std::int64_t>(cap), static_cast<std::int64_t>(act)});
-  auto staged = std::make_shared<ReplayRing>(r);
-  staged->obs = f.f32(name + "/obs", cap * obs);
-  staged->action = f.f32(name + "/action", cap * act);
-  if (r.has_weak_action()) staged->weak = f.f32(name + "/weak_action", cap * act);
-  staged->reward = f.f32(name + "/reward", cap);
-  staged->done = f.f32(name + "/done", cap);
-  staged->next_obs = f.f32(name + "/next_obs", cap * obs);
+  if (f.i64(name + "/capacity", 1)[0] != static_cast<std::int64_t>(cap)) {
+    throw RuntimeError(f.path() + ": replay buffer '" + name + "' of another capacity (" +
+                       std::to_string(f.i64(name + "/capacity", 1)[0]) + ", this pipeline's " +
+                       std::to_string(cap) + ")");
+  }
   const std::vector<std::int64_t> pos = f.i64(name + "/position", 3);
   if (pos[0] < 0 || pos[1] < 0 || pos[2] < 0 || static_cast<std::size_t>(pos[0]) > cap ||
       static_cast<std::size_t>(pos[1]) >= cap ||
@@ -105,8 +103,28 @@ std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string&
       pos[2] < pos[0]) {
     throw RuntimeError(f.path() + ": replay buffer '" + name + "' has an impossible position");
   }
-  staged->restore(static_cast<std::size_t>(pos[0]), static_cast<std::size_t>(pos[1]),
-                  static_cast<std::uint64_t>(pos[2]));
+  const auto n = static_cast<std::size_t>(pos[0]);
+  const auto expect_shape = [&](const std::string& tensor, std::vector<std::int64_t> shape) {
+    if (f.record(name + "/" + tensor).shape != shape) {
+      throw RuntimeError(f.path() + ": replay buffer '" + name + "' of another size");
+    }
+  };
+  expect_shape("obs", {static_cast<std::int64_t>(n), static_cast<std::int64_t>(obs)});
+  expect_shape("action", {static_cast<std::int64_t>(n), static_cast<std::int64_t>(act)});
+  auto staged = std::make_shared<ReplayRing>(r);
+  // the file's slots first, the rest of the ring empty
+  const auto load = [&](std::vector<float>& into, const std::string& tensor, std::size_t width) {
+    const std::vector<float> v = f.f32(name + "/" + tensor, n * width);
+    std::fill(into.begin(), into.end(), 0.0f);
+    std::copy(v.begin(), v.end(), into.begin());
+  };
+  load(staged->obs, "obs", obs);
+  load(staged->action, "action", act);
+  if (r.has_weak_action()) load(staged->weak, "weak_action", act);
+  load(staged->reward, "reward", 1);
+  load(staged->done, "done", 1);
+  load(staged->next_obs, "next_obs", obs);
+  staged->restore(n, static_cast<std::size_t>(pos[1]), static_cast<std::uint64_t>(pos[2]));
   return [&r, staged] { r = *staged; };
 }
 

@@ -190,7 +190,27 @@ TEST_F(Checkpoints, TruncatedCorruptedAndMismatchedFilesAreRefusedAndChangeNothi
             std::string::npos)
       << message;
 
+  const Pipeline smaller = ohp_learner("[16, 16]", {{"systems.buffers.params.online_capacity", "400", ""}});
+  PipelineRun resized(smaller, nullptr);
+  const std::string capacity = load_error(good, resized.world());
+  EXPECT_NE(capacity.find("replay buffer 'online' of another capacity (500, this pipeline's 400)"),
+            std::string::npos)
+      << capacity;
+
   EXPECT_TRUE(state_of(other.world()) == before) << "a refused file changed the learner";
+}
+
+TEST_F(Checkpoints, BuffersKeepOnlyTheirFilledSlots) {
+  const Pipeline pipeline = ohp_learner();
+  PipelineRun run(pipeline, nullptr);
+  fill(run.world());
+  const std::string file = (dir_ / "slots.safetensors").string();
+  learn::save_checkpoint(file, run.world());
+  const nn::SafetensorsFile f(file);
+  const std::size_t filled = run.world().resource<OnlineBuffer>().ring.size();
+  ASSERT_LT(filled, 500u);
+  EXPECT_EQ(f.record("online/obs").shape, (std::vector<std::int64_t>{static_cast<std::int64_t>(filled), 3}));
+  EXPECT_EQ(f.i64("online/capacity", 1)[0], 500);
 }
 
 TEST(NumericalSafety, NonFiniteLossesSkipTheirUpdateAndLeaveTheParametersIntact) {
