@@ -109,6 +109,7 @@ struct ObservationLayout {
     std::string name;
     std::size_t offset = 0;
     std::size_t size = 0;
+    double scale = 1.0;  // the sensor reading times this
   };
   std::vector<Feature> features;
   std::size_t size = 0;

@@ -17,6 +17,7 @@ systems:
       features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
                  gripper_width, flange_force, object0_position, object0_orientation,
                  object1_position]
+      scales: [1, 1, 1, 1, 1, 0.05, 1, 1, 1]   # the force in newtons to the positions' range
   - name: judge
     type: press_bell_judge
     params: {success_travel: 0.008, max_tilt_deg: 25.0, max_displacement: 0.03, time_limit_s: 10.0}

@@ -1,5 +1,7 @@
 #include "systems/learn/demonstrations.h"
 
+#include "engine/pipeline/scalar_format.h"
+
 #include "engine/core/errors.h"
 #include "engine/nn/safetensors.h"
 
@@ -18,6 +20,7 @@ std::string describe_layout(const ObservationLayout& layout) {
   std::string out;
   for (const auto& f : layout.features) {
     out += (out.empty() ? "" : ",") + f.name + ":" + std::to_string(f.size);
+    if (f.scale != 1.0) out += "*" + format_double(f.scale);  // scaled data is other data
   }
   return out;
 }

@@ -80,6 +80,11 @@ ObservationBuilder::ObservationBuilder(Params params) : params_(std::move(params
     }
     features_.push_back(&*it);
   }
+  if (!params_.scales.empty() && params_.scales.size() != params_.features.size()) {
+    throw std::invalid_argument("scales has " + std::to_string(params_.scales.size()) +
+                                " numbers for " + std::to_string(params_.features.size()) +
+                                " features: give one per feature, or none");
+  }
 }
 
 ObservationBuilder::~ObservationBuilder() = default;
@@ -97,8 +102,10 @@ void ObservationBuilder::declare(Declaration& d) const {
 
 void ObservationBuilder::prepare(SystemContext& context) const {
   ObservationLayout& layout = context.emplace<ObservationLayout>();
-  for (const Feature* f : features_) {
-    layout.features.push_back({f->name, layout.size, f->size});
+  for (std::size_t i = 0; i < features_.size(); ++i) {
+    const Feature* f = features_[i];
+    const double scale = params_.scales.empty() ? 1.0 : params_.scales[i];
+    layout.features.push_back({f->name, layout.size, f->size, scale});
     layout.size += f->size;
   }
   for (Observation& o : context.write<Observation>()) o.values.assign(layout.size, 0.0);
@@ -108,8 +115,12 @@ void ObservationBuilder::run(SystemContext& context) const {
   const auto observations = context.write<Observation>();
   context.for_each_entity([&](Entity e) {
     double* out = observations[e].values.data();
-    for (const Feature* f : features_) {
+    for (std::size_t i = 0; i < features_.size(); ++i) {
+      const Feature* f = features_[i];
       f->extract(context, e, out);
+      if (!params_.scales.empty() && params_.scales[i] != 1.0) {
+        for (std::size_t k = 0; k < f->size; ++k) out[k] *= params_.scales[i];
+      }
       out += f->size;
     }
   });

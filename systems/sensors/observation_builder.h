@@ -4,7 +4,7 @@
 //          FlangeWrench, ObjectStates, TaskLayout)
 // writes:  Observation
 // creates: ObservationLayout
-// params:  features
+// params:  features, scales
 // Concatenates named features into the policy's observation vector. Its size and layout are
 // fixed when the pipeline is built (ObservationLayout), so nothing allocates per tick and
 // recorded data can be checked against a pipeline's layout. Feature names:
@@ -12,6 +12,8 @@
 //   tcp_angular_velocity (3), joint_position (7), joint_velocity (7), gripper_width (1),
 //   flange_force (3), flange_torque (3), object<i>_position (3), object<i>_orientation (4),
 //   object<i>_linear_velocity (3) for i = 0..3 (the body_state_sensor's bodies), goal_position (3)
+// `scales` multiplies features (one number per feature, or none): forces in newtons are a
+// hundred times larger than positions in metres, and would swamp the networks' first layer.
 #pragma once
 
 #include <string>
@@ -27,9 +29,11 @@ class ObservationBuilder final : public System {
   struct Params {
     std::vector<std::string> features = {"tcp_position", "tcp_orientation", "tcp_linear_velocity",
                                          "gripper_width"};
+    std::vector<double> scales;
     template <class V>
     void visit(V& v) {
       v("features", features, Spec("feature names, in order (see the system's header)"));
+      v("scales", scales, Spec("a factor per feature, in the same order; empty: all 1"));
     }
   };
   struct Feature;

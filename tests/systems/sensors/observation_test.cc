@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "systems/learn/demonstrations.h"
+
 #include "components/arm.h"
 #include "components/sim.h"
 #include "components/task.h"
@@ -48,13 +50,30 @@ TEST(ObservationBuilder, DeclaresExactlyTheComponentsItsFeaturesNeed) {
 
 TEST(ObservationBuilder, UnknownOrRepeatedFeaturesAreRejected) {
   try {
-    ObservationBuilder({{"tcp_positon"}});
+    ObservationBuilder({{"tcp_positon"}, {}});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'tcp_position'"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(ObservationBuilder({{"gripper_width", "gripper_width"}}), std::invalid_argument);
+  EXPECT_THROW(ObservationBuilder({{"gripper_width", "gripper_width"}, {}}), std::invalid_argument);
+  EXPECT_THROW(ObservationBuilder({{"gripper_width", "tcp_position"}, {0.5}}), std::invalid_argument);
+}
+
+TEST(ObservationBuilder, ScalesFeaturesAndSaysSoInTheLayout) {
+  ObservationBuilder::Params p;
+  p.features = {"gripper_width", "flange_force"};
+  p.scales = {1.0, 0.1};
+  auto h = SystemHarness::of<ObservationBuilder>(p);
+  h.component<GripperState>(0).width = 0.04;
+  h.component<FlangeWrench>(0).force = {1.0, -2.0, -9.5};
+  h.run();
+  const std::vector<double>& o = h.component<Observation>(0).values;
+  EXPECT_DOUBLE_EQ(o[0], 0.04);
+  EXPECT_DOUBLE_EQ(o[3], -0.95);
+  EXPECT_DOUBLE_EQ(h.resource<ObservationLayout>().features[1].scale, 0.1);
+  // recorded data says it was scaled, so a file of unscaled observations is refused
+  EXPECT_EQ(learn::describe_layout(h.resource<ObservationLayout>()), "gripper_width:1,flange_force:3*0.1");
 }
 
 TEST(BodyStateSensor, ReadsPoseAndTwistOfTheNamedBodies) {
