@@ -11,8 +11,9 @@ packages=(
   # simulation, geometry and learning (MuJoCo's CMake target needs libqhull-dev's include dir)
   libmujoco-dev libqhull-dev libosmesa6-dev libembree-dev liboctomap-dev libeigen3-dev
   libopenblas-dev
-  # a real SpaceMouse operator (spacenavd's client library)
-  libspnav-dev
+  # a real SpaceMouse operator (spacenavd's client library; its header includes Xlib.h, which
+  # libspnav-dev does not pull in)
+  libspnav-dev libx11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )
