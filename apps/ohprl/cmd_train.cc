@@ -7,13 +7,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
+#include <utility>
 
 #include "apps/ohprl/commands.h"
 #include "apps/ohprl/run_outputs.h"
 #include "apps/ohprl/training.h"
 #include "components/episode.h"
+#include "components/learner.h"
 #include "components/sim.h"
 #include "engine/core/atomic_file.h"
+#include "engine/pipeline/scalar_format.h"
+#include "engine/plot/line_plot.h"
 #include "engine/run/run_loop.h"
 #include "engine/run/stop_signal.h"
 #include "engine/schedule/profiler.h"
@@ -25,6 +30,49 @@ namespace ohprl::cli {
 namespace {
 
 constexpr std::size_t kWindow = 20;  // episodes in the rolling rates
+constexpr std::uint64_t kLearnerEvery = 100;  // ticks between rows of learner.csv
+
+struct LearnerRow {
+  std::uint64_t tick;
+  std::int64_t iterations;
+  LearnerStats stats;
+};
+
+// learner.csv and plots of its losses and gate values, against env steps
+void write_learner_outputs(const std::string& directory, const std::vector<LearnerRow>& rows) {
+  std::ostringstream csv;
+  csv << "tick,iterations,critic_loss,actor_loss,preference_actor_loss,online_gate_loss,"
+         "preference_gate_loss,temperature,entropy,beta_online,beta_preference,beta_target\n";
+  PlotSeries critic{"critic loss", {}, {}}, actor{"actor loss", {}, {}};
+  PlotSeries beta_p{"beta on preference states", {}, {}}, beta_o{"beta on online states", {}, {}};
+  PlotSeries target{"preference gate target", {}, {}};
+  for (const LearnerRow& r : rows) {
+    const LearnerStats& s = r.stats;
+    csv << r.tick << ',' << r.iterations << ',' << format_double(s.critic_loss) << ','
+        << format_double(s.actor_loss) << ',' << format_double(s.preference_actor_loss) << ','
+        << format_double(s.online_gate_loss) << ',' << format_double(s.preference_gate_loss) << ','
+        << format_double(s.temperature) << ',' << format_double(s.entropy) << ','
+        << format_double(s.beta_online) << ',' << format_double(s.beta_preference) << ','
+        << format_double(s.beta_target) << '\n';
+    const auto x = static_cast<double>(r.tick);
+    critic.x.push_back(x);
+    critic.y.push_back(s.critic_loss);
+    actor.x.push_back(x);
+    actor.y.push_back(s.actor_loss);
+    for (const auto& [series, value] : {std::pair{&beta_p, s.beta_preference}, {&beta_o, s.beta_online},
+                                  {&target, s.beta_target}}) {
+      series->x.push_back(x);
+      series->y.push_back(value);
+    }
+  }
+  write_file_atomically(directory + "/learner.csv", csv.str());
+  if (rows.empty()) return;
+  create_directories(directory + "/plots");
+  write_line_plot(directory + "/plots/learner_losses.png", {"Learner losses", "tick", "loss", {}, {}},
+                  {critic, actor});
+  write_line_plot(directory + "/plots/beta.png", {"Gate beta", "tick", "beta", 0.0, 1.05},
+                  {beta_p, beta_o, target});
+}
 
 // `wanted` successful expert episodes of the training pipeline's task into `path`
 void record_demonstrations(const std::string& file, std::vector<ConfigOverride> overrides,
@@ -111,8 +159,14 @@ int train(const Args& args) {
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
   auto last = start;
+  std::vector<LearnerRow> learner_rows;
+  const bool learns = world.has<LearnerNetworks>();
   try {
     run.run(first < total ? total - first : 0, [&](std::uint64_t) {
+      if (learns && world.tick() % kLearnerEvery == 0) {
+        const LearnerNetworks& net = world.resource<LearnerNetworks>();
+        learner_rows.push_back({world.tick(), net.iterations, net.stats});
+      }
       const auto now = std::chrono::steady_clock::now();
       if (now - last > std::chrono::seconds(terminal ? 1 : 30)) {
         last = now;
@@ -132,6 +186,7 @@ int train(const Args& args) {
   if (info.failure.empty()) learn::save_checkpoint(checkpoint, world);
   const EpisodeSummary summary = write_episode_outputs(directory, world, info);
   write_profile_outputs(directory, run.schedule(), profiler);
+  write_learner_outputs(directory, learner_rows);
   std::cout << format_summary(summary, info) << "checkpoint and outputs in " << directory << "/\n";
   if (!info.failure.empty()) {
     std::cerr << "ohprl train: error: " << info.failure << "\n";

@@ -231,9 +231,13 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
   const Result first = ohprl(base + " --seed 1 --out " + dir_ + "/a");
   ASSERT_EQ(first.code, 0) << first.output;
   for (const char* f : {"checkpoint.safetensors", "demos.safetensors", "pipeline.yaml", "metrics.csv",
-                        "plots/success_rate.png", "profile.txt"}) {
+                        "plots/success_rate.png", "profile.txt", "learner.csv",
+                        "plots/learner_losses.png", "plots/beta.png"}) {
     EXPECT_TRUE(fs::exists(dir_ + "/a/" + f)) << f;
   }
+  const std::string learner = read_file(dir_ + "/a/learner.csv");
+  EXPECT_EQ(learner.rfind("tick,iterations,critic_loss,actor_loss,", 0), 0u) << learner.substr(0, 200);
+  EXPECT_NE(learner.find("\n300,"), std::string::npos) << learner;  // a row every 100 ticks
   // sync mode: the same seed gives the same run to the bit (2 workers included), another does not
   const Result same = ohprl(base + " --seed 1 --out " + dir_ + "/b");
   const Result other = ohprl(base + " --seed 2 --out " + dir_ + "/c");
