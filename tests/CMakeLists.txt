@@ -30,7 +30,7 @@ ohprl_test(engine_nn_test
 ohprl_test(systems_learn_test
   SOURCES systems/learn/losses_gradient_test.cc systems/learn/learning_sanity_test.cc
           systems/learn/checkpoint_test.cc systems/learn/demo_collector_test.cc
-          systems/learn/learned_policy_test.cc
+          systems/learn/learned_policy_test.cc systems/learn/replay_sample_test.cc
   LIBS ohprl_systems ohprl_run)
 
 ohprl_test(engine_math_test
@@ -69,5 +69,6 @@ add_dependencies(apps_cli_test ohprl)
 
 ohprl_test(systems_safety_test
   SOURCES systems/safety/ray_scene_test.cc systems/safety/unsafe_region_test.cc
+          systems/safety/safety_systems_test.cc
           systems/human/simulated_operator_test.cc systems/human/spacemouse_operator_test.cc
   LIBS ohprl_systems ohprl_testing ohprl_run)
