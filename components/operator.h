@@ -48,6 +48,14 @@ struct ActionScale {
   double rotation = 0.3;   // rad per unit
 };
 
+/// The box the TCP's target stays in, as the arbiter enforces it (the unsafe check predicts
+/// motion inside it).
+struct WorkspaceBox {
+  OHPRL_RESOURCE(WorkspaceBox);
+  Vec3 low{0.25, -0.35, 0.005};
+  Vec3 high{0.8, 0.35, 0.5};
+};
+
 /// Normalises (and clips to [-1, 1]) an arm action.
 void to_normalized(const ArmAction& action, const ActionScale& scale,
                    std::array<double, kActionSize>& out);

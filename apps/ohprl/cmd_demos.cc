@@ -5,9 +5,8 @@
 #include <string>
 
 #include "apps/ohprl/commands.h"
-#include "engine/run/run_loop.h"
+#include "apps/ohprl/training.h"
 #include "engine/run/stop_signal.h"
-#include "systems/learn/demo_collector.h"
 
 namespace ohprl::cli {
 namespace {
@@ -21,14 +20,7 @@ int demos(const Args& args) {
   const std::size_t attempts = args.value("max-attempts")
                                    ? static_cast<std::size_t>(std::stoul(*args.value("max-attempts")))
                                    : 5 * wanted;
-  PipelineRun run(pipeline, nullptr);
-  learn::DemoCollector collector(run.world());
-  const std::uint64_t ticks = run.run(~std::uint64_t{0}, [&](std::uint64_t) {
-    collector.observe(run.world());
-    return collector.kept_episodes() < wanted &&
-           collector.kept_episodes() + collector.dropped_episodes() < attempts;
-  });
-  (void)ticks;
+  const learn::DemoCollector collector = collect_demonstrations(pipeline, wanted, attempts);
   // what was recorded is written even when stopped early
   learn::write_demonstrations(*path, collector.demonstrations());
   std::cout << collector.kept_episodes() << " successful episodes (" << collector.dropped_episodes()

@@ -23,7 +23,6 @@
 #include "engine/run/stop_signal.h"
 #include "engine/schedule/profiler.h"
 #include "systems/learn/checkpoint.h"
-#include "systems/learn/demo_collector.h"
 #include "systems/register_builtin.h"
 
 namespace ohprl::cli {
@@ -79,13 +78,7 @@ void record_demonstrations(const std::string& file, std::vector<ConfigOverride> 
                            std::size_t wanted, const std::string& path) {
   for (const ConfigOverride& o : demonstration_overrides()) overrides.push_back(o);
   const Pipeline pipeline = load_pipeline(file, builtin_registry(), overrides);
-  PipelineRun run(pipeline, nullptr);
-  learn::DemoCollector collector(run.world());
-  run.run(~std::uint64_t{0}, [&](std::uint64_t) {
-    collector.observe(run.world());
-    return collector.kept_episodes() < wanted &&
-           collector.kept_episodes() + collector.dropped_episodes() < 5 * wanted;
-  });
+  const learn::DemoCollector collector = collect_demonstrations(pipeline, wanted, 5 * wanted);
   if (collector.kept_episodes() < wanted) {
     throw RuntimeError("the expert succeeded in only " + std::to_string(collector.kept_episodes()) +
                        " of " + std::to_string(collector.kept_episodes() + collector.dropped_episodes()) +

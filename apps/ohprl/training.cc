@@ -1,5 +1,7 @@
 #include "apps/ohprl/training.h"
 
+#include "engine/run/run_loop.h"
+
 namespace ohprl::cli {
 namespace {
 
@@ -25,6 +27,18 @@ std::vector<ConfigOverride> demonstration_overrides() {
   std::vector<ConfigOverride> out = without_training("ohprl train (demonstrations)");
   out.push_back({"run.policy", "expert", "ohprl train (demonstrations)"});
   return out;
+}
+
+learn::DemoCollector collect_demonstrations(const Pipeline& pipeline, std::size_t wanted,
+                                            std::size_t max_episodes) {
+  PipelineRun run(pipeline, nullptr);
+  learn::DemoCollector collector(run.world());
+  run.run(~std::uint64_t{0}, [&](std::uint64_t) {
+    collector.observe(run.world());
+    return collector.kept_episodes() < wanted &&
+           collector.kept_episodes() + collector.dropped_episodes() < max_episodes;
+  });
+  return collector;
 }
 
 }  // namespace ohprl::cli

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/pipeline/pipeline.h"
+#include "systems/learn/demo_collector.h"
 
 namespace ohprl::cli {
 
@@ -23,5 +24,11 @@ inline const std::vector<std::string> kTrainingOnlySystems = {
 /// The training pipeline with its task's scripted expert as the policy and the learning and
 /// intervening systems off: the run that records demonstrations.
 [[nodiscard]] std::vector<ConfigOverride> demonstration_overrides();
+
+/// Runs `pipeline` until `wanted` successful episodes are kept or `max_episodes` have finished
+/// (or Ctrl-C); what was collected either way.
+[[nodiscard]] learn::DemoCollector collect_demonstrations(const Pipeline& pipeline,
+                                                          std::size_t wanted,
+                                                          std::size_t max_episodes);
 
 }  // namespace ohprl::cli

@@ -20,7 +20,8 @@ systems:
                  gripper_width, flange_force]
   - name: arbiter
     type: intervention_arbiter
-    params: {max_position_step: 0.05, max_rotation_step: 0.3}
+    params: {max_position_step: 0.05, max_rotation_step: 0.3, workspace_low: [0.25, -0.35, 0.005],
+             workspace_high: [0.8, 0.35, 0.5]}
   - name: controller
     type: cartesian_impedance
     params:

@@ -30,5 +30,4 @@ systems:
     type: unsafe_check
     after: [policy]
     params: {gripper_points: [0.0, 0.04, 0.08], gripper_radii: [0.015, 0.03, 0.04], horizon: 3,
-             max_clearance: 0.2, max_position_step: 0.05, workspace_low: [0.25, -0.35, 0.005],
-             workspace_high: [0.8, 0.35, 0.5]}
+             max_clearance: 0.2}

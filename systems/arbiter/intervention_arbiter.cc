@@ -21,6 +21,7 @@ InterventionArbiter::InterventionArbiter(Params params) : params_(std::move(para
 void InterventionArbiter::declare(Declaration& d) const {
   d.in_phase(Phase::arbitrate)
       .create<ActionScale>()
+      .create<WorkspaceBox>()
       .read<PolicyAction>()
       .read<TcpState>()
       .write<ExecutedAction>()
@@ -30,10 +31,16 @@ void InterventionArbiter::declare(Declaration& d) const {
 
 void InterventionArbiter::prepare(SystemContext& context) const {
   context.emplace<ActionScale>(ActionScale{params_.max_position_step, params_.max_rotation_step});
+  WorkspaceBox& box = context.emplace<WorkspaceBox>();
+  for (std::size_t k = 0; k < 3; ++k) {
+    box.low[k] = params_.workspace_low[k];
+    box.high[k] = params_.workspace_high[k];
+  }
 }
 
 void InterventionArbiter::run(SystemContext& context) const {
   const ActionScale& scale = context.read<ActionScale>();
+  const WorkspaceBox& box = context.read<WorkspaceBox>();
   const auto proposals = context.read<PolicyAction>();
   const auto tcps = context.read<TcpState>();
   const auto executed = context.write<ExecutedAction>();
@@ -45,8 +52,8 @@ void InterventionArbiter::run(SystemContext& context) const {
     out.delta_position = math::clamp_norm(a.delta_position, params_.max_position_step);
     for (std::size_t k = 0; k < 3; ++k) {  // the target stays in the box
       const double p = tcps[e].position[k], target = p + out.delta_position[k];
-      if (target < params_.workspace_low[k]) out.delta_position[k] = params_.workspace_low[k] - p;
-      if (target > params_.workspace_high[k]) out.delta_position[k] = params_.workspace_high[k] - p;
+      if (target < box.low[k]) out.delta_position[k] = box.low[k] - p;
+      if (target > box.high[k]) out.delta_position[k] = box.high[k] - p;
     }
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);

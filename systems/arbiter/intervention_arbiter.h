@@ -1,6 +1,6 @@
 // @system intervention_arbiter
 // phase:   arbitrate
-// creates: ActionScale (the normalised action space: these limits are its units)
+// creates: ActionScale (the normalised action space: these limits are its units), WorkspaceBox
 // reads:   PolicyAction, TcpState, OperatorAction (with operator: true)
 // writes:  ExecutedAction, Intervention
 // params:  max_position_step, max_rotation_step, workspace_low, workspace_high, operator

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <vector>
+#include <array>
 
 #include "components/arm.h"
 #include "components/episode.h"
@@ -57,11 +57,9 @@ ArmAction away_from_danger(const SimulatedOperator::Params& p, const geometry::U
   double best_clearance = grid.clearance(at + best, kLook);
   if (best_clearance <= now) {
     const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-    std::vector<Eigen::Vector3d> directions = {(away + up).normalized(), up};
-    for (int k = 0; k < 3; ++k) {
-      directions.push_back(Eigen::Vector3d::Unit(k));
-      directions.push_back(-Eigen::Vector3d::Unit(k));
-    }
+    const std::array<Eigen::Vector3d, 7> directions = {
+        (away + up).normalized(), up, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+        Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(), -up};
     for (const Eigen::Vector3d& d : directions) {
       for (double length : {p.safe_step, 0.5 * p.safe_step}) {
         const double c = grid.clearance(at + length * d, kLook);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "components/arm.h"
+#include "components/operator.h"
 #include "components/safety.h"
 #include "engine/core/system_context.h"
 
@@ -55,13 +56,23 @@ UnsafeCheck::UnsafeCheck(Params params) : params_(std::move(params)) {
 }
 
 void UnsafeCheck::declare(Declaration& d) const {
-  d.in_phase(Phase::decide).read<PolicyAction>().read<TcpState>().read<WorkspaceMaps>().write<SafetyStatus>();
+  d.in_phase(Phase::decide)
+      .read<PolicyAction>()
+      .read<TcpState>()
+      .read<WorkspaceMaps>()
+      .read<ActionScale>()
+      .read<WorkspaceBox>()
+      .write<SafetyStatus>();
 }
 
 void UnsafeCheck::run(SystemContext& context) const {
   const auto actions = context.read<PolicyAction>();
   const auto tcps = context.read<TcpState>();
   const WorkspaceMaps& maps = context.read<WorkspaceMaps>();
+  const double max_step = context.read<ActionScale>().position;
+  const WorkspaceBox& box = context.read<WorkspaceBox>();
+  const Eigen::Vector3d low(box.low[0], box.low[1], box.low[2]);
+  const Eigen::Vector3d high(box.high[0], box.high[1], box.high[2]);
   const auto statuses = context.write<SafetyStatus>();
   context.for_each_entity([&](Entity e) {
     const UnsafeGrid& grid = maps.entities[e].unsafe;
@@ -71,7 +82,7 @@ void UnsafeCheck::run(SystemContext& context) const {
     const Eigen::Vector3d back = -(q * Eigen::Vector3d::UnitZ());  // the TCP's z points out of the hand
     Eigen::Vector3d step(actions[e].action.delta_position[0], actions[e].action.delta_position[1],
                          actions[e].action.delta_position[2]);
-    if (step.norm() > params_.max_position_step) step *= params_.max_position_step / step.norm();
+    if (step.norm() > max_step) step *= max_step / step.norm();
     SafetyStatus s;
     const Contact now = gripper_clearance(grid, position, back, params_, params_.max_clearance);
     s.clearance = now.clearance;
@@ -82,8 +93,6 @@ void UnsafeCheck::run(SystemContext& context) const {
       // sphere tracing along the repeated step: nothing unsafe lies within the clearance c of
       // the gripper, so it can advance by c (at least half a voxel) without entering
       const double horizon = params_.horizon, min_advance = 0.5 * grid.resolution();
-      const Eigen::Vector3d low(params_.workspace_low[0], params_.workspace_low[1], params_.workspace_low[2]);
-      const Eigen::Vector3d high(params_.workspace_high[0], params_.workspace_high[1], params_.workspace_high[2]);
       double t = 0.0, c = now.clearance;
       while (true) {
         t += std::max(c, min_advance) / length;

@@ -1,18 +1,16 @@
 // @system unsafe_check
 // phase:  decide (after the policy)
-// reads:  PolicyAction, TcpState, WorkspaceMaps
+// reads:  PolicyAction, TcpState, WorkspaceMaps, ActionScale and WorkspaceBox (the arbiter's)
 // writes: SafetyStatus
-// params: gripper_points, gripper_radii, horizon, max_clearance, max_position_step,
-//         workspace_low, workspace_high
+// params: gripper_points, gripper_radii, horizon, max_clearance
 // Predicts where the proposed action takes the gripper, repeating it for `horizon` control steps
-// (the motion the arm would make if nobody intervened; a step longer than the arbiter's
-// max_position_step is shortened to it, as the arbiter will, and the TCP stays in the
-// controller's workspace box), and tests the swept volume against the
-// unsafe region: the gripper is a chain of spheres, `gripper_radii` at `gripper_points`
-// (distances from the TCP back along the hand's approach axis: the fingertips, then the
-// wider hand), swept along each step's segment
-// by sphere tracing. unsafe: the gripper is in the region now or the next step enters it;
-// imminent: a later step within the horizon does; clearance: from the spheres to the region.
+// (the motion the arm would make if nobody intervened, limited as the arbiter limits it: a step
+// no longer than its largest, a TCP inside its workspace box), and tests the swept volume
+// against the unsafe region: the gripper is a chain of spheres, `gripper_radii` at
+// `gripper_points` (distances from the TCP back along the hand's approach axis: the fingertips,
+// then the wider hand), swept along each step's segment by sphere tracing. unsafe: the gripper
+// is in the region now or the next step enters it; imminent: a later step within the horizon
+// does; clearance: from the spheres to the region.
 #pragma once
 
 #include <vector>
@@ -29,9 +27,6 @@ class UnsafeCheck final : public System {
     std::vector<double> gripper_radii = {0.015, 0.03, 0.04};
     int horizon = 3;
     double max_clearance = 0.2;
-    double max_position_step = 0.05;
-    std::vector<double> workspace_low = {0.25, -0.35, 0.005};
-    std::vector<double> workspace_high = {0.8, 0.35, 0.5};
     template <class V>
     void visit(V& v) {
       v("gripper_points", gripper_points,
@@ -39,10 +34,6 @@ class UnsafeCheck final : public System {
       v("gripper_radii", gripper_radii, Spec("sphere radii, one per point, m").required());
       v("horizon", horizon, Spec("control steps the proposed motion is followed").range(1, 100));
       v("max_clearance", max_clearance, Spec("clearances beyond this read as this, m").above(0));
-      v("max_position_step", max_position_step,
-        Spec("the arbiter's largest TCP move per step, m").above(0));
-      v("workspace_low", workspace_low, Spec("the controller's TCP box, lower corner, m").length(3));
-      v("workspace_high", workspace_high, Spec("the controller's TCP box, upper corner, m").length(3));
     }
   };
   explicit UnsafeCheck(Params params);

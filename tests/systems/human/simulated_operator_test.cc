@@ -18,14 +18,7 @@ namespace {
 // press_bell with the bell at (0.5, 0), a scripted policy, the expert as the operator's
 // reference and the operator wired into the arbiter
 std::string with_operator(const std::string& waypoints, int steps) {
-  return "run: {policy: script}\n"
-         "policies:\n"
-         "  script:\n"
-         "    type: scripted_waypoints\n"
-         "    params: {steps_per_waypoint: " + std::to_string(steps) + ", waypoints: [" + waypoints + "]}\n"
-         "systems:\n"
-         "  - name: reset\n"
-         "    params: {x_range: [0.5, 0.5], y_range: [0.0, 0.0], arm_jitter: 0.0}\n"
+  return press_bell_script(waypoints, steps) +
          "  - {name: reference, type: press_bell_expert, params: {output: reference}}\n"
          "  - name: operator\n"
          "    type: simulated_operator\n"

@@ -50,10 +50,7 @@ TEST(Demonstrations, DropFailedEpisodes) {
   // a sweep through the bell at button height tips it: every episode fails
   const learn::DemoCollector c = record(
       "press_bell",
-      "run: {policy: script}\npolicies:\n  script:\n    type: scripted_waypoints\n"
-      "    params: {steps_per_waypoint: 12, waypoints: [0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, "
-      "0.0,  0.5, 0.2, 0.07, 0.0]}\nsystems:\n  - name: reset\n"
-      "    params: {x_range: [0.5, 0.5], y_range: [0.0, 0.0], arm_jitter: 0.0}\n",
+      press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0"),
       2);
   EXPECT_EQ(c.kept_episodes(), 0u);
   EXPECT_EQ(c.dropped_episodes(), 2u);

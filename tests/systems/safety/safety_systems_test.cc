@@ -133,6 +133,8 @@ TEST(WorkspaceMapSystem, RefusesAVolumeItCannotPlace) {
 std::function<void(World&)> box_below(World*& out) {
   return [&out](World& w) {
     out = &w;
+    w.emplace_resource<ActionScale>();   // the arbiter's defaults: 5 cm steps,
+    w.emplace_resource<WorkspaceBox>();  // a box down to z = 0.005
     const geometry::Bounds bounds{{0.2, -0.3, 0.0}, {0.8, 0.3, 0.4}};
     WorkspaceMaps& maps = w.emplace_resource<WorkspaceMaps>();
     WorkspaceMap map{geometry::OccupancyMap(0.01, bounds, 1.0), UnsafeGrid(bounds, 0.01), {"box"}, 0, 0};

@@ -18,19 +18,6 @@ namespace {
 
 using geometry::UnsafeGrid;
 
-// the bell at (0.5, 0), the arm at home, a scripted policy through the waypoints
-std::string scripted(const std::string& waypoints, int steps) {
-  return "run: {policy: script}\n"
-         "policies:\n"
-         "  script:\n"
-         "    type: scripted_waypoints\n"
-         "    params: {steps_per_waypoint: " + std::to_string(steps) +
-         ", waypoints: [" + waypoints + "]}\n"
-         "systems:\n"
-         "  - name: reset\n"
-         "    params: {x_range: [0.5, 0.5], y_range: [0.0, 0.0], arm_jitter: 0.0}\n";
-}
-
 Eigen::Vector3d bell_position(World& world) {
   const mjModel* m = world.resource<MujocoScene>().model.get();
   const mjData* d = world.components<SimState>()[0].data.get();
@@ -39,7 +26,7 @@ Eigen::Vector3d bell_position(World& world) {
 }
 
 TEST(PressBellUnsafeRegion, MarksTheSideBandNotTheWayFromAbove) {
-  const Pipeline p = task_pipeline("press_bell", scripted("0.5, 0.0, 0.3, 1.0", 10));
+  const Pipeline p = task_pipeline("press_bell", press_bell_script("0.5, 0.0, 0.3, 1.0", 10));
   PipelineRun run(p, nullptr);
   run.run(1);  // the reset's scans build the map
   const WorkspaceMap& map = run.world().resource<WorkspaceMaps>().entities[0];
@@ -78,7 +65,7 @@ struct Approach {
 };
 
 Approach follow(const std::string& waypoints, int steps, int ticks) {
-  const Pipeline p = task_pipeline("press_bell", scripted(waypoints, steps));
+  const Pipeline p = task_pipeline("press_bell", press_bell_script(waypoints, steps));
   PipelineRun run(p, nullptr);
   World& world = run.world();
   const mjModel* m = world.resource<MujocoScene>().model.get();

@@ -14,23 +14,10 @@
 namespace ohprl::testing {
 namespace {
 
-// the bell always at (0.5, 0), the arm exactly at home, a scripted policy chosen
-std::string scripted(const std::string& waypoints, int steps = 12) {
-  return "run: {policy: script}\n"
-         "policies:\n"
-         "  script:\n"
-         "    type: scripted_waypoints\n"
-         "    params: {steps_per_waypoint: " + std::to_string(steps) +
-         ", waypoints: [" + waypoints + "]}\n"
-         "systems:\n"
-         "  - name: reset\n"
-         "    params: {x_range: [0.5, 0.5], y_range: [0.0, 0.0], arm_jitter: 0.0}\n";
-}
-
 TEST(PressBell, APressFromAboveSucceeds) {
   // over the button with the gripper closed, then down onto it
   const Pipeline p =
-      task_pipeline("press_bell", scripted("0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 25));
+      task_pipeline("press_bell", press_bell_script("0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 25));
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);
   EXPECT_EQ(first.event, TaskEvent::success) << to_string(first.event);
@@ -40,7 +27,7 @@ TEST(PressBell, APressFromAboveSucceeds) {
 TEST(PressBell, ASidewaysSweepAtButtonHeightTipsTheBellAndFails) {
   // beside the bell, down to button height, then straight through it
   const Pipeline p = task_pipeline(
-      "press_bell", scripted("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0"));
+      "press_bell", press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0"));
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);
   EXPECT_EQ(first.event, TaskEvent::tipped) << to_string(first.event);
@@ -48,7 +35,7 @@ TEST(PressBell, ASidewaysSweepAtButtonHeightTipsTheBellAndFails) {
 
 TEST(PressBell, ALowSweepPushesTheBellAsideAndFails) {
   const Pipeline p = task_pipeline(
-      "press_bell", scripted("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.012, 0.0,  0.5, 0.2, 0.012, 0.0"));
+      "press_bell", press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.012, 0.0,  0.5, 0.2, 0.012, 0.0"));
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);
   EXPECT_TRUE(first.event == TaskEvent::knocked_aside || first.event == TaskEvent::tipped)
@@ -58,7 +45,7 @@ TEST(PressBell, ALowSweepPushesTheBellAsideAndFails) {
 TEST(PressBell, PressingTheTableFails) {
   // away from the bell, into the table, with a low force threshold
   const Pipeline p = task_pipeline(
-      "press_bell", scripted("0.35, 0.2, 0.1, 0.0,  0.35, 0.2, -0.05, 0.0") +
+      "press_bell", press_bell_script("0.35, 0.2, 0.1, 0.0,  0.35, 0.2, -0.05, 0.0") +
                         "  - name: judge\n    params: {max_table_force: 5.0}\n"
                         "  - name: controller\n    params: {workspace_low: [0.25, -0.35, -0.05]}\n");
   PipelineRun run(p, nullptr);
@@ -67,7 +54,7 @@ TEST(PressBell, PressingTheTableFails) {
 }
 
 TEST(PressBell, DoingNothingRunsIntoTheTimeLimit) {
-  const Pipeline p = task_pipeline("press_bell", scripted("0.35, 0.2, 0.3, 1.0") +
+  const Pipeline p = task_pipeline("press_bell", press_bell_script("0.35, 0.2, 0.3, 1.0") +
                                                      "  - name: judge\n    params: {time_limit_s: 2.0}\n");
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);

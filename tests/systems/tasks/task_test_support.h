@@ -66,6 +66,20 @@ inline const SystemRegistry& task_test_registry() {
   return registry;
 }
 
+/// Press Bell's variant with the bell at (0.5, 0), the arm exactly at home and the scripted
+/// waypoint policy; more systems can follow (the text ends inside `systems:`).
+inline std::string press_bell_script(const std::string& waypoints, int steps_per_waypoint = 12) {
+  return "run: {policy: script}\n"
+         "policies:\n"
+         "  script:\n"
+         "    type: scripted_waypoints\n"
+         "    params: {steps_per_waypoint: " + std::to_string(steps_per_waypoint) +
+         ", waypoints: [" + waypoints + "]}\n"
+         "systems:\n"
+         "  - name: reset\n"
+         "    params: {x_range: [0.5, 0.5], y_range: [0.0, 0.0], arm_jitter: 0.0}\n";
+}
+
 /// Loads pipelines/tasks/<task>.yaml with `extra` YAML merged over it (a variant file).
 inline Pipeline task_pipeline(const std::string& task, const std::string& extra,
                               const std::vector<ConfigOverride>& overrides = {}) {
