@@ -38,6 +38,10 @@ struct ReferenceAction {
 struct ExecutedAction {
   OHPRL_COMPONENT(ExecutedAction);
   ArmAction action;
+  // what the buffers store: `action`, except in the dimensions the arbiter holds itself (its
+  // orientation and gripper settings), which keep the command: the arm ignores them there, so
+  // the critic sees they do not matter instead of extrapolating to values it never saw
+  ArmAction recorded;
 };
 
 /// The arm's rest posture: TCP above the table, pointing down (rad).

@@ -18,7 +18,7 @@ enum class TaskEvent : std::uint8_t {
   table_force,     // the arm pressed on the table too hard
   left_table,      // push_ball: the ball fell off
   dropped,         // move_sandbag: the bag fell outside the bin
-  time_limit,
+  time_limit,      // the last: checkpoints check stored events against it
 };
 
 [[nodiscard]] const char* to_string(TaskEvent event);

@@ -83,12 +83,17 @@ struct LearnerNetworks {
   LearnerStats stats;
 };
 
-/// The actor's parameters as last published to the acting pipeline.
+/// The actor's parameters as last published to the acting pipeline, and its shape: all the
+/// acting side reads of the learner (the two may run on different threads; training_run.h).
 struct PolicySnapshot {
   OHPRL_RESOURCE(PolicySnapshot);
-  nn::Buffer<float> actor_values;
+  LearnerConfig config;
+  nn::Buffer<float> actor_values;  // the initial network's until the first publication
   std::int64_t version = 0;  // learner iterations at publication; 0: never published
 };
+
+/// The snapshot of a learner that has not been trained: its initial actor, version 0.
+[[nodiscard]] PolicySnapshot initial_snapshot(const LearnerNetworks& net);
 
 /// The acting side's copy of the actor: its own parameters (refreshed from PolicySnapshot when a
 /// new version is published) and scratch for batch-1 inference, so acting never touches the

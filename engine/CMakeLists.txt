@@ -39,6 +39,7 @@ target_link_libraries(ohprl_pipeline PUBLIC ohprl_schedule yaml-cpp)
 
 add_library(ohprl_run
   run/run_loop.cc
+  run/training_run.cc
   run/stop_signal.cc)
 target_link_libraries(ohprl_run PUBLIC ohprl_pipeline)
 

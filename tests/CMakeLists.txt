@@ -31,6 +31,7 @@ ohprl_test(systems_learn_test
   SOURCES systems/learn/losses_gradient_test.cc systems/learn/learning_sanity_test.cc
           systems/learn/checkpoint_test.cc systems/learn/demo_collector_test.cc
           systems/learn/learned_policy_test.cc systems/learn/replay_sample_test.cc
+          systems/learn/training_run_test.cc
   LIBS ohprl_systems ohprl_run)
 
 ohprl_test(engine_math_test
@@ -63,7 +64,7 @@ ohprl_test(systems_demo_test
 
 ohprl_test(apps_cli_test
   SOURCES apps/cli_test.cc
-  LIBS ohprl_core opencv_videoio opencv_core)
+  LIBS ohprl_core ohprl_nn opencv_videoio opencv_core)
 target_compile_definitions(apps_cli_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
 add_dependencies(apps_cli_test ohprl)
 

@@ -3,6 +3,7 @@
 // which --resume continues.
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,11 +16,12 @@
 #include "apps/ohprl/training.h"
 #include "components/episode.h"
 #include "components/learner.h"
+#include "components/replay.h"
 #include "components/sim.h"
 #include "engine/core/atomic_file.h"
 #include "engine/pipeline/scalar_format.h"
 #include "engine/plot/line_plot.h"
-#include "engine/run/run_loop.h"
+#include "engine/run/training_run.h"
 #include "engine/run/stop_signal.h"
 #include "engine/schedule/profiler.h"
 #include "systems/learn/checkpoint.h"
@@ -89,8 +91,10 @@ void record_demonstrations(const std::string& file, std::vector<ConfigOverride> 
             << collector.demonstrations().count() << " transitions) in " << path << "\n";
 }
 
+// one line for the terminal: episodes, success and intervention rates over the last kWindow
+// episodes, env steps and learner updates per second, time left
 std::string progress_line(const World& world, std::uint64_t total, double seconds,
-                          std::uint64_t first_tick) {
+                          std::uint64_t first_step, std::int64_t updates) {
   const auto& records = world.resource<EpisodeLog>().records;
   const std::size_t from = records.size() > kWindow ? records.size() - kWindow : 0;
   double successes = 0, takeovers = 0, steps = 0;
@@ -101,16 +105,18 @@ std::string progress_line(const World& world, std::uint64_t total, double second
   }
   const double n = static_cast<double>(records.size() - from);
   const std::uint64_t tick = world.tick();
-  const double rate = seconds > 0 ? static_cast<double>(tick - first_tick) / seconds : 0.0;
-  const double eta = rate > 0 ? static_cast<double>(total - tick) / rate : 0.0;
+  const double step_rate = seconds > 0 ? static_cast<double>(tick - first_step) / seconds : 0.0;
+  const double update_rate = seconds > 0 ? static_cast<double>(updates) / seconds : 0.0;
+  const auto eta = static_cast<long long>(
+      step_rate > 0 ? static_cast<double>(total - tick) / step_rate + 0.5 : 0.0);
   char line[256];
   std::snprintf(line, sizeof line,
                 "step %llu/%llu  episodes %zu  success %.0f%%  interventions %.0f%%  "
-                "%.0f updates/s  ETA %.0f:%02.0f",
+                "%.0f steps/s  %.0f updates/s  ETA %lld:%02lld",
                 static_cast<unsigned long long>(tick), static_cast<unsigned long long>(total),
                 records.size(), n > 0 ? 100.0 * successes / n : 0.0,
-                steps > 0 ? 100.0 * takeovers / steps : 0.0, rate, std::floor(eta / 60),
-                std::fmod(eta, 60.0));
+                steps > 0 ? 100.0 * takeovers / steps : 0.0, step_rate, update_rate, eta / 60,
+                eta % 60);
   return line;
 }
 
@@ -139,8 +145,10 @@ int train(const Args& args) {
   const Pipeline pipeline = load_pipeline(file, builtin_registry(), overrides);
   if (!resume) write_file_atomically(directory + "/pipeline.yaml", resolved_pipeline_yaml(pipeline));
 
-  Profiler profiler(pipeline.schedule->size(), static_cast<int>(pipeline.run.workers));
-  PipelineRun run(pipeline, &profiler);
+  const auto [acting_size, learner_size] = TrainingRun::split_sizes(*pipeline.schedule);
+  const int workers = static_cast<int>(pipeline.run.workers);
+  Profiler acting_profiler(acting_size, workers), learner_profiler(learner_size, workers);
+  TrainingRun run(pipeline, &acting_profiler, &learner_profiler);
   World& world = run.world();
   const std::string checkpoint = directory + "/checkpoint.safetensors";
   if (resume) learn::load_checkpoint(checkpoint, world);
@@ -152,22 +160,36 @@ int train(const Args& args) {
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
   auto last = start;
-  std::vector<LearnerRow> learner_rows;
+  std::vector<LearnerRow> learner_rows;  // written on the learner's side only
   const bool learns = world.has<LearnerNetworks>();
+  const std::int64_t first_update = learns ? world.resource<LearnerNetworks>().iterations : 0;
+  std::atomic<std::int64_t> learner_updates{0};  // since the start of this process
   try {
-    run.run(first < total ? total - first : 0, [&](std::uint64_t) {
-      if (learns && world.tick() % kLearnerEvery == 0) {
-        const LearnerNetworks& net = world.resource<LearnerNetworks>();
-        learner_rows.push_back({world.tick(), net.iterations, net.stats});
-      }
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last > std::chrono::seconds(terminal ? 1 : 30)) {
-        last = now;
-        std::fprintf(stderr, terminal ? "\r%s" : "%s\n",
-                     progress_line(world, total, std::chrono::duration<double>(now - start).count(), first).c_str());
-      }
-      return true;
-    });
+    run.run(
+        total,
+        [&] {
+          const auto now = std::chrono::steady_clock::now();
+          if (now - last > std::chrono::seconds(terminal ? 1 : 30)) {
+            last = now;
+            const double seconds = std::chrono::duration<double>(now - start).count();
+            std::fprintf(stderr, terminal ? "\r%s" : "%s\n",
+                         progress_line(world, total, seconds, first, learner_updates.load()).c_str());
+          }
+          return true;
+        },
+        [&] {
+          if (!learns) return;
+          const LearnerNetworks& net = world.resource<LearnerNetworks>();
+          learner_updates = net.iterations - first_update;
+          if (world.tick(Timeline::learner) % kLearnerEvery == 0) {
+            learner_rows.push_back({run.steps_done(), net.iterations, net.stats});
+          }
+        },
+        [](const World& w) {  // the sampler skipped: the buffers are still filling
+          if (!w.has<LearnerBatch>()) return false;
+          const LearnerBatch& b = w.resource<LearnerBatch>();
+          return b.online + b.preference == 0;
+        });
   } catch (const std::exception& e) {
     info.failure = e.what();
   }
@@ -178,7 +200,8 @@ int train(const Args& args) {
   // what was learned is kept whatever stopped the run
   if (info.failure.empty()) learn::save_checkpoint(checkpoint, world);
   const EpisodeSummary summary = write_episode_outputs(directory, world, info);
-  write_profile_outputs(directory, run.schedule(), profiler);
+  write_profile_outputs(directory, run.acting_schedule(), acting_profiler);
+  write_profile_outputs(directory, run.learner_schedule(), learner_profiler, "learner_profile");
   write_learner_outputs(directory, learner_rows);
   std::cout << format_summary(summary, info) << "checkpoint and outputs in " << directory << "/\n";
   if (!info.failure.empty()) {

@@ -194,9 +194,9 @@ std::string format_summary(const EpisodeSummary& summary, const RunInfo& info) {
 }
 
 void write_profile_outputs(const std::string& directory, const Schedule& schedule,
-                           const Profiler& profiler) {
-  write_file_atomically(directory + "/profile.txt", format_profile_table(schedule, profiler));
-  write_file_atomically(directory + "/profile.csv", profile_csv(schedule, profiler));
+                           const Profiler& profiler, const std::string& stem) {
+  write_file_atomically(directory + "/" + stem + ".txt", format_profile_table(schedule, profiler));
+  write_file_atomically(directory + "/" + stem + ".csv", profile_csv(schedule, profiler));
 }
 
 }  // namespace ohprl::cli

@@ -56,8 +56,8 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
 [[nodiscard]] std::string episode_summary_json(const EpisodeSummary& summary);
 /// One line for the terminal.
 [[nodiscard]] std::string format_summary(const EpisodeSummary& summary, const RunInfo& info);
-/// profile.txt (the table) and profile.csv.
+/// <stem>.txt (the table) and <stem>.csv.
 void write_profile_outputs(const std::string& directory, const Schedule& schedule,
-                           const Profiler& profiler);
+                           const Profiler& profiler, const std::string& stem = "profile");
 
 }  // namespace ohprl::cli

@@ -17,6 +17,11 @@ namespace ohprl {
 /// An entity is one environment instance; it indexes every component array.
 using Entity = std::size_t;
 
+/// The tick counters of a world. A pipeline runs on `main`; a training run steps its learner's
+/// systems on `learner`, so they can take several steps per environment step (or run on a thread
+/// of their own) with their own periods and random streams.
+enum class Timeline : std::uint8_t { main, learner };
+
 class World {
  public:
   World(std::size_t entities, std::uint64_t seed);
@@ -26,9 +31,13 @@ class World {
   [[nodiscard]] std::size_t entities() const noexcept { return entities_; }
   [[nodiscard]] std::uint64_t seed() const noexcept { return seed_; }
   /// The tick being run (or the next one to run, between ticks).
-  [[nodiscard]] std::uint64_t tick() const noexcept { return tick_; }
-  void advance_tick() noexcept { ++tick_; }
-  void set_tick(std::uint64_t tick) noexcept { tick_ = tick; }
+  [[nodiscard]] std::uint64_t tick(Timeline t = Timeline::main) const noexcept {
+    return ticks_[static_cast<std::size_t>(t)];
+  }
+  void advance_tick(Timeline t = Timeline::main) noexcept { ++ticks_[static_cast<std::size_t>(t)]; }
+  void set_tick(std::uint64_t tick, Timeline t = Timeline::main) noexcept {
+    ticks_[static_cast<std::size_t>(t)] = tick;
+  }
 
   [[nodiscard]] bool has(DataId id) const noexcept {
     return id < storage_.size() && storage_[id] != nullptr;
@@ -87,7 +96,7 @@ class World {
 
   std::size_t entities_;
   std::uint64_t seed_;
-  std::uint64_t tick_ = 0;
+  std::uint64_t ticks_[2] = {0, 0};  // by Timeline
   std::vector<std::unique_ptr<Storage>> storage_;  // indexed by DataId
 };
 

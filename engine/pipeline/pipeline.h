@@ -43,6 +43,10 @@ struct RunSettings {
   std::string executor = "serial";
   std::int64_t workers = 1;
   std::string policy;  // which entry of `policies` acts; empty: the first
+  // training runs (engine/run/training_run.h): how the learner's systems keep pace
+  std::string training = "sync";
+  std::int64_t updates_per_step = 1;
+  double steps_per_second = 0.0;
 
   template <class V>
   void visit(V& v) {
@@ -54,6 +58,16 @@ struct RunSettings {
     v("executor", executor, Spec("how systems are run").one_of({"serial", "tbb"}));
     v("workers", workers, Spec("tbb workers, the calling thread included").range(1, 256));
     v("policy", policy, Spec("the entry of `policies` that becomes the system named policy"));
+    v("training", training,
+      Spec("ohprl train: sync (learner iterations after each step, reproducible) or async "
+           "(the learner on its own thread)")
+          .one_of({"sync", "async"}));
+    v("updates_per_step", updates_per_step,
+      Spec("sync training: learner iterations after each environment step").range(1, 1000));
+    v("steps_per_second", steps_per_second,
+      Spec("async training: the acting side's pace in environment steps per second (a real "
+           "arm's control rate); 0: as fast as it can")
+          .min(0));
   }
   [[nodiscard]] ExecutorKind executor_kind() const;
 };

@@ -17,9 +17,10 @@ std::optional<ExecutorKind> executor_kind_from_string(std::string_view name) {
 
 std::unique_ptr<Executor> make_executor(const Schedule& schedule, const ExecutorOptions& options) {
   if (options.kind == ExecutorKind::serial) {
-    return std::make_unique<SerialExecutor>(schedule, options.profiler);
+    return std::make_unique<SerialExecutor>(schedule, options.profiler, options.timeline);
   }
-  return std::make_unique<TbbExecutor>(schedule, options.workers, options.profiler);
+  return std::make_unique<TbbExecutor>(schedule, options.workers, options.profiler,
+                                       options.timeline);
 }
 
 void run_system(const Schedule& schedule, std::size_t i, World& world, std::uint64_t tick,

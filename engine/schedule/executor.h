@@ -25,13 +25,14 @@ struct ExecutorOptions {
   ExecutorKind kind = ExecutorKind::serial;
   int workers = 1;               // tbb only: the arena's concurrency, the calling thread included
   Profiler* profiler = nullptr;  // when set, every system run and every tick is timed
+  Timeline timeline = Timeline::main;  // the world's tick counter this executor runs and advances
 };
 
 class Executor {
  public:
   virtual ~Executor() = default;
 
-  /// Runs up to `ticks` ticks: every system due at world.tick(), then the tick advances, then
+  /// Runs up to `ticks` ticks: every system due at world.tick(timeline), then that tick advances, then
   /// `keep_going()` decides whether to go on. Returns the ticks completed. A system's exception
   /// is rethrown here (the first one, if several workers fail); that tick does not advance.
   /// Prefer one call for many ticks: the tbb executor then stays in its arena for the whole call,

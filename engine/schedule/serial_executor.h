@@ -7,8 +7,8 @@ namespace ohprl {
 
 class SerialExecutor final : public Executor {
  public:
-  SerialExecutor(const Schedule& schedule, Profiler* profiler)
-      : schedule_(schedule), profiler_(profiler) {}
+  SerialExecutor(const Schedule& schedule, Profiler* profiler, Timeline timeline = Timeline::main)
+      : schedule_(schedule), profiler_(profiler), timeline_(timeline) {}
 
   using Executor::run;
   std::uint64_t run(World& world, std::uint64_t ticks, FunctionRef<bool()> keep_going) override;
@@ -18,6 +18,7 @@ class SerialExecutor final : public Executor {
  private:
   const Schedule& schedule_;
   Profiler* profiler_;
+  Timeline timeline_;
 };
 
 }  // namespace ohprl

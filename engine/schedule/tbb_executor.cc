@@ -7,10 +7,12 @@ namespace ohprl {
 
 namespace flow = oneapi::tbb::flow;
 
-TbbExecutor::TbbExecutor(const Schedule& schedule, int workers, Profiler* profiler)
+TbbExecutor::TbbExecutor(const Schedule& schedule, int workers, Profiler* profiler,
+                         Timeline timeline)
     : schedule_(schedule),
       workers_(workers < 1 ? 1 : workers),
       profiler_(profiler),
+      timeline_(timeline),
       arena_(workers_) {
   // a graph attaches to the arena it is constructed in
   arena_.execute([this] {
@@ -56,13 +58,13 @@ std::uint64_t TbbExecutor::run(World& world, std::uint64_t ticks, FunctionRef<bo
   std::uint64_t done = 0;
   arena_.execute([&] {
     while (done < ticks) {
-      tick_ = world.tick();
+      tick_ = world.tick(timeline_);
       const std::uint64_t start = profiler_ ? profiler_->clock().now_ns() : 0;
       start_->try_put(Message());
       graph_->wait_for_all();
       if (failed_.load()) return;
       if (profiler_) profiler_->record_tick(start, profiler_->clock().now_ns());
-      world.advance_tick();
+      world.advance_tick(timeline_);
       ++done;
       if (!keep_going()) return;
     }

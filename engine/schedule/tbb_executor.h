@@ -21,7 +21,8 @@ namespace ohprl {
 
 class TbbExecutor final : public Executor, private ParallelFor {
  public:
-  TbbExecutor(const Schedule& schedule, int workers, Profiler* profiler);
+  TbbExecutor(const Schedule& schedule, int workers, Profiler* profiler,
+              Timeline timeline = Timeline::main);
   ~TbbExecutor() override;
 
   using Executor::run;
@@ -39,6 +40,7 @@ class TbbExecutor final : public Executor, private ParallelFor {
   const Schedule& schedule_;
   int workers_;
   Profiler* profiler_;
+  Timeline timeline_;
   oneapi::tbb::task_arena arena_;
   std::unique_ptr<oneapi::tbb::flow::graph> graph_;
   std::unique_ptr<oneapi::tbb::flow::broadcast_node<Message>> start_;

@@ -16,8 +16,12 @@ systems:
     params:
       features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
                  gripper_width, flange_force, object0_position, object0_orientation,
-                 object1_position]
-      scales: [1, 1, 1, 1, 1, 0.05, 1, 1, 1]   # the force in newtons to the positions' range
+                 object1_position, object1_from_tcp]
+      # the force in newtons to the positions' range; the button as seen from the gripper in
+      # decimetres, so that the centimetres that decide the press are not lost in the first layer
+      scales: [1, 1, 1, 1, 1, 0.05, 1, 1, 1, 10]
+  - name: arbiter           # no turn or grasp in this task: the arbiter holds both
+    params: {orientation: fixed, gripper: closed}
   - name: judge
     type: press_bell_judge
     params: {success_travel: 0.008, max_tilt_deg: 25.0, max_displacement: 0.03, time_limit_s: 10.0}

@@ -9,6 +9,12 @@
 #include "engine/math/rotation.h"
 
 namespace ohprl {
+namespace {
+
+// the tool pointing down: 180 degrees about x (the experts' orientation at yaw 0)
+constexpr math::Quat kPointingDown{0.0, 1.0, 0.0, 0.0};
+
+}  // namespace
 
 InterventionArbiter::InterventionArbiter(Params params) : params_(std::move(params)) {
   for (std::size_t k = 0; k < 3; ++k) {
@@ -57,12 +63,23 @@ void InterventionArbiter::run(SystemContext& context) const {
     }
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
+    ArmAction& recorded = executed[e].recorded;
+    recorded = out;
+    if (params_.orientation == "fixed") {
+      recorded.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
+      math::Vec3 turn = math::orientation_error(tcps[e].orientation, kPointingDown);
+      for (double& x : turn) x = -x;  // the whole way back, within the step limit
+      out.delta_rotation = math::clamp_norm(turn, params_.max_rotation_step);
+    }
+    if (params_.gripper != "free") {
+      out.gripper = params_.gripper == "open" ? 1.0 : 0.0;
+    }
 
     Intervention& record = interventions[e];
     record.segment_start = takeover && !record.takeover;
     record.takeover = takeover;
     if (!takeover) return;
-    record.preferred = out;
+    record.preferred = recorded;
     if (proposals[e].prior) {
       RandomStream rng = context.rng(e);
       double sample[kActionSize];

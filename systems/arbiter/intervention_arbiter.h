@@ -3,15 +3,21 @@
 // creates: ActionScale (the normalised action space: these limits are its units), WorkspaceBox
 // reads:   PolicyAction, TcpState, OperatorAction (with operator: true)
 // writes:  ExecutedAction, Intervention
-// params:  max_position_step, max_rotation_step, workspace_low, workspace_high, operator
+// params:  max_position_step, max_rotation_step, workspace_low, workspace_high, operator,
+//          orientation, gripper
 // Picks the executed action: the operator's while it takes over, else the policy's; then
 // enforces the hard limits whoever commands: steps no longer than max_position_step and
 // max_rotation_step, a TCP target inside the workspace box, a gripper opening in [0, 1]. On a
 // takeover step it records a_p (the operator's action as executed) and a_w (the policy's
 // proposal at that state, or a uniform sample of the action space while the policy is only a
 // prior), and marks the first step of each takeover segment.
+// A task that needs no turn or no grasp lets the arbiter hold them (HIL-SERL fixes the gripper
+// and bounds the orientation per task the same way): orientation "fixed" keeps the tool pointing
+// down at yaw 0 whatever is commanded, gripper "closed"/"open" keeps the fingers so. The held
+// dimensions are recorded as commanded (ExecutedAction::recorded).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "engine/core/system.h"
@@ -27,6 +33,8 @@ class InterventionArbiter final : public System {
     std::vector<double> workspace_low = {0.25, -0.35, 0.005};
     std::vector<double> workspace_high = {0.8, 0.35, 0.5};
     bool with_operator = false;
+    std::string orientation = "free";
+    std::string gripper = "free";
     template <class V>
     void visit(V& v) {
       v("max_position_step", max_position_step, Spec("largest TCP move per step, m").above(0));
@@ -34,6 +42,12 @@ class InterventionArbiter final : public System {
       v("workspace_low", workspace_low, Spec("lower corner of the TCP box, m").length(3));
       v("workspace_high", workspace_high, Spec("upper corner of the TCP box, m").length(3));
       v("operator", with_operator, Spec("an operator may take over (reads OperatorAction)"));
+      v("orientation", orientation,
+        Spec("free: the command turns the tool; fixed: held pointing down at yaw 0")
+            .one_of({"free", "fixed"}));
+      v("gripper", gripper,
+        Spec("free: the command opens and closes; closed or open: held so")
+            .one_of({"free", "closed", "open"}));
     }
   };
   explicit InterventionArbiter(Params params);

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <functional>
+#include <memory>
 
+#include "components/episode.h"
 #include "components/learner.h"
 #include "components/replay.h"
 #include "engine/core/errors.h"
@@ -128,6 +130,50 @@ std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string&
   return [&r, staged] { r = *staged; };
 }
 
+constexpr std::int64_t kEpisodeColumns = 8;  // the integer fields of an EpisodeRecord
+
+// the finished episodes, so that a resumed run's metrics continue the interrupted run's
+void add_episodes(std::vector<TensorRecord>& out, const EpisodeLog& log) {
+  const auto n = static_cast<std::int64_t>(log.records.size());
+  std::vector<std::int64_t> ints;
+  std::vector<double> returns;
+  ints.reserve(log.records.size() * kEpisodeColumns);
+  for (const EpisodeRecord& r : log.records) {
+    for (std::int64_t v : {static_cast<std::int64_t>(r.end_tick), static_cast<std::int64_t>(r.entity),
+                           r.episode, r.length, std::int64_t{r.success},
+                           static_cast<std::int64_t>(r.event), r.takeover_steps, r.takeover_segments}) {
+      ints.push_back(v);
+    }
+    returns.push_back(r.episode_return);
+  }
+  out.push_back(nn::tensor("episodes/fields", ints, {n, kEpisodeColumns}));
+  out.push_back(nn::tensor("episodes/return", returns, {n}));
+}
+
+std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& log) {
+  const std::vector<double> returns = f.f64("episodes/return", 0);
+  const std::vector<std::int64_t> ints =
+      f.i64("episodes/fields", returns.size() * static_cast<std::size_t>(kEpisodeColumns));
+  auto records = std::make_shared<std::vector<EpisodeRecord>>(returns.size());
+  for (std::size_t i = 0; i < returns.size(); ++i) {
+    const std::int64_t* v = ints.data() + i * static_cast<std::size_t>(kEpisodeColumns);
+    if (v[5] < 0 || v[5] > static_cast<std::int64_t>(TaskEvent::time_limit)) {
+      throw RuntimeError(f.path() + ": episode " + std::to_string(i) + " has an unknown end event");
+    }
+    EpisodeRecord& r = (*records)[i];
+    r.end_tick = static_cast<std::uint64_t>(v[0]);
+    r.entity = static_cast<std::uint64_t>(v[1]);
+    r.episode = v[2];
+    r.length = v[3];
+    r.success = v[4] != 0;
+    r.event = static_cast<TaskEvent>(v[5]);
+    r.takeover_steps = v[6];
+    r.takeover_segments = v[7];
+    r.episode_return = returns[i];
+  }
+  return [&log, records] { log.records = std::move(*records); };
+}
+
 }  // namespace
 
 void save_checkpoint(const std::string& path, const World& world) {
@@ -160,8 +206,12 @@ void save_checkpoint(const std::string& path, const World& world) {
         "snapshot.actor", std::vector<float>(s.actor_values.begin(), s.actor_values.end())));
     tensors.push_back(nn::tensor("snapshot.version", std::vector<std::int64_t>{s.version}));
   }
+  if (world.has<EpisodeLog>()) add_episodes(tensors, world.resource<EpisodeLog>());
   tensors.push_back(nn::tensor("world.tick", std::vector<std::int64_t>{
                                                  static_cast<std::int64_t>(world.tick())}));
+  tensors.push_back(nn::tensor("world.learner_tick",
+                               std::vector<std::int64_t>{
+                                   static_cast<std::int64_t>(world.tick(Timeline::learner))}));
   nn::write_safetensors(path, tensors,
                         {{"format", kCheckpointFormat},
                          {"version", std::to_string(kCheckpointVersion)},
@@ -226,9 +276,16 @@ void load_checkpoint(const std::string& path, World& world) {
       s.version = version;
     });
   }
+  if (world.has<EpisodeLog>() && f.has("episodes/return")) {
+    commit.push_back(read_episodes(f, world.resource<EpisodeLog>()));
+  }
   const std::int64_t tick = f.i64("world.tick", 1)[0];
+  // a single-schedule run steps its learner on the main timeline
+  const std::int64_t learner_tick =
+      f.has("world.learner_tick") ? f.i64("world.learner_tick", 1)[0] : tick;
   for (auto& apply : commit) apply();
   world.set_tick(static_cast<std::uint64_t>(tick));
+  world.set_tick(static_cast<std::uint64_t>(learner_tick), Timeline::learner);
 }
 
 }  // namespace ohprl::learn

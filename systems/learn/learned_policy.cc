@@ -14,15 +14,14 @@ void LearnedPolicy::declare(Declaration& d) const {
       .write<ActingPolicy>()
       .read<Observation>()
       .read<PolicySnapshot>()
-      .read<LearnerNetworks>()
       .read<ActionScale>()
       .write<PolicyAction>();
 }
 
 void LearnedPolicy::prepare(SystemContext& context) const {
-  const LearnerNetworks& net = context.read<LearnerNetworks>();
-  ActingPolicy& acting = context.emplace<ActingPolicy>(net.config);
-  acting.params.values() = net.actor_params.values();  // the initial network, as HIL-SERL acts
+  const PolicySnapshot& snapshot = context.read<PolicySnapshot>();
+  ActingPolicy& acting = context.emplace<ActingPolicy>(snapshot.config);
+  acting.params.values() = snapshot.actor_values;  // the initial network, as HIL-SERL acts
 }
 
 void LearnedPolicy::run(SystemContext& context) const {

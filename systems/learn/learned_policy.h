@@ -1,7 +1,7 @@
 // @system learned_policy
 // phase:   decide
 // creates: ActingPolicy (the acting copy of the actor, started from the learner's initial one)
-// reads:   Observation, PolicySnapshot, LearnerNetworks (its architecture, at prepare), ActionScale
+// reads:   Observation, PolicySnapshot (its architecture and initial values at prepare), ActionScale
 // writes:  PolicyAction, ActingPolicy
 // params:  mode
 // The learner's actor as the pipeline's policy: each entity's observation through the latest

@@ -39,6 +39,13 @@ LearnerNetworks::LearnerNetworks(const LearnerConfig& c)
   temperature_optimizer = nn::Adam<T>(1, {c.temperature_learning_rate});
 }
 
+PolicySnapshot initial_snapshot(const LearnerNetworks& net) {
+  PolicySnapshot s;
+  s.config = net.config;
+  s.actor_values = net.actor_params.values();
+  return s;
+}
+
 ActingPolicy::ActingPolicy(const LearnerConfig& c)
     : policy(params, "actor", c.observation_size, c.action_size, sizes(c.hidden), c.layer_norm) {}
 

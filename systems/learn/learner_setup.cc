@@ -15,7 +15,7 @@ LearnerSetup::LearnerSetup(Params params) : params_(std::move(params)) {
 }
 
 void LearnerSetup::declare(Declaration& d) const {
-  d.in_phase(Phase::update).create<LearnerNetworks>();
+  d.in_phase(Phase::update).create<LearnerNetworks>().create<PolicySnapshot>();
   if (params_.config.observation_size == 0) d.read<ObservationLayout>();
 }
 
@@ -24,7 +24,8 @@ void LearnerSetup::prepare(SystemContext& context) const {
   if (config.observation_size == 0) {
     config.observation_size = static_cast<std::int64_t>(context.read<ObservationLayout>().size);
   }
-  context.emplace<LearnerNetworks>(config);
+  const LearnerNetworks& net = context.emplace<LearnerNetworks>(config);
+  context.emplace<PolicySnapshot>(initial_snapshot(net));
 }
 
 }  // namespace ohprl

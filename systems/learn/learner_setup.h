@@ -1,7 +1,7 @@
 // @system learner_setup
 // phase:   update
 // reads:   ObservationLayout (when observation_size is 0)
-// creates: LearnerNetworks
+// creates: LearnerNetworks, PolicySnapshot (the initial actor, version 0)
 // params:  observation_size, action_size, hidden, layer_norm, critics, learning rates,
 //          initial_temperature, seed, batch_blocks
 // Builds the actor, the critic ensemble and its target, the gate, their optimisers and the

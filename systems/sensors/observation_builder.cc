@@ -30,6 +30,19 @@ ObservationBuilder::Feature feature(std::string name, Get get) {
           }};
 }
 
+// `get(component) - tcp position`: where something is as seen from the gripper (world axes), the
+// quantity a reaching policy acts on; as a difference of two absolute positions a network must
+// resolve centimetres out of inputs that vary by decimetres
+template <class Component, class Get>
+ObservationBuilder::Feature from_tcp(std::string name, Get get) {
+  return {std::move(name), 3, [](Declaration& d) { d.read<Component>().template read<TcpState>(); },
+          [get](const SystemContext& c, Entity e, double* out) {
+            const auto& value = get(c.read<Component>()[e]);
+            const auto& tcp = c.read<TcpState>()[e].position;
+            for (std::size_t k = 0; k < 3; ++k) out[k] = value[k] - tcp[k];
+          }};
+}
+
 std::vector<ObservationBuilder::Feature> make_features() {
   using F = ObservationBuilder::Feature;
   std::vector<F> all = {
@@ -45,11 +58,14 @@ std::vector<ObservationBuilder::Feature> make_features() {
       feature<FlangeWrench, 3>("flange_force", [](const FlangeWrench& s) { return s.force; }),
       feature<FlangeWrench, 3>("flange_torque", [](const FlangeWrench& s) { return s.torque; }),
       feature<TaskLayout, 3>("goal_position", [](const TaskLayout& s) { return s.goal; }),
+      from_tcp<TaskLayout>("goal_from_tcp", [](const TaskLayout& s) { return s.goal; }),
   };
   for (std::size_t i = 0; i < ObjectStates::kMaxBodies; ++i) {
     const std::string prefix = "object" + std::to_string(i) + "_";
     all.push_back(feature<ObjectStates, 3>(
         prefix + "position", [i](const ObjectStates& s) { return s.bodies[i].position; }));
+    all.push_back(from_tcp<ObjectStates>(
+        prefix + "from_tcp", [i](const ObjectStates& s) { return s.bodies[i].position; }));
     all.push_back(feature<ObjectStates, 4>(
         prefix + "orientation", [i](const ObjectStates& s) { return s.bodies[i].orientation; }));
     all.push_back(feature<ObjectStates, 3>("object" + std::to_string(i) + "_linear_velocity",

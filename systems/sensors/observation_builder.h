@@ -11,7 +11,8 @@
 //   tcp_position (3), tcp_orientation (4, w x y z), tcp_linear_velocity (3),
 //   tcp_angular_velocity (3), joint_position (7), joint_velocity (7), gripper_width (1),
 //   flange_force (3), flange_torque (3), object<i>_position (3), object<i>_orientation (4),
-//   object<i>_linear_velocity (3) for i = 0..3 (the body_state_sensor's bodies), goal_position (3)
+//   object<i>_linear_velocity (3), object<i>_from_tcp (3: its position minus the TCP's) for
+//   i = 0..3 (the body_state_sensor's bodies), goal_position (3), goal_from_tcp (3)
 // `scales` multiplies features (one number per feature, or none): forces in newtons are a
 // hundred times larger than positions in metres, and would swamp the networks' first layer.
 #pragma once

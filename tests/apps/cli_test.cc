@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,8 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
+
+#include "engine/nn/safetensors.h"
 
 namespace {
 
@@ -256,6 +259,57 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("400 ticks"), std::string::npos) << resumed.output;
   EXPECT_EQ(ohprl("train --resume " + dir_ + "/nothing").code, 2);
+}
+
+TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
+  const std::string out = dir_ + "/stopped";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, STDOUT_FILENO);
+    ::dup2(devnull, STDERR_FILENO);
+    const std::string p = pipeline("press_bell.yaml");
+    ::execl(OHPRL_BINARY, "ohprl", "train", p.c_str(), "--ticks", "100000000", "--demos", "2",
+            "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(99);
+  }
+  // pipeline.yaml is written once the demonstrations are recorded, before the first step
+  for (int i = 0; i < 2400 && !fs::exists(out + "/pipeline.yaml"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ASSERT_TRUE(fs::exists(out + "/pipeline.yaml")) << "the training did not start";
+  std::this_thread::sleep_for(std::chrono::milliseconds(3000));
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130);
+  const std::string metrics = read_file(out + "/metrics.csv");
+  fs::copy_file(out + "/checkpoint.safetensors", dir_ + "/stopped.safetensors");
+  const ohprl::nn::SafetensorsFile stopped(dir_ + "/stopped.safetensors");
+  const std::int64_t tick = stopped.i64("world.tick", 1)[0];
+  ASSERT_GT(tick, 0);
+
+  const Result resumed =
+      ohprl("train --resume " + out + " --ticks " + std::to_string(tick + 40));
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  const ohprl::nn::SafetensorsFile after(out + "/checkpoint.safetensors");
+  EXPECT_EQ(after.i64("world.tick", 1)[0], tick + 40);
+  EXPECT_EQ(after.i64("learner.counters", 3)[0], stopped.i64("learner.counters", 3)[0] + 40);
+  // every transition, episode and published version the stopped run kept is still there
+  for (const char* name : {"online/obs", "online/action", "online/reward", "preference/obs",
+                           "preference/action", "preference/weak_action", "episodes/fields"}) {
+    const std::vector<unsigned char>& before = stopped.record(name).bytes;
+    const std::vector<unsigned char>& now = after.record(name).bytes;
+    ASSERT_GE(now.size(), before.size()) << name;
+    EXPECT_TRUE(std::equal(before.begin(), before.end(), now.begin())) << name;
+  }
+  EXPECT_GT(after.record("online/obs").bytes.size() + after.record("preference/obs").bytes.size(),
+            stopped.record("online/obs").bytes.size() + stopped.record("preference/obs").bytes.size());
+  EXPECT_GE(after.i64("snapshot.version", 1)[0], stopped.i64("snapshot.version", 1)[0]);
+  // the resumed run's metrics begin with the stopped run's episodes
+  EXPECT_EQ(read_file(out + "/metrics.csv").rfind(metrics, 0), 0u) << metrics;
 }
 
 TEST_F(Cli, SystemsListsTypesAndShowsParameters) {

@@ -93,6 +93,38 @@ TEST(InterventionArbiter, BeforeThePolicyExistsTheWeakActionIsAPriorSample) {
   EXPECT_GT(spread, 0.015);  // uniform over the whole range, not the (zero) proposal
 }
 
+TEST(InterventionArbiter, HeldOrientationAndGripperIgnoreTheCommandButRecordIt) {
+  InterventionArbiter::Params p = limits(true);
+  p.orientation = "fixed";
+  p.gripper = "closed";
+  auto h = SystemHarness::of<InterventionArbiter>(p);
+  TcpState& tcp = h.component<TcpState>(0);
+  tcp.position = {0.5, 0.0, 0.2};
+  // pointing down, then tilted 0.05 rad about world y
+  tcp.orientation = math::multiply(math::from_axis_angle({0.0, 0.05, 0.0}), {0.0, 1.0, 0.0, 0.0});
+  const ArmAction command{{0.01, 0.0, 0.0}, {0.0, 0.0, 0.08}, 0.9};
+  h.component<PolicyAction>(0).action = command;
+  h.run();
+  const ExecutedAction& a = h.component<ExecutedAction>(0);
+  EXPECT_NEAR(a.action.delta_rotation[0], 0.0, 1e-9);  // straight back, not the commanded yaw
+  EXPECT_NEAR(a.action.delta_rotation[1], -0.05, 1e-9);
+  EXPECT_NEAR(a.action.delta_rotation[2], 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(a.action.gripper, 0.0);
+  EXPECT_DOUBLE_EQ(a.action.delta_position[0], 0.01);  // the move is the command's
+  EXPECT_EQ(a.recorded.delta_rotation, command.delta_rotation);  // the held parts as commanded
+  EXPECT_DOUBLE_EQ(a.recorded.gripper, 0.9);
+  EXPECT_EQ(a.recorded.delta_position, a.action.delta_position);
+
+  OperatorAction& op = h.component<OperatorAction>(0);  // a_p is recorded the same way
+  op.takeover = true;
+  op.action = {{0.0, 0.0, -0.01}, {0.0, 0.0, -0.3}, 0.2};
+  h.run();
+  const Intervention& rec = h.component<Intervention>(0);
+  EXPECT_NEAR(rec.preferred.delta_rotation[2], -0.1, 1e-12);  // within max_rotation_step
+  EXPECT_DOUBLE_EQ(rec.preferred.gripper, 0.2);
+  EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(0).action.gripper, 0.0);
+}
+
 TEST(ActionSpace, NormalisedActionsRoundTripAndClip) {
   const ActionScale scale{0.05, 0.3};
   const ArmAction a{{0.01, -0.05, 0.02}, {0.3, 0.0, -0.15}, 0.25};

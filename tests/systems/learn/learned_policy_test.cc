@@ -25,7 +25,9 @@ std::unique_ptr<SystemHarness> harness(const std::string& mode) {
   p.mode = mode;
   return std::make_unique<SystemHarness>(std::make_shared<const LearnedPolicy>(p), 1, 0, "policy",
                                          [](World& w) {
-                                           w.emplace_resource<LearnerNetworks>(small());
+                                           const LearnerNetworks& net =
+                                               w.emplace_resource<LearnerNetworks>(small());
+                                           w.emplace_resource<PolicySnapshot>(initial_snapshot(net));
                                            w.emplace_resource<ActionScale>(ActionScale{0.05, 0.3});
                                          });
 }

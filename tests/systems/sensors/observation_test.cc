@@ -39,6 +39,21 @@ TEST(ObservationBuilder, ConcatenatesTheNamedFeaturesInOrderWithAFixedLayout) {
   EXPECT_EQ(h.component<Observation>(0).values, std::vector<double>(10, 0.0));
 }
 
+TEST(ObservationBuilder, FromTcpFeaturesAreTheTargetMinusTheGripper) {
+  ObservationBuilder::Params p;
+  p.features = {"object1_from_tcp", "goal_from_tcp"};
+  auto h = SystemHarness::of<ObservationBuilder>(p);
+  EXPECT_EQ(h.declaration().access(data_id<TcpState>()), Access::read);
+  h.component<TcpState>(0).position = {0.4, -0.1, 0.2};
+  h.component<ObjectStates>(0).bodies[1].position = {0.5, 0.0, 0.08};
+  h.component<TaskLayout>(0).goal = {0.6, 0.2, 0.0};
+  h.run();
+  const std::vector<double>& o = h.component<Observation>(0).values;
+  const std::vector<double> expected = {0.1, 0.1, -0.12, 0.2, 0.3, -0.2};
+  ASSERT_EQ(o.size(), expected.size());
+  for (std::size_t k = 0; k < o.size(); ++k) EXPECT_NEAR(o[k], expected[k], 1e-12) << k;
+}
+
 TEST(ObservationBuilder, DeclaresExactlyTheComponentsItsFeaturesNeed) {
   ObservationBuilder::Params p;
   p.features = {"joint_velocity"};
