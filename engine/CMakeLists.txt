@@ -61,7 +61,7 @@ target_include_directories(ohprl_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(ohprl_geometry SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(ohprl_geometry PUBLIC Eigen3::Eigen PRIVATE embree ${OCTOMAP_LIBRARIES})
 
-add_library(ohprl_plot plot/line_plot.cc)
+add_library(ohprl_plot plot/line_plot.cc plot/field_plot.cc)
 target_link_libraries(ohprl_plot PUBLIC ohprl_core PRIVATE ${OpenCV_LIBS})
 target_include_directories(ohprl_plot PRIVATE ${OpenCV_INCLUDE_DIRS})
 

@@ -55,7 +55,7 @@ ohprl_test(systems_sim_test
   LIBS ohprl_systems ohprl_testing)
 
 ohprl_test(engine_plot_test
-  SOURCES engine/plot/line_plot_test.cc
+  SOURCES engine/plot/line_plot_test.cc engine/plot/field_plot_test.cc
   LIBS ohprl_plot ${OpenCV_LIBS})
 
 ohprl_test(systems_demo_test
@@ -64,7 +64,7 @@ ohprl_test(systems_demo_test
 
 ohprl_test(apps_cli_test
   SOURCES apps/cli_test.cc
-  LIBS ohprl_core ohprl_nn opencv_videoio opencv_core)
+  LIBS ohprl_core ohprl_nn opencv_videoio opencv_imgcodecs opencv_core)
 target_compile_definitions(apps_cli_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
 add_dependencies(apps_cli_test ohprl)
 

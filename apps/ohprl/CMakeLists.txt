@@ -1,6 +1,7 @@
 # The command-line program: thin, it parses flags, loads a pipeline and runs it.
 add_library(ohprl_cli
   cli_args.cc
+  cmd_beta_field.cc
   cmd_demos.cc
   cmd_eval.cc
   cmd_profile.cc

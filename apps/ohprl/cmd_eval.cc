@@ -3,10 +3,12 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "apps/ohprl/commands.h"
 #include "apps/ohprl/run_outputs.h"
 #include "apps/ohprl/training.h"
+#include "apps/ohprl/video_recorder.h"
 #include "components/episode.h"
 #include "components/sim.h"
 #include "engine/core/atomic_file.h"
@@ -40,16 +42,22 @@ int eval(const Args& args) {
   PipelineRun run(pipeline, nullptr);
   World& world = run.world();
   learn::load_checkpoint(checkpoint, world);
+  world.resource<EpisodeLog>().records.clear();  // the training's episodes are not the evaluation's
   const auto wanted = static_cast<std::size_t>(pipeline.run.episodes);
   RunInfo info;
   info.pipeline = file;
   info.episode_limit = wanted;
   if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
+  std::unique_ptr<VideoRecorder> video;
+  if (auto path = args.value("video")) video = std::make_unique<VideoRecorder>(*path, world);
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t first = world.tick();
+  if (video) video->add_frame();
   run.run(~std::uint64_t{0}, [&](std::uint64_t) {
+    if (video) video->add_frame();
     return world.resource<EpisodeLog>().records.size() < wanted;
   });
+  if (video) video->finish();
   info.ticks = world.tick() - first;
   info.interrupted = world.resource<EpisodeLog>().records.size() < wanted;
   info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -71,6 +79,7 @@ Command eval_command() {
                 {"pipeline", "FILE", "pipeline to evaluate in (default the run's pipeline.yaml)"},
                 {"out", "DIR", "output directory (default <run>/eval-<time>)"},
                 {"json", "FILE", "also write {episodes, success_rate, mean_time_s} here"},
+                {"video", "FILE.mp4", "record entity 0 from the front camera"},
                 {"set", "KEY=VALUE", "override a pipeline key", true}};
   spec.details =
       "Runs the checkpoint's policy (tanh of its mean) with the operator, the recorder and the\n"

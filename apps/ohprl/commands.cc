@@ -11,7 +11,8 @@ namespace {
 const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {validate_command(), profile_command(),
                                                 run_command(), demos_command(), train_command(),
-                                                eval_command(), systems_command()};
+                                                eval_command(), beta_field_command(),
+                                                systems_command()};
   return commands;
 }
 

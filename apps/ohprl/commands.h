@@ -24,6 +24,7 @@ Command validate_command();
 Command demos_command();
 Command train_command();
 Command eval_command();
+Command beta_field_command();
 Command profile_command();
 Command run_command();
 Command systems_command();

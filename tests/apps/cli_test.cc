@@ -15,6 +15,7 @@
 #include <thread>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "engine/nn/safetensors.h"
@@ -66,7 +67,8 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpListsOnlyWorkingCommandsAndEachHasHelp) {
   const Result help = ohprl("help");
   EXPECT_EQ(help.code, 0);
-  for (const char* command : {"validate", "profile", "run", "systems"}) {
+  for (const char* command :
+       {"validate", "profile", "run", "demos", "train", "eval", "beta-field", "systems"}) {
     EXPECT_NE(help.output.find(command), std::string::npos) << command;
     const Result own = ohprl(std::string(command) + " --help");
     EXPECT_EQ(own.code, 0) << command;
@@ -250,10 +252,24 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
   EXPECT_FALSE(read_file(dir_ + "/a/checkpoint.safetensors") == read_file(dir_ + "/c/checkpoint.safetensors"));
 
   const Result eval = ohprl("eval " + dir_ + "/a/checkpoint.safetensors --episodes 2 --json " + dir_ +
-                            "/eval.json --out " + dir_ + "/eval");
+                            "/eval.json --out " + dir_ + "/eval --video " + dir_ + "/eval.mp4");
   ASSERT_EQ(eval.code, 0) << eval.output;
   EXPECT_NE(eval.output.find("2 episodes, success rate"), std::string::npos) << eval.output;
   EXPECT_NE(read_file(dir_ + "/eval.json").find("\"success_rate\""), std::string::npos);
+  // the evaluation's own episodes only, not the training's the checkpoint keeps
+  const std::string eval_metrics = read_file(dir_ + "/eval/metrics.csv");
+  EXPECT_EQ(std::count(eval_metrics.begin(), eval_metrics.end(), '\n'), 3) << eval_metrics;
+  cv::VideoCapture clip(dir_ + "/eval.mp4");
+  ASSERT_TRUE(clip.isOpened());
+  EXPECT_GE(clip.get(cv::CAP_PROP_FRAME_COUNT), 20);  // a frame per step of two episodes
+
+  const Result field = ohprl("beta-field " + dir_ + "/a/checkpoint.safetensors --resolution 8 --out " +
+                             dir_ + "/beta.png --csv " + dir_ + "/beta.csv");
+  ASSERT_EQ(field.code, 0) << field.output;
+  EXPECT_FALSE(cv::imread(dir_ + "/beta.png").empty());
+  const std::string cells = read_file(dir_ + "/beta.csv");
+  EXPECT_EQ(std::count(cells.begin(), cells.end(), '\n'), 1 + 64) << cells.substr(0, 200);
+  EXPECT_EQ(ohprl("beta-field " + dir_ + "/a/checkpoint.safetensors").code, 2);  // no --out
 
   const Result resumed = ohprl("train --resume " + dir_ + "/a --ticks 400");
   ASSERT_EQ(resumed.code, 0) << resumed.output;
