@@ -38,10 +38,13 @@ struct ReferenceAction {
 struct ExecutedAction {
   OHPRL_COMPONENT(ExecutedAction);
   ArmAction action;
-  // what the buffers store: `action`, except in the dimensions the arbiter holds itself (its
-  // orientation and gripper settings), which keep the command: the arm ignores them there, so
-  // the critic sees they do not matter instead of extrapolating to values it never saw
-  ArmAction recorded;
+  // What the buffers store. A policy's transition keeps its command as it was (`commanded`: the
+  // hard limits are part of the environment it acts in, and the critic never has to guess what
+  // an over-long command would have done). An operator's or an expert's is the action as
+  // executed (`preferred`, the paper's a_p). In the dimensions the arbiter holds itself both keep
+  // the command: the arm ignores them, so the critic sees they do not matter.
+  ArmAction commanded;
+  ArmAction preferred;
 };
 
 /// The arm's rest posture: TCP above the table, pointing down (rad).

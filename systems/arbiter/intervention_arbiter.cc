@@ -63,10 +63,11 @@ void InterventionArbiter::run(SystemContext& context) const {
     }
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
-    ArmAction& recorded = executed[e].recorded;
-    recorded = out;
+    ArmAction& preferred = executed[e].preferred;  // see ExecutedAction
+    executed[e].commanded = a;
+    preferred = out;
     if (params_.orientation == "fixed") {
-      recorded.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
+      preferred.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
       math::Vec3 turn = math::orientation_error(tcps[e].orientation, kPointingDown);
       for (double& x : turn) x = -x;  // the whole way back, within the step limit
       out.delta_rotation = math::clamp_norm(turn, params_.max_rotation_step);
@@ -79,7 +80,7 @@ void InterventionArbiter::run(SystemContext& context) const {
     record.segment_start = takeover && !record.takeover;
     record.takeover = takeover;
     if (!takeover) return;
-    record.preferred = recorded;
+    record.preferred = preferred;
     if (proposals[e].prior) {
       RandomStream rng = context.rng(e);
       double sample[kActionSize];

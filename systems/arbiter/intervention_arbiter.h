@@ -14,7 +14,7 @@
 // A task that needs no turn or no grasp lets the arbiter hold them (HIL-SERL fixes the gripper
 // and bounds the orientation per task the same way): orientation "fixed" keeps the tool pointing
 // down at yaw 0 whatever is commanded, gripper "closed"/"open" keeps the fingers so. The held
-// dimensions are recorded as commanded (ExecutedAction::recorded).
+// dimensions are recorded as commanded (ExecutedAction::commanded and ::preferred).
 #pragma once
 
 #include <string>

@@ -50,7 +50,7 @@ void TransitionRecorder::run(SystemContext& context) const {
     t.staged = true;
     t.obs = s;
     t.takeover = rec.takeover;
-    to_normalized(rec.takeover ? rec.preferred : executed[e].recorded, scale, t.action);
+    to_normalized(rec.takeover ? rec.preferred : executed[e].commanded, scale, t.action);
     if (rec.takeover) to_normalized(rec.weak, scale, t.weak);
     t.reward = outcomes[e].reward;
     t.done = outcomes[e].terminated;

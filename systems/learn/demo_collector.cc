@@ -44,7 +44,7 @@ void DemoCollector::observe(World& world) {
     Episode& episode = episodes_[e];
     Step step;
     step.obs = observations[e].values;
-    to_normalized(executed[e].recorded, scale, step.action);
+    to_normalized(executed[e].preferred, scale, step.action);
     step.reward = outcomes[e].reward;
     step.done = outcomes[e].terminated;
     episode.steps.push_back(std::move(step));

@@ -31,7 +31,8 @@ void GateGuidedActorUpdate::run(SystemContext& context) const {
     const learn::Transitions<T> prefs = batch.preference_part();
     const T loss = learn::preference_actor_loss(
         net.networks(context.parallel()), prefs, T(params_.lambda_pref),
-        learn::normal_noise(context.rng_global(), net.config.action_size, prefs.size()));
+        learn::normal_noise(context.rng_global(), net.config.action_size, prefs.size()), T(1e-6),
+        T(params_.weak_weight));
     if (std::isfinite(loss) && net.actor_params.grads_finite()) {
       net.stats.preference_actor_loss = loss;
     } else {

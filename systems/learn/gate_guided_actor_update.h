@@ -2,7 +2,7 @@
 // phase:  update (after the gate updates)
 // reads:  LearnerBatch
 // writes: LearnerNetworks
-// params: lambda_pref
+// params: lambda_pref, weak_weight
 // Adds lambda_pref times the gradient of mean beta(s) (||a~ - a_p|| - ||a~ - a_w||) over the
 // last batch's preference states (a~ ~ pi(.|s) reparameterised, beta detached) to the actor's
 // gradient that base_rl_update left (step_actor false there), and takes the actor's step.
@@ -21,9 +21,14 @@ class GateGuidedActorUpdate final : public System {
  public:
   struct Params {
     double lambda_pref = 1.0;
+    double weak_weight = 1.0;
     template <class V>
     void visit(V& v) {
       v("lambda_pref", lambda_pref, Spec("weight of the preference term").min(0));
+      v("weak_weight", weak_weight,
+        Spec("weight of the push away from a_w inside the term (1: the paper's loss; 0: a "
+             "gated pull toward a_p alone, an ablation)")
+            .range(0, 1));
     }
   };
   explicit GateGuidedActorUpdate(Params params) : params_(params) {}

@@ -274,12 +274,12 @@ T preference_gate_loss(const Networks<T>& n, const Transitions<T>& prefs, const 
   return loss;
 }
 
-/// Gate-guided actor loss: lambda mean beta(s) (||a~ - a_p|| - ||a~ - a_w||), a~ ~ pi(.|s)
-/// reparameterised with `noise`, beta detached. The norms are smoothed by `epsilon` so the
-/// gradient exists where a~ meets a_p or a_w.
+/// Gate-guided actor loss: lambda mean beta(s) (||a~ - a_p|| - weak ||a~ - a_w||), a~ ~ pi(.|s)
+/// reparameterised with `noise`, beta detached; `weak` 1 is the paper's loss. The norms are
+/// smoothed by `epsilon` so the gradient exists where a~ meets a_p or a_w.
 template <class T>
 T preference_actor_loss(const Networks<T>& n, const Transitions<T>& prefs, T lambda,
-                        const Matrix<T>& noise, T epsilon = T(1e-6)) {
+                        const Matrix<T>& noise, T epsilon = T(1e-6), T weak = T(1)) {
   LossWorkspace<T> local;
   const T batch = T(prefs.size());
   return over_column_blocks(
@@ -297,11 +297,11 @@ T preference_actor_loss(const Networks<T>& n, const Transitions<T>& prefs, T lam
             (to_weak.colwise().squaredNorm().array() + epsilon * epsilon).sqrt();
         const Matrix<T> weight = (lambda / batch * w.gate.beta.array()).matrix();
         w.d_action = (to_preferred.array().rowwise() * (weight.array() / norm_p.array()).row(0) -
-                      to_weak.array().rowwise() * (weight.array() / norm_w.array()).row(0))
+                      to_weak.array().rowwise() * (weak * weight.array() / norm_w.array()).row(0))
                          .matrix();
         n.actor.backward(n.actor_params, w.guided, w.d_action, Matrix<T>::Zero(1, size), nullptr,
                          gradient);
-        return (weight.array() * (norm_p.array() - norm_w.array())).sum();
+        return (weight.array() * (norm_p.array() - weak * norm_w.array())).sum();
       });
 }
 

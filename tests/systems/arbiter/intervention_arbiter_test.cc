@@ -33,6 +33,10 @@ TEST(InterventionArbiter, ExecutesThePolicyWithinTheHardLimits) {
   EXPECT_NEAR(b.delta_position[0] / b.delta_position[1], 0.75, 1e-12);  // same direction
   EXPECT_NEAR(math::norm(b.delta_rotation), 0.1, 1e-12);
   EXPECT_DOUBLE_EQ(b.gripper, 1.0);
+  // a policy's transition keeps its command itself: the limits belong to its environment
+  EXPECT_EQ(h.component<ExecutedAction>(1).commanded.delta_position,
+            h.component<PolicyAction>(1).action.delta_position);
+  EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(1).commanded.gripper, 3.0);
   EXPECT_FALSE(h.component<Intervention>(0).takeover);
   EXPECT_DOUBLE_EQ(h.resource<ActionScale>().position, 0.02);
 }
@@ -111,9 +115,11 @@ TEST(InterventionArbiter, HeldOrientationAndGripperIgnoreTheCommandButRecordIt) 
   EXPECT_NEAR(a.action.delta_rotation[2], 0.0, 1e-9);
   EXPECT_DOUBLE_EQ(a.action.gripper, 0.0);
   EXPECT_DOUBLE_EQ(a.action.delta_position[0], 0.01);  // the move is the command's
-  EXPECT_EQ(a.recorded.delta_rotation, command.delta_rotation);  // the held parts as commanded
-  EXPECT_DOUBLE_EQ(a.recorded.gripper, 0.9);
-  EXPECT_EQ(a.recorded.delta_position, a.action.delta_position);
+  EXPECT_EQ(a.preferred.delta_rotation, command.delta_rotation);  // the held parts as commanded
+  EXPECT_DOUBLE_EQ(a.preferred.gripper, 0.9);
+  EXPECT_EQ(a.preferred.delta_position, a.action.delta_position);
+  EXPECT_EQ(a.commanded.delta_rotation, command.delta_rotation);
+  EXPECT_DOUBLE_EQ(a.commanded.gripper, 0.9);
 
   OperatorAction& op = h.component<OperatorAction>(0);  // a_p is recorded the same way
   op.takeover = true;

@@ -34,7 +34,7 @@ TEST(TransitionRecorder, RoutesTakeoversToThePreferenceBufferAndTheRestOnline) {
                                    {4, false, 0, false, true},  {5, false, 0, false, false}};
   for (const Step& s : steps) {
     h.component<Observation>(0).values = {s.obs, -s.obs};
-    h.component<ExecutedAction>(0).recorded = {{0.01 * s.obs, 0, 0}, {}, 1.0};
+    h.component<ExecutedAction>(0).commanded = {{0.01 * s.obs, 0, 0}, {}, 1.0};
     Intervention& rec = h.component<Intervention>(0);
     rec.takeover = s.takeover;
     rec.preferred = {{0.0, 0.0, 0.025}, {}, 0.0};   // normalised: z 0.5, gripper -1

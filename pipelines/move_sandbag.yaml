@@ -1,0 +1,9 @@
+# OHP-RL on Move Sand Bag with the simulated operator: the task file and the shared OHP-RL
+# training file, with the task's expert as the operator's reference (its corrections).
+include: [tasks/move_sandbag.yaml, base/ohp.yaml]
+description: "OHP-RL on Move Sand Bag, simulated operator"
+systems:
+  - name: reference
+    type: move_sandbag_expert
+    params: {output: reference, travel_height: 0.16, grasp_height: 0.028, place_height: 0.1,
+             close_steps: 5, release_steps: 4, tolerance: 0.008, gain: 0.6}

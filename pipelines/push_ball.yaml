@@ -1,0 +1,9 @@
+# OHP-RL on Push Ball with the simulated operator: the task file and the shared OHP-RL training
+# file, with the task's expert as the operator's reference (its corrections).
+include: [tasks/push_ball.yaml, base/ohp.yaml]
+description: "OHP-RL on Push Ball, simulated operator"
+systems:
+  - name: reference
+    type: push_ball_expert
+    params: {output: reference, travel_height: 0.11, push_height: 0.03, standoff: 0.03,
+             push_gain: 0.35, gain: 0.6}
