@@ -23,4 +23,20 @@ ArmAction from_normalized(const double* n, const ActionScale& scale) {
   return a;
 }
 
+void to_learned(const ArmAction& action, const ActionScale& scale, double* out) {
+  std::array<double, kActionSize> full{};
+  to_normalized(action, scale, full);
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    if (scale.learned[k]) *out++ = full[k];
+  }
+}
+
+ArmAction from_learned(const double* learned, const ActionScale& scale) {
+  double full[kActionSize] = {0, 0, 0, 0, 0, 0, 0};
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kActionSize); ++k) {
+    if (scale.learned[k]) full[k] = *learned++;
+  }
+  return from_normalized(full, scale);
+}
+
 }  // namespace ohprl

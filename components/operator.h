@@ -38,14 +38,22 @@ struct Intervention {
   ArmAction weak;              // a_w: the policy's proposal, or a prior sample before it exists
 };
 
-/// The learner's actions are 7 numbers in [-1, 1]: the TCP move and turn scaled by the
-/// arbiter's largest step, then the gripper opening mapped from [0, 1].
+/// A full normalised action is 7 numbers in [-1, 1]: the TCP move and turn scaled by the
+/// arbiter's largest step, then the gripper opening mapped from [0, 1]. The learner sees only the
+/// dimensions the arbiter leaves to the commander (ActionScale::learned): a task whose arbiter
+/// holds the orientation and the gripper is learned as 3 numbers, the move.
 inline constexpr int kActionSize = 7;
 
 struct ActionScale {
   OHPRL_RESOURCE(ActionScale);
   double position = 0.05;  // m per unit
   double rotation = 0.3;   // rad per unit
+  std::array<bool, kActionSize> learned{true, true, true, true, true, true, true};
+  [[nodiscard]] int learned_size() const noexcept {
+    int n = 0;
+    for (bool b : learned) n += b ? 1 : 0;
+    return n;
+  }
 };
 
 /// The box the TCP's target stays in, as the arbiter enforces it (the unsafe check predicts
@@ -61,5 +69,10 @@ void to_normalized(const ArmAction& action, const ActionScale& scale,
                    std::array<double, kActionSize>& out);
 /// The arm action of a normalised one (clipped to [-1, 1] first).
 [[nodiscard]] ArmAction from_normalized(const double* normalized, const ActionScale& scale);
+
+/// The learned dimensions of a normalised action, packed: `out` gets scale.learned_size() values.
+void to_learned(const ArmAction& action, const ActionScale& scale, double* out);
+/// The arm action of packed learned dimensions; the held ones are left at 0 (the arbiter sets them).
+[[nodiscard]] ArmAction from_learned(const double* learned, const ActionScale& scale);
 
 }  // namespace ohprl

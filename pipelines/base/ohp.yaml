@@ -26,9 +26,10 @@ systems:
   - name: recorder
     type: transition_recorder
     before: [reset]
-  - name: learner
-    params: {observation_size: 0}        # from the task's observation layout
+  - name: learner                        # sizes from the task's observation layout and from
+    params: {observation_size: 0, action_size: 0}   # the dimensions its arbiter leaves free
   - name: buffers
-    params: {observation_size: 0, online_capacity: 200000, preference_capacity: 200000}
+    params: {observation_size: 0, action_size: 0, online_capacity: 200000,
+             preference_capacity: 200000}
   - name: sample
     params: {start_after: 256}

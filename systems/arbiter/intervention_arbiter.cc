@@ -36,7 +36,11 @@ void InterventionArbiter::declare(Declaration& d) const {
 }
 
 void InterventionArbiter::prepare(SystemContext& context) const {
-  context.emplace<ActionScale>(ActionScale{params_.max_position_step, params_.max_rotation_step});
+  ActionScale& scale =
+      context.emplace<ActionScale>(ActionScale{params_.max_position_step, params_.max_rotation_step});
+  // what the arbiter holds itself is not the learner's to choose
+  if (params_.orientation == "fixed") scale.learned[3] = scale.learned[4] = scale.learned[5] = false;
+  if (params_.gripper != "free") scale.learned[6] = false;
   WorkspaceBox& box = context.emplace<WorkspaceBox>();
   for (std::size_t k = 0; k < 3; ++k) {
     box.low[k] = params_.workspace_low[k];

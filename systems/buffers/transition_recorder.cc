@@ -1,5 +1,8 @@
 #include "systems/buffers/transition_recorder.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "components/arm.h"
 #include "components/episode.h"
 #include "components/operator.h"
@@ -32,6 +35,19 @@ void TransitionRecorder::declare(Declaration& d) const {
       .write<PreferenceBuffer>();
 }
 
+void TransitionRecorder::prepare(SystemContext& context) const {
+  const int learned = context.read<ActionScale>().learned_size();
+  for (const ReplayRing* ring : {&context.read<OnlineBuffer>().ring, &context.read<PreferenceBuffer>().ring}) {
+    if (ring->action_size() != static_cast<std::size_t>(learned)) {
+      throw std::invalid_argument("the replay buffers hold actions of " +
+                                  std::to_string(ring->action_size()) +
+                                  " values, the arbiter leaves " + std::to_string(learned) +
+                                  " dimensions to the policy (replay_buffers.action_size 0 takes "
+                                  "the arbiter's)");
+    }
+  }
+}
+
 void TransitionRecorder::run(SystemContext& context) const {
   const ActionScale& scale = context.read<ActionScale>();
   const auto observations = context.read<Observation>();
@@ -50,8 +66,8 @@ void TransitionRecorder::run(SystemContext& context) const {
     t.staged = true;
     t.obs = s;
     t.takeover = rec.takeover;
-    to_normalized(rec.takeover ? rec.preferred : executed[e].commanded, scale, t.action);
-    if (rec.takeover) to_normalized(rec.weak, scale, t.weak);
+    to_learned(rec.takeover ? rec.preferred : executed[e].commanded, scale, t.action.data());
+    if (rec.takeover) to_learned(rec.weak, scale, t.weak.data());
     t.reward = outcomes[e].reward;
     t.done = outcomes[e].terminated;
     if (outcomes[e].done()) {

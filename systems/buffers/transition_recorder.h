@@ -20,6 +20,7 @@ class TransitionRecorder final : public System {
   using Params = NoParams;
   explicit TransitionRecorder(Params) {}
   void declare(Declaration& d) const override;
+  void prepare(SystemContext& context) const override;
   void run(SystemContext& context) const override;
 };
 

@@ -16,7 +16,7 @@ DemoCollector::DemoCollector(World& world) {
   }
   const ObservationLayout& layout = world.resource<ObservationLayout>();
   demos_.observation_size = layout.size;
-  demos_.action_size = kActionSize;
+  demos_.action_size = static_cast<std::size_t>(world.resource<ActionScale>().learned_size());
   demos_.observation_layout = describe_layout(layout);
   episodes_.resize(world.entities());
 }
@@ -44,7 +44,7 @@ void DemoCollector::observe(World& world) {
     Episode& episode = episodes_[e];
     Step step;
     step.obs = observations[e].values;
-    to_normalized(executed[e].preferred, scale, step.action);
+    to_learned(executed[e].preferred, scale, step.action.data());
     step.reward = outcomes[e].reward;
     step.done = outcomes[e].terminated;
     episode.steps.push_back(std::move(step));

@@ -3,6 +3,10 @@
 #include "components/arm.h"
 #include "components/learner.h"
 #include "components/operator.h"
+
+#include <stdexcept>
+#include <string>
+
 #include "engine/core/errors.h"
 #include "engine/core/system_context.h"
 
@@ -20,6 +24,13 @@ void LearnedPolicy::declare(Declaration& d) const {
 
 void LearnedPolicy::prepare(SystemContext& context) const {
   const PolicySnapshot& snapshot = context.read<PolicySnapshot>();
+  const int learned = context.read<ActionScale>().learned_size();
+  if (snapshot.config.action_size != learned) {
+    throw std::invalid_argument("the learner's actor has " + std::to_string(snapshot.config.action_size) +
+                                " outputs, the arbiter leaves " + std::to_string(learned) +
+                                " action dimensions to the policy (learner_setup.action_size 0 "
+                                "takes the arbiter's)");
+  }
   ActingPolicy& acting = context.emplace<ActingPolicy>(snapshot.config);
   acting.params.values() = snapshot.actor_values;  // the initial network, as HIL-SERL acts
 }
@@ -53,10 +64,10 @@ void LearnedPolicy::run(SystemContext& context) const {
       acting.policy.sample(acting.params, acting.obs, acting.noise, acting.sample);
       acting.action = acting.sample.action;
     }
-    double normalized[kActionSize] = {0, 0, 0, 0, 0, 0, 0};
-    for (Eigen::Index k = 0; k < actions_size && k < kActionSize; ++k) normalized[k] = acting.action(k, 0);
+    double learned[kActionSize] = {0, 0, 0, 0, 0, 0, 0};
+    for (Eigen::Index k = 0; k < actions_size && k < kActionSize; ++k) learned[k] = acting.action(k, 0);
     PolicyAction& out = actions[e];
-    out.action = from_normalized(normalized, scale);
+    out.action = from_learned(learned, scale);
     out.prior = snapshot.version == 0;
   }
 }

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "components/arm.h"
+#include "components/operator.h"
 #include "engine/core/system_context.h"
 
 namespace ohprl {
@@ -17,6 +18,7 @@ LearnerSetup::LearnerSetup(Params params) : params_(std::move(params)) {
 void LearnerSetup::declare(Declaration& d) const {
   d.in_phase(Phase::update).create<LearnerNetworks>().create<PolicySnapshot>();
   if (params_.config.observation_size == 0) d.read<ObservationLayout>();
+  if (params_.config.action_size == 0) d.read<ActionScale>();
 }
 
 void LearnerSetup::prepare(SystemContext& context) const {
@@ -24,6 +26,7 @@ void LearnerSetup::prepare(SystemContext& context) const {
   if (config.observation_size == 0) {
     config.observation_size = static_cast<std::int64_t>(context.read<ObservationLayout>().size);
   }
+  if (config.action_size == 0) config.action_size = context.read<ActionScale>().learned_size();
   const LearnerNetworks& net = context.emplace<LearnerNetworks>(config);
   context.emplace<PolicySnapshot>(initial_snapshot(net));
 }

@@ -1,6 +1,6 @@
 // @system learner_setup
 // phase:   update
-// reads:   ObservationLayout (when observation_size is 0)
+// reads:   ObservationLayout (when observation_size is 0), ActionScale (when action_size is 0)
 // creates: LearnerNetworks, PolicySnapshot (the initial actor, version 0)
 // params:  observation_size, action_size, hidden, layer_norm, critics, learning rates,
 //          initial_temperature, seed, batch_blocks
@@ -25,7 +25,9 @@ class LearnerSetup final : public System {
     void visit(V& v) {
       v("observation_size", config.observation_size,
         Spec("observation vector size; 0: from the pipeline's ObservationLayout").min(0));
-      v("action_size", config.action_size, Spec("action vector size").min(1));
+      v("action_size", config.action_size,
+        Spec("action vector size; 0: the dimensions the pipeline's arbiter leaves to the policy")
+            .min(0));
       v("hidden", config.hidden, Spec("hidden layer widths of every network"));
       v("layer_norm", config.layer_norm, Spec("LayerNorm after each hidden Dense (HIL-SERL)"));
       v("critics", config.critics, Spec("critic ensemble size").range(1, 16));

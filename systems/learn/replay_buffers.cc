@@ -1,6 +1,7 @@
 #include "systems/learn/replay_buffers.h"
 
 #include "components/arm.h"
+#include "components/operator.h"
 #include "components/replay.h"
 #include "engine/core/system_context.h"
 #include "systems/learn/demonstrations.h"
@@ -10,6 +11,7 @@ namespace ohprl {
 void ReplayBuffers::declare(Declaration& d) const {
   d.in_phase(Phase::record).create<OnlineBuffer>().create<PreferenceBuffer>();
   if (params_.observation_size == 0) d.read<ObservationLayout>();
+  if (params_.action_size == 0) d.read<ActionScale>();
 }
 
 void ReplayBuffers::prepare(SystemContext& context) const {
@@ -20,7 +22,8 @@ void ReplayBuffers::prepare(SystemContext& context) const {
     obs = l.size;
     layout = learn::describe_layout(l);
   }
-  const auto act = static_cast<std::size_t>(params_.action_size);
+  const auto act = static_cast<std::size_t>(
+      params_.action_size > 0 ? params_.action_size : context.read<ActionScale>().learned_size());
   context.emplace<OnlineBuffer>(static_cast<std::size_t>(params_.online_capacity), obs, act);
   PreferenceBuffer& prefs =
       context.emplace<PreferenceBuffer>(static_cast<std::size_t>(params_.preference_capacity), obs, act);

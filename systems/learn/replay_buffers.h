@@ -31,7 +31,9 @@ class ReplayBuffers final : public System {
       v("preference_capacity", preference_capacity, Spec("D_p tuples").min(1));
       v("observation_size", observation_size,
         Spec("observation vector size; 0: from the pipeline's ObservationLayout").min(0));
-      v("action_size", action_size, Spec("action vector size").min(1));
+      v("action_size", action_size,
+        Spec("action vector size; 0: the dimensions the pipeline's arbiter leaves to the policy")
+            .min(0));
       v("demonstrations", demonstrations, Spec("file that prefills D_p; empty: none"));
     }
   };

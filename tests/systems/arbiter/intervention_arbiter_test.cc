@@ -129,6 +129,24 @@ TEST(InterventionArbiter, HeldOrientationAndGripperIgnoreTheCommandButRecordIt) 
   EXPECT_NEAR(rec.preferred.delta_rotation[2], -0.1, 1e-12);  // within max_rotation_step
   EXPECT_DOUBLE_EQ(rec.preferred.gripper, 0.2);
   EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(0).action.gripper, 0.0);
+  // the learner is left the move alone
+  EXPECT_EQ(h.resource<ActionScale>().learned_size(), 3);
+  EXPECT_FALSE(h.resource<ActionScale>().learned[6]);
+}
+
+TEST(ActionSpace, OnlyTheLearnedDimensionsArePacked) {
+  ActionScale scale{0.05, 0.3};
+  scale.learned = {true, true, true, false, false, false, false};
+  double packed[kActionSize] = {9, 9, 9, 9, 9, 9, 9};
+  to_learned({{0.025, -0.05, 0.01}, {0.1, 0.0, 0.0}, 0.0}, scale, packed);
+  EXPECT_DOUBLE_EQ(packed[0], 0.5);
+  EXPECT_DOUBLE_EQ(packed[1], -1.0);
+  EXPECT_DOUBLE_EQ(packed[2], 0.2);
+  EXPECT_DOUBLE_EQ(packed[3], 9.0);  // nothing written past the learned dimensions
+  const ArmAction back = from_learned(packed, scale);
+  EXPECT_DOUBLE_EQ(back.delta_position[1], -0.05);
+  EXPECT_DOUBLE_EQ(back.delta_rotation[0], 0.0);  // held: left for the arbiter
+  EXPECT_DOUBLE_EQ(back.gripper, 0.5);
 }
 
 TEST(ActionSpace, NormalisedActionsRoundTripAndClip) {

@@ -72,5 +72,44 @@ TEST(TransitionRecorder, RoutesTakeoversToThePreferenceBufferAndTheRestOnline) {
   }
 }
 
+TEST(TransitionRecorder, StoresOnlyTheDimensionsTheArbiterLeavesToThePolicy) {
+  ActionScale scale{0.05, 0.3};
+  scale.learned = {true, true, true, false, false, false, false};  // orientation and gripper held
+  SystemHarness h(std::make_shared<const TransitionRecorder>(NoParams{}), 1, 0, "recorder",
+                  [&](World& w) {
+                    w.emplace_resource<OnlineBuffer>(16, 1, 3);
+                    w.emplace_resource<PreferenceBuffer>(16, 1, 3);
+                    w.emplace_resource<ActionScale>(scale);
+                  });
+  h.component<Observation>(0).values = {0.0};
+  h.component<ExecutedAction>(0).commanded = {{0.01, -0.02, 0.05}, {0.3, 0, 0}, 1.0};
+  h.component<StepOutcome>(0) = StepOutcome{0.0, false, false, true};  // ends: stored at once
+  h.run();
+  const ReplayRing& online = h.resource<OnlineBuffer>().ring;
+  ASSERT_EQ(online.size(), 1u);
+  EXPECT_FLOAT_EQ(online.action[0], 0.2f);
+  EXPECT_FLOAT_EQ(online.action[1], -0.4f);
+  EXPECT_FLOAT_EQ(online.action[2], 1.0f);
+}
+
+TEST(TransitionRecorder, BuffersSizedForAnotherActionSpaceAreRefused) {
+  ActionScale scale{0.05, 0.3};
+  scale.learned = {true, true, true, false, false, false, false};
+  const auto build = [&] {
+    SystemHarness h(std::make_shared<const TransitionRecorder>(NoParams{}), 1, 0, "recorder",
+                    [&](World& w) {
+                      w.emplace_resource<OnlineBuffer>(16, 1, kActionSize);
+                      w.emplace_resource<PreferenceBuffer>(16, 1, kActionSize);
+                      w.emplace_resource<ActionScale>(scale);
+                    });
+  };
+  try {
+    build();
+    FAIL() << "7-value buffers accepted for 3 learned dimensions";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("leaves 3 dimensions"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace ohprl::testing
