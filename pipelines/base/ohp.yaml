@@ -9,6 +9,9 @@ run:
   entities: 1
   ticks: 30000
   policy: learned
+  training: sync
+  updates_per_step: 2        # learner iterations per environment step (HIL-SERL's UTD is higher)
+  steps_per_second: 0
 policies:
   learned:
     type: learned_policy

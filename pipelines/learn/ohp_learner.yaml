@@ -14,7 +14,7 @@ systems:
   - name: learner
     type: learner_setup
     params:
-      observation_size: 27         # press_bell's; a training pipeline sets 0: from its ObservationLayout
+      observation_size: 27         # the benchmarks' reference size; a training pipeline sets 0
       action_size: 7
       hidden: [256, 256]
       layer_norm: true
@@ -38,5 +38,8 @@ systems:
   - {name: preference_gate, type: preference_gate_update}
   - name: guided
     type: gate_guided_actor_update
-    params: {lambda_pref: 1.0}
+    # the paper gives no value; measured on press_bell (6000 steps, 20 evaluation episodes):
+    # lambda 1 -> 5%, 5 -> 10%, 20 -> 95%. The critic's action gradient at demonstrated states
+    # points away from a_p while it still values the policy, not the operator, and at 1 it wins
+    params: {lambda_pref: 20.0}
   - {name: publish, type: policy_publish, period: 10}

@@ -15,10 +15,10 @@ systems:
     params: {bodies: [sandbag]}
   - name: observation
     params:
-      features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
-                 gripper_width, flange_force, object0_position, object0_orientation,
-                 goal_position, object0_from_tcp, goal_from_tcp]
-      scales: [1, 1, 1, 1, 1, 0.05, 1, 1, 1, 10, 10]   # as in press_bell.yaml
+      # the grasp needs the tool's turn and the fingers' opening too
+      features: [tcp_position, tcp_orientation, gripper_width, flange_force, object0_position,
+                 object0_orientation, goal_position, object0_from_tcp, goal_from_tcp]
+      scales: [1, 1, 1, 0.05, 1, 1, 1, 10, 10]   # as in press_bell.yaml
   - name: judge
     type: move_sandbag_judge
     params: {lift_height: 0.08, rest_height: 0.05, rest_speed: 0.05, max_table_force: 60.0,

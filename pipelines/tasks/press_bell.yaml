@@ -14,12 +14,14 @@ systems:
     params: {bodies: [bell, bell_button]}
   - name: observation
     params:
-      features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
-                 gripper_width, flange_force, object0_position, object0_orientation,
-                 object1_position, object1_from_tcp]
+      # what the press needs: where the gripper is and what it feels, the bell's pose (tipping),
+      # the button as seen from the gripper; the orientation is held by the arbiter and the
+      # velocities at 10 Hz only add noise (measured: policies that use them jitter)
+      features: [tcp_position, flange_force, object0_position, object0_orientation,
+                 object1_from_tcp]
       # the force in newtons to the positions' range; the button as seen from the gripper in
       # decimetres, so that the centimetres that decide the press are not lost in the first layer
-      scales: [1, 1, 1, 1, 1, 0.05, 1, 1, 1, 10]
+      scales: [1, 0.05, 1, 1, 10]
   - name: arbiter           # no turn or grasp in this task: the arbiter holds both
     params: {orientation: fixed, gripper: closed}
   - name: judge

@@ -14,10 +14,9 @@ systems:
     params: {bodies: [ball]}
   - name: observation
     params:
-      features: [tcp_position, tcp_orientation, tcp_linear_velocity, tcp_angular_velocity,
-                 gripper_width, flange_force, object0_position, object0_linear_velocity,
+      features: [tcp_position, flange_force, object0_position, object0_linear_velocity,
                  goal_position, object0_from_tcp, goal_from_tcp]
-      scales: [1, 1, 1, 1, 1, 0.05, 1, 1, 1, 10, 10]   # as in press_bell.yaml
+      scales: [1, 0.05, 1, 1, 1, 10, 10]   # as in press_bell.yaml
   - name: arbiter           # no turn or grasp in this task: the arbiter holds both
     params: {orientation: fixed, gripper: closed}
   - name: judge
