@@ -32,7 +32,12 @@ systems:
     params: {batch_size: 256, online_fraction: 0.5, batches: 2}
   - name: base
     type: base_rl_update
-    params: {gamma: 0.97, tau: 0.005, backup_entropy: true, target_entropy_per_dimension: -0.5,
+    # HIL-SERL's target entropy is -0.5 per dimension; with lambda_pref 20 the preference term
+    # keeps the policy far narrower, the temperature then climbs to ~0.2 and the soft values
+    # drown the sparse reward (press_bell, 15000 steps: evaluation 24%). At -2 it stays ~0.025
+    # (10000 steps: 86%). The entropy term stays in the backup, as in the paper's equation
+    # (without it: 74%).
+    params: {gamma: 0.97, tau: 0.005, backup_entropy: true, target_entropy_per_dimension: -2.0,
              step_actor: false}
   - {name: online_gate, type: online_gate_update}
   - {name: preference_gate, type: preference_gate_update}
