@@ -52,7 +52,12 @@ int beta_field(const Args& args) {
   if (!out) throw UsageError("--out FILE.png is required");
   const std::string run_dir = fs::path(checkpoint).parent_path().string();
   const std::string file = args.value("pipeline").value_or(run_dir + "/pipeline.yaml");
-  const int n = std::stoi(args.value("resolution").value_or("60"));
+  int n = 0;
+  try {
+    n = std::stoi(args.value("resolution").value_or("60"));
+  } catch (const std::exception&) {
+    throw UsageError("--resolution: a whole number of cells across");
+  }
   if (n < 4 || n > 400) throw UsageError("--resolution: between 4 and 400 cells across");
   std::vector<ConfigOverride> overrides = evaluation_overrides();
   for (const std::string& text : args.values("set")) overrides.push_back(parse_override(text));

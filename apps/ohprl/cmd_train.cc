@@ -31,7 +31,7 @@ namespace ohprl::cli {
 namespace {
 
 constexpr std::size_t kWindow = 20;  // episodes in the rolling rates
-constexpr std::uint64_t kLearnerEvery = 100;  // ticks between rows of learner.csv
+constexpr std::uint64_t kLearnerEvery = 100;  // learner iterations between rows of learner.csv
 
 struct LearnerRow {
   std::uint64_t tick;
@@ -229,8 +229,9 @@ Command train_command() {
   spec.flags.push_back({"demos", "N", "successful expert episodes recorded for D_p (default 20)"});
   spec.details =
       "Records --demos successful episodes of the task's expert into DIR/demos.safetensors (they\n"
-      "prefill D_p), then trains for run.ticks environment steps (sync mode: one learner\n"
-      "iteration per step). DIR receives pipeline.yaml, checkpoint.safetensors, metrics.csv,\n"
+      "prefill D_p), then trains for run.ticks environment steps: run.training sync runs\n"
+      "run.updates_per_step learner iterations after each step (reproducible), async runs the\n"
+      "learner on its own thread. DIR receives pipeline.yaml, checkpoint.safetensors, metrics.csv,\n"
       "summary.json, plots/*.png and profile.*. Ctrl-C or SIGTERM stops at the next step and\n"
       "writes the checkpoint; `ohprl train --resume DIR` continues from it.\n"
       "Example: ohprl train pipelines/press_bell.yaml --ticks 20000 --workers 2";

@@ -178,7 +178,9 @@ std::uint64_t TrainingRun::run_async(std::uint64_t last_step,
       ++steps;
       if ((after_step && !after_step()) || stop_requested()) break;
       if (pace > 0) {
-        next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+        // the next step's time, never in the past: after a stall the pace resumes, no burst
+        next = std::max(next + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period),
+                        std::chrono::steady_clock::now());
         std::this_thread::sleep_until(next);
       }
     }

@@ -152,6 +152,11 @@ void add_episodes(std::vector<TensorRecord>& out, const EpisodeLog& log) {
 
 std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& log) {
   const std::vector<double> returns = f.f64("episodes/return", 0);
+  const std::vector<std::int64_t> shape{static_cast<std::int64_t>(returns.size()), kEpisodeColumns};
+  if (f.record("episodes/fields").shape != shape) {
+    throw RuntimeError(f.path() + ": the episode log's fields are not " +
+                       std::to_string(kEpisodeColumns) + " per episode returned");
+  }
   const std::vector<std::int64_t> ints =
       f.i64("episodes/fields", returns.size() * static_cast<std::size_t>(kEpisodeColumns));
   auto records = std::make_shared<std::vector<EpisodeRecord>>(returns.size());
@@ -283,6 +288,7 @@ void load_checkpoint(const std::string& path, World& world) {
   // a single-schedule run steps its learner on the main timeline
   const std::int64_t learner_tick =
       f.has("world.learner_tick") ? f.i64("world.learner_tick", 1)[0] : tick;
+  if (tick < 0 || learner_tick < 0) throw RuntimeError(path + ": a negative tick");
   for (auto& apply : commit) apply();
   world.set_tick(static_cast<std::uint64_t>(tick));
   world.set_tick(static_cast<std::uint64_t>(learner_tick), Timeline::learner);

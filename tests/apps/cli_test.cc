@@ -286,7 +286,9 @@ TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
     ::dup2(devnull, STDOUT_FILENO);
     ::dup2(devnull, STDERR_FILENO);
     const std::string p = pipeline("press_bell.yaml");
+    // one update per step from the first one, so the resumed run's count is exact
     ::execl(OHPRL_BINARY, "ohprl", "train", p.c_str(), "--ticks", "100000000", "--demos", "2",
+            "--set", "run.updates_per_step=1", "--set", "systems.sample.params.start_after=1",
             "--out", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(99);
   }

@@ -33,6 +33,23 @@ TEST(FieldPlot, LowAndHighValuesGetTheEndsOfTheColourMapWhereTheyLie) {
   std::remove(path.c_str());
 }
 
+TEST(FieldPlot, RowZeroIsAtTheBottom) {
+  const std::string path = "/tmp/ohprl-field-rows-" + std::to_string(::getpid()) + ".png";
+  // rows 0..4 (low y) at 1, rows 5..9 at 0
+  std::vector<std::vector<double>> values(10, std::vector<double>(10, 0.0));
+  for (int r = 0; r < 5; ++r) values[static_cast<std::size_t>(r)].assign(10, 1.0);
+  FieldSpec spec;
+  spec.cell_pixels = 5;
+  write_field_plot(path, spec, values);
+  const cv::Mat image = cv::imread(path);
+  ASSERT_FALSE(image.empty());
+  const cv::Vec3b top = image.at<cv::Vec3b>(60 + 2, 70 + 25);      // the field's first pixel row
+  const cv::Vec3b bottom = image.at<cv::Vec3b>(60 + 47, 70 + 25);  // its last cell row
+  EXPECT_LT(top[1], 60);      // dark: the value 0 of the high rows
+  EXPECT_GT(bottom[1], 180);  // yellow: the value 1 of row 0
+  std::remove(path.c_str());
+}
+
 TEST(FieldPlot, AnEmptyOrRaggedGridIsRefused) {
   EXPECT_THROW(write_field_plot("/tmp/ohprl-never.png", {}, {}), RuntimeError);
   EXPECT_THROW(write_field_plot("/tmp/ohprl-never.png", {}, {{0.0, 1.0}, {0.5}}), RuntimeError);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "components/learner.h"
 #include "components/replay.h"
@@ -19,6 +20,7 @@ Pipeline training_pipeline(std::vector<ConfigOverride> extra = {}) {
                                    {"systems.sample.params.start_after", "16", "test"},
                                    {"systems.sample.params.batch_size", "32", "test"},
                                    {"systems.publish.period", "5", "test"},
+                                   {"run.updates_per_step", "1", "test"},
                                    {"run.executor", "tbb", "test"},
                                    {"run.workers", "2", "test"}};
   o.insert(o.end(), extra.begin(), extra.end());
@@ -78,19 +80,25 @@ TEST(TrainingRun, AsyncLearnsOnItsOwnThreadWhileTheArmSteps) {
   // declare a read of what they create)
   EXPECT_EQ(guarded, (std::vector<std::string>{"buffers", "learner", "policy", "publish",
                                                "recorder", "sample"}));
-  std::uint64_t steps_seen = 0;
+  // steps until the acting side acts with a published snapshot (read on its own thread, between
+  // steps), at most 30 s of them however slow the machine
+  const auto start = std::chrono::steady_clock::now();
+  const World& w = run.world();
   const std::uint64_t steps = run.run(
-      kSteps, [&] { return ++steps_seen < 1000; }, {},
-      [](const World& w) {
-        const LearnerBatch& b = w.resource<LearnerBatch>();
+      100000,
+      [&] {
+        return w.resource<ActingPolicy>().version == 0 &&
+               std::chrono::steady_clock::now() - start < std::chrono::seconds(30);
+      },
+      {},
+      [](const World& world) {
+        const LearnerBatch& b = world.resource<LearnerBatch>();
         return b.online + b.preference == 0;
       });
-  EXPECT_EQ(steps, kSteps);
-  const World& w = run.world();
-  EXPECT_EQ(w.tick(), kSteps);
+  EXPECT_EQ(w.tick(), steps);
   const std::size_t recorded =
       w.resource<OnlineBuffer>().ring.size() + w.resource<PreferenceBuffer>().ring.size();
-  EXPECT_GE(recorded, kSteps - 1);  // each step's transition, the last one's once s' is known
+  EXPECT_GE(recorded + 1, steps);  // each step's transition, the last one's once s' is known
   EXPECT_GT(w.tick(Timeline::learner), 0u);
   EXPECT_GT(w.resource<LearnerNetworks>().iterations, 0);
   EXPECT_GT(w.resource<PolicySnapshot>().version, 0);  // published while the arm moved
