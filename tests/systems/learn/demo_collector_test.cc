@@ -62,7 +62,7 @@ TEST(Demonstrations, AFileOfAnotherLayoutIsRefusedSayingWhatDiffers) {
   learn::write_demonstrations(path, record("press_bell", "run: {policy: expert}\n", 1).demonstrations());
   // push_ball observes the ball and the goal, not the bell
   const std::string prefill = "systems:\n  - name: buffers\n    type: replay_buffers\n"
-                              "    params: {observation_size: 0, demonstrations: " + path + "}\n";
+                              "    params: {observation_size: 0, action_size: 0, demonstrations: " + path + "}\n";
   try {
     const Pipeline p = task_pipeline("push_ball", "run: {policy: expert}\n" + prefill);
     PipelineRun run(p, nullptr);
