@@ -38,13 +38,10 @@ struct ReferenceAction {
 struct ExecutedAction {
   OHPRL_COMPONENT(ExecutedAction);
   ArmAction action;
-  // What the buffers store. A policy's transition keeps its command as it was (`commanded`: the
-  // hard limits are part of the environment it acts in, and the critic never has to guess what
-  // an over-long command would have done). An operator's or an expert's is the action as
-  // executed (`preferred`, the paper's a_p). In the dimensions the arbiter holds itself both keep
-  // the command: the arm ignores them, so the critic sees they do not matter.
+  // What a policy's transition stores: its command as it was (the hard limits are part of the
+  // environment it acts in, so the critic never has to guess what an over-long command would
+  // have done). An operator's or an expert's stores `action`, as executed (the paper's a_p).
   ArmAction commanded;
-  ArmAction preferred;
 };
 
 /// The arm's rest posture: TCP above the table, pointing down (rad).

@@ -3,7 +3,6 @@
 // run's pipeline, arm at rest; only the gripper's position (and what is seen from it) changes.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -16,7 +15,6 @@
 #include "engine/plot/field_plot.h"
 #include "engine/run/run_loop.h"
 #include "systems/learn/checkpoint.h"
-#include "systems/register_builtin.h"
 #include "systems/tasks/press_bell_scene.h"
 
 namespace ohprl::cli {
@@ -45,23 +43,14 @@ FieldRect bell_outline(const mjModel* m, const mjData* d, const task::BellIndex&
 }
 
 int beta_field(const Args& args) {
-  namespace fs = std::filesystem;
-  const std::string checkpoint = args.positional(0);
-  if (!fs::exists(checkpoint)) throw UsageError("no checkpoint at '" + checkpoint + "'");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE.png is required");
-  const std::string run_dir = fs::path(checkpoint).parent_path().string();
-  const std::string file = args.value("pipeline").value_or(run_dir + "/pipeline.yaml");
-  int n = 0;
-  try {
-    n = std::stoi(args.value("resolution").value_or("60"));
-  } catch (const std::exception&) {
-    throw UsageError("--resolution: a whole number of cells across");
-  }
-  if (n < 4 || n > 400) throw UsageError("--resolution: between 4 and 400 cells across");
-  std::vector<ConfigOverride> overrides = evaluation_overrides();
-  for (const std::string& text : args.values("set")) overrides.push_back(parse_override(text));
-  const Pipeline pipeline = load_pipeline(file, builtin_registry(), overrides);
+  const auto n = static_cast<int>(args.integer("resolution", 4).value_or(60));
+  if (n > 400) throw UsageError("--resolution: at most 400 cells across");
+  const CheckpointPipeline loaded = load_evaluation(args);
+  const std::string& checkpoint = loaded.checkpoint;
+  const std::string& file = loaded.file;
+  const Pipeline& pipeline = loaded.pipeline;
 
   PipelineRun run(pipeline, nullptr);
   World& world = run.world();

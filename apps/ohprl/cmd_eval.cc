@@ -15,7 +15,6 @@
 #include "engine/run/run_loop.h"
 #include "engine/run/stop_signal.h"
 #include "systems/learn/checkpoint.h"
-#include "systems/register_builtin.h"
 
 namespace ohprl::cli {
 namespace {
@@ -23,16 +22,14 @@ namespace {
 int eval(const Args& args) {
   install_stop_handlers();
   namespace fs = std::filesystem;
-  const std::string checkpoint = args.positional(0);
-  if (!fs::exists(checkpoint)) throw UsageError("no checkpoint at '" + checkpoint + "'");
-  const std::string run_dir = fs::path(checkpoint).parent_path().string();
-  const std::string file = args.value("pipeline").value_or(run_dir + "/pipeline.yaml");
-  std::vector<ConfigOverride> overrides = evaluation_overrides();
   const std::string episodes = args.value("episodes").value_or("50");
-  overrides.push_back({"run.episodes", episodes, "--episodes " + episodes});
-  if (auto seed = args.value("seed")) overrides.push_back({"run.seed", *seed, "--seed " + *seed});
-  for (const std::string& text : args.values("set")) overrides.push_back(parse_override(text));
-  const Pipeline pipeline = load_pipeline(file, builtin_registry(), overrides);
+  std::vector<ConfigOverride> extra = {{"run.episodes", episodes, "--episodes " + episodes}};
+  if (auto seed = args.value("seed")) extra.push_back({"run.seed", *seed, "--seed " + *seed});
+  const CheckpointPipeline loaded = load_evaluation(args, extra);
+  const std::string& checkpoint = loaded.checkpoint;
+  const std::string& run_dir = loaded.run_directory;
+  const std::string& file = loaded.file;
+  const Pipeline& pipeline = loaded.pipeline;
   // <run>/eval-<time>: beside what it evaluates
   const std::string out = args.value("out").value_or(
       (fs::path(run_dir) / fs::path(default_run_directory("eval")).filename()).string());

@@ -1,6 +1,9 @@
 #include "apps/ohprl/training.h"
 
+#include <filesystem>
+
 #include "engine/run/run_loop.h"
+#include "systems/register_builtin.h"
 
 namespace ohprl::cli {
 namespace {
@@ -20,6 +23,20 @@ std::vector<ConfigOverride> without_training(const char* why) {
 std::vector<ConfigOverride> evaluation_overrides() {
   std::vector<ConfigOverride> out = without_training("ohprl eval");
   out.push_back({"policies.learned.params.mode", "mean", "ohprl eval"});
+  return out;
+}
+
+CheckpointPipeline load_evaluation(const Args& args, std::vector<ConfigOverride> extra) {
+  namespace fs = std::filesystem;
+  CheckpointPipeline out;
+  out.checkpoint = args.positional(0);
+  if (!fs::exists(out.checkpoint)) throw UsageError("no checkpoint at '" + out.checkpoint + "'");
+  out.run_directory = fs::path(out.checkpoint).parent_path().string();
+  out.file = args.value("pipeline").value_or(out.run_directory + "/pipeline.yaml");
+  std::vector<ConfigOverride> overrides = evaluation_overrides();
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  for (const std::string& text : args.values("set")) overrides.push_back(parse_override(text));
+  out.pipeline = load_pipeline(out.file, builtin_registry(), overrides);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/ohprl/cli_args.h"
 #include "engine/pipeline/pipeline.h"
 #include "systems/learn/demo_collector.h"
 
@@ -20,6 +21,18 @@ inline const std::vector<std::string> kTrainingOnlySystems = {
 /// The training pipeline as an evaluation: learned policy's mean action, no operator, no
 /// learning (the pipeline must have those systems: it is a training run's pipeline.yaml).
 [[nodiscard]] std::vector<ConfigOverride> evaluation_overrides();
+
+/// A checkpoint (positional 0; UsageError when missing) and the pipeline it was trained with
+/// (--pipeline, default the run's pipeline.yaml), loaded as an evaluation with `extra` and then
+/// the --set overrides: what `ohprl eval` and `ohprl beta-field` start from.
+struct CheckpointPipeline {
+  std::string checkpoint;
+  std::string run_directory;  // where the checkpoint lies
+  std::string file;           // the pipeline file loaded
+  Pipeline pipeline;
+};
+[[nodiscard]] CheckpointPipeline load_evaluation(const Args& args,
+                                                 std::vector<ConfigOverride> extra = {});
 
 /// The training pipeline with its task's scripted expert as the policy and the learning and
 /// intervening systems off: the run that records demonstrations.

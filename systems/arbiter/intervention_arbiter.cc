@@ -16,7 +16,10 @@ constexpr math::Quat kPointingDown{0.0, 1.0, 0.0, 0.0};
 
 }  // namespace
 
-InterventionArbiter::InterventionArbiter(Params params) : params_(std::move(params)) {
+InterventionArbiter::InterventionArbiter(Params params)
+    : params_(std::move(params)),
+      hold_orientation_(params_.orientation == "fixed"),
+      held_gripper_(params_.gripper == "open" ? 1.0 : params_.gripper == "closed" ? 0.0 : -1.0) {
   for (std::size_t k = 0; k < 3; ++k) {
     if (params_.workspace_high[k] <= params_.workspace_low[k]) {
       throw std::invalid_argument("workspace_high must be above workspace_low on every axis");
@@ -39,8 +42,8 @@ void InterventionArbiter::prepare(SystemContext& context) const {
   ActionScale& scale =
       context.emplace<ActionScale>(ActionScale{params_.max_position_step, params_.max_rotation_step});
   // what the arbiter holds itself is not the learner's to choose
-  if (params_.orientation == "fixed") scale.learned[3] = scale.learned[4] = scale.learned[5] = false;
-  if (params_.gripper != "free") scale.learned[6] = false;
+  if (hold_orientation_) scale.learned[3] = scale.learned[4] = scale.learned[5] = false;
+  if (held_gripper_ >= 0.0) scale.learned[6] = false;
   WorkspaceBox& box = context.emplace<WorkspaceBox>();
   for (std::size_t k = 0; k < 3; ++k) {
     box.low[k] = params_.workspace_low[k];
@@ -67,24 +70,19 @@ void InterventionArbiter::run(SystemContext& context) const {
     }
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
-    ArmAction& preferred = executed[e].preferred;  // see ExecutedAction
     executed[e].commanded = a;
-    preferred = out;
-    if (params_.orientation == "fixed") {
-      preferred.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
+    if (hold_orientation_) {
       math::Vec3 turn = math::orientation_error(tcps[e].orientation, kPointingDown);
       for (double& x : turn) x = -x;  // the whole way back, within the step limit
       out.delta_rotation = math::clamp_norm(turn, params_.max_rotation_step);
     }
-    if (params_.gripper != "free") {
-      out.gripper = params_.gripper == "open" ? 1.0 : 0.0;
-    }
+    if (held_gripper_ >= 0.0) out.gripper = held_gripper_;
 
     Intervention& record = interventions[e];
     record.segment_start = takeover && !record.takeover;
     record.takeover = takeover;
     if (!takeover) return;
-    record.preferred = preferred;
+    record.preferred = out;
     if (proposals[e].prior) {
       RandomStream rng = context.rng(e);
       double sample[kActionSize];

@@ -13,8 +13,8 @@
 // prior), and marks the first step of each takeover segment.
 // A task that needs no turn or no grasp lets the arbiter hold them (HIL-SERL fixes the gripper
 // and bounds the orientation per task the same way): orientation "fixed" keeps the tool pointing
-// down at yaw 0 whatever is commanded, gripper "closed"/"open" keeps the fingers so. The held
-// dimensions are recorded as commanded (ExecutedAction::commanded and ::preferred).
+// down at yaw 0 whatever is commanded, gripper "closed"/"open" keeps the fingers so; the held
+// dimensions are not the learner's (ActionScale::learned).
 #pragma once
 
 #include <string>
@@ -57,6 +57,8 @@ class InterventionArbiter final : public System {
 
  private:
   Params params_;
+  bool hold_orientation_;
+  double held_gripper_;  // the opening held, or -1: the command's
 };
 
 }  // namespace ohprl

@@ -44,7 +44,7 @@ void DemoCollector::observe(World& world) {
     Episode& episode = episodes_[e];
     Step step;
     step.obs = observations[e].values;
-    to_learned(executed[e].preferred, scale, step.action.data());
+    to_learned(executed[e].action, scale, step.action.data());
     step.reward = outcomes[e].reward;
     step.done = outcomes[e].terminated;
     episode.steps.push_back(std::move(step));

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -51,6 +52,34 @@ std::string read_file(const std::string& path) {
 
 std::string pipeline(const std::string& name) {
   return std::string(OHPRL_SOURCE_DIR) + "/pipelines/" + name;
+}
+
+// Starts `ohprl ARGS` (output discarded), waits until OUT/pipeline.yaml exists (written before the
+// first tick) and then `running` longer, sends SIGTERM; the exit code, or -1 when the run never
+// started or did not exit normally.
+int stopped_by_sigterm(const std::vector<std::string>& args, const std::string& out,
+                       std::chrono::milliseconds running) {
+  const pid_t child = ::fork();
+  if (child < 0) return -1;
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, STDOUT_FILENO);
+    ::dup2(devnull, STDERR_FILENO);
+    std::vector<char*> argv{const_cast<char*>("ohprl")};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(OHPRL_BINARY, argv.data());
+    ::_exit(99);
+  }
+  for (int i = 0; i < 2400 && !fs::exists(out + "/pipeline.yaml"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  const bool started = fs::exists(out + "/pipeline.yaml");
+  if (started) std::this_thread::sleep_for(running);
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return started && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 class Cli : public ::testing::Test {
@@ -160,28 +189,9 @@ TEST_F(Cli, ProfilePrintsATableAndWritesATrace) {
 
 TEST_F(Cli, SigtermStopsARunAtATickBoundaryAndKeepsItsOutputs) {
   const std::string out = dir_ + "/stopped";
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, STDOUT_FILENO);
-    ::dup2(devnull, STDERR_FILENO);
-    const std::string p = pipeline("demo/reach.yaml");
-    ::execl(OHPRL_BINARY, "ohprl", "run", p.c_str(), "--ticks", "100000000", "--out", out.c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(99);
-  }
-  // wait until the run has started (the resolved pipeline is written before the first tick)
-  for (int i = 0; i < 400 && !fs::exists(out + "/pipeline.yaml"); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  ASSERT_TRUE(fs::exists(out + "/pipeline.yaml")) << "the run did not start";
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  ::kill(child, SIGTERM);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(stopped_by_sigterm({"run", pipeline("demo/reach.yaml"), "--ticks", "100000000", "--out", out},
+                               out, std::chrono::milliseconds(500)),
+            130);
   const std::string summary = read_file(out + "/summary.json");
   EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos) << summary;
   const std::string metrics = read_file(out + "/metrics.csv");
@@ -279,30 +289,13 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
 
 TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
   const std::string out = dir_ + "/stopped";
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, STDOUT_FILENO);
-    ::dup2(devnull, STDERR_FILENO);
-    const std::string p = pipeline("press_bell.yaml");
-    // one update per step from the first one, so the resumed run's count is exact
-    ::execl(OHPRL_BINARY, "ohprl", "train", p.c_str(), "--ticks", "100000000", "--demos", "2",
-            "--set", "run.updates_per_step=1", "--set", "systems.sample.params.start_after=1",
-            "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(99);
-  }
-  // pipeline.yaml is written once the demonstrations are recorded, before the first step
-  for (int i = 0; i < 2400 && !fs::exists(out + "/pipeline.yaml"); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  ASSERT_TRUE(fs::exists(out + "/pipeline.yaml")) << "the training did not start";
-  std::this_thread::sleep_for(std::chrono::milliseconds(3000));
-  ::kill(child, SIGTERM);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_EQ(WEXITSTATUS(status), 130);
+  // one update per step from the first one, so the resumed run's count is exact; pipeline.yaml
+  // is written once the demonstrations are recorded, before the first step
+  ASSERT_EQ(stopped_by_sigterm({"train", pipeline("press_bell.yaml"), "--ticks", "100000000",
+                                "--demos", "2", "--set", "run.updates_per_step=1", "--set",
+                                "systems.sample.params.start_after=1", "--out", out},
+                               out, std::chrono::milliseconds(3000)),
+            130);
   const std::string metrics = read_file(out + "/metrics.csv");
   fs::copy_file(out + "/checkpoint.safetensors", dir_ + "/stopped.safetensors");
   const ohprl::nn::SafetensorsFile stopped(dir_ + "/stopped.safetensors");

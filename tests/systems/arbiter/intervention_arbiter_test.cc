@@ -97,7 +97,7 @@ TEST(InterventionArbiter, BeforeThePolicyExistsTheWeakActionIsAPriorSample) {
   EXPECT_GT(spread, 0.015);  // uniform over the whole range, not the (zero) proposal
 }
 
-TEST(InterventionArbiter, HeldOrientationAndGripperIgnoreTheCommandButRecordIt) {
+TEST(InterventionArbiter, HeldOrientationAndGripperIgnoreTheCommandAndLeaveTheMoveToLearn) {
   InterventionArbiter::Params p = limits(true);
   p.orientation = "fixed";
   p.gripper = "closed";
@@ -115,20 +115,21 @@ TEST(InterventionArbiter, HeldOrientationAndGripperIgnoreTheCommandButRecordIt) 
   EXPECT_NEAR(a.action.delta_rotation[2], 0.0, 1e-9);
   EXPECT_DOUBLE_EQ(a.action.gripper, 0.0);
   EXPECT_DOUBLE_EQ(a.action.delta_position[0], 0.01);  // the move is the command's
-  EXPECT_EQ(a.preferred.delta_rotation, command.delta_rotation);  // the held parts as commanded
-  EXPECT_DOUBLE_EQ(a.preferred.gripper, 0.9);
-  EXPECT_EQ(a.preferred.delta_position, a.action.delta_position);
+  EXPECT_EQ(a.commanded.delta_position, command.delta_position);  // the command as it was
   EXPECT_EQ(a.commanded.delta_rotation, command.delta_rotation);
   EXPECT_DOUBLE_EQ(a.commanded.gripper, 0.9);
 
-  OperatorAction& op = h.component<OperatorAction>(0);  // a_p is recorded the same way
+  OperatorAction& op = h.component<OperatorAction>(0);  // a_p is the operator's action as executed
   op.takeover = true;
   op.action = {{0.0, 0.0, -0.01}, {0.0, 0.0, -0.3}, 0.2};
   h.run();
   const Intervention& rec = h.component<Intervention>(0);
-  EXPECT_NEAR(rec.preferred.delta_rotation[2], -0.1, 1e-12);  // within max_rotation_step
-  EXPECT_DOUBLE_EQ(rec.preferred.gripper, 0.2);
-  EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(0).action.gripper, 0.0);
+  const ArmAction& executed = h.component<ExecutedAction>(0).action;
+  EXPECT_EQ(rec.preferred.delta_position, executed.delta_position);
+  EXPECT_EQ(rec.preferred.delta_rotation, executed.delta_rotation);  // held: back to down
+  EXPECT_NEAR(rec.preferred.delta_rotation[1], -0.05, 1e-9);
+  EXPECT_DOUBLE_EQ(rec.preferred.gripper, 0.0);
+  EXPECT_DOUBLE_EQ(executed.gripper, 0.0);
   // the learner is left the move alone
   EXPECT_EQ(h.resource<ActionScale>().learned_size(), 3);
   EXPECT_FALSE(h.resource<ActionScale>().learned[6]);
