@@ -30,6 +30,7 @@ struct StepOutcome {
   bool success = false;
   bool terminated = false;  // success or failure: the episode ended on its own
   bool truncated = false;   // the time limit ended it
+  bool out_of_time = false; // the time limit was reached (whether or not the step also ended it)
 
   [[nodiscard]] bool done() const noexcept { return terminated || truncated; }
 };
@@ -52,6 +53,11 @@ struct EpisodeRecord {
   TaskEvent event = TaskEvent::none;  // why it ended, when the pipeline's task says
   std::int64_t takeover_steps = 0;     // steps the operator commanded (with interventions)
   std::int64_t takeover_segments = 0;
+  // with a reward classifier: the detector's verdict next to the classifier's (`success`)
+  bool classifier_judged = false;
+  bool true_success = false;
+  std::int64_t reward_false_positives = 0;  // steps
+  std::int64_t reward_false_negatives = 0;
 };
 
 /// Takeovers of the episode under way, counted by episode_log.

@@ -17,6 +17,12 @@ struct OperatorAction {
   ArmAction action;       // meaningful only while takeover
 };
 
+/// The operator's own judgement of the state, for reward labels (a success key held).
+struct OperatorLabel {
+  OHPRL_COMPONENT(OperatorLabel);
+  bool success_held = false;
+};
+
 /// The simulated operator's memory between ticks (systems keep none themselves).
 struct OperatorState {
   OHPRL_COMPONENT(OperatorState);

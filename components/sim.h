@@ -79,4 +79,10 @@ struct ObjectStates {
   int count = 0;
 };
 
+/// The bodies the body_state_sensor reads, by id in the scene, in ObjectStates order.
+struct ObservedBodies {
+  OHPRL_RESOURCE(ObservedBodies);
+  std::vector<int> ids;
+};
+
 }  // namespace ohprl

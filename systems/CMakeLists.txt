@@ -28,6 +28,13 @@ add_library(ohprl_systems
   learn/replay_sample.cc
   metrics/episode_log.cc
   register_builtin.cc
+  reward/classifier_training.cc
+  reward/feature_provider.cc
+  reward/reward_classifier.cc
+  reward/reward_features.cc
+  reward/reward_labels.cc
+  reward/reward_model.cc
+  reward/sensor_features.cc
   safety/depth_camera.cc
   safety/mujoco_ray_scene.cc
   safety/ray_scene_update.cc
@@ -36,6 +43,7 @@ add_library(ohprl_systems
   sensors/arm_sensors.cc
   sensors/body_state_sensor.cc
   sensors/observation_builder.cc
+  sensors/observation_features.cc
   sim/mujoco_physics.cc
   sim/mujoco_scene.cc
   tasks/press_bell_expert.cc

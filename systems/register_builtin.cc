@@ -20,6 +20,8 @@
 #include "systems/learn/replay_buffers.h"
 #include "systems/learn/replay_sample.h"
 #include "systems/metrics/episode_log.h"
+#include "systems/reward/reward_classifier.h"
+#include "systems/reward/reward_features.h"
 #include "systems/safety/depth_camera.h"
 #include "systems/safety/ray_scene_update.h"
 #include "systems/safety/unsafe_check.h"
@@ -84,6 +86,9 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<PreferenceGateUpdate>("preference_gate_update", "gate toward sigma(A) on D_p");
   registry.add<GateGuidedActorUpdate>("gate_guided_actor_update", "gated pull toward a_p");
   registry.add<PolicyPublish>("policy_publish", "actor parameters to the acting pipeline");
+  // learned reward
+  registry.add<RewardFeatureSystem>("reward_features", "the reward classifier's input, post-step");
+  registry.add<RewardClassifier>("reward_classifier", "learned success detector as the reward");
   // metrics
   registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
 }

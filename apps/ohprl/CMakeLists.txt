@@ -2,6 +2,8 @@
 add_library(ohprl_cli
   cli_args.cc
   cmd_beta_field.cc
+  cmd_record_rewards.cc
+  cmd_reward_classifier.cc
   cmd_demos.cc
   cmd_eval.cc
   cmd_profile.cc

@@ -12,6 +12,8 @@ const std::vector<Command>& all_commands() {
   static const std::vector<Command> commands = {validate_command(), profile_command(),
                                                 run_command(), demos_command(), train_command(),
                                                 eval_command(), beta_field_command(),
+                                                record_rewards_command(),
+                                                reward_classifier_command(),
                                                 systems_command()};
   return commands;
 }
@@ -63,6 +65,12 @@ std::vector<ConfigOverride> pipeline_overrides(const Args& args) {
 
 Pipeline load_from_args(const Args& args) {
   return load_pipeline(args.positional(0), builtin_registry(), pipeline_overrides(args));
+}
+
+Pipeline load_from_args(const Args& args, std::vector<ConfigOverride> first) {
+  const std::vector<ConfigOverride> flags = pipeline_overrides(args);
+  first.insert(first.end(), flags.begin(), flags.end());
+  return load_pipeline(args.positional(0), builtin_registry(), first);
 }
 
 int run_main(const std::vector<std::string>& argv) {

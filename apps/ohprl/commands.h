@@ -25,6 +25,8 @@ Command demos_command();
 Command train_command();
 Command eval_command();
 Command beta_field_command();
+Command record_rewards_command();
+Command reward_classifier_command();
 Command profile_command();
 Command run_command();
 Command systems_command();
@@ -36,6 +38,8 @@ Command systems_command();
 [[nodiscard]] std::vector<ConfigOverride> pipeline_overrides(const Args& args);
 /// Loads the pipeline named by the first positional argument with the flag overrides.
 [[nodiscard]] Pipeline load_from_args(const Args& args);
+/// The same with `first` applied before the flags' overrides (which may undo them).
+[[nodiscard]] Pipeline load_from_args(const Args& args, std::vector<ConfigOverride> first);
 
 /// The whole program: dispatch, errors to messages, exceptions to exit codes.
 int run_main(const std::vector<std::string>& argv);

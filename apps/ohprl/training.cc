@@ -37,6 +37,46 @@ CheckpointPipeline load_evaluation(const Args& args, std::vector<ConfigOverride>
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   for (const std::string& text : args.values("set")) overrides.push_back(parse_override(text));
   out.pipeline = load_pipeline(out.file, builtin_registry(), overrides);
+  // success as the task's detector sees it; a reward classifier still watches and is scored
+  const std::vector<std::string> classifiers = systems_of_type(out.pipeline, "reward_classifier");
+  if (!classifiers.empty()) {
+    std::vector<ConfigOverride> truth;
+    for (const std::string& name : classifiers) {
+      truth.push_back({"systems." + name + ".params.reward", "ground_truth", "ohprl eval"});
+    }
+    overrides.insert(overrides.begin(), truth.begin(), truth.end());
+    out.pipeline = load_pipeline(out.file, builtin_registry(), overrides);
+  }
+  return out;
+}
+
+std::vector<std::string> systems_of_type(const Pipeline& pipeline, const std::string& type) {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < pipeline.schedule->size(); ++i) {
+    if (pipeline.schedule->entry(i).type == type) names.push_back(pipeline.schedule->entry(i).name);
+  }
+  return names;
+}
+
+std::vector<ConfigOverride> labelling_overrides(const Pipeline& pipeline) {
+  const char* why = "ohprl record-rewards";
+  std::vector<ConfigOverride> out;
+  auto has = [&](const std::string& name) {
+    return pipeline.schedule->find(name) < pipeline.schedule->size();
+  };
+  for (const std::string& name : kTrainingOnlySystems) {
+    if (has(name)) out.push_back({"systems." + name + ".enabled", "false", why});
+  }
+  for (const std::string& name : systems_of_type(pipeline, "intervention_arbiter")) {
+    out.push_back({"systems." + name + ".params.operator", "false", why});
+  }
+  for (const std::string& name : systems_of_type(pipeline, "episode_log")) {
+    out.push_back({"systems." + name + ".params.interventions", "false", why});
+    out.push_back({"systems." + name + ".params.reward_classifier", "false", why});
+  }
+  for (const std::string& name : systems_of_type(pipeline, "reward_classifier")) {
+    out.push_back({"systems." + name + ".enabled", "false", why});
+  }
   return out;
 }
 

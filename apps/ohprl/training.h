@@ -34,6 +34,15 @@ struct CheckpointPipeline {
 [[nodiscard]] CheckpointPipeline load_evaluation(const Args& args,
                                                  std::vector<ConfigOverride> extra = {});
 
+/// The names of the pipeline's systems of `type`, in schedule order.
+[[nodiscard]] std::vector<std::string> systems_of_type(const Pipeline& pipeline,
+                                                       const std::string& type);
+
+/// `pipeline` (loaded as the user gave it) as a labelling run for `ohprl record-rewards`: its
+/// reward classifiers off (the judge's success stands: it is what is recorded), and the systems
+/// of kTrainingOnlySystems it has off, the operator's takeovers too.
+[[nodiscard]] std::vector<ConfigOverride> labelling_overrides(const Pipeline& pipeline);
+
 /// The training pipeline with its task's scripted expert as the policy and the learning and
 /// intervening systems off: the run that records demonstrations.
 [[nodiscard]] std::vector<ConfigOverride> demonstration_overrides();

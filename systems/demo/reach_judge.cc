@@ -32,7 +32,8 @@ void ReachJudge::run(SystemContext& context) const {
     outcome.success = distance < params_.tolerance && speed < params_.max_speed;
     outcome.reward = outcome.success ? 1.0 : 0.0;
     outcome.terminated = outcome.success;
-    outcome.truncated = !outcome.terminated && clock.step >= params_.time_limit;
+    outcome.out_of_time = clock.step >= params_.time_limit;
+    outcome.truncated = !outcome.terminated && outcome.out_of_time;
     clock.episode_return += outcome.reward;
   });
 }

@@ -23,6 +23,10 @@ SpaceMouseOperator::SpaceMouseOperator(Params params) : params_(std::move(params
   if (params_.close_button == params_.open_button) {
     throw std::invalid_argument("close_button and open_button must differ");
   }
+  if (params_.success_button == params_.close_button ||
+      params_.success_button == params_.open_button) {
+    throw std::invalid_argument("success_button must differ from close_button and open_button");
+  }
 }
 
 void SpaceMouseOperator::declare(Declaration& d) const {
@@ -31,6 +35,7 @@ void SpaceMouseOperator::declare(Declaration& d) const {
       .write<SpaceMouseDevice>()
       .read<PolicyAction>()
       .write<OperatorAction>();
+  if (params_.success_button >= 0) d.write<OperatorLabel>();
 }
 
 void SpaceMouseOperator::prepare(SystemContext& context) const {
@@ -64,7 +69,13 @@ void SpaceMouseOperator::run(SystemContext& context) const {
   const bool close = (r.buttons >> params_.close_button) & 1u;
   const bool open = (r.buttons >> params_.open_button) & 1u;
   a.gripper = close ? 0.0 : (open ? 1.0 : proposal.gripper);
-  out.takeover = deflected || r.buttons != 0;
+  unsigned gripper_buttons = r.buttons;
+  if (params_.success_button >= 0) {
+    const unsigned bit = 1u << params_.success_button;
+    context.write<OperatorLabel>()[0].success_held = (r.buttons & bit) != 0;
+    gripper_buttons &= ~bit;  // labelling is not taking over
+  }
+  out.takeover = deflected || gripper_buttons != 0;
   out.action = a;
 }
 

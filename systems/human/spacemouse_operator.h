@@ -4,7 +4,7 @@
 // reads:   PolicyAction
 // writes:  OperatorAction, SpaceMouseDevice
 // params:  axis_map, full_scale, deadzone, position_scale, rotation_scale, close_button,
-//          open_button
+//          open_button, success_button (writes OperatorLabel when set)
 // A person at a SpaceMouse, behind the same OperatorAction as the simulated operator. As in
 // HIL-SERL, they take over while the puck is deflected past the deadzone or a button is held.
 // Each puck axis (spacenavd's x right, y up, z toward the user; rx, ry, rz about them) drives
@@ -12,7 +12,9 @@
 // arm (where the front camera stands), puck right = world +y, up = +z, toward them = +x. Full
 // deflection (full_scale raw units) moves position_scale metres or turns rotation_scale radians
 // per step. close_button closes the gripper while held and open_button opens it; otherwise the
-// gripper keeps the policy's command.
+// gripper keeps the policy's command. success_button, when set, is the operator's "this is a
+// success" key for `ohprl record-rewards --label operator` (HIL-SERL's labelling): held, it
+// marks the state as a success and is not a takeover.
 #pragma once
 
 #include <array>
@@ -34,6 +36,7 @@ class SpaceMouseOperator final : public System {
     double rotation_scale = 0.3;
     int close_button = 0;
     int open_button = 1;
+    int success_button = -1;
     template <class V>
     void visit(V& v) {
       v("axis_map", axis_map,
@@ -44,6 +47,8 @@ class SpaceMouseOperator final : public System {
       v("rotation_scale", rotation_scale, Spec("TCP turn per step at full deflection, rad").above(0));
       v("close_button", close_button, Spec("button that closes the gripper while held").range(0, 31));
       v("open_button", open_button, Spec("button that opens the gripper while held").range(0, 31));
+      v("success_button", success_button,
+        Spec("button held while the state is a success (reward labels); -1: none").range(-1, 31));
     }
   };
   explicit SpaceMouseOperator(Params params);

@@ -2,6 +2,7 @@
 
 #include "components/episode.h"
 #include "components/operator.h"
+#include "components/reward.h"
 #include "components/task.h"
 #include "engine/core/system_context.h"
 
@@ -11,6 +12,7 @@ void EpisodeLogger::declare(Declaration& d) const {
   d.in_phase(Phase::record).read<StepOutcome>().read<EpisodeClock>().write<EpisodeLog>();
   if (params_.task_events) d.read<TaskStatus>();
   if (params_.interventions) d.read<Intervention>().write<EpisodeInterventions>();
+  if (params_.reward_classifier) d.read<RewardVerdict>();
 }
 
 void EpisodeLogger::prepare(SystemContext& context) const {
@@ -40,6 +42,13 @@ void EpisodeLogger::run(SystemContext& context) const {
       record.takeover_steps = counts->steps;
       record.takeover_segments = counts->segments;
       *counts = EpisodeInterventions{};
+    }
+    if (params_.reward_classifier) {
+      const RewardVerdict& v = context.read<RewardVerdict>()[e];
+      record.classifier_judged = true;
+      record.true_success = v.ground_truth_success;
+      record.reward_false_positives = v.false_positives;
+      record.reward_false_negatives = v.false_negatives;
     }
     log.records.push_back(record);
   }

@@ -1,9 +1,9 @@
 // @system episode_log
 // phase:  record
 // reads:  StepOutcome, EpisodeClock (and TaskStatus with task_events, Intervention with
-//         interventions)
+//         interventions, RewardVerdict with reward_classifier)
 // writes: EpisodeLog (and EpisodeInterventions with interventions)
-// params: reserve, task_events, interventions
+// params: reserve, task_events, interventions, reward_classifier
 // Appends one record per finished episode. Space for `reserve` records is made in prepare(),
 // so the log does not allocate during a run of that many episodes.
 #pragma once
@@ -21,12 +21,16 @@ class EpisodeLogger final : public System {
     std::int64_t reserve = 10000;
     bool task_events = false;
     bool interventions = false;
+    bool reward_classifier = false;
     template <class V>
     void visit(V& v) {
       v("reserve", reserve, Spec("records preallocated").range(0, 1e8));
       v("task_events", task_events, Spec("record why episodes ended (needs a task's TaskStatus)"));
       v("interventions", interventions,
         Spec("count the operator's takeover steps and segments (needs the arbiter's Intervention)"));
+      v("reward_classifier", reward_classifier,
+        Spec("record the detector's success and the classifier's false positives and negatives "
+             "(needs a reward_classifier's RewardVerdict)"));
     }
   };
   explicit EpisodeLogger(Params params) : params_(params) {}

@@ -25,50 +25,58 @@ void declare_sensor(Declaration& d) {
 
 }  // namespace
 
+void sense_joints(const MujocoScene& scene, const mjData& d, JointState& out) {
+  const RobotIndex& r = scene.robot;
+  for (int i = 0; i < 7; ++i) {
+    out.position[i] = d.qpos[r.qpos[i]];
+    out.velocity[i] = d.qvel[r.dof[i]];
+    out.torque[i] = d.ctrl[r.actuator[i]];
+  }
+}
+
+void sense_tcp(const MujocoScene& scene, const mjData& d, TcpState& out) {
+  const int site = scene.robot.tcp_site;
+  for (int k = 0; k < 3; ++k) out.position[k] = d.site_xpos[3 * site + k];
+  mju_mat2Quat(out.orientation.data(), d.site_xmat + 9 * site);
+  mjtNum twist[6];  // rotation first, then translation
+  mj_objectVelocity(scene.model.get(), &d, mjOBJ_SITE, site, twist, 0);
+  for (int k = 0; k < 3; ++k) {
+    out.angular_velocity[k] = twist[k];
+    out.linear_velocity[k] = twist[3 + k];
+  }
+}
+
+void sense_wrench(const MujocoScene& scene, const mjData& d, FlangeWrench& out) {
+  for (int k = 0; k < 3; ++k) {
+    out.force[k] = d.sensordata[scene.robot.force_sensor + k];
+    out.torque[k] = d.sensordata[scene.robot.torque_sensor + k];
+  }
+}
+
+void sense_gripper(const MujocoScene& scene, const mjData& d, GripperState& out) {
+  const RobotIndex& r = scene.robot;
+  out.width = d.qpos[r.finger_qpos[0]] + d.qpos[r.finger_qpos[1]];
+  out.command = d.ctrl[r.gripper_actuator] / 255.0;
+}
+
 void JointStateSensor::declare(Declaration& d) const { declare_sensor<JointState>(d); }
 void JointStateSensor::run(SystemContext& context) const {
-  sense<JointState>(context, [](const MujocoScene& scene, const mjData& d, JointState& out) {
-    const RobotIndex& r = scene.robot;
-    for (int i = 0; i < 7; ++i) {
-      out.position[i] = d.qpos[r.qpos[i]];
-      out.velocity[i] = d.qvel[r.dof[i]];
-      out.torque[i] = d.ctrl[r.actuator[i]];
-    }
-  });
+  sense<JointState>(context, sense_joints);
 }
 
 void TcpSensor::declare(Declaration& d) const { declare_sensor<TcpState>(d); }
 void TcpSensor::run(SystemContext& context) const {
-  sense<TcpState>(context, [](const MujocoScene& scene, const mjData& d, TcpState& out) {
-    const int site = scene.robot.tcp_site;
-    for (int k = 0; k < 3; ++k) out.position[k] = d.site_xpos[3 * site + k];
-    mju_mat2Quat(out.orientation.data(), d.site_xmat + 9 * site);
-    mjtNum twist[6];  // rotation first, then translation
-    mj_objectVelocity(scene.model.get(), &d, mjOBJ_SITE, site, twist, 0);
-    for (int k = 0; k < 3; ++k) {
-      out.angular_velocity[k] = twist[k];
-      out.linear_velocity[k] = twist[3 + k];
-    }
-  });
+  sense<TcpState>(context, sense_tcp);
 }
 
 void FlangeWrenchSensor::declare(Declaration& d) const { declare_sensor<FlangeWrench>(d); }
 void FlangeWrenchSensor::run(SystemContext& context) const {
-  sense<FlangeWrench>(context, [](const MujocoScene& scene, const mjData& d, FlangeWrench& out) {
-    for (int k = 0; k < 3; ++k) {
-      out.force[k] = d.sensordata[scene.robot.force_sensor + k];
-      out.torque[k] = d.sensordata[scene.robot.torque_sensor + k];
-    }
-  });
+  sense<FlangeWrench>(context, sense_wrench);
 }
 
 void GripperSensor::declare(Declaration& d) const { declare_sensor<GripperState>(d); }
 void GripperSensor::run(SystemContext& context) const {
-  sense<GripperState>(context, [](const MujocoScene& scene, const mjData& d, GripperState& out) {
-    const RobotIndex& r = scene.robot;
-    out.width = d.qpos[r.finger_qpos[0]] + d.qpos[r.finger_qpos[1]];
-    out.command = d.ctrl[r.gripper_actuator] / 255.0;
-  });
+  sense<GripperState>(context, sense_gripper);
 }
 
 }  // namespace ohprl

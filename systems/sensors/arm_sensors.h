@@ -8,10 +8,21 @@
 // each:   phase sense; reads MujocoScene, SimState; no params
 #pragma once
 
+#include <mujoco/mujoco.h>
+
+#include "components/arm.h"
+#include "components/sim.h"
 #include "engine/core/system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
+
+/// What each sensor reads from one mjData, for whoever needs a reading outside the sense phase
+/// (the reward features read the state a step left, in the judge phase).
+void sense_joints(const MujocoScene& scene, const mjData& data, JointState& out);
+void sense_tcp(const MujocoScene& scene, const mjData& data, TcpState& out);
+void sense_wrench(const MujocoScene& scene, const mjData& data, FlangeWrench& out);
+void sense_gripper(const MujocoScene& scene, const mjData& data, GripperState& out);
 
 class JointStateSensor final : public System {
  public:

@@ -14,43 +14,47 @@ BodyStateSensor::BodyStateSensor(Params params) : params_(std::move(params)) {
   }
 }
 
-void BodyStateSensor::declare(Declaration& d) const {
-  d.in_phase(Phase::sense).read<MujocoScene>().read<SimState>().write<ObjectStates>();
-}
-
-void BodyStateSensor::prepare(SystemContext& context) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
-  for (const std::string& name : params_.bodies) {
-    if (mj_name2id(m, mjOBJ_BODY, name.c_str()) < 0) {
-      throw std::invalid_argument("the scene has no body named '" + name + "'");
+void sense_bodies(const mjModel* model, const std::vector<int>& ids, const mjData& d,
+                  ObjectStates& out) {
+  out.count = static_cast<int>(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    BodyState& b = out.bodies[i];
+    const int id = ids[i];
+    for (int k = 0; k < 3; ++k) b.position[k] = d.xpos[3 * id + k];
+    for (int k = 0; k < 4; ++k) b.orientation[k] = d.xquat[4 * id + k];
+    mjtNum twist[6];  // rotation first, then translation
+    mj_objectVelocity(model, &d, mjOBJ_BODY, id, twist, 0);
+    for (int k = 0; k < 3; ++k) {
+      b.angular_velocity[k] = twist[k];
+      b.linear_velocity[k] = twist[3 + k];
     }
   }
 }
 
+void BodyStateSensor::declare(Declaration& d) const {
+  d.in_phase(Phase::sense)
+      .read<MujocoScene>()
+      .read<SimState>()
+      .write<ObjectStates>()
+      .create<ObservedBodies>();
+}
+
+void BodyStateSensor::prepare(SystemContext& context) const {
+  const mjModel* m = context.read<MujocoScene>().model.get();
+  ObservedBodies& bodies = context.emplace<ObservedBodies>();
+  for (const std::string& name : params_.bodies) {
+    const int id = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    if (id < 0) throw std::invalid_argument("the scene has no body named '" + name + "'");
+    bodies.ids.push_back(id);
+  }
+}
+
 void BodyStateSensor::run(SystemContext& context) const {
-  const MujocoScene& scene = context.read<MujocoScene>();
-  const mjModel* m = scene.model.get();
-  int ids[ObjectStates::kMaxBodies];
-  const int count = static_cast<int>(params_.bodies.size());
-  for (int i = 0; i < count; ++i) ids[i] = mj_name2id(m, mjOBJ_BODY, params_.bodies[i].c_str());
+  const mjModel* m = context.read<MujocoScene>().model.get();
+  const std::vector<int>& ids = context.read<ObservedBodies>().ids;
   const auto states = context.read<SimState>();
   const auto outputs = context.write<ObjectStates>();
-  context.for_each_entity([&](Entity e) {
-    const mjData* d = states[e].data.get();
-    ObjectStates& out = outputs[e];
-    out.count = count;
-    for (int i = 0; i < count; ++i) {
-      BodyState& b = out.bodies[static_cast<std::size_t>(i)];
-      for (int k = 0; k < 3; ++k) b.position[k] = d->xpos[3 * ids[i] + k];
-      for (int k = 0; k < 4; ++k) b.orientation[k] = d->xquat[4 * ids[i] + k];
-      mjtNum twist[6];
-      mj_objectVelocity(m, d, mjOBJ_BODY, ids[i], twist, 0);
-      for (int k = 0; k < 3; ++k) {
-        b.angular_velocity[k] = twist[k];
-        b.linear_velocity[k] = twist[3 + k];
-      }
-    }
-  });
+  context.for_each_entity([&](Entity e) { sense_bodies(m, ids, *states[e].data, outputs[e]); });
 }
 
 }  // namespace ohprl

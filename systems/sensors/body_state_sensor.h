@@ -2,6 +2,7 @@
 // phase:  sense
 // reads:  MujocoScene, SimState
 // writes: ObjectStates
+// creates: ObservedBodies
 // params: bodies
 // Pose and twist (world frame) of the task's objects, by body name, in the order listed
 // (at most ObjectStates::kMaxBodies). Names the scene lacks fail when the pipeline is built.
@@ -10,10 +11,17 @@
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
+#include "components/sim.h"
 #include "engine/core/system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
+
+/// Pose and twist of the bodies `ids` (world frame) from one mjData, in that order.
+void sense_bodies(const mjModel* model, const std::vector<int>& ids, const mjData& data,
+                  ObjectStates& out);
 
 class BodyStateSensor final : public System {
  public:

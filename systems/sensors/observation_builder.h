@@ -12,7 +12,8 @@
 //   tcp_angular_velocity (3), joint_position (7), joint_velocity (7), gripper_width (1),
 //   flange_force (3), flange_torque (3), object<i>_position (3), object<i>_orientation (4),
 //   object<i>_linear_velocity (3), object<i>_from_tcp (3: its position minus the TCP's) for
-//   i = 0..3 (the body_state_sensor's bodies), goal_position (3), goal_from_tcp (3)
+//   i = 0..3 (the body_state_sensor's bodies), object<i>_in_object0 (3: its position in object
+//   0's frame) for i = 1..3, goal_position (3), goal_from_tcp (3)
 // `scales` multiplies features (one number per feature, or none): forces in newtons are a
 // hundred times larger than positions in metres, and would swamp the networks' first layer.
 #pragma once
@@ -22,6 +23,7 @@
 
 #include "engine/core/system.h"
 #include "engine/pipeline/params.h"
+#include "systems/sensors/observation_features.h"
 
 namespace ohprl {
 
@@ -37,10 +39,7 @@ class ObservationBuilder final : public System {
       v("scales", scales, Spec("a factor per feature, in the same order; empty: all 1"));
     }
   };
-  struct Feature;
-
   explicit ObservationBuilder(Params params);
-  ~ObservationBuilder() override;
   void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
   void run(SystemContext& context) const override;
@@ -50,7 +49,8 @@ class ObservationBuilder final : public System {
 
  private:
   Params params_;
-  std::vector<const Feature*> features_;
+  std::vector<const ObservationFeature*> features_;
+  unsigned needs_ = 0;  // SensorNeed bits
 };
 
 }  // namespace ohprl

@@ -41,7 +41,12 @@ void PressBellExpert::run(SystemContext& context) const {
   const auto states = context.read<SimState>();
   const auto tcps = context.read<TcpState>();
   context.for_each_entity([&](Entity e) {
-    task::store_expert_action(context, params_.output, e, act(params_, states[e].data.get(), bell, tcps[e]));
+    ArmAction action = act(params_, states[e].data.get(), bell, tcps[e]);
+    if (params_.action_noise > 0.0) {
+      RandomStream rng = context.rng(e);
+      for (double& x : action.delta_position) x += rng.normal(0.0, params_.action_noise);
+    }
+    task::store_expert_action(context, params_.output, e, action);
   });
 }
 

@@ -25,6 +25,7 @@ class PressBellExpert final : public System {
     double press_depth = 0.012;
     double align_tolerance = 0.006;
     double gain = 0.6;
+    double action_noise = 0.0;
     std::string output = "policy";
     template <class V>
     void visit(V& v) {
@@ -32,6 +33,10 @@ class PressBellExpert final : public System {
       v("press_depth", press_depth, Spec("how far below the button's top to aim, m").above(0));
       v("align_tolerance", align_tolerance, Spec("horizontal error allowed before descending, m").above(0));
       v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
+      v("action_noise", action_noise,
+        Spec("std of Gaussian noise added to each step's move, m: an imperfect demonstrator, "
+             "whose near misses are the negatives a reward classifier must learn")
+            .min(0));
       v("output", output, Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
                                "the simulated operator's corrections").one_of({"policy", "reference"}));
     }

@@ -52,7 +52,8 @@ void end_step(bool success, TaskEvent failure, std::int64_t time_limit, StepOutc
   outcome.success = success;
   outcome.reward = success ? 1.0 : 0.0;
   outcome.terminated = success || failure != TaskEvent::none;
-  outcome.truncated = !outcome.terminated && clock.step >= time_limit;
+  outcome.out_of_time = clock.step >= time_limit;
+  outcome.truncated = !outcome.terminated && outcome.out_of_time;
   clock.episode_return += outcome.reward;
   status.event = success ? TaskEvent::success
                          : (failure != TaskEvent::none

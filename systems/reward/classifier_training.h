@@ -1,0 +1,61 @@
+// Training a reward classifier from labelled steps (HIL-SERL's recipe where the paper is silent):
+// episodes split into a training part, a validation part that picks the threshold, and a held-out
+// part that is only measured; inputs standardised by the training part; Adam on the binary cross
+// entropy of balanced batches (half successes, half failures, drawn with replacement, since
+// successes are a few percent of the steps).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "systems/reward/reward_labels.h"
+#include "systems/reward/reward_model.h"
+
+namespace ohprl {
+
+struct ClassifierSettings {
+  std::vector<Eigen::Index> hidden = {64, 64};
+  std::int64_t steps = 3000;
+  std::int64_t batch = 256;
+  double learning_rate = 1e-3;
+  double validation = 0.15;  // fractions of the episodes
+  double holdout = 0.2;
+  double min_precision = 0.99;  // the threshold is the lowest reaching this on validation
+  std::uint64_t seed = 0;
+};
+
+/// Counts of one split at one threshold.
+struct Confusion {
+  std::size_t true_positives = 0, false_positives = 0, true_negatives = 0, false_negatives = 0;
+  [[nodiscard]] std::size_t count() const {
+    return true_positives + false_positives + true_negatives + false_negatives;
+  }
+  [[nodiscard]] double accuracy() const;
+  [[nodiscard]] double precision() const;  // 1 when nothing was predicted positive
+  [[nodiscard]] double recall() const;     // 1 when there were no positives
+};
+
+struct ClassifierReport {
+  std::size_t training_rows = 0, validation_rows = 0, holdout_rows = 0;
+  std::size_t training_positives = 0, validation_positives = 0, holdout_positives = 0;
+  std::size_t episodes = 0;
+  double final_loss = 0.0;  // mean BCE of the last 100 balanced batches
+  Confusion validation, holdout;
+};
+
+/// The binary cross entropy of logits against labels (mean) and its gradient per logit:
+/// d/dz = (sigmoid(z) - y) / n.
+double binary_cross_entropy(const nn::Matrix<float>& logits, const std::vector<float>& labels,
+                            nn::Matrix<float>* gradient);
+
+/// Trains on `labels`; throws std::invalid_argument when a split lacks successes or failures.
+[[nodiscard]] RewardModel train_reward_classifier(const RewardLabels& labels,
+                                                  const ClassifierSettings& settings,
+                                                  ClassifierReport& report);
+
+/// The confusion of `model` (at its threshold) on the rows `which` of `labels`.
+[[nodiscard]] Confusion evaluate_classifier(const RewardModel& model, const RewardLabels& labels,
+                                            const std::vector<std::size_t>& which);
+
+}  // namespace ohprl

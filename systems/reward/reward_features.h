@@ -1,0 +1,47 @@
+// @system reward_features
+// phase:   judge (after physics, before the reward classifier)
+// reads:   what its provider needs (source sensors: MujocoScene, SimState, ObservedBodies,
+//          TaskLayout)
+// writes:  RewardFeatures
+// creates: RewardFeatureLayout
+// params:  source, features
+// The reward classifier's input for the step just taken, from a feature provider
+// (systems/reward/feature_provider.h). `source: sensors` reads the named observation features
+// from the state the step left; the list must not, and cannot, hold the simulator's success flag:
+// only what a sensor on a real arm could measure is offered.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/system.h"
+#include "engine/pipeline/params.h"
+#include "systems/reward/feature_provider.h"
+
+namespace ohprl {
+
+class RewardFeatureSystem final : public System {
+ public:
+  struct Params {
+    std::string source = "sensors";
+    std::vector<std::string> features;
+    template <class V>
+    void visit(V& v) {
+      v("source", source, Spec("the feature provider").one_of({"sensors"}));
+      v("features", features,
+        Spec("feature names, in order (observation_builder's names for source sensors)")
+            .required());
+    }
+  };
+  explicit RewardFeatureSystem(Params params);
+  void declare(Declaration& d) const override;
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& context) const override;
+
+ private:
+  Params params_;
+  std::unique_ptr<FeatureProvider> provider_;
+};
+
+}  // namespace ohprl

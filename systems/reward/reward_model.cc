@@ -1,0 +1,201 @@
+#include "systems/reward/reward_model.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/core/errors.h"
+#include "engine/nn/safetensors.h"
+#include "engine/pipeline/scalar_format.h"
+
+namespace ohprl {
+namespace {
+
+nn::MlpShape shape_for(std::size_t inputs, const std::vector<Eigen::Index>& hidden) {
+  nn::MlpShape shape;
+  shape.inputs = static_cast<Eigen::Index>(inputs);
+  shape.hidden = hidden;
+  shape.outputs = 1;
+  return shape;
+}
+
+std::size_t total_size(const std::vector<RewardFeatureLayout::Feature>& features) {
+  std::size_t n = 0;
+  for (const auto& f : features) n += f.size;
+  return n;
+}
+
+std::uint64_t fnv1a(const std::vector<nn::TensorRecord>& tensors) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const nn::TensorRecord& t : tensors) {
+    for (char c : t.name) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    for (unsigned char b : t.bytes) h = (h ^ b) * 1099511628211ull;
+  }
+  return h;
+}
+
+// as checkpoints store them: a column vector as a vector, a matrix as [inputs, outputs]
+std::vector<std::int64_t> block_shape(const nn::ParameterBlock& b) {
+  return b.cols == 1 ? std::vector<std::int64_t>{b.rows} : std::vector<std::int64_t>{b.cols, b.rows};
+}
+
+std::vector<nn::TensorRecord> model_tensors(const RewardModel& m) {
+  std::vector<nn::TensorRecord> out;
+  const auto n = static_cast<std::int64_t>(m.input_size());
+  out.push_back(nn::tensor("input.mean", m.mean, {n}));
+  out.push_back(nn::tensor("input.inv_std", m.inv_std, {n}));
+  const nn::Parameters<float>& p = m.parameters();
+  for (const nn::ParameterBlock& b : p.blocks()) {
+    const float* begin = p.values().data() + b.offset;
+    out.push_back(nn::tensor(b.name, std::vector<float>(begin, begin + b.size()),
+                             block_shape(b)));
+  }
+  return out;
+}
+
+std::string join_sizes(const std::vector<Eigen::Index>& sizes) {
+  std::string out;
+  for (Eigen::Index s : sizes) out += (out.empty() ? "" : ",") + std::to_string(s);
+  return out;
+}
+
+}  // namespace
+
+RewardModel::RewardModel(std::string source, std::vector<Feature> features,
+                         std::vector<Eigen::Index> hidden)
+    : source_(std::move(source)),
+      features_(std::move(features)),
+      input_size_(total_size(features_)),
+      hidden_(std::move(hidden)),
+      net_(params_, "classifier", shape_for(input_size_, hidden_)) {
+  mean.assign(input_size_, 0.0f);
+  inv_std.assign(input_size_, 1.0f);
+}
+
+RewardModel::RewardModel(const RewardModel& other)
+    : RewardModel(other.source_, other.features_, other.hidden_) {
+  mean = other.mean;
+  inv_std = other.inv_std;
+  threshold = other.threshold;
+  params_.copy_values_from(other.params_);
+}
+
+void RewardModel::standardize(const double* rows, std::size_t count, nn::Matrix<float>& out) const {
+  out.resize(static_cast<Eigen::Index>(input_size_), static_cast<Eigen::Index>(count));
+  for (std::size_t c = 0; c < count; ++c) {
+    const double* row = rows + c * input_size_;
+    for (std::size_t k = 0; k < input_size_; ++k) {
+      out(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) =
+          (static_cast<float>(row[k]) - mean[k]) * inv_std[k];
+    }
+  }
+}
+
+void RewardModel::logits(const nn::Matrix<float>& x, nn::MlpTape<float>& tape) const {
+  net_.forward(params_, x, tape);
+}
+
+double RewardModel::probability(const double* row, nn::MlpTape<float>& tape,
+                                nn::Matrix<float>& scratch) const {
+  standardize(row, 1, scratch);
+  logits(scratch, tape);
+  return sigmoid(static_cast<double>(tape.output(0, 0)));
+}
+
+std::string describe_features(const std::vector<RewardFeatureLayout::Feature>& features) {
+  std::string out;
+  for (const auto& f : features) out += (out.empty() ? "" : ",") + f.name + ":" + std::to_string(f.size);
+  return out;
+}
+
+std::vector<RewardFeatureLayout::Feature> parse_features(const std::string& text) {
+  std::vector<RewardFeatureLayout::Feature> out;
+  std::stringstream list(text);
+  std::string item;
+  std::size_t offset = 0;
+  while (std::getline(list, item, ',')) {
+    const auto colon = item.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == item.size()) {
+      throw std::invalid_argument("feature list item '" + item + "' is not name:size");
+    }
+    std::size_t used = 0;
+    const unsigned long size = std::stoul(item.substr(colon + 1), &used);
+    if (used != item.size() - colon - 1 || size == 0) {
+      throw std::invalid_argument("feature list item '" + item + "' has a bad size");
+    }
+    out.push_back({item.substr(0, colon), offset, size});
+    offset += size;
+  }
+  if (out.empty()) throw std::invalid_argument("empty feature list");
+  return out;
+}
+
+void save_reward_model(const std::string& path, const RewardModel& model,
+                       const std::map<std::string, std::string>& notes) {
+  const std::vector<nn::TensorRecord> tensors = model_tensors(model);
+  std::map<std::string, std::string> meta = notes;
+  meta["format"] = kRewardModelFormat;
+  meta["version"] = std::to_string(kRewardModelVersion);
+  meta["source"] = model.source();
+  meta["features"] = describe_features(model.features());
+  meta["hidden"] = join_sizes(model.hidden());
+  meta["threshold"] = format_double(model.threshold);
+  meta["checksum"] = std::to_string(fnv1a(tensors));
+  nn::write_safetensors(path, tensors, meta);
+}
+
+RewardModel load_reward_model(const std::string& path) {
+  const nn::SafetensorsFile file(path);
+  auto meta = [&](const std::string& key) {
+    auto it = file.metadata().find(key);
+    if (it == file.metadata().end()) {
+      throw RuntimeError(path + ": not a reward classifier (no '" + key + "' in its metadata)");
+    }
+    return it->second;
+  };
+  if (meta("format") != kRewardModelFormat) {
+    throw RuntimeError(path + ": not a reward classifier (format '" + meta("format") + "')");
+  }
+  if (meta("version") != std::to_string(kRewardModelVersion)) {
+    throw RuntimeError(path + ": reward classifier format version " + meta("version") +
+                       ", this ohprl reads version " + std::to_string(kRewardModelVersion));
+  }
+  std::vector<RewardFeatureLayout::Feature> features;
+  std::vector<Eigen::Index> hidden;
+  double threshold = 0.0;
+  try {
+    features = parse_features(meta("features"));
+    std::stringstream list(meta("hidden"));
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      const long size = std::stol(item);
+      if (size <= 0 || size > 65536) throw std::invalid_argument("hidden size " + item);
+      hidden.push_back(size);
+    }
+    threshold = std::stod(meta("threshold"));
+  } catch (const std::logic_error& e) {  // invalid_argument and out_of_range from the parsers
+    throw RuntimeError(path + ": malformed metadata (" + e.what() + ")");
+  }
+  if (!(threshold > 0.0 && threshold < 1.0)) {
+    throw RuntimeError(path + ": threshold " + meta("threshold") + " is not in (0, 1)");
+  }
+  RewardModel model(meta("source"), features, hidden);
+  model.threshold = threshold;
+  model.mean = file.f32("input.mean", model.input_size());
+  model.inv_std = file.f32("input.inv_std", model.input_size());
+  nn::Parameters<float>& p = model.parameters();
+  for (const nn::ParameterBlock& b : p.blocks()) {
+    if (!file.has(b.name)) throw RuntimeError(path + ": no tensor '" + b.name + "'");
+    if (file.record(b.name).shape != block_shape(b)) {
+      throw RuntimeError(path + ": tensor '" + b.name + "' has another shape than its " +
+                         "metadata's sizes say");
+    }
+    const std::vector<float> values = file.f32(b.name, b.size());
+    std::copy(values.begin(), values.end(), p.values().begin() + static_cast<std::ptrdiff_t>(b.offset));
+  }
+  if (meta("checksum") != std::to_string(fnv1a(model_tensors(model)))) {
+    throw RuntimeError(path + ": checksum mismatch: the file is damaged or was edited");
+  }
+  return model;
+}
+
+}  // namespace ohprl

@@ -1,0 +1,55 @@
+// The named features an observation is built from, as functions of one entity's sensor readings,
+// so the observation builder (sense phase, from the sensors' components) and the reward features
+// (judge phase, from the state the step left) concatenate the same numbers under the same names.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "components/arm.h"
+#include "components/sim.h"
+#include "components/task.h"
+
+namespace ohprl {
+
+/// Which readings a feature needs (a bit mask of these).
+enum SensorNeed : unsigned {
+  kNeedsTcp = 1u << 0,
+  kNeedsJoints = 1u << 1,
+  kNeedsGripper = 1u << 2,
+  kNeedsWrench = 1u << 3,
+  kNeedsObjects = 1u << 4,
+  kNeedsLayout = 1u << 5,
+};
+
+/// One entity's readings; only those a feature needs are read, the others may be null.
+struct SensorReadings {
+  const TcpState* tcp = nullptr;
+  const JointState* joints = nullptr;
+  const GripperState* gripper = nullptr;
+  const FlangeWrench* wrench = nullptr;
+  const ObjectStates* objects = nullptr;
+  const TaskLayout* layout = nullptr;
+};
+
+struct ObservationFeature {
+  std::string name;
+  std::size_t size = 0;
+  unsigned needs = 0;
+  void (*extract)(const SensorReadings& readings, int object, double* out) = nullptr;
+  int object = -1;  // object<i>_* features: i
+};
+
+/// Every feature, by name (see observation_builder.h for the list).
+[[nodiscard]] const std::vector<ObservationFeature>& observation_features();
+[[nodiscard]] std::vector<std::string> observation_feature_names();
+
+/// The features named, in order; throws std::invalid_argument for an unknown or repeated name.
+[[nodiscard]] std::vector<const ObservationFeature*> find_observation_features(
+    const std::vector<std::string>& names);
+
+/// The union of what the features need.
+[[nodiscard]] unsigned sensor_needs(const std::vector<const ObservationFeature*>& features);
+
+}  // namespace ohprl
