@@ -73,3 +73,8 @@ ohprl_test(systems_safety_test
           systems/safety/safety_systems_test.cc
           systems/human/simulated_operator_test.cc systems/human/spacemouse_operator_test.cc
   LIBS ohprl_systems ohprl_testing ohprl_run)
+
+ohprl_test(systems_reward_test
+  SOURCES systems/reward/reward_classifier_test.cc systems/reward/reward_model_test.cc
+          systems/reward/classifier_training_test.cc systems/reward/reward_features_test.cc
+  LIBS ohprl_systems ohprl_testing ohprl_run)

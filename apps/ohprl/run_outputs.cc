@@ -79,10 +79,18 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   }
 
   EpisodeSummary summary;
+  summary.classifier_judged = std::any_of(records.begin(), records.end(),
+                                          [](const EpisodeRecord& r) { return r.classifier_judged; });
   double length_sum = 0, success_steps = 0, return_sum = 0;
   std::ostringstream csv;
-  csv << "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments\n";
+  csv << "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments";
+  // a reward classifier's episodes: `success` is its verdict, true_success the detector's
+  csv << (summary.classifier_judged ? ",true_success,reward_false_positives,reward_false_negatives\n"
+                                    : "\n");
   for (const EpisodeRecord& r : records) {
+    summary.true_successes += r.true_success ? 1 : 0;
+    summary.reward_false_positives += r.reward_false_positives;
+    summary.reward_false_negatives += r.reward_false_negatives;
     summary.successes += r.success ? 1 : 0;
     length_sum += static_cast<double>(r.length);
     success_steps += r.success ? static_cast<double>(r.length) : 0.0;
@@ -90,7 +98,12 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
     ++summary.events[to_string(r.event)];
     csv << r.end_tick << ',' << r.entity << ',' << r.episode << ',' << r.length << ','
         << format_double(r.episode_return) << ',' << (r.success ? 1 : 0) << ','
-        << to_string(r.event) << ',' << r.takeover_steps << ',' << r.takeover_segments << '\n';
+        << to_string(r.event) << ',' << r.takeover_steps << ',' << r.takeover_segments;
+    if (summary.classifier_judged) {
+      csv << ',' << (r.true_success ? 1 : 0) << ',' << r.reward_false_positives << ','
+          << r.reward_false_negatives;
+    }
+    csv << '\n';
   }
   summary.episodes = records.size();
   const double n = static_cast<double>(records.size());
@@ -120,10 +133,13 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   // rolling success rate and mean length against the tick each episode ended
   PlotSeries rate{"success rate (last " + std::to_string(kRollingWindow) + " episodes)", {}, {}};
   PlotSeries length{"episode length (mean of last " + std::to_string(kRollingWindow) + ")", {}, {}};
-  std::size_t window_successes = 0;
+  PlotSeries truth{"success by the detector (last " + std::to_string(kRollingWindow) + ")", {}, {}};
+  std::size_t window_successes = 0, window_true = 0;
   double window_length = 0;
   for (std::size_t i = 0; i < records.size(); ++i) {
     window_successes += records[i].success ? 1 : 0;
+    window_true += records[i].true_success ? 1 : 0;
+    if (i >= kRollingWindow) window_true -= records[i - kRollingWindow].true_success ? 1 : 0;
     window_length += static_cast<double>(records[i].length);
     if (i >= kRollingWindow) {
       window_successes -= records[i - kRollingWindow].success ? 1 : 0;
@@ -132,12 +148,18 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
     const double in_window = static_cast<double>(std::min(i + 1, kRollingWindow));
     rate.x.push_back(static_cast<double>(records[i].end_tick));
     rate.y.push_back(static_cast<double>(window_successes) / in_window);
+    truth.x.push_back(rate.x.back());
+    truth.y.push_back(static_cast<double>(window_true) / in_window);
     length.x.push_back(static_cast<double>(records[i].end_tick));
     length.y.push_back(window_length / in_window);
   }
   create_directories(directory + "/plots");
   PlotSpec rate_spec{"Success rate", "tick", "success rate", 0.0, 1.05};
-  write_line_plot(directory + "/plots/success_rate.png", rate_spec, {rate});
+  if (summary.classifier_judged) rate.label = "success by the reward classifier (last " +
+                                              std::to_string(kRollingWindow) + ")";
+  write_line_plot(directory + "/plots/success_rate.png", rate_spec,
+                  summary.classifier_judged ? std::vector<PlotSeries>{rate, truth}
+                                            : std::vector<PlotSeries>{rate});
   PlotSpec length_spec{"Episode length", "tick", "steps", 0.0, std::nullopt};
   write_line_plot(directory + "/plots/episode_length.png", length_spec, {length});
   // the operator's share of each episode's steps, as an exponential moving average (the paper's
@@ -172,7 +194,17 @@ std::string episode_summary_json(const EpisodeSummary& summary) {
     out += (first ? "" : ", ") + json_quote(event) + ": " + std::to_string(count);
     first = false;
   }
-  return out + "}}";
+  out += "}";
+  if (summary.classifier_judged) {
+    out += ", \"reward_classifier\": {\"true_successes\": " + std::to_string(summary.true_successes) +
+           ", \"true_success_rate\": " +
+           format_double(summary.episodes == 0 ? 0.0
+                                               : static_cast<double>(summary.true_successes) /
+                                                     static_cast<double>(summary.episodes)) +
+           ", \"false_positive_steps\": " + std::to_string(summary.reward_false_positives) +
+           ", \"false_negative_steps\": " + std::to_string(summary.reward_false_negatives) + "}";
+  }
+  return out + "}";
 }
 
 std::string format_summary(const EpisodeSummary& summary, const RunInfo& info) {
@@ -190,7 +222,14 @@ std::string format_summary(const EpisodeSummary& summary, const RunInfo& info) {
     if (event == "success") continue;
     events += (events.empty() ? "" : ", ") + event + " " + std::to_string(count);
   }
-  return out + (events.empty() ? "" : "; ended otherwise: " + events) + "\n";
+  out += events.empty() ? "" : "; ended otherwise: " + events;
+  if (summary.classifier_judged) {
+    out += "\nreward classifier: " + std::to_string(summary.true_successes) +
+           " episodes succeeded by the detector; " +
+           std::to_string(summary.reward_false_positives) + " false positive and " +
+           std::to_string(summary.reward_false_negatives) + " false negative steps";
+  }
+  return out + "\n";
 }
 
 void write_profile_outputs(const std::string& directory, const Schedule& schedule,

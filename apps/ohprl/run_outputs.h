@@ -33,6 +33,10 @@ struct EpisodeSummary {
   double mean_length = 0.0;                 // steps, all episodes
   std::optional<double> mean_time_s;        // successful episodes, when control_dt is known
   std::map<std::string, std::size_t> events;  // why episodes ended
+  // with a reward classifier: the detector's successes and the classifier's mistakes (steps)
+  bool classifier_judged = false;
+  std::size_t true_successes = 0;
+  std::int64_t reward_false_positives = 0, reward_false_negatives = 0;
 };
 
 /// How many of `episodes` each entity contributes: equal shares, the first ones one more. Taking

@@ -148,6 +148,19 @@ void add_episodes(std::vector<TensorRecord>& out, const EpisodeLog& log) {
   }
   out.push_back(nn::tensor("episodes/fields", ints, {n, kEpisodeColumns}));
   out.push_back(nn::tensor("episodes/return", returns, {n}));
+  // a reward classifier's verdicts, when it judged: judged, true success, false pos, false neg
+  if (std::none_of(log.records.begin(), log.records.end(),
+                   [](const EpisodeRecord& r) { return r.classifier_judged; })) {
+    return;
+  }
+  std::vector<std::int64_t> reward;
+  for (const EpisodeRecord& r : log.records) {
+    for (std::int64_t v : {std::int64_t{r.classifier_judged}, std::int64_t{r.true_success},
+                           r.reward_false_positives, r.reward_false_negatives}) {
+      reward.push_back(v);
+    }
+  }
+  out.push_back(nn::tensor("episodes/reward_classifier", reward, {n, 4}));
 }
 
 std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& log) {
@@ -175,6 +188,20 @@ std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& lo
     r.takeover_steps = v[6];
     r.takeover_segments = v[7];
     r.episode_return = returns[i];
+  }
+  if (f.has("episodes/reward_classifier")) {
+    if (f.record("episodes/reward_classifier").shape != std::vector<std::int64_t>{shape[0], 4}) {
+      throw RuntimeError(f.path() + ": the episode log's reward classifier columns are not 4 per "
+                         "episode");
+    }
+    const std::vector<std::int64_t> v = f.i64("episodes/reward_classifier", returns.size() * 4);
+    for (std::size_t i = 0; i < returns.size(); ++i) {
+      EpisodeRecord& r = (*records)[i];
+      r.classifier_judged = v[4 * i] != 0;
+      r.true_success = v[4 * i + 1] != 0;
+      r.reward_false_positives = v[4 * i + 2];
+      r.reward_false_negatives = v[4 * i + 3];
+    }
   }
   return [&log, records] { log.records = std::move(*records); };
 }

@@ -97,7 +97,8 @@ TEST_F(Cli, HelpListsOnlyWorkingCommandsAndEachHasHelp) {
   const Result help = ohprl("help");
   EXPECT_EQ(help.code, 0);
   for (const char* command :
-       {"validate", "profile", "run", "demos", "train", "eval", "beta-field", "systems"}) {
+       {"validate", "profile", "run", "demos", "train", "eval", "beta-field", "record-rewards",
+        "reward-classifier", "systems"}) {
     EXPECT_NE(help.output.find(command), std::string::npos) << command;
     const Result own = ohprl(std::string(command) + " --help");
     EXPECT_EQ(own.code, 0) << command;
@@ -285,6 +286,51 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("400 ticks"), std::string::npos) << resumed.output;
   EXPECT_EQ(ohprl("train --resume " + dir_ + "/nothing").code, 2);
+}
+
+TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) {
+  EXPECT_EQ(ohprl("record-rewards " + pipeline("press_bell.yaml") + " --episodes 2 --out " + dir_ +
+                  "/none.safetensors").code,
+            2);  // no reward_features to label
+  const std::string labels = dir_ + "/labels.safetensors", model = dir_ + "/model.safetensors";
+  const Result record = ohprl("record-rewards " + pipeline("press_bell_classifier.yaml") +
+                              " --policy noisy_expert --episodes 40 --out " + labels);
+  ASSERT_EQ(record.code, 0) << record.output;
+  EXPECT_NE(record.output.find("from 40 episodes"), std::string::npos) << record.output;
+  const Result trained =
+      ohprl("reward-classifier train " + labels + " --steps 400 --out " + model);
+  ASSERT_EQ(trained.code, 0) << trained.output;
+  EXPECT_NE(trained.output.find("held out: "), std::string::npos) << trained.output;
+  EXPECT_NE(trained.output.find("precision"), std::string::npos) << trained.output;
+  const Result scored = ohprl("reward-classifier evaluate " + model + " " + labels);
+  ASSERT_EQ(scored.code, 0) << scored.output;
+  EXPECT_NE(scored.output.find("recall"), std::string::npos) << scored.output;
+  EXPECT_EQ(ohprl("reward-classifier guess " + labels).code, 2);
+
+  // a label file where a model belongs: refused at start, naming the file
+  const std::string base = "train " + pipeline("press_bell_classifier.yaml") + " --ticks 200 --demos 2";
+  const Result wrong = ohprl(base + " --set systems.reward_classifier.params.model=" + labels +
+                             " --out " + dir_ + "/wrong");
+  EXPECT_EQ(wrong.code, 1) << wrong.output;
+  EXPECT_NE(wrong.output.find(labels + ": not a reward classifier"), std::string::npos)
+      << wrong.output;
+
+  const Result train = ohprl(base + " --set systems.reward_classifier.params.model=" + model +
+                             " --out " + dir_ + "/run");
+  ASSERT_EQ(train.code, 0) << train.output;
+  const std::string metrics = read_file(dir_ + "/run/metrics.csv");
+  EXPECT_NE(metrics.find(",true_success,reward_false_positives,reward_false_negatives\n"),
+            std::string::npos)
+      << metrics.substr(0, 300);
+  EXPECT_NE(train.output.find("reward classifier: "), std::string::npos) << train.output;
+
+  // evaluation judges by the detector, and still scores the classifier
+  const Result eval = ohprl("eval " + dir_ + "/run/checkpoint.safetensors --episodes 2 --out " +
+                            dir_ + "/eval");
+  ASSERT_EQ(eval.code, 0) << eval.output;
+  EXPECT_NE(read_file(dir_ + "/eval/pipeline.yaml").find("reward: ground_truth"), std::string::npos);
+  EXPECT_NE(read_file(dir_ + "/eval/summary.json").find("\"reward_classifier\": {\"true_successes\""),
+            std::string::npos);
 }
 
 TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {

@@ -66,6 +66,23 @@ TEST(SpaceMouseOperator, FollowsItsAxisMap) {
   EXPECT_NEAR(a.delta_rotation[2], 0.3, 1e-12);
 }
 
+TEST(SpaceMouseOperator, TheSuccessButtonLabelsTheStateWithoutTakingOver) {
+  SpaceMouseOperator::Params p;
+  p.success_button = 2;
+  auto h = with_fake({{{0, 0, 0, 0, 0, 0}, 4u}, {{0, 0, 0, 0, 0, 0}, 0}, {{0, 0, 0, 0, 0, 0}, 5u}}, p);
+  h->run();
+  EXPECT_TRUE(h->component<OperatorLabel>(0).success_held);
+  EXPECT_FALSE(h->component<OperatorAction>(0).takeover);  // labelling is not a takeover
+  h->run();
+  EXPECT_FALSE(h->component<OperatorLabel>(0).success_held);
+  h->run();  // the success key and the close button: labelled, and the close is a takeover
+  EXPECT_TRUE(h->component<OperatorLabel>(0).success_held);
+  EXPECT_TRUE(h->component<OperatorAction>(0).takeover);
+  EXPECT_DOUBLE_EQ(h->component<OperatorAction>(0).action.gripper, 0.0);
+  p.success_button = 0;  // the close button's
+  EXPECT_THROW(SpaceMouseOperator{p}, std::invalid_argument);
+}
+
 TEST(SpaceMouseOperator, RefusesAnAxisMapItCannotRead) {
   SpaceMouseOperator::Params p;
   p.axis_map = {"+x", "y", "+z", "+x", "+y", "+z"};

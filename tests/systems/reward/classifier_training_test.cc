@@ -1,0 +1,84 @@
+// Training on synthetic labelled episodes whose success is a known region of the features:
+// the held-out part is classified well, the splits keep episodes whole and add up, the threshold
+// reaches the precision asked on validation, and labels without successes are refused.
+#include "systems/reward/classifier_training.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "engine/core/random.h"
+
+namespace ohprl {
+namespace {
+
+// `episodes` episodes of 20 steps: feature 0 rises from 0 to 1 with noise, feature 1 is noise;
+// the episode's last step is a success (feature 0 above 0.9), as a press ends a Press Bell one
+RewardLabels ramp_episodes(int episodes, std::uint64_t seed) {
+  RewardLabels l;
+  l.source = "sensors";
+  l.features = {{"progress", 0, 1}, {"noise", 1, 1}};
+  l.width = 2;
+  RandomStream rng(seed);
+  for (int e = 0; e < episodes; ++e) {
+    for (int s = 0; s < 20; ++s) {
+      const bool last = s == 19;
+      const double progress = last ? rng.uniform(0.92, 1.0) : rng.uniform(0.0, 0.85) * s / 18.0;
+      const double row[2] = {progress, rng.normal(0.0, 1.0)};
+      l.append(row, last, e);
+    }
+  }
+  return l;
+}
+
+TEST(ClassifierTraining, LearnsAKnownSuccessRegionAndReportsHeldOutEpisodes) {
+  const RewardLabels labels = ramp_episodes(200, 1);
+  ClassifierSettings s;
+  s.hidden = {16, 16};
+  s.steps = 800;
+  s.batch = 64;
+  ClassifierReport report;
+  const RewardModel model = train_reward_classifier(labels, s, report);
+  EXPECT_EQ(report.episodes, 200u);
+  EXPECT_EQ(report.training_rows + report.validation_rows + report.holdout_rows, labels.count());
+  EXPECT_EQ(report.holdout_rows, 40u * 20u);  // 20% of the episodes, whole
+  EXPECT_EQ(report.holdout_positives, 40u);
+  EXPECT_GE(report.holdout.precision(), 0.97);
+  EXPECT_GE(report.holdout.recall(), 0.97);
+  EXPECT_GE(report.validation.precision(), s.min_precision);
+  EXPECT_GT(model.threshold, 0.49);
+  EXPECT_LT(model.threshold, 0.96);
+  // the standardisation is the training part's: feature 1 is N(0, 1)
+  EXPECT_NEAR(model.mean[1], 0.0f, 0.1f);
+  EXPECT_NEAR(model.inv_std[1], 1.0f, 0.1f);
+}
+
+TEST(ClassifierTraining, TheSameSeedGivesTheSameModel) {
+  const RewardLabels labels = ramp_episodes(60, 2);
+  ClassifierSettings s;
+  s.hidden = {8};
+  s.steps = 100;
+  s.batch = 32;
+  ClassifierReport a, b;
+  const RewardModel first = train_reward_classifier(labels, s, a);
+  const RewardModel second = train_reward_classifier(labels, s, b);
+  EXPECT_EQ(first.parameters().values(), second.parameters().values());
+  s.seed = 1;
+  const RewardModel other = train_reward_classifier(labels, s, b);
+  EXPECT_NE(first.parameters().values(), other.parameters().values());
+}
+
+TEST(ClassifierTraining, LabelsWithoutSuccessesAreRefused) {
+  RewardLabels labels = ramp_episodes(50, 3);
+  std::fill(labels.labels.begin(), labels.labels.end(), std::uint8_t{0});
+  try {
+    ClassifierReport report;
+    (void)train_reward_classifier(labels, ClassifierSettings{}, report);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("0 successes"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ohprl
