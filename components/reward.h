@@ -35,13 +35,13 @@ struct RewardFeatures {
 struct RewardVerdict {
   OHPRL_COMPONENT(RewardVerdict);
   double probability = 0.0;
-  bool predicted = false;     // probability above threshold for `consecutive` steps
-  bool ground_truth = false;  // the task's detector said success
-  int streak = 0;             // consecutive steps above threshold
-  bool ended_episode = false;
+  bool predicted = false;         // probability above threshold for `consecutive` steps
+  bool detector_success = false;  // the task judge's detector said success this step
+  int streak = 0;                 // consecutive steps above threshold
+  bool last_step_ended_episode = false;
   std::int64_t false_positives = 0;  // steps predicted a success the detector did not see
   std::int64_t false_negatives = 0;  // steps the detector saw a success the classifier missed
-  bool ground_truth_success = false;  // the detector saw a success in this episode
+  bool detector_succeeded = false;   // the detector saw a success in this episode
 };
 
 }  // namespace ohprl

@@ -16,8 +16,9 @@ policies:
 systems:
   # what tells a press, as a camera crop on the bell would (HIL-SERL crops its classifier's
   # images to the task's region): the button as seen on the bell, and the push felt at the wrist.
-  # Not the detector's flag, nor the button joint's travel. Measured: adding the gripper's and the
-  # bell's poses, which vary more than they inform, blurs the boundary (precision 94% -> 99%).
+  # Not the detector's flag, nor the button joint's travel. Measured on held-out episodes: with
+  # the gripper's and the bell's poses added, which vary more than they inform, precision drops
+  # from 99.5% to 94-97%.
   - name: reward_features
     type: reward_features
     after: [physics]

@@ -26,18 +26,22 @@ int record_rewards(const Args& args) {
   if (label != "detector" && label != "operator") {
     throw UsageError("--label is detector or operator, not '" + label + "'");
   }
-  const Pipeline pipeline = load_from_args(args, labelling_overrides(load_from_args(args)));
-  const auto wanted = static_cast<std::size_t>(pipeline.run.episodes > 0 ? pipeline.run.episodes : 100);
+  const bool by_operator = label == "operator";
+  const Pipeline pipeline =
+      load_from_args(args, labelling_overrides(load_from_args(args), by_operator));
+  const auto wanted =
+      static_cast<std::size_t>(pipeline.run.episodes > 0 ? pipeline.run.episodes : 100);
 
   PipelineRun run(pipeline, nullptr);
   World& world = run.world();
   if (!world.has<RewardFeatureLayout>()) {
-    throw UsageError(pipeline.source + ": the pipeline has no reward_features system, so there "
+    throw UsageError(pipeline.source +
+                     ": the pipeline has no reward_features system, so there "
                      "is nothing to label (add one; see pipelines/press_bell_classifier.yaml)");
   }
-  if (label == "operator" && !world.has<OperatorLabel>()) {
-    throw UsageError(pipeline.source + ": --label operator needs a spacemouse_operator with a "
-                     "success_button");
+  if (by_operator && !world.has<OperatorLabel>()) {
+    throw UsageError(pipeline.source +
+                     ": --label operator needs a spacemouse_operator with a success_button");
   }
   const RewardFeatureLayout& layout = world.resource<RewardFeatureLayout>();
   RewardLabels labels;
@@ -46,25 +50,30 @@ int record_rewards(const Args& args) {
   labels.width = layout.size;
   labels.label_source = label;
   labels.pipeline = pipeline.source;
-  std::vector<std::int64_t> episode(world.entities());
-  for (std::size_t e = 0; e < episode.size(); ++e) episode[e] = static_cast<std::int64_t>(e);
-  std::int64_t next_episode = static_cast<std::int64_t>(world.entities());
+  // each entity's episode under way, kept only once it finishes (and only `wanted` of them)
+  std::vector<RewardLabels> under_way(world.entities(), labels);
   std::size_t finished = 0;
   run.run(~std::uint64_t{0}, [&](std::uint64_t) {
     const auto features = world.components<RewardFeatures>();
     const auto outcomes = world.components<StepOutcome>();
-    for (Entity e = 0; e < world.entities(); ++e) {
-      const bool success = label == "detector" ? outcomes[e].success
-                                               : world.components<OperatorLabel>()[e].success_held;
-      labels.append(features[e].values.data(), success, episode[e]);
-      if (outcomes[e].done()) {
-        episode[e] = next_episode++;
-        ++finished;
-      }
+    for (Entity e = 0; e < world.entities() && finished < wanted; ++e) {
+      // the operator's key as held during the step, for the state the step left
+      const bool success =
+          by_operator ? world.components<OperatorLabel>()[e].success_held : outcomes[e].success;
+      const auto episode = static_cast<std::int64_t>(finished);
+      under_way[e].append(features[e].values.data(), success, episode);
+      if (!outcomes[e].done()) continue;
+      labels.rows.insert(labels.rows.end(), under_way[e].rows.begin(), under_way[e].rows.end());
+      labels.labels.insert(labels.labels.end(), under_way[e].labels.begin(),
+                           under_way[e].labels.end());
+      labels.episodes.insert(labels.episodes.end(), under_way[e].labels.size(), episode);
+      under_way[e] = RewardLabels{};
+      under_way[e].width = labels.width;
+      ++finished;
     }
     return finished < wanted;
   });
-  // what was recorded is written even when stopped early
+  // what was recorded is written even when stopped early (whole episodes only)
   write_reward_labels(*path, labels);
   std::cout << labels.count() << " labelled steps (" << labels.positives() << " successes) from "
             << finished << " episodes in " << *path << "\n";
@@ -80,8 +89,9 @@ Command record_rewards_command() {
   spec.positionals = {"PIPELINE"};
   spec.flags = pipeline_flags();
   spec.flags.push_back({"out", "FILE", "label file to write (safetensors)"});
-  spec.flags.push_back({"label", "SOURCE", "detector (the task's success check, default) or "
-                                           "operator (a spacemouse_operator's success_button)"});
+  spec.flags.push_back({"label", "SOURCE",
+                        "detector (the task's success check, default) or "
+                        "operator (a spacemouse_operator's success_button)"});
   spec.details =
       "Runs the pipeline for --episodes episodes (default 100) with its reward classifier, the\n"
       "learner and the simulated operator off, and stores every step's reward features (the\n"

@@ -82,8 +82,8 @@ int train(const Args& args) {
             << " (" << report.validation_positives << "), held out " << report.holdout_rows << " ("
             << report.holdout_positives << ")\n"
             << "final loss " << format_double(report.final_loss) << "; threshold "
-            << format_double(model.threshold) << " (the lowest with validation precision >= "
-            << percent(s.min_precision) << ")\n";
+            << format_double(model.threshold)
+            << " (the lowest with validation precision >= " << percent(s.min_precision) << ")\n";
   print_confusion("validation", report.validation);
   print_confusion("held out", report.holdout);
   save_reward_model(*out, model,
@@ -98,9 +98,11 @@ int evaluate(const Args& args) {
   if (args.positional_count() < 3) throw UsageError("evaluate needs MODEL and LABELS");
   const RewardModel model = load_reward_model(args.positional(1));
   const RewardLabels labels = read_reward_labels(args.positional(2));
-  if (describe_features(model.features()) != describe_features(labels.features)) {
-    throw RuntimeError(args.positional(1) + " was trained on [" + describe_features(model.features()) +
-                       "], " + args.positional(2) + " holds [" + describe_features(labels.features) + "]");
+  if (model.source() != labels.source ||
+      describe_features(model.features()) != describe_features(labels.features)) {
+    throw RuntimeError(args.positional(1) + " was trained on [" +
+                       describe_features(model.features()) + "], " + args.positional(2) +
+                       " holds [" + describe_features(labels.features) + "]");
   }
   std::vector<std::size_t> all(labels.count());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
@@ -124,14 +126,14 @@ Command reward_classifier_command() {
   spec.summary = "train a reward classifier on recorded labels, or score one";
   spec.positionals = {"ACTION", "FILE"};
   spec.optional_positionals = {"LABELS"};
-  spec.flags = {{"out", "MODEL", "train: the model file to write (safetensors)"},
-                {"hidden", "SIZES", "train: hidden layer sizes (default 64,64)"},
-                {"steps", "N", "train: Adam steps (default 3000)"},
-                {"batch", "N", "train: balanced batch size (default 256)"},
-                {"holdout", "F", "train: share of episodes held out (default 0.2)"},
-                {"min-precision", "P",
-                 "train: validation precision the threshold must reach (default 0.99)"},
-                {"seed", "S", "train: seed of the split, initialisation and batches"}};
+  spec.flags = {
+      {"out", "MODEL", "train: the model file to write (safetensors)"},
+      {"hidden", "SIZES", "train: hidden layer sizes (default 64,64)"},
+      {"steps", "N", "train: Adam steps (default 3000)"},
+      {"batch", "N", "train: balanced batch size (default 256)"},
+      {"holdout", "F", "train: share of episodes held out (default 0.2)"},
+      {"min-precision", "P", "train: validation precision the threshold must reach (default 0.99)"},
+      {"seed", "S", "train: seed of the split, initialisation and batches"}};
   spec.details =
       "  ohprl reward-classifier train LABELS --out MODEL [flags]\n"
       "  ohprl reward-classifier evaluate MODEL LABELS\n"

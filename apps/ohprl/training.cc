@@ -1,5 +1,6 @@
 #include "apps/ohprl/training.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "engine/run/run_loop.h"
@@ -58,17 +59,21 @@ std::vector<std::string> systems_of_type(const Pipeline& pipeline, const std::st
   return names;
 }
 
-std::vector<ConfigOverride> labelling_overrides(const Pipeline& pipeline) {
+std::vector<ConfigOverride> labelling_overrides(const Pipeline& pipeline, bool keep_operator) {
   const char* why = "ohprl record-rewards";
   std::vector<ConfigOverride> out;
-  auto has = [&](const std::string& name) {
-    return pipeline.schedule->find(name) < pipeline.schedule->size();
+  const std::vector<std::string> people = systems_of_type(pipeline, "spacemouse_operator");
+  auto off = [&](const std::string& name) {
+    if (pipeline.schedule->find(name) == pipeline.schedule->size()) return false;
+    return !(keep_operator && std::find(people.begin(), people.end(), name) != people.end());
   };
   for (const std::string& name : kTrainingOnlySystems) {
-    if (has(name)) out.push_back({"systems." + name + ".enabled", "false", why});
+    if (off(name)) out.push_back({"systems." + name + ".enabled", "false", why});
   }
-  for (const std::string& name : systems_of_type(pipeline, "intervention_arbiter")) {
-    out.push_back({"systems." + name + ".params.operator", "false", why});
+  if (!keep_operator) {
+    for (const std::string& name : systems_of_type(pipeline, "intervention_arbiter")) {
+      out.push_back({"systems." + name + ".params.operator", "false", why});
+    }
   }
   for (const std::string& name : systems_of_type(pipeline, "episode_log")) {
     out.push_back({"systems." + name + ".params.interventions", "false", why});

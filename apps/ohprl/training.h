@@ -40,8 +40,10 @@ struct CheckpointPipeline {
 
 /// `pipeline` (loaded as the user gave it) as a labelling run for `ohprl record-rewards`: its
 /// reward classifiers off (the judge's success stands: it is what is recorded), and the systems
-/// of kTrainingOnlySystems it has off, the operator's takeovers too.
-[[nodiscard]] std::vector<ConfigOverride> labelling_overrides(const Pipeline& pipeline);
+/// of kTrainingOnlySystems it has off, the operator's takeovers too, except a person at a
+/// SpaceMouse when `keep_operator` (their success key labels the steps).
+[[nodiscard]] std::vector<ConfigOverride> labelling_overrides(const Pipeline& pipeline,
+                                                              bool keep_operator);
 
 /// The training pipeline with its task's scripted expert as the policy and the learning and
 /// intervening systems off: the run that records demonstrations.

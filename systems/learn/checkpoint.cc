@@ -196,6 +196,11 @@ std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& lo
     }
     const std::vector<std::int64_t> v = f.i64("episodes/reward_classifier", returns.size() * 4);
     for (std::size_t i = 0; i < returns.size(); ++i) {
+      const std::int64_t* c = v.data() + 4 * i;
+      if (c[0] < 0 || c[0] > 1 || c[1] < 0 || c[1] > 1 || c[2] < 0 || c[3] < 0) {
+        throw RuntimeError(f.path() + ": episode " + std::to_string(i) +
+                           " has malformed reward classifier columns");
+      }
       EpisodeRecord& r = (*records)[i];
       r.classifier_judged = v[4 * i] != 0;
       r.true_success = v[4 * i + 1] != 0;

@@ -46,7 +46,7 @@ void EpisodeLogger::run(SystemContext& context) const {
     if (params_.reward_classifier) {
       const RewardVerdict& v = context.read<RewardVerdict>()[e];
       record.classifier_judged = true;
-      record.true_success = v.ground_truth_success;
+      record.true_success = v.detector_succeeded;
       record.reward_false_positives = v.false_positives;
       record.reward_false_negatives = v.false_negatives;
     }

@@ -29,7 +29,8 @@ Splits split_by_episode(const RewardLabels& labels, const ClassifierSettings& s)
   std::vector<const std::vector<std::size_t>*> episodes;
   for (const auto& [id, rows] : by_episode) episodes.push_back(&rows);
   RandomStream rng(s.seed ^ 0x5eed5eedull);
-  for (std::size_t i = episodes.size(); i > 1; --i) std::swap(episodes[i - 1], episodes[rng.below(i)]);
+  for (std::size_t i = episodes.size(); i > 1; --i)
+    std::swap(episodes[i - 1], episodes[rng.below(i)]);
   Splits out;
   out.episodes = episodes.size();
   const auto n = static_cast<double>(episodes.size());
@@ -40,7 +41,8 @@ Splits split_by_episode(const RewardLabels& labels, const ClassifierSettings& s)
         i < holdout ? out.holdout : (i < holdout + validation ? out.validation : out.training);
     into.insert(into.end(), episodes[i]->begin(), episodes[i]->end());
   }
-  for (auto* part : {&out.training, &out.validation, &out.holdout}) std::sort(part->begin(), part->end());
+  for (auto* part : {&out.training, &out.validation, &out.holdout})
+    std::sort(part->begin(), part->end());
   return out;
 }
 
@@ -83,18 +85,25 @@ Confusion confusion(const std::vector<double>& p, const RewardLabels& labels,
 }
 
 // the lowest threshold in [0.5, 0.95] whose validation precision reaches the target (the most
-// recall for that precision); when none does, the one with the best precision
+// recall for that precision); when none does, the one with the best precision. A threshold that
+// finds no success at all is never chosen (its precision reads as 1).
 double choose_threshold(const std::vector<double>& p, const RewardLabels& labels,
                         const std::vector<std::size_t>& which, double min_precision) {
-  double best = 0.95, best_precision = -1.0;
+  double best = -1.0, best_precision = -1.0;
   for (int step = 50; step <= 95; ++step) {
     const double t = step / 100.0;
-    const double precision = confusion(p, labels, which, t).precision();
-    if (precision >= min_precision) return t;
-    if (precision > best_precision) {
-      best_precision = precision;
+    const Confusion c = confusion(p, labels, which, t);
+    if (c.true_positives == 0) continue;
+    if (c.precision() >= min_precision) return t;
+    if (c.precision() > best_precision) {
+      best_precision = c.precision();
       best = t;
     }
+  }
+  if (best < 0.0) {
+    throw std::invalid_argument(
+        "the trained classifier finds none of the validation part's "
+        "successes at any threshold from 0.5 to 0.95");
   }
   return best;
 }
@@ -107,7 +116,9 @@ double Confusion::accuracy() const {
 double Confusion::precision() const {
   return ratio(true_positives, true_positives + false_positives);
 }
-double Confusion::recall() const { return ratio(true_positives, true_positives + false_negatives); }
+double Confusion::recall() const {
+  return ratio(true_positives, true_positives + false_negatives);
+}
 
 double binary_cross_entropy(const nn::Matrix<float>& logits, const std::vector<float>& labels,
                             nn::Matrix<float>* gradient) {
@@ -200,6 +211,9 @@ RewardModel train_reward_classifier(const RewardLabels& labels, const Classifier
     adam.step(model.parameters());
   }
   report.final_loss = recent / static_cast<double>(std::min<std::int64_t>(100, s.steps));
+  if (!std::isfinite(report.final_loss)) {
+    throw std::invalid_argument("training diverged (non-finite loss); try a lower learning rate");
+  }
 
   model.threshold = choose_threshold(probabilities(model, labels, splits.validation), labels,
                                      splits.validation, s.min_precision);

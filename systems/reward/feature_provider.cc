@@ -10,10 +10,12 @@ namespace ohprl {
 std::unique_ptr<FeatureProvider> make_feature_provider(const std::string& source,
                                                        const std::vector<std::string>& features) {
   if (source == "sensors") return std::make_unique<SensorFeatures>(features);
-  throw std::invalid_argument(unknown_name_message("feature source", source,
-                                                   feature_provider_sources()));
+  throw std::invalid_argument(
+      unknown_name_message("feature source", source, feature_provider_sources()));
 }
 
-std::vector<std::string> feature_provider_sources() { return {"sensors"}; }
+std::vector<std::string> feature_provider_sources() {
+  return {"sensors"};
+}
 
 }  // namespace ohprl

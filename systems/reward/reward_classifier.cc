@@ -13,7 +13,9 @@ bool is_failure(TaskEvent e) {
   return e != TaskEvent::none && e != TaskEvent::success && e != TaskEvent::time_limit;
 }
 
-// the judge's outcome with the classifier's success in place of its own
+// the judge's outcome with the classifier's success in place of its own. A task judge never
+// reports a success and a failure together (task::end_step), so a failure event here is the
+// judge's, and it stands.
 void replace_success(bool success, StepOutcome& outcome, EpisodeClock& clock, TaskStatus& status) {
   const bool failed = is_failure(status.event);
   const double reward = success && !failed ? 1.0 : 0.0;
@@ -71,21 +73,21 @@ void RewardClassifier::run(SystemContext& context) const {
   // entity order on one thread: a few thousand flops per entity, and one tape
   for (Entity e = 0; e < context.entities(); ++e) {
     RewardVerdict& v = verdicts[e];
-    if (v.ended_episode) {
+    if (v.last_step_ended_episode) {
       v = RewardVerdict{};  // the last step ended an episode: this one is the next one's first
     }
     v.probability = loaded.model->probability(features[e].values.data(), tape, scratch);
     v.streak = v.probability > loaded.threshold ? v.streak + 1 : 0;
     v.predicted = v.streak >= params_.consecutive;
-    v.ground_truth = replaces ? outcomes[e].success : judged[e].success;
-    v.ground_truth_success = v.ground_truth_success || v.ground_truth;
-    v.false_positives += v.predicted && !v.ground_truth ? 1 : 0;
-    v.false_negatives += v.ground_truth && !v.predicted ? 1 : 0;
+    v.detector_success = replaces ? outcomes[e].success : judged[e].success;
+    v.detector_succeeded = v.detector_succeeded || v.detector_success;
+    v.false_positives += v.predicted && !v.detector_success ? 1 : 0;
+    v.false_negatives += v.detector_success && !v.predicted ? 1 : 0;
     if (replaces) {
       replace_success(v.predicted, outcomes[e], context.write<EpisodeClock>()[e],
                       context.write<TaskStatus>()[e]);
     }
-    v.ended_episode = replaces ? outcomes[e].done() : judged[e].done();
+    v.last_step_ended_episode = replaces ? outcomes[e].done() : judged[e].done();
   }
 }
 

@@ -13,6 +13,9 @@
 // the judge's success is kept beside the verdict and every disagreement is counted
 // (RewardVerdict; episode_log's reward_classifier records them per episode).
 // A model trained on other features than the pipeline's reward_features is refused at start.
+// It must run after the task's judge: both write StepOutcome, so within the judge phase the file
+// order decides, and a classifier listed first would have its verdict overwritten. Give it
+// `after: [judge]` (pipelines/press_bell_classifier.yaml does).
 #pragma once
 
 #include <memory>

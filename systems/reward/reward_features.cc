@@ -3,7 +3,8 @@
 namespace ohprl {
 
 RewardFeatureSystem::RewardFeatureSystem(Params params)
-    : params_(std::move(params)), provider_(make_feature_provider(params_.source, params_.features)) {}
+    : params_(std::move(params)),
+      provider_(make_feature_provider(params_.source, params_.features)) {}
 
 void RewardFeatureSystem::declare(Declaration& d) const {
   d.in_phase(Phase::judge).write<RewardFeatures>().create<RewardFeatureLayout>();

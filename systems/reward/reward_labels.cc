@@ -21,16 +21,15 @@ void RewardLabels::append(const double* row, bool label, std::int64_t episode) {
 void write_reward_labels(const std::string& path, const RewardLabels& l) {
   const auto n = static_cast<std::int64_t>(l.count());
   const std::vector<std::int64_t> labels(l.labels.begin(), l.labels.end());
-  nn::write_safetensors(
-      path,
-      {nn::tensor("features", l.rows, {n, static_cast<std::int64_t>(l.width)}),
-       nn::tensor("label", labels, {n}), nn::tensor("episode", l.episodes, {n})},
-      {{"format", kRewardLabelFormat},
-       {"version", std::to_string(kRewardLabelVersion)},
-       {"source", l.source},
-       {"features", describe_features(l.features)},
-       {"label_source", l.label_source},
-       {"pipeline", l.pipeline}});
+  nn::write_safetensors(path,
+                        {nn::tensor("features", l.rows, {n, static_cast<std::int64_t>(l.width)}),
+                         nn::tensor("label", labels, {n}), nn::tensor("episode", l.episodes, {n})},
+                        {{"format", kRewardLabelFormat},
+                         {"version", std::to_string(kRewardLabelVersion)},
+                         {"source", l.source},
+                         {"features", describe_features(l.features)},
+                         {"label_source", l.label_source},
+                         {"pipeline", l.pipeline}});
 }
 
 RewardLabels read_reward_labels(const std::string& path) {
@@ -53,7 +52,7 @@ RewardLabels read_reward_labels(const std::string& path) {
   l.source = meta("source");
   try {
     l.features = parse_features(meta("features"));
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::logic_error& e) {
     throw RuntimeError(path + ": malformed feature list (" + e.what() + ")");
   }
   for (const auto& f : l.features) l.width += f.size;
@@ -64,7 +63,9 @@ RewardLabels read_reward_labels(const std::string& path) {
   const auto n = static_cast<std::size_t>(label.shape[0]);
   const std::vector<std::int64_t> labels = file.i64("label", n);
   for (std::int64_t v : labels) {
-    if (v != 0 && v != 1) throw RuntimeError(path + ": a label is " + std::to_string(v) + ", not 0 or 1");
+    if (v != 0 && v != 1) {
+      throw RuntimeError(path + ": a label is " + std::to_string(v) + ", not 0 or 1");
+    }
     l.labels.push_back(static_cast<std::uint8_t>(v));
   }
   l.episodes = file.i64("episode", n);

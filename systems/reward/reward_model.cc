@@ -1,5 +1,7 @@
 #include "systems/reward/reward_model.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,18 +26,34 @@ std::size_t total_size(const std::vector<RewardFeatureLayout::Feature>& features
   return n;
 }
 
-std::uint64_t fnv1a(const std::vector<nn::TensorRecord>& tensors) {
+// FNV-1a over every tensor's name and bytes and every metadata entry but the checksum itself
+std::string checksum(const std::vector<nn::TensorRecord>& tensors,
+                     const std::map<std::string, std::string>& metadata) {
   std::uint64_t h = 1469598103934665603ull;
+  auto add = [&h](const std::string& text) {
+    for (char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    h = (h ^ 0xffu) * 1099511628211ull;  // a separator, so "ab"+"c" differs from "a"+"bc"
+  };
   for (const nn::TensorRecord& t : tensors) {
-    for (char c : t.name) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    add(t.name);
     for (unsigned char b : t.bytes) h = (h ^ b) * 1099511628211ull;
   }
-  return h;
+  for (const auto& [key, value] : metadata) {  // std::map: sorted, so the order is fixed
+    if (key == "checksum") continue;
+    add(key);
+    add(value);
+  }
+  return std::to_string(h);
+}
+
+bool all_finite(const std::vector<float>& v) {
+  return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
 }
 
 // as checkpoints store them: a column vector as a vector, a matrix as [inputs, outputs]
 std::vector<std::int64_t> block_shape(const nn::ParameterBlock& b) {
-  return b.cols == 1 ? std::vector<std::int64_t>{b.rows} : std::vector<std::int64_t>{b.cols, b.rows};
+  return b.cols == 1 ? std::vector<std::int64_t>{b.rows}
+                     : std::vector<std::int64_t>{b.cols, b.rows};
 }
 
 std::vector<nn::TensorRecord> model_tensors(const RewardModel& m) {
@@ -46,8 +64,7 @@ std::vector<nn::TensorRecord> model_tensors(const RewardModel& m) {
   const nn::Parameters<float>& p = m.parameters();
   for (const nn::ParameterBlock& b : p.blocks()) {
     const float* begin = p.values().data() + b.offset;
-    out.push_back(nn::tensor(b.name, std::vector<float>(begin, begin + b.size()),
-                             block_shape(b)));
+    out.push_back(nn::tensor(b.name, std::vector<float>(begin, begin + b.size()), block_shape(b)));
   }
   return out;
 }
@@ -103,7 +120,8 @@ double RewardModel::probability(const double* row, nn::MlpTape<float>& tape,
 
 std::string describe_features(const std::vector<RewardFeatureLayout::Feature>& features) {
   std::string out;
-  for (const auto& f : features) out += (out.empty() ? "" : ",") + f.name + ":" + std::to_string(f.size);
+  for (const auto& f : features)
+    out += (out.empty() ? "" : ",") + f.name + ":" + std::to_string(f.size);
   return out;
 }
 
@@ -117,13 +135,13 @@ std::vector<RewardFeatureLayout::Feature> parse_features(const std::string& text
     if (colon == std::string::npos || colon == 0 || colon + 1 == item.size()) {
       throw std::invalid_argument("feature list item '" + item + "' is not name:size");
     }
-    std::size_t used = 0;
-    const unsigned long size = std::stoul(item.substr(colon + 1), &used);
-    if (used != item.size() - colon - 1 || size == 0) {
-      throw std::invalid_argument("feature list item '" + item + "' has a bad size");
+    const auto size = parse_int64(item.substr(colon + 1));
+    if (!size || *size < 1 || *size > kMaxFeatureSize) {
+      throw std::invalid_argument("feature list item '" + item + "' has a bad size (1 to " +
+                                  std::to_string(kMaxFeatureSize) + ")");
     }
-    out.push_back({item.substr(0, colon), offset, size});
-    offset += size;
+    out.push_back({item.substr(0, colon), offset, static_cast<std::size_t>(*size)});
+    offset += static_cast<std::size_t>(*size);
   }
   if (out.empty()) throw std::invalid_argument("empty feature list");
   return out;
@@ -139,7 +157,12 @@ void save_reward_model(const std::string& path, const RewardModel& model,
   meta["features"] = describe_features(model.features());
   meta["hidden"] = join_sizes(model.hidden());
   meta["threshold"] = format_double(model.threshold);
-  meta["checksum"] = std::to_string(fnv1a(tensors));
+  const nn::Buffer<float>& values = model.parameters().values();
+  if (!all_finite(model.mean) || !all_finite(model.inv_std) ||
+      !std::all_of(values.begin(), values.end(), [](float x) { return std::isfinite(x); })) {
+    throw RuntimeError(path + ": not written: the model has non-finite weights");
+  }
+  meta["checksum"] = checksum(tensors, meta);
   nn::write_safetensors(path, tensors, meta);
 }
 
@@ -159,6 +182,12 @@ RewardModel load_reward_model(const std::string& path) {
     throw RuntimeError(path + ": reward classifier format version " + meta("version") +
                        ", this ohprl reads version " + std::to_string(kRewardModelVersion));
   }
+  // the whole file is checked before anything is built from its sizes
+  std::vector<nn::TensorRecord> stored;
+  for (const std::string& name : file.names()) stored.push_back(file.record(name));
+  if (checksum(stored, file.metadata()) != meta("checksum")) {
+    throw RuntimeError(path + ": checksum mismatch: the file is damaged or was edited");
+  }
   std::vector<RewardFeatureLayout::Feature> features;
   std::vector<Eigen::Index> hidden;
   double threshold = 0.0;
@@ -167,16 +196,42 @@ RewardModel load_reward_model(const std::string& path) {
     std::stringstream list(meta("hidden"));
     std::string item;
     while (std::getline(list, item, ',')) {
-      const long size = std::stol(item);
-      if (size <= 0 || size > 65536) throw std::invalid_argument("hidden size " + item);
-      hidden.push_back(size);
+      const auto size = parse_int64(item);
+      if (!size || *size < 1 || *size > kMaxHiddenSize) {
+        throw std::invalid_argument("hidden size '" + item + "'");
+      }
+      hidden.push_back(static_cast<Eigen::Index>(*size));
     }
-    threshold = std::stod(meta("threshold"));
-  } catch (const std::logic_error& e) {  // invalid_argument and out_of_range from the parsers
+    const auto parsed = parse_double(meta("threshold"));
+    if (!parsed) throw std::invalid_argument("threshold '" + meta("threshold") + "'");
+    threshold = *parsed;
+  } catch (const std::invalid_argument& e) {
     throw RuntimeError(path + ": malformed metadata (" + e.what() + ")");
   }
   if (!(threshold > 0.0 && threshold < 1.0)) {
     throw RuntimeError(path + ": threshold " + meta("threshold") + " is not in (0, 1)");
+  }
+  const std::size_t inputs = total_size(features);
+  if (!file.has("input.mean") || file.record("input.mean").shape !=
+                                     std::vector<std::int64_t>{static_cast<std::int64_t>(inputs)}) {
+    throw RuntimeError(path + ": its feature list (" + std::to_string(inputs) +
+                       " values) does not match its input.mean tensor");
+  }
+  // the network its sizes describe must be the one stored (so a damaged size cannot allocate
+  // more than the file holds)
+  std::size_t described = 0, in = inputs;
+  for (Eigen::Index h : hidden) {
+    described += (in + 3) * static_cast<std::size_t>(h);  // weight, bias, LayerNorm scale, shift
+    in = static_cast<std::size_t>(h);
+  }
+  described += in + 1;
+  std::size_t stored_values = 0;
+  for (const nn::TensorRecord& t : stored) {
+    if (t.name.rfind("classifier.", 0) == 0) stored_values += t.bytes.size() / sizeof(float);
+  }
+  if (described != stored_values) {
+    throw RuntimeError(path + ": its sizes describe a network of " + std::to_string(described) +
+                       " parameters, the file holds " + std::to_string(stored_values));
   }
   RewardModel model(meta("source"), features, hidden);
   model.threshold = threshold;
@@ -190,10 +245,13 @@ RewardModel load_reward_model(const std::string& path) {
                          "metadata's sizes say");
     }
     const std::vector<float> values = file.f32(b.name, b.size());
-    std::copy(values.begin(), values.end(), p.values().begin() + static_cast<std::ptrdiff_t>(b.offset));
+    std::copy(values.begin(), values.end(),
+              p.values().begin() + static_cast<std::ptrdiff_t>(b.offset));
   }
-  if (meta("checksum") != std::to_string(fnv1a(model_tensors(model)))) {
-    throw RuntimeError(path + ": checksum mismatch: the file is damaged or was edited");
+  if (!all_finite(model.mean) || !all_finite(model.inv_std) ||
+      !std::all_of(p.values().begin(), p.values().end(),
+                   [](float x) { return std::isfinite(x); })) {
+    throw RuntimeError(path + ": non-finite weights");
   }
   return model;
 }

@@ -4,8 +4,8 @@
 //
 // Its file is safetensors: the network's blocks, the standardisation, and in the metadata the
 // format and version, the feature source and list, the hidden sizes, the threshold, and an FNV-1a
-// checksum over every tensor's bytes, so a truncated, edited or bit-flipped file is refused with
-// a message instead of silently judging with damaged weights.
+// checksum over every tensor and every other metadata entry, so a truncated, edited or
+// bit-flipped file is refused with a message instead of silently judging with damaged weights.
 #pragma once
 
 #include <cstdint>
@@ -21,13 +21,15 @@ namespace ohprl {
 
 inline constexpr const char* kRewardModelFormat = "ohprl-reward-classifier";
 inline constexpr int kRewardModelVersion = 1;
+// what a model's or label file's metadata may declare (a damaged file must not allocate more)
+inline constexpr std::int64_t kMaxFeatureSize = 1 << 16;
+inline constexpr std::int64_t kMaxHiddenSize = 4096;
 
 class RewardModel {
  public:
   using Feature = RewardFeatureLayout::Feature;
 
-  RewardModel(std::string source, std::vector<Feature> features,
-              std::vector<Eigen::Index> hidden);
+  RewardModel(std::string source, std::vector<Feature> features, std::vector<Eigen::Index> hidden);
   RewardModel(const RewardModel& other);
   RewardModel& operator=(const RewardModel&) = delete;
 

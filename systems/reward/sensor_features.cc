@@ -31,7 +31,7 @@ void SensorFeatures::prepare(SystemContext& context) const {
   if (max_object_ < 0) return;
   const std::size_t listed = context.read<ObservedBodies>().ids.size();
   if (static_cast<std::size_t>(max_object_) >= listed) {
-    throw std::invalid_argument("feature object" + std::to_string(max_object_) +
+    throw std::invalid_argument("reward_features: feature object" + std::to_string(max_object_) +
                                 "_* needs a body_state_sensor listing at least " +
                                 std::to_string(max_object_ + 1) + " bodies; it lists " +
                                 std::to_string(listed));
@@ -48,10 +48,22 @@ void SensorFeatures::extract(const SystemContext& context, Entity entity, double
   FlangeWrench wrench;
   ObjectStates objects;
   SensorReadings readings;
-  if (needs_ & kNeedsTcp) readings.tcp = (sense_tcp(scene, data, tcp), &tcp);
-  if (needs_ & kNeedsJoints) readings.joints = (sense_joints(scene, data, joints), &joints);
-  if (needs_ & kNeedsGripper) readings.gripper = (sense_gripper(scene, data, gripper), &gripper);
-  if (needs_ & kNeedsWrench) readings.wrench = (sense_wrench(scene, data, wrench), &wrench);
+  if (needs_ & kNeedsTcp) {
+    sense_tcp(scene, data, tcp);
+    readings.tcp = &tcp;
+  }
+  if (needs_ & kNeedsJoints) {
+    sense_joints(scene, data, joints);
+    readings.joints = &joints;
+  }
+  if (needs_ & kNeedsGripper) {
+    sense_gripper(scene, data, gripper);
+    readings.gripper = &gripper;
+  }
+  if (needs_ & kNeedsWrench) {
+    sense_wrench(scene, data, wrench);
+    readings.wrench = &wrench;
+  }
   if (needs_ & kNeedsObjects) {
     sense_bodies(scene.model.get(), context.read<ObservedBodies>().ids, data, objects);
     readings.objects = &objects;

@@ -27,17 +27,23 @@ void in_frame(const std::array<double, 3>& position, const BodyState& frame, dou
                        position[2] - frame.position[2]};
   const double w = q[0], x = q[1], y = q[2], z = q[3];
   // rows of R^T, R the rotation matrix of q
-  out[0] = (1 - 2 * (y * y + z * z)) * v[0] + 2 * (x * y + w * z) * v[1] + 2 * (x * z - w * y) * v[2];
-  out[1] = 2 * (x * y - w * z) * v[0] + (1 - 2 * (x * x + z * z)) * v[1] + 2 * (y * z + w * x) * v[2];
-  out[2] = 2 * (x * z + w * y) * v[0] + 2 * (y * z - w * x) * v[1] + (1 - 2 * (x * x + y * y)) * v[2];
+  out[0] =
+      (1 - 2 * (y * y + z * z)) * v[0] + 2 * (x * y + w * z) * v[1] + 2 * (x * z - w * y) * v[2];
+  out[1] =
+      2 * (x * y - w * z) * v[0] + (1 - 2 * (x * x + z * z)) * v[1] + 2 * (y * z + w * x) * v[2];
+  out[2] =
+      2 * (x * z + w * y) * v[0] + 2 * (y * z - w * x) * v[1] + (1 - 2 * (x * x + y * y)) * v[2];
+}
+
+const BodyState& body(const SensorReadings& r, int i) {
+  return r.objects->bodies[static_cast<std::size_t>(i)];
 }
 
 std::vector<ObservationFeature> make_features() {
   using R = const SensorReadings&;
   std::vector<ObservationFeature> all = {
       {"tcp_position", 3, kNeedsTcp, [](R r, int, double* o) { put<3>(r.tcp->position, o); }},
-      {"tcp_orientation", 4, kNeedsTcp,
-       [](R r, int, double* o) { put<4>(r.tcp->orientation, o); }},
+      {"tcp_orientation", 4, kNeedsTcp, [](R r, int, double* o) { put<4>(r.tcp->orientation, o); }},
       {"tcp_linear_velocity", 3, kNeedsTcp,
        [](R r, int, double* o) { put<3>(r.tcp->linear_velocity, o); }},
       {"tcp_angular_velocity", 3, kNeedsTcp,
@@ -48,8 +54,7 @@ std::vector<ObservationFeature> make_features() {
        [](R r, int, double* o) { put<7>(r.joints->velocity, o); }},
       {"gripper_width", 1, kNeedsGripper, [](R r, int, double* o) { o[0] = r.gripper->width; }},
       {"flange_force", 3, kNeedsWrench, [](R r, int, double* o) { put<3>(r.wrench->force, o); }},
-      {"flange_torque", 3, kNeedsWrench,
-       [](R r, int, double* o) { put<3>(r.wrench->torque, o); }},
+      {"flange_torque", 3, kNeedsWrench, [](R r, int, double* o) { put<3>(r.wrench->torque, o); }},
       {"goal_position", 3, kNeedsLayout, [](R r, int, double* o) { put<3>(r.layout->goal, o); }},
       {"goal_from_tcp", 3, kNeedsLayout | kNeedsTcp,
        [](R r, int, double* o) { from_tcp(r.layout->goal, *r.tcp, o); }},
@@ -57,26 +62,19 @@ std::vector<ObservationFeature> make_features() {
   for (int i = 0; i < ObjectStates::kMaxBodies; ++i) {
     const std::string prefix = "object" + std::to_string(i) + "_";
     all.push_back({prefix + "position", 3, kNeedsObjects,
-                   [](R r, int k, double* o) { put<3>(r.objects->bodies[static_cast<std::size_t>(k)].position, o); }, i});
+                   [](R r, int k, double* o) { put<3>(body(r, k).position, o); }, i});
     all.push_back({prefix + "from_tcp", 3, kNeedsObjects | kNeedsTcp,
-                   [](R r, int k, double* o) {
-                     from_tcp(r.objects->bodies[static_cast<std::size_t>(k)].position, *r.tcp, o);
-                   },
-                   i});
+                   [](R r, int k, double* o) { from_tcp(body(r, k).position, *r.tcp, o); }, i});
     all.push_back({prefix + "orientation", 4, kNeedsObjects,
-                   [](R r, int k, double* o) { put<4>(r.objects->bodies[static_cast<std::size_t>(k)].orientation, o); }, i});
+                   [](R r, int k, double* o) { put<4>(body(r, k).orientation, o); }, i});
     all.push_back({prefix + "linear_velocity", 3, kNeedsObjects,
-                   [](R r, int k, double* o) { put<3>(r.objects->bodies[static_cast<std::size_t>(k)].linear_velocity, o); },
-                   i});
+                   [](R r, int k, double* o) { put<3>(body(r, k).linear_velocity, o); }, i});
     if (i == 0) continue;
     // a part as seen from the object it belongs to (the bell's button in the bell's frame): what
     // a camera tells of a mechanism, whatever the object's pose
-    all.push_back({prefix + "in_object0", 3, kNeedsObjects,
-                   [](R r, int k, double* o) {
-                     in_frame(r.objects->bodies[static_cast<std::size_t>(k)].position,
-                              r.objects->bodies[0], o);
-                   },
-                   i});
+    all.push_back(
+        {prefix + "in_object0", 3, kNeedsObjects,
+         [](R r, int k, double* o) { in_frame(body(r, k).position, r.objects->bodies[0], o); }, i});
   }
   return all;
 }
@@ -103,7 +101,8 @@ std::vector<const ObservationFeature*> find_observation_features(
     auto it = std::find_if(all.begin(), all.end(),
                            [&](const ObservationFeature& f) { return f.name == name; });
     if (it == all.end()) {
-      throw std::invalid_argument(unknown_name_message("feature", name, observation_feature_names()));
+      throw std::invalid_argument(
+          unknown_name_message("feature", name, observation_feature_names()));
     }
     if (std::find(found.begin(), found.end(), &*it) != found.end()) {
       throw std::invalid_argument("feature '" + name + "' is listed twice");

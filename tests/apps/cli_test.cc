@@ -296,7 +296,9 @@ TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) 
   const Result record = ohprl("record-rewards " + pipeline("press_bell_classifier.yaml") +
                               " --policy noisy_expert --episodes 40 --out " + labels);
   ASSERT_EQ(record.code, 0) << record.output;
-  EXPECT_NE(record.output.find("from 40 episodes"), std::string::npos) << record.output;
+  EXPECT_NE(record.output.find("(40 successes) from 40 episodes"), std::string::npos)
+      << record.output;  // the noisy expert still presses every time
+  EXPECT_NE(read_file(labels).find("ohprl-reward-labels"), std::string::npos);
   const Result trained =
       ohprl("reward-classifier train " + labels + " --steps 400 --out " + model);
   ASSERT_EQ(trained.code, 0) << trained.output;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 
+#include "components/episode.h"
 #include "components/learner.h"
 #include "components/replay.h"
 #include "engine/core/errors.h"
@@ -117,6 +118,30 @@ TEST_F(Checkpoints, ResumeIsExact) {
   EXPECT_EQ(a.actor, b.actor);  // bit for bit, reported separately for a readable failure
   EXPECT_EQ(a.critic, b.critic);
   EXPECT_EQ(a.gate, b.gate);
+}
+
+TEST_F(Checkpoints, TheEpisodeLogKeepsTheRewardClassifiersColumns) {
+  const Pipeline pipeline = ohp_learner();
+  const std::string file = (dir_ / "episodes.safetensors").string();
+  PipelineRun first(pipeline, nullptr);
+  EpisodeRecord judged{10, 0, 3, 25, 1.0, true, TaskEvent::success, 4, 1};
+  judged.classifier_judged = true;
+  judged.true_success = false;  // a false success
+  judged.reward_false_positives = 1;
+  judged.reward_false_negatives = 2;
+  first.world().emplace_resource<EpisodeLog>().records = {judged};
+  learn::save_checkpoint(file, first.world());
+  PipelineRun resumed(pipeline, nullptr);
+  resumed.world().emplace_resource<EpisodeLog>();
+  learn::load_checkpoint(file, resumed.world());
+  const auto& back = resumed.world().resource<EpisodeLog>().records;
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(back[0].classifier_judged);
+  EXPECT_FALSE(back[0].true_success);
+  EXPECT_TRUE(back[0].success);
+  EXPECT_EQ(back[0].reward_false_positives, 1);
+  EXPECT_EQ(back[0].reward_false_negatives, 2);
+  EXPECT_EQ(back[0].takeover_steps, 4);
 }
 
 TEST_F(Checkpoints, TheFileIsPlainSafetensors) {

@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <set>
-
 #include "engine/core/random.h"
 
 namespace ohprl {
@@ -46,6 +44,7 @@ TEST(ClassifierTraining, LearnsAKnownSuccessRegionAndReportsHeldOutEpisodes) {
   EXPECT_GE(report.holdout.precision(), 0.97);
   EXPECT_GE(report.holdout.recall(), 0.97);
   EXPECT_GE(report.validation.precision(), s.min_precision);
+  EXPECT_GE(report.validation.true_positives + 1, report.validation_positives);  // finds them
   EXPECT_GT(model.threshold, 0.49);
   EXPECT_LT(model.threshold, 0.96);
   // the standardisation is the training part's: feature 1 is N(0, 1)

@@ -46,14 +46,14 @@ class RewardClassifierTest : public ::testing::Test {
     p.model = model_path_;
     p.reward = std::move(reward);
     p.consecutive = consecutive;
-    auto h = std::make_unique<SystemHarness>(
-        std::make_shared<const RewardClassifier>(p), entities, 0, "reward_classifier",
-        [](World& w) {
-          RewardFeatureLayout& layout = w.emplace_resource<RewardFeatureLayout>();
-          layout.provider = "sensors";
-          layout.features = {{"signal", 0, 1}};
-          layout.size = 1;
-        });
+    auto h = std::make_unique<SystemHarness>(std::make_shared<const RewardClassifier>(p), entities,
+                                             0, "reward_classifier", [](World& w) {
+                                               RewardFeatureLayout& layout =
+                                                   w.emplace_resource<RewardFeatureLayout>();
+                                               layout.provider = "sensors";
+                                               layout.features = {{"signal", 0, 1}};
+                                               layout.size = 1;
+                                             });
     for (RewardFeatures& f : h->components<RewardFeatures>()) f.values = {0.0};
     return h;
   }
@@ -94,7 +94,7 @@ TEST_F(RewardClassifierTest, ItsVerdictBecomesTheRewardAndEndsTheEpisode) {
   EXPECT_DOUBLE_EQ(h->component<EpisodeClock>(0).episode_return, 1.0);
   const RewardVerdict& v = h->component<RewardVerdict>(0);
   EXPECT_NEAR(v.probability, 1.0 / (1.0 + std::exp(-5.0)), 1e-6);
-  EXPECT_FALSE(v.ground_truth);
+  EXPECT_FALSE(v.detector_success);
   EXPECT_EQ(v.false_positives, 1);
   EXPECT_EQ(v.false_negatives, 0);
 }
@@ -111,7 +111,7 @@ TEST_F(RewardClassifierTest, ASuccessItMissesDoesNotEndTheEpisodeUnlessTimeIsUp)
   EXPECT_EQ(h->component<TaskStatus>(0).event, TaskEvent::none);
   EXPECT_DOUBLE_EQ(h->component<EpisodeClock>(0).episode_return, 0.0);
   EXPECT_EQ(h->component<RewardVerdict>(0).false_negatives, 1);
-  EXPECT_TRUE(h->component<RewardVerdict>(0).ground_truth_success);
+  EXPECT_TRUE(h->component<RewardVerdict>(0).detector_succeeded);
   const StepOutcome& last = h->component<StepOutcome>(1);
   EXPECT_TRUE(last.truncated);
   EXPECT_FALSE(last.terminated);
@@ -132,19 +132,21 @@ TEST_F(RewardClassifierTest, AFailureStaysAFailure) {
 }
 
 TEST_F(RewardClassifierTest, WaitsForConsecutiveStepsAboveTheThreshold) {
-  auto h = harness("classifier", /*consecutive=*/2);
-  h->component<RewardFeatures>(0).values = {1.0};
-  judged(*h, 0, false);
-  h->run();
-  EXPECT_FALSE(h->component<StepOutcome>(0).success);
-  EXPECT_EQ(h->component<RewardVerdict>(0).streak, 1);
-  judged(*h, 0, false);
-  h->run();
-  EXPECT_TRUE(h->component<StepOutcome>(0).success);
-  h->component<RewardFeatures>(0).values = {0.0};  // the streak breaks
-  judged(*h, 0, false);
-  h->run();
+  auto h = harness("classifier", /*consecutive=*/3);
+  auto step = [&](double x) {
+    h->component<RewardFeatures>(0).values = {x};
+    judged(*h, 0, false);
+    h->run();
+    return h->component<StepOutcome>(0).success;
+  };
+  EXPECT_FALSE(step(1.0));
+  EXPECT_FALSE(step(1.0));
+  EXPECT_EQ(h->component<RewardVerdict>(0).streak, 2);
+  EXPECT_FALSE(step(0.0));  // the streak breaks within the episode
   EXPECT_EQ(h->component<RewardVerdict>(0).streak, 0);
+  EXPECT_FALSE(step(1.0));
+  EXPECT_FALSE(step(1.0));
+  EXPECT_TRUE(step(1.0));  // three in a row
 }
 
 TEST_F(RewardClassifierTest, WatchingOnlyKeepsTheJudgesOutcomeAndCountsPerEpisode) {
@@ -165,7 +167,7 @@ TEST_F(RewardClassifierTest, WatchingOnlyKeepsTheJudgesOutcomeAndCountsPerEpisod
   h->run();  // the next episode's first step: counters start again
   EXPECT_EQ(h->component<RewardVerdict>(0).false_positives, 0);
   EXPECT_EQ(h->component<RewardVerdict>(0).false_negatives, 0);
-  EXPECT_FALSE(h->component<RewardVerdict>(0).ground_truth_success);
+  EXPECT_FALSE(h->component<RewardVerdict>(0).detector_succeeded);
 }
 
 TEST_F(RewardClassifierTest, AModelOfOtherFeaturesIsRefusedAtStart) {
@@ -199,7 +201,7 @@ TEST(EpisodeLogRewardClassifier, RecordsTheDetectorsSuccessAndTheClassifiersMist
   o.terminated = true;
   o.success = false;  // the classifier missed it
   RewardVerdict& v = h.component<RewardVerdict>(0);
-  v.ground_truth_success = true;
+  v.detector_succeeded = true;
   v.false_negatives = 1;
   v.false_positives = 2;
   h.run();

@@ -18,14 +18,16 @@ constexpr const char* kFeatures =
     "[tcp_position, flange_force, object0_orientation, object1_in_object0, object1_from_tcp]";
 
 Pipeline press_with_reward_features() {
-  return task_pipeline(
-      "press_bell",
-      press_bell_script("0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 25) +
-          "  - name: observation\n"
-          "    params: {features: " + kFeatures + ", scales: []}\n"
-          "  - name: reward_features\n"
-          "    type: reward_features\n"
-          "    params: {source: sensors, features: " + kFeatures + "}\n");
+  return task_pipeline("press_bell",
+                       press_bell_script("0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 25) +
+                           "  - name: observation\n"
+                           "    params: {features: " +
+                           kFeatures +
+                           ", scales: []}\n"
+                           "  - name: reward_features\n"
+                           "    type: reward_features\n"
+                           "    params: {source: sensors, features: " +
+                           kFeatures + "}\n");
 }
 
 TEST(RewardFeatures, AreTheObservationTheNextStepSees) {
@@ -61,7 +63,8 @@ TEST(RewardFeatures, TheButtonSeenOnTheBellSinksByTheSuccessTravel) {
   double at_success = 0.0;
   for (int t = 0; t < 100 && at_success == 0.0; ++t) {
     run.run(1);
-    if (w.components<StepOutcome>()[0].success) at_success = w.components<RewardFeatures>()[0].values[z];
+    if (w.components<StepOutcome>()[0].success)
+      at_success = w.components<RewardFeatures>()[0].values[z];
   }
   ASSERT_NE(at_success, 0.0) << "the scripted press never succeeded";
   // the judge's success_travel is 8 mm; the button moves along the upright bell's axis

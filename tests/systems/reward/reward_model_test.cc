@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <map>
 
 #include "engine/core/errors.h"
 #include "engine/core/random.h"
@@ -85,6 +87,35 @@ TEST_F(RewardModelFile, AFlippedBitIsCaughtByTheChecksum) {
   expect_refused("checksum");
 }
 
+TEST_F(RewardModelFile, AnEditedThresholdOrSizeIsCaughtByTheChecksum) {
+  save_reward_model(path_, random_model());
+  const nn::SafetensorsFile saved(path_);
+  std::vector<nn::TensorRecord> tensors;
+  for (const std::string& name : saved.names()) tensors.push_back(saved.record(name));
+  std::map<std::string, std::string> meta = saved.metadata();
+  meta["threshold"] = "0.51";
+  nn::write_safetensors(path_, tensors, meta);
+  expect_refused("checksum");
+  meta = saved.metadata();
+  meta["features"] = "flange_force:3,object1_in_object0:100000000";
+  nn::write_safetensors(path_, tensors, meta);
+  expect_refused("checksum");
+}
+
+TEST(RewardModelSizes, MalformedOrOversizedFeatureListsAreRefused) {
+  for (const char* bad : {"x:-1", "x:0", "x:8x", "x", ":3", "x:100000000"}) {
+    EXPECT_THROW((void)parse_features(bad), std::invalid_argument) << bad;
+  }
+  EXPECT_EQ(parse_features("a:2,b:1").back().offset, 2u);
+}
+
+TEST_F(RewardModelFile, AModelWithNonFiniteWeightsIsNotWritten) {
+  RewardModel m = random_model();
+  m.parameters().values()[3] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(save_reward_model(path_, m), RuntimeError);
+  EXPECT_FALSE(fs::exists(path_));
+}
+
 TEST_F(RewardModelFile, ATruncatedFileIsRefused) {
   save_reward_model(path_, random_model());
   fs::resize_file(path_, fs::file_size(path_) - 40);
@@ -135,8 +166,12 @@ TEST(RewardLabelFile, RoundTripAndLabelsOtherThanZeroOrOneAreRefused) {
                         {nn::tensor("features", std::vector<double>{1.0}, {1, 1}),
                          nn::tensor("label", std::vector<std::int64_t>{2}, {1}),
                          nn::tensor("episode", std::vector<std::int64_t>{0}, {1})},
-                        {{"format", kRewardLabelFormat}, {"version", "1"}, {"source", "sensors"},
-                         {"features", "x:1"}, {"label_source", "detector"}, {"pipeline", "p"}});
+                        {{"format", kRewardLabelFormat},
+                         {"version", "1"},
+                         {"source", "sensors"},
+                         {"features", "x:1"},
+                         {"label_source", "detector"},
+                         {"pipeline", "p"}});
   try {
     (void)read_reward_labels(path);
     FAIL();
@@ -155,7 +190,8 @@ TEST(BinaryCrossEntropy, MatchesItsFormulaStaysFiniteAndItsGradientMatchesFinite
   double expected = 0;
   for (int c = 0; c < 6; ++c) {
     const double p = 1.0 / (1.0 + std::exp(-static_cast<double>(z(0, c))));
-    expected -= y[static_cast<std::size_t>(c)] * std::log(p) + (1 - y[static_cast<std::size_t>(c)]) * std::log(1 - p);
+    expected -= y[static_cast<std::size_t>(c)] * std::log(p) +
+                (1 - y[static_cast<std::size_t>(c)]) * std::log(1 - p);
   }
   EXPECT_NEAR(loss, expected / 6, 1e-9);
   const float eps = 1.0f / 256;  // exact in float, so z +- eps is exact
