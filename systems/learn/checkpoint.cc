@@ -211,6 +211,18 @@ std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& lo
   return [&log, records] { log.records = std::move(*records); };
 }
 
+// the episodes under way after a resume take the numbers after each entity's last logged one
+// (the episode a stop interrupted is dropped, and its number with it)
+void continue_episode_numbers(World& world) {
+  if (!world.has<EpisodeLog>() || !world.has<EpisodeClock>()) return;
+  const auto clocks = world.components<EpisodeClock>();
+  for (const EpisodeRecord& r : world.resource<EpisodeLog>().records) {
+    if (r.entity >= clocks.size()) continue;
+    EpisodeClock& clock = clocks[r.entity];
+    clock.episode = std::max(clock.episode, r.episode + 1);
+  }
+}
+
 }  // namespace
 
 void save_checkpoint(const std::string& path, const World& world) {
@@ -322,6 +334,7 @@ void load_checkpoint(const std::string& path, World& world) {
       f.has("world.learner_tick") ? f.i64("world.learner_tick", 1)[0] : tick;
   if (tick < 0 || learner_tick < 0) throw RuntimeError(path + ": a negative tick");
   for (auto& apply : commit) apply();
+  continue_episode_numbers(world);
   world.set_tick(static_cast<std::uint64_t>(tick));
   world.set_tick(static_cast<std::uint64_t>(learner_tick), Timeline::learner);
 }

@@ -367,8 +367,23 @@ TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
   EXPECT_GT(after.record("online/obs").bytes.size() + after.record("preference/obs").bytes.size(),
             stopped.record("online/obs").bytes.size() + stopped.record("preference/obs").bytes.size());
   EXPECT_GE(after.i64("snapshot.version", 1)[0], stopped.i64("snapshot.version", 1)[0]);
-  // the resumed run's metrics begin with the stopped run's episodes
-  EXPECT_EQ(read_file(out + "/metrics.csv").rfind(metrics, 0), 0u) << metrics;
+  // the resumed run's metrics begin with the stopped run's episodes, and its own episodes
+  // continue their numbering (column 3: episode)
+  const std::string all = read_file(out + "/metrics.csv");
+  EXPECT_EQ(all.rfind(metrics, 0), 0u) << metrics;
+  std::vector<std::string> numbers;
+  std::istringstream rows(all);
+  std::string row;
+  std::getline(rows, row);  // header
+  while (std::getline(rows, row)) {
+    std::istringstream cells(row);
+    std::string cell;
+    for (int column = 0; column < 3; ++column) std::getline(cells, cell, ',');
+    numbers.push_back(cell);
+  }
+  std::vector<std::string> unique = numbers;
+  std::sort(unique.begin(), unique.end());
+  EXPECT_EQ(std::unique(unique.begin(), unique.end()), unique.end()) << all;
 }
 
 TEST_F(Cli, SystemsListsTypesAndShowsParameters) {
