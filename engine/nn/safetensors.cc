@@ -245,4 +245,23 @@ std::vector<std::int64_t> SafetensorsFile::i64(const std::string& name, std::siz
   return values_of<std::int64_t>(record(name), DType::i64, expected, path_);
 }
 
+const std::string& FileKind::metadata(const SafetensorsFile& file, const std::string& key) const {
+  auto it = file.metadata().find(key);
+  if (it == file.metadata().end()) {
+    throw RuntimeError(file.path() + ": not " + what + " (no '" + key + "' in its metadata)");
+  }
+  return it->second;
+}
+
+void FileKind::check(const SafetensorsFile& file) const {
+  if (metadata(file, "format") != format) {
+    throw RuntimeError(file.path() + ": not " + what + " (format '" + metadata(file, "format") +
+                       "')");
+  }
+  if (metadata(file, "version") != std::to_string(version)) {
+    throw RuntimeError(file.path() + ": format version " + metadata(file, "version") + " of " +
+                       what + ", this ohprl reads version " + std::to_string(version));
+  }
+}
+
 }  // namespace ohprl::nn

@@ -63,4 +63,18 @@ class SafetensorsFile {
   std::vector<TensorRecord> tensors_;
 };
 
+/// For ohprl's own file kinds: the metadata says which kind (`format`) and version a file is.
+/// `what` names the kind in messages ("a reward classifier").
+struct FileKind {
+  std::string format;
+  int version = 1;
+  std::string what;
+  /// Throws RuntimeError "<path>: not <what> (...)" or "<path>: format version N of <what>, this
+  /// ohprl reads version M" unless the file is of this kind and version.
+  void check(const SafetensorsFile& file) const;
+  /// The metadata value of `key`; throws RuntimeError "<path>: not <what> (no 'key' ...)".
+  [[nodiscard]] const std::string& metadata(const SafetensorsFile& file,
+                                            const std::string& key) const;
+};
+
 }  // namespace ohprl::nn

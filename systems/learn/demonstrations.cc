@@ -44,20 +44,9 @@ Demonstrations read_demonstrations(const std::string& path, const std::string& e
                                    std::size_t expected_observation_size,
                                    std::size_t expected_action_size) {
   const nn::SafetensorsFile file(path);
-  auto meta = [&](const std::string& key) {
-    auto it = file.metadata().find(key);
-    if (it == file.metadata().end()) {
-      throw RuntimeError(path + ": not a demonstrations file (no '" + key + "' in its metadata)");
-    }
-    return it->second;
-  };
-  if (meta("format") != kDemonstrationFormat) {
-    throw RuntimeError(path + ": not a demonstrations file (format '" + meta("format") + "')");
-  }
-  if (meta("version") != std::to_string(kDemonstrationVersion)) {
-    throw RuntimeError(path + ": demonstrations format version " + meta("version") +
-                       ", this ohprl reads version " + std::to_string(kDemonstrationVersion));
-  }
+  const nn::FileKind kind{kDemonstrationFormat, kDemonstrationVersion, "a demonstrations file"};
+  kind.check(file);
+  auto meta = [&](const std::string& key) { return kind.metadata(file, key); };
   Demonstrations d;
   d.observation_layout = meta("observation_layout");
   d.observation_size = std::stoul(meta("observation_size"));

@@ -34,20 +34,9 @@ void write_reward_labels(const std::string& path, const RewardLabels& l) {
 
 RewardLabels read_reward_labels(const std::string& path) {
   const nn::SafetensorsFile file(path);
-  auto meta = [&](const std::string& key) {
-    auto it = file.metadata().find(key);
-    if (it == file.metadata().end()) {
-      throw RuntimeError(path + ": not a reward label file (no '" + key + "' in its metadata)");
-    }
-    return it->second;
-  };
-  if (meta("format") != kRewardLabelFormat) {
-    throw RuntimeError(path + ": not a reward label file (format '" + meta("format") + "')");
-  }
-  if (meta("version") != std::to_string(kRewardLabelVersion)) {
-    throw RuntimeError(path + ": reward label format version " + meta("version") +
-                       ", this ohprl reads version " + std::to_string(kRewardLabelVersion));
-  }
+  const nn::FileKind kind{kRewardLabelFormat, kRewardLabelVersion, "a reward label file"};
+  kind.check(file);
+  auto meta = [&](const std::string& key) { return kind.metadata(file, key); };
   RewardLabels l;
   l.source = meta("source");
   try {

@@ -168,20 +168,9 @@ void save_reward_model(const std::string& path, const RewardModel& model,
 
 RewardModel load_reward_model(const std::string& path) {
   const nn::SafetensorsFile file(path);
-  auto meta = [&](const std::string& key) {
-    auto it = file.metadata().find(key);
-    if (it == file.metadata().end()) {
-      throw RuntimeError(path + ": not a reward classifier (no '" + key + "' in its metadata)");
-    }
-    return it->second;
-  };
-  if (meta("format") != kRewardModelFormat) {
-    throw RuntimeError(path + ": not a reward classifier (format '" + meta("format") + "')");
-  }
-  if (meta("version") != std::to_string(kRewardModelVersion)) {
-    throw RuntimeError(path + ": reward classifier format version " + meta("version") +
-                       ", this ohprl reads version " + std::to_string(kRewardModelVersion));
-  }
+  const nn::FileKind kind{kRewardModelFormat, kRewardModelVersion, "a reward classifier"};
+  kind.check(file);
+  auto meta = [&](const std::string& key) { return kind.metadata(file, key); };
   // the whole file is checked before anything is built from its sizes
   std::vector<nn::TensorRecord> stored;
   for (const std::string& name : file.names()) stored.push_back(file.record(name));
