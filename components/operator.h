@@ -29,8 +29,9 @@ struct OperatorState {
   int reaction_left = -1;  // steps until a noticed problem becomes a takeover; -1: none noticed
   int segment_steps = 0;   // steps of the takeover under way; 0: not taking over
   int stalled_steps = 0;   // consecutive steps with too little progress
-  Vec3 stall_anchor{};     // safe_region: TCP position when the stall count last restarted
+  Vec3 stall_anchor{};     // TCP position when the stall count last restarted
   double remaining = 0.0;  // trajectory: the expert's remaining move then
+  Vec3 stall_heading{};    // trajectory: the expert's direction then (unit, or zero)
   std::int64_t segments = 0;  // takeovers started this run
 };
 

@@ -7,3 +7,8 @@ systems:
     type: push_ball_expert
     params: {output: reference, travel_height: 0.11, push_height: 0.03, standoff: 0.03,
              push_gain: 0.35, gain: 0.6}
+  - name: operator
+    # the expert's push aims a few centimetres ahead of the ball, so its remaining move stays the
+    # same while the arm pushes well: travelling 1 cm its way counts as progress too (measured:
+    # without it every takeover was a stall, 25% of the steps, flat over 30000 steps)
+    params: {stall_travel: 0.01}

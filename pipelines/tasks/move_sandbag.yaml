@@ -19,6 +19,11 @@ systems:
       features: [tcp_position, tcp_orientation, gripper_width, flange_force, object0_position,
                  object0_orientation, goal_position, object0_from_tcp, goal_from_tcp]
       scales: [1, 1, 1, 0.05, 1, 1, 1, 10, 10]   # as in press_bell.yaml
+  - name: arbiter
+    # the grasp lines up with the bag by a turn about the vertical, the expert's only turn; roll
+    # and pitch are held pointing down (HIL-SERL bounds the orientation per task): a tilted hand
+    # at grasp height meets the table
+    params: {orientation: yaw}
   - name: judge
     type: move_sandbag_judge
     params: {lift_height: 0.08, rest_height: 0.05, rest_speed: 0.05, max_table_force: 60.0,

@@ -1,6 +1,7 @@
 #include "systems/arbiter/intervention_arbiter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "components/arm.h"
@@ -14,11 +15,26 @@ namespace {
 // the tool pointing down: 180 degrees about x (the experts' orientation at yaw 0)
 constexpr math::Quat kPointingDown{0.0, 1.0, 0.0, 0.0};
 
+// the turn about world z of a tool pointing (about) down: the heading of its x axis
+double yaw_of(const math::Quat& q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return std::atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z));
+}
+
+// the rotation that brings `current` to pointing down, turned by `yaw` about world z
+math::Vec3 turn_to_down(const math::Quat& current, double yaw) {
+  const math::Quat target = math::multiply(math::from_axis_angle({0.0, 0.0, yaw}), kPointingDown);
+  math::Vec3 turn = math::orientation_error(current, target);
+  for (double& x : turn) x = -x;
+  return turn;
+}
+
 }  // namespace
 
 InterventionArbiter::InterventionArbiter(Params params)
     : params_(std::move(params)),
-      hold_orientation_(params_.orientation == "fixed"),
+      hold_orientation_(params_.orientation != "free"),
+      learn_yaw_(params_.orientation == "yaw"),
       held_gripper_(params_.gripper == "open" ? 1.0 : params_.gripper == "closed" ? 0.0 : -1.0) {
   for (std::size_t k = 0; k < 3; ++k) {
     if (params_.workspace_high[k] <= params_.workspace_low[k]) {
@@ -42,7 +58,8 @@ void InterventionArbiter::prepare(SystemContext& context) const {
   ActionScale& scale =
       context.emplace<ActionScale>(ActionScale{params_.max_position_step, params_.max_rotation_step});
   // what the arbiter holds itself is not the learner's to choose
-  if (hold_orientation_) scale.learned[3] = scale.learned[4] = scale.learned[5] = false;
+  if (hold_orientation_) scale.learned[3] = scale.learned[4] = false;
+  if (hold_orientation_ && !learn_yaw_) scale.learned[5] = false;
   if (held_gripper_ >= 0.0) scale.learned[6] = false;
   WorkspaceBox& box = context.emplace<WorkspaceBox>();
   for (std::size_t k = 0; k < 3; ++k) {
@@ -71,10 +88,14 @@ void InterventionArbiter::run(SystemContext& context) const {
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
     executed[e].commanded = a;
-    if (hold_orientation_) {
-      math::Vec3 turn = math::orientation_error(tcps[e].orientation, kPointingDown);
-      for (double& x : turn) x = -x;  // the whole way back, within the step limit
-      out.delta_rotation = math::clamp_norm(turn, params_.max_rotation_step);
+    if (hold_orientation_) {  // the whole way back to down, within the step limit
+      const double yaw =
+          learn_yaw_ ? yaw_of(tcps[e].orientation) +
+                           std::clamp(a.delta_rotation[2], -params_.max_rotation_step,
+                                      params_.max_rotation_step)
+                     : 0.0;
+      out.delta_rotation =
+          math::clamp_norm(turn_to_down(tcps[e].orientation, yaw), params_.max_rotation_step);
     }
     if (held_gripper_ >= 0.0) out.gripper = held_gripper_;
 

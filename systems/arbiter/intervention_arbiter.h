@@ -13,8 +13,9 @@
 // prior), and marks the first step of each takeover segment.
 // A task that needs no turn or no grasp lets the arbiter hold them (HIL-SERL fixes the gripper
 // and bounds the orientation per task the same way): orientation "fixed" keeps the tool pointing
-// down at yaw 0 whatever is commanded, gripper "closed"/"open" keeps the fingers so; the held
-// dimensions are not the learner's (ActionScale::learned).
+// down at yaw 0 whatever is commanded, "yaw" keeps it pointing down but turns it about the
+// vertical as commanded (a grasp that must line up with an object), gripper "closed"/"open"
+// keeps the fingers so; the held dimensions are not the learner's (ActionScale::learned).
 #pragma once
 
 #include <string>
@@ -43,8 +44,9 @@ class InterventionArbiter final : public System {
       v("workspace_high", workspace_high, Spec("upper corner of the TCP box, m").length(3));
       v("operator", with_operator, Spec("an operator may take over (reads OperatorAction)"));
       v("orientation", orientation,
-        Spec("free: the command turns the tool; fixed: held pointing down at yaw 0")
-            .one_of({"free", "fixed"}));
+        Spec("free: the command turns the tool; fixed: held pointing down at yaw 0; yaw: held "
+             "pointing down, the command turns it about the vertical only")
+            .one_of({"free", "fixed", "yaw"}));
       v("gripper", gripper,
         Spec("free: the command opens and closes; closed or open: held so")
             .one_of({"free", "closed", "open"}));
@@ -57,7 +59,8 @@ class InterventionArbiter final : public System {
 
  private:
   Params params_;
-  bool hold_orientation_;
+  bool hold_orientation_;  // "fixed" or "yaw": roll and pitch held pointing down
+  bool learn_yaw_;         // "yaw": the command's turn about world z is kept
   double held_gripper_;  // the opening held, or -1: the command's
 };
 

@@ -117,15 +117,27 @@ void SimulatedOperator::run(SystemContext& context) const {
       st.stall_anchor = tcp.position;
     }
     // progress: toward where the expert would go (trajectory), or anywhere (safe_region)
-    const double remaining =
-        trajectory ? math::norm(context.read<ReferenceAction>()[e].action.delta_position) : 0.0;
+    const Eigen::Vector3d reference =
+        trajectory ? vec(context.read<ReferenceAction>()[e].action.delta_position)
+                   : Eigen::Vector3d::Zero();
+    const double remaining = reference.norm();
+    const Eigen::Vector3d travelled = vec(tcp.position) - vec(st.stall_anchor);
+    const bool followed =
+        params_.stall_travel > 0.0 && travelled.dot(vec(st.stall_heading)) > params_.stall_travel;
     const bool progress =
-        trajectory ? (remaining < kSettled || remaining < (1.0 - params_.stall_fraction) * st.remaining)
-                   : (vec(tcp.position) - vec(st.stall_anchor)).norm() > params_.stall_distance;
-    if (progress || clocks[e].step == 0) {
+        trajectory ? (remaining < kSettled ||
+                      remaining < (1.0 - params_.stall_fraction) * st.remaining || followed)
+                   : travelled.norm() > params_.stall_distance;
+    auto restart_stall_count = [&] {
       st.stall_anchor = tcp.position;
       st.remaining = remaining;
+      const Eigen::Vector3d heading =
+          remaining > 0.0 ? Eigen::Vector3d(reference / remaining) : Eigen::Vector3d::Zero();
+      st.stall_heading = {heading.x(), heading.y(), heading.z()};
       st.stalled_steps = 0;
+    };
+    if (progress || clocks[e].step == 0) {
+      restart_stall_count();
     } else {
       ++st.stalled_steps;
     }
@@ -143,9 +155,7 @@ void SimulatedOperator::run(SystemContext& context) const {
                    (st.segment_steps >= params_.min_segment && !trouble && agrees))) {
       active = false;  // done: hand back
       st.segment_steps = 0;
-      st.stalled_steps = 0;
-      st.stall_anchor = tcp.position;
-      st.remaining = remaining;
+      restart_stall_count();
     }
     if (!active) {
       if (st.reaction_left < 0 && trouble) st.reaction_left = params_.reaction_delay;

@@ -7,7 +7,10 @@
 // A model of an imperfect person watching the arm. It notices trouble when the unsafe check says
 // unsafe or imminent, or when progress stalls for stall_steps steps: in trajectory mode, when
 // the expert's remaining move (the reference action's size) has not shrunk by stall_fraction
-// (the arm is not getting where the expert would take it); in safe_region mode, when the TCP
+// (the arm is not getting where the expert would take it) and, with stall_travel, the TCP has
+// not travelled that far along the expert's direction either (a target that moves with the arm,
+// as behind a pushed ball, keeps the remaining move the same while the arm follows it well);
+// in safe_region mode, when the TCP
 // has moved less than stall_distance;
 // after reaction_delay steps it takes over, for at least min_segment and at most max_segment
 // steps, and lets go once min_segment is done, nothing is wrong any more and (trajectory mode)
@@ -35,6 +38,7 @@ class SimulatedOperator final : public System {
     int stall_steps = 15;
     double stall_distance = 0.01;
     double stall_fraction = 0.1;
+    double stall_travel = 0.0;
     int reaction_delay = 2;
     int min_segment = 3;
     int max_segment = 15;
@@ -52,6 +56,9 @@ class SimulatedOperator final : public System {
       v("stall_distance", stall_distance, Spec("safe_region: TCP travel that counts as progress, m").above(0));
       v("stall_fraction", stall_fraction,
         Spec("trajectory: shrink of the expert's remaining move that counts as progress").range(0, 1));
+      v("stall_travel", stall_travel,
+        Spec("trajectory: travel along the expert's direction that also counts as progress, m; "
+             "0: only the shrink counts").min(0));
       v("reaction_delay", reaction_delay, Spec("steps from noticing to taking over").min(0));
       v("min_segment", min_segment, Spec("shortest takeover, steps").min(1));
       v("max_segment", max_segment, Spec("longest takeover, steps").min(1));

@@ -135,6 +135,42 @@ TEST(InterventionArbiter, HeldOrientationAndGripperIgnoreTheCommandAndLeaveTheMo
   EXPECT_FALSE(h.resource<ActionScale>().learned[6]);
 }
 
+TEST(InterventionArbiter, HeldYawKeepsTheToolDownAndTurnsItAboutTheVerticalAsCommanded) {
+  InterventionArbiter::Params p = limits(false);
+  p.orientation = "yaw";
+  auto h = SystemHarness::of<InterventionArbiter>(p);
+  TcpState& tcp = h.component<TcpState>(0);
+  tcp.position = {0.5, 0.0, 0.2};
+  // pointing down at yaw 0.4, then tilted 0.03 rad about world y
+  const math::Quat down_at_yaw =
+      math::multiply(math::from_axis_angle({0.0, 0.0, 0.4}), {0.0, 1.0, 0.0, 0.0});
+  tcp.orientation = math::multiply(math::from_axis_angle({0.0, 0.03, 0.0}), down_at_yaw);
+  // the command asks for a roll, a pitch and a yaw of 0.05 (the roll and pitch are held)
+  h.component<PolicyAction>(0).action = {{0.0, 0.0, 0.0}, {0.2, -0.2, 0.05}, 0.5};
+  h.run();
+  const math::Vec3 turn = h.component<ExecutedAction>(0).action.delta_rotation;
+  const math::Quat after = math::multiply(math::from_axis_angle(turn), tcp.orientation);
+  const math::Quat expected =
+      math::multiply(math::from_axis_angle({0.0, 0.0, 0.45}), {0.0, 1.0, 0.0, 0.0});
+  EXPECT_LT(math::angle_between(after, expected), 1e-3);  // the tilt moves the heading a little
+  EXPECT_LE(math::norm(turn), p.max_rotation_step + 1e-12);
+
+  // a yaw beyond the step limit is cut to it
+  tcp.orientation = down_at_yaw;
+  h.component<PolicyAction>(0).action.delta_rotation = {0.0, 0.0, -5.0};
+  h.run();
+  const math::Vec3 cut = h.component<ExecutedAction>(0).action.delta_rotation;
+  EXPECT_NEAR(cut[2], -p.max_rotation_step, 1e-9);
+  EXPECT_NEAR(cut[0], 0.0, 1e-9);
+  EXPECT_NEAR(cut[1], 0.0, 1e-9);
+  // the learner chooses the move, the yaw and the gripper
+  const ActionScale& scale = h.resource<ActionScale>();
+  EXPECT_EQ(scale.learned_size(), 5);
+  EXPECT_FALSE(scale.learned[3]);
+  EXPECT_FALSE(scale.learned[4]);
+  EXPECT_TRUE(scale.learned[5]);
+}
+
 TEST(ActionSpace, OnlyTheLearnedDimensionsArePacked) {
   ActionScale scale{0.05, 0.3};
   scale.learned = {true, true, true, false, false, false, false};

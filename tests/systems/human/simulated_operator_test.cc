@@ -142,5 +142,40 @@ TEST(SimulatedOperator, SafeRegionCorrectionsOnlyIncreaseClearance) {
   EXPECT_GT(corrections, 100);
 }
 
+// the expert points 3 cm ahead along +x however the arm moves (a target that moves with it, as
+// behind a pushed ball); the arm moves `speed` along x per step. Returns the first takeover tick.
+int first_stall_takeover(double stall_travel, double speed) {
+  SimulatedOperator::Params p;
+  p.stall_steps = 5;
+  p.reaction_delay = 1;
+  p.on_unsafe = false;
+  p.stall_travel = stall_travel;
+  Alone a(p);
+  for (int t = 0; t < 30; ++t) {
+    a.h->component<ReferenceAction>(0).action.delta_position = {0.03, 0.0, 0.0};
+    a.h->component<PolicyAction>(0).action.delta_position = {speed, 0.0, 0.0};
+    bool takeover;
+    if (t == 0) {  // the episode's first step
+      a.h->run();
+      takeover = a.h->component<OperatorAction>(0).takeover;
+    } else {
+      takeover = a.step(false);
+    }
+    if (takeover) return t;
+    a.h->component<TcpState>(0).position[0] += speed;
+  }
+  return -1;
+}
+
+TEST(SimulatedOperator, StallTravelCountsFollowingTheExpertAsProgress) {
+  // only the shrink of the remaining move counts: following a moving target looks stalled
+  EXPECT_EQ(first_stall_takeover(0.0, 0.005), 6);  // 5 steps without progress, then the delay
+  // travelling 1 cm along the expert's direction counts
+  EXPECT_EQ(first_stall_takeover(0.01, 0.005), -1);
+  // standing still, or moving too little, is a stall all the same
+  EXPECT_EQ(first_stall_takeover(0.01, 0.0), 6);
+  EXPECT_EQ(first_stall_takeover(0.01, 0.001), 6);
+}
+
 }  // namespace
 }  // namespace ohprl::testing
