@@ -88,7 +88,9 @@ void InterventionArbiter::run(SystemContext& context) const {
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
     executed[e].commanded = a;
-    if (hold_orientation_) {  // the whole way back to down, within the step limit
+    // the whole way back to down, within the step limit (with "yaw", a large tilt to undo shares
+    // that limit with the commanded yaw, and a_p records the yaw as executed)
+    if (hold_orientation_) {
       const double yaw =
           learn_yaw_ ? yaw_of(tcps[e].orientation) +
                            std::clamp(a.delta_rotation[2], -params_.max_rotation_step,

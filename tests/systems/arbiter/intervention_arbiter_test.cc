@@ -163,6 +163,14 @@ TEST(InterventionArbiter, HeldYawKeepsTheToolDownAndTurnsItAboutTheVerticalAsCom
   EXPECT_NEAR(cut[2], -p.max_rotation_step, 1e-9);
   EXPECT_NEAR(cut[0], 0.0, 1e-9);
   EXPECT_NEAR(cut[1], 0.0, 1e-9);
+  // across the half turn: from yaw 3.1 a turn of +0.08 is that, not the long way round
+  tcp.orientation = math::multiply(math::from_axis_angle({0.0, 0.0, 3.1}), {0.0, 1.0, 0.0, 0.0});
+  h.component<PolicyAction>(0).action.delta_rotation = {0.0, 0.0, 0.08};
+  h.run();
+  const math::Vec3 across = h.component<ExecutedAction>(0).action.delta_rotation;
+  EXPECT_NEAR(across[0], 0.0, 1e-9);
+  EXPECT_NEAR(across[1], 0.0, 1e-9);
+  EXPECT_NEAR(across[2], 0.08, 1e-9);
   // the learner chooses the move, the yaw and the gripper
   const ActionScale& scale = h.resource<ActionScale>();
   EXPECT_EQ(scale.learned_size(), 5);

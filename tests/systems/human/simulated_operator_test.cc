@@ -175,6 +175,8 @@ TEST(SimulatedOperator, StallTravelCountsFollowingTheExpertAsProgress) {
   // standing still, or moving too little, is a stall all the same
   EXPECT_EQ(first_stall_takeover(0.01, 0.0), 6);
   EXPECT_EQ(first_stall_takeover(0.01, 0.001), 6);
+  // travelling away from where the expert points is no progress
+  EXPECT_EQ(first_stall_takeover(0.01, -0.005), 6);
 }
 
 }  // namespace
