@@ -2,16 +2,16 @@
 // phase:  decide (after unsafe_check and the reference expert)
 // reads:  SafetyStatus, ReferenceAction, PolicyAction, TcpState, EpisodeClock, WorkspaceMaps
 // writes: OperatorAction, OperatorState
-// params: on_unsafe, on_imminent, stall_steps, stall_distance, reaction_delay, min_segment,
-//         max_segment, mode, noise, bias, quantum, safe_step
+// params: on_unsafe, on_imminent, stall_steps, stall_distance, stall_fraction, stall_travel,
+//         reaction_delay, min_segment, max_segment, agreement, mode, noise, bias, quantum,
+//         safe_step
 // A model of an imperfect person watching the arm. It notices trouble when the unsafe check says
 // unsafe or imminent, or when progress stalls for stall_steps steps: in trajectory mode, when
 // the expert's remaining move (the reference action's size) has not shrunk by stall_fraction
 // (the arm is not getting where the expert would take it) and, with stall_travel, the TCP has
 // not travelled that far along the expert's direction either (a target that moves with the arm,
 // as behind a pushed ball, keeps the remaining move the same while the arm follows it well);
-// in safe_region mode, when the TCP
-// has moved less than stall_distance;
+// in safe_region mode, when the TCP has moved less than stall_distance;
 // after reaction_delay steps it takes over, for at least min_segment and at most max_segment
 // steps, and lets go once min_segment is done, nothing is wrong any more and (trajectory mode)
 // the policy's own proposal heads where the expert's does (cosine >= agreement). Its corrections:
