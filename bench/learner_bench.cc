@@ -141,11 +141,11 @@ int main(int argc, char** argv) {
   replay.run();
 
   // batch-1 inference: the actor's mean action on one observation, tape reused
-  LearnerNetworks& net = serial.run->world().resource<LearnerNetworks>();
+  const ActorNetwork& net = serial.run->world().resource<ActorNetwork>();
   const nn::Matrix<float> one_obs = nn::Matrix<float>::Random(kObservation, 1);
   nn::Matrix<float> action;
   nn::MlpTape<float> tape;
-  net.actor.mean_action(net.actor_params, one_obs, action, tape);
+  net.policy.mean_action(net.params, one_obs, action, tape);
 
   std::vector<double> t_serial, t_tbb1, t_tbb2, t_gemm, t_infer;
   for (int round = 0; round < kRounds; ++round) {
@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
     constexpr int kCalls = 2000;
     t_infer.push_back(seconds([&] {
                         for (int i = 0; i < kCalls; ++i) {
-                          net.actor.mean_action(net.actor_params, one_obs, action, tape);
+                          net.policy.mean_action(net.params, one_obs, action, tape);
                         }
                       }) / kCalls);
   }

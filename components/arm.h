@@ -101,9 +101,14 @@ struct GripperState {
 };
 
 /// The policy's input: named features concatenated (layout in ObservationLayout).
+/// The observation vector, written in the observe phase from the state the step left: `values`
+/// is the latest (s' after a step; a new episode's first observation after a reset), which the
+/// next decision reads; `previous` the one the step was decided on (s). Both sized once, in the
+/// builder's prepare().
 struct Observation {
   OHPRL_COMPONENT(Observation);
-  std::vector<double> values;  // sized once, in the builder's prepare()
+  std::vector<double> values;
+  std::vector<double> previous;
 };
 
 /// Where each feature sits in Observation::values; fixed when the pipeline is built.

@@ -1,5 +1,8 @@
-// The learner's state: networks, target critics, optimisers and temperature in flat float32
-// buffers, plus counters and the last update's statistics for the metrics.
+// The learner's state, one resource per job so that the scheduler can run update modules side by
+// side when their data is disjoint: the critic ensemble with its targets, the actor, the actor's
+// gradient of this iteration (summed by the modules that add a term, applied by actor_step), the
+// gate, the temperature. Each holds its optimiser, the scratch its losses reuse and what its last
+// update measured; learner_setup creates them all from one LearnerConfig.
 #pragma once
 
 #include <cmath>
@@ -7,11 +10,11 @@
 #include <vector>
 
 #include "engine/core/data_registry.h"
+#include "engine/learn/ohp_losses.h"
 #include "engine/nn/adam.h"
 #include "engine/nn/critic.h"
 #include "engine/nn/gate.h"
 #include "engine/nn/policy.h"
-#include "systems/learn/ohp_losses.h"
 
 namespace ohprl {
 
@@ -31,7 +34,100 @@ struct LearnerConfig {
   std::int64_t batch_blocks = 2;  // column blocks of a batch, each a parallel job
 };
 
-/// What the last learner iteration measured.
+/// The critic ensemble Q, its Polyak-averaged target and its optimiser (base_rl_update's).
+struct CriticNetworks {
+  OHPRL_RESOURCE(CriticNetworks);
+  CriticNetworks(const LearnerConfig& config, RandomStream& init);
+  [[nodiscard]] learn::Critic<float> view() const { return {ensemble, params, target}; }
+
+  nn::Parameters<float> params, target;  // before the networks that index into them
+  nn::CriticEnsemble<float> ensemble;
+  nn::CriticEnsemble<float> target_layout;  // gives `target` the ensemble's layout
+  nn::Adam<float> optimizer;
+  int blocks = 1;                          // column blocks of a batch (LearnerConfig)
+  learn::LossWorkspace<float> workspace;  // scratch of the critic loss
+  nn::Matrix<float> noise;                // scratch: the next actions' noise
+  std::int64_t updates = 0;   // critic steps taken
+  std::int64_t skipped = 0;   // steps refused: a non-finite loss or gradient
+  double loss = 0.0;          // the last step's
+};
+
+/// The actor pi and its optimiser. Only actor_step changes its parameters.
+struct ActorNetwork {
+  OHPRL_RESOURCE(ActorNetwork);
+  ActorNetwork(const LearnerConfig& config, RandomStream& init);
+  [[nodiscard]] learn::Actor<float> view() const { return {policy, params}; }
+
+  nn::Parameters<float> params;
+  nn::TanhGaussianPolicy<float> policy;
+  nn::Adam<float> optimizer;
+  std::int64_t iterations = 0;  // learner iterations completed (actor_step's count)
+};
+
+/// The actor's gradient of this learner iteration, kept apart from the actor: each module that
+/// adds a term to the actor's loss (base_rl_update: alpha log pi - Q; gate_guided_actor_update:
+/// lambda_pref times the gated preference term) adds its gradient here, and actor_step applies
+/// the sum in one Adam step and clears it. The schedule orders them: every writer of this
+/// resource runs before actor_step, which writes the actor.
+struct ActorGradient {
+  OHPRL_RESOURCE(ActorGradient);
+  ActorGradient(std::size_t size, int blocks);
+
+  enum class State : std::uint8_t {
+    empty,    // nothing added this iteration (actor_step then does nothing)
+    ready,    // at least one term added; actor_step takes the step
+    refused,  // a term was not finite: this iteration takes no actor step
+  };
+  nn::Buffer<float> values;  // d loss / d actor parameters, in the actor's layout
+  State state = State::empty;
+  std::uint64_t tick = 0;    // the learner tick its terms were added at
+  int blocks = 1;            // column blocks of a batch (LearnerConfig)
+  nn::Buffer<float> saved;   // scratch: the sum before a term, restored when that term fails
+  learn::LossWorkspace<float> actor_workspace, guided_workspace;  // scratch of the two losses
+  nn::Matrix<float> actor_noise, guided_noise;  // scratch: each term's reparameterisation noise
+  std::int64_t skipped = 0;  // terms refused
+  // what the last terms measured
+  double actor_loss = 0.0;
+  double preference_actor_loss = 0.0;
+  double entropy = 0.0;
+};
+
+/// The preference gate beta(s), trained by the online and the preference gate updates.
+struct GateNetwork {
+  OHPRL_RESOURCE(GateNetwork);
+  GateNetwork(const LearnerConfig& config, RandomStream& init);
+  [[nodiscard]] learn::GateNet<float> view() const { return {gate, params}; }
+
+  nn::Parameters<float> params;
+  nn::Gate<float> gate;
+  nn::Adam<float> optimizer;
+  int blocks = 1;  // column blocks of a batch (LearnerConfig)
+  learn::LossWorkspace<float> online_workspace, preference_workspace;  // scratch of the losses
+  nn::Matrix<float> noise, target;  // scratch: noise, the preference targets
+  std::int64_t skipped = 0;
+  // what the last updates measured
+  double online_loss = 0.0;
+  double preference_loss = 0.0;
+  double beta_online = 0.0;      // mean gate on online states
+  double beta_preference = 0.0;  // mean gate on preference states
+  double beta_target = 0.0;      // mean preference-gate target
+};
+
+/// SAC's temperature alpha = softplus(rho), tuned toward a target entropy.
+struct Temperature {
+  OHPRL_RESOURCE(Temperature);
+  explicit Temperature(const LearnerConfig& config);
+  [[nodiscard]] float alpha() const {
+    const float rho = param.values()[0];
+    return std::log1p(std::exp(-std::abs(rho))) + std::max(rho, 0.0f);
+  }
+
+  nn::Parameters<float> param;  // one value: rho
+  nn::Adam<float> optimizer;
+  std::int64_t skipped = 0;
+};
+
+/// What the learner's last iteration measured, gathered from its resources (for learner.csv).
 struct LearnerStats {
   double critic_loss = 0.0;
   double actor_loss = 0.0;
@@ -40,47 +136,20 @@ struct LearnerStats {
   double preference_gate_loss = 0.0;
   double temperature = 0.0;
   double entropy = 0.0;
-  double beta_online = 0.0;      // mean gate on online states
-  double beta_preference = 0.0;  // mean gate on preference states
-  double beta_target = 0.0;      // mean preference-gate target
+  double beta_online = 0.0;
+  double beta_preference = 0.0;
+  double beta_target = 0.0;
 };
 
-struct LearnerNetworks {
-  OHPRL_RESOURCE(LearnerNetworks);
-  using T = float;
-  explicit LearnerNetworks(const LearnerConfig& config);
-
-  /// The networks as the losses take them, with the learner's workspace; `parallel` (the
-  /// executor's workers, or null) runs column blocks and critic members as parallel jobs.
-  [[nodiscard]] learn::Networks<T> networks(const ParallelFor* parallel = nullptr) {
-    return {actor,       actor_params, critic,   critic_params,
-            target_params, gate,       gate_params, &workspace,
-            parallel,    static_cast<int>(config.batch_blocks)};
-  }
-  /// alpha = softplus(rho).
-  [[nodiscard]] T temperature() const {
-    const T rho = temperature_param.values()[0];
-    return std::log1p(std::exp(-std::abs(rho))) + std::max(rho, T(0));
-  }
-
-  LearnerConfig config;
-  // parameters before the networks that index into them
-  nn::Parameters<T> actor_params, critic_params, target_params, gate_params, temperature_param;
-  nn::TanhGaussianPolicy<T> actor;
-  nn::CriticEnsemble<T> critic;
-  nn::CriticEnsemble<T> target_layout;  // gives target_params the critic's layout
-  nn::Gate<T> gate;
-  nn::Adam<T> actor_optimizer, critic_optimizer, gate_optimizer, temperature_optimizer;
-
-  std::int64_t iterations = 0;      // learner iterations completed
-  /// What base_rl_update did with this iteration's actor gradient.
-  enum class ActorGradient : std::int64_t { none, pending, stepped, skipped };
-  ActorGradient actor_gradient = ActorGradient::none;  // pending: left for gate_guided_actor_update
-  nn::Buffer<float> actor_gradient_copy;              // scratch: the base gradient, kept
-  learn::LossWorkspace<T> workspace;                   // scratch: the losses' tapes
-  std::int64_t critic_updates = 0;
-  std::int64_t skipped_updates = 0;  // non-finite losses or gradients
+/// learner_log's rows: the statistics every `period` learner iterations.
+struct LearnerRow {
+  std::uint64_t step = 0;       // environment steps run when it was taken
+  std::int64_t iterations = 0;  // learner iterations completed
   LearnerStats stats;
+};
+struct LearnerLog {
+  OHPRL_RESOURCE(LearnerLog);
+  std::vector<LearnerRow> rows;
 };
 
 /// The actor's parameters as last published to the acting pipeline, and its shape: all the
@@ -92,8 +161,9 @@ struct PolicySnapshot {
   std::int64_t version = 0;  // learner iterations at publication; 0: never published
 };
 
-/// The snapshot of a learner that has not been trained: its initial actor, version 0.
-[[nodiscard]] PolicySnapshot initial_snapshot(const LearnerNetworks& net);
+/// The snapshot of an actor that has not been trained: its initial parameters, version 0.
+[[nodiscard]] PolicySnapshot initial_snapshot(const LearnerConfig& config,
+                                              const ActorNetwork& actor);
 
 /// The acting side's copy of the actor: its own parameters (refreshed from PolicySnapshot when a
 /// new version is published) and scratch for batch-1 inference, so acting never touches the

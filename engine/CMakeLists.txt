@@ -51,6 +51,10 @@ find_library(OPENBLAS_LIBRARY openblas REQUIRED)
 target_compile_definitions(ohprl_nn PUBLIC EIGEN_USE_BLAS)
 target_link_libraries(ohprl_nn PUBLIC ${OPENBLAS_LIBRARY})
 
+# The learner's math below the components: transitions, the replay ring, the OHP-RL losses.
+add_library(ohprl_learn learn/replay_ring.cc)
+target_link_libraries(ohprl_learn PUBLIC ohprl_nn)
+
 # Ray casting (Embree), occupancy (OctoMap) and the unsafe-region grid, for workspace safety.
 add_library(ohprl_geometry
   geometry/occupancy_map.cc

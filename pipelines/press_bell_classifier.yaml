@@ -31,3 +31,17 @@ systems:
     params: {model: models/press_bell_reward.safetensors, reward: classifier, consecutive: 1}
   - name: log
     params: {reward_classifier: true}
+modes:
+  # success as the task's detector sees it; the classifier still watches and is scored
+  evaluate:
+    systems:
+      - {name: reward_classifier, params: {reward: ground_truth}}
+  # `ohprl record-rewards`: every step's reward features with the detector's success, nobody
+  # taking over, nothing learned; never the classifier's own verdict (a pipeline with a person
+  # at a SpaceMouse adds `label_by_operator`, whose recorder has label: operator)
+  label:
+    extends: [evaluate]
+    systems:
+      - {name: reward_classifier, enabled: false}
+      - {name: log, params: {reward_classifier: false}}
+      - {name: labels, type: reward_label_recorder, params: {label: detector}}

@@ -12,19 +12,20 @@ add_library(ohprl_systems
   human/simulated_operator.cc
   human/spacemouse_operator.cc
   human/spacenav_source.cc
+  learn/actor_step.cc
+  learn/actor_terms.cc
   learn/base_rl_update.cc
   learn/checkpoint.cc
-  learn/demo_collector.cc
+  learn/demonstration_recorder.cc
   learn/demonstrations.cc
   learn/gate_guided_actor_update.cc
   learn/learned_policy.cc
-  learn/learner_networks.cc
+  learn/learner_log.cc
   learn/learner_setup.cc
   learn/online_gate_update.cc
   learn/policy_publish.cc
   learn/preference_gate_update.cc
   learn/replay_buffers.cc
-  learn/replay_ring.cc
   learn/replay_sample.cc
   metrics/episode_log.cc
   register_builtin.cc
@@ -32,6 +33,7 @@ add_library(ohprl_systems
   reward/feature_provider.cc
   reward/reward_classifier.cc
   reward/reward_features.cc
+  reward/reward_label_recorder.cc
   reward/reward_labels.cc
   reward/reward_model.cc
   reward/sensor_features.cc

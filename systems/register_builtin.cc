@@ -10,9 +10,12 @@
 #include "systems/control/cartesian_impedance.h"
 #include "systems/human/simulated_operator.h"
 #include "systems/human/spacemouse_operator.h"
+#include "systems/learn/actor_step.h"
 #include "systems/learn/base_rl_update.h"
+#include "systems/learn/demonstration_recorder.h"
 #include "systems/learn/gate_guided_actor_update.h"
 #include "systems/learn/learned_policy.h"
+#include "systems/learn/learner_log.h"
 #include "systems/learn/learner_setup.h"
 #include "systems/learn/online_gate_update.h"
 #include "systems/learn/policy_publish.h"
@@ -22,6 +25,7 @@
 #include "systems/metrics/episode_log.h"
 #include "systems/reward/reward_classifier.h"
 #include "systems/reward/reward_features.h"
+#include "systems/reward/reward_label_recorder.h"
 #include "systems/safety/depth_camera.h"
 #include "systems/safety/ray_scene_update.h"
 #include "systems/safety/unsafe_check.h"
@@ -81,14 +85,18 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<LearnerSetup>("learner_setup", "actor, critic ensemble, gate, optimisers");
   registry.add<ReplayBuffers>("replay_buffers", "D_online and D_p, D_p prefilled from demos");
   registry.add<ReplaySample>("replay_sample", "seeded 1:1 mini-batches from both buffers");
-  registry.add<BaseRlUpdate>("base_rl_update", "SAC critic, actor and temperature on B_base");
+  registry.add<BaseRlUpdate>("base_rl_update", "SAC critic steps, actor term, temperature");
   registry.add<OnlineGateUpdate>("online_gate_update", "gate toward 0 on online states");
   registry.add<PreferenceGateUpdate>("preference_gate_update", "gate toward sigma(A) on D_p");
-  registry.add<GateGuidedActorUpdate>("gate_guided_actor_update", "gated pull toward a_p");
+  registry.add<GateGuidedActorUpdate>("gate_guided_actor_update", "gated pull toward a_p, term");
+  registry.add<ActorStep>("actor_step", "the actor's step on the summed gradient");
   registry.add<PolicyPublish>("policy_publish", "actor parameters to the acting pipeline");
+  registry.add<LearnerLogSystem>("learner_log", "the learner's losses and gate, for learner.csv");
+  registry.add<DemonstrationRecorder>("demonstration_recorder", "successful episodes, to a file");
   // learned reward
   registry.add<RewardFeatureSystem>("reward_features", "the reward classifier's input, post-step");
   registry.add<RewardClassifier>("reward_classifier", "learned success detector as the reward");
+  registry.add<RewardLabelRecorder>("reward_label_recorder", "features and success labels, to a file");
   // metrics
   registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
 }

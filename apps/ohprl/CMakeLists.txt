@@ -11,12 +11,8 @@ add_library(ohprl_cli
   cmd_systems.cc
   cmd_train.cc
   cmd_validate.cc
-  commands.cc
-  run_outputs.cc
-  training.cc
-  video_recorder.cc)
-target_link_libraries(ohprl_cli PUBLIC ohprl_run ohprl_systems ohprl_plot ohprl_render
-                                PRIVATE opencv_videoio opencv_imgproc)
+  commands.cc)
+target_link_libraries(ohprl_cli PUBLIC ohprl_runs)
 target_compile_definitions(ohprl_cli PRIVATE OHPRL_VERSION="${PROJECT_VERSION}")
 
 add_executable(ohprl main.cc)

@@ -7,12 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/errors.h"
+
 namespace ohprl::cli {
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using ohprl::UsageError;
 
 struct FlagSpec {
   std::string name;        // without the dashes

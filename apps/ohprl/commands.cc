@@ -1,9 +1,9 @@
 #include "apps/ohprl/commands.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "engine/core/errors.h"
-#include "systems/register_builtin.h"
 
 namespace ohprl::cli {
 namespace {
@@ -45,11 +45,19 @@ std::vector<FlagSpec> pipeline_flags() {
           {"entities", "N", "environment instances (run.entities)"},
           {"executor", "serial|tbb", "executor (run.executor)"},
           {"workers", "W", "tbb workers (run.workers); W > 1 selects tbb"},
+          {"mode", "NAME", "one of the pipeline's modes (its `modes:` section)"},
           {"set", "KEY=VALUE", "override any key, e.g. systems.controller.params.kp_position=300",
            true}};
 }
 
 std::vector<ConfigOverride> pipeline_overrides(const Args& args) {
+  // the numbers a run cannot use are refused here, naming the flag (0 episodes would run until
+  // run.ticks, say)
+  const struct {
+    const char* flag;
+    long long least;
+  } numeric[] = {{"ticks", 1}, {"episodes", 1}, {"seed", 0}, {"entities", 1}, {"workers", 1}};
+  for (const auto& n : numeric) (void)args.integer(n.flag, n.least);
   std::vector<ConfigOverride> out;
   for (const char* flag : {"ticks", "episodes", "policy", "seed", "entities", "executor", "workers"}) {
     if (auto value = args.value(flag)) {
@@ -59,18 +67,29 @@ std::vector<ConfigOverride> pipeline_overrides(const Args& args) {
   if (auto workers = args.value("workers"); workers && !args.has("executor") && *workers != "1") {
     out.push_back({"run.executor", "tbb", "--workers " + *workers});
   }
+  const std::vector<ConfigOverride> sets = set_overrides(args);
+  out.insert(out.end(), sets.begin(), sets.end());
+  return out;
+}
+
+std::vector<ConfigOverride> set_overrides(const Args& args) {
+  std::vector<ConfigOverride> out;
   for (const std::string& text : args.values("set")) out.push_back(parse_override(text));
   return out;
 }
 
-Pipeline load_from_args(const Args& args) {
-  return load_pipeline(args.positional(0), builtin_registry(), pipeline_overrides(args));
+runs::PipelineChoice recording_choice(const Args& args) {
+  runs::PipelineChoice choice = pipeline_choice(args);
+  auto& o = choice.overrides;
+  o.erase(std::remove_if(o.begin(), o.end(),
+                         [](const ConfigOverride& c) { return c.path == "run.episodes"; }),
+          o.end());
+  return choice;
 }
 
-Pipeline load_from_args(const Args& args, std::vector<ConfigOverride> first) {
-  const std::vector<ConfigOverride> flags = pipeline_overrides(args);
-  first.insert(first.end(), flags.begin(), flags.end());
-  return load_pipeline(args.positional(0), builtin_registry(), first);
+runs::PipelineChoice pipeline_choice(const Args& args, bool positional) {
+  return {positional ? args.positional(0) : std::string(), args.value("mode").value_or(""),
+          pipeline_overrides(args)};
 }
 
 int run_main(const std::vector<std::string>& argv) {

@@ -7,13 +7,14 @@
 
 #include "apps/ohprl/cli_args.h"
 #include "engine/pipeline/pipeline.h"
+#include "runs/session.h"
 
 namespace ohprl::cli {
 
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;        // run-time failure
-inline constexpr int kExitUsage = 2;          // bad flags or a bad pipeline file
-inline constexpr int kExitInterrupted = 130;  // stopped by Ctrl-C or SIGTERM, outputs written
+using runs::kExitFailure;
+using runs::kExitInterrupted;
+using runs::kExitOk;
+using runs::kExitUsage;
 
 struct Command {
   CommandSpec spec;
@@ -31,15 +32,19 @@ Command profile_command();
 Command run_command();
 Command systems_command();
 
-/// Flags that override the pipeline's `run:` section, and --set.
+/// Flags that override the pipeline's `run:` section, --mode and --set.
 [[nodiscard]] std::vector<FlagSpec> pipeline_flags();
-/// Those flags as overrides, in a fixed order. `--workers W` with W > 1 also selects the tbb
-/// executor unless --executor says otherwise.
+/// Those flags as overrides, in a fixed order, each numeric one checked here (a UsageError
+/// naming the flag). `--workers W` with W > 1 also selects the tbb executor unless --executor
+/// says otherwise.
 [[nodiscard]] std::vector<ConfigOverride> pipeline_overrides(const Args& args);
-/// Loads the pipeline named by the first positional argument with the flag overrides.
-[[nodiscard]] Pipeline load_from_args(const Args& args);
-/// The same with `first` applied before the flags' overrides (which may undo them).
-[[nodiscard]] Pipeline load_from_args(const Args& args, std::vector<ConfigOverride> first);
+/// The --set overrides alone.
+[[nodiscard]] std::vector<ConfigOverride> set_overrides(const Args& args);
+/// The pipeline the first positional argument names (empty without `positional`), its --mode
+/// and the flags' overrides.
+[[nodiscard]] runs::PipelineChoice pipeline_choice(const Args& args, bool positional = true);
+/// The same where --episodes counts what a recorder keeps, not run.episodes.
+[[nodiscard]] runs::PipelineChoice recording_choice(const Args& args);
 
 /// The whole program: dispatch, errors to messages, exceptions to exit codes.
 int run_main(const std::vector<std::string>& argv);

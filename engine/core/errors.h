@@ -39,6 +39,12 @@ class AccessError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
+/// A command used wrongly: a missing or malformed flag, a file that is not there. Exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A failure while running (a system threw, a file could not be written). Exit code 1.
 class RuntimeError : public std::runtime_error {
  public:

@@ -22,6 +22,10 @@ class System {
 
   /// One tick's work.
   virtual void run(SystemContext& context) const = 0;
+
+  /// Called once after the last tick, however the run ended (a quota, Ctrl-C, an error in
+  /// another system): write out what the run collected. Same access rules as run().
+  virtual void finish(SystemContext& /*context*/) const {}
 };
 
 }  // namespace ohprl

@@ -5,8 +5,11 @@
 namespace ohprl {
 
 SystemBinding::SystemBinding(std::string name_in, std::string type_in,
-                             const Declaration& declaration)
-    : name(std::move(name_in)), type(std::move(type_in)), stream_key(stable_hash(name)) {
+                             const Declaration& declaration, bool after_reset_in)
+    : name(std::move(name_in)),
+      type(std::move(type_in)),
+      stream_key(stable_hash(name)),
+      after_reset(after_reset_in) {
   for (DataId id : declaration.touched()) {
     if (id >= access.size()) {
       access.resize(id + 1, Access::none);

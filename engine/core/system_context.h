@@ -24,8 +24,10 @@ struct SystemBinding {
   std::uint64_t stream_key = 0;       // stable_hash(name): keys the system's random streams
   std::vector<Access> access;         // during ticks, indexed by DataId
   std::vector<Access> prepare_access;  // during prepare()
+  bool after_reset = false;  // the observe phase's second run: only the entities just reset
 
-  SystemBinding(std::string name, std::string type, const Declaration& declaration);
+  SystemBinding(std::string name, std::string type, const Declaration& declaration,
+                bool after_reset = false);
   [[nodiscard]] Access access_to(DataId id, bool preparing = false) const noexcept {
     const std::vector<Access>& table = preparing ? prepare_access : access;
     return id < table.size() ? table[id] : Access::none;
@@ -47,6 +49,10 @@ class SystemContext {
         parallel_for_(parallel_for) {}
 
   [[nodiscard]] std::uint64_t tick() const noexcept { return tick_; }
+  /// Another timeline's counter now: a learner system asking how many environment steps ran.
+  [[nodiscard]] std::uint64_t tick_of(Timeline timeline) const noexcept {
+    return world_.tick(timeline);
+  }
   [[nodiscard]] bool preparing() const noexcept { return tick_ == kPrepareTick; }
   [[nodiscard]] std::size_t entities() const noexcept { return world_.entities(); }
   [[nodiscard]] int worker() const noexcept { return worker_; }
@@ -95,13 +101,25 @@ class SystemContext {
   /// The executor's workers for data-parallel work inside a system (null: run serially).
   [[nodiscard]] const ParallelFor* parallel() const noexcept { return parallel_for_; }
 
-  /// Calls body(entity) for every entity; chunks may run on several workers under the tbb
-  /// executor. Each call must only touch its own entity's elements.
+  /// Whether this is an observe-phase system's run after a reset (for_each_entity then visits
+  /// only the entities the reset restarted).
+  [[nodiscard]] bool after_reset() const noexcept { return binding_.after_reset; }
+  /// Marks an entity restarted this tick (a task's reset does), so that the after_reset run of
+  /// the observe phase observes its new state before the next decision.
+  void mark_reset(Entity entity) const noexcept { world_.mark_reset(entity); }
+
+  /// Calls body(entity) for every entity (after a reset: every entity it restarted); chunks may
+  /// run on several workers under the tbb executor. Each call must only touch its own entity's
+  /// elements.
   template <class Body>
   void for_each_entity(Body&& body, std::size_t grain = 1) const {
     const std::size_t n = world_.entities();
-    auto chunk = [&body](std::size_t begin, std::size_t end) {
-      for (std::size_t e = begin; e < end; ++e) body(static_cast<Entity>(e));
+    const bool only_reset = binding_.after_reset;
+    const World& world = world_;
+    auto chunk = [&body, only_reset, &world](std::size_t begin, std::size_t end) {
+      for (std::size_t e = begin; e < end; ++e) {
+        if (!only_reset || world.was_reset(e)) body(static_cast<Entity>(e));
+      }
     };
     if (parallel_for_ == nullptr || n <= grain) {
       chunk(0, n);

@@ -1,10 +1,23 @@
 #include "engine/core/world.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace ohprl {
 
-World::World(std::size_t entities, std::uint64_t seed) : entities_(entities), seed_(seed) {}
+World::World(std::size_t entities, std::uint64_t seed)
+    : entities_(entities), seed_(seed), reset_marks_(entities, 0) {}
+
+void World::mark_all_reset() noexcept {
+  std::fill(reset_marks_.begin(), reset_marks_.end(), std::uint8_t{1});
+  any_reset_.store(entities_ > 0, std::memory_order_relaxed);
+}
+
+void World::clear_resets() noexcept {
+  if (!any_reset_.load(std::memory_order_relaxed)) return;
+  std::fill(reset_marks_.begin(), reset_marks_.end(), std::uint8_t{0});
+  any_reset_.store(false, std::memory_order_relaxed);
+}
 
 bool World::add_default(DataId id) {
   const DataInfo& info = DataRegistry::instance().info(id);

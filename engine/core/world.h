@@ -3,6 +3,7 @@
 // which checks their declarations; the unchecked accessors here are for set-up, tests and apps.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -30,14 +31,30 @@ class World {
 
   [[nodiscard]] std::size_t entities() const noexcept { return entities_; }
   [[nodiscard]] std::uint64_t seed() const noexcept { return seed_; }
-  /// The tick being run (or the next one to run, between ticks).
+  /// The tick being run (or the next one to run, between ticks). Atomic: a learner on its own
+  /// thread may read how many environment steps have run.
   [[nodiscard]] std::uint64_t tick(Timeline t = Timeline::main) const noexcept {
-    return ticks_[static_cast<std::size_t>(t)];
+    return ticks_[static_cast<std::size_t>(t)].load(std::memory_order_relaxed);
   }
-  void advance_tick(Timeline t = Timeline::main) noexcept { ++ticks_[static_cast<std::size_t>(t)]; }
+  void advance_tick(Timeline t = Timeline::main) noexcept {
+    ticks_[static_cast<std::size_t>(t)].fetch_add(1, std::memory_order_relaxed);
+    if (t == Timeline::main) clear_resets();
+  }
   void set_tick(std::uint64_t tick, Timeline t = Timeline::main) noexcept {
-    ticks_[static_cast<std::size_t>(t)] = tick;
+    ticks_[static_cast<std::size_t>(t)].store(tick, std::memory_order_relaxed);
+    if (t == Timeline::main) clear_resets();
   }
+
+  /// Entities restarted during the tick under way (a task's reset marks them); the schedule's
+  /// after_reset systems then observe them again. Cleared when the main tick advances.
+  void mark_reset(Entity entity) noexcept {
+    reset_marks_[entity] = 1;
+    any_reset_.store(true, std::memory_order_relaxed);
+  }
+  void mark_all_reset() noexcept;
+  [[nodiscard]] bool was_reset(Entity entity) const noexcept { return reset_marks_[entity] != 0; }
+  [[nodiscard]] bool any_reset() const noexcept { return any_reset_.load(std::memory_order_relaxed); }
+  void clear_resets() noexcept;
 
   [[nodiscard]] bool has(DataId id) const noexcept {
     return id < storage_.size() && storage_[id] != nullptr;
@@ -96,7 +113,9 @@ class World {
 
   std::size_t entities_;
   std::uint64_t seed_;
-  std::uint64_t ticks_[2] = {0, 0};  // by Timeline
+  std::atomic<std::uint64_t> ticks_[2] = {0, 0};  // by Timeline
+  std::vector<std::uint8_t> reset_marks_;          // per entity, this tick
+  std::atomic<bool> any_reset_{false};
   std::vector<std::unique_ptr<Storage>> storage_;  // indexed by DataId
 };
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/core/parallel_for.h"
@@ -28,7 +29,13 @@ class Adam {
   /// Applies one step from params' gradients; returns false (and changes nothing) when they
   /// are not all finite. Element-wise, so chunks on `parallel`'s workers give the same bits.
   bool step(Parameters<T>& params, const ParallelFor* parallel = nullptr) {
-    if (!params.grads_finite()) {
+    return step(params, params.grads(), parallel);
+  }
+  /// The same from a gradient kept apart from the parameters (of their layout).
+  bool step(Parameters<T>& params, const Buffer<T>& gradient,
+            const ParallelFor* parallel = nullptr) {
+    if (gradient.size() != params.size()) throw std::logic_error("gradient of another layout");
+    if (!chunk(gradient, 0, gradient.size()).allFinite()) {
       ++skipped_;
       return false;
     }
@@ -42,7 +49,7 @@ class Adam {
     for_each_chunk(parallel, params.size(), [&](std::size_t begin, std::size_t size) {
       auto m = chunk(first_, begin, size), v = chunk(second_, begin, size);
       auto values = chunk(params.values(), begin, size);
-      const auto g = chunk(params.grads(), begin, size);
+      const auto g = chunk(gradient, begin, size);
       m = decay1 * m + keep1 * g;
       v = decay2 * v + keep2 * g * g;
       values -= rate * (m * c1) / ((v * c2).sqrt() + eps);  // Eigen's sqrt vectorises
@@ -56,6 +63,8 @@ class Adam {
   // for checkpoints
   Buffer<T>& first_moment() noexcept { return first_; }
   Buffer<T>& second_moment() noexcept { return second_; }
+  [[nodiscard]] const Buffer<T>& first_moment() const noexcept { return first_; }
+  [[nodiscard]] const Buffer<T>& second_moment() const noexcept { return second_; }
   void set_counts(std::int64_t steps, std::int64_t skipped) noexcept {
     steps_ = steps;
     skipped_ = skipped;

@@ -55,19 +55,18 @@ class CriticEnsemble {
     }
   }
 
-  /// Accumulates parameter gradients from d(loss)/d(q) (N x B) into `gradient` (null: the
-  /// parameters' own), unless param_grads is false; writes d(loss)/d(action) (A x B, summed
-  /// over members) when d_action is not null.
-  void backward(Parameters<T>& params, CriticTapes<T>& tapes, const Matrix<T>& d_q,
-                Matrix<T>* d_action, bool param_grads = true,
-                const ParallelFor* parallel = nullptr, Buffer<T>* gradient = nullptr) const {
+  /// Accumulates parameter gradients from d(loss)/d(q) (N x B) into `gradient` (a buffer of
+  /// the parameters' layout; null: no parameter gradient); writes d(loss)/d(action) (A x B,
+  /// summed over members) when d_action is not null.
+  void backward(const Parameters<T>& params, CriticTapes<T>& tapes, const Matrix<T>& d_q,
+                Matrix<T>* d_action, Buffer<T>* gradient,
+                const ParallelFor* parallel = nullptr) const {
     tapes.d_q.resize(members_.size());
     tapes.d_input.resize(members_.size());
     for_each_index(parallel, members_.size(), [&](std::size_t i) {
       tapes.d_q[i] = d_q.row(static_cast<Eigen::Index>(i));
       members_[i].backward(params, tapes.members[i], tapes.d_q[i],
-                           d_action != nullptr ? &tapes.d_input[i] : nullptr, param_grads,
-                           gradient);
+                           d_action != nullptr ? &tapes.d_input[i] : nullptr, gradient);
     });
     if (d_action == nullptr) return;
     d_action->setZero(actions_, d_q.cols());

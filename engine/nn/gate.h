@@ -11,6 +11,7 @@ template <class T>
 struct GateTape {
   MlpTape<T> mlp;
   Matrix<T> beta;  // 1 x B
+  Matrix<T> d_logit;  // backward's scratch
 };
 
 template <class T>
@@ -27,12 +28,12 @@ class Gate {
     tape.beta = (T(1) / (T(1) + (-tape.mlp.output.array()).exp())).matrix();
   }
 
-  /// Accumulates parameter gradients from d(loss)/d(beta) (1 x B) into `gradient` (null: the
-  /// parameters' own).
-  void backward(Parameters<T>& params, GateTape<T>& tape, const Matrix<T>& d_beta,
-                Buffer<T>* gradient = nullptr) const {
-    const Matrix<T> d_logit = d_beta.array() * tape.beta.array() * (T(1) - tape.beta.array());
-    mlp_.backward(params, tape.mlp, d_logit, nullptr, true, gradient);
+  /// Accumulates parameter gradients from d(loss)/d(beta) (1 x B) into `gradient` (a buffer of
+  /// the parameters' layout).
+  void backward(const Parameters<T>& params, GateTape<T>& tape, const Matrix<T>& d_beta,
+                Buffer<T>* gradient) const {
+    tape.d_logit = d_beta.array() * tape.beta.array() * (T(1) - tape.beta.array());
+    mlp_.backward(params, tape.mlp, tape.d_logit, nullptr, gradient);
   }
 
  private:

@@ -120,17 +120,18 @@ class Mlp {
     tape.output.colwise() += params.value(out_bias_).col(0);
   }
 
-  /// Accumulates d(loss)/d(parameters) from d(loss)/d(output) into `gradient` (a buffer of the
-  /// parameters' layout; null: the parameters' own), unless param_grads is false (only the
-  /// input gradient is wanted); writes d(loss)/d(input) into *dx when dx is not null.
-  void backward(Parameters<T>& params, MlpTape<T>& tape, const Matrix<T>& d_output,
-                Matrix<T>* dx, bool param_grads = true,
-                Buffer<T>* gradient = nullptr) const {
+  /// Accumulates d(loss)/d(parameters) from d(loss)/d(output) into `gradient`, a buffer of the
+  /// parameters' layout (their own grads(), or another: a column block's share, an actor
+  /// gradient kept apart from the parameters); null when only the input gradient is wanted.
+  /// Writes d(loss)/d(input) into *dx when dx is not null.
+  void backward(const Parameters<T>& params, MlpTape<T>& tape, const Matrix<T>& d_output,
+                Matrix<T>* dx, Buffer<T>* gradient) const {
     T* sink = nullptr;
-    if (param_grads) {
-      Buffer<T>& into = gradient != nullptr ? *gradient : params.grads();
-      if (into.size() != params.size()) throw std::logic_error("gradient buffer of another layout");
-      sink = into.data() + param_begin_;
+    if (gradient != nullptr) {
+      if (gradient->size() != params.size()) {
+        throw std::logic_error("gradient buffer of another layout");
+      }
+      sink = gradient->data() + param_begin_;
     }
     const Matrix<T>& top_input = layers_.empty() ? tape.input : tape.hidden.back().output;
     if (sink != nullptr) accumulate(params, sink, out_weight_, out_bias_, d_output, top_input);

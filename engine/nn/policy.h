@@ -20,6 +20,8 @@ struct PolicySample {
   Matrix<T> noise;    // A x B: eps
   Matrix<T> action;   // A x B: tanh(u)
   Matrix<T> log_prob;  // 1 x B
+  // scratch: u = mu + sigma eps, the Gaussian term, log(1 - tanh(u)^2); backward's gradients
+  Matrix<T> log_sigma, u, gaussian, log_one_minus_tanh2, d_u, d_sigma, d_out;
 };
 
 template <class T>
@@ -34,28 +36,33 @@ class TanhGaussianPolicy {
         trunk_(params, name, MlpShape{observations, std::move(hidden), 2 * actions, layer_norm}) {}
 
   [[nodiscard]] Eigen::Index actions() const noexcept { return actions_; }
+  [[nodiscard]] Eigen::Index observations() const noexcept { return trunk_.shape().inputs; }
   void initialize(Parameters<T>& params, RandomStream& rng) const { trunk_.initialize(params, rng); }
 
   /// Samples actions for the observation columns with the given standard-normal noise (A x B).
+  /// Every intermediate lives in `out`: a sample reused on batches of one size allocates nothing.
   void sample(const Parameters<T>& params, const Matrix<T>& obs, const Matrix<T>& noise,
               PolicySample<T>& out) const {
     trunk_.forward(params, obs, out.tape);
     out.mean = out.tape.output.topRows(actions_);
-    const Matrix<T> log_sigma = out.tape.output.bottomRows(actions_);
-    out.sigma = log_sigma.array().exp();
+    // exp of a contiguous copy: Eigen's vectorised and scalar exp differ in the last bit, and
+    // which elements each gets depends on the operand's alignment
+    out.log_sigma = out.tape.output.bottomRows(actions_);
+    out.sigma = out.log_sigma.array().exp();
     out.clipped = ((out.sigma.array() < T(kMinSigma)) || (out.sigma.array() > T(kMaxSigma)))
                       .template cast<T>();
     out.sigma = out.sigma.array().max(T(kMinSigma)).min(T(kMaxSigma));
     out.noise = noise;
-    const Matrix<T> u = out.mean.array() + out.sigma.array() * noise.array();
-    out.action = u.array().tanh();
+    out.u = out.mean.array() + out.sigma.array() * noise.array();
+    out.action = out.u.array().tanh();
     const T half_log_two_pi = T(0.5 * std::log(2.0 * 3.14159265358979323846));
-    const Matrix<T> gaussian = -T(0.5) * noise.array().square() - out.sigma.array().log() - half_log_two_pi;
-    // softplus(-2u) written to avoid overflow
-    const Matrix<T> softplus = (-T(2) * u).array().max(T(0)) +
-                               (-(T(2) * u).array().abs()).exp().log1p();
-    const Matrix<T> log_one_minus_tanh2 = T(2) * (T(std::log(2.0)) - u.array() - softplus.array());
-    out.log_prob = (gaussian - log_one_minus_tanh2).colwise().sum();
+    out.gaussian = -T(0.5) * noise.array().square() - out.sigma.array().log() - half_log_two_pi;
+    // softplus(-2u) written to avoid overflow, then log(1 - tanh(u)^2) in place
+    out.log_one_minus_tanh2 =
+        (-T(2) * out.u).array().max(T(0)) + (-(T(2) * out.u).array().abs()).exp().log1p();
+    out.log_one_minus_tanh2 =
+        T(2) * (T(std::log(2.0)) - out.u.array() - out.log_one_minus_tanh2.array());
+    out.log_prob = (out.gaussian - out.log_one_minus_tanh2).colwise().sum();
   }
 
   /// The mean action tanh(mu): the deterministic policy used for evaluation. Reusing `tape`
@@ -71,21 +78,21 @@ class TanhGaussianPolicy {
   }
 
   /// Accumulates parameter gradients from d(loss)/d(action) (A x B) and d(loss)/d(log_prob)
-  /// (1 x B), through the reparameterisation, into `gradient` (null: the parameters' own);
-  /// writes d(loss)/d(obs) when d_obs is not null.
-  void backward(Parameters<T>& params, PolicySample<T>& s, const Matrix<T>& d_action,
-                const Matrix<T>& d_log_prob, Matrix<T>* d_obs = nullptr,
-                Buffer<T>* gradient = nullptr) const {
+  /// (1 x B), through the reparameterisation, into `gradient` (a buffer of the parameters'
+  /// layout); writes d(loss)/d(obs) when d_obs is not null.
+  void backward(const Parameters<T>& params, PolicySample<T>& s, const Matrix<T>& d_action,
+                const Matrix<T>& d_log_prob, Matrix<T>* d_obs, Buffer<T>* gradient) const {
     const auto a = s.action.array();
     const auto dlp = d_log_prob.replicate(actions_, 1).array();
     // d/du of tanh(u) is 1 - a^2; of -log(1 - tanh(u)^2) is 2a
-    const Matrix<T> du = d_action.array() * (T(1) - a.square()) + dlp * T(2) * a;
+    s.d_u = d_action.array() * (T(1) - a.square()) + dlp * T(2) * a;
     // u = mu + sigma eps; the Gaussian term depends on sigma only through -log(sigma)
-    const Matrix<T> d_sigma = du.array() * s.noise.array() - dlp / s.sigma.array();
-    Matrix<T> d_out(2 * actions_, s.mean.cols());
-    d_out.topRows(actions_) = du;
-    d_out.bottomRows(actions_) = d_sigma.array() * s.sigma.array() * (T(1) - s.clipped.array());
-    trunk_.backward(params, s.tape, d_out, d_obs, true, gradient);
+    s.d_sigma = s.d_u.array() * s.noise.array() - dlp / s.sigma.array();
+    s.d_out.resize(2 * actions_, s.mean.cols());
+    s.d_out.topRows(actions_) = s.d_u;
+    s.d_out.bottomRows(actions_) =
+        s.d_sigma.array() * s.sigma.array() * (T(1) - s.clipped.array());
+    trunk_.backward(params, s.tape, s.d_out, d_obs, gradient);
   }
 
  private:

@@ -12,7 +12,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopLevelKeys = {"include", "description", "run", "policies",
-                                                "systems"};
+                                                "systems", "modes"};
+const std::vector<std::string> kModeKeys = {"extends", "description", "run", "policies",
+                                            "systems"};
 const std::vector<std::string> kPolicyKeys = {"type", "params"};
 const char* const kPolicySystem = "policy";
 const std::vector<std::string> kEntryKeys = {"name",      "type",  "params", "phase",  "period",
@@ -63,12 +65,28 @@ void merge_systems(ConfigNode& base, const ConfigNode& overlay) {
   }
 }
 
+void merge_pipeline(ConfigNode& base, const ConfigNode& overlay);
+
+// modes merge mode by mode, each as a pipeline (its systems by name)
+void merge_modes(ConfigNode& base, const ConfigNode& overlay) {
+  for (const ConfigNode::Entry& mode : overlay.entries()) {
+    ConfigNode* existing = base.find(mode.key);
+    if (existing != nullptr && existing->is_map() && mode.value.is_map()) {
+      merge_pipeline(*existing, mode.value);
+    } else {
+      base.set(mode.key, mode.key_mark, mode.value);
+    }
+  }
+}
+
 void merge_pipeline(ConfigNode& base, const ConfigNode& overlay) {
   for (const ConfigNode::Entry& entry : overlay.entries()) {
     ConfigNode* existing = base.find(entry.key);
     if (entry.key == "systems" && existing && existing->is_sequence() &&
         entry.value.is_sequence()) {
       merge_systems(*existing, entry.value);
+    } else if (entry.key == "modes" && existing && existing->is_map() && entry.value.is_map()) {
+      merge_modes(*existing, entry.value);
     } else if (existing != nullptr) {
       merge_config(*existing, entry.value);
     } else {
@@ -177,6 +195,63 @@ void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
       at = at->find(part);
     }
   }
+}
+
+std::vector<std::string> mode_names_of(const ConfigNode& tree) {
+  std::vector<std::string> names;
+  const ConfigNode* modes = tree.find("modes");
+  if (modes != nullptr && modes->is_map()) {
+    for (const ConfigNode::Entry& e : modes->entries()) names.push_back(e.key);
+  }
+  return names;
+}
+
+// The patch of mode `name`: the modes it extends first, then its own keys.
+ConfigNode mode_patch(const ConfigNode& tree, const std::string& name, const SourceMark& asked_at,
+                      std::vector<std::string>& stack) {
+  const ConfigNode* modes = tree.find("modes");
+  const ConfigNode* mode = modes != nullptr && modes->is_map() ? modes->find(name) : nullptr;
+  if (mode == nullptr) {
+    const std::vector<std::string> known = mode_names_of(tree);
+    throw ConfigError(modes != nullptr ? modes->mark() : asked_at, "modes",
+                      known.empty() ? "the pipeline declares no modes, so it has no '" + name +
+                                          "' mode (see pipelines/base/arm.yaml)"
+                                    : unknown_name_message("mode", name, known));
+  }
+  const std::string key = "modes." + name;
+  if (std::find(stack.begin(), stack.end(), name) != stack.end()) {
+    throw ConfigError(mode->mark(), key, "mode '" + name + "' extends itself");
+  }
+  if (!mode->is_map()) param_detail::fail_kind(*mode, key, "a map of pipeline keys");
+  reject_unknown_keys(*mode, key, kModeKeys);
+  stack.push_back(name);
+  ConfigNode patch = ConfigNode::make_map(mode->mark());
+  if (const ConfigNode* extends = mode->find("extends")) {
+    std::vector<const ConfigNode*> names;
+    if (extends->is_sequence()) {
+      for (const ConfigNode& item : extends->items()) names.push_back(&item);
+    } else {
+      names.push_back(extends);
+    }
+    for (const ConfigNode* n : names) {
+      if (!n->is_scalar()) param_detail::fail_kind(*n, key + ".extends", "a mode name");
+      merge_pipeline(patch, mode_patch(tree, n->scalar(), n->mark(), stack));
+    }
+  }
+  ConfigNode own = *mode;
+  own.erase("extends");
+  merge_pipeline(patch, own);
+  stack.pop_back();
+  return patch;
+}
+
+// Applies mode `name` (when not empty) to the merged tree; the modes stay in it.
+void apply_mode(ConfigNode& tree, const std::string& name, const std::string& source) {
+  if (name.empty()) return;
+  std::vector<std::string> stack;
+  ConfigNode patch = mode_patch(tree, name, {source, 1, 1}, stack);
+  patch.erase("description");
+  merge_pipeline(tree, patch);
 }
 
 template <class T>
@@ -333,13 +408,24 @@ void load_policies(const ConfigNode& tree, const ConfigNode* run, const SystemRe
 }
 
 Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::string> files,
-               const SystemRegistry& registry, const std::vector<ConfigOverride>& overrides) {
+               const SystemRegistry& registry, const std::vector<ConfigOverride>& overrides,
+               const std::string& mode) {
+  reject_unknown_keys(tree, "", kTopLevelKeys);
+  apply_mode(tree, mode, source);
   for (const ConfigOverride& o : overrides) apply_override(tree, o);
   reject_unknown_keys(tree, "", kTopLevelKeys);
 
   Pipeline pipeline;
   pipeline.source = source;
   pipeline.files = std::move(files);
+  pipeline.mode = mode;
+  pipeline.mode_names = mode_names_of(tree);
+  if (const ConfigNode* modes = tree.find("modes")) {
+    if (!modes->is_map() && !modes->is_null()) {
+      param_detail::fail_kind(*modes, "modes", "a map of named modes");
+    }
+    pipeline.modes = *modes;
+  }
   if (const ConfigNode* description = tree.find("description")) {
     pipeline.description = read_field<std::string>(*description, "description", Spec());
   }
@@ -385,6 +471,34 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
   return pipeline;
 }
 
+void emit_config(YAML::Emitter& out, const ConfigNode& node) {
+  switch (node.kind()) {
+    case ConfigNode::Kind::null:
+      out << YAML::Null;
+      break;
+    case ConfigNode::Kind::scalar:
+      if (node.quoted()) {
+        out << YAML::DoubleQuoted << node.scalar();
+      } else {
+        out << node.scalar();
+      }
+      break;
+    case ConfigNode::Kind::sequence:
+      out << YAML::BeginSeq;
+      for (const ConfigNode& item : node.items()) emit_config(out, item);
+      out << YAML::EndSeq;
+      break;
+    case ConfigNode::Kind::map:
+      out << YAML::BeginMap;
+      for (const ConfigNode::Entry& e : node.entries()) {
+        out << YAML::Key << e.key << YAML::Value;
+        emit_config(out, e.value);
+      }
+      out << YAML::EndMap;
+      break;
+  }
+}
+
 }  // namespace
 
 ExecutorKind RunSettings::executor_kind() const {
@@ -392,23 +506,24 @@ ExecutorKind RunSettings::executor_kind() const {
 }
 
 Pipeline load_pipeline(const std::string& path, const SystemRegistry& registry,
-                       const std::vector<ConfigOverride>& overrides) {
+                       const std::vector<ConfigOverride>& overrides, const std::string& mode) {
   std::error_code error;
   if (!fs::is_regular_file(path, error)) {
     throw ConfigError({path, 0, 0}, "", "cannot open the pipeline file");
   }
   std::vector<std::string> stack, files;
   ConfigNode tree = load_tree(ConfigNode::parse_file(path), path, stack, files);
-  return build(std::move(tree), path, std::move(files), registry, overrides);
+  return build(std::move(tree), path, std::move(files), registry, overrides, mode);
 }
 
 Pipeline load_pipeline_text(const std::string& text, const std::string& source_name,
                             const SystemRegistry& registry,
-                            const std::vector<ConfigOverride>& overrides) {
+                            const std::vector<ConfigOverride>& overrides,
+                            const std::string& mode) {
   std::vector<std::string> stack, files;
   ConfigNode tree =
       load_tree(ConfigNode::parse_string(text, source_name), source_name, stack, files);
-  return build(std::move(tree), source_name, std::move(files), registry, overrides);
+  return build(std::move(tree), source_name, std::move(files), registry, overrides, mode);
 }
 
 ConfigOverride parse_override(const std::string& text) {
@@ -471,7 +586,13 @@ std::string resolved_pipeline_yaml(const Pipeline& pipeline) {
     }
     out << YAML::EndMap;
   }
-  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndSeq;
+  if (pipeline.modes.is_map() && !pipeline.modes.entries().empty()) {
+    // as written (they patch this file's systems by name): `ohprl eval` applies `evaluate`
+    out << YAML::Key << "modes" << YAML::Value;
+    emit_config(out, pipeline.modes);
+  }
+  out << YAML::EndMap;
 
   std::string header = "# Resolved by ohprl from " + pipeline.source;
   if (pipeline.files.size() > 1) {
@@ -481,7 +602,9 @@ std::string resolved_pipeline_yaml(const Pipeline& pipeline) {
     }
     header += ")";
   }
-  header += ".\n# Every parameter is written out; running this file alone repeats the run.\n";
+  header += ".\n";
+  if (!pipeline.mode.empty()) header += "# Mode '" + pipeline.mode + "' is applied.\n";
+  header += "# Every parameter is written out; running this file alone repeats the run.\n";
   return header + out.c_str() + "\n";
 }
 

@@ -15,11 +15,18 @@
 //       after: [observe]          # optional explicit order
 //       before: []
 //       enabled: true             # false drops an entry inherited from an include
+//   modes:                        # optional: named patches of this file, chosen by the command
+//     evaluate:                   #   (`ohprl eval` applies evaluate, `ohprl demos` demonstrate)
+//       extends: [other_mode]     #   a mode's patch starts from these modes' patches
+//       run: {policy: learned}
+//       systems:
+//         - {name: operator, enabled: false}
 //
 // An included file is merged under the including one: maps merge key by key, `systems` entries
 // merge by name (a same-named entry patches the inherited one), anything else is replaced.
 // With `policies`, run.policy (default: the first listed) becomes the system named `policy`;
-// every listed policy is validated.
+// every listed policy is validated. A mode is applied after includes merge and before the
+// command line's overrides; modes merge across includes mode by mode, systems by name.
 #pragma once
 
 #include <cstdint>
@@ -99,18 +106,25 @@ struct Pipeline {
     std::shared_ptr<const ParamSet> params;
   };
   std::vector<PolicyChoice> policies;
+  std::string mode;                     // the mode applied, or empty
+  std::vector<std::string> mode_names;  // the modes the file declares
+  ConfigNode modes;                     // their patches as written, for the resolved file
 };
 
 /// Loads and validates a pipeline. Every mistake is a ConfigError naming file, line, column and
 /// key: YAML syntax, unknown or duplicate keys, missing required keys, wrong types, out-of-range
 /// values, unknown system types, include cycles, cyclic schedules, and a component that some
 /// system reads but no system writes.
+/// `mode` (when not empty) names one of the file's modes to apply; an unknown mode is a
+/// ConfigError listing the known ones.
 [[nodiscard]] Pipeline load_pipeline(const std::string& path, const SystemRegistry& registry,
-                                     const std::vector<ConfigOverride>& overrides = {});
+                                     const std::vector<ConfigOverride>& overrides = {},
+                                     const std::string& mode = "");
 /// The same from text; includes resolve relative to the directory of `source_name`.
 [[nodiscard]] Pipeline load_pipeline_text(const std::string& text, const std::string& source_name,
                                           const SystemRegistry& registry,
-                                          const std::vector<ConfigOverride>& overrides = {});
+                                          const std::vector<ConfigOverride>& overrides = {},
+                                          const std::string& mode = "");
 
 /// The fully-resolved pipeline: no includes, every parameter written out, overrides applied.
 /// Loading it alone gives the same schedule, parameters and run settings.

@@ -5,6 +5,7 @@
 #include <exception>
 #include <thread>
 
+#include "engine/run/run_loop.h"
 #include "engine/run/stop_signal.h"
 #include "engine/schedule/world_setup.h"
 
@@ -120,6 +121,11 @@ TrainingRun::~TrainingRun() = default;
 
 std::vector<std::string> TrainingRun::guarded_systems() const { return guarded_; }
 
+void TrainingRun::finish() {
+  finish_systems(*acting_, *world_);
+  finish_systems(*learner_, *world_);
+}
+
 std::uint64_t TrainingRun::run(std::uint64_t last_step, const std::function<bool()>& after_step,
                                const std::function<void()>& after_update,
                                const std::function<bool(const World&)>& learner_idle) {
@@ -141,6 +147,7 @@ std::uint64_t TrainingRun::run_sync(std::uint64_t last_step, const std::function
       return true;
     });
     ++steps;
+    if (pipeline_says_stop(*world_, settings_.episodes, &stop_reason_)) break;
     if ((after_step && !after_step()) || stop_requested()) break;
   }
   return steps;
@@ -176,6 +183,7 @@ std::uint64_t TrainingRun::run_async(std::uint64_t last_step,
       acting_executor_->run(*world_, 1);
       steps_done_ = world_->tick();
       ++steps;
+      if (pipeline_says_stop(*world_, settings_.episodes, &stop_reason_)) break;
       if ((after_step && !after_step()) || stop_requested()) break;
       if (pace > 0) {
         // the next step's time, never in the past: after a stall the pace resumes, no burst

@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "engine/core/world.h"
@@ -44,6 +45,10 @@ class TrainingRun {
   [[nodiscard]] std::uint64_t steps_done() const noexcept { return steps_done_.load(); }
   /// Names of the systems that run under the shared lock in async mode.
   [[nodiscard]] std::vector<std::string> guarded_systems() const;
+  /// Every system's finish(): call once after the last run().
+  void finish();
+  /// Why the last run() ended, when the pipeline's systems ended it (RunControl); else empty.
+  [[nodiscard]] const std::string& stop_reason() const noexcept { return stop_reason_; }
 
   /// Steps the environment until world.tick() reaches `last_step`, a stop is requested
   /// (stop_signal.h) or `after_step` returns false; after_step runs on the calling thread
@@ -71,6 +76,7 @@ class TrainingRun {
   std::unique_ptr<Executor> acting_executor_, learner_executor_;
   std::vector<std::string> guarded_;
   std::atomic<std::uint64_t> steps_done_{0};  // world.tick(), published for the learner's thread
+  std::string stop_reason_;
 };
 
 }  // namespace ohprl

@@ -27,6 +27,7 @@ void run_system(const Schedule& schedule, std::size_t i, World& world, std::uint
                 int worker, const ParallelFor* parallel_for, Profiler* profiler) {
   const SystemEntry& entry = schedule.entry(i);
   if (!is_due(entry.declaration, tick)) return;
+  if (entry.after_reset && !world.any_reset()) return;  // nobody restarted this tick
   SystemContext context(world, schedule.binding(i), tick, worker, parallel_for);
   try {
     if (profiler == nullptr) {

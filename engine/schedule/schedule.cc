@@ -88,17 +88,51 @@ struct ExplicitEdge {
         throw ConfigError(blame->constraint->mark, blame->key,
                           "cyclic schedule: " + text +
                               " (after/before constraints contradict each other or the phase "
-                              "order sense < decide < arbitrate < act < judge < record < sample < "
-                              "update < publish)");
+                              "order sense < decide < arbitrate < act < observe < judge < record < "
+                              "sample < update < publish)");
       }
     }
   }
   throw ConfigError({}, "systems", "cyclic schedule");
 }
 
+// The observe phase again after resets: a twin of every observe-phase entry, ordered after the
+// record phase (where resets happen), keeping the order constraints among observe systems.
+void add_after_reset_twins(std::vector<SystemEntry>& entries) {
+  for (const SystemEntry& e : entries) {
+    if (e.after_reset) return;  // already made (a side of a training run, say)
+  }
+  std::vector<std::string> observers;
+  for (const SystemEntry& e : entries) {
+    if (e.declaration.phase == Phase::observe) observers.push_back(e.name);
+  }
+  const auto twin_of = [&](std::vector<OrderConstraint> list) {
+    std::vector<OrderConstraint> out;
+    for (OrderConstraint& c : list) {
+      if (std::find(observers.begin(), observers.end(), c.other) == observers.end()) continue;
+      c.other = after_reset_name(c.other);
+      out.push_back(std::move(c));
+    }
+    return out;
+  };
+  const std::size_t n = entries.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (entries[i].declaration.phase != Phase::observe) continue;
+    SystemEntry twin = entries[i];
+    twin.name = after_reset_name(twin.name);
+    twin.after_reset = true;
+    twin.declaration.phase = Phase::after_reset;
+    twin.declaration.period = 1;  // whenever a reset happened, whatever the period
+    twin.after = twin_of(twin.after);
+    twin.before = twin_of(twin.before);
+    entries.push_back(std::move(twin));
+  }
+}
+
 }  // namespace
 
 Schedule::Schedule(std::vector<SystemEntry> entries) {
+  add_after_reset_twins(entries);
   const std::size_t n = entries.size();
   for (const SystemEntry& entry : entries) {
     if (entry.declaration.period == 0) {
@@ -209,7 +243,7 @@ Schedule::Schedule(std::vector<SystemEntry> entries) {
 
   bindings_.reserve(n);
   for (const SystemEntry& entry : entries_) {
-    bindings_.emplace_back(entry.name, entry.type, entry.declaration);
+    bindings_.emplace_back(entry.name, entry.type, entry.declaration, entry.after_reset);
   }
 }
 

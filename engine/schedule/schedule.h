@@ -37,7 +37,15 @@ struct SystemEntry {
   std::vector<OrderConstraint> after;
   std::vector<OrderConstraint> before;
   SourceMark mark;  // where the entry starts
+  /// The observe phase's second run (phase after_reset), made by the schedule for every
+  /// observe-phase entry: it runs on ticks where a reset restarted some entity, on those only.
+  bool after_reset = false;
 };
+
+/// The name of an observe-phase system's run after resets.
+[[nodiscard]] inline std::string after_reset_name(const std::string& name) {
+  return name + "@reset";
+}
 
 /// Why an edge exists: the data two systems conflict on, or an explicit constraint.
 struct DependencyEdge {
@@ -50,8 +58,10 @@ struct DependencyEdge {
 
 class Schedule {
  public:
-  /// Orders the entries and derives the graph. Throws ConfigError for duplicate names, unknown
-  /// names in after/before, and cycles (naming the systems on the cycle).
+  /// Orders the entries and derives the graph. Every entry in the observe phase also runs after
+  /// the record phase for the entities a reset restarted (an after_reset twin, added here unless
+  /// the entries already hold twins). Throws ConfigError for duplicate names, unknown names in
+  /// after/before, and cycles (naming the systems on the cycle).
   explicit Schedule(std::vector<SystemEntry> entries);
 
   [[nodiscard]] std::size_t size() const noexcept { return entries_.size(); }

@@ -1,9 +1,10 @@
 #include "engine/schedule/world_setup.h"
 
-#include "engine/core/errors.h"
-
 #include <algorithm>
 #include <vector>
+
+#include "engine/core/errors.h"
+#include "engine/schedule/executor.h"
 
 namespace ohprl {
 
@@ -24,8 +25,11 @@ void populate_world(const Schedule& schedule, World& world) {
   };
   // systems that create data prepare first, so the others' prepare() can use it; a creator that
   // reads what another creates (the ray scene, from the loaded model) waits for that one
+  // (an after_reset twin prepares nothing: its observe-phase original did)
+  const auto twin = [&](std::size_t i) { return schedule.entry(i).after_reset; };
   std::vector<DataId> created_by_someone;
   for (std::size_t i = 0; i < schedule.size(); ++i) {
+    if (twin(i)) continue;
     for (DataId id : schedule.entry(i).declaration.creates) created_by_someone.push_back(id);
   }
   const auto is_created = [&](DataId id) {
@@ -37,7 +41,7 @@ void populate_world(const Schedule& schedule, World& world) {
     progress = false;
     for (std::size_t i = 0; i < schedule.size(); ++i) {
       const Declaration& d = schedule.entry(i).declaration;
-      if (done[i] || d.creates.empty()) continue;
+      if (done[i] || twin(i) || d.creates.empty()) continue;
       const bool waits = std::any_of(d.reads.begin(), d.reads.end(), [&](DataId id) {
         const bool own = std::find(d.creates.begin(), d.creates.end(), id) != d.creates.end();
         return !own && is_created(id) && std::find(ready.begin(), ready.end(), id) == ready.end();
@@ -50,14 +54,14 @@ void populate_world(const Schedule& schedule, World& world) {
   }
   for (std::size_t i = 0; i < schedule.size(); ++i) {
     const SystemEntry& entry = schedule.entry(i);
-    if (!done[i] && !entry.declaration.creates.empty()) {
+    if (!done[i] && !twin(i) && !entry.declaration.creates.empty()) {
       throw ConfigError(entry.mark, system_key(entry.name),
                         "its prepare() reads data that systems creating data in turn wait for "
                         "(a cycle of creators)");
     }
   }
   for (std::size_t i = 0; i < schedule.size(); ++i) {
-    if (schedule.entry(i).declaration.creates.empty()) prepare(i);
+    if (!twin(i) && schedule.entry(i).declaration.creates.empty()) prepare(i);
   }
   for (std::size_t i = 0; i < schedule.size(); ++i) {
     for (DataId id : schedule.entry(i).declaration.touched()) {
@@ -66,6 +70,29 @@ void populate_world(const Schedule& schedule, World& world) {
       throw ConfigError(entry.mark, system_key(entry.name),
                         "resource '" + registry.info(id).name +
                             "' has no default constructor and no system's prepare() creates it");
+    }
+  }
+  // the first decision needs the first observation: the resets of prepare() restarted every
+  // entity, so the observe phase runs once for all of them
+  world.mark_all_reset();
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    if (twin(i)) run_system(schedule, i, world, world.tick(), 0, nullptr, nullptr);
+  }
+  world.clear_resets();
+}
+
+void finish_systems(const Schedule& schedule, World& world) {
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    const SystemEntry& entry = schedule.entry(i);
+    if (entry.after_reset) continue;
+    SystemContext context(world, schedule.binding(i), world.tick(), 0, nullptr);
+    try {
+      entry.system->finish(context);
+    } catch (const AccessError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw RuntimeError("system '" + entry.name + "' (type " + entry.type +
+                         ") failed to finish: " + e.what());
     }
   }
 }

@@ -12,6 +12,11 @@ namespace ohprl {
 /// declared resource then exists. Data already in the world is kept
 /// (a test may put its own inputs there first). Throws ConfigError naming the system otherwise,
 /// and for std::invalid_argument from a prepare() (a parameter only the world can check).
+/// Then runs the observe phase's after_reset systems once for every entity: the prepare() of a
+/// task's reset placed them all, and the first decision needs their first observation.
 void populate_world(const Schedule& schedule, World& world);
+
+/// Runs every system's finish() once, in schedule order (after the last tick of a run).
+void finish_systems(const Schedule& schedule, World& world);
 
 }  // namespace ohprl

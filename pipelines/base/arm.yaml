@@ -35,3 +35,10 @@ systems:
     type: mujoco_physics
     params: {scene: tasks/reach.xml, timestep: 0.002, control_dt: 0.1}
   - {name: log, type: episode_log, params: {task_events: true}}
+modes:
+  # `ohprl demos` (and `ohprl train`, to prefill D_p): the task's scripted expert acts and the
+  # recorder keeps its successful episodes (systems/learn/demonstration_recorder.h)
+  demonstrate:
+    run: {policy: expert}
+    systems:
+      - {name: demonstrations, type: demonstration_recorder, params: {episodes: 20}}

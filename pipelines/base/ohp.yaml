@@ -42,3 +42,27 @@ systems:
              preference_capacity: 200000}
   - name: sample
     params: {start_after: 256}
+  - {name: learner_log, type: learner_log, params: {every: 100}}   # learner.csv
+modes:
+  # `ohprl eval`: the policy's mean action, nobody taking over, nothing recorded or learned (the
+  # learner's networks stay: the checkpoint loads into them)
+  evaluate:
+    policies:
+      learned: {params: {mode: mean}}
+    systems:
+      - {name: operator, enabled: false}
+      - {name: reference, enabled: false}
+      - {name: recorder, enabled: false}
+      - {name: buffers, enabled: false}
+      - {name: sample, enabled: false}
+      - {name: base, enabled: false}
+      - {name: online_gate, enabled: false}
+      - {name: preference_gate, enabled: false}
+      - {name: guided, enabled: false}
+      - {name: actor_step, enabled: false}
+      - {name: publish, enabled: false}
+      - {name: learner_log, enabled: false}
+      - {name: arbiter, params: {operator: false}}
+      - {name: log, params: {interventions: false}}
+  # demonstrations (base/arm.yaml's mode): nobody takes over, nothing learns
+  demonstrate: {extends: [evaluate]}

@@ -37,8 +37,7 @@ systems:
     # drown the sparse reward (press_bell, 15000 steps: evaluation 24%). At -2 it stays ~0.025
     # (10000 steps: 86%). The entropy term stays in the backup, as in the paper's equation
     # (without it: 74%).
-    params: {gamma: 0.97, tau: 0.005, backup_entropy: true, target_entropy_per_dimension: -2.0,
-             step_actor: false}
+    params: {gamma: 0.97, tau: 0.005, backup_entropy: true, target_entropy_per_dimension: -2.0}
   - {name: online_gate, type: online_gate_update}
   - {name: preference_gate, type: preference_gate_update}
   - name: guided
@@ -47,4 +46,5 @@ systems:
     # lambda 1 -> 5%, 5 -> 10%, 20 -> 95%. The critic's action gradient at demonstrated states
     # points away from a_p while it still values the policy, not the operator, and at 1 it wins
     params: {lambda_pref: 20.0}
+  - {name: actor_step, type: actor_step}   # one step on the sum of base's and guided's terms
   - {name: publish, type: policy_publish, period: 10}

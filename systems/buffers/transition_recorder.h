@@ -1,27 +1,31 @@
 // @system transition_recorder
-// phase:  record (after the judge, beside the reset)
-// reads:  Observation, ExecutedAction, Intervention, StepOutcome, ActionScale
-// writes: PendingTransition, OnlineBuffer, PreferenceBuffer
-// Turns steps into transitions and routes them: a takeover step goes to D_p as
+// Turns each step into a transition and routes it: a takeover step goes to D_p as
 // (s, a_p, a_w, r, d, s'), every other step to D_online as (s, a, r, d, s'), actions normalised
-// by ActionScale. A step's s' is the next step's observation, so each step is staged and pushed
-// one tick later; a step that ends its episode is pushed at once, with d = terminated (as
-// HIL-SERL's masks) and s' = s, since the next observation already belongs to the next
-// episode (for a time-limit step that bootstraps from s instead of s': one step per episode).
+// by ActionScale. s is the observation the step was decided on and s' the one the observe phase
+// made of the state it left (Observation::previous and ::values), so every step is stored in
+// its own tick with its true s', the last step of an episode included; d is 1 only when the
+// episode terminated (success or failure): a step the time limit truncated keeps d = 0 and
+// bootstraps from its s', as HIL-SERL's masks do.
 #pragma once
 
-#include "engine/core/system.h"
+#include "components/arm.h"
+#include "components/episode.h"
+#include "components/operator.h"
+#include "components/replay.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class TransitionRecorder final : public System {
+class TransitionRecorder final
+    : public TypedSystem<Phase::record, const Observation, const ExecutedAction,
+                         const Intervention, const StepOutcome, const ActionScale, OnlineBuffer,
+                         PreferenceBuffer> {
  public:
   using Params = NoParams;
   explicit TransitionRecorder(Params) {}
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 };
 
 }  // namespace ohprl

@@ -6,7 +6,7 @@
 namespace ohprl {
 
 void ReachObserve::declare(Declaration& d) const {
-  d.in_phase(Phase::sense).read<PointMass>().read<ReachTarget>().write<ReachObservation>();
+  d.in_phase(Phase::observe).read<PointMass>().read<ReachTarget>().write<ReachObservation>();
 }
 
 void ReachObserve::run(SystemContext& context) const {

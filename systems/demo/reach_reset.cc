@@ -55,6 +55,7 @@ void ReachReset::reset(SystemContext& context, bool only_finished) const {
     targets[e].position = goal;
     EpisodeClock& clock = clocks[e];
     clock = EpisodeClock{only_finished ? clock.episode + 1 : 0, 0, 0.0};
+    context.mark_reset(e);
   });
 }
 

@@ -54,18 +54,55 @@ void read_blocks(const nn::SafetensorsFile& file, const std::string& group,
   }
 }
 
+// a trained parameter set with its optimiser, as one checkpoint group
 struct OptimizerGroup {
   const char* name;
-  nn::Parameters<float> LearnerNetworks::*params;
-  nn::Adam<float> LearnerNetworks::*optimizer;
+  nn::Parameters<float>* params;
+  nn::Adam<float>* optimizer;
 };
 
-const OptimizerGroup kGroups[] = {
-    {"actor", &LearnerNetworks::actor_params, &LearnerNetworks::actor_optimizer},
-    {"critic", &LearnerNetworks::critic_params, &LearnerNetworks::critic_optimizer},
-    {"gate", &LearnerNetworks::gate_params, &LearnerNetworks::gate_optimizer},
-    {"temperature", &LearnerNetworks::temperature_param, &LearnerNetworks::temperature_optimizer},
+// the learner's resources the pipeline has (a method may lack the gate, say)
+std::vector<OptimizerGroup> optimizer_groups(World& world) {
+  std::vector<OptimizerGroup> out;
+  if (world.has<ActorNetwork>()) {
+    ActorNetwork& a = world.resource<ActorNetwork>();
+    out.push_back({"actor", &a.params, &a.optimizer});
+  }
+  if (world.has<CriticNetworks>()) {
+    CriticNetworks& c = world.resource<CriticNetworks>();
+    out.push_back({"critic", &c.params, &c.optimizer});
+  }
+  if (world.has<GateNetwork>()) {
+    GateNetwork& g = world.resource<GateNetwork>();
+    out.push_back({"gate", &g.params, &g.optimizer});
+  }
+  if (world.has<Temperature>()) {
+    Temperature& t = world.resource<Temperature>();
+    out.push_back({"temperature", &t.param, &t.optimizer});
+  }
+  return out;
+}
+
+// the learner's counters: iterations, critic updates, then each resource's refused steps
+struct Counters {
+  std::int64_t* iterations = nullptr;
+  std::int64_t* critic_updates = nullptr;
+  std::vector<std::int64_t*> skipped;  // critic, actor gradient, gate, temperature
 };
+Counters counters_of(World& world) {
+  Counters c;
+  std::int64_t* none = nullptr;
+  auto skipped = [&](auto* r) { c.skipped.push_back(r != nullptr ? &r->skipped : none); };
+  ActorNetwork* actor = world.has<ActorNetwork>() ? &world.resource<ActorNetwork>() : nullptr;
+  CriticNetworks* critic = world.has<CriticNetworks>() ? &world.resource<CriticNetworks>() : nullptr;
+  if (actor != nullptr) c.iterations = &actor->iterations;
+  if (critic != nullptr) c.critic_updates = &critic->updates;
+  skipped(critic);
+  skipped(world.has<ActorGradient>() ? &world.resource<ActorGradient>() : nullptr);
+  skipped(world.has<GateNetwork>() ? &world.resource<GateNetwork>() : nullptr);
+  skipped(world.has<Temperature>() ? &world.resource<Temperature>() : nullptr);
+  return c;
+}
 
 // only the filled slots (the first size(): a ring fills from slot 0 and stays full once it wraps)
 void add_ring(std::vector<TensorRecord>& out, const std::string& name, const ReplayRing& r) {
@@ -225,26 +262,45 @@ void continue_episode_numbers(World& world) {
 
 }  // namespace
 
-void save_checkpoint(const std::string& path, const World& world) {
-  const LearnerNetworks& net = world.resource<LearnerNetworks>();
-  if (net.actor_gradient == LearnerNetworks::ActorGradient::pending) {
-    throw RuntimeError("cannot checkpoint in the middle of a learner iteration (an actor gradient "
-                       "is pending); checkpoint between ticks");
+void save_checkpoint(const std::string& path, const World& const_world) {
+  // the world is only read; the groups' accessors are shared with loading
+  World& world = const_cast<World&>(const_world);
+  if (!world.has<PolicySnapshot>() || !world.has<ActorNetwork>()) {
+    throw RuntimeError("cannot checkpoint: the pipeline has no learner (learner_setup)");
   }
+  if (world.has<ActorGradient>() &&
+      world.resource<ActorGradient>().state != ActorGradient::State::empty) {
+    throw RuntimeError("cannot checkpoint in the middle of a learner iteration (an actor gradient "
+                       "is waiting for actor_step); checkpoint between ticks");
+  }
+  const LearnerConfig& config = world.resource<PolicySnapshot>().config;
   std::vector<TensorRecord> tensors;
-  for (const OptimizerGroup& g : kGroups) {
-    const nn::Parameters<float>& p = net.*g.params;
-    nn::Adam<float>& adam = const_cast<nn::Adam<float>&>(net.*g.optimizer);
+  for (const OptimizerGroup& g : optimizer_groups(world)) {
+    const nn::Parameters<float>& p = *g.params;
+    const nn::Adam<float>& adam = *g.optimizer;
     add_blocks(tensors, g.name, p, p.values());
     add_blocks(tensors, std::string(g.name) + ".adam_m", p, adam.first_moment());
     add_blocks(tensors, std::string(g.name) + ".adam_v", p, adam.second_moment());
     tensors.push_back(nn::tensor(std::string(g.name) + ".adam_counts",
                                  std::vector<std::int64_t>{adam.steps(), adam.skipped()}));
   }
-  add_blocks(tensors, "target", net.target_params, net.target_params.values());
-  tensors.push_back(nn::tensor(
-      "learner.counters", std::vector<std::int64_t>{net.iterations, net.critic_updates,
-                                                    net.skipped_updates}));
+  if (world.has<CriticNetworks>()) {
+    const CriticNetworks& critic = world.resource<CriticNetworks>();
+    add_blocks(tensors, "target", critic.target, critic.target.values());
+  }
+  const Counters counters = counters_of(world);
+  const auto value = [](const std::int64_t* p) { return p != nullptr ? *p : 0; };
+  std::int64_t skipped_total = 0;
+  std::vector<std::int64_t> skipped;
+  for (const std::int64_t* p : counters.skipped) {
+    skipped.push_back(value(p));
+    skipped_total += value(p);
+  }
+  tensors.push_back(nn::tensor("learner.counters",
+                               std::vector<std::int64_t>{value(counters.iterations),
+                                                         value(counters.critic_updates),
+                                                         skipped_total}));
+  tensors.push_back(nn::tensor("learner.skipped", skipped));
   if (world.has<OnlineBuffer>()) add_ring(tensors, "online", world.resource<OnlineBuffer>().ring);
   if (world.has<PreferenceBuffer>()) {
     add_ring(tensors, "preference", world.resource<PreferenceBuffer>().ring);
@@ -264,7 +320,7 @@ void save_checkpoint(const std::string& path, const World& world) {
   nn::write_safetensors(path, tensors,
                         {{"format", kCheckpointFormat},
                          {"version", std::to_string(kCheckpointVersion)},
-                         {"learner", describe(net.config)}});
+                         {"learner", describe(config)}});
 }
 
 void load_checkpoint(const std::string& path, World& world) {
@@ -279,16 +335,19 @@ void load_checkpoint(const std::string& path, World& world) {
     throw RuntimeError(path + ": checkpoint version " + meta("version") + ", this ohprl reads " +
                        std::to_string(kCheckpointVersion));
   }
-  LearnerNetworks& net = world.resource<LearnerNetworks>();
-  if (meta("learner") != describe(net.config)) {
+  if (!world.has<PolicySnapshot>() || !world.has<ActorNetwork>()) {
+    throw RuntimeError(path + ": this pipeline has no learner (learner_setup) to load it into");
+  }
+  const LearnerConfig& config = world.resource<PolicySnapshot>().config;
+  if (meta("learner") != describe(config)) {
     throw RuntimeError(path + ": saved from a learner with " + meta("learner") +
-                       ", this pipeline's has " + describe(net.config));
+                       ", this pipeline's has " + describe(config));
   }
   // stage everything, then commit: a bad file leaves the world as it was
   std::vector<std::function<void()>> commit;
-  for (const OptimizerGroup& g : kGroups) {
-    nn::Parameters<float>& p = net.*g.params;
-    nn::Adam<float>& adam = net.*g.optimizer;
+  for (const OptimizerGroup& g : optimizer_groups(world)) {
+    nn::Parameters<float>& p = *g.params;
+    nn::Adam<float>& adam = *g.optimizer;
     auto values = std::make_shared<std::vector<float>>(), m = std::make_shared<std::vector<float>>(),
          v = std::make_shared<std::vector<float>>();
     read_blocks(f, g.name, p, *values);
@@ -302,22 +361,43 @@ void load_checkpoint(const std::string& path, World& world) {
       adam.set_counts(counts[0], counts[1]);
     });
   }
-  auto target = std::make_shared<std::vector<float>>();
-  read_blocks(f, "target", net.target_params, *target);
-  const std::vector<std::int64_t> counters = f.i64("learner.counters", 3);
-  commit.push_back([&net, target, counters] {
-    net.target_params.values().assign(target->begin(), target->end());
-    net.iterations = counters[0];
-    net.critic_updates = counters[1];
-    net.skipped_updates = counters[2];
-    net.actor_gradient = LearnerNetworks::ActorGradient::none;
+  if (world.has<CriticNetworks>()) {
+    CriticNetworks& critic = world.resource<CriticNetworks>();
+    auto target = std::make_shared<std::vector<float>>();
+    read_blocks(f, "target", critic.target, *target);
+    commit.push_back([&critic, target] {
+      critic.target.values().assign(target->begin(), target->end());
+    });
+  }
+  const std::vector<std::int64_t> totals = f.i64("learner.counters", 3);
+  const Counters counters = counters_of(world);
+  std::vector<std::int64_t> skipped(counters.skipped.size(), 0);
+  if (f.has("learner.skipped")) {
+    skipped = f.i64("learner.skipped", counters.skipped.size());
+  } else {
+    skipped[0] = totals[2];  // a file from before the learner's split: the total, on the critic
+  }
+  commit.push_back([counters, totals, skipped] {
+    if (counters.iterations != nullptr) *counters.iterations = totals[0];
+    if (counters.critic_updates != nullptr) *counters.critic_updates = totals[1];
+    for (std::size_t i = 0; i < skipped.size(); ++i) {
+      if (counters.skipped[i] != nullptr) *counters.skipped[i] = skipped[i];
+    }
   });
+  if (world.has<ActorGradient>()) {
+    ActorGradient& gradient = world.resource<ActorGradient>();
+    commit.push_back([&gradient] {
+      std::fill(gradient.values.begin(), gradient.values.end(), 0.0f);
+      gradient.state = ActorGradient::State::empty;
+    });
+  }
   if (world.has<OnlineBuffer>()) commit.push_back(read_ring(f, "online", world.resource<OnlineBuffer>().ring));
   if (world.has<PreferenceBuffer>()) {
     commit.push_back(read_ring(f, "preference", world.resource<PreferenceBuffer>().ring));
   }
   if (world.has<PolicySnapshot>() && f.has("snapshot.actor")) {
-    auto values = std::make_shared<std::vector<float>>(f.f32("snapshot.actor", net.actor_params.size()));
+    auto values = std::make_shared<std::vector<float>>(
+        f.f32("snapshot.actor", world.resource<ActorNetwork>().params.size()));
     const std::int64_t version = f.i64("snapshot.version", 1)[0];
     PolicySnapshot& s = world.resource<PolicySnapshot>();
     commit.push_back([&s, values, version] {

@@ -18,8 +18,8 @@ namespace ohprl::learn {
 inline constexpr const char* kCheckpointFormat = "ohprl-checkpoint";
 inline constexpr int kCheckpointVersion = 2;  // 2: buffers hold only their filled slots
 
-/// The world must hold LearnerNetworks; OnlineBuffer, PreferenceBuffer and PolicySnapshot are
-/// saved when present.
+/// The world must hold a learner (ActorNetwork and PolicySnapshot); the critics, the gate, the
+/// temperature and the replay buffers are saved when present.
 void save_checkpoint(const std::string& path, const World& world);
 
 /// Restores into a world built from the same pipeline configuration.

@@ -16,6 +16,22 @@ void Demonstrations::append(const double* o, const double* a, double r, bool d,
   done.push_back(d ? 1.0f : 0.0f);
 }
 
+void Demonstrations::append_all(const Demonstrations& other) {
+  obs.insert(obs.end(), other.obs.begin(), other.obs.end());
+  next_obs.insert(next_obs.end(), other.next_obs.begin(), other.next_obs.end());
+  action.insert(action.end(), other.action.begin(), other.action.end());
+  reward.insert(reward.end(), other.reward.begin(), other.reward.end());
+  done.insert(done.end(), other.done.begin(), other.done.end());
+}
+
+void Demonstrations::clear() {
+  obs.clear();
+  next_obs.clear();
+  action.clear();
+  reward.clear();
+  done.clear();
+}
+
 std::string describe_layout(const ObservationLayout& layout) {
   std::string out;
   for (const auto& f : layout.features) {

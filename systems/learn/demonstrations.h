@@ -23,6 +23,10 @@ struct Demonstrations {
   [[nodiscard]] std::size_t count() const noexcept { return reward.size(); }
 
   void append(const double* o, const double* a, double r, bool d, const double* next);
+  /// Every transition of `other` (of the same sizes) after this one's.
+  void append_all(const Demonstrations& other);
+  /// No transitions, the sizes and layout kept.
+  void clear();
 };
 
 /// "tcp_position:3,gripper_width:1,..."

@@ -2,45 +2,33 @@
 
 #include <cmath>
 
-#include "components/learner.h"
-#include "components/replay.h"
-#include "engine/core/errors.h"
-#include "engine/core/system_context.h"
-#include "systems/learn/learn_support.h"
+#include "engine/learn/noise.h"
+#include "systems/learn/actor_terms.h"
 
 namespace ohprl {
 
-void GateGuidedActorUpdate::declare(Declaration& d) const {
-  d.in_phase(Phase::update).read<LearnerBatch>().write<LearnerNetworks>();
-}
-
-void GateGuidedActorUpdate::run(SystemContext& context) const {
-  using T = LearnerNetworks::T;
-  using Hand = LearnerNetworks::ActorGradient;
-  const LearnerBatch& batch = context.read<LearnerBatch>();
-  LearnerNetworks& net = context.write<LearnerNetworks>();
-  const Hand hand = net.actor_gradient;
-  net.actor_gradient = Hand::none;
-  if (hand == Hand::stepped) {
-    throw RuntimeError("gate_guided_actor_update adds to base_rl_update's actor gradient, but "
-                       "base_rl_update already took the step: set its step_actor to false");
+void GateGuidedActorUpdate::run(SystemContext& context, const View& data) const {
+  const LearnerBatch& batch = data.get<LearnerBatch>();
+  if (batch.preference == 0 || params_.lambda_pref <= 0) return;
+  const ActorNetwork& actor = data.get<ActorNetwork>();
+  const GateNetwork& gate = data.get<GateNetwork>();
+  ActorGradient& gradient = data.get<ActorGradient>();
+  learn::open_actor_terms(gradient, context.tick(), "gate_guided_actor_update");
+  if (gradient.state == ActorGradient::State::refused) return;  // no actor step this iteration
+  gradient.saved = gradient.values;  // in case this term fails
+  const learn::Transitions<float>& prefs = batch.preference_part;
+  learn::fill_normal(context.rng_global(), actor.policy.actions(), prefs.size(), gradient.guided_noise);
+  const float loss = learn::preference_actor_loss(
+      actor.view(), gate.view(), prefs, float(params_.lambda_pref), gradient.guided_noise,
+      gradient.values, 1e-6f, float(params_.weak_weight),
+      {&gradient.guided_workspace, context.parallel(), gradient.blocks});
+  if (std::isfinite(loss) && learn::all_finite(gradient.values)) {
+    gradient.preference_actor_loss = loss;
+    gradient.state = ActorGradient::State::ready;
+  } else {
+    gradient.values = gradient.saved;  // the step goes on with the other terms alone
+    ++gradient.skipped;
   }
-  if (hand != Hand::pending) return;  // the base loss was skipped: no actor step this iteration
-  if (batch.preference > 0 && params_.lambda_pref > 0) {
-    net.actor_gradient_copy = net.actor_params.grads();  // in case the preference term fails
-    const learn::Transitions<T> prefs = batch.preference_part();
-    const T loss = learn::preference_actor_loss(
-        net.networks(context.parallel()), prefs, T(params_.lambda_pref),
-        learn::normal_noise(context.rng_global(), net.config.action_size, prefs.size()), T(1e-6),
-        T(params_.weak_weight));
-    if (std::isfinite(loss) && net.actor_params.grads_finite()) {
-      net.stats.preference_actor_loss = loss;
-    } else {
-      net.actor_params.grads() = net.actor_gradient_copy;  // step on the base loss alone
-      ++net.skipped_updates;
-    }
-  }
-  net.actor_optimizer.step(net.actor_params, context.parallel());
 }
 
 }  // namespace ohprl

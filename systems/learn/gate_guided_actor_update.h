@@ -1,23 +1,20 @@
 // @system gate_guided_actor_update
-// phase:  update (after the gate updates)
-// reads:  LearnerBatch
-// writes: LearnerNetworks
-// params: lambda_pref, weak_weight
 // Adds lambda_pref times the gradient of mean beta(s) (||a~ - a_p|| - ||a~ - a_w||) over the
-// last batch's preference states (a~ ~ pi(.|s) reparameterised, beta detached) to the actor's
-// gradient that base_rl_update left (step_actor false there), and takes the actor's step.
-// lambda_pref defaults to 1: the paper gives no value and leaves the state-dependent strength
-// to the gate.
+// last batch's preference states (a~ ~ pi(.|s) reparameterised, beta detached) to ActorGradient,
+// beside base_rl_update's term; actor_step takes the one step. lambda_pref defaults to 1: the
+// paper gives no value and leaves the state-dependent strength to the gate.
 #pragma once
 
-#include <vector>
-
-#include "engine/core/system.h"
+#include "components/learner.h"
+#include "components/replay.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class GateGuidedActorUpdate final : public System {
+class GateGuidedActorUpdate final
+    : public TypedSystem<Phase::update, const LearnerBatch, const ActorNetwork, const GateNetwork,
+                         ActorGradient> {
  public:
   struct Params {
     double lambda_pref = 1.0;
@@ -32,8 +29,7 @@ class GateGuidedActorUpdate final : public System {
     }
   };
   explicit GateGuidedActorUpdate(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

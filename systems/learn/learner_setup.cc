@@ -15,8 +15,7 @@ LearnerSetup::LearnerSetup(Params params) : params_(std::move(params)) {
   }
 }
 
-void LearnerSetup::declare(Declaration& d) const {
-  d.in_phase(Phase::update).create<LearnerNetworks>().create<PolicySnapshot>();
+void LearnerSetup::declare_extra(Declaration& d) const {
   if (params_.config.observation_size == 0) d.read<ObservationLayout>();
   if (params_.config.action_size == 0) d.read<ActionScale>();
 }
@@ -27,8 +26,13 @@ void LearnerSetup::prepare(SystemContext& context) const {
     config.observation_size = static_cast<std::int64_t>(context.read<ObservationLayout>().size);
   }
   if (config.action_size == 0) config.action_size = context.read<ActionScale>().learned_size();
-  const LearnerNetworks& net = context.emplace<LearnerNetworks>(config);
-  context.emplace<PolicySnapshot>(initial_snapshot(net));
+  RandomStream init(config.seed);  // one stream, in this order: actor, critics, gate
+  const ActorNetwork& actor = context.emplace<ActorNetwork>(config, init);
+  context.emplace<CriticNetworks>(config, init);
+  context.emplace<GateNetwork>(config, init);
+  context.emplace<Temperature>(config);
+  context.emplace<ActorGradient>(actor.params.size(), static_cast<int>(config.batch_blocks));
+  context.emplace<PolicySnapshot>(initial_snapshot(config, actor));
 }
 
 }  // namespace ohprl

@@ -1,23 +1,23 @@
 // @system learner_setup
-// phase:   update
-// reads:   ObservationLayout (when observation_size is 0), ActionScale (when action_size is 0)
-// creates: LearnerNetworks, PolicySnapshot (the initial actor, version 0)
-// params:  observation_size, action_size, hidden, layer_norm, critics, learning rates,
-//          initial_temperature, seed, batch_blocks
-// Builds the actor, the critic ensemble and its target, the gate, their optimisers and the
-// temperature, initialised from `seed`. It does nothing per tick.
+// Builds the learner's resources: the actor, the critic ensemble and its target, the gate, the
+// temperature (each with its optimiser), the actor's gradient and the initial PolicySnapshot,
+// initialised from `seed`; sizes from the pipeline's observation layout and arbiter when set to
+// 0. It does nothing per tick.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "components/learner.h"
-#include "engine/core/system.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class LearnerSetup final : public System {
+class LearnerSetup final
+    : public TypedSystem<Phase::update, Created<ActorNetwork>, Created<CriticNetworks>,
+                         Created<GateNetwork>, Created<Temperature>, Created<ActorGradient>,
+                         Created<PolicySnapshot>> {
  public:
   struct Params {
     LearnerConfig config;
@@ -44,11 +44,11 @@ class LearnerSetup final : public System {
     }
   };
   explicit LearnerSetup(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& /*context*/) const override {}
+  void run(SystemContext& /*context*/, const View& /*data*/) const override {}
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
 };
 

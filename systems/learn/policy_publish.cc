@@ -1,19 +1,12 @@
 #include "systems/learn/policy_publish.h"
 
-#include "components/learner.h"
-#include "engine/core/system_context.h"
-
 namespace ohprl {
 
-void PolicyPublish::declare(Declaration& d) const {
-  d.in_phase(Phase::publish).read<LearnerNetworks>().write<PolicySnapshot>();
-}
-
-void PolicyPublish::run(SystemContext& context) const {
-  const LearnerNetworks& net = context.read<LearnerNetworks>();
-  PolicySnapshot& snapshot = context.write<PolicySnapshot>();
-  snapshot.actor_values = net.actor_params.values();  // same size after the first: no allocation
-  snapshot.version = net.iterations;
+void PolicyPublish::run(SystemContext& /*context*/, const View& data) const {
+  const ActorNetwork& actor = data.get<ActorNetwork>();
+  PolicySnapshot& snapshot = data.get<PolicySnapshot>();
+  snapshot.actor_values = actor.params.values();  // same size after the first: no allocation
+  snapshot.version = actor.iterations;
 }
 
 }  // namespace ohprl

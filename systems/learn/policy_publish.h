@@ -1,23 +1,20 @@
 // @system policy_publish
-// phase:  publish
-// reads:  LearnerNetworks
-// writes: PolicySnapshot
-// params: none (how often: the entry's period)
-// Copies the actor's parameters into the snapshot the acting pipeline reads: one copy of one
-// flat buffer. Give the entry a period to publish every N learner iterations.
+// Copies the actor's parameters into PolicySnapshot, versioned by the learner's iterations: the
+// only learner data the acting side reads (give it a period to publish every N iterations).
 #pragma once
 
-#include "engine/core/system.h"
+#include "components/learner.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class PolicyPublish final : public System {
+class PolicyPublish final
+    : public TypedSystem<Phase::publish, const ActorNetwork, PolicySnapshot> {
  public:
   using Params = NoParams;
   explicit PolicyPublish(Params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 };
 
 }  // namespace ohprl

@@ -2,36 +2,29 @@
 
 #include <cmath>
 
-#include "components/learner.h"
-#include "components/replay.h"
-#include "engine/core/system_context.h"
-#include "systems/learn/learn_support.h"
+#include "engine/learn/noise.h"
 
 namespace ohprl {
 
-void PreferenceGateUpdate::declare(Declaration& d) const {
-  d.in_phase(Phase::update).read<LearnerBatch>().write<LearnerNetworks>();
-}
-
-void PreferenceGateUpdate::run(SystemContext& context) const {
-  using T = LearnerNetworks::T;
-  const LearnerBatch& batch = context.read<LearnerBatch>();
+void PreferenceGateUpdate::run(SystemContext& context, const View& data) const {
+  const LearnerBatch& batch = data.get<LearnerBatch>();
   if (batch.preference == 0) return;
-  LearnerNetworks& net = context.write<LearnerNetworks>();
-  const learn::Transitions<T> prefs = batch.preference_part();
-  net.gate_params.zero_grad();
-  nn::Matrix<T> target;
-  T mean_beta = 0;
-  const T loss = learn::preference_gate_loss(
-      net.networks(context.parallel()), prefs,
-      learn::normal_noise(context.rng_global(), net.config.action_size, prefs.size()), &target,
-      &mean_beta);
-  if (std::isfinite(loss) && net.gate_optimizer.step(net.gate_params, context.parallel())) {
-    net.stats.preference_gate_loss = loss;
-    net.stats.beta_preference = mean_beta;
-    net.stats.beta_target = target.mean();
+  const ActorNetwork& actor = data.get<ActorNetwork>();
+  const CriticNetworks& critic = data.get<CriticNetworks>();
+  GateNetwork& gate = data.get<GateNetwork>();
+  const learn::Transitions<float>& prefs = batch.preference_part;
+  gate.params.zero_grad();
+  learn::fill_normal(context.rng_global(), actor.policy.actions(), prefs.size(), gate.noise);
+  float mean_beta = 0;
+  const float loss = learn::preference_gate_loss(
+      gate.view(), actor.view(), critic.view(), prefs, gate.noise, gate.params.grads(),
+      &gate.target, &mean_beta, {&gate.preference_workspace, context.parallel(), gate.blocks});
+  if (std::isfinite(loss) && gate.optimizer.step(gate.params, context.parallel())) {
+    gate.preference_loss = loss;
+    gate.beta_preference = mean_beta;
+    gate.beta_target = gate.target.mean();
   } else {
-    ++net.skipped_updates;
+    ++gate.skipped;
   }
 }
 

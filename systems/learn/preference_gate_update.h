@@ -1,24 +1,23 @@
 // @system preference_gate_update
-// phase:  update (after online_gate_update)
-// reads:  LearnerBatch
-// writes: LearnerNetworks
-// params: none
-// One gate step toward sigma(Q(s, a_p) - Q(s, a~_w)) on the last batch's preference states, with
-// a~_w freshly sampled from the current policy and Q the critic ensemble's mean; the target
-// carries no gradient into the critic or the actor.
+// One gate step on mean (beta(s) - sigma(Q(s, a_p) - Q(s, a~_w)))^2 over the last batch's
+// preference states, a~_w ~ pi(.|s) freshly sampled: the gate learns where the operator's action
+// is worth more than the policy's own. It reads the critics after base_rl_update's steps.
 #pragma once
 
-#include "engine/core/system.h"
+#include "components/learner.h"
+#include "components/replay.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class PreferenceGateUpdate final : public System {
+class PreferenceGateUpdate final
+    : public TypedSystem<Phase::update, const LearnerBatch, const ActorNetwork,
+                         const CriticNetworks, GateNetwork> {
  public:
   using Params = NoParams;
   explicit PreferenceGateUpdate(Params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 };
 
 }  // namespace ohprl

@@ -49,6 +49,10 @@ void ReplaySample::run(SystemContext& context) const {
     // online columns have no weak action; keep them defined
     b.weak_action.leftCols(from_online).setZero();
   }
+  // the last batch's two parts, for the actor's and the gates' updates
+  const learn::Transitions<float>& last = out.batches.back();
+  last.slice(0, from_online, out.online_part);
+  last.slice(from_online, size - from_online, out.preference_part);
 }
 
 }  // namespace ohprl

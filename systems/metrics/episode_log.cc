@@ -4,12 +4,17 @@
 #include "components/operator.h"
 #include "components/reward.h"
 #include "components/task.h"
+#include "engine/core/run_control.h"
 #include "engine/core/system_context.h"
 
 namespace ohprl {
 
 void EpisodeLogger::declare(Declaration& d) const {
-  d.in_phase(Phase::record).read<StepOutcome>().read<EpisodeClock>().write<EpisodeLog>();
+  d.in_phase(Phase::record)
+      .read<StepOutcome>()
+      .read<EpisodeClock>()
+      .write<EpisodeLog>()
+      .write<RunControl>();
   if (params_.task_events) d.read<TaskStatus>();
   if (params_.interventions) d.read<Intervention>().write<EpisodeInterventions>();
   if (params_.reward_classifier) d.read<RewardVerdict>();
@@ -51,6 +56,7 @@ void EpisodeLogger::run(SystemContext& context) const {
       record.reward_false_negatives = v.false_negatives;
     }
     log.records.push_back(record);
+    context.write<RunControl>().count_episode(e);  // for run.episodes
   }
 }
 

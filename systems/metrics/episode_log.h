@@ -2,7 +2,8 @@
 // phase:  record
 // reads:  StepOutcome, EpisodeClock (and TaskStatus with task_events, Intervention with
 //         interventions, RewardVerdict with reward_classifier)
-// writes: EpisodeLog (and EpisodeInterventions with interventions)
+// writes: EpisodeLog, RunControl (episodes finished, for run.episodes), and EpisodeInterventions
+//         with interventions
 // params: reserve, task_events, interventions, reward_classifier
 // Appends one record per finished episode. Space for `reserve` records is made in prepare(),
 // so the log does not allocate during a run of that many episodes.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/core/random.h"
+#include "engine/pipeline/config_node.h"
 #include "engine/nn/adam.h"
 
 namespace ohprl {
@@ -163,7 +164,12 @@ RewardModel train_reward_classifier(const RewardLabels& labels, const Classifier
   need_both("validation", report.validation_rows, report.validation_positives);
   need_both("held-out", report.holdout_rows, report.holdout_positives);
 
-  RewardModel model(labels.source, labels.features, s.hidden);
+  for (std::int64_t width : s.hidden) {
+    if (width < 1 || width > 4096) throw std::invalid_argument("hidden widths are 1 to 4096");
+  }
+  if (s.hidden.empty()) throw std::invalid_argument("hidden lists at least one width");
+  RewardModel model(labels.source, labels.features,
+                    std::vector<Eigen::Index>(s.hidden.begin(), s.hidden.end()));
   // standardisation from the training part; a constant feature keeps unit scale
   const std::size_t w = labels.width;
   std::vector<double> sum(w, 0.0), square(w, 0.0);
@@ -207,7 +213,7 @@ RewardModel train_reward_classifier(const RewardLabels& labels, const Classifier
     const double loss = binary_cross_entropy(tape.output, y, &d_logits);
     if (step >= s.steps - 100) recent += loss;
     model.parameters().zero_grad();
-    model.network().backward(model.parameters(), tape, d_logits, nullptr);
+    model.network().backward(model.parameters(), tape, d_logits, nullptr, &model.parameters().grads());
     adam.step(model.parameters());
   }
   report.final_loss = recent / static_cast<double>(std::min<std::int64_t>(100, s.steps));
@@ -220,6 +226,22 @@ RewardModel train_reward_classifier(const RewardLabels& labels, const Classifier
   report.validation = evaluate_classifier(model, labels, splits.validation);
   report.holdout = evaluate_classifier(model, labels, splits.holdout);
   return model;
+}
+
+ClassifierSettings read_classifier_settings(const std::string& path) {
+  const ConfigNode doc = ConfigNode::parse_file(path);
+  ClassifierSettings settings;
+  if (doc.is_null()) return settings;  // an empty file: the defaults
+  if (!doc.is_map()) param_detail::fail_kind(doc, "", "a map of classifier training settings");
+  ParamReader reader(&doc, "", doc.mark());
+  settings.visit(reader);
+  reader.finish();
+  for (std::int64_t width : settings.hidden) {
+    if (width < 1 || width > 4096) {
+      throw ConfigError(doc.find("hidden")->mark(), "hidden", "widths are 1 to 4096");
+    }
+  }
+  return settings;
 }
 
 }  // namespace ohprl

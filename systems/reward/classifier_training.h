@@ -9,13 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "engine/pipeline/params.h"
 #include "systems/reward/reward_labels.h"
 #include "systems/reward/reward_model.h"
 
 namespace ohprl {
 
 struct ClassifierSettings {
-  std::vector<Eigen::Index> hidden = {64, 64};
+  std::vector<std::int64_t> hidden = {64, 64};
   std::int64_t steps = 3000;
   std::int64_t batch = 256;
   double learning_rate = 1e-3;
@@ -23,7 +24,24 @@ struct ClassifierSettings {
   double holdout = 0.2;
   double min_precision = 0.99;  // the threshold is the lowest reaching this on validation
   std::uint64_t seed = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v("hidden", hidden, Spec("hidden layer widths of the MLP"));
+    v("steps", steps, Spec("Adam steps").range(1, 10000000));
+    v("batch", batch, Spec("balanced batch size (half successes)").range(2, 1 << 20));
+    v("learning_rate", learning_rate, Spec("Adam step size").above(0));
+    v("validation", validation, Spec("share of episodes that picks the threshold").range(0.05, 0.5));
+    v("holdout", holdout, Spec("share of episodes held out and only measured").range(0.05, 0.5));
+    v("min_precision", min_precision,
+      Spec("validation precision the threshold must reach").range(0.5, 1.0));
+    v("seed", seed, Spec("seed of the split, the initialisation and the batches"));
+  }
 };
+
+/// Settings from a YAML file of these keys (models/press_bell_reward_training.yaml), strictly
+/// checked: a ConfigError names the file, line, column and key of a mistake.
+[[nodiscard]] ClassifierSettings read_classifier_settings(const std::string& path);
 
 /// Counts of one split at one threshold.
 struct Confusion {

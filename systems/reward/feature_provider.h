@@ -1,5 +1,5 @@
 // Where a reward classifier's input comes from. A provider names its features, declares what it
-// reads, and fills one entity's feature vector in the judge phase from the state the step left.
+// reads, and fills one entity's feature vector in the observe phase from the state the step left.
 // The reward_features system owns one; the classifier only sees RewardFeatures and its layout,
 // so rendered camera frames through a frozen image encoder can become another provider without
 // touching the classifier, its model file or its training.

@@ -7,7 +7,7 @@ RewardFeatureSystem::RewardFeatureSystem(Params params)
       provider_(make_feature_provider(params_.source, params_.features)) {}
 
 void RewardFeatureSystem::declare(Declaration& d) const {
-  d.in_phase(Phase::judge).write<RewardFeatures>().create<RewardFeatureLayout>();
+  d.in_phase(Phase::observe).write<RewardFeatures>().create<RewardFeatureLayout>();
   provider_->declare(d);
 }
 

@@ -4,9 +4,6 @@
 #include <stdexcept>
 
 #include "components/sim.h"
-#include "components/task.h"
-#include "systems/sensors/arm_sensors.h"
-#include "systems/sensors/body_state_sensor.h"
 
 namespace ohprl {
 
@@ -22,9 +19,8 @@ std::vector<RewardFeatureLayout::Feature> SensorFeatures::features() const {
 }
 
 void SensorFeatures::declare(Declaration& d) const {
-  d.read<MujocoScene>().read<SimState>();
+  declare_sensor_readings(d, needs_);
   if (needs_ & kNeedsObjects) d.read<ObservedBodies>();
-  if (needs_ & kNeedsLayout) d.read<TaskLayout>();
 }
 
 void SensorFeatures::prepare(SystemContext& context) const {
@@ -39,36 +35,8 @@ void SensorFeatures::prepare(SystemContext& context) const {
 }
 
 void SensorFeatures::extract(const SystemContext& context, Entity entity, double* out) const {
-  const MujocoScene& scene = context.read<MujocoScene>();
-  const mjData& data = *context.read<SimState>()[entity].data;
-  // read into locals what the features need, exactly as the sense phase would
-  TcpState tcp;
-  JointState joints;
-  GripperState gripper;
-  FlangeWrench wrench;
-  ObjectStates objects;
-  SensorReadings readings;
-  if (needs_ & kNeedsTcp) {
-    sense_tcp(scene, data, tcp);
-    readings.tcp = &tcp;
-  }
-  if (needs_ & kNeedsJoints) {
-    sense_joints(scene, data, joints);
-    readings.joints = &joints;
-  }
-  if (needs_ & kNeedsGripper) {
-    sense_gripper(scene, data, gripper);
-    readings.gripper = &gripper;
-  }
-  if (needs_ & kNeedsWrench) {
-    sense_wrench(scene, data, wrench);
-    readings.wrench = &wrench;
-  }
-  if (needs_ & kNeedsObjects) {
-    sense_bodies(scene.model.get(), context.read<ObservedBodies>().ids, data, objects);
-    readings.objects = &objects;
-  }
-  if (needs_ & kNeedsLayout) readings.layout = &context.read<TaskLayout>()[entity];
+  // the sensors' readings of the observe phase: the same numbers the observation holds
+  const SensorReadings readings = sensor_readings(context, needs_, entity);
   for (const ObservationFeature* f : features_) {
     f->extract(readings, f->object, out);
     out += f->size;

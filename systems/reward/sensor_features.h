@@ -1,6 +1,6 @@
 // The "sensors" feature provider: observation features (systems/sensors/observation_features.h)
-// computed from the physics state the step left, with the sensors' own reading functions, so in
-// the judge phase they are the numbers the next sense phase would read.
+// of the sensors' components, read in the observe phase after them: the numbers the observation
+// holds for the state the step left, sensed once.
 #pragma once
 
 #include "systems/reward/feature_provider.h"

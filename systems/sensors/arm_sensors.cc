@@ -20,7 +20,7 @@ void sense(SystemContext& context, Fill fill) {
 
 template <class Output>
 void declare_sensor(Declaration& d) {
-  d.in_phase(Phase::sense).read<MujocoScene>().read<SimState>().write<Output>();
+  d.in_phase(Phase::observe).read<MujocoScene>().read<SimState>().write<Output>();
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ void sense_bodies(const mjModel* model, const std::vector<int>& ids, const mjDat
 }
 
 void BodyStateSensor::declare(Declaration& d) const {
-  d.in_phase(Phase::sense)
+  d.in_phase(Phase::observe)
       .read<MujocoScene>()
       .read<SimState>()
       .write<ObjectStates>()

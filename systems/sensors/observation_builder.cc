@@ -12,25 +12,6 @@
 
 namespace ohprl {
 
-namespace {
-
-// the readings a feature set needs, from the sensors' components
-void declare_needs(Declaration& d, unsigned needs) {
-  if (needs & kNeedsTcp) d.read<TcpState>();
-  if (needs & kNeedsJoints) d.read<JointState>();
-  if (needs & kNeedsGripper) d.read<GripperState>();
-  if (needs & kNeedsWrench) d.read<FlangeWrench>();
-  if (needs & kNeedsObjects) d.read<ObjectStates>();
-  if (needs & kNeedsLayout) d.read<TaskLayout>();
-}
-
-template <class T>
-const T* reading(const SystemContext& c, unsigned needs, unsigned bit, Entity e) {
-  return (needs & bit) != 0 ? &c.read<T>()[e] : nullptr;
-}
-
-}  // namespace
-
 ObservationBuilder::ObservationBuilder(Params params)
     : params_(std::move(params)),
       features_(find_observation_features(params_.features)),
@@ -47,8 +28,8 @@ std::vector<std::string> ObservationBuilder::feature_names() {
 }
 
 void ObservationBuilder::declare(Declaration& d) const {
-  d.in_phase(Phase::sense).write<Observation>().create<ObservationLayout>();
-  declare_needs(d, needs_);
+  d.in_phase(Phase::observe).write<Observation>().create<ObservationLayout>();
+  declare_sensor_readings(d, needs_);
 }
 
 void ObservationBuilder::prepare(SystemContext& context) const {
@@ -59,19 +40,21 @@ void ObservationBuilder::prepare(SystemContext& context) const {
     layout.features.push_back({f->name, layout.size, f->size, scale});
     layout.size += f->size;
   }
-  for (Observation& o : context.write<Observation>()) o.values.assign(layout.size, 0.0);
+  for (Observation& o : context.write<Observation>()) {
+    o.values.assign(layout.size, 0.0);
+    o.previous.assign(layout.size, 0.0);
+  }
 }
 
 void ObservationBuilder::run(SystemContext& context) const {
   const auto observations = context.write<Observation>();
   context.for_each_entity([&](Entity e) {
-    const SensorReadings readings{reading<TcpState>(context, needs_, kNeedsTcp, e),
-                                  reading<JointState>(context, needs_, kNeedsJoints, e),
-                                  reading<GripperState>(context, needs_, kNeedsGripper, e),
-                                  reading<FlangeWrench>(context, needs_, kNeedsWrench, e),
-                                  reading<ObjectStates>(context, needs_, kNeedsObjects, e),
-                                  reading<TaskLayout>(context, needs_, kNeedsLayout, e)};
-    double* out = observations[e].values.data();
+    const SensorReadings readings = sensor_readings(context, needs_, e);
+    Observation& o = observations[e];
+    // after a step, the observation it was decided on becomes `previous` (s) before the new one
+    // is written (same sizes: no allocation); after a reset only the new one changes
+    if (!context.after_reset()) std::copy(o.values.begin(), o.values.end(), o.previous.begin());
+    double* out = o.values.data();
     for (std::size_t i = 0; i < features_.size(); ++i) {
       const ObservationFeature* f = features_[i];
       f->extract(readings, f->object, out);

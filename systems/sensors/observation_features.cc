@@ -119,3 +119,33 @@ unsigned sensor_needs(const std::vector<const ObservationFeature*>& features) {
 }
 
 }  // namespace ohprl
+
+namespace ohprl {
+namespace {
+
+template <class T>
+const T* reading(const SystemContext& c, unsigned needs, unsigned bit, Entity e) {
+  return (needs & bit) != 0 ? &c.read<T>()[e] : nullptr;
+}
+
+}  // namespace
+
+void declare_sensor_readings(Declaration& d, unsigned needs) {
+  if (needs & kNeedsTcp) d.read<TcpState>();
+  if (needs & kNeedsJoints) d.read<JointState>();
+  if (needs & kNeedsGripper) d.read<GripperState>();
+  if (needs & kNeedsWrench) d.read<FlangeWrench>();
+  if (needs & kNeedsObjects) d.read<ObjectStates>();
+  if (needs & kNeedsLayout) d.read<TaskLayout>();
+}
+
+SensorReadings sensor_readings(const SystemContext& c, unsigned needs, Entity e) {
+  return {reading<TcpState>(c, needs, kNeedsTcp, e),
+          reading<JointState>(c, needs, kNeedsJoints, e),
+          reading<GripperState>(c, needs, kNeedsGripper, e),
+          reading<FlangeWrench>(c, needs, kNeedsWrench, e),
+          reading<ObjectStates>(c, needs, kNeedsObjects, e),
+          reading<TaskLayout>(c, needs, kNeedsLayout, e)};
+}
+
+}  // namespace ohprl

@@ -1,6 +1,6 @@
 // The named features an observation is built from, as functions of one entity's sensor readings,
-// so the observation builder (sense phase, from the sensors' components) and the reward features
-// (judge phase, from the state the step left) concatenate the same numbers under the same names.
+// so the observation builder and the reward features concatenate the same numbers under the same
+// names, both from the sensors' components of the observe phase.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +10,8 @@
 #include "components/arm.h"
 #include "components/sim.h"
 #include "components/task.h"
+#include "engine/core/declaration.h"
+#include "engine/core/system_context.h"
 
 namespace ohprl {
 
@@ -51,5 +53,11 @@ struct ObservationFeature {
 
 /// The union of what the features need.
 [[nodiscard]] unsigned sensor_needs(const std::vector<const ObservationFeature*>& features);
+
+/// Declares a read of the sensor components `needs` names.
+void declare_sensor_readings(Declaration& d, unsigned needs);
+/// One entity's readings of those components, through the context's checked access.
+[[nodiscard]] SensorReadings sensor_readings(const SystemContext& context, unsigned needs,
+                                             Entity entity);
 
 }  // namespace ohprl

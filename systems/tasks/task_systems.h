@@ -91,6 +91,7 @@ void reset_finished(SystemContext& context, bool first, double arm_jitter, Place
     restart_clock(clocks[e], first);
     statuses[e] = TaskStatus{};
     progress[e] = TaskProgress{};
+    context.mark_reset(e);  // observed again before the next decision
   });
 }
 

@@ -113,7 +113,8 @@ TEST_F(Cli, HelpListsOnlyWorkingCommandsAndEachHasHelp) {
 TEST_F(Cli, ValidateExitsZeroOnAGoodFileAndTwoWithFileLineColumnOnABadOne) {
   const Result good = ohprl("validate " + pipeline("demo/reach.yaml"));
   EXPECT_EQ(good.code, 0) << good.output;
-  EXPECT_NE(good.output.find("ok, 6 systems"), std::string::npos) << good.output;
+  // six systems and the observe phase's run after resets (observe@reset)
+  EXPECT_NE(good.output.find("ok, 7 systems"), std::string::npos) << good.output;
 
   const std::string bad = dir_ + "/bad.yaml";
   std::ofstream(bad) << "include: " << pipeline("demo/reach_base.yaml") << "\n"
@@ -176,10 +177,13 @@ TEST_F(Cli, ProfilePrintsATableAndWritesATrace) {
     EXPECT_NE(r.output.find(column), std::string::npos) << column;
   }
   // one row per system, each run on all 200 ticks
-  for (const char* row : {"observe   reach_observe", "policy    pd_policy", "log       episode_log"}) {
-    const auto at = r.output.find(row);
-    ASSERT_NE(at, std::string::npos) << row << "\n" << r.output;
-    EXPECT_NE(r.output.substr(at, 60).find(" 200 "), std::string::npos) << r.output.substr(at, 80);
+  for (const auto& [name, type] : {std::pair{"observe ", "reach_observe"},
+                                   {"policy ", "pd_policy"}, {"log ", "episode_log"}}) {
+    const auto at = r.output.find("\n" + std::string(name));
+    ASSERT_NE(at, std::string::npos) << name << "\n" << r.output;
+    const std::string line = r.output.substr(at + 1, r.output.find('\n', at + 1) - at - 1);
+    EXPECT_NE(line.find(type), std::string::npos) << line;
+    EXPECT_NE(line.find(" 200 "), std::string::npos) << line;
   }
   EXPECT_NE(r.output.find("executor tbb with 2 worker(s)"), std::string::npos) << r.output;
   const std::string json = read_file(trace);

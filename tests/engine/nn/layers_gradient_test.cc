@@ -41,7 +41,7 @@ TEST_P(MlpGradient, ParametersAndInputsMatchFiniteDifferences) {
   mlp.forward(params, x, tape);
   params.zero_grad();
   Matrix<double> dx;
-  mlp.backward(params, tape, w, &dx);
+  mlp.backward(params, tape, w, &dx, &params.grads());
   expect_gradient(params.values(), params.grads(), loss, std::string(c.name) + " params");
 
   std::vector<double> xs = flatten(x);
@@ -54,7 +54,7 @@ TEST_P(MlpGradient, ParametersAndInputsMatchFiniteDifferences) {
   // into another buffer of the same layout: the same gradient, the parameters' own untouched
   Buffer<double> elsewhere(params.size(), 0.0);
   const auto own = params.grads();
-  mlp.backward(params, tape, w, nullptr, true, &elsewhere);
+  mlp.backward(params, tape, w, nullptr, &elsewhere);
   EXPECT_EQ(params.grads(), own);
   for (std::size_t i = 0; i < own.size(); ++i) EXPECT_NEAR(elsewhere[i], own[i], 1e-12);
 }
@@ -88,7 +88,7 @@ TEST(PolicyGradient, ActionAndLogProbabilityMatchFiniteDifferences) {
   ASSERT_EQ(s.clipped.sum(), 0.0) << "keep sigma inside its clip range for this check";
   params.zero_grad();
   Matrix<double> d_obs;
-  policy.backward(params, s, wa, wl, &d_obs);
+  policy.backward(params, s, wa, wl, &d_obs, &params.grads());
   expect_gradient(params.values(), params.grads(), loss, "policy params");
   std::vector<double> xs = flatten(obs);
   auto input_loss = [&] {
@@ -125,7 +125,7 @@ TEST(PolicyGradient, ClippedSigmaPassesNoGradientToItsLogAndMatchesFiniteDiffere
   ASSERT_EQ(s.clipped.row(1).sum(), 0.0);
   EXPECT_DOUBLE_EQ(s.sigma(0, 0), TanhGaussianPolicy<double>::kMaxSigma);
   params.zero_grad();
-  policy.backward(params, s, wa, wl);
+  policy.backward(params, s, wa, wl, nullptr, &params.grads());
   for (std::size_t i = 0; i < params.blocks().size(); ++i) {
     if (params.blocks()[i].name == "pi.output.bias") {
       EXPECT_EQ(params.grad(i)(2, 0), 0.0);  // the clipped log sigma
@@ -181,7 +181,7 @@ TEST(CriticGradient, EnsembleParametersAndActionMatchFiniteDifferences) {
   critic.forward(params, obs, action, tapes, parallel);
   params.zero_grad();
   Matrix<double> d_action;
-  critic.backward(params, tapes, w, &d_action, true, parallel);
+  critic.backward(params, tapes, w, &d_action, &params.grads(), parallel);
   const std::string what = parallel == nullptr ? "critic, " : "critic members reversed, ";
   expect_gradient(params.values(), params.grads(), loss, what + "params");
   std::vector<double> as = flatten(action);
@@ -211,7 +211,7 @@ TEST(GateGradient, ParametersMatchFiniteDifferencesAndBetaIsInTheOpenUnitInterva
   EXPECT_GT(tape.beta.minCoeff(), 0.0);
   EXPECT_LT(tape.beta.maxCoeff(), 1.0);
   params.zero_grad();
-  gate.backward(params, tape, w);
+  gate.backward(params, tape, w, &params.grads());
   expect_gradient(params.values(), params.grads(), loss, "gate params");
 }
 

@@ -1,6 +1,7 @@
-// The recorder alone, on a scripted sequence of steps: takeover steps land in D_p with their
-// a_p and a_w, all others in D_online, each with the next step's observation, and an episode's
-// last step at once.
+// The recorder alone, on hand-set steps: each step is stored in its own tick as
+// (s, a, r, d, s') with s and s' from the observe phase (Observation::previous and ::values),
+// takeover steps in D_p with their a_p and a_w, all others in D_online; an episode's last step
+// keeps its true s', with d = 0 when the time limit truncated it and d = 1 when it terminated.
 #include "systems/buffers/transition_recorder.h"
 
 #include <gtest/gtest.h>
@@ -15,50 +16,58 @@ namespace ohprl::testing {
 namespace {
 
 struct Step {
-  double obs;
+  double before, after;  // the observation the step was decided on, and the one it left
   bool takeover;
   double reward;
   bool terminated;
   bool truncated;
 };
 
+SystemHarness recorder_harness(const ActionScale& scale, std::size_t obs, std::size_t act) {
+  return SystemHarness(std::make_shared<const TransitionRecorder>(NoParams{}), 1, 0, "recorder",
+                       [&](World& w) {
+                         w.emplace_resource<OnlineBuffer>(16, obs, act);
+                         w.emplace_resource<PreferenceBuffer>(16, obs, act);
+                         w.emplace_resource<ActionScale>(scale);
+                       });
+}
+
+void take(SystemHarness& h, const Step& s) {
+  h.component<Observation>(0).previous = {s.before, -s.before};
+  h.component<Observation>(0).values = {s.after, -s.after};
+  h.component<ExecutedAction>(0).commanded = {{0.002 * s.before, 0, 0}, {}, 1.0};
+  Intervention& rec = h.component<Intervention>(0);
+  rec.takeover = s.takeover;
+  rec.preferred = {{0.0, 0.0, 0.025}, {}, 0.0};       // normalised: z 0.5, gripper -1
+  rec.weak = {{0.0, -0.05, 0.0}, {0.15, 0, 0}, 1.0};  // y -1, rx 0.5, gripper 1
+  h.component<StepOutcome>(0) = StepOutcome{s.reward, s.terminated, s.terminated, s.truncated};
+  h.run();
+}
+
 TEST(TransitionRecorder, RoutesTakeoversToThePreferenceBufferAndTheRestOnline) {
-  SystemHarness h(std::make_shared<const TransitionRecorder>(NoParams{}), 1, 0, "recorder",
-                  [](World& w) {
-                    w.emplace_resource<OnlineBuffer>(16, 2, kActionSize);
-                    w.emplace_resource<PreferenceBuffer>(16, 2, kActionSize);
-                    w.emplace_resource<ActionScale>(ActionScale{0.05, 0.3});
-                  });
-  const std::vector<Step> steps = {{0, false, 0, false, false}, {1, true, 0, false, false},
-                                   {2, true, 1, true, false},   {3, false, 0, false, false},
-                                   {4, false, 0, false, true},  {5, false, 0, false, false}};
-  for (const Step& s : steps) {
-    h.component<Observation>(0).values = {s.obs, -s.obs};
-    h.component<ExecutedAction>(0).commanded = {{0.01 * s.obs, 0, 0}, {}, 1.0};
-    Intervention& rec = h.component<Intervention>(0);
-    rec.takeover = s.takeover;
-    rec.preferred = {{0.0, 0.0, 0.025}, {}, 0.0};   // normalised: z 0.5, gripper -1
-    rec.weak = {{0.0, -0.05, 0.0}, {0.15, 0, 0}, 1.0};  // y -1, rx 0.5, gripper 1
-    h.component<StepOutcome>(0) = StepOutcome{s.reward, s.terminated, s.terminated, s.truncated};
-    h.run();
-  }
+  SystemHarness h = recorder_harness(ActionScale{0.05, 0.3}, 2, kActionSize);
+  // an episode of three steps ending in success on a takeover, then two more steps
+  const std::vector<Step> steps = {{0, 1, false, 0, false, false}, {1, 2, true, 0, false, false},
+                                   {2, 3, true, 1, true, false},   {10, 11, false, 0, false, false},
+                                   {11, 12, false, 0, false, false}};
+  for (const Step& s : steps) take(h, s);
   const ReplayRing& online = h.resource<OnlineBuffer>().ring;
   const ReplayRing& prefs = h.resource<PreferenceBuffer>().ring;
-  // online: 0 -> 1, 3 -> 4, and 4 (the time limit) at once; step 5 still waits for its s'
-  ASSERT_EQ(online.size(), 3u);
-  const std::vector<float> online_obs = {0, 3, 4}, online_next = {1, 4, 4};
+  ASSERT_EQ(online.size(), 3u);  // every step at once: none waits for the next tick
+  const std::vector<float> online_obs = {0, 10, 11}, online_next = {1, 11, 12};
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(online.obs[2 * i], online_obs[i]) << i;
     EXPECT_EQ(online.obs[2 * i + 1], -online_obs[i]) << i;
     EXPECT_EQ(online.next_obs[2 * i], online_next[i]) << i;
-    EXPECT_FLOAT_EQ(online.action[kActionSize * i], 0.01f * online_obs[i] / 0.05f) << i;
-    EXPECT_EQ(online.done[i], 0.0f) << i;  // a time limit is not a termination
+    EXPECT_EQ(online.next_obs[2 * i + 1], -online_next[i]) << i;
+    EXPECT_FLOAT_EQ(online.action[kActionSize * i], 0.002f * online_obs[i] / 0.05f) << i;
+    EXPECT_EQ(online.done[i], 0.0f) << i;
   }
-  // preferences: 1 -> 2, and 2 (terminated, reward 1) at once
   ASSERT_EQ(prefs.size(), 2u);
   EXPECT_EQ(prefs.obs[0], 1.0f);
   EXPECT_EQ(prefs.next_obs[0], 2.0f);
   EXPECT_EQ(prefs.obs[2], 2.0f);
+  EXPECT_EQ(prefs.next_obs[2], 3.0f);  // the success step's true s', not its s
   EXPECT_EQ(prefs.reward[1], 1.0f);
   EXPECT_EQ(prefs.done[1], 1.0f);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -72,18 +81,54 @@ TEST(TransitionRecorder, RoutesTakeoversToThePreferenceBufferAndTheRestOnline) {
   }
 }
 
+// The three ways an episode ends, each checked field by field where it lands: the time limit
+// (d = 0, s' the state the step left, in D_online), success on a takeover (d = 1, reward 1, in
+// D_p with a_p and a_w) and a failure (d = 1, reward 0, in D_online).
+TEST(TransitionRecorder, TheLastStepOfAnEpisodeKeepsItsTrueNextObservationAndItsKindOfEnd) {
+  SystemHarness h = recorder_harness(ActionScale{0.05, 0.3}, 2, kActionSize);
+  take(h, {4, 5, false, 0.0, false, true});  // the time limit truncates: d = 0
+  take(h, {7, 8, true, 1.0, true, false});   // success while the operator drives: d = 1
+  take(h, {9, 6, false, 0.0, true, false});  // a failure (the bell tipped): d = 1, r = 0
+  const ReplayRing& online = h.resource<OnlineBuffer>().ring;
+  const ReplayRing& prefs = h.resource<PreferenceBuffer>().ring;
+  ASSERT_EQ(online.size(), 2u);
+  ASSERT_EQ(prefs.size(), 1u);
+  // time limit
+  EXPECT_EQ(online.obs[0], 4.0f);
+  EXPECT_EQ(online.obs[1], -4.0f);
+  EXPECT_EQ(online.next_obs[0], 5.0f);
+  EXPECT_EQ(online.next_obs[1], -5.0f);
+  EXPECT_FLOAT_EQ(online.action[0], 0.002f * 4 / 0.05f);
+  EXPECT_EQ(online.reward[0], 0.0f);
+  EXPECT_EQ(online.done[0], 0.0f) << "a truncated episode bootstraps from its s'";
+  // failure
+  EXPECT_EQ(online.obs[2], 9.0f);
+  EXPECT_EQ(online.next_obs[2], 6.0f);
+  EXPECT_EQ(online.next_obs[3], -6.0f);
+  EXPECT_FLOAT_EQ(online.action[kActionSize], 0.002f * 9 / 0.05f);
+  EXPECT_EQ(online.reward[1], 0.0f);
+  EXPECT_EQ(online.done[1], 1.0f);
+  // success on a takeover
+  EXPECT_EQ(prefs.obs[0], 7.0f);
+  EXPECT_EQ(prefs.obs[1], -7.0f);
+  EXPECT_EQ(prefs.next_obs[0], 8.0f);
+  EXPECT_EQ(prefs.next_obs[1], -8.0f);
+  EXPECT_FLOAT_EQ(prefs.action[2], 0.5f);   // a_p
+  EXPECT_FLOAT_EQ(prefs.action[6], -1.0f);
+  EXPECT_FLOAT_EQ(prefs.weak[1], -1.0f);    // a_w
+  EXPECT_FLOAT_EQ(prefs.weak[6], 1.0f);
+  EXPECT_EQ(prefs.reward[0], 1.0f);
+  EXPECT_EQ(prefs.done[0], 1.0f);
+}
+
 TEST(TransitionRecorder, StoresOnlyTheDimensionsTheArbiterLeavesToThePolicy) {
   ActionScale scale{0.05, 0.3};
   scale.learned = {true, true, true, false, false, false, false};  // orientation and gripper held
-  SystemHarness h(std::make_shared<const TransitionRecorder>(NoParams{}), 1, 0, "recorder",
-                  [&](World& w) {
-                    w.emplace_resource<OnlineBuffer>(16, 1, 3);
-                    w.emplace_resource<PreferenceBuffer>(16, 1, 3);
-                    w.emplace_resource<ActionScale>(scale);
-                  });
+  SystemHarness h = recorder_harness(scale, 1, 3);
+  h.component<Observation>(0).previous = {0.0};
   h.component<Observation>(0).values = {0.0};
   h.component<ExecutedAction>(0).commanded = {{0.01, -0.02, 0.05}, {0.3, 0, 0}, 1.0};
-  h.component<StepOutcome>(0) = StepOutcome{0.0, false, false, true};  // ends: stored at once
+  h.component<StepOutcome>(0) = StepOutcome{0.0, false, false, true};
   h.run();
   const ReplayRing& online = h.resource<OnlineBuffer>().ring;
   ASSERT_EQ(online.size(), 1u);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 
 #include "components/episode.h"
 #include "components/learner.h"
@@ -34,10 +35,11 @@ Pipeline ohp_learner(const std::string& hidden = "[16, 16]",
       "  - {name: buffers, type: replay_buffers, params: {observation_size: 3, action_size: 2,\n"
       "     online_capacity: 500, preference_capacity: 500}}\n"
       "  - {name: sample, type: replay_sample, params: {batch_size: 32, batches: 2}}\n"
-      "  - {name: base, type: base_rl_update, params: {step_actor: false}}\n"
+      "  - {name: base, type: base_rl_update}\n"
       "  - {name: online_gate, type: online_gate_update}\n"
       "  - {name: preference_gate, type: preference_gate_update}\n"
       "  - {name: guided, type: gate_guided_actor_update}\n"
+      "  - {name: actor_step, type: actor_step}\n"
       "  - {name: publish, type: policy_publish, period: 10}\n",
       "ohp-learner.yaml", builtin_registry(), overrides);
 }
@@ -73,11 +75,19 @@ struct LearnerState {
 };
 
 LearnerState state_of(World& world) {
-  LearnerNetworks& n = world.resource<LearnerNetworks>();
-  return {n.actor_params.values(), n.critic_params.values(), n.target_params.values(),
-          n.gate_params.values(), n.temperature_param.values(), n.actor_optimizer.first_moment(),
-          n.critic_optimizer.second_moment(), world.resource<PolicySnapshot>().actor_values,
-          n.iterations, n.critic_updates, n.actor_optimizer.steps(),
+  const ActorNetwork& actor = world.resource<ActorNetwork>();
+  const CriticNetworks& critic = world.resource<CriticNetworks>();
+  return {actor.params.values(),
+          critic.params.values(),
+          critic.target.values(),
+          world.resource<GateNetwork>().params.values(),
+          world.resource<Temperature>().param.values(),
+          actor.optimizer.first_moment(),
+          critic.optimizer.second_moment(),
+          world.resource<PolicySnapshot>().actor_values,
+          actor.iterations,
+          critic.updates,
+          actor.optimizer.steps(),
           world.resource<OnlineBuffer>().ring.size(),
           world.resource<PreferenceBuffer>().ring.size()};
 }
@@ -242,14 +252,14 @@ TEST(NumericalSafety, NonFiniteLossesSkipTheirUpdateAndLeaveTheParametersIntact)
   const Pipeline pipeline = ohp_learner();
   PipelineRun run(pipeline, nullptr);
   fill(run.world(), std::numeric_limits<double>::quiet_NaN(), true);  // every reward NaN
-  LearnerNetworks& net = run.world().resource<LearnerNetworks>();
-  const auto critic = net.critic_params.values();
+  const CriticNetworks& net = run.world().resource<CriticNetworks>();
+  const auto critic = net.params.values();
   run.run(10);
-  EXPECT_EQ(net.critic_params.values(), critic);
-  EXPECT_EQ(net.critic_updates, 0);
-  EXPECT_GE(net.skipped_updates, 20);  // two critic batches per iteration
-  for (float v : net.actor_params.values()) ASSERT_TRUE(std::isfinite(v));
-  for (float v : net.gate_params.values()) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_EQ(net.params.values(), critic);
+  EXPECT_EQ(net.updates, 0);
+  EXPECT_GE(net.skipped, 20);  // two critic batches per iteration
+  for (float v : run.world().resource<ActorNetwork>().params.values()) ASSERT_TRUE(std::isfinite(v));
+  for (float v : run.world().resource<GateNetwork>().params.values()) ASSERT_TRUE(std::isfinite(v));
 }
 
 // The ring positions come back too: transitions pushed after a resume land where they would have.
@@ -316,56 +326,69 @@ TEST_F(Checkpoints, AFaultInTheLastBufferLeavesTheNetworksUntouched) {
 TEST_F(Checkpoints, SavingWhileAnActorGradientIsPendingIsRefused) {
   const Pipeline pipeline = ohp_learner();
   PipelineRun run(pipeline, nullptr);
-  run.world().resource<LearnerNetworks>().actor_gradient =
-      LearnerNetworks::ActorGradient::pending;
+  run.world().resource<ActorGradient>().state = ActorGradient::State::ready;
   const std::string file = (dir_ / "mid.safetensors").string();
   try {
     learn::save_checkpoint(file, run.world());
     ADD_FAILURE() << "saved in the middle of an iteration";
   } catch (const RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("an actor gradient is pending"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("an actor gradient is waiting for actor_step"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(fs::exists(file));
 }
 
-std::string run_error(const std::string& base_params, bool with_guided) {
-  std::string text =
+// the learner's update modules as listed, on filled buffers, for 3 iterations: the error, or ""
+std::string run_error(const std::string& modules, Pipeline* kept = nullptr,
+                      std::unique_ptr<PipelineRun>* run_out = nullptr) {
+  const std::string text =
       "run: {entities: 0, ticks: 1, seed: 9}\n"
       "systems:\n"
       "  - {name: setup, type: learner_setup, params: {observation_size: 3, action_size: 2,\n"
       "     hidden: [8], seed: 4}}\n"
       "  - {name: buffers, type: replay_buffers, params: {observation_size: 3, action_size: 2,\n"
       "     online_capacity: 500, preference_capacity: 500}}\n"
-      "  - {name: sample, type: replay_sample, params: {batch_size: 16}}\n"
-      "  - {name: base, type: base_rl_update, params: " + base_params + "}\n";
-  if (with_guided) text += "  - {name: guided, type: gate_guided_actor_update}\n";
-  const Pipeline pipeline = load_pipeline_text(text, "handoff.yaml", builtin_registry());
-  PipelineRun run(pipeline, nullptr);
-  fill(run.world());
+      "  - {name: sample, type: replay_sample, params: {batch_size: 16}}\n" + modules;
+  Pipeline local;
+  Pipeline& pipeline = kept != nullptr ? *kept : local;
+  pipeline = load_pipeline_text(text, "handoff.yaml", builtin_registry());
+  auto run = std::make_unique<PipelineRun>(pipeline, nullptr);
+  fill(run->world());
+  std::string error;
   try {
-    run.run(3);
+    run->run(3);
   } catch (const std::exception& e) {
-    return e.what();
+    error = e.what();
   }
-  return "";
+  if (run_out != nullptr) *run_out = std::move(run);
+  return error;
 }
 
-TEST(ActorGradientHandOff, AGradientLeftForNobodyIsAnError) {
-  EXPECT_NE(run_error("{step_actor: false}", false).find("but nothing took it"),
-            std::string::npos)
-      << run_error("{step_actor: false}", false);
+const char* const kBase = "  - {name: base, type: base_rl_update}\n";
+const char* const kGuided = "  - {name: guided, type: gate_guided_actor_update}\n";
+const char* const kStep = "  - {name: actor_step, type: actor_step}\n";
+
+TEST(ActorGradientHandOff, AGradientNobodyAppliesIsAnError) {
+  const std::string error = run_error(std::string(kBase) + kGuided);
+  EXPECT_NE(error.find("was never applied: add actor_step"), std::string::npos) << error;
 }
 
-TEST(ActorGradientHandOff, TwoActorStepsInOneIterationAreAnError) {
-  EXPECT_NE(run_error("{step_actor: true}", true).find("set its step_actor to false"),
-            std::string::npos)
-      << run_error("{step_actor: true}", true);
+TEST(ActorGradientHandOff, EveryIterationTakesExactlyOneActorStepOnTheSumOfItsTerms) {
+  Pipeline pipeline;
+  std::unique_ptr<PipelineRun> run;
+  ASSERT_EQ(run_error(std::string(kBase) + kGuided + kStep, &pipeline, &run), "");
+  const ActorNetwork& actor = run->world().resource<ActorNetwork>();
+  EXPECT_EQ(actor.iterations, 3);
+  EXPECT_EQ(actor.optimizer.steps(), 3);
+  const ActorGradient& gradient = run->world().resource<ActorGradient>();
+  EXPECT_EQ(gradient.state, ActorGradient::State::empty);
+  for (float g : gradient.values) ASSERT_EQ(g, 0.0f) << "actor_step clears what it applied";
 }
 
-TEST(ActorGradientHandOff, BothValidWiringsRun) {
-  EXPECT_EQ(run_error("{step_actor: true}", false), "");
-  EXPECT_EQ(run_error("{step_actor: false}", true), "");
+TEST(ActorGradientHandOff, EitherTermAloneAlsoTrainsTheActor) {
+  EXPECT_EQ(run_error(std::string(kBase) + kStep), "");
+  EXPECT_EQ(run_error(std::string(kGuided) + kStep), "");  // the gate as initialised
 }
 
 // Column blocks and critic members run as parallel jobs under tbb; the result must be the
@@ -382,7 +405,7 @@ TEST(LearnerWorkers, TwoWorkersGiveTheSerialResultBitForBit) {
   fill(two.world());
   serial.run(30);
   two.run(30);
-  EXPECT_EQ(serial.world().resource<LearnerNetworks>().iterations, 30);
+  EXPECT_EQ(serial.world().resource<ActorNetwork>().iterations, 30);
   EXPECT_TRUE(state_of(serial.world()) == state_of(two.world()));
   EXPECT_EQ(state_of(serial.world()).actor, state_of(two.world()).actor);
   EXPECT_EQ(state_of(serial.world()).critic, state_of(two.world()).critic);

@@ -25,9 +25,11 @@ std::unique_ptr<SystemHarness> harness(const std::string& mode) {
   p.mode = mode;
   return std::make_unique<SystemHarness>(std::make_shared<const LearnedPolicy>(p), 1, 0, "policy",
                                          [](World& w) {
-                                           const LearnerNetworks& net =
-                                               w.emplace_resource<LearnerNetworks>(small());
-                                           w.emplace_resource<PolicySnapshot>(initial_snapshot(net));
+                                           RandomStream init(small().seed);
+                                           const ActorNetwork& actor =
+                                               w.emplace_resource<ActorNetwork>(small(), init);
+                                           w.emplace_resource<PolicySnapshot>(
+                                               initial_snapshot(small(), actor));
                                            w.emplace_resource<ActionScale>(ActionScale{0.05, 0.3});
                                          });
 }
@@ -49,7 +51,7 @@ TEST(LearnedPolicy, ActsWithTheInitialActorUntilASnapshotThenWithTheSnapshot) {
   const std::vector<double> o = {0.3, -0.2, 0.5, 0.1};
   h->component<Observation>(0).values = o;
   h->run();
-  const nn::Buffer<float> initial = h->resource<LearnerNetworks>().actor_params.values();
+  const nn::Buffer<float> initial = h->resource<ActorNetwork>().params.values();
   PolicyAction a = h->component<PolicyAction>(0);
   EXPECT_TRUE(a.prior);
   ArmAction want = expected(initial, o);

@@ -29,10 +29,11 @@ Pipeline learner_pipeline(const std::string& systems, const std::string& find = 
   return load_pipeline_text(text, "learner-test.yaml", builtin_registry());
 }
 
-double mean_action(LearnerNetworks& net, float state) {
+double mean_action(const World& world, float state) {
+  const ActorNetwork& actor = world.resource<ActorNetwork>();
   nn::Matrix<float> obs(1, 1), action;
   obs(0, 0) = state;
-  net.actor.mean_action(net.actor_params, obs, action);
+  actor.policy.mean_action(actor.params, obs, action);
   return action(0, 0);
 }
 
@@ -46,7 +47,8 @@ std::size_t block(const nn::Parameters<float>& params, const std::string& name) 
 TEST(LearningSanity, SacFindsTheOptimumOfAContinuousBandit) {
   const Pipeline p = learner_pipeline(
       "  - {name: sample, type: replay_sample, params: {batch_size: 64, batches: 1, online_fraction: 1.0}}\n"
-      "  - {name: base, type: base_rl_update, params: {gamma: 0.9}}\n");
+      "  - {name: base, type: base_rl_update, params: {gamma: 0.9}}\n"
+      "  - {name: actor_step, type: actor_step}\n");
   PipelineRun run(p, nullptr);
   // one state, terminal after one step, reward peaked at a = 0.4
   RandomStream rng(8);
@@ -56,12 +58,14 @@ TEST(LearningSanity, SacFindsTheOptimumOfAContinuousBandit) {
     const double a = rng.uniform(-1, 1);
     online.push(&s, &a, nullptr, 1.0 - 4.0 * (a - 0.4) * (a - 0.4), true, &s);
   }
-  LearnerNetworks& net = run.world().resource<LearnerNetworks>();
-  const double before = mean_action(net, 0.0f);
+  const double before = mean_action(run.world(), 0.0f);
   run.run(1500);
-  EXPECT_NEAR(mean_action(net, 0.0f), 0.4, 0.08) << "started at " << before;
-  EXPECT_EQ(net.iterations, 1500);
-  EXPECT_EQ(net.skipped_updates, 0);
+  EXPECT_NEAR(mean_action(run.world(), 0.0f), 0.4, 0.08) << "started at " << before;
+  EXPECT_EQ(run.world().resource<ActorNetwork>().iterations, 1500);
+  EXPECT_EQ(run.world().resource<CriticNetworks>().skipped +
+                run.world().resource<ActorGradient>().skipped +
+                run.world().resource<Temperature>().skipped,
+            0);
 }
 
 // The actor trained by the base loss against a fixed critic (a learning rate of 1e-12) plus the
@@ -70,9 +74,10 @@ TEST(LearningSanity, SacFindsTheOptimumOfAContinuousBandit) {
 double train_actor(double gate_bias, double lambda) {
   const Pipeline p = learner_pipeline(
       "  - {name: sample, type: replay_sample, params: {batch_size: 32, batches: 1, online_fraction: 0.5}}\n"
-      "  - {name: base, type: base_rl_update, params: {step_actor: false}}\n"
+      "  - {name: base, type: base_rl_update}\n"
       "  - {name: guided, type: gate_guided_actor_update, params: {lambda_pref: " +
-          std::to_string(lambda) + "}}\n",
+          std::to_string(lambda) + "}}\n"
+      "  - {name: actor_step, type: actor_step}\n",
       "critic_learning_rate: 0.001", "critic_learning_rate: 1.0e-12");
   PipelineRun run(p, nullptr);
   ReplayRing& online = run.world().resource<OnlineBuffer>().ring;
@@ -82,14 +87,15 @@ double train_actor(double gate_bias, double lambda) {
     online.push(&s, &a, nullptr, 0.0, false, &s);
     prefs.push(&s, &a_p, &a_w, 0.0, false, &s);
   }
-  LearnerNetworks& net = run.world().resource<LearnerNetworks>();
-  net.gate_params.value(block(net.gate_params, "gate.output.bias"))(0, 0) = float(gate_bias);
-  const auto critic = net.critic_params.values();
+  GateNetwork& gate = run.world().resource<GateNetwork>();
+  gate.params.value(block(gate.params, "gate.output.bias"))(0, 0) = float(gate_bias);
+  const CriticNetworks& net = run.world().resource<CriticNetworks>();
+  const auto critic = net.params.values();
   run.run(300);
   for (std::size_t i = 0; i < critic.size(); ++i) {
-    EXPECT_NEAR(net.critic_params.values()[i], critic[i], 1e-6) << "the critic stays fixed";
+    EXPECT_NEAR(net.params.values()[i], critic[i], 1e-6) << "the critic stays fixed";
   }
-  return mean_action(net, 1.0f);
+  return mean_action(run.world(), 1.0f);
 }
 
 TEST(LearningSanity, GateGuidedLossPullsTowardThePreferredActionOnlyWhereTheGateIsOpen) {
@@ -108,9 +114,11 @@ TEST(LearningSanity, GateClosesOnOnlineStatesAndFitsSigmaOfTheAdvantageOnPrefere
       "  - {name: online_gate, type: online_gate_update}\n"
       "  - {name: preference_gate, type: preference_gate_update}\n");
   PipelineRun run(p, nullptr);
-  LearnerNetworks& net = run.world().resource<LearnerNetworks>();
+  ActorNetwork& actor = run.world().resource<ActorNetwork>();
+  const CriticNetworks& critic = run.world().resource<CriticNetworks>();
+  GateNetwork& gate = run.world().resource<GateNetwork>();
   // a near-deterministic policy, so the target does not depend on the noise
-  auto log_sigma = net.actor_params.value(block(net.actor_params, "actor.output.bias"));
+  auto log_sigma = actor.params.value(block(actor.params, "actor.output.bias"));
   log_sigma(1, 0) = -30.0f;
   ReplayRing& online = run.world().resource<OnlineBuffer>().ring;
   ReplayRing& prefs = run.world().resource<PreferenceBuffer>().ring;
@@ -125,7 +133,7 @@ TEST(LearningSanity, GateClosesOnOnlineStatesAndFitsSigmaOfTheAdvantageOnPrefere
     nn::Matrix<float> obs(1, 1);
     obs(0, 0) = state;
     nn::GateTape<float> tape;
-    net.gate.forward(net.gate_params, obs, tape);
+    gate.gate.forward(gate.params, obs, tape);
     return double(tape.beta(0, 0));
   };
   // the target, from the same fixed critic and policy
@@ -133,14 +141,15 @@ TEST(LearningSanity, GateClosesOnOnlineStatesAndFitsSigmaOfTheAdvantageOnPrefere
   one.obs = nn::Matrix<float>::Constant(1, 1, 1.0f);
   one.action = nn::Matrix<float>::Constant(1, 1, 0.8f);
   nn::Matrix<float> target;
-  net.gate_params.zero_grad();
+  nn::Buffer<float> unused(gate.params.size(), 0.0f);
   const nn::Matrix<float> no_noise = nn::Matrix<float>::Zero(1, 1);
-  (void)learn::preference_gate_loss(net.networks(), one, no_noise, &target);
+  (void)learn::preference_gate_loss(gate.view(), actor.view(), critic.view(), one, no_noise,
+                                    unused, &target);
   EXPECT_LT(beta(-1.0f), 0.05);
   EXPECT_NEAR(beta(1.0f), target(0, 0), 0.05);
   EXPECT_GT(target(0, 0), 0.0);
   EXPECT_LT(target(0, 0), 1.0);
-  EXPECT_NEAR(net.stats.beta_target, target(0, 0), 1e-3);
+  EXPECT_NEAR(gate.beta_target, target(0, 0), 1e-3);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "systems/learn/ohp_losses.h"
+#include "engine/learn/ohp_losses.h"
 #include "tests/engine/nn/gradient_check.h"
 
 namespace ohprl::learn {
@@ -15,6 +15,8 @@ using nn::testing::expect_gradient;
 using nn::testing::random_matrix;
 
 constexpr Eigen::Index kObs = 4, kAct = 2, kBatch = 6;
+double* const kNoStatistic = nullptr;  // a loss's optional outputs, not wanted
+Matrix<double>* const kNoTargets = nullptr;
 
 struct Fixture {
   RandomStream rng{21};
@@ -23,8 +25,10 @@ struct Fixture {
   nn::CriticEnsemble<double> critic{critic_params, "q", kObs, kAct, 2, {5, 4}};
   nn::CriticEnsemble<double> target_layout{target_params, "q", kObs, kAct, 2, {5, 4}};
   nn::Gate<double> gate{gate_params, "beta", kObs, {5, 4}};
-  Networks<double> nets{actor, actor_params, critic,  critic_params, target_params,
-                        gate,  gate_params,  nullptr, nullptr, 1};
+  Actor<double> pi{actor, actor_params};
+  Critic<double> q{critic, critic_params, target_params};
+  GateNet<double> beta{gate, gate_params};
+  Execution<double> exec;  // a temporary workspace, serial, one block
   Transitions<double> batch;
   Matrix<double> noise, next_noise;
 
@@ -57,7 +61,7 @@ TEST(LossGradient, CriticWithAndWithoutTheEntropyBackup) {
     Fixture f;
     auto loss = [&] {
       f.critic_params.zero_grad();
-      return critic_loss(f.nets, f.batch, 0.2, 0.97, backup, f.next_noise);
+      return critic_loss(f.q, f.pi, f.batch, 0.2, 0.97, backup, f.next_noise, f.critic_params.grads());
     };
     loss();
     const auto analytic = f.critic_params.grads();
@@ -69,7 +73,7 @@ TEST(LossGradient, CriticTargetIsTheMinOverTargetCriticsWithTheEntropyTermAndNoB
   Fixture f;
   f.actor_params.zero_grad();
   f.critic_params.zero_grad();
-  (void)critic_loss(f.nets, f.batch, 0.2, 0.97, true, f.next_noise);
+  (void)critic_loss(f.q, f.pi, f.batch, 0.2, 0.97, true, f.next_noise, f.critic_params.grads());
   for (double g : f.actor_params.grads()) EXPECT_EQ(g, 0.0);
   // the target by hand, column by column
   nn::PolicySample<double> next;
@@ -89,8 +93,10 @@ TEST(LossGradient, CriticTargetIsTheMinOverTargetCriticsWithTheEntropyTermAndNoB
     }
     return sum / (2.0 * kBatch);
   };
-  const double with_entropy = critic_loss(f.nets, f.batch, alpha, gamma, true, f.next_noise);
-  const double without = critic_loss(f.nets, f.batch, alpha, gamma, false, f.next_noise);
+  const double with_entropy =
+      critic_loss(f.q, f.pi, f.batch, alpha, gamma, true, f.next_noise, f.critic_params.grads());
+  const double without =
+      critic_loss(f.q, f.pi, f.batch, alpha, gamma, false, f.next_noise, f.critic_params.grads());
   EXPECT_NEAR(with_entropy, loss_by_hand(true, true), 1e-12);
   EXPECT_NEAR(without, loss_by_hand(false, true), 1e-12);
   EXPECT_GT(std::abs(with_entropy - without), 1e-6) << "the entropy switch changes the target";
@@ -99,21 +105,22 @@ TEST(LossGradient, CriticTargetIsTheMinOverTargetCriticsWithTheEntropyTermAndNoB
   Transitions<double> ends = f.batch;
   ends.done.setOnes();
   const double r_only = (online.q.rowwise() - f.batch.reward.row(0)).squaredNorm() / online.q.size();
-  EXPECT_NEAR(critic_loss(f.nets, ends, alpha, gamma, true, f.next_noise), r_only, 1e-12);
+  EXPECT_NEAR(critic_loss(f.q, f.pi, ends, alpha, gamma, true, f.next_noise, f.critic_params.grads()),
+              r_only, 1e-12);
 }
 
 TEST(LossGradient, Actor) {
   Fixture f;
   auto loss = [&] {
     f.actor_params.zero_grad();
-    return actor_loss(f.nets, f.batch.obs, 0.3, f.noise);
+    return actor_loss(f.pi, f.q, f.batch.obs, 0.3, f.noise, f.actor_params.grads());
   };
   loss();
   const auto analytic = f.actor_params.grads();
   expect_gradient(f.actor_params.values(), analytic, loss, "actor");
   // the critic is not trained by the actor's loss
   f.critic_params.zero_grad();
-  (void)actor_loss(f.nets, f.batch.obs, 0.3, f.noise);
+  (void)actor_loss(f.pi, f.q, f.batch.obs, 0.3, f.noise, f.actor_params.grads());
   for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
 }
 
@@ -133,7 +140,7 @@ TEST(LossGradient, OnlineGate) {
   Fixture f;
   auto loss = [&] {
     f.gate_params.zero_grad();
-    return online_gate_loss(f.nets, f.batch.obs);
+    return online_gate_loss(f.beta, f.batch.obs, f.gate_params.grads());
   };
   loss();
   const auto analytic = f.gate_params.grads();
@@ -144,7 +151,7 @@ TEST(LossGradient, PreferenceGateWithADetachedTarget) {
   Fixture f;
   auto loss = [&] {
     f.gate_params.zero_grad();
-    return preference_gate_loss(f.nets, f.batch, f.noise);
+    return preference_gate_loss(f.beta, f.pi, f.q, f.batch, f.noise, f.gate_params.grads());
   };
   loss();
   const auto analytic = f.gate_params.grads();
@@ -152,7 +159,7 @@ TEST(LossGradient, PreferenceGateWithADetachedTarget) {
   f.actor_params.zero_grad();
   f.critic_params.zero_grad();
   Matrix<double> target;
-  (void)preference_gate_loss(f.nets, f.batch, f.noise, &target);
+  (void)preference_gate_loss(f.beta, f.pi, f.q, f.batch, f.noise, f.gate_params.grads(), &target);
   for (double g : f.actor_params.grads()) EXPECT_EQ(g, 0.0);
   for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
   // sigma(mean_i Q_i(s, a_p) - mean_i Q_i(s, a~_w)), by hand
@@ -171,13 +178,13 @@ TEST(LossGradient, GateGuidedActorWithADetachedGate) {
   Fixture f;
   auto loss = [&] {
     f.actor_params.zero_grad();
-    return preference_actor_loss(f.nets, f.batch, 0.7, f.noise);
+    return preference_actor_loss(f.pi, f.beta, f.batch, 0.7, f.noise, f.actor_params.grads());
   };
   loss();
   const auto analytic = f.actor_params.grads();
   expect_gradient(f.actor_params.values(), analytic, loss, "gate-guided actor");
   f.gate_params.zero_grad();
-  (void)preference_actor_loss(f.nets, f.batch, 0.7, f.noise);
+  (void)preference_actor_loss(f.pi, f.beta, f.batch, 0.7, f.noise, f.actor_params.grads());
   for (double g : f.gate_params.grads()) EXPECT_EQ(g, 0.0);
 }
 
@@ -188,9 +195,9 @@ TEST(LossGradient, InColumnBlocksRunInAnyOrder) {
   const nn::testing::ReversedParallelFor reversed;
   const auto configure = [&](Fixture& f, LossWorkspace<double>& ws, const ParallelFor* parallel,
                              int blocks) {
-    f.nets.workspace = &ws;  // reused between calls, as the learner does
-    f.nets.parallel = parallel;
-    f.nets.blocks = blocks;
+    f.exec.workspace = &ws;  // reused between calls, as the learner does
+    f.exec.parallel = parallel;
+    f.exec.blocks = blocks;
   };
   struct Case {
     const char* name;
@@ -199,15 +206,29 @@ TEST(LossGradient, InColumnBlocksRunInAnyOrder) {
   };
   const Case cases[] = {
       {"critic", [](Fixture& f) -> Parameters<double>& { return f.critic_params; },
-       [](Fixture& f) { return critic_loss(f.nets, f.batch, 0.2, 0.97, true, f.next_noise); }},
+       [](Fixture& f) {
+         return critic_loss(f.q, f.pi, f.batch, 0.2, 0.97, true, f.next_noise,
+                            f.critic_params.grads(), f.exec);
+       }},
       {"actor", [](Fixture& f) -> Parameters<double>& { return f.actor_params; },
-       [](Fixture& f) { return actor_loss(f.nets, f.batch.obs, 0.3, f.noise); }},
+       [](Fixture& f) {
+         return actor_loss(f.pi, f.q, f.batch.obs, 0.3, f.noise, f.actor_params.grads(),
+                           kNoStatistic, f.exec);
+       }},
       {"online gate", [](Fixture& f) -> Parameters<double>& { return f.gate_params; },
-       [](Fixture& f) { return online_gate_loss(f.nets, f.batch.obs); }},
+       [](Fixture& f) {
+         return online_gate_loss(f.beta, f.batch.obs, f.gate_params.grads(), kNoStatistic, f.exec);
+       }},
       {"preference gate", [](Fixture& f) -> Parameters<double>& { return f.gate_params; },
-       [](Fixture& f) { return preference_gate_loss(f.nets, f.batch, f.noise); }},
+       [](Fixture& f) {
+         return preference_gate_loss(f.beta, f.pi, f.q, f.batch, f.noise, f.gate_params.grads(),
+                                     kNoTargets, kNoStatistic, f.exec);
+       }},
       {"gate-guided actor", [](Fixture& f) -> Parameters<double>& { return f.actor_params; },
-       [](Fixture& f) { return preference_actor_loss(f.nets, f.batch, 0.7, f.noise); }},
+       [](Fixture& f) {
+         return preference_actor_loss(f.pi, f.beta, f.batch, 0.7, f.noise, f.actor_params.grads(),
+                                      1e-6, 1.0, f.exec);
+       }},
   };
   for (const Case& c : cases) {
     const auto run = [&](const ParallelFor* parallel, int blocks, Buffer<double>& grads) {

@@ -42,12 +42,13 @@ TEST(TrainingRun, SyncWithOneUpdatePerStepIsThePlainRunToTheBit) {
   const World& b = split.world();
   EXPECT_EQ(b.tick(), kSteps);
   EXPECT_EQ(b.tick(Timeline::learner), kSteps);
-  const LearnerNetworks& na = a.resource<LearnerNetworks>();
-  const LearnerNetworks& nb = b.resource<LearnerNetworks>();
+  const ActorNetwork& na = a.resource<ActorNetwork>();
+  const ActorNetwork& nb = b.resource<ActorNetwork>();
   ASSERT_GT(na.iterations, 0);
   EXPECT_EQ(na.iterations, nb.iterations);
-  EXPECT_TRUE(na.actor_params.values() == nb.actor_params.values());
-  EXPECT_TRUE(na.critic_params.values() == nb.critic_params.values());
+  EXPECT_TRUE(na.params.values() == nb.params.values());
+  EXPECT_TRUE(a.resource<CriticNetworks>().params.values() ==
+              b.resource<CriticNetworks>().params.values());
   EXPECT_TRUE(a.resource<OnlineBuffer>().ring.obs == b.resource<OnlineBuffer>().ring.obs);
   EXPECT_EQ(a.resource<PolicySnapshot>().version, b.resource<PolicySnapshot>().version);
 }
@@ -62,11 +63,11 @@ TEST(TrainingRun, SyncRunsTheGivenUpdatesAfterEveryStep) {
   EXPECT_EQ(three.world().tick(), kSteps);
   EXPECT_EQ(three.world().tick(Timeline::learner), 3 * kSteps);
   // the same experience (the acting side saw the same policy until the first publication)...
-  EXPECT_GT(three.world().resource<LearnerNetworks>().iterations,
-            2 * one.world().resource<LearnerNetworks>().iterations);
+  EXPECT_GT(three.world().resource<ActorNetwork>().iterations,
+            2 * one.world().resource<ActorNetwork>().iterations);
   // ...learned from three times as often
-  EXPECT_FALSE(one.world().resource<LearnerNetworks>().actor_params.values() ==
-               three.world().resource<LearnerNetworks>().actor_params.values());
+  EXPECT_FALSE(one.world().resource<ActorNetwork>().params.values() ==
+               three.world().resource<ActorNetwork>().params.values());
 }
 
 TEST(TrainingRun, AsyncLearnsOnItsOwnThreadWhileTheArmSteps) {
@@ -100,7 +101,7 @@ TEST(TrainingRun, AsyncLearnsOnItsOwnThreadWhileTheArmSteps) {
       w.resource<OnlineBuffer>().ring.size() + w.resource<PreferenceBuffer>().ring.size();
   EXPECT_GE(recorded + 1, steps);  // each step's transition, the last one's once s' is known
   EXPECT_GT(w.tick(Timeline::learner), 0u);
-  EXPECT_GT(w.resource<LearnerNetworks>().iterations, 0);
+  EXPECT_GT(w.resource<ActorNetwork>().iterations, 0);
   EXPECT_GT(w.resource<PolicySnapshot>().version, 0);  // published while the arm moved
   EXPECT_GT(w.resource<ActingPolicy>().version, 0);    // and picked up by the acting side
 }

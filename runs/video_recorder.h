@@ -19,7 +19,7 @@ namespace ohprl {
 class SceneRenderer;
 }
 
-namespace ohprl::cli {
+namespace ohprl::runs {
 
 class VideoRecorder {
  public:
@@ -41,4 +41,4 @@ class VideoRecorder {
   bool finished_ = false;
 };
 
-}  // namespace ohprl::cli
+}  // namespace ohprl::runs

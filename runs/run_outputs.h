@@ -13,7 +13,7 @@
 #include "engine/pipeline/pipeline.h"
 #include "engine/schedule/profiler.h"
 
-namespace ohprl::cli {
+namespace ohprl::runs {
 
 struct RunInfo {
   std::string pipeline;
@@ -39,12 +39,9 @@ struct EpisodeSummary {
   std::int64_t reward_false_positives = 0, reward_false_negatives = 0;
 };
 
-/// How many of `episodes` each entity contributes: equal shares, the first ones one more. Taking
-/// each entity's first episodes, rather than the first to finish overall, keeps long episodes
-/// (often the failures) from being cut off by the run's end.
-[[nodiscard]] std::vector<std::size_t> episode_quotas(std::size_t episodes, std::size_t entities);
-/// The records that count: each entity's first quota[e], in the order they finished.
-[[nodiscard]] std::vector<EpisodeRecord> counted_episodes(const std::vector<EpisodeRecord>& records,
+/// The records that count toward a quota (engine/run/run_loop.h's episode_quotas): each
+/// entity's first quota[e], in the order they finished.
+[[nodiscard]] std::vector<EpisodeRecord> counted_records(const std::vector<EpisodeRecord>& records,
                                                           const std::vector<std::size_t>& quotas);
 
 /// `runs/<pipeline stem>-<yyyymmdd-hhmmss>`, made unique with a suffix.
@@ -64,4 +61,4 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
 void write_profile_outputs(const std::string& directory, const Schedule& schedule,
                            const Profiler& profiler, const std::string& stem = "profile");
 
-}  // namespace ohprl::cli
+}  // namespace ohprl::runs

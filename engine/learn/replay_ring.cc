@@ -1,6 +1,7 @@
-#include "components/replay.h"
+#include "engine/learn/replay_ring.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace ohprl {
 

@@ -1,4 +1,4 @@
-#include "apps/ohprl/run_outputs.h"
+#include "runs/run_outputs.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,15 +6,15 @@
 #include <filesystem>
 #include <sstream>
 
-#include "apps/ohprl/cli_args.h"
 #include "components/episode.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/text_format.h"
 #include "engine/pipeline/scalar_format.h"
 #include "engine/plot/line_plot.h"
+#include "engine/run/run_loop.h"
 #include "engine/schedule/profile_report.h"
 
-namespace ohprl::cli {
+namespace ohprl::runs {
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,13 +29,7 @@ std::string fixed(double value, int decimals) {
 
 }  // namespace
 
-std::vector<std::size_t> episode_quotas(std::size_t episodes, std::size_t entities) {
-  std::vector<std::size_t> quotas(entities, entities == 0 ? 0 : episodes / entities);
-  for (std::size_t e = 0; e < entities && e < episodes % entities; ++e) ++quotas[e];
-  return quotas;
-}
-
-std::vector<EpisodeRecord> counted_episodes(const std::vector<EpisodeRecord>& records,
+std::vector<EpisodeRecord> counted_records(const std::vector<EpisodeRecord>& records,
                                             const std::vector<std::size_t>& quotas) {
   std::vector<std::size_t> taken(quotas.size(), 0);
   std::vector<EpisodeRecord> out;
@@ -75,7 +69,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   std::vector<EpisodeRecord> records;
   if (has_log) records = world.resource<EpisodeLog>().records;
   if (info.episode_limit > 0) {
-    records = counted_episodes(records, episode_quotas(info.episode_limit, world.entities()));
+    records = counted_records(records, episode_quotas(info.episode_limit, world.entities()));
   }
 
   EpisodeSummary summary;
@@ -238,4 +232,4 @@ void write_profile_outputs(const std::string& directory, const Schedule& schedul
   write_file_atomically(directory + "/" + stem + ".csv", profile_csv(schedule, profiler));
 }
 
-}  // namespace ohprl::cli
+}  // namespace ohprl::runs

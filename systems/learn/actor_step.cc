@@ -1,0 +1,19 @@
+#include "systems/learn/actor_step.h"
+
+#include <algorithm>
+
+namespace ohprl {
+
+void ActorStep::run(SystemContext& context, const View& data) const {
+  ActorGradient& gradient = data.get<ActorGradient>();
+  if (gradient.state == ActorGradient::State::empty) return;  // nothing learned this tick
+  ActorNetwork& actor = data.get<ActorNetwork>();
+  if (gradient.state == ActorGradient::State::ready) {
+    actor.optimizer.step(actor.params, gradient.values, context.parallel());
+  }
+  std::fill(gradient.values.begin(), gradient.values.end(), 0.0f);
+  gradient.state = ActorGradient::State::empty;
+  ++actor.iterations;
+}
+
+}  // namespace ohprl
