@@ -1,4 +1,21 @@
 # Systems, one folder per concern, one system per file pair.
+
+# Tasks: every folder under tasks/ with a task.cc is a task (systems/tasks/task.h); its sources
+# join the library and all_tasks.cc lists its make_<folder>_task().
+file(GLOB OHPRL_TASK_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tasks/*)
+set(OHPRL_TASK_SOURCES)
+set(OHPRL_TASK_DECLARATIONS "")
+set(OHPRL_TASK_CALLS "")
+foreach(dir ${OHPRL_TASK_DIRS})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/task.cc)
+    get_filename_component(task ${dir} NAME)
+    file(GLOB task_sources CONFIGURE_DEPENDS ${dir}/*.cc)
+    list(APPEND OHPRL_TASK_SOURCES ${task_sources})
+    string(APPEND OHPRL_TASK_DECLARATIONS "std::unique_ptr<const Task> make_${task}_task();\n")
+    string(APPEND OHPRL_TASK_CALLS "    out.push_back(make_${task}_task());\n")
+  endif()
+endforeach()
+configure_file(tasks/all_tasks.cc.in ${CMAKE_CURRENT_BINARY_DIR}/all_tasks.cc @ONLY)
 add_library(ohprl_systems
   arbiter/intervention_arbiter.cc
   buffers/transition_recorder.cc
@@ -48,19 +65,10 @@ add_library(ohprl_systems
   sensors/observation_features.cc
   sim/mujoco_physics.cc
   sim/mujoco_scene.cc
-  tasks/press_bell_expert.cc
-  tasks/press_bell_judge.cc
-  tasks/press_bell_reset.cc
-  tasks/press_bell_scene.cc
-  tasks/move_sandbag_expert.cc
-  tasks/move_sandbag_judge.cc
-  tasks/move_sandbag_reset.cc
-  tasks/move_sandbag_scene.cc
-  tasks/push_ball_expert.cc
-  tasks/push_ball_judge.cc
-  tasks/push_ball_reset.cc
-  tasks/push_ball_scene.cc
-  tasks/task_common.cc)
+  tasks/task.cc
+  tasks/task_common.cc
+  ${OHPRL_TASK_SOURCES}
+  ${CMAKE_CURRENT_BINARY_DIR}/all_tasks.cc)
 # a real SpaceMouse through spacenavd (systems/human/spacenav_source.cc)
 find_library(SPNAV_LIBRARY spnav REQUIRED)
 target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components ohprl_nn

@@ -34,15 +34,7 @@
 #include "systems/sensors/body_state_sensor.h"
 #include "systems/sensors/observation_builder.h"
 #include "systems/sim/mujoco_physics.h"
-#include "systems/tasks/move_sandbag_expert.h"
-#include "systems/tasks/move_sandbag_judge.h"
-#include "systems/tasks/move_sandbag_reset.h"
-#include "systems/tasks/press_bell_expert.h"
-#include "systems/tasks/press_bell_judge.h"
-#include "systems/tasks/press_bell_reset.h"
-#include "systems/tasks/push_ball_expert.h"
-#include "systems/tasks/push_ball_judge.h"
-#include "systems/tasks/push_ball_reset.h"
+#include "systems/tasks/task.h"
 
 namespace ohprl {
 
@@ -71,16 +63,11 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<DepthCamera>("depth_camera", "depth images by ray packets, as point clouds");
   registry.add<WorkspaceMapUpdate>("workspace_map", "OctoMap occupancy and the unsafe region");
   registry.add<UnsafeCheck>("unsafe_check", "the proposed motion's sweep against the unsafe region");
-  // tasks
-  registry.add<PressBellJudge>("press_bell_judge", "button pressed, bell tipped or pushed away");
-  registry.add<PressBellReset>("press_bell_reset", "arm home, bell at a random spot");
-  registry.add<PressBellExpert>("press_bell_expert", "scripted press from above (privileged)");
-  registry.add<PushBallJudge>("push_ball_judge", "ball in the goal zone, ball off the table");
-  registry.add<PushBallReset>("push_ball_reset", "arm home, ball and goal at random spots");
-  registry.add<PushBallExpert>("push_ball_expert", "scripted line-up and push (privileged)");
-  registry.add<MoveSandbagJudge>("move_sandbag_judge", "bag resting in the bin, bag dropped");
-  registry.add<MoveSandbagReset>("move_sandbag_reset", "arm home, bag and bin at random spots");
-  registry.add<MoveSandbagExpert>("move_sandbag_expert", "scripted grasp, carry, place");
+  // tasks: each folder of systems/tasks registers its own judge, reset and expert
+  for (const auto& task : builtin_tasks()) {
+    task->register_systems(registry);
+    registry.add_task(task->name(), task->description());
+  }
   // learner
   registry.add<LearnerSetup>("learner_setup", "actor, critic ensemble, gate, optimisers");
   registry.add<ReplayBuffers>("replay_buffers", "D_online and D_p, D_p prefilled from demos");

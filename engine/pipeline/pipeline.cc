@@ -11,8 +11,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopLevelKeys = {"include", "description", "run", "policies",
-                                                "systems", "modes"};
+const std::vector<std::string> kTopLevelKeys = {"include", "description", "task", "run",
+                                                "policies", "systems", "modes"};
 const std::vector<std::string> kModeKeys = {"extends", "description", "run", "policies",
                                             "systems"};
 const std::vector<std::string> kPolicyKeys = {"type", "params"};
@@ -429,6 +429,14 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
   if (const ConfigNode* description = tree.find("description")) {
     pipeline.description = read_field<std::string>(*description, "description", Spec());
   }
+  if (const ConfigNode* task = tree.find("task")) {
+    std::vector<std::string> known;
+    for (const auto& [name, doc] : registry.tasks()) known.push_back(name);
+    pipeline.task = read_field<std::string>(*task, "task", Spec());
+    if (std::find(known.begin(), known.end(), pipeline.task) == known.end()) {
+      throw ConfigError(task->mark(), "task", unknown_name_message("task", pipeline.task, known));
+    }
+  }
   const ConfigNode* run = tree.find("run");
   if (run && run->is_null()) run = nullptr;
   ParamReader run_reader(run, "run", tree.mark());
@@ -540,6 +548,7 @@ std::string resolved_pipeline_yaml(const Pipeline& pipeline) {
   if (!pipeline.description.empty()) {
     out << YAML::Key << "description" << YAML::Value << pipeline.description;
   }
+  if (!pipeline.task.empty()) out << YAML::Key << "task" << YAML::Value << pipeline.task;
   out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
   RunSettings run = pipeline.run;
   ParamWriter run_writer(out);

@@ -90,9 +90,16 @@ class SystemRegistry {
   [[nodiscard]] const SystemTypeInfo* find(std::string_view type) const;
   [[nodiscard]] std::vector<std::string> types() const;
 
+  /// A task a pipeline's `task:` may name (systems/tasks/task.h registers them), with a line.
+  void add_task(std::string name, std::string doc) { tasks_[std::move(name)] = std::move(doc); }
+  [[nodiscard]] const std::map<std::string, std::string, std::less<>>& tasks() const noexcept {
+    return tasks_;
+  }
+
  private:
   void add(SystemTypeInfo info);
   std::map<std::string, SystemTypeInfo, std::less<>> types_;
+  std::map<std::string, std::string, std::less<>> tasks_;
 };
 
 }  // namespace ohprl

@@ -1,4 +1,5 @@
 # Move Sand Bag: grasp a deformable bag and put it down inside a bin.
+task: move_sandbag
 include: [../base/arm.yaml, ../base/safety.yaml]
 description: "Move Sand Bag with the scripted expert"
 policies:

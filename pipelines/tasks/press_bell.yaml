@@ -1,4 +1,5 @@
 # Press Bell: press the bell's button from above without tipping or pushing the bell.
+task: press_bell
 include: [../base/arm.yaml, ../base/safety.yaml]
 description: "Press Bell with the scripted expert"
 policies:

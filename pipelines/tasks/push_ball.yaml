@@ -1,4 +1,5 @@
 # Push Ball: push a rolling ball into a goal zone without losing it off the table.
+task: push_ball
 include: [../base/arm.yaml, ../base/safety.yaml]
 description: "Push Ball with the scripted expert"
 policies:

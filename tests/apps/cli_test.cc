@@ -292,6 +292,79 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
   EXPECT_EQ(ohprl("train --resume " + dir_ + "/nothing").code, 2);
 }
 
+// Evaluation, demonstrations and the beta field are modes of the pipeline file, not lists of
+// system names in the program: a training pipeline whose systems are all named otherwise than
+// pipelines/base/ohp.yaml's, with modes of its own, trains, evaluates and draws its gate.
+TEST_F(Cli, EvalRunsOnAPipelineWhoseSystemsAreNamedDifferently) {
+  const std::string file = dir_ + "/renamed.yaml";
+  std::ofstream(file) << "include: " << pipeline("tasks/press_bell.yaml") << "\n" << R"(
+run: {policy: mine, training: sync, updates_per_step: 1}
+policies:
+  mine: {type: learned_policy, params: {mode: sample}}
+systems:
+  - {name: guide, type: press_bell_expert, params: {output: reference}}
+  - {name: person, type: simulated_operator, after: [unsafe_check, guide],
+     params: {mode: trajectory, reaction_delay: 2, min_segment: 3, max_segment: 20}}
+  - {name: arbiter, params: {operator: true}}
+  - {name: log, params: {interventions: true}}
+  - {name: keep, type: transition_recorder, before: [reset]}
+  - {name: nets, type: learner_setup, params: {observation_size: 0, action_size: 0,
+     hidden: [32, 32]}}
+  - {name: memory, type: replay_buffers, params: {observation_size: 0, action_size: 0,
+     online_capacity: 5000, preference_capacity: 5000}}
+  - {name: draw, type: replay_sample, params: {batch_size: 32, start_after: 64}}
+  - {name: critics, type: base_rl_update}
+  - {name: calm_gate, type: online_gate_update}
+  - {name: fit_gate, type: preference_gate_update}
+  - {name: pull, type: gate_guided_actor_update, params: {lambda_pref: 20}}
+  - {name: step, type: actor_step}
+  - {name: share, type: policy_publish, period: 5}
+modes:
+  evaluate:
+    policies:
+      mine: {params: {mode: mean}}
+    systems:
+      - {name: person, enabled: false}
+      - {name: guide, enabled: false}
+      - {name: keep, enabled: false}
+      - {name: memory, enabled: false}
+      - {name: draw, enabled: false}
+      - {name: critics, enabled: false}
+      - {name: calm_gate, enabled: false}
+      - {name: fit_gate, enabled: false}
+      - {name: pull, enabled: false}
+      - {name: step, enabled: false}
+      - {name: share, enabled: false}
+      - {name: arbiter, params: {operator: false}}
+      - {name: log, params: {interventions: false}}
+  demonstrate: {extends: [evaluate]}
+)";
+  const std::string run = dir_ + "/renamed";
+  const Result train = ohprl("train " + file + " --ticks 200 --demos 2 --out " + run);
+  ASSERT_EQ(train.code, 0) << train.output;
+  const Result eval = ohprl("eval " + run + "/checkpoint.safetensors --episodes 2 --out " + dir_ +
+                            "/renamed-eval");
+  ASSERT_EQ(eval.code, 0) << eval.output;
+  EXPECT_NE(eval.output.find("2 episodes, success rate"), std::string::npos) << eval.output;
+  // the evaluated pipeline: the person and the learner's updates are gone, the policy's mean acts
+  const std::string resolved = read_file(dir_ + "/renamed-eval/pipeline.yaml");
+  EXPECT_NE(resolved.find("Mode 'evaluate' is applied"), std::string::npos);
+  const std::string evaluated = resolved.substr(0, resolved.find("\nmodes:"));  // the systems
+  EXPECT_EQ(evaluated.find("name: person"), std::string::npos) << evaluated;
+  EXPECT_EQ(evaluated.find("name: critics"), std::string::npos) << evaluated;
+  EXPECT_NE(evaluated.find("mode: mean"), std::string::npos) << evaluated;
+  const Result field = ohprl("beta-field " + run + "/checkpoint.safetensors --resolution 6 --out " +
+                             dir_ + "/renamed-beta.png");
+  EXPECT_EQ(field.code, 0) << field.output;
+  EXPECT_NE(field.output.find("press_bell, vertical plane through the bell"), std::string::npos)
+      << field.output;
+  // a pipeline without an evaluate mode is refused, the modes it has named
+  const Result none = ohprl("eval " + run + "/checkpoint.safetensors --pipeline " +
+                            pipeline("tasks/press_bell.yaml") + " --out " + dir_ + "/none");
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("unknown mode 'evaluate'"), std::string::npos) << none.output;
+}
+
 TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) {
   EXPECT_EQ(ohprl("record-rewards " + pipeline("press_bell.yaml") + " --episodes 2 --out " + dir_ +
                   "/none.safetensors").code,

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "systems/tasks/move_sandbag_expert.h"
-#include "systems/tasks/move_sandbag_judge.h"
-#include "systems/tasks/move_sandbag_reset.h"
-#include "systems/tasks/move_sandbag_scene.h"
+#include "systems/tasks/move_sandbag/expert.h"
+#include "systems/tasks/move_sandbag/judge.h"
+#include "systems/tasks/move_sandbag/reset.h"
+#include "systems/tasks/move_sandbag/scene.h"
 #include "tests/systems/tasks/scene_fixture.h"
 #include "tests/systems/tasks/task_test_support.h"
 

@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "components/sim.h"
-#include "systems/tasks/press_bell_expert.h"
-#include "systems/tasks/press_bell_judge.h"
-#include "systems/tasks/press_bell_reset.h"
+#include "systems/tasks/press_bell/expert.h"
+#include "systems/tasks/press_bell/judge.h"
+#include "systems/tasks/press_bell/reset.h"
 #include "tests/systems/tasks/scene_fixture.h"
-#include "systems/tasks/press_bell_scene.h"
+#include "systems/tasks/press_bell/scene.h"
 #include "tests/systems/tasks/task_test_support.h"
 
 namespace ohprl::testing {

@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "engine/core/errors.h"
-#include "systems/tasks/push_ball_expert.h"
-#include "systems/tasks/push_ball_judge.h"
-#include "systems/tasks/push_ball_reset.h"
-#include "systems/tasks/push_ball_scene.h"
+#include "systems/tasks/push_ball/expert.h"
+#include "systems/tasks/push_ball/judge.h"
+#include "systems/tasks/push_ball/reset.h"
+#include "systems/tasks/push_ball/scene.h"
 #include "tests/systems/tasks/scene_fixture.h"
 #include "tests/systems/tasks/task_test_support.h"
 

@@ -1,8 +1,8 @@
-#include "systems/tasks/move_sandbag_judge.h"
+#include "systems/tasks/move_sandbag/judge.h"
 
 #include <cmath>
 
-#include "systems/tasks/move_sandbag_scene.h"
+#include "systems/tasks/move_sandbag/scene.h"
 #include "systems/tasks/task_systems.h"
 
 namespace ohprl {

@@ -15,7 +15,7 @@
 #include "components/task.h"
 #include "engine/core/system.h"
 #include "engine/pipeline/params.h"
-#include "systems/tasks/push_ball_scene.h"
+#include "systems/tasks/push_ball/scene.h"
 
 namespace ohprl {
 

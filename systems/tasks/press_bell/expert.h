@@ -14,7 +14,7 @@
 #include "components/arm.h"
 #include "engine/core/system.h"
 #include "engine/pipeline/params.h"
-#include "systems/tasks/press_bell_scene.h"
+#include "systems/tasks/press_bell/scene.h"
 
 namespace ohprl {
 

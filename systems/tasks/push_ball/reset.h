@@ -14,7 +14,7 @@
 #include "components/task.h"
 #include "engine/core/random.h"
 #include "engine/core/system.h"
-#include "systems/tasks/push_ball_scene.h"
+#include "systems/tasks/push_ball/scene.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {

@@ -1,4 +1,4 @@
-#include "systems/tasks/move_sandbag_scene.h"
+#include "systems/tasks/move_sandbag/scene.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,10 +1,10 @@
-#include "systems/tasks/push_ball_reset.h"
+#include "systems/tasks/push_ball/reset.h"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "systems/tasks/task_systems.h"
-#include "systems/tasks/push_ball_scene.h"
+#include "systems/tasks/push_ball/scene.h"
 
 namespace ohprl {
 

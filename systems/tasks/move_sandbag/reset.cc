@@ -1,9 +1,9 @@
-#include "systems/tasks/move_sandbag_reset.h"
+#include "systems/tasks/move_sandbag/reset.h"
 
 #include <stdexcept>
 
 #include "systems/tasks/task_systems.h"
-#include "systems/tasks/move_sandbag_scene.h"
+#include "systems/tasks/move_sandbag/scene.h"
 
 namespace ohprl {
 

@@ -16,7 +16,7 @@
 #include "components/task.h"
 #include "engine/core/system.h"
 #include "engine/pipeline/params.h"
-#include "systems/tasks/move_sandbag_scene.h"
+#include "systems/tasks/move_sandbag/scene.h"
 
 namespace ohprl {
 

@@ -1,4 +1,4 @@
-#include "systems/tasks/push_ball_expert.h"
+#include "systems/tasks/push_ball/expert.h"
 
 #include <cmath>
 

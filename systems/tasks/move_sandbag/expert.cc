@@ -1,4 +1,4 @@
-#include "systems/tasks/move_sandbag_expert.h"
+#include "systems/tasks/move_sandbag/expert.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "systems/tasks/push_ball_scene.h"
+#include "systems/tasks/push_ball/scene.h"
 
 #include <stdexcept>
 

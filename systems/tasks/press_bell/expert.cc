@@ -1,4 +1,4 @@
-#include "systems/tasks/press_bell_expert.h"
+#include "systems/tasks/press_bell/expert.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "systems/tasks/press_bell_scene.h"
+#include "systems/tasks/press_bell/scene.h"
 
 namespace ohprl::task {
 

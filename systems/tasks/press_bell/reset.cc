@@ -1,9 +1,9 @@
-#include "systems/tasks/press_bell_reset.h"
+#include "systems/tasks/press_bell/reset.h"
 
 #include <stdexcept>
 
 #include "systems/tasks/task_systems.h"
-#include "systems/tasks/press_bell_scene.h"
+#include "systems/tasks/press_bell/scene.h"
 
 namespace ohprl {
 

@@ -1,8 +1,8 @@
-#include "systems/tasks/push_ball_judge.h"
+#include "systems/tasks/push_ball/judge.h"
 
 #include <cmath>
 
-#include "systems/tasks/push_ball_scene.h"
+#include "systems/tasks/push_ball/scene.h"
 #include "systems/tasks/task_systems.h"
 
 namespace ohprl {

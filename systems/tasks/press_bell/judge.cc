@@ -1,8 +1,8 @@
-#include "systems/tasks/press_bell_judge.h"
+#include "systems/tasks/press_bell/judge.h"
 
 #include <cmath>
 
-#include "systems/tasks/press_bell_scene.h"
+#include "systems/tasks/press_bell/scene.h"
 #include "systems/tasks/task_systems.h"
 
 namespace ohprl {
