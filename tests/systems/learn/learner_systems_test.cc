@@ -1,0 +1,374 @@
+// Every learner system alone, on hand-filled resources (the harness holds only what the system
+// declares): what each writes is checked against the same math done here, and each module's
+// distinguishing effect on a problem whose answer is known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "components/arm.h"
+#include "components/learner.h"
+#include "components/operator.h"
+#include "components/replay.h"
+#include "engine/learn/noise.h"
+#include "engine/testing/system_harness.h"
+#include "systems/learn/actor_step.h"
+#include "systems/learn/base_rl_update.h"
+#include "systems/learn/demonstrations.h"
+#include "systems/learn/gate_guided_actor_update.h"
+#include "systems/learn/learner_log.h"
+#include "systems/learn/learner_setup.h"
+#include "systems/learn/online_gate_update.h"
+#include "systems/learn/policy_publish.h"
+#include "systems/learn/preference_gate_update.h"
+#include "systems/learn/replay_buffers.h"
+
+namespace ohprl::testing {
+namespace {
+
+constexpr int kObs = 2, kAct = 1, kBatch = 16;
+
+LearnerConfig small_config() {
+  LearnerConfig c;
+  c.observation_size = kObs;
+  c.action_size = kAct;
+  c.hidden = {8, 8};
+  c.batch_blocks = 1;
+  c.seed = 5;
+  c.gate_learning_rate = 3e-3;
+  return c;
+}
+
+// the learner's resources as learner_setup makes them, and a batch: half online states near
+// (-1, 0), half preference states at (1, 0) with a_p = 0.8 and a_w = -0.8
+void learner_resources(World& w, const LearnerConfig& c = small_config()) {
+  RandomStream init(c.seed);
+  const ActorNetwork& actor = w.emplace_resource<ActorNetwork>(c, init);
+  w.emplace_resource<CriticNetworks>(c, init);
+  w.emplace_resource<GateNetwork>(c, init);
+  w.emplace_resource<Temperature>(c);
+  w.emplace_resource<ActorGradient>(actor.params.size(), 1);
+  w.emplace_resource<PolicySnapshot>(initial_snapshot(c, actor));
+  LearnerBatch& b = w.emplace_resource<LearnerBatch>();
+  learn::Transitions<float> t;
+  t.obs.resize(kObs, kBatch);
+  t.next_obs.resize(kObs, kBatch);
+  t.action.resize(kAct, kBatch);
+  t.weak_action.resize(kAct, kBatch);
+  t.reward.resize(1, kBatch);
+  t.done.resize(1, kBatch);
+  for (int i = 0; i < kBatch; ++i) {
+    const bool preference = i >= kBatch / 2;
+    t.obs.col(i) << (preference ? 1.0f : -1.0f), preference ? 0.0f : 0.1f * static_cast<float>(i % 3);
+    t.next_obs.col(i) = t.obs.col(i);
+    t.action(0, i) = preference ? 0.8f : 0.1f * static_cast<float>(i % 5) - 0.2f;
+    t.weak_action(0, i) = preference ? -0.8f : 0.0f;
+    t.reward(0, i) = preference ? 1.0f : 0.0f;
+    t.done(0, i) = i % 4 == 0 ? 1.0f : 0.0f;
+  }
+  b.batches = {t, t};
+  b.online = kBatch / 2;
+  b.preference = kBatch / 2;
+  t.slice(0, kBatch / 2, b.online_part);
+  t.slice(kBatch / 2, kBatch / 2, b.preference_part);
+}
+
+RandomStream stream(const SystemHarness& h, const std::string& name, std::uint64_t tick,
+                    std::uint64_t index) {
+  return RandomStream::derive(const_cast<SystemHarness&>(h).world().seed(), stable_hash(name),
+                              ~Entity{0}, tick, index);
+}
+
+double mean_beta(const GateNetwork& gate, float state) {
+  nn::Matrix<float> obs(kObs, 1);
+  obs << state, 0.0f;
+  nn::GateTape<float> tape;
+  gate.gate.forward(gate.params, obs, tape);
+  return tape.beta(0, 0);
+}
+
+double mean_action(const ActorNetwork& actor, float state) {
+  nn::Matrix<float> obs(kObs, 1), action;
+  obs << state, 0.0f;
+  actor.policy.mean_action(actor.params, obs, action);
+  return action(0, 0);
+}
+
+std::size_t block(const nn::Parameters<float>& params, const std::string& name) {
+  for (std::size_t i = 0; i < params.blocks().size(); ++i) {
+    if (params.blocks()[i].name == name) return i;
+  }
+  throw std::runtime_error("no block " + name);
+}
+
+TEST(LearnerSetup, CreatesEveryResourceSizedFromThePipelineAndSeeded) {
+  LearnerSetup::Params p;
+  p.config = small_config();
+  p.config.observation_size = 0;  // from the layout
+  p.config.action_size = 0;       // from the arbiter
+  const auto make = [&](std::uint64_t seed) {
+    p.config.seed = seed;
+    return std::make_unique<SystemHarness>(std::make_shared<const LearnerSetup>(p), 0, 0, "learner",
+                                           [](World& w) {
+                                             ObservationLayout& l = w.emplace_resource<ObservationLayout>();
+                                             l.size = 5;
+                                             ActionScale& s = w.emplace_resource<ActionScale>();
+                                             s.learned = {true, true, true, false, false, false, false};
+                                           });
+  };
+  auto a = make(5), b = make(5), c = make(6);
+  const ActorNetwork& actor = a->resource<ActorNetwork>();
+  EXPECT_EQ(actor.policy.observations(), 5);
+  EXPECT_EQ(actor.policy.actions(), 3);
+  EXPECT_EQ(a->resource<CriticNetworks>().ensemble.size(), 2);
+  EXPECT_EQ(a->resource<CriticNetworks>().target.values(), a->resource<CriticNetworks>().params.values());
+  EXPECT_EQ(a->resource<ActorGradient>().values.size(), actor.params.size());
+  EXPECT_EQ(a->resource<ActorGradient>().state, ActorGradient::State::empty);
+  EXPECT_NEAR(a->resource<Temperature>().alpha(), 0.01, 1e-7);
+  EXPECT_EQ(a->resource<PolicySnapshot>().version, 0);
+  EXPECT_EQ(a->resource<PolicySnapshot>().actor_values, actor.params.values());
+  EXPECT_EQ(actor.params.values(), b->resource<ActorNetwork>().params.values()) << "same seed";
+  EXPECT_NE(actor.params.values(), c->resource<ActorNetwork>().params.values()) << "other seed";
+  EXPECT_NE(a->resource<GateNetwork>().params.values(), c->resource<GateNetwork>().params.values());
+  a->run(3);  // nothing per tick
+  EXPECT_EQ(a->resource<ActorNetwork>().params.values(), b->resource<ActorNetwork>().params.values());
+}
+
+TEST(BaseRlUpdate, StepsTheCriticsPolyaksTheirTargetsAndAddsTheActorsTermWithoutSteppingIt) {
+  BaseRlUpdate::Params p;
+  p.tau = 0.1;
+  SystemHarness h(std::make_shared<const BaseRlUpdate>(p), 0, 3, "base",
+                  [](World& w) { learner_resources(w); });
+  const CriticNetworks& critic = h.resource<CriticNetworks>();
+  const nn::Buffer<float> critic0 = critic.params.values(), target0 = critic.target.values();
+  const nn::Buffer<float> actor0 = h.resource<ActorNetwork>().params.values();
+  const float rho0 = h.resource<Temperature>().param.values()[0];
+  h.run();
+  EXPECT_EQ(critic.updates, 2);  // one step per batch
+  EXPECT_NE(critic.params.values(), critic0);
+  // the target after two Polyak steps toward the critic after each of its two steps can only
+  // be checked up to the unknown intermediate critic; one batch pins it exactly
+  EXPECT_NE(critic.target.values(), target0);
+  EXPECT_EQ(h.resource<ActorNetwork>().params.values(), actor0) << "actor_step takes the step";
+  const ActorGradient& g = h.resource<ActorGradient>();
+  ASSERT_EQ(g.state, ActorGradient::State::ready);
+  // the term is exactly the actor loss's gradient on the last batch, against the stepped critic
+  nn::Matrix<float> noise;
+  learn::fill_normal(stream(h, "base", 0, 1u << 20), kAct, kBatch, noise);
+  nn::Buffer<float> expected(g.values.size(), 0.0f);
+  const float alpha = float(std::log1p(std::exp(-std::abs(rho0))) + std::max(rho0, 0.0f));
+  float entropy = 0;
+  (void)learn::actor_loss(h.resource<ActorNetwork>().view(), critic.view(),
+                          h.resource<LearnerBatch>().batches.back().obs, alpha, noise, expected,
+                          &entropy);
+  EXPECT_EQ(g.values, expected);
+  EXPECT_FLOAT_EQ(static_cast<float>(g.entropy), entropy);
+  // the temperature moved toward the target entropy (-0.5 per dimension here)
+  const float rho1 = h.resource<Temperature>().param.values()[0];
+  if (entropy > -0.5f) {
+    EXPECT_LT(rho1, rho0);
+  } else {
+    EXPECT_GT(rho1, rho0);
+  }
+}
+
+TEST(BaseRlUpdate, OneBatchPinsThePolyakTargetExactly) {
+  BaseRlUpdate::Params p;
+  p.tau = 0.25;
+  SystemHarness h(std::make_shared<const BaseRlUpdate>(p), 0, 3, "base", [](World& w) {
+    learner_resources(w);
+    w.resource<LearnerBatch>().batches.resize(1);
+  });
+  const nn::Buffer<float> target0 = h.resource<CriticNetworks>().target.values();
+  h.run();
+  const CriticNetworks& c = h.resource<CriticNetworks>();
+  for (std::size_t i = 0; i < target0.size(); ++i) {
+    ASSERT_FLOAT_EQ(c.target.values()[i], 0.75f * target0[i] + 0.25f * c.params.values()[i]) << i;
+  }
+}
+
+TEST(OnlineGateUpdate, PullsTheGateTowardZeroOnOnlineStatesOnly) {
+  SystemHarness h(std::make_shared<const OnlineGateUpdate>(NoParams{}), 0, 0, "online_gate",
+                  [](World& w) { learner_resources(w); });
+  GateNetwork& gate = h.resource<GateNetwork>();
+  gate.params.value(block(gate.params, "gate.output.bias"))(0, 0) = 2.0f;  // open everywhere
+  const double before = mean_beta(gate, -1.0f);
+  h.run(200);
+  const double after = mean_beta(gate, -1.0f);
+  EXPECT_GT(before, 0.8);
+  EXPECT_LT(after, 0.2) << "from " << before;
+  EXPECT_NEAR(gate.beta_online, after, 0.05);
+  EXPECT_EQ(gate.skipped, 0);
+}
+
+TEST(PreferenceGateUpdate, FitsTheGateToSigmaOfTheAdvantageComputedByHandForAFixedCritic) {
+  SystemHarness h(std::make_shared<const PreferenceGateUpdate>(NoParams{}), 0, 0,
+                  "preference_gate", [](World& w) { learner_resources(w); });
+  ActorNetwork& actor = h.resource<ActorNetwork>();
+  // a near-deterministic policy, so the target does not depend on the sampled noise
+  actor.params.value(block(actor.params, "actor.output.bias"))(1, 0) = -30.0f;
+  // by hand: sigma(mean_i Q_i(s, a_p) - mean_i Q_i(s, tanh(mu(s)))) at s = (1, 0)
+  const CriticNetworks& critic = h.resource<CriticNetworks>();
+  nn::Matrix<float> s(kObs, 1), a_p(kAct, 1), a_pi;
+  s << 1.0f, 0.0f;
+  a_p << 0.8f;
+  actor.policy.mean_action(actor.params, s, a_pi);
+  nn::CriticTapes<float> preferred, proposed;
+  critic.ensemble.forward(critic.params, s, a_p, preferred);
+  critic.ensemble.forward(critic.params, s, a_pi, proposed);
+  const double advantage = preferred.q.col(0).mean() - proposed.q.col(0).mean();
+  const double target = 1.0 / (1.0 + std::exp(-advantage));
+  const nn::Buffer<float> critic_before = critic.params.values();
+  h.run(600);
+  const GateNetwork& gate = h.resource<GateNetwork>();
+  EXPECT_NEAR(mean_beta(gate, 1.0f), target, 0.02) << "target " << target;
+  EXPECT_NEAR(gate.beta_target, target, 2e-3);
+  EXPECT_EQ(critic.params.values(), critic_before) << "the critic is only read";
+}
+
+// the term's gradient with the gate at `bias`, and beta there
+struct GuidedTerm {
+  nn::Buffer<float> gradient;
+  double beta = 0;
+  double mean_before = 0, mean_after = 0;  // the policy's mean at s = (1, 0), before and after
+};
+
+GuidedTerm guided_term(float bias) {
+  GateGuidedActorUpdate::Params p;
+  p.lambda_pref = 1.0;
+  SystemHarness h(std::make_shared<const GateGuidedActorUpdate>(p), 0, 0, "guided",
+                  [](World& w) { learner_resources(w); });
+  GateNetwork& gate = h.resource<GateNetwork>();
+  auto weights = gate.params.value(block(gate.params, "gate.output.weight"));
+  weights.setZero();  // beta the same on every state: sigmoid(bias)
+  gate.params.value(block(gate.params, "gate.output.bias"))(0, 0) = bias;
+  ActorNetwork& actor = h.resource<ActorNetwork>();
+  actor.params.value(block(actor.params, "actor.output.bias"))(1, 0) = -30.0f;  // a~ = mean
+  GuidedTerm out;
+  out.beta = mean_beta(gate, 1.0f);
+  out.mean_before = mean_action(actor, 1.0f);
+  h.run();
+  EXPECT_EQ(h.resource<ActorGradient>().state, ActorGradient::State::ready);
+  out.gradient = h.resource<ActorGradient>().values;
+  for (std::size_t i = 0; i < actor.params.size(); ++i) {
+    actor.params.values()[i] -= 0.05f * out.gradient[i];  // a plain gradient step
+  }
+  out.mean_after = mean_action(actor, 1.0f);
+  return out;
+}
+
+TEST(GateGuidedActorUpdate, MovesTheMeanTowardThePreferredActionInProportionToBeta) {
+  const GuidedTerm open = guided_term(4.0f), half = guided_term(0.0f), shut = guided_term(-12.0f);
+  // toward a_p = 0.8 and away from a_w = -0.8
+  EXPECT_GT(open.mean_after, open.mean_before);
+  EXPECT_GT(half.mean_after, half.mean_before);
+  // the term is linear in the (detached) gate: its gradient scales with beta
+  double open_norm = 0, half_norm = 0, shut_norm = 0, dot = 0;
+  for (std::size_t i = 0; i < open.gradient.size(); ++i) {
+    open_norm += open.gradient[i] * open.gradient[i];
+    half_norm += half.gradient[i] * half.gradient[i];
+    shut_norm += shut.gradient[i] * shut.gradient[i];
+    dot += open.gradient[i] * half.gradient[i];
+  }
+  EXPECT_NEAR(std::sqrt(open_norm / half_norm), open.beta / half.beta, 1e-3);
+  EXPECT_NEAR(dot / std::sqrt(open_norm * half_norm), 1.0, 1e-5) << "the same direction";
+  EXPECT_LT(std::sqrt(shut_norm), 1e-4 * std::sqrt(open_norm)) << "a closed gate adds nothing";
+}
+
+TEST(ActorStep, AppliesTheSummedGradientInOneAdamStepAndClearsIt) {
+  SystemHarness h(std::make_shared<const ActorStep>(NoParams{}), 0, 0, "actor_step",
+                  [](World& w) { learner_resources(w); });
+  ActorNetwork& actor = h.resource<ActorNetwork>();
+  ActorGradient& g = h.resource<ActorGradient>();
+  h.run();  // empty: nothing happens
+  EXPECT_EQ(actor.iterations, 0);
+  for (std::size_t i = 0; i < g.values.size(); ++i) g.values[i] = 1e-3f * float(i % 7) - 2e-3f;
+  g.state = ActorGradient::State::ready;
+  // the same step by hand
+  nn::Parameters<float> by_hand = actor.params;
+  nn::Adam<float> adam = actor.optimizer;
+  ASSERT_TRUE(adam.step(by_hand, g.values));
+  h.run();
+  EXPECT_EQ(actor.params.values(), by_hand.values());
+  EXPECT_EQ(actor.iterations, 1);
+  EXPECT_EQ(g.state, ActorGradient::State::empty);
+  for (float v : g.values) ASSERT_EQ(v, 0.0f);
+  // a refused iteration counts but changes nothing
+  g.values[0] = 1.0f;
+  g.state = ActorGradient::State::refused;
+  h.run();
+  EXPECT_EQ(actor.params.values(), by_hand.values());
+  EXPECT_EQ(actor.iterations, 2);
+  EXPECT_EQ(g.values[0], 0.0f);
+}
+
+TEST(PolicyPublish, CopiesTheActorVersionedByItsIterations) {
+  SystemHarness h(std::make_shared<const PolicyPublish>(NoParams{}), 0, 0, "publish",
+                  [](World& w) { learner_resources(w); });
+  ActorNetwork& actor = h.resource<ActorNetwork>();
+  actor.params.values()[0] += 1.0f;
+  actor.iterations = 7;
+  h.run();
+  EXPECT_EQ(h.resource<PolicySnapshot>().actor_values, actor.params.values());
+  EXPECT_EQ(h.resource<PolicySnapshot>().version, 7);
+}
+
+TEST(LearnerLog, WritesARowAfterEveryNthLearnerTickWithTheModulesMeasurements) {
+  LearnerLogSystem::Params p;
+  p.every = 3;
+  SystemHarness h(std::make_shared<const LearnerLogSystem>(p), 0, 0, "learner_log",
+                  [](World& w) { learner_resources(w); });
+  h.resource<ActorNetwork>().iterations = 1;
+  h.resource<CriticNetworks>().loss = 0.5;
+  h.resource<GateNetwork>().beta_target = 0.25;
+  h.run(7);
+  const std::vector<LearnerRow>& rows = h.resource<LearnerLog>().rows;
+  ASSERT_EQ(rows.size(), 2u);  // after ticks 2 and 5
+  EXPECT_EQ(rows[0].stats.critic_loss, 0.5);
+  EXPECT_EQ(rows[0].stats.beta_target, 0.25);
+  EXPECT_NEAR(rows[0].stats.temperature, 0.01, 1e-7);
+}
+
+TEST(ReplayBuffers, MakesBothRingsAndPrefillsThePreferenceBufferFromDemonstrations) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "ohprl-buffers-demos.safetensors").string();
+  learn::Demonstrations demos;
+  demos.observation_size = 2;
+  demos.action_size = 1;
+  for (int i = 0; i < 30; ++i) {
+    const double o[2] = {0.1 * i, -0.1 * i}, a[1] = {0.02 * i}, next[2] = {0.1 * i + 1, 0};
+    demos.append(o, a, i == 29 ? 1.0 : 0.0, i == 29, next);
+  }
+  learn::write_demonstrations(path, demos);
+  ReplayBuffers::Params p;
+  p.online_capacity = 100;
+  p.preference_capacity = 50;
+  p.observation_size = 2;
+  p.action_size = 1;
+  p.demonstrations = path;
+  SystemHarness h(std::make_shared<const ReplayBuffers>(p), 0, 0, "buffers");
+  std::filesystem::remove(path);
+  const ReplayRing& online = h.resource<OnlineBuffer>().ring;
+  const ReplayRing& prefs = h.resource<PreferenceBuffer>().ring;
+  EXPECT_EQ(online.capacity(), 100u);
+  EXPECT_EQ(online.size(), 0u);
+  ASSERT_EQ(prefs.capacity(), 50u);
+  ASSERT_EQ(prefs.size(), 30u);
+  double lowest = 1, highest = -1;
+  for (int i = 0; i < 30; ++i) {
+    EXPECT_FLOAT_EQ(prefs.obs[2 * i], 0.1f * i);
+    EXPECT_FLOAT_EQ(prefs.next_obs[2 * i], 0.1f * i + 1);
+    EXPECT_FLOAT_EQ(prefs.action[i], 0.02f * i);  // a_p: the demonstrated action
+    lowest = std::min<double>(lowest, prefs.weak[i]);
+    highest = std::max<double>(highest, prefs.weak[i]);
+  }
+  EXPECT_EQ(prefs.done[29], 1.0f);
+  EXPECT_EQ(prefs.reward[29], 1.0f);
+  // a_w: no policy proposed anything then, so a draw from the uniform action prior
+  EXPECT_GE(lowest, -1.0);
+  EXPECT_LE(highest, 1.0);
+  EXPECT_GT(highest - lowest, 1.0);
+}
+
+}  // namespace
+}  // namespace ohprl::testing
