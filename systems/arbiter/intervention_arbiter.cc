@@ -43,14 +43,7 @@ InterventionArbiter::InterventionArbiter(Params params)
   }
 }
 
-void InterventionArbiter::declare(Declaration& d) const {
-  d.in_phase(Phase::arbitrate)
-      .create<ActionScale>()
-      .create<WorkspaceBox>()
-      .read<PolicyAction>()
-      .read<TcpState>()
-      .write<ExecutedAction>()
-      .write<Intervention>();
+void InterventionArbiter::declare_extra(Declaration& d) const {
   if (params_.with_operator) d.read<OperatorAction>();
 }
 
@@ -68,13 +61,13 @@ void InterventionArbiter::prepare(SystemContext& context) const {
   }
 }
 
-void InterventionArbiter::run(SystemContext& context) const {
-  const ActionScale& scale = context.read<ActionScale>();
-  const WorkspaceBox& box = context.read<WorkspaceBox>();
-  const auto proposals = context.read<PolicyAction>();
-  const auto tcps = context.read<TcpState>();
-  const auto executed = context.write<ExecutedAction>();
-  const auto interventions = context.write<Intervention>();
+void InterventionArbiter::run(SystemContext& context, const View& data) const {
+  const ActionScale& scale = data.get<ActionScale>();
+  const WorkspaceBox& box = data.get<WorkspaceBox>();
+  const auto proposals = data.get<PolicyAction>();
+  const auto tcps = data.get<TcpState>();
+  const auto executed = data.get<ExecutedAction>();
+  const auto interventions = data.get<Intervention>();
   context.for_each_entity([&](Entity e) {
     const bool takeover = params_.with_operator && context.read<OperatorAction>()[e].takeover;
     const ArmAction& a = takeover ? context.read<OperatorAction>()[e].action : proposals[e].action;

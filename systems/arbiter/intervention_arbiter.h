@@ -1,10 +1,4 @@
 // @system intervention_arbiter
-// phase:   arbitrate
-// creates: ActionScale (the normalised action space: these limits are its units), WorkspaceBox
-// reads:   PolicyAction, TcpState, OperatorAction (with operator: true)
-// writes:  ExecutedAction, Intervention
-// params:  max_position_step, max_rotation_step, workspace_low, workspace_high, operator,
-//          orientation, gripper
 // Picks the executed action: the operator's while it takes over, else the policy's; then
 // enforces the hard limits whoever commands: steps no longer than max_position_step and
 // max_rotation_step, a TCP target inside the workspace box, a gripper opening in [0, 1]. On a
@@ -21,12 +15,16 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/arm.h"
+#include "components/operator.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class InterventionArbiter final : public System {
+class InterventionArbiter final
+    : public TypedSystem<Phase::arbitrate, Created<ActionScale>, Created<WorkspaceBox>,
+                         const PolicyAction, const TcpState, ExecutedAction, Intervention> {
  public:
   struct Params {
     double max_position_step = 0.05;
@@ -53,11 +51,11 @@ class InterventionArbiter final : public System {
     }
   };
   explicit InterventionArbiter(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
   bool hold_orientation_;  // "fixed" or "yaw": roll and pitch held pointing down
   bool learn_yaw_;         // "yaw": the command's turn about world z is kept

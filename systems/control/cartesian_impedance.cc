@@ -16,14 +16,6 @@ CartesianImpedance::CartesianImpedance(Params params) : params_(std::move(params
   }
 }
 
-void CartesianImpedance::declare(Declaration& d) const {
-  d.in_phase(Phase::act)
-      .read<ExecutedAction>()
-      .read<TcpState>()
-      .write<ImpedanceTarget>()
-      .create<ImpedanceGains>();
-}
-
 void CartesianImpedance::prepare(SystemContext& context) const {
   ImpedanceGains& gains = context.emplace<ImpedanceGains>();
   gains.kp_position = params_.kp_position;
@@ -35,10 +27,10 @@ void CartesianImpedance::prepare(SystemContext& context) const {
   gains.torque_scale = params_.torque_scale;
 }
 
-void CartesianImpedance::run(SystemContext& context) const {
-  const auto actions = context.read<ExecutedAction>();
-  const auto tcps = context.read<TcpState>();
-  const auto targets = context.write<ImpedanceTarget>();
+void CartesianImpedance::run(SystemContext& context, const View& data) const {
+  const auto actions = data.get<ExecutedAction>();
+  const auto tcps = data.get<TcpState>();
+  const auto targets = data.get<ImpedanceTarget>();
   context.for_each_entity([&](Entity e) {
     const ArmAction& a = actions[e].action;
     const TcpState& tcp = tcps[e];

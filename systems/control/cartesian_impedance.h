@@ -1,10 +1,4 @@
 // @system cartesian_impedance
-// phase:   act (before mujoco_physics)
-// reads:   ExecutedAction, TcpState
-// writes:  ImpedanceTarget
-// creates: ImpedanceGains
-// params:  kp_position, kp_rotation, damping_ratio, null_kp, posture, torque_scale,
-//          workspace_low, workspace_high, max_position_step, max_rotation_step
 // Turns a 6-D delta pose into the impedance set-point, as HIL-SERL's Franka environment does:
 // target = current TCP pose + delta, the delta clipped to a maximum step and the target to the
 // workspace box. Gripper opening 0..1 becomes the gripper servo's 0..255 command.
@@ -14,12 +8,14 @@
 #include <vector>
 
 #include "components/arm.h"
-#include "engine/core/system.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class CartesianImpedance final : public System {
+class CartesianImpedance final
+    : public TypedSystem<Phase::act, const ExecutedAction, const TcpState, ImpedanceTarget,
+                         Created<ImpedanceGains>> {
  public:
   struct Params {
     double kp_position = 200.0;
@@ -48,9 +44,8 @@ class CartesianImpedance final : public System {
     }
   };
   explicit CartesianImpedance(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -7,13 +7,9 @@
 
 namespace ohprl {
 
-void PdPolicy::declare(Declaration& d) const {
-  d.in_phase(Phase::decide).read<ReachObservation>().write<PointMassCommand>();
-}
-
-void PdPolicy::run(SystemContext& context) const {
-  const auto observations = context.read<ReachObservation>();
-  const auto commands = context.write<PointMassCommand>();
+void PdPolicy::run(SystemContext& context, const View& data) const {
+  const auto observations = data.get<ReachObservation>();
+  const auto commands = data.get<PointMassCommand>();
   const double limit = params_.max_accel;
   context.for_each_entity([&](Entity e) {
     RandomStream rng = context.rng(e);

@@ -1,18 +1,15 @@
 // @system pd_policy
-// phase:  decide
-// reads:  ReachObservation
-// writes: PointMassCommand
-// params: kp, kd, max_accel, noise_std
 // A proportional-derivative controller toward the target with Gaussian exploration noise,
 // clipped per axis: the demo's stand-in for a learned policy.
 #pragma once
 
-#include "engine/core/system.h"
+#include "components/point_mass.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class PdPolicy final : public System {
+class PdPolicy final : public TypedSystem<Phase::decide, const ReachObservation, PointMassCommand> {
  public:
   struct Params {
     double kp = 6.0;
@@ -28,8 +25,7 @@ class PdPolicy final : public System {
     }
   };
   explicit PdPolicy(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -19,13 +19,9 @@ void step_axis(double accel, double dt, double damping, double wall, double& pos
 
 }  // namespace
 
-void PointMassDynamics::declare(Declaration& d) const {
-  d.in_phase(Phase::act).read<PointMassCommand>().write<PointMass>();
-}
-
-void PointMassDynamics::run(SystemContext& context) const {
-  const auto commands = context.read<PointMassCommand>();
-  const auto masses = context.write<PointMass>();
+void PointMassDynamics::run(SystemContext& context, const View& data) const {
+  const auto commands = data.get<PointMassCommand>();
+  const auto masses = data.get<PointMass>();
   context.for_each_entity([&](Entity e) {
     PointMass& m = masses[e];
     const Vec2& a = commands[e].accel;

@@ -1,18 +1,15 @@
 // @system point_mass_dynamics
-// phase:  act
-// reads:  PointMassCommand
-// writes: PointMass
-// params: dt, damping, arena_half_size
 // Semi-implicit Euler for a unit point mass with viscous damping, inside a square arena whose
 // walls stop the mass.
 #pragma once
 
-#include "engine/core/system.h"
+#include "components/point_mass.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class PointMassDynamics final : public System {
+class PointMassDynamics final : public TypedSystem<Phase::act, const PointMassCommand, PointMass> {
  public:
   struct Params {
     double dt = 0.05;
@@ -26,8 +23,7 @@ class PointMassDynamics final : public System {
     }
   };
   explicit PointMassDynamics(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -8,19 +8,11 @@
 
 namespace ohprl {
 
-void ReachJudge::declare(Declaration& d) const {
-  d.in_phase(Phase::judge)
-      .read<PointMass>()
-      .read<ReachTarget>()
-      .write<StepOutcome>()
-      .write<EpisodeClock>();
-}
-
-void ReachJudge::run(SystemContext& context) const {
-  const auto masses = context.read<PointMass>();
-  const auto targets = context.read<ReachTarget>();
-  const auto outcomes = context.write<StepOutcome>();
-  const auto clocks = context.write<EpisodeClock>();
+void ReachJudge::run(SystemContext& context, const View& data) const {
+  const auto masses = data.get<PointMass>();
+  const auto targets = data.get<ReachTarget>();
+  const auto outcomes = data.get<StepOutcome>();
+  const auto clocks = data.get<EpisodeClock>();
   context.for_each_entity([&](Entity e) {
     const PointMass& m = masses[e];
     const double distance =

@@ -1,20 +1,19 @@
 // @system reach_judge
-// phase:  judge
-// reads:  PointMass, ReachTarget
-// writes: StepOutcome, EpisodeClock
-// params: tolerance, max_speed, time_limit
 // Sparse reward: 1 and termination when the mass rests within `tolerance` of the target;
 // truncation after `time_limit` steps.
 #pragma once
 
 #include <cstdint>
 
-#include "engine/core/system.h"
+#include "components/episode.h"
+#include "components/point_mass.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class ReachJudge final : public System {
+class ReachJudge final : public TypedSystem<Phase::judge, const PointMass, const ReachTarget,
+                                            StepOutcome, EpisodeClock> {
  public:
   struct Params {
     double tolerance = 0.05;
@@ -28,8 +27,7 @@ class ReachJudge final : public System {
     }
   };
   explicit ReachJudge(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -5,14 +5,10 @@
 
 namespace ohprl {
 
-void ReachObserve::declare(Declaration& d) const {
-  d.in_phase(Phase::observe).read<PointMass>().read<ReachTarget>().write<ReachObservation>();
-}
-
-void ReachObserve::run(SystemContext& context) const {
-  const auto masses = context.read<PointMass>();
-  const auto targets = context.read<ReachTarget>();
-  const auto observations = context.write<ReachObservation>();
+void ReachObserve::run(SystemContext& context, const View& data) const {
+  const auto masses = data.get<PointMass>();
+  const auto targets = data.get<ReachTarget>();
+  const auto observations = data.get<ReachObservation>();
   context.for_each_entity([&](Entity e) {
     RandomStream rng = context.rng(e);
     ReachObservation& o = observations[e];

@@ -1,17 +1,15 @@
 // @system reach_observe
-// phase:  sense
-// reads:  PointMass, ReachTarget
-// writes: ReachObservation
-// params: noise_std
 // The policy's view of a point-mass entity: the target offset (optionally noisy) and velocity.
 #pragma once
 
-#include "engine/core/system.h"
+#include "components/point_mass.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class ReachObserve final : public System {
+class ReachObserve final
+    : public TypedSystem<Phase::observe, const PointMass, const ReachTarget, ReachObservation> {
  public:
   struct Params {
     double noise_std = 0.0;
@@ -21,8 +19,7 @@ class ReachObserve final : public System {
     }
   };
   explicit ReachObserve(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -21,27 +21,19 @@ ReachReset::ReachReset(Params params) : params_(params) {
   }
 }
 
-void ReachReset::declare(Declaration& d) const {
-  d.in_phase(Phase::record)
-      .read<StepOutcome>()
-      .write<PointMass>()
-      .write<ReachTarget>()
-      .write<EpisodeClock>();
-}
-
 void ReachReset::prepare(SystemContext& context) const {
-  reset(context, false);
+  reset(context, View(context), false);
 }
 
-void ReachReset::run(SystemContext& context) const {
-  reset(context, true);
+void ReachReset::run(SystemContext& context, const View& data) const {
+  reset(context, data, true);
 }
 
-void ReachReset::reset(SystemContext& context, bool only_finished) const {
-  const auto outcomes = context.read<StepOutcome>();
-  const auto masses = context.write<PointMass>();
-  const auto targets = context.write<ReachTarget>();
-  const auto clocks = context.write<EpisodeClock>();
+void ReachReset::reset(SystemContext& context, const View& data, bool only_finished) const {
+  const auto outcomes = data.get<StepOutcome>();
+  const auto masses = data.get<PointMass>();
+  const auto targets = data.get<ReachTarget>();
+  const auto clocks = data.get<EpisodeClock>();
   const double h = params_.spawn_half_size;
   context.for_each_entity([&](Entity e) {
     if (only_finished && !outcomes[e].done()) return;

@@ -1,18 +1,17 @@
 // @system reach_reset
-// phase:  record
-// reads:  StepOutcome
-// writes: PointMass, ReachTarget, EpisodeClock
-// params: spawn_half_size, min_distance
 // Starts a new episode for every entity whose episode ended: mass at rest at a random point,
 // target at a random point at least `min_distance` away. prepare() starts the first episodes.
 #pragma once
 
-#include "engine/core/system.h"
+#include "components/episode.h"
+#include "components/point_mass.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class ReachReset final : public System {
+class ReachReset final
+    : public TypedSystem<Phase::record, const StepOutcome, PointMass, ReachTarget, EpisodeClock> {
  public:
   struct Params {
     double spawn_half_size = 0.8;
@@ -25,12 +24,11 @@ class ReachReset final : public System {
     }
   };
   explicit ReachReset(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
-  void reset(SystemContext& context, bool only_finished) const;
+  void reset(SystemContext& context, const View& data, bool only_finished) const;
   Params params_;
 };
 

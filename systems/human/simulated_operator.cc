@@ -84,14 +84,7 @@ SimulatedOperator::SimulatedOperator(Params params) : params_(std::move(params))
   }
 }
 
-void SimulatedOperator::declare(Declaration& d) const {
-  d.in_phase(Phase::decide)
-      .read<SafetyStatus>()
-      .read<PolicyAction>()
-      .read<TcpState>()
-      .read<EpisodeClock>()
-      .write<OperatorAction>()
-      .write<OperatorState>();
+void SimulatedOperator::declare_extra(Declaration& d) const {
   if (params_.mode == "trajectory") {
     d.read<ReferenceAction>();
   } else {
@@ -99,13 +92,13 @@ void SimulatedOperator::declare(Declaration& d) const {
   }
 }
 
-void SimulatedOperator::run(SystemContext& context) const {
-  const auto statuses = context.read<SafetyStatus>();
-  const auto proposals = context.read<PolicyAction>();
-  const auto tcps = context.read<TcpState>();
-  const auto clocks = context.read<EpisodeClock>();
-  const auto outputs = context.write<OperatorAction>();
-  const auto states = context.write<OperatorState>();
+void SimulatedOperator::run(SystemContext& context, const View& data) const {
+  const auto statuses = data.get<SafetyStatus>();
+  const auto proposals = data.get<PolicyAction>();
+  const auto tcps = data.get<TcpState>();
+  const auto clocks = data.get<EpisodeClock>();
+  const auto outputs = data.get<OperatorAction>();
+  const auto states = data.get<OperatorState>();
   const bool trajectory = params_.mode == "trajectory";
   context.for_each_entity([&](Entity e) {
     OperatorState& st = states[e];

@@ -1,10 +1,4 @@
 // @system simulated_operator
-// phase:  decide (after unsafe_check and the reference expert)
-// reads:  SafetyStatus, ReferenceAction, PolicyAction, TcpState, EpisodeClock, WorkspaceMaps
-// writes: OperatorAction, OperatorState
-// params: on_unsafe, on_imminent, stall_steps, stall_distance, stall_fraction, stall_travel,
-//         reaction_delay, min_segment, max_segment, agreement, mode, noise, bias, quantum,
-//         safe_step
 // A model of an imperfect person watching the arm. It notices trouble when the unsafe check says
 // unsafe or imminent, or when progress stalls for stall_steps steps: in trajectory mode, when
 // the expert's remaining move (the reference action's size) has not shrunk by stall_fraction
@@ -25,12 +19,18 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/arm.h"
+#include "components/episode.h"
+#include "components/operator.h"
+#include "components/safety.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class SimulatedOperator final : public System {
+class SimulatedOperator final
+    : public TypedSystem<Phase::decide, const SafetyStatus, const PolicyAction, const TcpState,
+                         const EpisodeClock, OperatorAction, OperatorState> {
  public:
   struct Params {
     bool on_unsafe = true;
@@ -72,10 +72,10 @@ class SimulatedOperator final : public System {
     }
   };
   explicit SimulatedOperator(Params params);
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
 };
 

@@ -29,12 +29,7 @@ SpaceMouseOperator::SpaceMouseOperator(Params params) : params_(std::move(params
   }
 }
 
-void SpaceMouseOperator::declare(Declaration& d) const {
-  d.in_phase(Phase::decide)
-      .create<SpaceMouseDevice>()
-      .write<SpaceMouseDevice>()
-      .read<PolicyAction>()
-      .write<OperatorAction>();
+void SpaceMouseOperator::declare_extra(Declaration& d) const {
   if (params_.success_button >= 0) d.write<OperatorLabel>();
 }
 
@@ -46,10 +41,10 @@ void SpaceMouseOperator::prepare(SystemContext& context) const {
   if (device.source == nullptr) device.source = open_spacenav();
 }
 
-void SpaceMouseOperator::run(SystemContext& context) const {
-  const SpaceMouseReading r = context.write<SpaceMouseDevice>().source->read();
-  const ArmAction& proposal = context.read<PolicyAction>()[0].action;
-  OperatorAction& out = context.write<OperatorAction>()[0];
+void SpaceMouseOperator::run(SystemContext& context, const View& data) const {
+  const SpaceMouseReading r = data.get<SpaceMouseDevice>().source->read();
+  const ArmAction& proposal = data.get<PolicyAction>()[0].action;
+  OperatorAction& out = data.get<OperatorAction>()[0];
   ArmAction a;
   bool deflected = false;
   for (std::size_t i = 0; i < 6; ++i) {

@@ -1,10 +1,4 @@
 // @system spacemouse_operator
-// phase:   decide
-// creates: SpaceMouseDevice (spacenavd through libspnav, unless a test put a fake there)
-// reads:   PolicyAction
-// writes:  OperatorAction, SpaceMouseDevice
-// params:  axis_map, full_scale, deadzone, position_scale, rotation_scale, close_button,
-//          open_button, success_button (writes OperatorLabel when set)
 // A person at a SpaceMouse, behind the same OperatorAction as the simulated operator. As in
 // HIL-SERL, they take over while the puck is deflected past the deadzone or a button is held.
 // Each puck axis (spacenavd's x right, y up, z toward the user; rx, ry, rz about them) drives
@@ -21,12 +15,19 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/arm.h"
+#include "components/operator.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
+#include "systems/human/spacemouse_source.h"
 
 namespace ohprl {
 
-class SpaceMouseOperator final : public System {
+// SpaceMouseDevice is written and Created: opened in prepare() (spacenavd through libspnav,
+// unless a test put a fake there), read from every tick
+class SpaceMouseOperator final
+    : public TypedSystem<Phase::decide, SpaceMouseDevice, Created<SpaceMouseDevice>,
+                         const PolicyAction, OperatorAction> {
  public:
   struct Params {
     std::vector<std::string> axis_map = {"+y", "+z", "+x", "+y", "+z", "+x"};
@@ -52,11 +53,11 @@ class SpaceMouseOperator final : public System {
     }
   };
   explicit SpaceMouseOperator(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
   std::array<int, 6> world_axis_{};  // per puck axis: 0..2 (x, y, z)
   std::array<double, 6> sign_{};

@@ -12,16 +12,6 @@
 
 namespace ohprl {
 
-void LearnedPolicy::declare(Declaration& d) const {
-  d.in_phase(Phase::decide)
-      .create<ActingPolicy>()
-      .write<ActingPolicy>()
-      .read<Observation>()
-      .read<PolicySnapshot>()
-      .read<ActionScale>()
-      .write<PolicyAction>();
-}
-
 void LearnedPolicy::prepare(SystemContext& context) const {
   const PolicySnapshot& snapshot = context.read<PolicySnapshot>();
   const int learned = context.read<ActionScale>().learned_size();
@@ -35,9 +25,9 @@ void LearnedPolicy::prepare(SystemContext& context) const {
   acting.params.values() = snapshot.actor_values;  // the initial network, as HIL-SERL acts
 }
 
-void LearnedPolicy::run(SystemContext& context) const {
-  ActingPolicy& acting = context.write<ActingPolicy>();
-  const PolicySnapshot& snapshot = context.read<PolicySnapshot>();
+void LearnedPolicy::run(SystemContext& context, const View& data) const {
+  ActingPolicy& acting = data.get<ActingPolicy>();
+  const PolicySnapshot& snapshot = data.get<PolicySnapshot>();
   if (snapshot.version != acting.version && snapshot.version > 0) {
     if (snapshot.actor_values.size() != acting.params.size()) {
       throw RuntimeError("the published policy has " + std::to_string(snapshot.actor_values.size()) +
@@ -46,9 +36,9 @@ void LearnedPolicy::run(SystemContext& context) const {
     acting.params.values() = snapshot.actor_values;
     acting.version = snapshot.version;
   }
-  const ActionScale& scale = context.read<ActionScale>();
-  const auto observations = context.read<Observation>();
-  const auto actions = context.write<PolicyAction>();
+  const ActionScale& scale = data.get<ActionScale>();
+  const auto observations = data.get<Observation>();
+  const auto actions = data.get<PolicyAction>();
   const auto actions_size = acting.policy.actions();
   // one entity at a time: the acting copy's scratch is shared, and batch-1 inference is ~4 us
   for (Entity e = 0; e < context.entities(); ++e) {

@@ -1,9 +1,4 @@
 // @system learned_policy
-// phase:   decide
-// creates: ActingPolicy (the acting copy of the actor, started from the learner's initial one)
-// reads:   Observation, PolicySnapshot (its architecture and initial values at prepare), ActionScale
-// writes:  PolicyAction, ActingPolicy
-// params:  mode
 // The learner's actor as the pipeline's policy: each entity's observation through the latest
 // published snapshot (copied in when its version changes), `sample` drawing a ~ pi(.|s) for
 // training (HIL-SERL's actor), `mean` the deterministic tanh(mu) for evaluation; the normalised
@@ -13,12 +8,19 @@
 
 #include <string>
 
-#include "engine/core/system.h"
+#include "components/arm.h"
+#include "components/learner.h"
+#include "components/operator.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class LearnedPolicy final : public System {
+// ActingPolicy is written and Created: made in prepare() from the learner's initial actor,
+// updated when a new snapshot is published
+class LearnedPolicy final
+    : public TypedSystem<Phase::decide, ActingPolicy, Created<ActingPolicy>, const Observation,
+                         const PolicySnapshot, const ActionScale, PolicyAction> {
  public:
   struct Params {
     std::string mode = "sample";
@@ -29,9 +31,8 @@ class LearnedPolicy final : public System {
     }
   };
   explicit LearnedPolicy(Params params) : params_(std::move(params)) {}
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -8,8 +8,7 @@
 
 namespace ohprl {
 
-void ReplayBuffers::declare(Declaration& d) const {
-  d.in_phase(Phase::record).create<OnlineBuffer>().create<PreferenceBuffer>();
+void ReplayBuffers::declare_extra(Declaration& d) const {
   if (params_.observation_size == 0) d.read<ObservationLayout>();
   if (params_.action_size == 0) d.read<ActionScale>();
 }

@@ -1,8 +1,4 @@
 // @system replay_buffers
-// phase:   record
-// reads:   ObservationLayout (when observation_size is 0)
-// creates: OnlineBuffer (D_online), PreferenceBuffer (D_p)
-// params:  online_capacity, preference_capacity, observation_size, action_size, demonstrations
 // Makes the two fixed-capacity rings and prefills D_p from a demonstrations file: each demo step
 // becomes (s, a_p, a_w, r, d, s') with a_p the expert's action and a_w drawn from a uniform
 // action prior, since no policy proposed anything then. What fills the buffers during training
@@ -12,12 +8,14 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/core/system.h"
+#include "components/replay.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class ReplayBuffers final : public System {
+class ReplayBuffers final
+    : public TypedSystem<Phase::record, Created<OnlineBuffer>, Created<PreferenceBuffer>> {
  public:
   struct Params {
     std::int64_t online_capacity = 200000;
@@ -38,11 +36,11 @@ class ReplayBuffers final : public System {
     }
   };
   explicit ReplayBuffers(Params params) : params_(std::move(params)) {}
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& /*context*/) const override {}
+  void run(SystemContext& /*context*/, const View& /*data*/) const override {}
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
 };
 

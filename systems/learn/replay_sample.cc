@@ -7,14 +7,10 @@
 
 namespace ohprl {
 
-void ReplaySample::declare(Declaration& d) const {
-  d.in_phase(Phase::sample).read<OnlineBuffer>().read<PreferenceBuffer>().write<LearnerBatch>();
-}
-
-void ReplaySample::run(SystemContext& context) const {
-  const ReplayRing& online = context.read<OnlineBuffer>().ring;
-  const ReplayRing& prefs = context.read<PreferenceBuffer>().ring;
-  LearnerBatch& out = context.write<LearnerBatch>();
+void ReplaySample::run(SystemContext& context, const View& data) const {
+  const ReplayRing& online = data.get<OnlineBuffer>().ring;
+  const ReplayRing& prefs = data.get<PreferenceBuffer>().ring;
+  LearnerBatch& out = data.get<LearnerBatch>();
   const auto size = static_cast<Eigen::Index>(params_.batch_size);
   Eigen::Index from_online = static_cast<Eigen::Index>(std::lround(params_.online_fraction * size));
   if (prefs.size() == 0) from_online = size;

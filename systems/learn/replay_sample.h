@@ -1,8 +1,4 @@
 // @system replay_sample
-// phase:  sample
-// reads:  OnlineBuffer, PreferenceBuffer
-// writes: LearnerBatch
-// params: batch_size, online_fraction, batches, start_after
 // Draws one learner iteration's mini-batches, uniformly with replacement and seeded: `batches`
 // of them (one per critic update), each online_fraction from D_online and the rest from D_p
 // (default 1:1, 256 = 128 + 128, as RLPD and HIL-SERL). While one buffer is empty the other
@@ -12,12 +8,14 @@
 
 #include <cstdint>
 
-#include "engine/core/system.h"
+#include "components/replay.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class ReplaySample final : public System {
+class ReplaySample final
+    : public TypedSystem<Phase::sample, const OnlineBuffer, const PreferenceBuffer, LearnerBatch> {
  public:
   struct Params {
     std::int64_t batch_size = 256;
@@ -34,8 +32,7 @@ class ReplaySample final : public System {
     }
   };
   explicit ReplaySample(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

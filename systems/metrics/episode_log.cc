@@ -9,12 +9,7 @@
 
 namespace ohprl {
 
-void EpisodeLogger::declare(Declaration& d) const {
-  d.in_phase(Phase::record)
-      .read<StepOutcome>()
-      .read<EpisodeClock>()
-      .write<EpisodeLog>()
-      .write<RunControl>();
+void EpisodeLogger::declare_extra(Declaration& d) const {
   if (params_.task_events) d.read<TaskStatus>();
   if (params_.interventions) d.read<Intervention>().write<EpisodeInterventions>();
   if (params_.reward_classifier) d.read<RewardVerdict>();
@@ -24,10 +19,10 @@ void EpisodeLogger::prepare(SystemContext& context) const {
   context.write<EpisodeLog>().records.reserve(static_cast<std::size_t>(params_.reserve));
 }
 
-void EpisodeLogger::run(SystemContext& context) const {
-  const auto outcomes = context.read<StepOutcome>();
-  const auto clocks = context.read<EpisodeClock>();
-  EpisodeLog& log = context.write<EpisodeLog>();
+void EpisodeLogger::run(SystemContext& context, const View& data) const {
+  const auto outcomes = data.get<StepOutcome>();
+  const auto clocks = data.get<EpisodeClock>();
+  EpisodeLog& log = data.get<EpisodeLog>();
   const Span<const TaskStatus> statuses =
       params_.task_events ? context.read<TaskStatus>() : Span<const TaskStatus>();
   // entity order, on one thread: the log's order is part of the run's result
@@ -56,7 +51,7 @@ void EpisodeLogger::run(SystemContext& context) const {
       record.reward_false_negatives = v.false_negatives;
     }
     log.records.push_back(record);
-    context.write<RunControl>().count_episode(e);  // for run.episodes
+    data.get<RunControl>().count_episode(e);  // for run.episodes
   }
 }
 

@@ -1,22 +1,19 @@
 // @system episode_log
-// phase:  record
-// reads:  StepOutcome, EpisodeClock (and TaskStatus with task_events, Intervention with
-//         interventions, RewardVerdict with reward_classifier)
-// writes: EpisodeLog, RunControl (episodes finished, for run.episodes), and EpisodeInterventions
-//         with interventions
-// params: reserve, task_events, interventions, reward_classifier
 // Appends one record per finished episode. Space for `reserve` records is made in prepare(),
 // so the log does not allocate during a run of that many episodes.
 #pragma once
 
 #include <cstdint>
 
-#include "engine/core/system.h"
+#include "components/episode.h"
+#include "engine/core/run_control.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class EpisodeLogger final : public System {
+class EpisodeLogger final : public TypedSystem<Phase::record, const StepOutcome, const EpisodeClock,
+                                               EpisodeLog, RunControl> {
  public:
   struct Params {
     std::int64_t reserve = 10000;
@@ -35,11 +32,11 @@ class EpisodeLogger final : public System {
     }
   };
   explicit EpisodeLogger(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
 };
 

@@ -32,12 +32,7 @@ void replace_success(bool success, StepOutcome& outcome, EpisodeClock& clock, Ta
 
 }  // namespace
 
-void RewardClassifier::declare(Declaration& d) const {
-  d.in_phase(Phase::judge)
-      .read<RewardFeatures>()
-      .read<RewardFeatureLayout>()
-      .write<RewardVerdict>()
-      .create<RewardClassifierModel>();
+void RewardClassifier::declare_extra(Declaration& d) const {
   // the judge's outcome is the ground truth in either mode, and rewritten in one
   if (params_.reward == "classifier") {
     d.write<StepOutcome>().write<EpisodeClock>().write<TaskStatus>();
@@ -61,10 +56,10 @@ void RewardClassifier::prepare(SystemContext& context) const {
   loaded.threshold = params_.threshold > 0.0 ? params_.threshold : loaded.model->threshold;
 }
 
-void RewardClassifier::run(SystemContext& context) const {
-  const RewardClassifierModel& loaded = context.read<RewardClassifierModel>();
-  const auto features = context.read<RewardFeatures>();
-  const auto verdicts = context.write<RewardVerdict>();
+void RewardClassifier::run(SystemContext& context, const View& data) const {
+  const RewardClassifierModel& loaded = data.get<RewardClassifierModel>();
+  const auto features = data.get<RewardFeatures>();
+  const auto verdicts = data.get<RewardVerdict>();
   const bool replaces = params_.reward == "classifier";
   const auto outcomes = replaces ? context.write<StepOutcome>() : Span<StepOutcome>();
   const auto judged = replaces ? Span<const StepOutcome>() : context.read<StepOutcome>();

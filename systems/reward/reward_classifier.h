@@ -1,9 +1,4 @@
 // @system reward_classifier
-// phase:   judge (after the task's judge and reward_features)
-// reads:   RewardFeatures, RewardFeatureLayout
-// writes:  RewardVerdict; with reward: classifier also StepOutcome, EpisodeClock, TaskStatus
-// creates: RewardClassifierModel
-// params:  model, reward, threshold, consecutive
 // The learned success detector. Each step, P(success) of the state the step left comes from the
 // model (systems/reward/reward_model.h); success is P > threshold for `consecutive` steps in a
 // row. With `reward: classifier` that verdict replaces the task judge's: the step's reward, the
@@ -21,8 +16,9 @@
 #include <memory>
 #include <string>
 
+#include "components/reward.h"
 #include "engine/core/data_registry.h"
-#include "engine/core/system.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 #include "systems/reward/reward_model.h"
 
@@ -35,7 +31,9 @@ struct RewardClassifierModel {
   double threshold = 0.5;  // the one in use (the model's unless the pipeline sets one)
 };
 
-class RewardClassifier final : public System {
+class RewardClassifier final
+    : public TypedSystem<Phase::judge, const RewardFeatures, const RewardFeatureLayout,
+                         RewardVerdict, Created<RewardClassifierModel>> {
  public:
   struct Params {
     std::string model;
@@ -57,11 +55,11 @@ class RewardClassifier final : public System {
     }
   };
   explicit RewardClassifier(Params params) : params_(std::move(params)) {}
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
 };
 

@@ -6,8 +6,8 @@ RewardFeatureSystem::RewardFeatureSystem(Params params)
     : params_(std::move(params)),
       provider_(make_feature_provider(params_.source, params_.features)) {}
 
-void RewardFeatureSystem::declare(Declaration& d) const {
-  d.in_phase(Phase::observe).write<RewardFeatures>().create<RewardFeatureLayout>();
+// what the provider reads depends on its features
+void RewardFeatureSystem::declare_extra(Declaration& d) const {
   provider_->declare(d);
 }
 
@@ -23,8 +23,8 @@ void RewardFeatureSystem::prepare(SystemContext& context) const {
   for (RewardFeatures& r : context.write<RewardFeatures>()) r.values.assign(layout.size, 0.0);
 }
 
-void RewardFeatureSystem::run(SystemContext& context) const {
-  const auto features = context.write<RewardFeatures>();
+void RewardFeatureSystem::run(SystemContext& context, const View& data) const {
+  const auto features = data.get<RewardFeatures>();
   context.for_each_entity(
       [&](Entity e) { provider_->extract(context, e, features[e].values.data()); });
 }

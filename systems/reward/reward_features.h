@@ -1,10 +1,4 @@
 // @system reward_features
-// phase:   judge (after physics, before the reward classifier)
-// reads:   what its provider needs (source sensors: MujocoScene, SimState, ObservedBodies,
-//          TaskLayout)
-// writes:  RewardFeatures
-// creates: RewardFeatureLayout
-// params:  source, features
 // The reward classifier's input for the step just taken, from a feature provider
 // (systems/reward/feature_provider.h). `source: sensors` reads the named observation features
 // from the state the step left; the list must not, and cannot, hold the simulator's success flag:
@@ -15,13 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/reward.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 #include "systems/reward/feature_provider.h"
 
 namespace ohprl {
 
-class RewardFeatureSystem final : public System {
+class RewardFeatureSystem final
+    : public TypedSystem<Phase::observe, RewardFeatures, Created<RewardFeatureLayout>> {
  public:
   struct Params {
     std::string source = "sensors";
@@ -35,11 +31,11 @@ class RewardFeatureSystem final : public System {
     }
   };
   explicit RewardFeatureSystem(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
   std::unique_ptr<FeatureProvider> provider_;
 };

@@ -59,15 +59,6 @@ DepthCamera::DepthCamera(Params params) : params_(std::move(params)) {
   if (params_.cameras.empty()) throw std::invalid_argument("cameras lists at least one camera");
 }
 
-void DepthCamera::declare(Declaration& d) const {
-  d.in_phase(Phase::sense)
-      .read<RayScenes>()
-      .read<MujocoScene>()
-      .read<SimState>()
-      .read<EpisodeClock>()
-      .write<DepthScans>();
-}
-
 void DepthCamera::prepare(SystemContext& context) const {
   const mjModel* m = context.read<MujocoScene>().model.get();
   for (const CameraParams& c : params_.cameras) {
@@ -86,12 +77,12 @@ void DepthCamera::prepare(SystemContext& context) const {
   }
 }
 
-void DepthCamera::run(SystemContext& context) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
-  const RayScenes& scenes = context.read<RayScenes>();
-  const auto states = context.read<SimState>();
-  const auto clocks = context.read<EpisodeClock>();
-  const auto scans = context.write<DepthScans>();
+void DepthCamera::run(SystemContext& context, const View& data) const {
+  const mjModel* m = data.get<MujocoScene>().model.get();
+  const RayScenes& scenes = data.get<RayScenes>();
+  const auto states = data.get<SimState>();
+  const auto clocks = data.get<EpisodeClock>();
+  const auto scans = data.get<DepthScans>();
   const std::uint64_t tick = context.tick();
   context.for_each_entity([&](Entity e) {
     if (clocks[e].step != 0 && tick % static_cast<std::uint64_t>(params_.period) != 0) return;

@@ -1,8 +1,4 @@
 // @system depth_camera
-// phase:  sense
-// reads:  RayScenes, MujocoScene, SimState, EpisodeClock
-// writes: DepthScans
-// params: cameras (name, width, height), max_range, period
 // Depth images of the scene's MuJoCo cameras (the wrist and the fixed front camera by default)
 // by Embree ray packets of 16 (rtcIntersect16), turned into world-frame point clouds. Every
 // `period` ticks, and on the first step of every episode, so the map built at a reset sees the
@@ -13,12 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/episode.h"
+#include "components/safety.h"
+#include "components/sim.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class DepthCamera final : public System {
+class DepthCamera final : public TypedSystem<Phase::sense, const RayScenes, const MujocoScene,
+                                             const SimState, const EpisodeClock, DepthScans> {
  public:
   struct CameraParams {
     std::string name;
@@ -43,9 +43,8 @@ class DepthCamera final : public System {
     }
   };
   explicit DepthCamera(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -10,10 +10,6 @@
 
 namespace ohprl {
 
-void RaySceneUpdate::declare(Declaration& d) const {
-  d.in_phase(Phase::sense).create<RayScenes>().write<RayScenes>().read<MujocoScene>().read<SimState>();
-}
-
 void RaySceneUpdate::prepare(SystemContext& context) const {
   const MujocoScene& scene = context.read<MujocoScene>();
   const mjModel* m = scene.model.get();
@@ -38,9 +34,9 @@ void RaySceneUpdate::prepare(SystemContext& context) const {
   }
 }
 
-void RaySceneUpdate::run(SystemContext& context) const {
-  RayScenes& scenes = context.write<RayScenes>();
-  const auto states = context.read<SimState>();
+void RaySceneUpdate::run(SystemContext& context, const View& data) const {
+  RayScenes& scenes = data.get<RayScenes>();
+  const auto states = data.get<SimState>();
   context.for_each_entity([&](Entity e) {
     safety::update_ray_scene(scenes.entities[e], states[e].data.get());
   });

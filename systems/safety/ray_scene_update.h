@@ -1,8 +1,4 @@
 // @system ray_scene
-// phase:   sense
-// creates: RayScenes (one Embree scene per entity, from the MuJoCo model's geoms)
-// reads:   MujocoScene, SimState
-// params:  handled_bodies, segments
 // Keeps each entity's Embree scene posed like its MuJoCo bodies: every tick, one transform per
 // body and a refit of the top level. The arm's bodies are masked ray_mask::kRobot and the
 // handled bodies (objects the task moves on purpose, with their children) kHandled, so the depth
@@ -12,13 +8,17 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/safety.h"
+#include "components/sim.h"
+#include "engine/core/typed_system.h"
 #include "engine/geometry/triangle_mesh.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class RaySceneUpdate final : public System {
+// RayScenes is written and Created: built in prepare(), posed every tick
+class RaySceneUpdate final : public TypedSystem<Phase::sense, RayScenes, Created<RayScenes>,
+                                                const MujocoScene, const SimState> {
  public:
   struct Params {
     std::vector<std::string> handled_bodies;
@@ -31,9 +31,8 @@ class RaySceneUpdate final : public System {
     }
   };
   explicit RaySceneUpdate(Params params) : params_(std::move(params)) {}
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -55,25 +55,15 @@ UnsafeCheck::UnsafeCheck(Params params) : params_(std::move(params)) {
   }
 }
 
-void UnsafeCheck::declare(Declaration& d) const {
-  d.in_phase(Phase::decide)
-      .read<PolicyAction>()
-      .read<TcpState>()
-      .read<WorkspaceMaps>()
-      .read<ActionScale>()
-      .read<WorkspaceBox>()
-      .write<SafetyStatus>();
-}
-
-void UnsafeCheck::run(SystemContext& context) const {
-  const auto actions = context.read<PolicyAction>();
-  const auto tcps = context.read<TcpState>();
-  const WorkspaceMaps& maps = context.read<WorkspaceMaps>();
-  const double max_step = context.read<ActionScale>().position;
-  const WorkspaceBox& box = context.read<WorkspaceBox>();
+void UnsafeCheck::run(SystemContext& context, const View& data) const {
+  const auto actions = data.get<PolicyAction>();
+  const auto tcps = data.get<TcpState>();
+  const WorkspaceMaps& maps = data.get<WorkspaceMaps>();
+  const double max_step = data.get<ActionScale>().position;
+  const WorkspaceBox& box = data.get<WorkspaceBox>();
   const Eigen::Vector3d low(box.low[0], box.low[1], box.low[2]);
   const Eigen::Vector3d high(box.high[0], box.high[1], box.high[2]);
-  const auto statuses = context.write<SafetyStatus>();
+  const auto statuses = data.get<SafetyStatus>();
   context.for_each_entity([&](Entity e) {
     const UnsafeGrid& grid = maps.entities[e].unsafe;
     const TcpState& tcp = tcps[e];

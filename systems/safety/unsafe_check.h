@@ -1,8 +1,4 @@
 // @system unsafe_check
-// phase:  decide (after the policy)
-// reads:  PolicyAction, TcpState, WorkspaceMaps, ActionScale and WorkspaceBox (the arbiter's)
-// writes: SafetyStatus
-// params: gripper_points, gripper_radii, horizon, max_clearance
 // Predicts where the proposed action takes the gripper, repeating it for `horizon` control steps
 // (the motion the arm would make if nobody intervened, limited as the arbiter limits it: a step
 // no longer than its largest, a TCP inside its workspace box), and tests the swept volume
@@ -15,12 +11,17 @@
 
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/arm.h"
+#include "components/operator.h"
+#include "components/safety.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class UnsafeCheck final : public System {
+class UnsafeCheck final
+    : public TypedSystem<Phase::decide, const PolicyAction, const TcpState, const WorkspaceMaps,
+                         const ActionScale, const WorkspaceBox, SafetyStatus> {
  public:
   struct Params {
     std::vector<double> gripper_points = {0.0, 0.04, 0.08};
@@ -37,8 +38,7 @@ class UnsafeCheck final : public System {
     }
   };
   explicit UnsafeCheck(Params params);
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -65,16 +65,6 @@ WorkspaceMapUpdate::WorkspaceMapUpdate(Params params) : params_(std::move(params
   for (const VolumeParams& v : params_.allowed) check_volume(v, "allowed");
 }
 
-void WorkspaceMapUpdate::declare(Declaration& d) const {
-  d.in_phase(Phase::sense)
-      .create<WorkspaceMaps>()
-      .write<WorkspaceMaps>()
-      .read<DepthScans>()
-      .read<EpisodeClock>()
-      .read<MujocoScene>()
-      .read<SimState>();
-}
-
 void WorkspaceMapUpdate::prepare(SystemContext& context) const {
   const mjModel* m = context.read<MujocoScene>().model.get();
   for (const auto* list : {&params_.keep_out, &params_.allowed}) {
@@ -94,12 +84,12 @@ void WorkspaceMapUpdate::prepare(SystemContext& context) const {
   }
 }
 
-void WorkspaceMapUpdate::run(SystemContext& context) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
-  const auto scans = context.read<DepthScans>();
-  const auto clocks = context.read<EpisodeClock>();
-  const auto states = context.read<SimState>();
-  WorkspaceMaps& maps = context.write<WorkspaceMaps>();
+void WorkspaceMapUpdate::run(SystemContext& context, const View& data) const {
+  const mjModel* m = data.get<MujocoScene>().model.get();
+  const auto scans = data.get<DepthScans>();
+  const auto clocks = data.get<EpisodeClock>();
+  const auto states = data.get<SimState>();
+  WorkspaceMaps& maps = data.get<WorkspaceMaps>();
   const std::uint64_t tick = context.tick();
   context.for_each_entity([&](Entity e) {
     WorkspaceMap& map = maps.entities[e];

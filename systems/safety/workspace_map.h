@@ -1,9 +1,4 @@
 // @system workspace_map
-// phase:   sense
-// creates: WorkspaceMaps (per entity: OctoMap occupancy and the unsafe-region grid)
-// reads:   DepthScans, EpisodeClock, MujocoScene, SimState
-// params:  resolution, bounds_low, bounds_high, max_range, inflation, update_period, keep_out,
-//          allowed, carve_depth
 // Builds each entity's occupancy map from the depth scans on the first step of an episode (a
 // fresh map: the scene was just reset) and adds new scans to it every `update_period` ticks
 // (0: only at resets). After each change it rebuilds the unsafe region: occupied space inflated
@@ -15,12 +10,18 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/episode.h"
+#include "components/safety.h"
+#include "components/sim.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class WorkspaceMapUpdate final : public System {
+// WorkspaceMaps is written and Created: made in prepare(), rebuilt during ticks
+class WorkspaceMapUpdate final
+    : public TypedSystem<Phase::sense, WorkspaceMaps, Created<WorkspaceMaps>, const DepthScans,
+                         const EpisodeClock, const MujocoScene, const SimState> {
  public:
   struct VolumeParams {
     std::string name;
@@ -70,9 +71,8 @@ class WorkspaceMapUpdate final : public System {
     }
   };
   explicit WorkspaceMapUpdate(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -11,16 +11,11 @@ namespace {
 
 // The shared pattern: for every entity, read its mjData and fill one component.
 template <class Output, class Fill>
-void sense(SystemContext& context, Fill fill) {
-  const MujocoScene& scene = context.read<MujocoScene>();
-  const auto states = context.read<SimState>();
-  const auto outputs = context.write<Output>();
+void sense(const SystemContext& context, const typename ArmSensor<Output>::View& data, Fill fill) {
+  const MujocoScene& scene = data.template get<MujocoScene>();
+  const auto states = data.template get<SimState>();
+  const auto outputs = data.template get<Output>();
   context.for_each_entity([&](Entity e) { fill(scene, *states[e].data, outputs[e]); });
-}
-
-template <class Output>
-void declare_sensor(Declaration& d) {
-  d.in_phase(Phase::observe).read<MujocoScene>().read<SimState>().write<Output>();
 }
 
 }  // namespace
@@ -59,24 +54,20 @@ void sense_gripper(const MujocoScene& scene, const mjData& d, GripperState& out)
   out.command = d.ctrl[r.gripper_actuator] / 255.0;
 }
 
-void JointStateSensor::declare(Declaration& d) const { declare_sensor<JointState>(d); }
-void JointStateSensor::run(SystemContext& context) const {
-  sense<JointState>(context, sense_joints);
+void JointStateSensor::run(SystemContext& context, const View& data) const {
+  sense<JointState>(context, data, sense_joints);
 }
 
-void TcpSensor::declare(Declaration& d) const { declare_sensor<TcpState>(d); }
-void TcpSensor::run(SystemContext& context) const {
-  sense<TcpState>(context, sense_tcp);
+void TcpSensor::run(SystemContext& context, const View& data) const {
+  sense<TcpState>(context, data, sense_tcp);
 }
 
-void FlangeWrenchSensor::declare(Declaration& d) const { declare_sensor<FlangeWrench>(d); }
-void FlangeWrenchSensor::run(SystemContext& context) const {
-  sense<FlangeWrench>(context, sense_wrench);
+void FlangeWrenchSensor::run(SystemContext& context, const View& data) const {
+  sense<FlangeWrench>(context, data, sense_wrench);
 }
 
-void GripperSensor::declare(Declaration& d) const { declare_sensor<GripperState>(d); }
-void GripperSensor::run(SystemContext& context) const {
-  sense<GripperState>(context, sense_gripper);
+void GripperSensor::run(SystemContext& context, const View& data) const {
+  sense<GripperState>(context, data, sense_gripper);
 }
 
 }  // namespace ohprl

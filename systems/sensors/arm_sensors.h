@@ -1,18 +1,17 @@
-// The arm's sensors, one system each, all in the sense phase and all reading only the scene and
-// the entity's mjData, so they may run at the same time.
+// The arm's sensors, one system each, all in the observe phase and all reading only the scene
+// and the entity's mjData, so they may run at the same time.
 //
-// @system joint_state_sensor   writes JointState   (joint angles, velocities, applied torques)
-// @system tcp_sensor           writes TcpState     (TCP pose and twist, world frame)
-// @system flange_wrench_sensor writes FlangeWrench (force/torque sensor at the flange site)
-// @system gripper_sensor       writes GripperState (finger distance, last opening command)
-// each:   phase sense; reads MujocoScene, SimState; no params
+// @system joint_state_sensor   joint angles, velocities, applied torques
+// @system tcp_sensor           TCP pose and twist, world frame
+// @system flange_wrench_sensor force/torque sensor at the flange site
+// @system gripper_sensor       finger distance, last opening command
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include "components/arm.h"
 #include "components/sim.h"
-#include "engine/core/system.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
@@ -24,36 +23,36 @@ void sense_tcp(const MujocoScene& scene, const mjData& data, TcpState& out);
 void sense_wrench(const MujocoScene& scene, const mjData& data, FlangeWrench& out);
 void sense_gripper(const MujocoScene& scene, const mjData& data, GripperState& out);
 
-class JointStateSensor final : public System {
+/// What every arm sensor declares: it reads the scene and the entities' mjData and writes Output.
+template <class Output>
+using ArmSensor = TypedSystem<Phase::observe, const MujocoScene, const SimState, Output>;
+
+class JointStateSensor final : public ArmSensor<JointState> {
  public:
   using Params = NoParams;
   explicit JointStateSensor(Params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 };
 
-class TcpSensor final : public System {
+class TcpSensor final : public ArmSensor<TcpState> {
  public:
   using Params = NoParams;
   explicit TcpSensor(Params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 };
 
-class FlangeWrenchSensor final : public System {
+class FlangeWrenchSensor final : public ArmSensor<FlangeWrench> {
  public:
   using Params = NoParams;
   explicit FlangeWrenchSensor(Params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 };
 
-class GripperSensor final : public System {
+class GripperSensor final : public ArmSensor<GripperState> {
  public:
   using Params = NoParams;
   explicit GripperSensor(Params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 };
 
 }  // namespace ohprl

@@ -31,14 +31,6 @@ void sense_bodies(const mjModel* model, const std::vector<int>& ids, const mjDat
   }
 }
 
-void BodyStateSensor::declare(Declaration& d) const {
-  d.in_phase(Phase::observe)
-      .read<MujocoScene>()
-      .read<SimState>()
-      .write<ObjectStates>()
-      .create<ObservedBodies>();
-}
-
 void BodyStateSensor::prepare(SystemContext& context) const {
   const mjModel* m = context.read<MujocoScene>().model.get();
   ObservedBodies& bodies = context.emplace<ObservedBodies>();
@@ -49,11 +41,11 @@ void BodyStateSensor::prepare(SystemContext& context) const {
   }
 }
 
-void BodyStateSensor::run(SystemContext& context) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
-  const std::vector<int>& ids = context.read<ObservedBodies>().ids;
-  const auto states = context.read<SimState>();
-  const auto outputs = context.write<ObjectStates>();
+void BodyStateSensor::run(SystemContext& context, const View& data) const {
+  const mjModel* m = data.get<MujocoScene>().model.get();
+  const std::vector<int>& ids = data.get<ObservedBodies>().ids;
+  const auto states = data.get<SimState>();
+  const auto outputs = data.get<ObjectStates>();
   context.for_each_entity([&](Entity e) { sense_bodies(m, ids, *states[e].data, outputs[e]); });
 }
 

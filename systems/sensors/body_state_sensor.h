@@ -1,9 +1,4 @@
 // @system body_state_sensor
-// phase:  sense
-// reads:  MujocoScene, SimState
-// writes: ObjectStates
-// creates: ObservedBodies
-// params: bodies
 // Pose and twist (world frame) of the task's objects, by body name, in the order listed
 // (at most ObjectStates::kMaxBodies). Names the scene lacks fail when the pipeline is built.
 #pragma once
@@ -14,7 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "components/sim.h"
-#include "engine/core/system.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
@@ -23,7 +18,8 @@ namespace ohprl {
 void sense_bodies(const mjModel* model, const std::vector<int>& ids, const mjData& data,
                   ObjectStates& out);
 
-class BodyStateSensor final : public System {
+class BodyStateSensor final : public TypedSystem<Phase::observe, const MujocoScene, const SimState,
+                                                 ObjectStates, Created<ObservedBodies>> {
  public:
   struct Params {
     std::vector<std::string> bodies;
@@ -33,9 +29,8 @@ class BodyStateSensor final : public System {
     }
   };
   explicit BodyStateSensor(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

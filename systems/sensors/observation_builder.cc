@@ -27,8 +27,8 @@ std::vector<std::string> ObservationBuilder::feature_names() {
   return observation_feature_names();
 }
 
-void ObservationBuilder::declare(Declaration& d) const {
-  d.in_phase(Phase::observe).write<Observation>().create<ObservationLayout>();
+// the sensor readings its features need
+void ObservationBuilder::declare_extra(Declaration& d) const {
   declare_sensor_readings(d, needs_);
 }
 
@@ -46,8 +46,8 @@ void ObservationBuilder::prepare(SystemContext& context) const {
   }
 }
 
-void ObservationBuilder::run(SystemContext& context) const {
-  const auto observations = context.write<Observation>();
+void ObservationBuilder::run(SystemContext& context, const View& data) const {
+  const auto observations = data.get<Observation>();
   context.for_each_entity([&](Entity e) {
     const SensorReadings readings = sensor_readings(context, needs_, e);
     Observation& o = observations[e];

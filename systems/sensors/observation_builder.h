@@ -1,10 +1,4 @@
 // @system observation_builder
-// phase:   sense (after the sensors it reads)
-// reads:   the sensor components its features need (TcpState, JointState, GripperState,
-//          FlangeWrench, ObjectStates, TaskLayout)
-// writes:  Observation
-// creates: ObservationLayout
-// params:  features, scales
 // Concatenates named features into the policy's observation vector. Its size and layout are
 // fixed when the pipeline is built (ObservationLayout), so nothing allocates per tick and
 // recorded data can be checked against a pipeline's layout. Feature names:
@@ -21,13 +15,15 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/system.h"
+#include "components/arm.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 #include "systems/sensors/observation_features.h"
 
 namespace ohprl {
 
-class ObservationBuilder final : public System {
+class ObservationBuilder final
+    : public TypedSystem<Phase::observe, Observation, Created<ObservationLayout>> {
  public:
   struct Params {
     std::vector<std::string> features = {"tcp_position", "tcp_orientation", "tcp_linear_velocity",
@@ -40,14 +36,14 @@ class ObservationBuilder final : public System {
     }
   };
   explicit ObservationBuilder(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
   /// Every feature name the builder knows.
   [[nodiscard]] static std::vector<std::string> feature_names();
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
   std::vector<const ObservationFeature*> features_;
   unsigned needs_ = 0;  // SensorNeed bits

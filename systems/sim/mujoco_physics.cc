@@ -33,15 +33,6 @@ MujocoPhysics::MujocoPhysics(Params params) : params_(std::move(params)) {
   model_ = std::move(model);
 }
 
-void MujocoPhysics::declare(Declaration& d) const {
-  d.in_phase(Phase::act)
-      .create<MujocoScene>()
-      .read<ImpedanceTarget>()
-      .read<ImpedanceGains>()
-      .write<SimState>()
-      .write<PhysicsStatus>();
-}
-
 void MujocoPhysics::prepare(SystemContext& context) const {
   const MujocoScene& scene = context.emplace<MujocoScene>(model_, path_, substeps_);
   const auto states = context.write<SimState>();
@@ -50,12 +41,12 @@ void MujocoPhysics::prepare(SystemContext& context) const {
   }
 }
 
-void MujocoPhysics::run(SystemContext& context) const {
-  const MujocoScene& scene = context.read<MujocoScene>();
-  const ImpedanceGains& gains = context.read<ImpedanceGains>();
-  const auto targets = context.read<ImpedanceTarget>();
-  const auto states = context.write<SimState>();
-  const auto statuses = context.write<PhysicsStatus>();
+void MujocoPhysics::run(SystemContext& context, const View& data) const {
+  const MujocoScene& scene = data.get<MujocoScene>();
+  const ImpedanceGains& gains = data.get<ImpedanceGains>();
+  const auto targets = data.get<ImpedanceTarget>();
+  const auto states = data.get<SimState>();
+  const auto statuses = data.get<PhysicsStatus>();
   const mjModel* m = scene.model.get();
   const RobotIndex& robot = scene.robot;
 

@@ -1,9 +1,4 @@
 // @system mujoco_physics
-// phase:   act
-// creates: MujocoScene (the loaded model, shared read-only)
-// reads:   ImpedanceTarget, ImpedanceGains
-// writes:  SimState (one mjData per entity), PhysicsStatus
-// params:  scene, timestep, control_dt, table_geom, fail_on_overflow
 // Advances every entity by one control step: control_dt / timestep substeps of mj_step1, the
 // Cartesian impedance law (systems/control/opspace.h) with gravity and Coriolis compensation,
 // mj_step2; then mj_forward, so the sense phase reads consistent kinematics. The scene loads when
@@ -18,12 +13,16 @@
 
 #include <mujoco/mujoco.h>
 
-#include "engine/core/system.h"
+#include "components/arm.h"
+#include "components/sim.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
 namespace ohprl {
 
-class MujocoPhysics final : public System {
+class MujocoPhysics final
+    : public TypedSystem<Phase::act, Created<MujocoScene>, const ImpedanceTarget,
+                         const ImpedanceGains, SimState, PhysicsStatus> {
  public:
   struct Params {
     std::string scene;
@@ -42,9 +41,8 @@ class MujocoPhysics final : public System {
     }
   };
   explicit MujocoPhysics(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
   [[nodiscard]] int substeps() const noexcept { return substeps_; }
 

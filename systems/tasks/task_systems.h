@@ -9,22 +9,18 @@
 #include "components/sim.h"
 #include "components/task.h"
 #include "engine/core/system_context.h"
+#include "engine/core/typed_system.h"
 #include "systems/sim/mujoco_scene.h"
 #include "systems/tasks/task_common.h"
 
 namespace ohprl::task {
 
-/// A judge reads the scene, the physics and the layout and writes the step's outcome.
-inline void declare_judge(Declaration& d) {
-  d.in_phase(Phase::judge)
-      .read<MujocoScene>()
-      .read<SimState>()
-      .read<PhysicsStatus>()
-      .read<TaskLayout>()
-      .write<StepOutcome>()
-      .write<EpisodeClock>()
-      .write<TaskStatus>();
-}
+/// A judge reads the scene, the physics and the layout and writes the step's outcome; one that
+/// keeps more of its own (move_sandbag's TaskProgress) lists it as `Extra`.
+template <class... Extra>
+using JudgeOf = TypedSystem<Phase::judge, const MujocoScene, const SimState, const PhysicsStatus,
+                            const TaskLayout, StepOutcome, EpisodeClock, TaskStatus, Extra...>;
+using TaskJudge = JudgeOf<>;
 
 struct Verdict {
   bool success = false;
@@ -32,16 +28,17 @@ struct Verdict {
 };
 
 /// For every entity: `judge(entity, data, layout, table_force)` -> Verdict, where table_force is
-/// the physics step's peak arm-on-table force; then the episode bookkeeping (end_step).
-template <class Judge>
-void judge_each(SystemContext& context, double time_limit_s, Judge judge) {
-  const MujocoScene& scene = context.read<MujocoScene>();
-  const auto states = context.read<SimState>();
-  const auto physics = context.read<PhysicsStatus>();
-  const auto layouts = context.read<TaskLayout>();
-  const auto outcomes = context.write<StepOutcome>();
-  const auto clocks = context.write<EpisodeClock>();
-  const auto statuses = context.write<TaskStatus>();
+/// the physics step's peak arm-on-table force; then the episode bookkeeping (end_step). `view`
+/// is a JudgeOf<...>::View.
+template <class View, class Judge>
+void judge_each(SystemContext& context, const View& view, double time_limit_s, Judge judge) {
+  const MujocoScene& scene = view.template get<MujocoScene>();
+  const auto states = view.template get<SimState>();
+  const auto physics = view.template get<PhysicsStatus>();
+  const auto layouts = view.template get<TaskLayout>();
+  const auto outcomes = view.template get<StepOutcome>();
+  const auto clocks = view.template get<EpisodeClock>();
+  const auto statuses = view.template get<TaskStatus>();
   const auto time_limit =
       static_cast<std::int64_t>(std::ceil(time_limit_s / scene.control_dt - 1e-9));
   context.for_each_entity([&](Entity e) {
@@ -55,30 +52,23 @@ void judge_each(SystemContext& context, double time_limit_s, Judge judge) {
 }
 
 /// A reset reads the outcome and rewrites the finished entities' state.
-inline void declare_reset(Declaration& d) {
-  d.in_phase(Phase::record)
-      .read<MujocoScene>()
-      .read<StepOutcome>()
-      .write<SimState>()
-      .write<EpisodeClock>()
-      .write<TaskLayout>()
-      .write<TaskStatus>()
-      .write<TaskProgress>();
-}
+using TaskReset = TypedSystem<Phase::record, const MujocoScene, const StepOutcome, SimState,
+                              EpisodeClock, TaskLayout, TaskStatus, TaskProgress>;
 
 /// For every entity whose episode ended (every entity when `first`): the arm at home with joint
 /// noise of std `arm_jitter`, then `place(rng, data, layout)` puts the task's objects and fills
 /// the layout, then mj_forward, a new episode clock and a clean status and progress.
 template <class Place>
-void reset_finished(SystemContext& context, bool first, double arm_jitter, Place place) {
-  const MujocoScene& scene = context.read<MujocoScene>();
+void reset_finished(SystemContext& context, const TaskReset::View& view, bool first,
+                    double arm_jitter, Place place) {
+  const MujocoScene& scene = view.get<MujocoScene>();
   const mjModel* m = scene.model.get();
-  const auto outcomes = context.read<StepOutcome>();
-  const auto states = context.write<SimState>();
-  const auto clocks = context.write<EpisodeClock>();
-  const auto layouts = context.write<TaskLayout>();
-  const auto statuses = context.write<TaskStatus>();
-  const auto progress = context.write<TaskProgress>();
+  const auto outcomes = view.get<StepOutcome>();
+  const auto states = view.get<SimState>();
+  const auto clocks = view.get<EpisodeClock>();
+  const auto layouts = view.get<TaskLayout>();
+  const auto statuses = view.get<TaskStatus>();
+  const auto progress = view.get<TaskProgress>();
   context.for_each_entity([&](Entity e) {
     if (!first && !outcomes[e].done()) return;
     RandomStream rng = context.rng(e);

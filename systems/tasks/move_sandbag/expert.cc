@@ -26,13 +26,8 @@ double grip_yaw(double yaw) {
 
 }  // namespace
 
-void MoveSandbagExpert::declare(Declaration& d) const {
-  d.in_phase(Phase::decide)
-      .read<MujocoScene>()
-      .read<SimState>()
-      .read<TcpState>()
-      .read<EpisodeClock>()
-      .write<ExpertMemory>();
+// PolicyAction or ReferenceAction, as `output` says
+void MoveSandbagExpert::declare_extra(Declaration& d) const {
   task::declare_expert_output(d, params_.output);
 }
 
@@ -99,14 +94,14 @@ ArmAction MoveSandbagExpert::act(const Params& p, const mjModel* m, const mjData
   return task::move_toward(tcp, goal, turn, gripper, p.gain);
 }
 
-void MoveSandbagExpert::run(SystemContext& context) const {
-  const MujocoScene& scene = context.read<MujocoScene>();
+void MoveSandbagExpert::run(SystemContext& context, const View& data) const {
+  const MujocoScene& scene = data.get<MujocoScene>();
   const mjModel* m = scene.model.get();
   const task::SandbagIndex bag = task::index_sandbag(m);
-  const auto states = context.read<SimState>();
-  const auto tcps = context.read<TcpState>();
-  const auto clocks = context.read<EpisodeClock>();
-  const auto memories = context.write<ExpertMemory>();
+  const auto states = data.get<SimState>();
+  const auto tcps = data.get<TcpState>();
+  const auto clocks = data.get<EpisodeClock>();
+  const auto memories = data.get<ExpertMemory>();
   context.for_each_entity([&](Entity e) {
     if (clocks[e].step == 0) memories[e] = ExpertMemory{};  // a new episode
     task::store_expert_action(context, params_.output, e, act(params_, m, states[e].data.get(), bag, tcps[e], memories[e]));

@@ -1,8 +1,4 @@
 // @system move_sandbag_expert
-// phase:  decide
-// reads:  MujocoScene, SimState, TcpState, EpisodeClock
-// writes: PolicyAction (or ReferenceAction, with output: reference), ExpertMemory
-// params: travel_height, grasp_height, place_height, close_steps, release_steps, tolerance, gain
 // The scripted expert, from privileged simulator state, as a state machine kept in ExpertMemory:
 // above the bag with the fingers across it, down to grasp_height, close, lift, carry over the bin,
 // lower to place_height, open, rise. A lost grasp starts over.
@@ -13,14 +9,18 @@
 #include <cstdint>
 
 #include "components/arm.h"
+#include "components/episode.h"
+#include "components/sim.h"
 #include "components/task.h"
-#include "engine/core/system.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 #include "systems/tasks/move_sandbag/scene.h"
 
 namespace ohprl {
 
-class MoveSandbagExpert final : public System {
+class MoveSandbagExpert final
+    : public TypedSystem<Phase::decide, const MujocoScene, const SimState, const TcpState,
+                         const EpisodeClock, ExpertMemory> {
  public:
   struct Params {
     double travel_height = 0.16;
@@ -47,8 +47,7 @@ class MoveSandbagExpert final : public System {
   enum Stage : int { approach, descend, close, lift, carry, lower, release, rise };
 
   explicit MoveSandbagExpert(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
   /// One step of the state machine: the action, and `memory` advanced.
   [[nodiscard]] static ArmAction act(const Params& params, const mjModel* model, const mjData* data,
@@ -56,6 +55,7 @@ class MoveSandbagExpert final : public System {
                                      ExpertMemory& memory);
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
 };
 

@@ -7,16 +7,11 @@
 
 namespace ohprl {
 
-void MoveSandbagJudge::declare(Declaration& d) const {
-  task::declare_judge(d);
-  d.write<TaskProgress>();
-}
-
-void MoveSandbagJudge::run(SystemContext& context) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
+void MoveSandbagJudge::run(SystemContext& context, const View& data) const {
+  const mjModel* m = data.get<MujocoScene>().model.get();
   const task::SandbagIndex bag = task::index_sandbag(m);
-  const auto progress = context.write<TaskProgress>();
-  task::judge_each(context, params_.time_limit_s,
+  const auto progress = data.get<TaskProgress>();
+  task::judge_each(context, data, params_.time_limit_s,
                    [&](Entity e, const mjData* d, const TaskLayout&, double table_force) {
                      const double height = d->xpos[3 * bag.bag.body + 2];
                      if (height > params_.lift_height) progress[e].lifted = true;

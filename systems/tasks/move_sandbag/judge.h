@@ -1,20 +1,16 @@
 // @system move_sandbag_judge
-// phase:  judge
-// reads:  MujocoScene, SimState, PhysicsStatus, TaskLayout
-// writes: StepOutcome, EpisodeClock, TaskStatus, TaskProgress
-// params: lift_height, rest_height, rest_speed, max_table_force, time_limit_s
 // Success: the bag rests inside the bin (its centre over the bin's footprint, below rest_height,
 // slower than rest_speed) and the arm no longer touches it. Failure: once lifted above lift_height, the bag came to rest
 // on the table outside the bin (dropped), or the arm pressed the table harder than
 // max_table_force. Sparse reward 1 on success.
 #pragma once
 
-#include "engine/core/system.h"
 #include "engine/pipeline/params.h"
+#include "systems/tasks/task_systems.h"
 
 namespace ohprl {
 
-class MoveSandbagJudge final : public System {
+class MoveSandbagJudge final : public task::JudgeOf<TaskProgress> {
  public:
   struct Params {
     double lift_height = 0.08;
@@ -32,8 +28,7 @@ class MoveSandbagJudge final : public System {
     }
   };
   explicit MoveSandbagJudge(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -17,16 +17,18 @@ MoveSandbagReset::MoveSandbagReset(Params params) : params_(std::move(params)) {
   }
 }
 
-void MoveSandbagReset::declare(Declaration& d) const { task::declare_reset(d); }
+void MoveSandbagReset::prepare(SystemContext& context) const {
+  reset(context, View(context), true);
+}
 
-void MoveSandbagReset::prepare(SystemContext& context) const { reset(context, true); }
+void MoveSandbagReset::run(SystemContext& context, const View& data) const {
+  reset(context, data, false);
+}
 
-void MoveSandbagReset::run(SystemContext& context) const { reset(context, false); }
-
-void MoveSandbagReset::reset(SystemContext& context, bool first) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
+void MoveSandbagReset::reset(SystemContext& context, const View& data, bool first) const {
+  const mjModel* m = data.get<MujocoScene>().model.get();
   const task::SandbagIndex index = task::index_sandbag(m);
-  task::reset_finished(context, first, params_.arm_jitter,
+  task::reset_finished(context, data, first, params_.arm_jitter,
                        [&](RandomStream& rng, mjData* d, TaskLayout& layout) {
                          layout.object_start = {
                              rng.uniform(params_.bag_x_range[0], params_.bag_x_range[1]),

@@ -1,8 +1,4 @@
 // @system move_sandbag_reset
-// phase:  record
-// reads:  MujocoScene, StepOutcome
-// writes: SimState, EpisodeClock, TaskLayout, TaskStatus, TaskProgress
-// params: bag_x_range, bag_y_range, bag_yaw_range, bin_x_range, bin_y_range, arm_jitter
 // Starts a new episode for every entity whose episode ended (prepare() starts the first ones):
 // the arm at home (joint noise arm_jitter), the bag at rest at a random point and yaw, the bin at
 // a random point of its patch. Drawn from the entity's seeded stream.
@@ -10,12 +6,12 @@
 
 #include <vector>
 
-#include "engine/core/system.h"
 #include "engine/pipeline/params.h"
+#include "systems/tasks/task_systems.h"
 
 namespace ohprl {
 
-class MoveSandbagReset final : public System {
+class MoveSandbagReset final : public task::TaskReset {
  public:
   struct Params {
     std::vector<double> bag_x_range = {0.42, 0.58};
@@ -35,12 +31,11 @@ class MoveSandbagReset final : public System {
     }
   };
   explicit MoveSandbagReset(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
-  void reset(SystemContext& context, bool first) const;
+  void reset(SystemContext& context, const View& data, bool first) const;
   Params params_;
 };
 

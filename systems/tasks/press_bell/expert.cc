@@ -11,8 +11,8 @@ namespace ohprl {
 // the pads' half height: the TCP sits at their centre
 constexpr double kPadHalfHeight = 0.00925;
 
-void PressBellExpert::declare(Declaration& d) const {
-  d.in_phase(Phase::decide).read<MujocoScene>().read<SimState>().read<TcpState>();
+// PolicyAction or ReferenceAction, as `output` says
+void PressBellExpert::declare_extra(Declaration& d) const {
   task::declare_expert_output(d, params_.output);
 }
 
@@ -35,11 +35,11 @@ ArmAction PressBellExpert::act(const Params& params, const mjData* data,
   return task::move_toward(tcp, goal, 0.0, 0.0, params.gain);
 }
 
-void PressBellExpert::run(SystemContext& context) const {
-  const MujocoScene& scene = context.read<MujocoScene>();
+void PressBellExpert::run(SystemContext& context, const View& data) const {
+  const MujocoScene& scene = data.get<MujocoScene>();
   const task::BellIndex bell = task::index_bell(scene.model.get());
-  const auto states = context.read<SimState>();
-  const auto tcps = context.read<TcpState>();
+  const auto states = data.get<SimState>();
+  const auto tcps = data.get<TcpState>();
   context.for_each_entity([&](Entity e) {
     ArmAction action = act(params_, states[e].data.get(), bell, tcps[e]);
     if (params_.action_noise > 0.0) {

@@ -1,8 +1,4 @@
 // @system press_bell_expert
-// phase:  decide
-// reads:  MujocoScene, SimState, TcpState
-// writes: PolicyAction (or ReferenceAction, with output: reference)
-// params: hover_height, press_depth, align_tolerance, gain
 // The scripted expert, from privileged simulator state: with the gripper closed into a flat
 // pusher, go above the button at hover_height, and only once aligned within align_tolerance,
 // descend to press_depth below the button's top. Its action is the source of demonstrations and
@@ -12,13 +8,15 @@
 #include <string>
 
 #include "components/arm.h"
-#include "engine/core/system.h"
+#include "components/sim.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 #include "systems/tasks/press_bell/scene.h"
 
 namespace ohprl {
 
-class PressBellExpert final : public System {
+class PressBellExpert final
+    : public TypedSystem<Phase::decide, const MujocoScene, const SimState, const TcpState> {
  public:
   struct Params {
     double hover_height = 0.16;
@@ -42,14 +40,14 @@ class PressBellExpert final : public System {
     }
   };
   explicit PressBellExpert(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
   /// The expert's action for one entity (shared with the simulated operator).
   [[nodiscard]] static ArmAction act(const Params& params, const mjData* data,
                                      const task::BellIndex& bell, const TcpState& tcp);
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
 };
 

@@ -7,13 +7,11 @@
 
 namespace ohprl {
 
-void PressBellJudge::declare(Declaration& d) const { task::declare_judge(d); }
-
-void PressBellJudge::run(SystemContext& context) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
+void PressBellJudge::run(SystemContext& context, const View& data) const {
+  const mjModel* m = data.get<MujocoScene>().model.get();
   const task::BellIndex bell = task::index_bell(m);
   const double min_uprightness = std::cos(params_.max_tilt_deg * 3.14159265358979323846 / 180.0);
-  task::judge_each(context, params_.time_limit_s,
+  task::judge_each(context, data, params_.time_limit_s,
                    [&](Entity, const mjData* d, const TaskLayout& layout, double table_force) {
                      const mjtNum* at = d->xpos + 3 * bell.bell.body;
                      const auto& start = layout.object_start;

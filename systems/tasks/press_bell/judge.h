@@ -1,20 +1,16 @@
 // @system press_bell_judge
-// phase:  judge
-// reads:  MujocoScene, SimState, PhysicsStatus, TaskLayout
-// writes: StepOutcome, EpisodeClock, TaskStatus
-// params: success_travel, max_tilt_deg, max_displacement, max_table_force, time_limit_s
 // Success: the button pressed in further than success_travel while the bell stays upright.
 // Failure: the bell tilted beyond max_tilt_deg (tipped), moved more than max_displacement from
 // where the episode placed it (knocked aside), or the arm pressed the table harder than
 // max_table_force. Sparse reward 1 on success.
 #pragma once
 
-#include "engine/core/system.h"
 #include "engine/pipeline/params.h"
+#include "systems/tasks/task_systems.h"
 
 namespace ohprl {
 
-class PressBellJudge final : public System {
+class PressBellJudge final : public task::TaskJudge {
  public:
   struct Params {
     double success_travel = 0.008;
@@ -32,8 +28,7 @@ class PressBellJudge final : public System {
     }
   };
   explicit PressBellJudge(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

@@ -13,16 +13,18 @@ PressBellReset::PressBellReset(Params params) : params_(std::move(params)) {
   }
 }
 
-void PressBellReset::declare(Declaration& d) const { task::declare_reset(d); }
+void PressBellReset::prepare(SystemContext& context) const {
+  reset(context, View(context), true);
+}
 
-void PressBellReset::prepare(SystemContext& context) const { reset(context, true); }
+void PressBellReset::run(SystemContext& context, const View& data) const {
+  reset(context, data, false);
+}
 
-void PressBellReset::run(SystemContext& context) const { reset(context, false); }
-
-void PressBellReset::reset(SystemContext& context, bool first) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
+void PressBellReset::reset(SystemContext& context, const View& data, bool first) const {
+  const mjModel* m = data.get<MujocoScene>().model.get();
   const task::BellIndex index = task::index_bell(m);
-  task::reset_finished(context, first, params_.arm_jitter,
+  task::reset_finished(context, data, first, params_.arm_jitter,
                        [&](RandomStream& rng, mjData* d, TaskLayout& layout) {
                          layout.object_start = {rng.uniform(params_.x_range[0], params_.x_range[1]),
                                                 rng.uniform(params_.y_range[0], params_.y_range[1]),

@@ -1,8 +1,4 @@
 // @system press_bell_reset
-// phase:  record
-// reads:  MujocoScene, StepOutcome
-// writes: SimState, EpisodeClock, TaskLayout, TaskStatus, TaskProgress
-// params: x_range, y_range, arm_jitter
 // Starts a new episode for every entity whose episode ended (prepare() starts the first ones):
 // the arm at home with joint noise of std arm_jitter, the gripper open, the bell upright at a
 // uniformly random point of the x_range by y_range patch, drawn from the entity's seeded stream.
@@ -10,12 +6,12 @@
 
 #include <vector>
 
-#include "engine/core/system.h"
 #include "engine/pipeline/params.h"
+#include "systems/tasks/task_systems.h"
 
 namespace ohprl {
 
-class PressBellReset final : public System {
+class PressBellReset final : public task::TaskReset {
  public:
   struct Params {
     std::vector<double> x_range = {0.45, 0.6};
@@ -29,12 +25,11 @@ class PressBellReset final : public System {
     }
   };
   explicit PressBellReset(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
-  void reset(SystemContext& context, bool first) const;
+  void reset(SystemContext& context, const View& data, bool first) const;
   Params params_;
 };
 

@@ -11,12 +11,8 @@ namespace ohprl {
 // half the width of the closed fingers along the push, m
 constexpr double kPadHalfDepth = 0.0085;
 
-void PushBallExpert::declare(Declaration& d) const {
-  d.in_phase(Phase::decide)
-      .read<MujocoScene>()
-      .read<SimState>()
-      .read<TcpState>()
-      .read<TaskLayout>();
+// PolicyAction or ReferenceAction, as `output` says
+void PushBallExpert::declare_extra(Declaration& d) const {
   task::declare_expert_output(d, params_.output);
 }
 
@@ -59,12 +55,12 @@ ArmAction PushBallExpert::act(const Params& p, const mjData* data, const task::B
   return task::move_toward(tcp, goal, 0.0, 0.0, gain);
 }
 
-void PushBallExpert::run(SystemContext& context) const {
-  const MujocoScene& scene = context.read<MujocoScene>();
+void PushBallExpert::run(SystemContext& context, const View& data) const {
+  const MujocoScene& scene = data.get<MujocoScene>();
   const task::BallIndex ball = task::index_ball(scene.model.get());
-  const auto states = context.read<SimState>();
-  const auto tcps = context.read<TcpState>();
-  const auto layouts = context.read<TaskLayout>();
+  const auto states = data.get<SimState>();
+  const auto tcps = data.get<TcpState>();
+  const auto layouts = data.get<TaskLayout>();
   context.for_each_entity([&](Entity e) {
     task::store_expert_action(context, params_.output, e, act(params_, states[e].data.get(), ball, layouts[e], tcps[e]));
   });

@@ -1,8 +1,4 @@
 // @system push_ball_expert
-// phase:  decide
-// reads:  MujocoScene, SimState, TcpState, TaskLayout
-// writes: PolicyAction (or ReferenceAction, with output: reference)
-// params: travel_height, push_height, standoff, push_gain, gain
 // The scripted expert, from privileged simulator state: with the gripper closed, get behind the
 // ball on the line from the goal through the ball (travelling at travel_height so as not to hit
 // it), lower to push_height, and push along that line; if the ball drifts off the line, lift and
@@ -12,14 +8,16 @@
 #include <string>
 
 #include "components/arm.h"
+#include "components/sim.h"
 #include "components/task.h"
-#include "engine/core/system.h"
+#include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 #include "systems/tasks/push_ball/scene.h"
 
 namespace ohprl {
 
-class PushBallExpert final : public System {
+class PushBallExpert final : public TypedSystem<Phase::decide, const MujocoScene, const SimState,
+                                                const TcpState, const TaskLayout> {
  public:
   struct Params {
     double travel_height = 0.11;
@@ -40,14 +38,14 @@ class PushBallExpert final : public System {
     }
   };
   explicit PushBallExpert(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
   [[nodiscard]] static ArmAction act(const Params& params, const mjData* data,
                                      const task::BallIndex& ball, const TaskLayout& layout,
                                      const TcpState& tcp);
 
  private:
+  void declare_extra(Declaration& d) const override;
   Params params_;
 };
 

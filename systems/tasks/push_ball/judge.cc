@@ -7,11 +7,9 @@
 
 namespace ohprl {
 
-void PushBallJudge::declare(Declaration& d) const { task::declare_judge(d); }
-
-void PushBallJudge::run(SystemContext& context) const {
-  const task::BallIndex ball = task::index_ball(context.read<MujocoScene>().model.get());
-  task::judge_each(context, params_.time_limit_s,
+void PushBallJudge::run(SystemContext& context, const View& data) const {
+  const task::BallIndex ball = task::index_ball(data.get<MujocoScene>().model.get());
+  task::judge_each(context, data, params_.time_limit_s,
                    [&](Entity, const mjData* d, const TaskLayout& layout, double table_force) {
                      const mjtNum* at = d->xpos + 3 * ball.ball.body;
                      const bool on_table =

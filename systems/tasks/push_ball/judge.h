@@ -1,19 +1,15 @@
 // @system push_ball_judge
-// phase:  judge
-// reads:  MujocoScene, SimState, PhysicsStatus, TaskLayout
-// writes: StepOutcome, EpisodeClock, TaskStatus
-// params: max_table_force, time_limit_s
 // Success: the ball's centre inside the goal zone (TaskLayout.goal, goal_radius). Failure: the
 // ball left the table (off its edge or below its top), or the arm pressed the table harder than
 // max_table_force. Sparse reward 1 on success.
 #pragma once
 
-#include "engine/core/system.h"
 #include "engine/pipeline/params.h"
+#include "systems/tasks/task_systems.h"
 
 namespace ohprl {
 
-class PushBallJudge final : public System {
+class PushBallJudge final : public task::TaskJudge {
  public:
   struct Params {
     double max_table_force = 40.0;
@@ -25,8 +21,7 @@ class PushBallJudge final : public System {
     }
   };
   explicit PushBallJudge(Params params) : params_(params) {}
-  void declare(Declaration& d) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
   Params params_;

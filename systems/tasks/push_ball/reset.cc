@@ -15,18 +15,18 @@ PushBallReset::PushBallReset(Params params) : params_(std::move(params)) {
   }
 }
 
-void PushBallReset::declare(Declaration& d) const { task::declare_reset(d); }
-
 void PushBallReset::prepare(SystemContext& context) const {
   const task::BallIndex ball = task::index_ball(context.read<MujocoScene>().model.get());
   if (params_.goal_distance[0] <= ball.goal_radius + ball.radius) {
     throw std::invalid_argument("goal_distance must start beyond the goal zone's radius plus the "
                                 "ball's, or episodes begin already solved");
   }
-  reset(context, true);
+  reset(context, View(context), true);
 }
 
-void PushBallReset::run(SystemContext& context) const { reset(context, false); }
+void PushBallReset::run(SystemContext& context, const View& data) const {
+  reset(context, data, false);
+}
 
 void PushBallReset::draw_layout(RandomStream& rng, const task::BallIndex& ball,
                                 TaskLayout& layout) const {
@@ -52,10 +52,10 @@ void PushBallReset::draw_layout(RandomStream& rng, const task::BallIndex& ball,
   }
 }
 
-void PushBallReset::reset(SystemContext& context, bool first) const {
-  const mjModel* m = context.read<MujocoScene>().model.get();
+void PushBallReset::reset(SystemContext& context, const View& data, bool first) const {
+  const mjModel* m = data.get<MujocoScene>().model.get();
   const task::BallIndex index = task::index_ball(m);
-  task::reset_finished(context, first, params_.arm_jitter,
+  task::reset_finished(context, data, first, params_.arm_jitter,
                        [&](RandomStream& rng, mjData* d, TaskLayout& layout) {
                          layout.goal_radius = index.goal_radius;
                          draw_layout(rng, index, layout);

@@ -1,8 +1,4 @@
 // @system push_ball_reset
-// phase:  record
-// reads:  MujocoScene, StepOutcome
-// writes: SimState, EpisodeClock, TaskLayout, TaskStatus, TaskProgress
-// params: ball_x_range, ball_y_range, goal_distance, goal_x_range, goal_y_range, arm_jitter
 // Starts a new episode for every entity whose episode ended (prepare() starts the first ones):
 // the arm at home (joint noise arm_jitter), the ball at rest at a random point of its patch, the
 // goal zone at a random direction and distance (goal_distance: [min, max]) from it, inside the
@@ -13,13 +9,13 @@
 
 #include "components/task.h"
 #include "engine/core/random.h"
-#include "engine/core/system.h"
-#include "systems/tasks/push_ball/scene.h"
 #include "engine/pipeline/params.h"
+#include "systems/tasks/push_ball/scene.h"
+#include "systems/tasks/task_systems.h"
 
 namespace ohprl {
 
-class PushBallReset final : public System {
+class PushBallReset final : public task::TaskReset {
  public:
   struct Params {
     std::vector<double> ball_x_range = {0.42, 0.55};
@@ -39,12 +35,11 @@ class PushBallReset final : public System {
     }
   };
   explicit PushBallReset(Params params);
-  void declare(Declaration& d) const override;
   void prepare(SystemContext& context) const override;
-  void run(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
 
  private:
-  void reset(SystemContext& context, bool first) const;
+  void reset(SystemContext& context, const View& data, bool first) const;
   void draw_layout(RandomStream& rng, const task::BallIndex& ball, TaskLayout& layout) const;
   Params params_;
 };
