@@ -42,13 +42,14 @@ std::vector<ConfigOverride> user_overrides;  // path=value arguments, applied to
 
 Pipeline reference_learner(const std::string& executor, int workers) {
   const std::string obs = std::to_string(kObservation);
-  std::vector<ConfigOverride> overrides = {{"run.executor", executor, ""},
-                        {"run.workers", std::to_string(workers), ""},
-                        {"systems.learner.params.observation_size", obs, ""},
-                        {"systems.learner.params.action_size", std::to_string(kAction), ""},
-                        {"systems.buffers.params.observation_size", obs, ""},
-                        {"systems.buffers.params.online_capacity", "5000", ""},
-                        {"systems.buffers.params.preference_capacity", "5000", ""}};
+  std::vector<ConfigOverride> overrides = {
+      {"run.executor", executor, ""},
+      {"run.workers", std::to_string(workers), ""},
+      {"systems.learner.params.observation_size", obs, ""},
+      {"systems.learner.params.action_size", std::to_string(kAction), ""},
+      {"systems.buffers.params.observation_size", obs, ""},
+      {"systems.buffers.params.online_capacity", "5000", ""},
+      {"systems.buffers.params.preference_capacity", "5000", ""}};
   overrides.insert(overrides.end(), user_overrides.begin(), user_overrides.end());
   return load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/learn/ohp_learner.yaml",
                        builtin_registry(), overrides);
@@ -117,7 +118,9 @@ double torch_step_ms() {
   return ms;
 }
 
-const char* verdict(bool met) { return met ? "goal met" : "goal MISSED"; }
+const char* verdict(bool met) {
+  return met ? "goal met" : "goal MISSED";
+}
 
 }  // namespace
 }  // namespace ohprl
@@ -154,21 +157,24 @@ int main(int argc, char** argv) {
     t_tbb2.push_back(seconds([&] { tbb2.run->run(kStepsPerRound); }) / kStepsPerRound);
     t_gemm.push_back(seconds([&] {
                        for (int i = 0; i < kStepsPerRound; ++i) replay.run();
-                     }) / kStepsPerRound);
+                     }) /
+                     kStepsPerRound);
     constexpr int kCalls = 2000;
     t_infer.push_back(seconds([&] {
                         for (int i = 0; i < kCalls; ++i) {
                           net.policy.mean_action(net.params, one_obs, action, tape);
                         }
-                      }) / kCalls);
+                      }) /
+                      kCalls);
   }
   const double serial_s = median(t_serial), tbb1_s = median(t_tbb1), tbb2_s = median(t_tbb2),
                gemm_s = median(t_gemm), infer_s = median(t_infer);
   const double flops = replay.flops();
 
-  std::printf("\nOHP-RL learner step at the reference size (obs %d, actions %d, 256x256 + "
-              "LayerNorm, 2 critics, gate 256x256, batch 256 = 128 + 128, 2 critic updates)\n",
-              kObservation, kAction);
+  std::printf(
+      "\nOHP-RL learner step at the reference size (obs %d, actions %d, 256x256 + "
+      "LayerNorm, 2 critics, gate 256x256, batch 256 = 128 + 128, 2 critic updates)\n",
+      kObservation, kAction);
   std::printf("%zu GEMMs per step, %.3f GFLOP per step; medians of %d rounds of %d steps\n\n",
               shapes.size(), flops / 1e9, kRounds, kStepsPerRound);
   std::printf("%-26s %10s %10s %14s\n", "", "ms/step", "GFLOP/s", "x GEMM alone");
@@ -199,9 +205,10 @@ int main(int argc, char** argv) {
   const double torch_ms = torch_step_ms();
   if (torch_ms > 0) {
     const double ratio = torch_ms / (1e3 * serial_s);
-    std::printf("PyTorch step, one thread:     %.2f ms; ohprl serial is %.2fx faster (goal at "
-                "least 2x)  %s\n",
-                torch_ms, ratio, verdict(ratio >= 2.0));
+    std::printf(
+        "PyTorch step, one thread:     %.2f ms; ohprl serial is %.2fx faster (goal at "
+        "least 2x)  %s\n",
+        torch_ms, ratio, verdict(ratio >= 2.0));
   }
   return 0;
 }

@@ -27,7 +27,9 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-const char* verdict(bool met) { return met ? "goal met" : "goal MISSED"; }
+const char* verdict(bool met) {
+  return met ? "goal met" : "goal MISSED";
+}
 
 }  // namespace
 }  // namespace ohprl
@@ -52,8 +54,10 @@ int main() {
       }
     }
   }
-  std::printf("Workspace safety on press_bell (scripted expert, 1 entity, serial), medians of %d "
-              "rounds of %d ticks\n\n%-16s %14s\n", kRounds, kTicksPerRound, "system", "us per tick");
+  std::printf(
+      "Workspace safety on press_bell (scripted expert, 1 entity, serial), medians of %d "
+      "rounds of %d ticks\n\n%-16s %14s\n",
+      kRounds, kTicksPerRound, "system", "us per tick");
   for (std::size_t s = 0; s < std::size(kSystems); ++s) {
     std::printf("%-16s %14.1f\n", kSystems[s], median(per_tick_us[s]));
   }

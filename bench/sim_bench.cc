@@ -26,8 +26,10 @@ const char* const kTasks[] = {"press_bell", "push_ball", "move_sandbag"};
 // The safety systems (depth scans, map, unsafe check) are real work beside the simulation, not
 // the pipeline's overhead: they are off here and timed by safety_bench.
 Pipeline task_pipeline(const std::string& task) {
-  std::vector<ConfigOverride> overrides = {{"run.executor", "serial", ""}, {"run.workers", "1", ""},
-                                           {"run.entities", "1", ""}, {"run.policy", "expert", ""}};
+  std::vector<ConfigOverride> overrides = {{"run.executor", "serial", ""},
+                                           {"run.workers", "1", ""},
+                                           {"run.entities", "1", ""},
+                                           {"run.policy", "expert", ""}};
   for (const char* system : {"ray_scene", "depth_camera", "workspace_map", "unsafe_check"}) {
     overrides.push_back({std::string("systems.") + system + ".enabled", "false", ""});
   }
@@ -64,7 +66,10 @@ void BM_TickVsBare(benchmark::State& state) {
   state.SetLabel(task);
 }
 
-BENCHMARK(BM_TickVsBare)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond)->UseManualTime()
+BENCHMARK(BM_TickVsBare)
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseManualTime()
     ->MinTime(2.0);
 
 class SummaryReporter : public benchmark::ConsoleReporter {
@@ -80,8 +85,8 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   void Finalize() override {
     ConsoleReporter::Finalize();
     std::printf("\nSimulation speed, one core, one entity, scripted expert\n");
-    std::printf("%-14s %14s %14s %14s %10s  %s\n", "task", "tick us", "bare mj_step us",
-                "steps/s", "overhead", "goal (press_bell < 15%)");
+    std::printf("%-14s %14s %14s %14s %10s  %s\n", "task", "tick us", "bare mj_step us", "steps/s",
+                "overhead", "goal (press_bell < 15%)");
     for (const char* task : kTasks) {
       if (results_.count(task) == 0) continue;
       const auto [tick, bare] = results_[task];

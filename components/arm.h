@@ -66,7 +66,7 @@ struct ImpedanceTarget {
   Vec3 position{};
   Quat orientation{1.0, 0.0, 0.0, 0.0};
   double gripper_ctrl = 255.0;  // the gripper actuator's command, 0 closed .. 255 open
-  bool active = false;  // false: gravity and Coriolis compensation only (the arm may drift)
+  bool active = false;          // false: gravity and Coriolis compensation only (the arm may drift)
 };
 
 struct JointState {

@@ -13,12 +13,12 @@ namespace ohprl {
 enum class TaskEvent : std::uint8_t {
   none,
   success,
-  tipped,          // press_bell: the bell fell over
-  knocked_aside,   // press_bell: the bell was pushed away
-  table_force,     // the arm pressed on the table too hard
-  left_table,      // push_ball: the ball fell off
-  dropped,         // move_sandbag: the bag fell outside the bin
-  time_limit,      // the last: checkpoints check stored events against it
+  tipped,         // press_bell: the bell fell over
+  knocked_aside,  // press_bell: the bell was pushed away
+  table_force,    // the arm pressed on the table too hard
+  left_table,     // push_ball: the ball fell off
+  dropped,        // move_sandbag: the bag fell outside the bin
+  time_limit,     // the last: checkpoints check stored events against it
 };
 
 [[nodiscard]] const char* to_string(TaskEvent event);
@@ -28,9 +28,9 @@ struct StepOutcome {
   OHPRL_COMPONENT(StepOutcome);
   double reward = 0.0;
   bool success = false;
-  bool terminated = false;  // success or failure: the episode ended on its own
-  bool truncated = false;   // the time limit ended it
-  bool out_of_time = false; // the time limit was reached (whether or not the step also ended it)
+  bool terminated = false;   // success or failure: the episode ended on its own
+  bool truncated = false;    // the time limit ended it
+  bool out_of_time = false;  // the time limit was reached (whether or not the step also ended it)
 
   [[nodiscard]] bool done() const noexcept { return terminated || truncated; }
 };
@@ -51,7 +51,7 @@ struct EpisodeRecord {
   double episode_return = 0.0;
   bool success = false;
   TaskEvent event = TaskEvent::none;  // why it ended, when the pipeline's task says
-  std::int64_t takeover_steps = 0;     // steps the operator commanded (with interventions)
+  std::int64_t takeover_steps = 0;    // steps the operator commanded (with interventions)
   std::int64_t takeover_segments = 0;
   // with a reward classifier: the detector's verdict next to the classifier's (`success`)
   bool classifier_judged = false;

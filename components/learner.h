@@ -30,7 +30,7 @@ struct LearnerConfig {
   double gate_learning_rate = 3e-4;
   double temperature_learning_rate = 3e-4;
   double initial_temperature = 0.01;
-  std::uint64_t seed = 0;  // network initialisation
+  std::uint64_t seed = 0;         // network initialisation
   std::int64_t batch_blocks = 2;  // column blocks of a batch, each a parallel job
 };
 
@@ -44,12 +44,12 @@ struct CriticNetworks {
   nn::CriticEnsemble<float> ensemble;
   nn::CriticEnsemble<float> target_layout;  // gives `target` the ensemble's layout
   nn::Adam<float> optimizer;
-  int blocks = 1;                          // column blocks of a batch (LearnerConfig)
+  int blocks = 1;                         // column blocks of a batch (LearnerConfig)
   learn::LossWorkspace<float> workspace;  // scratch of the critic loss
   nn::Matrix<float> noise;                // scratch: the next actions' noise
-  std::int64_t updates = 0;   // critic steps taken
-  std::int64_t skipped = 0;   // steps refused: a non-finite loss or gradient
-  double loss = 0.0;          // the last step's
+  std::int64_t updates = 0;               // critic steps taken
+  std::int64_t skipped = 0;               // steps refused: a non-finite loss or gradient
+  double loss = 0.0;                      // the last step's
 };
 
 /// The actor pi and its optimiser. Only actor_step changes its parameters.
@@ -80,12 +80,12 @@ struct ActorGradient {
   };
   nn::Buffer<float> values;  // d loss / d actor parameters, in the actor's layout
   State state = State::empty;
-  std::uint64_t tick = 0;    // the learner tick its terms were added at
-  int blocks = 1;            // column blocks of a batch (LearnerConfig)
-  nn::Buffer<float> saved;   // scratch: the sum before a term, restored when that term fails
+  std::uint64_t tick = 0;   // the learner tick its terms were added at
+  int blocks = 1;           // column blocks of a batch (LearnerConfig)
+  nn::Buffer<float> saved;  // scratch: the sum before a term, restored when that term fails
   learn::LossWorkspace<float> actor_workspace, guided_workspace;  // scratch of the two losses
   nn::Matrix<float> actor_noise, guided_noise;  // scratch: each term's reparameterisation noise
-  std::int64_t skipped = 0;  // terms refused
+  std::int64_t skipped = 0;                     // terms refused
   // what the last terms measured
   double actor_loss = 0.0;
   double preference_actor_loss = 0.0;
@@ -158,7 +158,7 @@ struct PolicySnapshot {
   OHPRL_RESOURCE(PolicySnapshot);
   LearnerConfig config;
   nn::Buffer<float> actor_values;  // the initial network's until the first publication
-  std::int64_t version = 0;  // learner iterations at publication; 0: never published
+  std::int64_t version = 0;        // learner iterations at publication; 0: never published
 };
 
 /// The snapshot of an actor that has not been trained: its initial parameters, version 0.

@@ -26,12 +26,12 @@ struct OperatorLabel {
 /// The simulated operator's memory between ticks (systems keep none themselves).
 struct OperatorState {
   OHPRL_COMPONENT(OperatorState);
-  int reaction_left = -1;  // steps until a noticed problem becomes a takeover; -1: none noticed
-  int segment_steps = 0;   // steps of the takeover under way; 0: not taking over
-  int stalled_steps = 0;   // consecutive steps with too little progress
-  Vec3 stall_anchor{};     // TCP position when the stall count last restarted
-  double remaining = 0.0;  // trajectory: the expert's remaining move then
-  Vec3 stall_heading{};    // trajectory: the expert's direction then (unit, or zero)
+  int reaction_left = -1;     // steps until a noticed problem becomes a takeover; -1: none noticed
+  int segment_steps = 0;      // steps of the takeover under way; 0: not taking over
+  int stalled_steps = 0;      // consecutive steps with too little progress
+  Vec3 stall_anchor{};        // TCP position when the stall count last restarted
+  double remaining = 0.0;     // trajectory: the expert's remaining move then
+  Vec3 stall_heading{};       // trajectory: the expert's direction then (unit, or zero)
   std::int64_t segments = 0;  // takeovers started this run
 };
 
@@ -79,7 +79,8 @@ void to_normalized(const ArmAction& action, const ActionScale& scale,
 
 /// The learned dimensions of a normalised action, packed: `out` gets scale.learned_size() values.
 void to_learned(const ArmAction& action, const ActionScale& scale, double* out);
-/// The arm action of packed learned dimensions; the held ones are left at 0 (the arbiter sets them).
+/// The arm action of packed learned dimensions; the held ones are left at 0 (the arbiter sets
+/// them).
 [[nodiscard]] ArmAction from_learned(const double* learned, const ActionScale& scale);
 
 }  // namespace ohprl

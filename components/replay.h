@@ -32,8 +32,8 @@ struct PreferenceBuffer {
 struct LearnerBatch {
   OHPRL_RESOURCE(LearnerBatch);
   std::vector<learn::Transitions<float>> batches;
-  Eigen::Index online = 0;      // columns from D_online
-  Eigen::Index preference = 0;  // columns from D_p
+  Eigen::Index online = 0;                                 // columns from D_online
+  Eigen::Index preference = 0;                             // columns from D_p
   learn::Transitions<float> online_part, preference_part;  // of the last batch
 };
 

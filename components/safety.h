@@ -69,7 +69,7 @@ struct SafetyStatus {
   bool unsafe = false;    // the gripper is in the unsafe region, or the next step takes it there
   bool imminent = false;  // continuing the proposed motion reaches it within the horizon
   SafetyReason reason = SafetyReason::none;
-  int keep_out = -1;      // which keep-out volume, when reason is keep_out
+  int keep_out = -1;  // which keep-out volume, when reason is keep_out
   double clearance = std::numeric_limits<double>::infinity();  // m, gripper to unsafe region
   int steps_to_violation = -1;  // steps of the proposed motion until it enters; -1: not within
 };

@@ -14,17 +14,17 @@ namespace ohprl {
 
 /// Where the arm lives in the model: addresses and ids, found by name once at load time.
 struct RobotIndex {
-  std::array<int, 7> qpos{};      // qpos address of joint1..joint7
-  std::array<int, 7> dof{};       // dof address of joint1..joint7
-  std::array<int, 7> actuator{};  // motor of each joint
+  std::array<int, 7> qpos{};             // qpos address of joint1..joint7
+  std::array<int, 7> dof{};              // dof address of joint1..joint7
+  std::array<int, 7> actuator{};         // motor of each joint
   std::array<double, 7> torque_limit{};  // from the motors' ctrlrange, N m
   std::array<int, 2> finger_qpos{};
   int gripper_actuator = -1;
   int tcp_site = -1;
   int arm_root = -1;  // body link0: every arm body's top-level body
   int flange_site = -1;
-  int force_sensor = -1;   // sensordata address of flange_force
-  int torque_sensor = -1;  // sensordata address of flange_torque
+  int force_sensor = -1;              // sensordata address of flange_force
+  int torque_sensor = -1;             // sensordata address of flange_torque
   std::vector<int> arm_index_of_dof;  // nv entries: 0..6 for the arm's dofs, -1 elsewhere
 };
 
@@ -39,10 +39,10 @@ struct MujocoScene {
   MujocoScene(std::shared_ptr<const mjModel> model_in, std::string path_in, int substeps_in);
 
   std::shared_ptr<const mjModel> model;
-  std::string path;        // the scene file, resolved
-  int substeps = 50;       // physics steps per control step
+  std::string path;         // the scene file, resolved
+  int substeps = 50;        // physics steps per control step
   double control_dt = 0.1;  // s
-  RobotIndex robot;        // where the arm's joints, actuators and sites are
+  RobotIndex robot;         // where the arm's joints, actuators and sites are
 };
 
 /// One entity's simulator state.
@@ -54,7 +54,7 @@ struct SimState {
 /// What the physics system saw during the last control step of an entity (over its substeps).
 struct PhysicsStatus {
   OHPRL_COMPONENT(PhysicsStatus);
-  int contacts = 0;               // after the last substep
+  int contacts = 0;  // after the last substep
   int max_contacts = 0;
   int max_constraints = 0;
   int overflow_substeps = 0;      // substeps whose contacts or constraints overflowed the buffers

@@ -15,10 +15,9 @@ policies:
              action_noise: 0.004}
 systems:
   # what tells a press, as a camera crop on the bell would (HIL-SERL crops its classifier's
-  # images to the task's region): the button as seen on the bell, and the push felt at the wrist.
-  # Not the detector's flag, nor the button joint's travel. Measured on held-out episodes: with
-  # the gripper's and the bell's poses added, which vary more than they inform, precision drops
-  # from 99.5% to 94-97%.
+  # images to the task's region): the button as seen on the bell, and the push felt at the wrist;
+  # never the detector's flag nor the button joint's travel (why these two: docs/performance.md,
+  # "Settings chosen by measurement")
   - name: reward_features
     type: reward_features
     after: [physics]

@@ -9,6 +9,6 @@ systems:
              push_gain: 0.35, gain: 0.6}
   - name: operator
     # the expert's push aims a few centimetres ahead of the ball, so its remaining move stays the
-    # same while the arm pushes well: travelling 1 cm its way counts as progress too (measured:
-    # without it every takeover was a stall, 25% of the steps, flat over 30000 steps)
+    # same while the arm pushes well: travelling 1 cm its way counts as progress too
+    # (docs/performance.md, "Settings chosen by measurement")
     params: {stall_travel: 0.01}

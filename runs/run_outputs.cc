@@ -30,7 +30,7 @@ std::string fixed(double value, int decimals) {
 }  // namespace
 
 std::vector<EpisodeRecord> counted_records(const std::vector<EpisodeRecord>& records,
-                                            const std::vector<std::size_t>& quotas) {
+                                           const std::vector<std::size_t>& quotas) {
   std::vector<std::size_t> taken(quotas.size(), 0);
   std::vector<EpisodeRecord> out;
   for (const EpisodeRecord& r : records) {
@@ -73,14 +73,15 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   }
 
   EpisodeSummary summary;
-  summary.classifier_judged = std::any_of(records.begin(), records.end(),
-                                          [](const EpisodeRecord& r) { return r.classifier_judged; });
+  summary.classifier_judged = std::any_of(
+      records.begin(), records.end(), [](const EpisodeRecord& r) { return r.classifier_judged; });
   double length_sum = 0, success_steps = 0, return_sum = 0;
   std::ostringstream csv;
   csv << "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments";
   // a reward classifier's episodes: `success` is its verdict, true_success the detector's
-  csv << (summary.classifier_judged ? ",true_success,reward_false_positives,reward_false_negatives\n"
-                                    : "\n");
+  csv << (summary.classifier_judged
+              ? ",true_success,reward_false_positives,reward_false_negatives\n"
+              : "\n");
   for (const EpisodeRecord& r : records) {
     summary.true_successes += r.true_success ? 1 : 0;
     summary.reward_false_positives += r.reward_false_positives;
@@ -149,8 +150,8 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   }
   create_directories(directory + "/plots");
   PlotSpec rate_spec{"Success rate", "tick", "success rate", 0.0, 1.05};
-  if (summary.classifier_judged) rate.label = "success by the reward classifier (last " +
-                                              std::to_string(kRollingWindow) + ")";
+  if (summary.classifier_judged)
+    rate.label = "success by the reward classifier (last " + std::to_string(kRollingWindow) + ")";
   write_line_plot(directory + "/plots/success_rate.png", rate_spec,
                   summary.classifier_judged ? std::vector<PlotSeries>{rate, truth}
                                             : std::vector<PlotSeries>{rate});
@@ -158,8 +159,8 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   write_line_plot(directory + "/plots/episode_length.png", length_spec, {length});
   // the operator's share of each episode's steps, as an exponential moving average (the paper's
   // intervention rate); drawn when any episode had a takeover
-  const bool any_takeover = std::any_of(records.begin(), records.end(),
-                                        [](const EpisodeRecord& r) { return r.takeover_steps > 0; });
+  const bool any_takeover = std::any_of(
+      records.begin(), records.end(), [](const EpisodeRecord& r) { return r.takeover_steps > 0; });
   if (any_takeover) {
     PlotSeries rate_of{"intervention rate (EMA, 0.1 per episode)", {}, {}};
     double ema = 0.0;
@@ -178,11 +179,11 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
 }
 
 std::string episode_summary_json(const EpisodeSummary& summary) {
-  std::string out = "{\"episodes\": " + std::to_string(summary.episodes) +
-                    ", \"success_rate\": " + format_double(summary.success_rate) +
-                    ", \"mean_time_s\": " +
-                    (summary.mean_time_s ? format_double(*summary.mean_time_s) : "null") +
-                    ", \"events\": {";
+  std::string out =
+      "{\"episodes\": " + std::to_string(summary.episodes) +
+      ", \"success_rate\": " + format_double(summary.success_rate) +
+      ", \"mean_time_s\": " + (summary.mean_time_s ? format_double(*summary.mean_time_s) : "null") +
+      ", \"events\": {";
   bool first = true;
   for (const auto& [event, count] : summary.events) {
     out += (first ? "" : ", ") + json_quote(event) + ": " + std::to_string(count);
@@ -190,13 +191,14 @@ std::string episode_summary_json(const EpisodeSummary& summary) {
   }
   out += "}";
   if (summary.classifier_judged) {
-    out += ", \"reward_classifier\": {\"true_successes\": " + std::to_string(summary.true_successes) +
-           ", \"true_success_rate\": " +
-           format_double(summary.episodes == 0 ? 0.0
-                                               : static_cast<double>(summary.true_successes) /
-                                                     static_cast<double>(summary.episodes)) +
-           ", \"false_positive_steps\": " + std::to_string(summary.reward_false_positives) +
-           ", \"false_negative_steps\": " + std::to_string(summary.reward_false_negatives) + "}";
+    out +=
+        ", \"reward_classifier\": {\"true_successes\": " + std::to_string(summary.true_successes) +
+        ", \"true_success_rate\": " +
+        format_double(summary.episodes == 0 ? 0.0
+                                            : static_cast<double>(summary.true_successes) /
+                                                  static_cast<double>(summary.episodes)) +
+        ", \"false_positive_steps\": " + std::to_string(summary.reward_false_positives) +
+        ", \"false_negative_steps\": " + std::to_string(summary.reward_false_negatives) + "}";
   }
   return out + "}";
 }

@@ -21,8 +21,8 @@ struct RunInfo {
   bool interrupted = false;
   std::string failure;  // what stopped the run, when a system failed
   double wall_seconds = 0.0;
-  std::size_t episode_limit = 0;        // > 0: the episodes that count (see episode_quotas)
-  std::optional<double> control_dt;     // s per tick, when the pipeline simulates time
+  std::size_t episode_limit = 0;     // > 0: the episodes that count (see episode_quotas)
+  std::optional<double> control_dt;  // s per tick, when the pipeline simulates time
 };
 
 /// The numbers of a run's episodes.
@@ -30,8 +30,8 @@ struct EpisodeSummary {
   std::size_t episodes = 0;
   std::size_t successes = 0;
   double success_rate = 0.0;
-  double mean_length = 0.0;                 // steps, all episodes
-  std::optional<double> mean_time_s;        // successful episodes, when control_dt is known
+  double mean_length = 0.0;                   // steps, all episodes
+  std::optional<double> mean_time_s;          // successful episodes, when control_dt is known
   std::map<std::string, std::size_t> events;  // why episodes ended
   // with a reward classifier: the detector's successes and the classifier's mistakes (steps)
   bool classifier_judged = false;
@@ -42,7 +42,7 @@ struct EpisodeSummary {
 /// The records that count toward a quota (engine/run/run_loop.h's episode_quotas): each
 /// entity's first quota[e], in the order they finished.
 [[nodiscard]] std::vector<EpisodeRecord> counted_records(const std::vector<EpisodeRecord>& records,
-                                                          const std::vector<std::size_t>& quotas);
+                                                         const std::vector<std::size_t>& quotas);
 
 /// `runs/<pipeline stem>-<yyyymmdd-hhmmss>`, made unique with a suffix.
 [[nodiscard]] std::string default_run_directory(const std::string& pipeline_path);

@@ -4,8 +4,8 @@
 set -euo pipefail
 
 packages=(
-  # toolchain
-  cmake g++ ninja-build pkg-config
+  # toolchain, and the one code style (scripts/format.sh)
+  cmake g++ ninja-build pkg-config clang-format
   # engine: scheduler, pipeline files, plots
   libtbb-dev libyaml-cpp-dev libopencv-dev
   # simulation, geometry and learning (MuJoCo's CMake target needs libqhull-dev's include dir)

@@ -1,13 +1,13 @@
 #include "systems/register_builtin.h"
 
+#include "systems/arbiter/intervention_arbiter.h"
+#include "systems/buffers/transition_recorder.h"
+#include "systems/control/cartesian_impedance.h"
 #include "systems/demo/pd_policy.h"
 #include "systems/demo/point_mass_dynamics.h"
 #include "systems/demo/reach_judge.h"
 #include "systems/demo/reach_observe.h"
 #include "systems/demo/reach_reset.h"
-#include "systems/arbiter/intervention_arbiter.h"
-#include "systems/buffers/transition_recorder.h"
-#include "systems/control/cartesian_impedance.h"
 #include "systems/human/simulated_operator.h"
 #include "systems/human/spacemouse_operator.h"
 #include "systems/learn/actor_step.h"
@@ -55,14 +55,16 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<BodyStateSensor>("body_state_sensor", "pose and twist of the task's objects");
   registry.add<ObservationBuilder>("observation_builder", "named features into one vector");
   registry.add<InterventionArbiter>("intervention_arbiter", "executed action within hard limits");
-  registry.add<TransitionRecorder>("transition_recorder", "steps into D_online, takeovers into D_p");
+  registry.add<TransitionRecorder>("transition_recorder",
+                                   "steps into D_online, takeovers into D_p");
   registry.add<LearnedPolicy>("learned_policy", "the learner's published actor as the policy");
   registry.add<SimulatedOperator>("simulated_operator", "an imperfect person who takes over");
   registry.add<SpaceMouseOperator>("spacemouse_operator", "a person at a SpaceMouse takes over");
   registry.add<RaySceneUpdate>("ray_scene", "Embree scene of the MuJoCo geoms, posed every tick");
   registry.add<DepthCamera>("depth_camera", "depth images by ray packets, as point clouds");
   registry.add<WorkspaceMapUpdate>("workspace_map", "OctoMap occupancy and the unsafe region");
-  registry.add<UnsafeCheck>("unsafe_check", "the proposed motion's sweep against the unsafe region");
+  registry.add<UnsafeCheck>("unsafe_check",
+                            "the proposed motion's sweep against the unsafe region");
   // tasks: each folder of systems/tasks registers its own judge, reset and expert
   for (const auto& task : builtin_tasks()) {
     task->register_systems(registry);
@@ -83,7 +85,8 @@ void register_builtin_systems(SystemRegistry& registry) {
   // learned reward
   registry.add<RewardFeatureSystem>("reward_features", "the reward classifier's input, post-step");
   registry.add<RewardClassifier>("reward_classifier", "learned success detector as the reward");
-  registry.add<RewardLabelRecorder>("reward_label_recorder", "features and success labels, to a file");
+  registry.add<RewardLabelRecorder>("reward_label_recorder",
+                                    "features and success labels, to a file");
   // metrics
   registry.add<EpisodeLogger>("episode_log", "one record per finished episode");
 }

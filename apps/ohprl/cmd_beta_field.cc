@@ -26,11 +26,12 @@ Command beta_field_command() {
   spec.name = "beta-field";
   spec.summary = "plot a checkpoint's preference gate over gripper positions";
   spec.positionals = {"CHECKPOINT"};
-  spec.flags = {{"out", "FILE.png", "where the plot goes (required)"},
-                {"csv", "FILE", "also write x,z,beta per cell"},
-                {"resolution", "N", "cells across and up (default 60, at most 400)"},
-                {"pipeline", "FILE", "pipeline of the checkpoint (default the run's pipeline.yaml)"},
-                {"set", "KEY=VALUE", "override a pipeline key", true}};
+  spec.flags = {
+      {"out", "FILE.png", "where the plot goes (required)"},
+      {"csv", "FILE", "also write x,z,beta per cell"},
+      {"resolution", "N", "cells across and up (default 60, at most 400)"},
+      {"pipeline", "FILE", "pipeline of the checkpoint (default the run's pipeline.yaml)"},
+      {"set", "KEY=VALUE", "override a pipeline key", true}};
   spec.details =
       "Resets the run's pipeline once (arm at rest, objects where the seed puts them), then\n"
       "evaluates the gate on that state with the gripper moved over the task's vertical plane\n"

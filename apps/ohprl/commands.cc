@@ -9,12 +9,11 @@ namespace ohprl::cli {
 namespace {
 
 const std::vector<Command>& all_commands() {
-  static const std::vector<Command> commands = {validate_command(), profile_command(),
-                                                run_command(), demos_command(), train_command(),
-                                                eval_command(), beta_field_command(),
-                                                record_rewards_command(),
-                                                reward_classifier_command(),
-                                                systems_command()};
+  static const std::vector<Command> commands = {
+      validate_command(),   profile_command(),        run_command(),
+      demos_command(),      train_command(),          eval_command(),
+      beta_field_command(), record_rewards_command(), reward_classifier_command(),
+      systems_command()};
   return commands;
 }
 
@@ -59,7 +58,8 @@ std::vector<ConfigOverride> pipeline_overrides(const Args& args) {
   } numeric[] = {{"ticks", 1}, {"episodes", 1}, {"seed", 0}, {"entities", 1}, {"workers", 1}};
   for (const auto& n : numeric) (void)args.integer(n.flag, n.least);
   std::vector<ConfigOverride> out;
-  for (const char* flag : {"ticks", "episodes", "policy", "seed", "entities", "executor", "workers"}) {
+  for (const char* flag :
+       {"ticks", "episodes", "policy", "seed", "entities", "executor", "workers"}) {
     if (auto value = args.value(flag)) {
       out.push_back({std::string("run.") + flag, *value, "--" + std::string(flag) + " " + *value});
     }

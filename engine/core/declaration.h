@@ -14,8 +14,8 @@ enum class Access : std::uint8_t { none = 0, read = 1, write = 2 };
 
 struct Declaration {
   Phase phase = Phase::decide;
-  std::uint32_t period = 1;    // run on ticks where tick % period == 0
-  bool exclusive = false;      // runs alone: everything before it finishes first
+  std::uint32_t period = 1;     // run on ticks where tick % period == 0
+  bool exclusive = false;       // runs alone: everything before it finishes first
   std::vector<DataId> reads;    // read-only, sorted, disjoint from writes
   std::vector<DataId> writes;   // read-write, sorted
   std::vector<DataId> creates;  // written in prepare() only, read afterwards; also in reads

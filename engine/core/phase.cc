@@ -9,7 +9,9 @@ constexpr std::array<const char*, 11> kPhaseNames = {
     "sense",  "decide",      "arbitrate", "act",    "observe", "judge",
     "record", "after_reset", "sample",    "update", "publish"};
 
-bool in_files(std::size_t i) { return static_cast<Phase>(i) != Phase::after_reset; }
+bool in_files(std::size_t i) {
+  return static_cast<Phase>(i) != Phase::after_reset;
+}
 
 }  // namespace
 

@@ -26,10 +26,10 @@ void SystemContext::throw_access_error(DataId id, Access needed) const {
   const std::string what = std::string(to_string(info.kind)) + " '" + info.name + "'";
   if (binding_.access_to(id, preparing()) == Access::read) {
     const bool created = binding_.access_to(id, true) == Access::write;
-    throw AccessError(who + " writes " + what +
-                      (created ? ", which it creates in prepare() and may only read afterwards"
-                               : ", which it declares read-only; declare it with write<" +
-                                     info.name + ">()"));
+    throw AccessError(
+        who + " writes " + what +
+        (created ? ", which it creates in prepare() and may only read afterwards"
+                 : ", which it declares read-only; declare it with write<" + info.name + ">()"));
   }
   throw AccessError(who + (needed == Access::write ? " writes " : " reads ") + what +
                     ", which it does not declare; add it to declare()");

@@ -19,10 +19,10 @@ namespace ohprl {
 
 /// The identity and access table of one system in a schedule.
 struct SystemBinding {
-  std::string name;              // unique within the pipeline
-  std::string type;              // registered type name
-  std::uint64_t stream_key = 0;       // stable_hash(name): keys the system's random streams
-  std::vector<Access> access;         // during ticks, indexed by DataId
+  std::string name;                    // unique within the pipeline
+  std::string type;                    // registered type name
+  std::uint64_t stream_key = 0;        // stable_hash(name): keys the system's random streams
+  std::vector<Access> access;          // during ticks, indexed by DataId
   std::vector<Access> prepare_access;  // during prepare()
   bool after_reset = false;  // the observe phase's second run: only the entities just reset
 
@@ -33,7 +33,6 @@ struct SystemBinding {
     return id < table.size() ? table[id] : Access::none;
   }
 };
-
 
 /// The tick value a context reports during prepare().
 inline constexpr std::uint64_t kPrepareTick = ~std::uint64_t{0};

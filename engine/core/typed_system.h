@@ -121,9 +121,14 @@ class TypedSystem : public System {
   using View = SystemView<D...>;
 
   void declare(Declaration& d) const final {
+    declare_listed(d);
+    declare_extra(d);
+  }
+  /// The phase and the data the type lists, without an instance (for listings; what
+  /// declare_extra() adds depends on the parameters).
+  static void declare_listed(Declaration& d) {
     d.in_phase(P);
     (typed_detail::declare_one<D>(d), ...);
-    declare_extra(d);
   }
   void run(SystemContext& context) const final {
     const View view(context);

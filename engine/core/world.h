@@ -53,7 +53,9 @@ class World {
   }
   void mark_all_reset() noexcept;
   [[nodiscard]] bool was_reset(Entity entity) const noexcept { return reset_marks_[entity] != 0; }
-  [[nodiscard]] bool any_reset() const noexcept { return any_reset_.load(std::memory_order_relaxed); }
+  [[nodiscard]] bool any_reset() const noexcept {
+    return any_reset_.load(std::memory_order_relaxed);
+  }
   void clear_resets() noexcept;
 
   [[nodiscard]] bool has(DataId id) const noexcept {
@@ -114,7 +116,7 @@ class World {
   std::size_t entities_;
   std::uint64_t seed_;
   std::atomic<std::uint64_t> ticks_[2] = {0, 0};  // by Timeline
-  std::vector<std::uint8_t> reset_marks_;          // per entity, this tick
+  std::vector<std::uint8_t> reset_marks_;         // per entity, this tick
   std::atomic<bool> any_reset_{false};
   std::vector<std::unique_ptr<Storage>> storage_;  // indexed by DataId
 };

@@ -93,9 +93,11 @@ void OccupancyMap::insert_scan(const Eigen::Vector3f& origin_f,
   for (const Eigen::Vector3d& p : targets) {
     Eigen::Vector3d start = origin, from, to;
     const double length = (p - origin).norm();
-    if (carve_depth_ > 0.0 && length > carve_depth_) start = p + (origin - p) * (carve_depth_ / length);
+    if (carve_depth_ > 0.0 && length > carve_depth_)
+      start = p + (origin - p) * (carve_depth_ / length);
     if (!clip(start, p, bounds_, from, to)) continue;
-    if (tree_->computeRayKeys(to_octomap(from), to_octomap(to), ray)) free.insert(ray.begin(), ray.end());
+    if (tree_->computeRayKeys(to_octomap(from), to_octomap(to), ray))
+      free.insert(ray.begin(), ray.end());
   }
   const auto track = [this](const octomap::OcTreeKey& key, const octomap::OcTreeNode* node) {
     if (node != nullptr && tree_->isNodeOccupied(node)) {
@@ -107,7 +109,8 @@ void OccupancyMap::insert_scan(const Eigen::Vector3f& origin_f,
   for (const octomap::OcTreeKey& key : free) {
     if (ends.find(key) == ends.end()) track(key, tree_->updateNode(key, false, /*lazy_eval=*/true));
   }
-  for (const octomap::OcTreeKey& key : ends) track(key, tree_->updateNode(key, true, /*lazy_eval=*/true));
+  for (const octomap::OcTreeKey& key : ends)
+    track(key, tree_->updateNode(key, true, /*lazy_eval=*/true));
   // Inner nodes are left stale (lazy evaluation without the final updateInnerOccupancy, which
   // walks the whole tree): every query here is at the finest depth.
 }
@@ -126,6 +129,8 @@ bool OccupancyMap::occupied(const Eigen::Vector3d& p) const {
   return node != nullptr && tree_->isNodeOccupied(node);
 }
 
-std::size_t OccupancyMap::occupied_leaves() const { return occupied_.size(); }
+std::size_t OccupancyMap::occupied_leaves() const {
+  return occupied_.size();
+}
 
 }  // namespace ohprl::geometry

@@ -20,7 +20,8 @@ std::shared_ptr<RTCDeviceTy> shared_device() {
   RTCDevice raw = rtcNewDevice(nullptr);
   if (raw == nullptr) throw std::runtime_error("Embree: could not create a device");
   rtcSetDeviceErrorFunction(
-      raw, [](void*, RTCError code, const char* message) {
+      raw,
+      [](void*, RTCError code, const char* message) {
         std::fprintf(stderr, "Embree error %d: %s\n", static_cast<int>(code), message);
       },
       nullptr);
@@ -74,10 +75,12 @@ int RayScene::add_body(const TriangleMesh& mesh, unsigned mask, std::vector<int>
       v[3 * i + 1] = mesh.vertices[i].y();
       v[3 * i + 2] = mesh.vertices[i].z();
     }
-    auto* ix = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
+    auto* ix = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
+                                mesh.triangles.size()));
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-      for (int k = 0; k < 3; ++k) ix[3 * t + static_cast<std::size_t>(k)] = mesh.triangles[t][static_cast<std::size_t>(k)];
+      for (int k = 0; k < 3; ++k)
+        ix[3 * t + static_cast<std::size_t>(k)] = mesh.triangles[t][static_cast<std::size_t>(k)];
     }
     rtcCommitGeometry(g);
     rtcAttachGeometry(body.scene, g);
@@ -107,7 +110,9 @@ void RayScene::set_pose(int body, const Eigen::Isometry3f& pose) {
   rtcCommitGeometry(g);
 }
 
-void RayScene::commit() { rtcCommitScene(top_); }
+void RayScene::commit() {
+  rtcCommitScene(top_);
+}
 
 RayHit RayScene::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
                       float max_distance, unsigned mask) const {
@@ -134,7 +139,8 @@ RayHit RayScene::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dire
   return hit;
 }
 
-void RayScene::cast16(const RayPacket16& packet, unsigned mask, std::array<RayHit, 16>& hits) const {
+void RayScene::cast16(const RayPacket16& packet, unsigned mask,
+                      std::array<RayHit, 16>& hits) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   alignas(64) RTCRayHit16 rh;
@@ -163,7 +169,8 @@ void RayScene::cast16(const RayPacket16& packet, unsigned mask, std::array<RayHi
     hit = RayHit{};
     if (valid[i] == 0 || rh.hit.instID[0][i] == RTC_INVALID_GEOMETRY_ID) continue;
     hit.distance = rh.ray.tfar[i];
-    fill(hit, rh.hit.instID[0][i], rh.hit.primID[i], {rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]});
+    fill(hit, rh.hit.instID[0][i], rh.hit.primID[i],
+         {rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]});
   }
 }
 

@@ -66,7 +66,8 @@ class RayScene {
   RTCSceneTy* top_ = nullptr;
   std::vector<Body> bodies_;
 
-  void fill(RayHit& hit, unsigned body, unsigned primitive, const Eigen::Vector3f& local_normal) const;
+  void fill(RayHit& hit, unsigned body, unsigned primitive,
+            const Eigen::Vector3f& local_normal) const;
 };
 
 }  // namespace ohprl::geometry

@@ -49,7 +49,8 @@ TriangleMesh revolve(const std::vector<Eigen::Vector2f>& profile, int segments) 
 void TriangleMesh::append(const TriangleMesh& other, const Eigen::Isometry3f& pose) {
   const auto base = static_cast<unsigned>(vertices.size());
   for (const Eigen::Vector3f& v : other.vertices) vertices.push_back(pose * v);
-  for (const auto& t : other.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const auto& t : other.triangles)
+    triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
 TriangleMesh box_mesh(const Eigen::Vector3f& h) {
@@ -80,9 +81,9 @@ TriangleMesh ellipsoid_mesh(const Eigen::Vector3f& radii, int segments) {
 
 TriangleMesh cylinder_mesh(float radius, float half_height, int segments) {
   check_segments(segments);
-  return revolve({{0.0f, -half_height}, {radius, -half_height}, {radius, half_height},
-                  {0.0f, half_height}},
-                 segments);
+  return revolve(
+      {{0.0f, -half_height}, {radius, -half_height}, {radius, half_height}, {0.0f, half_height}},
+      segments);
 }
 
 TriangleMesh capsule_mesh(float radius, float half_height, int segments) {
@@ -104,7 +105,9 @@ TriangleMesh capsule_mesh(float radius, float half_height, int segments) {
 
 TriangleMesh plane_mesh(float half_x, float half_y) {
   TriangleMesh mesh;
-  mesh.vertices = {{-half_x, -half_y, 0.0f}, {half_x, -half_y, 0.0f}, {half_x, half_y, 0.0f},
+  mesh.vertices = {{-half_x, -half_y, 0.0f},
+                   {half_x, -half_y, 0.0f},
+                   {half_x, half_y, 0.0f},
                    {-half_x, half_y, 0.0f}};
   mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
   return mesh;

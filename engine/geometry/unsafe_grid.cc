@@ -6,7 +6,8 @@
 
 namespace ohprl::geometry {
 
-UnsafeGrid::UnsafeGrid(Bounds bounds, double resolution) : bounds_(bounds), resolution_(resolution) {
+UnsafeGrid::UnsafeGrid(Bounds bounds, double resolution)
+    : bounds_(bounds), resolution_(resolution) {
   if (!(resolution > 0)) throw std::invalid_argument("UnsafeGrid: resolution must be positive");
   const Eigen::Vector3d extent = bounds.high - bounds.low;
   if ((extent.array() <= 0).any()) throw std::invalid_argument("UnsafeGrid: empty bounds");
@@ -53,7 +54,8 @@ void UnsafeGrid::mark_inflated(const Eigen::Vector3d& centre, double size, doubl
       for (int y = -reach; y <= reach; ++y) {
         for (int x = -reach; x <= reach; ++x) {
           const Eigen::Vector3d offset = Eigen::Vector3d(x, y, z) * resolution_;
-          if (((offset.cwiseAbs() - half).cwiseMax(0.0)).norm() <= margin + 1e-9) stencil_.emplace_back(x, y, z);
+          if (((offset.cwiseAbs() - half).cwiseMax(0.0)).norm() <= margin + 1e-9)
+            stencil_.emplace_back(x, y, z);
         }
       }
     }
@@ -106,7 +108,8 @@ std::uint8_t UnsafeGrid::label_at(const Eigen::Vector3d& p) const {
 double UnsafeGrid::clearance(const Eigen::Vector3d& p, double max_distance, std::uint8_t* label,
                              Eigen::Vector3d* nearest) const {
   const double block_edge = kBlock * resolution_;
-  const Eigen::Vector3i home = cell_of(p).cwiseMax(0).cwiseMin(size_ - Eigen::Vector3i::Ones()) / kBlock;
+  const Eigen::Vector3i home =
+      cell_of(p).cwiseMax(0).cwiseMin(size_ - Eigen::Vector3i::Ones()) / kBlock;
   const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * resolution_);
   double best = max_distance;
   std::uint8_t best_label = kSafe;
@@ -120,7 +123,8 @@ double UnsafeGrid::clearance(const Eigen::Vector3d& p, double max_distance, std:
     const Eigen::Vector3d low = bounds_.low + b.cast<double>() * block_edge;
     if (gap(low, low + Eigen::Vector3d::Constant(block_edge)) >= best) return;
     const Eigen::Vector3i first = b * kBlock;
-    const Eigen::Vector3i last = (first + Eigen::Vector3i::Constant(kBlock - 1)).cwiseMin(size_ - Eigen::Vector3i::Ones());
+    const Eigen::Vector3i last =
+        (first + Eigen::Vector3i::Constant(kBlock - 1)).cwiseMin(size_ - Eigen::Vector3i::Ones());
     for (int z = first.z(); z <= last.z(); ++z) {
       for (int y = first.y(); y <= last.y(); ++y) {
         for (int x = first.x(); x <= last.x(); ++x) {

@@ -65,7 +65,7 @@ class UnsafeGrid {
   Eigen::Vector3i blocks_;
   std::vector<std::uint8_t> labels_;
   std::vector<std::uint16_t> block_unsafe_;  // unsafe cells per block
-  std::vector<Eigen::Vector3i> stencil_;      // mark_inflated's cell offsets, for:
+  std::vector<Eigen::Vector3i> stencil_;     // mark_inflated's cell offsets, for:
   double stencil_size_ = -1.0, stencil_margin_ = -1.0;
 };
 

@@ -20,9 +20,9 @@ struct Volume {
   Shape shape = Shape::box;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box
-  double radius = 0.0;        // cylinder: outer radius
-  double inner_radius = 0.0;  // cylinder: > 0 makes it a ring
-  double z_low = 0.0, z_high = 0.0;  // cylinder: world heights of its ends
+  double radius = 0.0;                                     // cylinder: outer radius
+  double inner_radius = 0.0;                               // cylinder: > 0 makes it a ring
+  double z_low = 0.0, z_high = 0.0;                        // cylinder: world heights of its ends
 
   [[nodiscard]] bool contains(const Eigen::Vector3d& p) const {
     if (shape == Shape::box) return ((p - center).cwiseAbs().array() <= half_extents.array()).all();

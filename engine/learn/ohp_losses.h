@@ -51,15 +51,15 @@ struct GateNet {
 /// One column block's tapes and scratch.
 template <class T>
 struct BlockWorkspace {
-  nn::PolicySample<T> sample;  // the actor on this block
+  nn::PolicySample<T> sample;        // the actor on this block
   nn::CriticTapes<T> first, second;  // two critic passes (target and current, a_p and a~_w)
   nn::GateTape<T> gate;
   Transitions<T> batch;  // the block's columns
   Matrix<T> obs, noise, d_action, d_q, d_log_prob;
   Matrix<T> per_column;  // a per-column result the loss reads back (targets, beta, Q sums)
   Matrix<T> error, weight, norm_p, norm_w, scale_p, scale_w, to_preferred, to_weak;
-  Buffer<T> gradient;    // blocks after the first: their share of the trained gradient
-  T statistic = T(0);    // what the block's body returned
+  Buffer<T> gradient;  // blocks after the first: their share of the trained gradient
+  T statistic = T(0);  // what the block's body returned
 };
 
 template <class T>
@@ -91,10 +91,10 @@ T over_column_blocks(const Execution<T>& run, LossWorkspace<T>& ws, Buffer<T>& i
   const std::size_t count = block_count(run, columns);
   if (ws.blocks.size() < count) ws.blocks.resize(count);
   for_each_index(run.parallel, count, [&](std::size_t c) {
-    const Eigen::Index begin = columns * static_cast<Eigen::Index>(c) /
-                               static_cast<Eigen::Index>(count);
-    const Eigen::Index end = columns * static_cast<Eigen::Index>(c + 1) /
-                             static_cast<Eigen::Index>(count);
+    const Eigen::Index begin =
+        columns * static_cast<Eigen::Index>(c) / static_cast<Eigen::Index>(count);
+    const Eigen::Index end =
+        columns * static_cast<Eigen::Index>(c + 1) / static_cast<Eigen::Index>(count);
     BlockWorkspace<T>& block = ws.blocks[c];
     Buffer<T>* gradient = &into;
     if (c > 0) {
@@ -125,9 +125,9 @@ LossWorkspace<T>& workspace_of(const Execution<T>& run, LossWorkspace<T>& local)
 ///   a' ~ pi(.|s') with `next_noise`. The min over target critics is HIL-SERL's; the entropy term
 /// is the paper's equation (HIL-SERL drops it: backup_entropy false there). Trains the critic.
 template <class T>
-T critic_loss(const Critic<T>& critic, const Actor<T>& actor, const Transitions<T>& batch,
-              T alpha, T gamma, bool backup_entropy, const Matrix<T>& next_noise,
-              Buffer<T>& gradient, const Execution<T>& run = {}) {
+T critic_loss(const Critic<T>& critic, const Actor<T>& actor, const Transitions<T>& batch, T alpha,
+              T gamma, bool backup_entropy, const Matrix<T>& next_noise, Buffer<T>& gradient,
+              const Execution<T>& run = {}) {
   LossWorkspace<T> local;
   const T count = T(critic.ensemble.size()) * T(batch.size());
   return over_column_blocks(
@@ -137,12 +137,10 @@ T critic_loss(const Critic<T>& critic, const Actor<T>& actor, const Transitions<
         const Transitions<T>& b = w.batch;
         w.noise = next_noise.middleCols(begin, size);
         actor.policy.sample(actor.params, b.next_obs, w.noise, w.sample);
-        critic.ensemble.forward(critic.target, b.next_obs, w.sample.action, w.first,
-                                run.parallel);
+        critic.ensemble.forward(critic.target, b.next_obs, w.sample.action, w.first, run.parallel);
         w.per_column = w.first.q.colwise().minCoeff();  // the next state's value, then y
         if (backup_entropy) w.per_column -= alpha * w.sample.log_prob;
-        w.per_column =
-            b.reward.array() + gamma * (T(1) - b.done.array()) * w.per_column.array();
+        w.per_column = b.reward.array() + gamma * (T(1) - b.done.array()) * w.per_column.array();
         critic.ensemble.forward(critic.params, b.obs, b.action, w.second, run.parallel);
         w.error = w.second.q.rowwise() - w.per_column.row(0);
         w.d_q = T(2) / count * w.error;
@@ -170,8 +168,7 @@ T actor_loss(const Actor<T>& actor, const Critic<T>& critic, const Matrix<T>& ob
         actor.policy.sample(actor.params, w.obs, w.noise, w.sample);
         critic.ensemble.forward(critic.params, w.obs, w.sample.action, w.first, run.parallel);
         w.d_q.setConstant(w.first.q.rows(), w.first.q.cols(), -T(1) / q_count);
-        critic.ensemble.backward(critic.params, w.first, w.d_q, &w.d_action, nullptr,
-                                 run.parallel);
+        critic.ensemble.backward(critic.params, w.first, w.d_q, &w.d_action, nullptr, run.parallel);
         w.d_log_prob.setConstant(1, size, alpha / batch);
         actor.policy.backward(actor.params, w.sample, w.d_action, w.d_log_prob, nullptr, into);
         w.per_column = w.first.q.colwise().sum();  // for the loss's Q term below
@@ -275,8 +272,8 @@ T preference_gate_loss(const GateNet<T>& gate, const Actor<T>& actor, const Crit
 /// smoothed by `epsilon` so the gradient exists where a~ meets a_p or a_w. Trains the actor.
 template <class T>
 T preference_actor_loss(const Actor<T>& actor, const GateNet<T>& gate, const Transitions<T>& prefs,
-                        T lambda, const Matrix<T>& noise, Buffer<T>& gradient,
-                        T epsilon = T(1e-6), T weak = T(1), const Execution<T>& run = {}) {
+                        T lambda, const Matrix<T>& noise, Buffer<T>& gradient, T epsilon = T(1e-6),
+                        T weak = T(1), const Execution<T>& run = {}) {
   LossWorkspace<T> local;
   const T batch = T(prefs.size());
   return over_column_blocks(

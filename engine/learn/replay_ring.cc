@@ -24,7 +24,8 @@ void ReplayRing::push(const double* o, const double* a, const double* w, double 
                       const double* next) {
   const std::size_t slot = next_;
   std::copy(o, o + obs_size_, obs.begin() + static_cast<std::ptrdiff_t>(slot * obs_size_));
-  std::copy(next, next + obs_size_, next_obs.begin() + static_cast<std::ptrdiff_t>(slot * obs_size_));
+  std::copy(next, next + obs_size_,
+            next_obs.begin() + static_cast<std::ptrdiff_t>(slot * obs_size_));
   std::copy(a, a + act_size_, action.begin() + static_cast<std::ptrdiff_t>(slot * act_size_));
   if (with_weak_) {
     if (w == nullptr) throw std::logic_error("a preference tuple needs its weak action");
@@ -56,7 +57,8 @@ void ReplayRing::sample_into(RandomStream& rng, std::size_t count, learn::Transi
 }
 
 void ReplayRing::restore(std::size_t size, std::size_t next, std::uint64_t inserted) {
-  if (size > capacity_ || next >= capacity_) throw std::invalid_argument("ring position out of range");
+  if (size > capacity_ || next >= capacity_)
+    throw std::invalid_argument("ring position out of range");
   size_ = size;
   next_ = next;
   inserted_ = inserted;

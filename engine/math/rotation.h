@@ -24,7 +24,9 @@ inline constexpr Quat kIdentity = {1.0, 0.0, 0.0, 0.0};
           a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
 }
 
-[[nodiscard]] inline Quat conjugate(const Quat& q) noexcept { return {q[0], -q[1], -q[2], -q[3]}; }
+[[nodiscard]] inline Quat conjugate(const Quat& q) noexcept {
+  return {q[0], -q[1], -q[2], -q[3]};
+}
 
 [[nodiscard]] inline Quat normalized(const Quat& q) noexcept {
   const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);

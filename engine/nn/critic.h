@@ -17,7 +17,7 @@ template <class T>
 struct CriticTapes {
   Matrix<T> input;  // (S + A) x B
   std::vector<MlpTape<T>> members;
-  Matrix<T> q;  // N x B
+  Matrix<T> q;                          // N x B
   std::vector<Matrix<T>> d_q, d_input;  // backward's scratch, one per member
 };
 

@@ -10,7 +10,7 @@ namespace ohprl::nn {
 template <class T>
 struct GateTape {
   MlpTape<T> mlp;
-  Matrix<T> beta;  // 1 x B
+  Matrix<T> beta;     // 1 x B
   Matrix<T> d_logit;  // backward's scratch
 };
 

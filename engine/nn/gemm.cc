@@ -24,8 +24,8 @@ namespace {
 constexpr int kColumnMajor = 102, kNoTrans = 111, kTrans = 112;
 thread_local GemmRecorder* active_recorder = nullptr;
 
-void blas(int ta, int tb, int m, int n, int k, float alpha, const float* a, int lda,
-          const float* b, int ldb, float beta, float* c, int ldc) {
+void blas(int ta, int tb, int m, int n, int k, float alpha, const float* a, int lda, const float* b,
+          int ldb, float beta, float* c, int ldc) {
   cblas_sgemm(kColumnMajor, ta, tb, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
 }
 void blas(int ta, int tb, int m, int n, int k, double alpha, const double* a, int lda,
@@ -45,8 +45,8 @@ void blas_gemv(int trans, int m, int n, double alpha, const double* a, int lda, 
 }  // namespace
 
 template <class T>
-void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatrixRef<T>& b,
-          T beta, MatrixRef<T> c) {
+void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatrixRef<T>& b, T beta,
+          MatrixRef<T> c) {
   const Eigen::Index m = op_a == Op::none ? a.rows() : a.cols();
   const Eigen::Index k = op_a == Op::none ? a.cols() : a.rows();
   const Eigen::Index kb = op_b == Op::none ? b.rows() : b.cols();
@@ -62,7 +62,10 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
   }
   if (m == 0 || n == 0) return;
   if (k == 0) {  // BLAS leaves C alone when k is 0; the product is zero
-    if (beta == T(0)) c.setZero(); else c *= beta;
+    if (beta == T(0))
+      c.setZero();
+    else
+      c *= beta;
     return;
   }
   // leading dimensions must be at least 1 even for empty operands
@@ -71,17 +74,19 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
   };
   // one column or one row: a matrix-vector product (sgemm's packing costs more than it saves)
   if (n == 1 && c.cols() == 1) {  // c = alpha op(a) x + beta c, x a column of b or a row of b^T
-    const int incx = op_b == Op::none ? 1 : static_cast<int>(std::max<Eigen::Index>(b.outerStride(), 1));
+    const int incx =
+        op_b == Op::none ? 1 : static_cast<int>(std::max<Eigen::Index>(b.outerStride(), 1));
     blas_gemv(op_a == Op::none ? kNoTrans : kTrans, static_cast<int>(a.rows()),
-              static_cast<int>(a.cols()), alpha, a.data(), ld(a.outerStride(), a.rows()),
-              b.data(), incx, beta, c.data(), 1);
+              static_cast<int>(a.cols()), alpha, a.data(), ld(a.outerStride(), a.rows()), b.data(),
+              incx, beta, c.data(), 1);
     return;
   }
   if (m == 1) {  // c^T = alpha op(b)^T x + beta c^T, x the row op(a)
-    const int incx = op_a == Op::none ? static_cast<int>(std::max<Eigen::Index>(a.outerStride(), 1)) : 1;
+    const int incx =
+        op_a == Op::none ? static_cast<int>(std::max<Eigen::Index>(a.outerStride(), 1)) : 1;
     blas_gemv(op_b == Op::none ? kTrans : kNoTrans, static_cast<int>(b.rows()),
-              static_cast<int>(b.cols()), alpha, b.data(), ld(b.outerStride(), b.rows()),
-              a.data(), incx, beta, c.data(), static_cast<int>(ld(c.outerStride(), c.rows())));
+              static_cast<int>(b.cols()), alpha, b.data(), ld(b.outerStride(), b.rows()), a.data(),
+              incx, beta, c.data(), static_cast<int>(ld(c.outerStride(), c.rows())));
     return;
   }
   blas(op_a == Op::none ? kNoTrans : kTrans, op_b == Op::none ? kNoTrans : kTrans,
@@ -90,13 +95,17 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
        ld(c.outerStride(), c.rows()));
 }
 
-template void gemm<float>(Op, Op, float, const ConstMatrixRef<float>&,
-                          const ConstMatrixRef<float>&, float, MatrixRef<float>);
+template void gemm<float>(Op, Op, float, const ConstMatrixRef<float>&, const ConstMatrixRef<float>&,
+                          float, MatrixRef<float>);
 template void gemm<double>(Op, Op, double, const ConstMatrixRef<double>&,
                            const ConstMatrixRef<double>&, double, MatrixRef<double>);
 
-GemmRecorder::GemmRecorder() : previous_(active_recorder) { active_recorder = this; }
-GemmRecorder::~GemmRecorder() { active_recorder = previous_; }
+GemmRecorder::GemmRecorder() : previous_(active_recorder) {
+  active_recorder = this;
+}
+GemmRecorder::~GemmRecorder() {
+  active_recorder = previous_;
+}
 
 GemmReplay::GemmReplay(std::vector<GemmShape> shapes) : shapes_(std::move(shapes)) {
   for (const GemmShape& s : shapes_) {

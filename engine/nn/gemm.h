@@ -20,8 +20,8 @@ enum class Op : std::uint8_t { none, transpose };
 /// c = alpha op(a) op(b) + beta c; c must already have the product's shape (beta 0 ignores its
 /// contents). Throws std::invalid_argument when the shapes do not agree.
 template <class T>
-void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatrixRef<T>& b,
-          T beta, MatrixRef<T> c);
+void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatrixRef<T>& b, T beta,
+          MatrixRef<T> c);
 
 /// One recorded product: (m x k) times (k x n).
 struct GemmShape {

@@ -43,7 +43,7 @@ struct MlpTape {
   };
   Matrix<T> input;  // x
   std::vector<Hidden> hidden;
-  Matrix<T> output;  // the linear output layer's result
+  Matrix<T> output;                   // the linear output layer's result
   std::array<Matrix<T>, 2> gradient;  // backward's scratch: two gradients in flight
 };
 

@@ -89,8 +89,8 @@ class Parameters {
   void polyak_from(const Parameters& source, T tau, const ParallelFor* parallel = nullptr) {
     check_same_layout(source);
     for_each_chunk(parallel, size(), [&](std::size_t begin, std::size_t size) {
-      chunk(values_, begin, size) = (T(1) - tau) * chunk(values_, begin, size) +
-                                    tau * chunk(source.values_, begin, size);
+      chunk(values_, begin, size) =
+          (T(1) - tau) * chunk(values_, begin, size) + tau * chunk(source.values_, begin, size);
     });
   }
   void copy_values_from(const Parameters& source) {
@@ -98,9 +98,7 @@ class Parameters {
     values_ = source.values_;
   }
   /// Whether every gradient is finite (a NaN or Inf skips the update).
-  [[nodiscard]] bool grads_finite() const {
-    return chunk(grads_, 0, grads_.size()).allFinite();
-  }
+  [[nodiscard]] bool grads_finite() const { return chunk(grads_, 0, grads_.size()).allFinite(); }
 
   [[nodiscard]] Buffer<T>& values() noexcept { return values_; }
   [[nodiscard]] const Buffer<T>& values() const noexcept { return values_; }

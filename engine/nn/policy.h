@@ -14,11 +14,11 @@ namespace ohprl::nn {
 template <class T>
 struct PolicySample {
   MlpTape<T> tape;
-  Matrix<T> mean;     // A x B
-  Matrix<T> sigma;    // A x B
-  Matrix<T> clipped;  // A x B: 1 where sigma hit its limits (no gradient to log_sigma)
-  Matrix<T> noise;    // A x B: eps
-  Matrix<T> action;   // A x B: tanh(u)
+  Matrix<T> mean;      // A x B
+  Matrix<T> sigma;     // A x B
+  Matrix<T> clipped;   // A x B: 1 where sigma hit its limits (no gradient to log_sigma)
+  Matrix<T> noise;     // A x B: eps
+  Matrix<T> action;    // A x B: tanh(u)
   Matrix<T> log_prob;  // 1 x B
   // scratch: u = mu + sigma eps, the Gaussian term, log(1 - tanh(u)^2); backward's gradients
   Matrix<T> log_sigma, u, gaussian, log_one_minus_tanh2, d_u, d_sigma, d_out;
@@ -37,7 +37,9 @@ class TanhGaussianPolicy {
 
   [[nodiscard]] Eigen::Index actions() const noexcept { return actions_; }
   [[nodiscard]] Eigen::Index observations() const noexcept { return trunk_.shape().inputs; }
-  void initialize(Parameters<T>& params, RandomStream& rng) const { trunk_.initialize(params, rng); }
+  void initialize(Parameters<T>& params, RandomStream& rng) const {
+    trunk_.initialize(params, rng);
+  }
 
   /// Samples actions for the observation columns with the given standard-normal noise (A x B).
   /// Every intermediate lives in `out`: a sample reused on batches of one size allocates nothing.
@@ -90,8 +92,7 @@ class TanhGaussianPolicy {
     s.d_sigma = s.d_u.array() * s.noise.array() - dlp / s.sigma.array();
     s.d_out.resize(2 * actions_, s.mean.cols());
     s.d_out.topRows(actions_) = s.d_u;
-    s.d_out.bottomRows(actions_) =
-        s.d_sigma.array() * s.sigma.array() * (T(1) - s.clipped.array());
+    s.d_out.bottomRows(actions_) = s.d_sigma.array() * s.sigma.array() * (T(1) - s.clipped.array());
     trunk_.backward(params, s.tape, s.d_out, d_obs, gradient);
   }
 

@@ -48,8 +48,8 @@ template <class T>
 std::vector<T> values_of(const TensorRecord& r, DType want, std::size_t expected,
                          const std::string& file) {
   if (r.dtype != want) {
-    throw RuntimeError(file + ": tensor '" + r.name + "' is " + to_string(r.dtype) +
-                       ", expected " + to_string(want));
+    throw RuntimeError(file + ": tensor '" + r.name + "' is " + to_string(r.dtype) + ", expected " +
+                       to_string(want));
   }
   const std::size_t count = r.bytes.size() / sizeof(T);
   if (expected != 0 && count != expected) {
@@ -66,28 +66,38 @@ std::vector<T> values_of(const TensorRecord& r, DType want, std::size_t expected
 
 const char* to_string(DType dtype) {
   switch (dtype) {
-    case DType::f32: return "F32";
-    case DType::f64: return "F64";
-    case DType::i64: return "I64";
-    case DType::u8: return "U8";
+    case DType::f32:
+      return "F32";
+    case DType::f64:
+      return "F64";
+    case DType::i64:
+      return "I64";
+    case DType::u8:
+      return "U8";
   }
   return "?";
 }
 
 std::size_t dtype_size(DType dtype) {
   switch (dtype) {
-    case DType::f32: return 4;
-    case DType::f64: return 8;
-    case DType::i64: return 8;
-    case DType::u8: return 1;
+    case DType::f32:
+      return 4;
+    case DType::f64:
+      return 8;
+    case DType::i64:
+      return 8;
+    case DType::u8:
+      return 1;
   }
   return 0;
 }
 
-TensorRecord tensor(std::string name, const std::vector<float>& values, std::vector<std::int64_t> shape) {
+TensorRecord tensor(std::string name, const std::vector<float>& values,
+                    std::vector<std::int64_t> shape) {
   return make(std::move(name), DType::f32, values, std::move(shape));
 }
-TensorRecord tensor(std::string name, const std::vector<double>& values, std::vector<std::int64_t> shape) {
+TensorRecord tensor(std::string name, const std::vector<double>& values,
+                    std::vector<std::int64_t> shape) {
   return make(std::move(name), DType::f64, values, std::move(shape));
 }
 TensorRecord tensor(std::string name, const std::vector<std::int64_t>& values,
@@ -122,7 +132,8 @@ void write_safetensors(const std::string& path, const std::vector<TensorRecord>&
   while (header.size() % 8 != 0) header += ' ';  // the data starts 8-byte aligned
   std::string out(8, '\0');
   const std::uint64_t n = header.size();
-  for (int i = 0; i < 8; ++i) out[static_cast<std::size_t>(i)] = static_cast<char>((n >> (8 * i)) & 0xff);
+  for (int i = 0; i < 8; ++i)
+    out[static_cast<std::size_t>(i)] = static_cast<char>((n >> (8 * i)) & 0xff);
   out += header;
   out.reserve(out.size() + offset);
   for (const TensorRecord& t : tensors) out.append(t.bytes.begin(), t.bytes.end());
@@ -137,7 +148,8 @@ SafetensorsFile::SafetensorsFile(const std::string& path) : path_(path) {
   const std::string data = buffer.str();
   if (data.size() < 8) throw RuntimeError(path + ": truncated (no header length)");
   std::uint64_t n = 0;
-  for (int i = 7; i >= 0; --i) n = (n << 8) | static_cast<unsigned char>(data[static_cast<std::size_t>(i)]);
+  for (int i = 7; i >= 0; --i)
+    n = (n << 8) | static_cast<unsigned char>(data[static_cast<std::size_t>(i)]);
   if (n > data.size() - 8) {
     throw RuntimeError(path + ": truncated (header of " + std::to_string(n) + " bytes, file of " +
                        std::to_string(data.size()) + ")");
@@ -207,7 +219,8 @@ SafetensorsFile::SafetensorsFile(const std::string& path) : path_(path) {
   std::size_t covered = 0;
   for (const auto& [begin, end] : spans) {
     if (begin != covered) {
-      throw RuntimeError(path + (begin < covered ? ": overlapping tensors" : ": a gap between tensors"));
+      throw RuntimeError(path +
+                         (begin < covered ? ": overlapping tensors" : ": a gap between tensors"));
     }
     covered = end;
   }
@@ -232,7 +245,8 @@ const TensorRecord& SafetensorsFile::record(const std::string& name) const {
   for (const TensorRecord& r : tensors_) {
     if (r.name == name) return r;
   }
-  throw RuntimeError(path_ + ": no tensor named '" + name + "' (a file of another kind or version?)");
+  throw RuntimeError(path_ + ": no tensor named '" + name +
+                     "' (a file of another kind or version?)");
 }
 
 std::vector<float> SafetensorsFile::f32(const std::string& name, std::size_t expected) const {
@@ -241,7 +255,8 @@ std::vector<float> SafetensorsFile::f32(const std::string& name, std::size_t exp
 std::vector<double> SafetensorsFile::f64(const std::string& name, std::size_t expected) const {
   return values_of<double>(record(name), DType::f64, expected, path_);
 }
-std::vector<std::int64_t> SafetensorsFile::i64(const std::string& name, std::size_t expected) const {
+std::vector<std::int64_t> SafetensorsFile::i64(const std::string& name,
+                                               std::size_t expected) const {
   return values_of<std::int64_t>(record(name), DType::i64, expected, path_);
 }
 

@@ -11,10 +11,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopLevelKeys = {"include", "description", "task", "run",
-                                                "policies", "systems", "modes"};
-const std::vector<std::string> kModeKeys = {"extends", "description", "run", "policies",
-                                            "systems"};
+const std::vector<std::string> kTopLevelKeys = {"include",  "description", "task", "run",
+                                                "policies", "systems",     "modes"};
+const std::vector<std::string> kModeKeys = {"extends", "description", "run", "policies", "systems"};
 const std::vector<std::string> kPolicyKeys = {"type", "params"};
 const char* const kPolicySystem = "policy";
 const std::vector<std::string> kEntryKeys = {"name",      "type",  "params", "phase",  "period",
@@ -184,9 +183,9 @@ void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
     }
     if (at->is_null()) *at = ConfigNode::make_map(mark);
     if (!at->is_map()) {
-      throw ConfigError(mark, override_value.path,
-                        "'" + part + "' cannot be set: what holds it is " + at->kind_name() +
-                            ", not a map");
+      throw ConfigError(
+          mark, override_value.path,
+          "'" + part + "' cannot be set: what holds it is " + at->kind_name() + ", not a map");
     }
     if (last) {
       at->set(part, mark, value);
@@ -284,13 +283,15 @@ struct LoadedEntry {
 };
 
 LoadedEntry load_entry(const ConfigNode& item, std::size_t index, const SystemRegistry& registry) {
-  const std::string position = "systems[" + std::to_string(index) + "]";  // before the name is known
+  const std::string position =
+      "systems[" + std::to_string(index) + "]";  // before the name is known
   if (!item.is_map()) {
     param_detail::fail_kind(item, "systems", "a map with at least a 'type' (a system entry)");
   }
   const ConfigNode* type_node = item.find("type");
   const ConfigNode* name_node = item.find("name");
-  std::string name = name_node ? read_field<std::string>(*name_node, position + ".name", Spec()) : "";
+  std::string name =
+      name_node ? read_field<std::string>(*name_node, position + ".name", Spec()) : "";
   if (type_node == nullptr) {
     throw ConfigError(item.mark(), name.empty() ? position : system_key(name),
                       "missing required key 'type' (the registered system type)");
@@ -526,8 +527,7 @@ Pipeline load_pipeline(const std::string& path, const SystemRegistry& registry,
 
 Pipeline load_pipeline_text(const std::string& text, const std::string& source_name,
                             const SystemRegistry& registry,
-                            const std::vector<ConfigOverride>& overrides,
-                            const std::string& mode) {
+                            const std::vector<ConfigOverride>& overrides, const std::string& mode) {
   std::vector<std::string> stack, files;
   ConfigNode tree =
       load_tree(ConfigNode::parse_string(text, source_name), source_name, stack, files);

@@ -9,6 +9,8 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "engine/core/system.h"
@@ -44,6 +46,13 @@ class TypedParamSet final : public ParamSet {
   P value_;
 };
 
+/// Whether S says its access without an instance (a TypedSystem does).
+template <class S, class = void>
+struct lists_its_access : std::false_type {};
+template <class S>
+struct lists_its_access<S, std::void_t<decltype(S::declare_listed(std::declval<Declaration&>()))>>
+    : std::true_type {};
+
 struct BuiltSystem {
   std::shared_ptr<const System> system;
   std::shared_ptr<const ParamSet> params;
@@ -52,8 +61,9 @@ struct BuiltSystem {
 struct SystemTypeInfo {
   std::string type;
   std::string doc;
-  Declaration declaration;        // with default parameters (phase, access) for listings
-  std::vector<ParamInfo> params;  // schema with defaults
+  Declaration declaration;           // with default parameters (phase, access) for listings
+  bool declaration_complete = true;  // false: the defaults make no system; only the listed part
+  std::vector<ParamInfo> params;     // schema with defaults
   std::function<BuiltSystem(ParamReader&)> make;
 };
 
@@ -74,6 +84,10 @@ class SystemRegistry {
     try {
       S(defaults).declare(info.declaration);  // for listings only
     } catch (const std::exception&) {
+      // the defaults make no system (a required parameter): what its type lists, at least
+      info.declaration = Declaration{};
+      info.declaration_complete = false;
+      if constexpr (lists_its_access<S>::value) S::declare_listed(info.declaration);
     }
     info.make = [](ParamReader& reader) {
       P params{};

@@ -51,11 +51,13 @@ cv::Vec3b colour_of(double unit) {
 void write_field_plot(const std::string& path, const FieldSpec& spec,
                       const std::vector<std::vector<double>>& values,
                       const std::vector<FieldRect>& outlines) {
-  if (values.empty() || values.front().empty()) throw RuntimeError("field plot " + path + ": no values");
+  if (values.empty() || values.front().empty())
+    throw RuntimeError("field plot " + path + ": no values");
   const auto rows = static_cast<int>(values.size());
   const auto cols = static_cast<int>(values.front().size());
   for (const auto& row : values) {
-    if (static_cast<int>(row.size()) != cols) throw RuntimeError("field plot " + path + ": ragged grid");
+    if (static_cast<int>(row.size()) != cols)
+      throw RuntimeError("field plot " + path + ": ragged grid");
   }
   const int cell = std::max(1, spec.cell_pixels);
   const int left = 70, top = 60, field_w = cols * cell, field_h = rows * cell;
@@ -67,15 +69,16 @@ void write_field_plot(const std::string& path, const FieldSpec& spec,
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       const double v = values[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
-      const cv::Vec3b colour = std::isfinite(v) ? colour_of((v - spec.value_lo) / span)
-                                                : cv::Vec3b(200, 200, 200);
+      const cv::Vec3b colour =
+          std::isfinite(v) ? colour_of((v - spec.value_lo) / span) : cv::Vec3b(200, 200, 200);
       const int y0 = top + field_h - (r + 1) * cell;  // row 0 at the bottom
       cv::rectangle(image, cv::Rect(left + c * cell, y0, cell, cell),
                     cv::Scalar(colour[0], colour[1], colour[2]), cv::FILLED);
     }
   }
   const auto px = [&](double x) {
-    return left + static_cast<int>(std::lround((x - spec.x_lo) / (spec.x_hi - spec.x_lo) * field_w));
+    return left +
+           static_cast<int>(std::lround((x - spec.x_lo) / (spec.x_hi - spec.x_lo) * field_w));
   };
   const auto py = [&](double y) {
     return top + field_h -
@@ -109,8 +112,8 @@ void write_field_plot(const std::string& path, const FieldSpec& spec,
   }
   cv::rectangle(image, {bar_left, top}, {bar_left + bar_w, top + field_h}, kInk, 1);
   for (double t : nice_ticks(spec.value_lo, spec.value_hi, 5)) {
-    const int y = top + field_h -
-                  static_cast<int>(std::lround((t - spec.value_lo) / span * field_h));
+    const int y =
+        top + field_h - static_cast<int>(std::lround((t - spec.value_lo) / span * field_h));
     cv::line(image, {bar_left + bar_w, y}, {bar_left + bar_w + 4, y}, kInk, 1);
     text(image, label_of(t), {bar_left + bar_w + 7, y + 5});
   }

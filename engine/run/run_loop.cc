@@ -76,6 +76,8 @@ std::uint64_t PipelineRun::run(std::uint64_t ticks,
   });
 }
 
-void PipelineRun::finish() { finish_systems(*pipeline_.schedule, *world_); }
+void PipelineRun::finish() {
+  finish_systems(*pipeline_.schedule, *world_);
+}
 
 }  // namespace ohprl

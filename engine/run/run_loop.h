@@ -27,8 +27,7 @@ class PipelineRun {
   /// systems say so (RunControl: run.episodes episodes finished, or a system's stop) or
   /// `keep_going` returns false. `keep_going` is called after every tick, between ticks, with
   /// the ticks done so far (progress output). Returns the ticks run.
-  std::uint64_t run(std::uint64_t ticks,
-                    const std::function<bool(std::uint64_t)>& keep_going = {});
+  std::uint64_t run(std::uint64_t ticks, const std::function<bool(std::uint64_t)>& keep_going = {});
 
   /// Every system's finish(): call once after the last run().
   void finish();

@@ -86,7 +86,8 @@ std::unique_ptr<Schedule> side_schedule(const Schedule& full, bool learner,
 
 std::pair<std::size_t, std::size_t> TrainingRun::split_sizes(const Schedule& schedule) {
   std::size_t learner = 0;
-  for (std::size_t i = 0; i < schedule.size(); ++i) learner += on_learner_side(schedule.entry(i)) ? 1 : 0;
+  for (std::size_t i = 0; i < schedule.size(); ++i)
+    learner += on_learner_side(schedule.entry(i)) ? 1 : 0;
   return {schedule.size() - learner, learner};
 }
 
@@ -119,7 +120,9 @@ TrainingRun::TrainingRun(const Pipeline& pipeline, Profiler* acting_profiler,
 
 TrainingRun::~TrainingRun() = default;
 
-std::vector<std::string> TrainingRun::guarded_systems() const { return guarded_; }
+std::vector<std::string> TrainingRun::guarded_systems() const {
+  return guarded_;
+}
 
 void TrainingRun::finish() {
   finish_systems(*acting_, *world_);
@@ -135,7 +138,8 @@ std::uint64_t TrainingRun::run(std::uint64_t last_step, const std::function<bool
                 : run_sync(last_step, after_step, after_update);
 }
 
-std::uint64_t TrainingRun::run_sync(std::uint64_t last_step, const std::function<bool()>& after_step,
+std::uint64_t TrainingRun::run_sync(std::uint64_t last_step,
+                                    const std::function<bool()>& after_step,
                                     const std::function<void()>& after_update) {
   const auto updates = static_cast<std::uint64_t>(settings_.updates_per_step);
   std::uint64_t steps = 0;
@@ -187,8 +191,9 @@ std::uint64_t TrainingRun::run_async(std::uint64_t last_step,
       if ((after_step && !after_step()) || stop_requested()) break;
       if (pace > 0) {
         // the next step's time, never in the past: after a stall the pace resumes, no burst
-        next = std::max(next + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period),
-                        std::chrono::steady_clock::now());
+        next =
+            std::max(next + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period),
+                     std::chrono::steady_clock::now());
         std::this_thread::sleep_until(next);
       }
     }

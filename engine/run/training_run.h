@@ -29,8 +29,9 @@ namespace ohprl {
 
 class TrainingRun {
  public:
-  /// The pipeline is only read here. The profilers may be null; given, they need one slot per system of acting_schedule() and
-  /// learner_schedule() respectively (count them with split_sizes()).
+  /// The pipeline is only read here. The profilers may be null; given, they need one slot per
+  /// system of acting_schedule() and learner_schedule() respectively (count them with
+  /// split_sizes()).
   TrainingRun(const Pipeline& pipeline, Profiler* acting_profiler, Profiler* learner_profiler);
   ~TrainingRun();
 

@@ -32,11 +32,11 @@ class Executor {
  public:
   virtual ~Executor() = default;
 
-  /// Runs up to `ticks` ticks: every system due at world.tick(timeline), then that tick advances, then
-  /// `keep_going()` decides whether to go on. Returns the ticks completed. A system's exception
-  /// is rethrown here (the first one, if several workers fail); that tick does not advance.
-  /// Prefer one call for many ticks: the tbb executor then stays in its arena for the whole call,
-  /// which keeps its workers awake between ticks (see tbb_executor.h).
+  /// Runs up to `ticks` ticks: every system due at world.tick(timeline), then that tick advances,
+  /// then `keep_going()` decides whether to go on. Returns the ticks completed. A system's
+  /// exception is rethrown here (the first one, if several workers fail); that tick does not
+  /// advance. Prefer one call for many ticks: the tbb executor then stays in its arena for the
+  /// whole call, which keeps its workers awake between ticks (see tbb_executor.h).
   virtual std::uint64_t run(World& world, std::uint64_t ticks, FunctionRef<bool()> keep_going) = 0;
   std::uint64_t run(World& world, std::uint64_t ticks) {
     return run(world, ticks, [] { return true; });

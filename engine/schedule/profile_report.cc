@@ -86,8 +86,8 @@ std::string format_profile_table(const Schedule& schedule, const Profiler& profi
   const RunStats& t = profiler.ticks();
   out += "\n";
   out += "ticks: " + std::to_string(t.count) + ", wall per tick: mean " + us(t.mean_ns()) +
-         " us, p50 " + us(t.quantile_ns(0.5)) + " us, p99 " +
-         us(t.quantile_ns(0.99)) + " us, max " + us(static_cast<double>(t.max_ns)) + " us\n";
+         " us, p50 " + us(t.quantile_ns(0.5)) + " us, p99 " + us(t.quantile_ns(0.99)) +
+         " us, max " + us(static_cast<double>(t.max_ns)) + " us\n";
   if (t.total_ns > 0) {
     const double parallelism =
         static_cast<double>(all_systems_ns) / static_cast<double>(t.total_ns);
@@ -95,6 +95,23 @@ std::string format_profile_table(const Schedule& schedule, const Profiler& profi
            std::to_string(profiler.workers()) + " worker(s); time outside systems: " +
            format("%.1f%%", std::max(0.0, 100.0 * (1.0 - std::min(parallelism, 1.0)))) +
            " of wall (scheduling, idle workers)\n";
+  }
+  // the pairs that did run side by side on different workers, most often first
+  std::vector<std::pair<std::uint64_t, std::pair<std::size_t, std::size_t>>> pairs;
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    for (std::size_t j = i + 1; j < schedule.size(); ++j) {
+      if (profiler.side_by_side(i, j) > 0) pairs.push_back({profiler.side_by_side(i, j), {i, j}});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (!pairs.empty()) {
+    out += "side by side on different workers (ticks in which the two runs overlapped):\n";
+    for (std::size_t k = 0; k < pairs.size() && k < 8; ++k) {
+      const auto [i, j] = pairs[k].second;
+      out += "  " + schedule.entry(i).name + " | " + schedule.entry(j).name + ": " +
+             std::to_string(pairs[k].first) + " of " + std::to_string(t.count) + " ticks\n";
+    }
   }
   return out;
 }
@@ -108,9 +125,8 @@ std::string profile_csv(const Schedule& schedule, const Profiler& profiler) {
     const RunStats& s = profiler.system(i);
     const SystemEntry& e = schedule.entry(i);
     out << csv_field(e.name) << ',' << csv_field(e.type) << ',' << to_string(e.declaration.phase)
-        << ',' << s.count << ','
-        << us(static_cast<double>(s.total_ns)) << ',' << us(s.mean_ns()) << ','
-        << us(s.quantile_ns(0.5)) << ',' << us(s.quantile_ns(0.99)) << ','
+        << ',' << s.count << ',' << us(static_cast<double>(s.total_ns)) << ',' << us(s.mean_ns())
+        << ',' << us(s.quantile_ns(0.5)) << ',' << us(s.quantile_ns(0.99)) << ','
         << us(static_cast<double>(s.max_ns));
     for (std::uint64_t runs : s.runs_per_worker) out << ',' << runs;
     out << "\n";
@@ -138,8 +154,8 @@ std::string chrome_trace_json(const Schedule& schedule, const TraceRecorder& tra
            "\",\"ph\":\"X\",\"pid\":1,\"tid\":" + std::to_string(e.worker) +
            ",\"ts\":" + format("%.3f", static_cast<double>(e.start_ns - origin) / 1e3) +
            ",\"dur\":" + format("%.3f", static_cast<double>(e.end_ns - e.start_ns) / 1e3) +
-           ",\"args\":{\"tick\":" + std::to_string(e.tick) +
-           ",\"type\":" + json_quote(entry.type) + "}}";
+           ",\"args\":{\"tick\":" + std::to_string(e.tick) + ",\"type\":" + json_quote(entry.type) +
+           "}}";
   }
   out += "\n]}\n";
   return out;

@@ -79,13 +79,27 @@ class Profiler {
   [[nodiscard]] const RunStats& system(std::size_t i) const { return systems_[i]; }
   [[nodiscard]] std::size_t systems() const noexcept { return systems_.size(); }
   [[nodiscard]] const RunStats& ticks() const noexcept { return ticks_; }
+  /// Ticks in which systems i and j ran at overlapping times on different workers: the pairs
+  /// the schedule let run side by side, as they did.
+  [[nodiscard]] std::uint64_t side_by_side(std::size_t i, std::size_t j) const noexcept {
+    return i < j ? overlaps_[i * systems_.size() + j] : overlaps_[j * systems_.size() + i];
+  }
 
  private:
+  struct Run {
+    std::uint64_t start_ns = 0, end_ns = 0;
+    int worker = 0;
+  };
   const Clock& clock_;
   int workers_;
   std::vector<RunStats> systems_;
   RunStats ticks_;
   TraceRecorder* trace_ = nullptr;
+  // this tick's runs (slots taken atomically: several workers record at once), and the counts
+  std::vector<Run> tick_runs_;
+  std::vector<std::uint32_t> tick_systems_;
+  std::atomic<std::size_t> tick_count_{0};
+  std::vector<std::uint64_t> overlaps_;  // systems x systems, upper triangle used
 };
 
 }  // namespace ohprl

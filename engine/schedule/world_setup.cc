@@ -33,7 +33,8 @@ void populate_world(const Schedule& schedule, World& world) {
     for (DataId id : schedule.entry(i).declaration.creates) created_by_someone.push_back(id);
   }
   const auto is_created = [&](DataId id) {
-    return std::find(created_by_someone.begin(), created_by_someone.end(), id) != created_by_someone.end();
+    return std::find(created_by_someone.begin(), created_by_someone.end(), id) !=
+           created_by_someone.end();
   };
   std::vector<bool> done(schedule.size(), false);
   std::vector<DataId> ready;  // created so far

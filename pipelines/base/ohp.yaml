@@ -21,11 +21,8 @@ systems:
     type: simulated_operator
     after: [unsafe_check, reference]
     # it reacts to the unsafe check's one-step prediction (the gripper in the unsafe region now
-    # or after the next step) and to stalls, not to its three-step one: measured on press_bell
-    # (10000 steps), two takeovers in three came from that longer extrapolation during presses
-    # that were going right (a fast descent predicted on past the button, into the band beside
-    # the bell); taking those over taught the expert's slower press and kept the intervention
-    # rate at 20% (evaluation 86%, 3.42 s); without them 3% and falling (98%, 2.41 s)
+    # or after the next step) and to stalls, not to its three-step extrapolation, which fired
+    # during presses that were going right (docs/performance.md, "Settings chosen by measurement")
     params: {mode: trajectory, reaction_delay: 2, min_segment: 3, max_segment: 20,
              agreement: 0.7, stall_steps: 10, on_imminent: false}
   - name: arbiter

@@ -32,19 +32,16 @@ systems:
     params: {batch_size: 256, online_fraction: 0.5, batches: 2}
   - name: base
     type: base_rl_update
-    # HIL-SERL's target entropy is -0.5 per dimension; with lambda_pref 20 the preference term
-    # keeps the policy far narrower, the temperature then climbs to ~0.2 and the soft values
-    # drown the sparse reward (press_bell, 15000 steps: evaluation 24%). At -2 it stays ~0.025
-    # (10000 steps: 86%). The entropy term stays in the backup, as in the paper's equation
-    # (without it: 74%).
+    # the target entropy is -2 per dimension (HIL-SERL: -0.5, at which the temperature climbs
+    # against the preference term); the entropy term stays in the backup, as in the paper's
+    # equation (docs/performance.md, "Settings chosen by measurement")
     params: {gamma: 0.97, tau: 0.005, backup_entropy: true, target_entropy_per_dimension: -2.0}
   - {name: online_gate, type: online_gate_update}
   - {name: preference_gate, type: preference_gate_update}
   - name: guided
     type: gate_guided_actor_update
-    # the paper gives no value; measured on press_bell (6000 steps, 20 evaluation episodes):
-    # lambda 1 -> 5%, 5 -> 10%, 20 -> 95%. The critic's action gradient at demonstrated states
-    # points away from a_p while it still values the policy, not the operator, and at 1 it wins
+    # the preference term's weight; the paper gives no value (why 20: docs/performance.md,
+    # "Settings chosen by measurement")
     params: {lambda_pref: 20.0}
   - {name: actor_step, type: actor_step}   # one step on the sum of base's and guided's terms
   - {name: publish, type: policy_publish, period: 10}

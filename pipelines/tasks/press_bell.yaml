@@ -16,8 +16,8 @@ systems:
   - name: observation
     params:
       # what the press needs: where the gripper is and what it feels, the bell's pose (tipping),
-      # the button as seen from the gripper; the orientation is held by the arbiter and the
-      # velocities at 10 Hz only add noise (measured: policies that use them jitter)
+      # the button as seen from the gripper; the orientation is held by the arbiter, and no
+      # velocities (docs/performance.md, "Settings chosen by measurement")
       features: [tcp_position, flange_force, object0_position, object0_orientation,
                  object1_from_tcp]
       # the force in newtons to the positions' range; the button as seen from the gripper in

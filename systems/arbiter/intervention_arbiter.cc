@@ -35,7 +35,9 @@ InterventionArbiter::InterventionArbiter(Params params)
     : params_(std::move(params)),
       hold_orientation_(params_.orientation != "free"),
       learn_yaw_(params_.orientation == "yaw"),
-      held_gripper_(params_.gripper == "open" ? 1.0 : params_.gripper == "closed" ? 0.0 : -1.0) {
+      held_gripper_(params_.gripper == "open"     ? 1.0
+                    : params_.gripper == "closed" ? 0.0
+                                                  : -1.0) {
   for (std::size_t k = 0; k < 3; ++k) {
     if (params_.workspace_high[k] <= params_.workspace_low[k]) {
       throw std::invalid_argument("workspace_high must be above workspace_low on every axis");
@@ -48,8 +50,8 @@ void InterventionArbiter::declare_extra(Declaration& d) const {
 }
 
 void InterventionArbiter::prepare(SystemContext& context) const {
-  ActionScale& scale =
-      context.emplace<ActionScale>(ActionScale{params_.max_position_step, params_.max_rotation_step});
+  ActionScale& scale = context.emplace<ActionScale>(
+      ActionScale{params_.max_position_step, params_.max_rotation_step});
   // what the arbiter holds itself is not the learner's to choose
   if (hold_orientation_) scale.learned[3] = scale.learned[4] = false;
   if (hold_orientation_ && !learn_yaw_) scale.learned[5] = false;
@@ -84,11 +86,11 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
     // the whole way back to down, within the step limit (with "yaw", a large tilt to undo shares
     // that limit with the commanded yaw, and a_p records the yaw as executed)
     if (hold_orientation_) {
-      const double yaw =
-          learn_yaw_ ? yaw_of(tcps[e].orientation) +
-                           std::clamp(a.delta_rotation[2], -params_.max_rotation_step,
-                                      params_.max_rotation_step)
-                     : 0.0;
+      const double yaw = learn_yaw_
+                             ? yaw_of(tcps[e].orientation) + std::clamp(a.delta_rotation[2],
+                                                                        -params_.max_rotation_step,
+                                                                        params_.max_rotation_step)
+                             : 0.0;
       out.delta_rotation =
           math::clamp_norm(turn_to_down(tcps[e].orientation, yaw), params_.max_rotation_step);
     }

@@ -59,7 +59,7 @@ class InterventionArbiter final
   Params params_;
   bool hold_orientation_;  // "fixed" or "yaw": roll and pitch held pointing down
   bool learn_yaw_;         // "yaw": the command's turn about world z is kept
-  double held_gripper_;  // the opening held, or -1: the command's
+  double held_gripper_;    // the opening held, or -1: the command's
 };
 
 }  // namespace ohprl

@@ -18,9 +18,8 @@
 namespace ohprl {
 
 class TransitionRecorder final
-    : public TypedSystem<Phase::record, const Observation, const ExecutedAction,
-                         const Intervention, const StepOutcome, const ActionScale, OnlineBuffer,
-                         PreferenceBuffer> {
+    : public TypedSystem<Phase::record, const Observation, const ExecutedAction, const Intervention,
+                         const StepOutcome, const ActionScale, OnlineBuffer, PreferenceBuffer> {
  public:
   using Params = NoParams;
   explicit TransitionRecorder(Params) {}

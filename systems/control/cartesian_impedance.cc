@@ -41,7 +41,8 @@ void CartesianImpedance::run(SystemContext& context, const View& data) const {
                                       params_.workspace_high[k]);
     }
     const math::Vec3 turn = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
-    target.orientation = math::normalized(math::multiply(math::from_axis_angle(turn), tcp.orientation));
+    target.orientation =
+        math::normalized(math::multiply(math::from_axis_angle(turn), tcp.orientation));
     target.gripper_ctrl = 255.0 * std::clamp(a.gripper, 0.0, 1.0);
     target.active = true;
   });

@@ -78,9 +78,8 @@ OpspaceTorque opspace_torque(const mjModel* m, mjData* d, const RobotIndex& robo
     const mjtNum* x = d->site_xpos + 3 * robot.tcp_site;
     mjtNum current[4];
     mju_mat2Quat(current, d->site_xmat + 9 * robot.tcp_site);
-    const math::Vec3 rotation_error =
-        math::orientation_error({current[0], current[1], current[2], current[3]},
-                                target.orientation);
+    const math::Vec3 rotation_error = math::orientation_error(
+        {current[0], current[1], current[2], current[3]}, target.orientation);
     const Vec6 twist = jac * dq;
     const double kd_p = 2.0 * gains.damping_ratio * std::sqrt(gains.kp_position);
     const double kd_r = 2.0 * gains.damping_ratio * std::sqrt(gains.kp_rotation);

@@ -11,8 +11,8 @@
 
 #include <array>
 
-#include <Eigen/Core>
 #include <mujoco/mujoco.h>
+#include <Eigen/Core>
 
 #include "components/arm.h"
 #include "components/sim.h"
@@ -23,7 +23,7 @@ struct OpspaceTorque {
   std::array<double, 7> torque{};  // clipped, gravity and Coriolis included
   double max_ratio = 0.0;          // max |unclipped torque| / limit
   bool saturated = false;
-  bool finite = true;              // false: the state or the target held a NaN or Inf
+  bool finite = true;  // false: the state or the target held a NaN or Inf
 };
 
 /// The arm's 7x7 block of the joint-space inertia, read from MuJoCo's sparse qM (each dof's row

@@ -1,8 +1,8 @@
 #include "systems/human/simulated_operator.h"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
-#include <array>
 
 #include "components/arm.h"
 #include "components/episode.h"
@@ -14,7 +14,9 @@
 namespace ohprl {
 namespace {
 
-Eigen::Vector3d vec(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Eigen::Vector3d vec(const Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
 
 // an expert move this small means it is where it wants to be: nothing to make progress on
 constexpr double kSettled = 0.002;
@@ -57,9 +59,13 @@ ArmAction away_from_danger(const SimulatedOperator::Params& p, const geometry::U
   double best_clearance = grid.clearance(at + best, kLook);
   if (best_clearance <= now) {
     const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-    const std::array<Eigen::Vector3d, 7> directions = {
-        (away + up).normalized(), up, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
-        Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(), -up};
+    const std::array<Eigen::Vector3d, 7> directions = {(away + up).normalized(),
+                                                       up,
+                                                       Eigen::Vector3d::UnitX(),
+                                                       -Eigen::Vector3d::UnitX(),
+                                                       Eigen::Vector3d::UnitY(),
+                                                       -Eigen::Vector3d::UnitY(),
+                                                       -up};
     for (const Eigen::Vector3d& d : directions) {
       for (double length : {p.safe_step, 0.5 * p.safe_step}) {
         const double c = grid.clearance(at + length * d, kLook);
@@ -136,13 +142,14 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
     }
     const SafetyStatus& s = statuses[e];
     const bool stalled = params_.stall_steps > 0 && st.stalled_steps >= params_.stall_steps;
-    const bool trouble = (params_.on_unsafe && s.unsafe) || (params_.on_imminent && s.imminent) || stalled;
+    const bool trouble =
+        (params_.on_unsafe && s.unsafe) || (params_.on_imminent && s.imminent) || stalled;
 
     // a person hands back once the arm would do the right thing itself: in trajectory mode the
     // policy's own proposal heads where the expert's does
-    const bool agrees = !trajectory || heads_alike(proposals[e].action,
-                                                   context.read<ReferenceAction>()[e].action,
-                                                   params_.agreement);
+    const bool agrees =
+        !trajectory || heads_alike(proposals[e].action, context.read<ReferenceAction>()[e].action,
+                                   params_.agreement);
     bool active = st.segment_steps > 0;
     if (active && (st.segment_steps >= params_.max_segment ||
                    (st.segment_steps >= params_.min_segment && !trouble && agrees))) {

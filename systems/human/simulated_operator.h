@@ -52,22 +52,28 @@ class SimulatedOperator final
     void visit(V& v) {
       v("on_unsafe", on_unsafe, Spec("take over when the check says unsafe"));
       v("on_imminent", on_imminent, Spec("take over when the check says imminent"));
-      v("stall_steps", stall_steps, Spec("steps without progress that make it take over; 0: never").min(0));
-      v("stall_distance", stall_distance, Spec("safe_region: TCP travel that counts as progress, m").above(0));
+      v("stall_steps", stall_steps,
+        Spec("steps without progress that make it take over; 0: never").min(0));
+      v("stall_distance", stall_distance,
+        Spec("safe_region: TCP travel that counts as progress, m").above(0));
       v("stall_fraction", stall_fraction,
-        Spec("trajectory: shrink of the expert's remaining move that counts as progress").range(0, 1));
+        Spec("trajectory: shrink of the expert's remaining move that counts as progress")
+            .range(0, 1));
       v("stall_travel", stall_travel,
         Spec("trajectory: travel along the expert's direction that also counts as progress, m; "
-             "0: only the shrink counts").min(0));
+             "0: only the shrink counts")
+            .min(0));
       v("reaction_delay", reaction_delay, Spec("steps from noticing to taking over").min(0));
       v("min_segment", min_segment, Spec("shortest takeover, steps").min(1));
       v("max_segment", max_segment, Spec("longest takeover, steps").min(1));
       v("agreement", agreement,
-        Spec("trajectory: hand back when the policy's move and the expert's have this cosine").range(-1, 1));
+        Spec("trajectory: hand back when the policy's move and the expert's have this cosine")
+            .range(-1, 1));
       v("mode", mode, Spec("intervention target").one_of({"trajectory", "safe_region"}));
       v("noise", noise, Spec("trajectory: standard deviation of each move, m").min(0));
       v("bias", bias, Spec("trajectory: constant offset of each move, m").length(3));
-      v("quantum", quantum, Spec("trajectory: moves rounded to multiples of this, m; 0: none").min(0));
+      v("quantum", quantum,
+        Spec("trajectory: moves rounded to multiples of this, m; 0: none").min(0));
       v("safe_step", safe_step, Spec("safe_region: move away from the unsafe region, m").above(0));
     }
   };

@@ -45,8 +45,10 @@ class SpaceMouseOperator final
       v("full_scale", full_scale, Spec("raw reading at full deflection").above(0));
       v("deadzone", deadzone, Spec("fraction of full deflection that reads as rest").range(0, 0.9));
       v("position_scale", position_scale, Spec("TCP move per step at full deflection, m").above(0));
-      v("rotation_scale", rotation_scale, Spec("TCP turn per step at full deflection, rad").above(0));
-      v("close_button", close_button, Spec("button that closes the gripper while held").range(0, 31));
+      v("rotation_scale", rotation_scale,
+        Spec("TCP turn per step at full deflection, rad").above(0));
+      v("close_button", close_button,
+        Spec("button that closes the gripper while held").range(0, 31));
       v("open_button", open_button, Spec("button that opens the gripper while held").range(0, 31));
       v("success_button", success_button,
         Spec("button held while the state is a success (reward labels); -1: none").range(-1, 31));

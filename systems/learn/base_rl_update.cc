@@ -17,9 +17,9 @@ constexpr std::uint64_t kActorStream = 1u << 20;
 void check_sizes(const LearnerBatch& batch, const ActorNetwork& actor) {
   for (const learn::Transitions<float>& b : batch.batches) {
     if (b.obs.rows() != actor.policy.observations() || b.action.rows() != actor.policy.actions()) {
-      throw RuntimeError("the replay buffers hold observations of " +
-                         std::to_string(b.obs.rows()) + " and actions of " +
-                         std::to_string(b.action.rows()) + " values, the learner's networks take " +
+      throw RuntimeError("the replay buffers hold observations of " + std::to_string(b.obs.rows()) +
+                         " and actions of " + std::to_string(b.action.rows()) +
+                         " values, the learner's networks take " +
                          std::to_string(actor.policy.observations()) + " and " +
                          std::to_string(actor.policy.actions()));
     }
@@ -45,9 +45,9 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
     const learn::Transitions<float>& b = batch.batches[k];
     critic.params.zero_grad();
     learn::fill_normal(context.rng_global(k), actions, b.size(), critic.noise);
-    const float loss = learn::critic_loss(critic.view(), actor.view(), b, alpha,
-                                          float(params_.gamma), params_.backup_entropy,
-                                          critic.noise, critic.params.grads(), critic_run);
+    const float loss =
+        learn::critic_loss(critic.view(), actor.view(), b, alpha, float(params_.gamma),
+                           params_.backup_entropy, critic.noise, critic.params.grads(), critic_run);
     if (std::isfinite(loss) && critic.optimizer.step(critic.params, context.parallel())) {
       critic.target.polyak_from(critic.params, float(params_.tau), context.parallel());
       ++critic.updates;

@@ -18,9 +18,9 @@ using nn::TensorRecord;
 std::string describe(const LearnerConfig& c) {
   std::string hidden;
   for (std::int64_t h : c.hidden) hidden += (hidden.empty() ? "" : "x") + std::to_string(h);
-  return "obs " + std::to_string(c.observation_size) + ", actions " + std::to_string(c.action_size) +
-         ", hidden " + hidden + ", critics " + std::to_string(c.critics) +
-         (c.layer_norm ? ", layer norm" : "");
+  return "obs " + std::to_string(c.observation_size) + ", actions " +
+         std::to_string(c.action_size) + ", hidden " + hidden + ", critics " +
+         std::to_string(c.critics) + (c.layer_norm ? ", layer norm" : "");
 }
 
 // one tensor per block of a flat buffer (values, or an optimiser's moment laid out alike)
@@ -43,10 +43,11 @@ void read_blocks(const nn::SafetensorsFile& file, const std::string& group,
   for (const nn::ParameterBlock& b : layout.blocks()) {
     const std::string name = group + "/" + b.name;
     const TensorRecord& r = file.record(name);
-    const std::vector<std::int64_t> shape = b.cols == 1 ? std::vector<std::int64_t>{b.rows}
-                                                        : std::vector<std::int64_t>{b.cols, b.rows};
+    const std::vector<std::int64_t> shape =
+        b.cols == 1 ? std::vector<std::int64_t>{b.rows} : std::vector<std::int64_t>{b.cols, b.rows};
     if (r.shape != shape) {
-      throw RuntimeError(file.path() + ": tensor '" + name + "' has another shape than this "
+      throw RuntimeError(file.path() + ": tensor '" + name +
+                         "' has another shape than this "
                          "pipeline's network (a checkpoint of a different configuration?)");
     }
     const std::vector<float> v = file.f32(name, b.size());
@@ -94,7 +95,8 @@ Counters counters_of(World& world) {
   std::int64_t* none = nullptr;
   auto skipped = [&](auto* r) { c.skipped.push_back(r != nullptr ? &r->skipped : none); };
   ActorNetwork* actor = world.has<ActorNetwork>() ? &world.resource<ActorNetwork>() : nullptr;
-  CriticNetworks* critic = world.has<CriticNetworks>() ? &world.resource<CriticNetworks>() : nullptr;
+  CriticNetworks* critic =
+      world.has<CriticNetworks>() ? &world.resource<CriticNetworks>() : nullptr;
   if (actor != nullptr) c.iterations = &actor->iterations;
   if (critic != nullptr) c.critic_updates = &critic->updates;
   skipped(critic);
@@ -114,7 +116,8 @@ void add_ring(std::vector<TensorRecord>& out, const std::string& name, const Rep
   };
   out.push_back(nn::tensor(name + "/obs", head(r.obs, obs), {n, obs}));
   out.push_back(nn::tensor(name + "/action", head(r.action, act), {n, act}));
-  if (r.has_weak_action()) out.push_back(nn::tensor(name + "/weak_action", head(r.weak, act), {n, act}));
+  if (r.has_weak_action())
+    out.push_back(nn::tensor(name + "/weak_action", head(r.weak, act), {n, act}));
   out.push_back(nn::tensor(name + "/reward", head(r.reward, 1), {n}));
   out.push_back(nn::tensor(name + "/done", head(r.done, 1), {n}));
   out.push_back(nn::tensor(name + "/next_obs", head(r.next_obs, obs), {n, obs}));
@@ -176,9 +179,10 @@ void add_episodes(std::vector<TensorRecord>& out, const EpisodeLog& log) {
   std::vector<double> returns;
   ints.reserve(log.records.size() * kEpisodeColumns);
   for (const EpisodeRecord& r : log.records) {
-    for (std::int64_t v : {static_cast<std::int64_t>(r.end_tick), static_cast<std::int64_t>(r.entity),
-                           r.episode, r.length, std::int64_t{r.success},
-                           static_cast<std::int64_t>(r.event), r.takeover_steps, r.takeover_segments}) {
+    for (std::int64_t v :
+         {static_cast<std::int64_t>(r.end_tick), static_cast<std::int64_t>(r.entity), r.episode,
+          r.length, std::int64_t{r.success}, static_cast<std::int64_t>(r.event), r.takeover_steps,
+          r.takeover_segments}) {
       ints.push_back(v);
     }
     returns.push_back(r.episode_return);
@@ -228,7 +232,8 @@ std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& lo
   }
   if (f.has("episodes/reward_classifier")) {
     if (f.record("episodes/reward_classifier").shape != std::vector<std::int64_t>{shape[0], 4}) {
-      throw RuntimeError(f.path() + ": the episode log's reward classifier columns are not 4 per "
+      throw RuntimeError(f.path() +
+                         ": the episode log's reward classifier columns are not 4 per "
                          "episode");
     }
     const std::vector<std::int64_t> v = f.i64("episodes/reward_classifier", returns.size() * 4);
@@ -270,8 +275,9 @@ void save_checkpoint(const std::string& path, const World& const_world) {
   }
   if (world.has<ActorGradient>() &&
       world.resource<ActorGradient>().state != ActorGradient::State::empty) {
-    throw RuntimeError("cannot checkpoint in the middle of a learner iteration (an actor gradient "
-                       "is waiting for actor_step); checkpoint between ticks");
+    throw RuntimeError(
+        "cannot checkpoint in the middle of a learner iteration (an actor gradient "
+        "is waiting for actor_step); checkpoint between ticks");
   }
   const LearnerConfig& config = world.resource<PolicySnapshot>().config;
   std::vector<TensorRecord> tensors;
@@ -296,10 +302,10 @@ void save_checkpoint(const std::string& path, const World& const_world) {
     skipped.push_back(value(p));
     skipped_total += value(p);
   }
-  tensors.push_back(nn::tensor("learner.counters",
-                               std::vector<std::int64_t>{value(counters.iterations),
-                                                         value(counters.critic_updates),
-                                                         skipped_total}));
+  tensors.push_back(
+      nn::tensor("learner.counters",
+                 std::vector<std::int64_t>{value(counters.iterations),
+                                           value(counters.critic_updates), skipped_total}));
   tensors.push_back(nn::tensor("learner.skipped", skipped));
   if (world.has<OnlineBuffer>()) add_ring(tensors, "online", world.resource<OnlineBuffer>().ring);
   if (world.has<PreferenceBuffer>()) {
@@ -307,16 +313,16 @@ void save_checkpoint(const std::string& path, const World& const_world) {
   }
   if (world.has<PolicySnapshot>()) {
     const PolicySnapshot& s = world.resource<PolicySnapshot>();
-    tensors.push_back(nn::tensor(
-        "snapshot.actor", std::vector<float>(s.actor_values.begin(), s.actor_values.end())));
+    tensors.push_back(nn::tensor("snapshot.actor",
+                                 std::vector<float>(s.actor_values.begin(), s.actor_values.end())));
     tensors.push_back(nn::tensor("snapshot.version", std::vector<std::int64_t>{s.version}));
   }
   if (world.has<EpisodeLog>()) add_episodes(tensors, world.resource<EpisodeLog>());
-  tensors.push_back(nn::tensor("world.tick", std::vector<std::int64_t>{
-                                                 static_cast<std::int64_t>(world.tick())}));
-  tensors.push_back(nn::tensor("world.learner_tick",
-                               std::vector<std::int64_t>{
-                                   static_cast<std::int64_t>(world.tick(Timeline::learner))}));
+  tensors.push_back(
+      nn::tensor("world.tick", std::vector<std::int64_t>{static_cast<std::int64_t>(world.tick())}));
+  tensors.push_back(nn::tensor(
+      "world.learner_tick",
+      std::vector<std::int64_t>{static_cast<std::int64_t>(world.tick(Timeline::learner))}));
   nn::write_safetensors(path, tensors,
                         {{"format", kCheckpointFormat},
                          {"version", std::to_string(kCheckpointVersion)},
@@ -327,7 +333,8 @@ void load_checkpoint(const std::string& path, World& world) {
   const nn::SafetensorsFile f(path);
   auto meta = [&](const std::string& key) -> std::string {
     auto it = f.metadata().find(key);
-    if (it == f.metadata().end()) throw RuntimeError(path + ": not an ohprl checkpoint (no '" + key + "')");
+    if (it == f.metadata().end())
+      throw RuntimeError(path + ": not an ohprl checkpoint (no '" + key + "')");
     return it->second;
   };
   if (meta("format") != kCheckpointFormat) throw RuntimeError(path + ": not an ohprl checkpoint");
@@ -348,8 +355,8 @@ void load_checkpoint(const std::string& path, World& world) {
   for (const OptimizerGroup& g : optimizer_groups(world)) {
     nn::Parameters<float>& p = *g.params;
     nn::Adam<float>& adam = *g.optimizer;
-    auto values = std::make_shared<std::vector<float>>(), m = std::make_shared<std::vector<float>>(),
-         v = std::make_shared<std::vector<float>>();
+    auto values = std::make_shared<std::vector<float>>(),
+         m = std::make_shared<std::vector<float>>(), v = std::make_shared<std::vector<float>>();
     read_blocks(f, g.name, p, *values);
     read_blocks(f, std::string(g.name) + ".adam_m", p, *m);
     read_blocks(f, std::string(g.name) + ".adam_v", p, *v);
@@ -365,9 +372,8 @@ void load_checkpoint(const std::string& path, World& world) {
     CriticNetworks& critic = world.resource<CriticNetworks>();
     auto target = std::make_shared<std::vector<float>>();
     read_blocks(f, "target", critic.target, *target);
-    commit.push_back([&critic, target] {
-      critic.target.values().assign(target->begin(), target->end());
-    });
+    commit.push_back(
+        [&critic, target] { critic.target.values().assign(target->begin(), target->end()); });
   }
   const std::vector<std::int64_t> totals = f.i64("learner.counters", 3);
   const Counters counters = counters_of(world);
@@ -391,7 +397,8 @@ void load_checkpoint(const std::string& path, World& world) {
       gradient.state = ActorGradient::State::empty;
     });
   }
-  if (world.has<OnlineBuffer>()) commit.push_back(read_ring(f, "online", world.resource<OnlineBuffer>().ring));
+  if (world.has<OnlineBuffer>())
+    commit.push_back(read_ring(f, "online", world.resource<OnlineBuffer>().ring));
   if (world.has<PreferenceBuffer>()) {
     commit.push_back(read_ring(f, "preference", world.resource<PreferenceBuffer>().ring));
   }

@@ -23,16 +23,16 @@ namespace ohprl {
 /// What a demonstration recorder holds: the episodes under way and what was kept.
 struct DemonstrationRecording {
   OHPRL_RESOURCE(DemonstrationRecording);
-  learn::Demonstrations kept;                        // successful episodes' transitions
-  std::vector<learn::Demonstrations> under_way;      // per entity
+  learn::Demonstrations kept;                    // successful episodes' transitions
+  std::vector<learn::Demonstrations> under_way;  // per entity
   std::int64_t kept_episodes = 0, dropped_episodes = 0;
-  std::string path;                                  // where finish() wrote them, or empty
+  std::string path;  // where finish() wrote them, or empty
 };
 
 class DemonstrationRecorder final
-    : public TypedSystem<Phase::record, const Observation, const ExecutedAction,
-                         const StepOutcome, const ActionScale, const ObservationLayout,
-                         DemonstrationRecording, RunControl> {
+    : public TypedSystem<Phase::record, const Observation, const ExecutedAction, const StepOutcome,
+                         const ActionScale, const ObservationLayout, DemonstrationRecording,
+                         RunControl> {
  public:
   struct Params {
     std::string path;

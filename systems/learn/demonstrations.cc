@@ -73,7 +73,8 @@ Demonstrations read_demonstrations(const std::string& path, const std::string& e
   }
   if (d.observation_size != expected_observation_size) {
     throw RuntimeError(path + ": observations of " + std::to_string(d.observation_size) +
-                       " values, this pipeline's have " + std::to_string(expected_observation_size));
+                       " values, this pipeline's have " +
+                       std::to_string(expected_observation_size));
   }
   if (d.action_size != expected_action_size) {
     throw RuntimeError(path + ": actions of " + std::to_string(d.action_size) +

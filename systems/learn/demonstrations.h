@@ -18,7 +18,7 @@ inline constexpr int kDemonstrationVersion = 1;
 struct Demonstrations {
   std::size_t observation_size = 0;
   std::size_t action_size = 0;
-  std::string observation_layout;  // "name:size,name:size,..."
+  std::string observation_layout;                          // "name:size,name:size,..."
   std::vector<float> obs, action, reward, done, next_obs;  // row-major [count, size]
   [[nodiscard]] std::size_t count() const noexcept { return reward.size(); }
 

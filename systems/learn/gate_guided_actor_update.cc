@@ -15,9 +15,10 @@ void GateGuidedActorUpdate::run(SystemContext& context, const View& data) const 
   ActorGradient& gradient = data.get<ActorGradient>();
   learn::open_actor_terms(gradient, context.tick(), "gate_guided_actor_update");
   if (gradient.state == ActorGradient::State::refused) return;  // no actor step this iteration
-  gradient.saved = gradient.values;  // in case this term fails
+  gradient.saved = gradient.values;                             // in case this term fails
   const learn::Transitions<float>& prefs = batch.preference_part;
-  learn::fill_normal(context.rng_global(), actor.policy.actions(), prefs.size(), gradient.guided_noise);
+  learn::fill_normal(context.rng_global(), actor.policy.actions(), prefs.size(),
+                     gradient.guided_noise);
   const float loss = learn::preference_actor_loss(
       actor.view(), gate.view(), prefs, float(params_.lambda_pref), gradient.guided_noise,
       gradient.values, 1e-6f, float(params_.weak_weight),

@@ -16,7 +16,8 @@ void LearnedPolicy::prepare(SystemContext& context) const {
   const PolicySnapshot& snapshot = context.read<PolicySnapshot>();
   const int learned = context.read<ActionScale>().learned_size();
   if (snapshot.config.action_size != learned) {
-    throw std::invalid_argument("the learner's actor has " + std::to_string(snapshot.config.action_size) +
+    throw std::invalid_argument("the learner's actor has " +
+                                std::to_string(snapshot.config.action_size) +
                                 " outputs, the arbiter leaves " + std::to_string(learned) +
                                 " action dimensions to the policy (learner_setup.action_size 0 "
                                 "takes the arbiter's)");
@@ -30,7 +31,8 @@ void LearnedPolicy::run(SystemContext& context, const View& data) const {
   const PolicySnapshot& snapshot = data.get<PolicySnapshot>();
   if (snapshot.version != acting.version && snapshot.version > 0) {
     if (snapshot.actor_values.size() != acting.params.size()) {
-      throw RuntimeError("the published policy has " + std::to_string(snapshot.actor_values.size()) +
+      throw RuntimeError("the published policy has " +
+                         std::to_string(snapshot.actor_values.size()) +
                          " parameters, the acting actor " + std::to_string(acting.params.size()));
     }
     acting.params.values() = snapshot.actor_values;
@@ -44,18 +46,21 @@ void LearnedPolicy::run(SystemContext& context, const View& data) const {
   for (Entity e = 0; e < context.entities(); ++e) {
     const std::vector<double>& o = observations[e].values;
     acting.obs.resize(static_cast<Eigen::Index>(o.size()), 1);
-    for (std::size_t k = 0; k < o.size(); ++k) acting.obs(static_cast<Eigen::Index>(k), 0) = static_cast<float>(o[k]);
+    for (std::size_t k = 0; k < o.size(); ++k)
+      acting.obs(static_cast<Eigen::Index>(k), 0) = static_cast<float>(o[k]);
     if (params_.mode == "mean") {
       acting.policy.mean_action(acting.params, acting.obs, acting.action, acting.tape);
     } else {
       RandomStream rng = context.rng(e);
       acting.noise.resize(actions_size, 1);
-      for (Eigen::Index k = 0; k < actions_size; ++k) acting.noise(k, 0) = static_cast<float>(rng.normal());
+      for (Eigen::Index k = 0; k < actions_size; ++k)
+        acting.noise(k, 0) = static_cast<float>(rng.normal());
       acting.policy.sample(acting.params, acting.obs, acting.noise, acting.sample);
       acting.action = acting.sample.action;
     }
     double learned[kActionSize] = {0, 0, 0, 0, 0, 0, 0};
-    for (Eigen::Index k = 0; k < actions_size && k < kActionSize; ++k) learned[k] = acting.action(k, 0);
+    for (Eigen::Index k = 0; k < actions_size && k < kActionSize; ++k)
+      learned[k] = acting.action(k, 0);
     PolicyAction& out = actions[e];
     out.action = from_learned(learned, scale);
     out.prior = snapshot.version == 0;

@@ -26,8 +26,9 @@ class LearnedPolicy final
     std::string mode = "sample";
     template <class V>
     void visit(V& v) {
-      v("mode", mode, Spec("sample: a ~ pi(.|s), for training; mean: tanh(mu), for evaluation")
-                          .one_of({"sample", "mean"}));
+      v("mode", mode,
+        Spec("sample: a ~ pi(.|s), for training; mean: tanh(mu), for evaluation")
+            .one_of({"sample", "mean"}));
     }
   };
   explicit LearnedPolicy(Params params) : params_(std::move(params)) {}

@@ -34,7 +34,8 @@ class LearnerSetup final
       v("actor_learning_rate", config.actor_learning_rate, Spec("Adam step size").above(0));
       v("critic_learning_rate", config.critic_learning_rate, Spec("Adam step size").above(0));
       v("gate_learning_rate", config.gate_learning_rate, Spec("Adam step size").above(0));
-      v("temperature_learning_rate", config.temperature_learning_rate, Spec("Adam step size").above(0));
+      v("temperature_learning_rate", config.temperature_learning_rate,
+        Spec("Adam step size").above(0));
       v("initial_temperature", config.initial_temperature, Spec("alpha at the start").above(0));
       v("seed", config.seed, Spec("network initialisation seed"));
       v("batch_blocks", config.batch_blocks,

@@ -11,8 +11,7 @@
 
 namespace ohprl {
 
-class OnlineGateUpdate final
-    : public TypedSystem<Phase::update, const LearnerBatch, GateNetwork> {
+class OnlineGateUpdate final : public TypedSystem<Phase::update, const LearnerBatch, GateNetwork> {
  public:
   using Params = NoParams;
   explicit OnlineGateUpdate(Params) {}

@@ -9,8 +9,7 @@
 
 namespace ohprl {
 
-class PolicyPublish final
-    : public TypedSystem<Phase::publish, const ActorNetwork, PolicySnapshot> {
+class PolicyPublish final : public TypedSystem<Phase::publish, const ActorNetwork, PolicySnapshot> {
  public:
   using Params = NoParams;
   explicit PolicyPublish(Params) {}

@@ -24,8 +24,8 @@ void ReplayBuffers::prepare(SystemContext& context) const {
   const auto act = static_cast<std::size_t>(
       params_.action_size > 0 ? params_.action_size : context.read<ActionScale>().learned_size());
   context.emplace<OnlineBuffer>(static_cast<std::size_t>(params_.online_capacity), obs, act);
-  PreferenceBuffer& prefs =
-      context.emplace<PreferenceBuffer>(static_cast<std::size_t>(params_.preference_capacity), obs, act);
+  PreferenceBuffer& prefs = context.emplace<PreferenceBuffer>(
+      static_cast<std::size_t>(params_.preference_capacity), obs, act);
   if (params_.demonstrations.empty()) return;
   const learn::Demonstrations demos =
       learn::read_demonstrations(params_.demonstrations, layout, obs, act);

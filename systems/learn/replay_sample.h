@@ -26,9 +26,11 @@ class ReplaySample final
     void visit(V& v) {
       v("batch_size", batch_size, Spec("transitions per batch").min(2));
       v("online_fraction", online_fraction, Spec("share drawn from D_online").range(0, 1));
-      v("batches", batches, Spec("batches per iteration: the critic updates per actor update").min(1));
+      v("batches", batches,
+        Spec("batches per iteration: the critic updates per actor update").min(1));
       v("start_after", start_after,
-        Spec("transitions both buffers must hold before the first batch; 0: fail when empty").min(0));
+        Spec("transitions both buffers must hold before the first batch; 0: fail when empty")
+            .min(0));
     }
   };
   explicit ReplaySample(Params params) : params_(params) {}

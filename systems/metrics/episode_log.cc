@@ -35,8 +35,12 @@ void EpisodeLogger::run(SystemContext& context, const View& data) const {
       counts->segments += i.segment_start ? 1 : 0;
     }
     if (!outcomes[e].done()) continue;
-    EpisodeRecord record{context.tick(), e, clocks[e].episode, clocks[e].step,
-                         clocks[e].episode_return, outcomes[e].success,
+    EpisodeRecord record{context.tick(),
+                         e,
+                         clocks[e].episode,
+                         clocks[e].step,
+                         clocks[e].episode_return,
+                         outcomes[e].success,
                          statuses.empty() ? TaskEvent::none : statuses[e].event};
     if (counts != nullptr) {
       record.takeover_steps = counts->steps;

@@ -25,7 +25,8 @@ class EpisodeLogger final : public TypedSystem<Phase::record, const StepOutcome,
       v("reserve", reserve, Spec("records preallocated").range(0, 1e8));
       v("task_events", task_events, Spec("record why episodes ended (needs a task's TaskStatus)"));
       v("interventions", interventions,
-        Spec("count the operator's takeover steps and segments (needs the arbiter's Intervention)"));
+        Spec(
+            "count the operator's takeover steps and segments (needs the arbiter's Intervention)"));
       v("reward_classifier", reward_classifier,
         Spec("record the detector's success and the classifier's false positives and negatives "
              "(needs a reward_classifier's RewardVerdict)"));

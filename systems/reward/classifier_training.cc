@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "engine/core/random.h"
-#include "engine/pipeline/config_node.h"
 #include "engine/nn/adam.h"
+#include "engine/pipeline/config_node.h"
 
 namespace ohprl {
 namespace {
@@ -213,7 +213,8 @@ RewardModel train_reward_classifier(const RewardLabels& labels, const Classifier
     const double loss = binary_cross_entropy(tape.output, y, &d_logits);
     if (step >= s.steps - 100) recent += loss;
     model.parameters().zero_grad();
-    model.network().backward(model.parameters(), tape, d_logits, nullptr, &model.parameters().grads());
+    model.network().backward(model.parameters(), tape, d_logits, nullptr,
+                             &model.parameters().grads());
     adam.step(model.parameters());
   }
   report.final_loss = recent / static_cast<double>(std::min<std::int64_t>(100, s.steps));

@@ -31,7 +31,8 @@ struct ClassifierSettings {
     v("steps", steps, Spec("Adam steps").range(1, 10000000));
     v("batch", batch, Spec("balanced batch size (half successes)").range(2, 1 << 20));
     v("learning_rate", learning_rate, Spec("Adam step size").above(0));
-    v("validation", validation, Spec("share of episodes that picks the threshold").range(0.05, 0.5));
+    v("validation", validation,
+      Spec("share of episodes that picks the threshold").range(0.05, 0.5));
     v("holdout", holdout, Spec("share of episodes held out and only measured").range(0.05, 0.5));
     v("min_precision", min_precision,
       Spec("validation precision the threshold must reach").range(0.5, 1.0));

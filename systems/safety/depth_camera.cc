@@ -16,12 +16,14 @@ void scan(const mjModel* m, const mjData* d, int camera, const DepthCamera::Came
           double max_range, const geometry::RayScene& scene, DepthScan& out) {
   Eigen::Matrix3f rotation;  // columns: the camera's axes in the world; it looks along -z
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) rotation(i, j) = static_cast<float>(d->cam_xmat[9 * camera + 3 * i + j]);
+    for (int j = 0; j < 3; ++j)
+      rotation(i, j) = static_cast<float>(d->cam_xmat[9 * camera + 3 * i + j]);
   }
   out.origin = Eigen::Vector3f(static_cast<float>(d->cam_xpos[3 * camera]),
                                static_cast<float>(d->cam_xpos[3 * camera + 1]),
                                static_cast<float>(d->cam_xpos[3 * camera + 2]));
-  const float tan_half = std::tan(0.5f * static_cast<float>(m->cam_fovy[camera]) * 3.14159265f / 180.0f);
+  const float tan_half =
+      std::tan(0.5f * static_cast<float>(m->cam_fovy[camera]) * 3.14159265f / 180.0f);
   const float aspect = static_cast<float>(p.width) / static_cast<float>(p.height);
   const int pixels = p.width * p.height;
   out.points.clear();
@@ -35,8 +37,10 @@ void scan(const mjModel* m, const mjData* d, int camera, const DepthCamera::Came
       packet.active[i] = pixel < pixels;
       if (!packet.active[i]) continue;
       const int u = pixel % p.width, v = pixel / p.width;
-      const float x = (2.0f * (static_cast<float>(u) + 0.5f) / static_cast<float>(p.width) - 1.0f) * tan_half * aspect;
-      const float y = (1.0f - 2.0f * (static_cast<float>(v) + 0.5f) / static_cast<float>(p.height)) * tan_half;
+      const float x = (2.0f * (static_cast<float>(u) + 0.5f) / static_cast<float>(p.width) - 1.0f) *
+                      tan_half * aspect;
+      const float y =
+          (1.0f - 2.0f * (static_cast<float>(v) + 0.5f) / static_cast<float>(p.height)) * tan_half;
       directions[i] = (rotation * Eigen::Vector3f(x, y, -1.0f)).normalized();
       packet.ox[i] = out.origin.x();
       packet.oy[i] = out.origin.y();
@@ -48,7 +52,8 @@ void scan(const mjModel* m, const mjData* d, int camera, const DepthCamera::Came
     }
     scene.cast16(packet, ray_mask::kMapped, hits);
     for (std::size_t i = 0; i < 16; ++i) {
-      if (packet.active[i] && hits[i].hit()) out.points.push_back(out.origin + hits[i].distance * directions[i]);
+      if (packet.active[i] && hits[i].hit())
+        out.points.push_back(out.origin + hits[i].distance * directions[i]);
     }
   }
 }

@@ -24,20 +24,26 @@ TriangleMesh geom_mesh(const mjModel* m, int g, int segments) {
       const float hx = s[0] > 0 ? f(s[0]) : 10.0f, hy = s[1] > 0 ? f(s[1]) : 10.0f;
       return geometry::plane_mesh(hx, hy);
     }
-    case mjGEOM_SPHERE: return geometry::ellipsoid_mesh(Eigen::Vector3f::Constant(f(s[0])), segments);
-    case mjGEOM_CAPSULE: return geometry::capsule_mesh(f(s[0]), f(s[1]), segments);
+    case mjGEOM_SPHERE:
+      return geometry::ellipsoid_mesh(Eigen::Vector3f::Constant(f(s[0])), segments);
+    case mjGEOM_CAPSULE:
+      return geometry::capsule_mesh(f(s[0]), f(s[1]), segments);
     case mjGEOM_ELLIPSOID:
       return geometry::ellipsoid_mesh(Eigen::Vector3f(f(s[0]), f(s[1]), f(s[2])), segments);
-    case mjGEOM_CYLINDER: return geometry::cylinder_mesh(f(s[0]), f(s[1]), segments);
-    case mjGEOM_BOX: return geometry::box_mesh(Eigen::Vector3f(f(s[0]), f(s[1]), f(s[2])));
+    case mjGEOM_CYLINDER:
+      return geometry::cylinder_mesh(f(s[0]), f(s[1]), segments);
+    case mjGEOM_BOX:
+      return geometry::box_mesh(Eigen::Vector3f(f(s[0]), f(s[1]), f(s[2])));
     case mjGEOM_MESH: {
       const int id = m->geom_dataid[g];
       TriangleMesh mesh;
       const float* v = m->mesh_vert + 3 * m->mesh_vertadr[id];
-      for (int i = 0; i < m->mesh_vertnum[id]; ++i) mesh.vertices.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+      for (int i = 0; i < m->mesh_vertnum[id]; ++i)
+        mesh.vertices.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
       const int* face = m->mesh_face + 3 * m->mesh_faceadr[id];
       for (int t = 0; t < m->mesh_facenum[id]; ++t) {
-        mesh.triangles.push_back({static_cast<unsigned>(face[3 * t]), static_cast<unsigned>(face[3 * t + 1]),
+        mesh.triangles.push_back({static_cast<unsigned>(face[3 * t]),
+                                  static_cast<unsigned>(face[3 * t + 1]),
                                   static_cast<unsigned>(face[3 * t + 2])});
       }
       return mesh;
@@ -45,7 +51,8 @@ TriangleMesh geom_mesh(const mjModel* m, int g, int segments) {
     default: {
       const char* name = mj_id2name(m, mjOBJ_GEOM, g);
       throw std::invalid_argument("geom '" + std::string(name != nullptr ? name : "?") + "' (" +
-                                  std::to_string(g) + "): ray casting supports planes, spheres, "
+                                  std::to_string(g) +
+                                  "): ray casting supports planes, spheres, "
                                   "capsules, ellipsoids, cylinders, boxes and meshes");
     }
   }
@@ -59,8 +66,8 @@ Eigen::Isometry3f geom_in_body(const mjModel* m, int g) {
                                      static_cast<float>(q[2]), static_cast<float>(q[3]))
                       .normalized()
                       .toRotationMatrix();
-  pose.translation() = Eigen::Vector3f(static_cast<float>(p[0]), static_cast<float>(p[1]),
-                                       static_cast<float>(p[2]));
+  pose.translation() =
+      Eigen::Vector3f(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
   return pose;
 }
 
@@ -82,7 +89,8 @@ EntityRayScene build_ray_scene(const mjModel* m, const mjData* d, const BodyMask
   for (int body = 0; body < m->nbody; ++body) {
     TriangleMesh mesh;
     std::vector<int> parts;
-    for (int g = m->body_geomadr[body]; g >= 0 && g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
+    for (int g = m->body_geomadr[body]; g >= 0 && g < m->body_geomadr[body] + m->body_geomnum[body];
+         ++g) {
       if (invisible(m, g)) continue;
       const std::size_t before = mesh.triangles.size();
       mesh.append(geom_mesh(m, g, segments), geom_in_body(m, g));

@@ -46,7 +46,8 @@ void set_reason(SafetyStatus& s, std::uint8_t label) {
 }  // namespace
 
 UnsafeCheck::UnsafeCheck(Params params) : params_(std::move(params)) {
-  if (params_.gripper_points.empty()) throw std::invalid_argument("gripper_points lists at least one point");
+  if (params_.gripper_points.empty())
+    throw std::invalid_argument("gripper_points lists at least one point");
   if (params_.gripper_radii.size() != params_.gripper_points.size()) {
     throw std::invalid_argument("gripper_radii needs one radius per gripper point");
   }
@@ -68,8 +69,10 @@ void UnsafeCheck::run(SystemContext& context, const View& data) const {
     const UnsafeGrid& grid = maps.entities[e].unsafe;
     const TcpState& tcp = tcps[e];
     const Eigen::Vector3d position(tcp.position[0], tcp.position[1], tcp.position[2]);
-    const Eigen::Quaterniond q(tcp.orientation[0], tcp.orientation[1], tcp.orientation[2], tcp.orientation[3]);
-    const Eigen::Vector3d back = -(q * Eigen::Vector3d::UnitZ());  // the TCP's z points out of the hand
+    const Eigen::Quaterniond q(tcp.orientation[0], tcp.orientation[1], tcp.orientation[2],
+                               tcp.orientation[3]);
+    const Eigen::Vector3d back =
+        -(q * Eigen::Vector3d::UnitZ());  // the TCP's z points out of the hand
     Eigen::Vector3d step(actions[e].action.delta_position[0], actions[e].action.delta_position[1],
                          actions[e].action.delta_position[2]);
     if (step.norm() > max_step) step *= max_step / step.norm();

@@ -10,7 +10,9 @@
 namespace ohprl {
 namespace {
 
-Eigen::Vector3d vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+Eigen::Vector3d vec3(const std::vector<double>& v) {
+  return {v[0], v[1], v[2]};
+}
 
 geometry::Bounds bounds_of(const WorkspaceMapUpdate::Params& p) {
   return {vec3(p.bounds_low), vec3(p.bounds_high)};
@@ -42,12 +44,14 @@ geometry::Volume place(const WorkspaceMapUpdate::VolumeParams& p, const mjModel*
 
 void check_volume(const WorkspaceMapUpdate::VolumeParams& v, const char* list) {
   const std::string where = std::string(list) + " '" + v.name + "': ";
-  if (v.shape == "box" && (v.half_extents[0] <= 0 || v.half_extents[1] <= 0 || v.half_extents[2] <= 0)) {
+  if (v.shape == "box" &&
+      (v.half_extents[0] <= 0 || v.half_extents[1] <= 0 || v.half_extents[2] <= 0)) {
     throw std::invalid_argument(where + "a box needs positive half_extents");
   }
   if (v.shape == "cylinder") {
     if (v.radius <= 0) throw std::invalid_argument(where + "a cylinder needs a positive radius");
-    if (v.inner_radius >= v.radius) throw std::invalid_argument(where + "inner_radius must be below radius");
+    if (v.inner_radius >= v.radius)
+      throw std::invalid_argument(where + "inner_radius must be below radius");
     if (v.z_high <= v.z_low) throw std::invalid_argument(where + "z_high must be above z_low");
   }
 }
@@ -56,7 +60,8 @@ void check_volume(const WorkspaceMapUpdate::VolumeParams& v, const char* list) {
 
 WorkspaceMapUpdate::WorkspaceMapUpdate(Params params) : params_(std::move(params)) {
   for (int k = 0; k < 3; ++k) {
-    if (params_.bounds_high[static_cast<std::size_t>(k)] <= params_.bounds_low[static_cast<std::size_t>(k)]) {
+    if (params_.bounds_high[static_cast<std::size_t>(k)] <=
+        params_.bounds_low[static_cast<std::size_t>(k)]) {
       throw std::invalid_argument("bounds_high must be above bounds_low on every axis");
     }
   }
@@ -70,15 +75,19 @@ void WorkspaceMapUpdate::prepare(SystemContext& context) const {
   for (const auto* list : {&params_.keep_out, &params_.allowed}) {
     for (const VolumeParams& v : *list) {
       if (body_id(m, v.body) < 0) {
-        throw std::invalid_argument("volume '" + v.name + "': the scene has no body named '" + v.body + "'");
+        throw std::invalid_argument("volume '" + v.name + "': the scene has no body named '" +
+                                    v.body + "'");
       }
     }
   }
   WorkspaceMaps& maps = context.emplace<WorkspaceMaps>();
   for (Entity e = 0; e < context.entities(); ++e) {
-    WorkspaceMap map{geometry::OccupancyMap(params_.resolution, bounds_of(params_), params_.max_range,
-                                            params_.carve_depth),
-                     geometry::UnsafeGrid(bounds_of(params_), params_.resolution), {}, 0, 0};
+    WorkspaceMap map{geometry::OccupancyMap(params_.resolution, bounds_of(params_),
+                                            params_.max_range, params_.carve_depth),
+                     geometry::UnsafeGrid(bounds_of(params_), params_.resolution),
+                     {},
+                     0,
+                     0};
     for (const VolumeParams& v : params_.keep_out) map.keep_out_names.push_back(v.name);
     maps.entities.push_back(std::move(map));
   }
@@ -94,8 +103,8 @@ void WorkspaceMapUpdate::run(SystemContext& context, const View& data) const {
   context.for_each_entity([&](Entity e) {
     WorkspaceMap& map = maps.entities[e];
     const bool reset = clocks[e].step == 0;
-    const bool update = params_.update_period > 0 &&
-                        tick % static_cast<std::uint64_t>(params_.update_period) == 0;
+    const bool update =
+        params_.update_period > 0 && tick % static_cast<std::uint64_t>(params_.update_period) == 0;
     if (!reset && !update) return;
     if (reset) map.occupancy.clear();
     for (const DepthScan& scan : scans[e].cameras) {
@@ -110,7 +119,8 @@ void WorkspaceMapUpdate::run(SystemContext& context, const View& data) const {
       map.unsafe.mark(place(params_.keep_out[k], m, d),
                       static_cast<std::uint8_t>(geometry::UnsafeGrid::kFirstKeepOut + k));
     }
-    for (const VolumeParams& v : params_.allowed) map.unsafe.mark(place(v, m, d), geometry::UnsafeGrid::kSafe);
+    for (const VolumeParams& v : params_.allowed)
+      map.unsafe.mark(place(v, m, d), geometry::UnsafeGrid::kSafe);
     map.built_tick = tick;
     ++map.updates;
   });

@@ -41,7 +41,8 @@ class WorkspaceMapUpdate final
       v("offset", offset, Spec("centre from the body's origin, world axes, m").length(3));
       v("half_extents", half_extents, Spec("box half sizes, m").length(3));
       v("radius", radius, Spec("cylinder radius, m").min(0));
-      v("inner_radius", inner_radius, Spec("cylinder: > 0 leaves a hollow core (a ring), m").min(0));
+      v("inner_radius", inner_radius,
+        Spec("cylinder: > 0 leaves a hollow core (a ring), m").min(0));
       v("z_low", z_low, Spec("cylinder bottom above the centre, m"));
       v("z_high", z_high, Spec("cylinder top above the centre, m"));
     }
@@ -64,8 +65,10 @@ class WorkspaceMapUpdate final
       v("max_range", max_range, Spec("depth readings beyond this only clear space, m").above(0));
       v("inflation", inflation, Spec("margin added around occupied space, m").min(0));
       v("carve_depth", carve_depth,
-        Spec("free space cleared along the last this much of each ray, m; 0: the whole ray").min(0));
-      v("update_period", update_period, Spec("ticks between map updates; 0: only at resets").min(0));
+        Spec("free space cleared along the last this much of each ray, m; 0: the whole ray")
+            .min(0));
+      v("update_period", update_period,
+        Spec("ticks between map updates; 0: only at resets").min(0));
       v("keep_out", keep_out, Spec("regions unsafe whatever the scans say"));
       v("allowed", allowed, Spec("regions never unsafe: the contacts the task needs"));
     }

@@ -16,8 +16,8 @@
 
 namespace ohprl {
 
-/// What each sensor reads from one mjData, for whoever needs a reading outside the sense phase
-/// (the reward features read the state a step left, in the judge phase).
+/// What each sensor reads from one mjData, as free functions over (scene, data): tests and tools
+/// take a reading of a state without a pipeline.
 void sense_joints(const MujocoScene& scene, const mjData& data, JointState& out);
 void sense_tcp(const MujocoScene& scene, const mjData& data, TcpState& out);
 void sense_wrench(const MujocoScene& scene, const mjData& data, FlangeWrench& out);

@@ -72,8 +72,9 @@ void MujocoPhysics::run(SystemContext& context, const View& data) const {
       mj_step2(m, d);
       // MuJoCo resets the data (time back to 0) on a bad qpos, qvel or qacc: never go on
       if (!(d->time > time)) {
-        fail("the simulation became unstable (MuJoCo reset the state after a bad position, "
-             "velocity or acceleration); lower the timestep or check the scene");
+        fail(
+            "the simulation became unstable (MuJoCo reset the state after a bad position, "
+            "velocity or acceleration); lower the timestep or check the scene");
       }
       const bool overflow = d->warning[mjWARN_CONTACTFULL].number > contact_full ||
                             d->warning[mjWARN_CNSTRFULL].number > constraint_full;

@@ -1,7 +1,7 @@
 // @system mujoco_physics
 // Advances every entity by one control step: control_dt / timestep substeps of mj_step1, the
 // Cartesian impedance law (systems/control/opspace.h) with gravity and Coriolis compensation,
-// mj_step2; then mj_forward, so the sense phase reads consistent kinematics. The scene loads when
+// mj_step2; then mj_forward, so the observe phase reads consistent kinematics. The scene loads when
 // the pipeline loads, so a bad scene is a configuration error. An unstable step (MuJoCo resets
 // the state) or a non-finite torque fails the run; a full contact or constraint buffer fails it
 // too, or with fail_on_overflow false is counted in PhysicsStatus.overflow_substeps. The peak
@@ -35,7 +35,8 @@ class MujocoPhysics final
       v("scene", scene, Spec("MJCF scene, relative to the assets directory").required());
       v("timestep", timestep, Spec("physics step, s (overrides the scene's)").above(0).max(0.05));
       v("control_dt", control_dt, Spec("control period, s: a whole number of timesteps").above(0));
-      v("table_geom", table_geom, Spec("geom whose contact force with the arm is tracked; empty: none"));
+      v("table_geom", table_geom,
+        Spec("geom whose contact force with the arm is tracked; empty: none"));
       v("fail_on_overflow", fail_on_overflow,
         Spec("stop the run when contacts or constraints overflow MuJoCo's fixed buffers"));
     }

@@ -37,7 +37,7 @@ void install_mujoco_handlers();
 /// The same from XML text, written to a temporary file in `directory` (MuJoCo 2.2.2 resolves
 /// includes, even absolute ones, relative to the model file's directory).
 [[nodiscard]] std::shared_ptr<mjModel> load_scene_text(const std::string& xml,
-                                                        const std::string& directory);
+                                                       const std::string& directory);
 
 /// Finds the arm by its names (joint1..7, finger_joint1/2, actuator1..7, gripper, tcp, flange,
 /// flange_force, flange_torque). Throws std::invalid_argument naming what is missing.

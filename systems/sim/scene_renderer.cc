@@ -23,9 +23,10 @@ SceneRenderer::SceneRenderer(const mjModel* model, int width, int height)
     : model_(model), width_(width), height_(height), gl_(std::make_unique<Gl>()) {
   install_mujoco_handlers();
   if (width > model->vis.global.offwidth || height > model->vis.global.offheight) {
-    throw std::invalid_argument("the scene's offscreen buffer (<visual><global offwidth, "
-                                "offheight>) is smaller than " + std::to_string(width) + "x" +
-                                std::to_string(height));
+    throw std::invalid_argument(
+        "the scene's offscreen buffer (<visual><global offwidth, "
+        "offheight>) is smaller than " +
+        std::to_string(width) + "x" + std::to_string(height));
   }
   gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (gl_->context == nullptr) throw RuntimeError("OSMesa could not create a GL context");
@@ -45,7 +46,9 @@ SceneRenderer::SceneRenderer(const mjModel* model, int width, int height)
   }
 }
 
-SceneRenderer::~SceneRenderer() { release(); }
+SceneRenderer::~SceneRenderer() {
+  release();
+}
 
 void SceneRenderer::make_current() {
   if (!OSMesaMakeCurrent(gl_->context, gl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_)) {
@@ -68,8 +71,8 @@ void SceneRenderer::render(const mjData* data, const std::string& camera,
   make_current();
   gl_->camera.type = mjCAMERA_FIXED;
   gl_->camera.fixedcamid = id;
-  mjv_updateScene(model_, const_cast<mjData*>(data), &gl_->option, nullptr, &gl_->camera,
-                  mjCAT_ALL, &gl_->scene);
+  mjv_updateScene(model_, const_cast<mjData*>(data), &gl_->option, nullptr, &gl_->camera, mjCAT_ALL,
+                  &gl_->scene);
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &gl_->scene, &gl_->render);
   const std::size_t row = static_cast<std::size_t>(width_) * 3;

@@ -24,8 +24,8 @@ struct FieldPlane {
   std::array<double, 2> axis{1.0, 0.0};
   double half_width = 0.2;
   double height = 0.3;
-  std::string title;              // "vertical plane through the bell"
-  std::string horizontal_label;   // "gripper x (m)"
+  std::string title;             // "vertical plane through the bell"
+  std::string horizontal_label;  // "gripper x (m)"
   /// Outlines in plane coordinates: horizontal = origin . axis + the offset along the axis.
   std::vector<FieldRect> outlines;
   /// The horizontal plane coordinate of the plane's centre.

@@ -31,7 +31,6 @@ struct FreeBody {
 void place(const mjModel* model, mjData* data, const FreeBody& body,
            const std::array<double, 3>& position, double yaw);
 
-
 /// Yaw (rotation about world z) of a body's frame.
 [[nodiscard]] double yaw_of(const mjData* data, int body);
 

@@ -96,9 +96,8 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpListsOnlyWorkingCommandsAndEachHasHelp) {
   const Result help = ohprl("help");
   EXPECT_EQ(help.code, 0);
-  for (const char* command :
-       {"validate", "profile", "run", "demos", "train", "eval", "beta-field", "record-rewards",
-        "reward-classifier", "systems"}) {
+  for (const char* command : {"validate", "profile", "run", "demos", "train", "eval", "beta-field",
+                              "record-rewards", "reward-classifier", "systems"}) {
     EXPECT_NE(help.output.find(command), std::string::npos) << command;
     const Result own = ohprl(std::string(command) + " --help");
     EXPECT_EQ(own.code, 0) << command;
@@ -178,7 +177,8 @@ TEST_F(Cli, ProfilePrintsATableAndWritesATrace) {
   }
   // one row per system, each run on all 200 ticks
   for (const auto& [name, type] : {std::pair{"observe ", "reach_observe"},
-                                   {"policy ", "pd_policy"}, {"log ", "episode_log"}}) {
+                                   {"policy ", "pd_policy"},
+                                   {"log ", "episode_log"}}) {
     const auto at = r.output.find("\n" + std::string(name));
     ASSERT_NE(at, std::string::npos) << name << "\n" << r.output;
     const std::string line = r.output.substr(at + 1, r.output.find('\n', at + 1) - at - 1);
@@ -194,9 +194,10 @@ TEST_F(Cli, ProfilePrintsATableAndWritesATrace) {
 
 TEST_F(Cli, SigtermStopsARunAtATickBoundaryAndKeepsItsOutputs) {
   const std::string out = dir_ + "/stopped";
-  EXPECT_EQ(stopped_by_sigterm({"run", pipeline("demo/reach.yaml"), "--ticks", "100000000", "--out", out},
-                               out, std::chrono::milliseconds(500)),
-            130);
+  EXPECT_EQ(
+      stopped_by_sigterm({"run", pipeline("demo/reach.yaml"), "--ticks", "100000000", "--out", out},
+                         out, std::chrono::milliseconds(500)),
+      130);
   const std::string summary = read_file(out + "/summary.json");
   EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos) << summary;
   const std::string metrics = read_file(out + "/metrics.csv");
@@ -211,7 +212,8 @@ TEST_F(Cli, ExpertEpisodesWithJsonVideoAndAnExactRepeat) {
                          " --policy expert --episodes 3 --seed 4 --json " + json + " --video " +
                          video + " --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("3 episodes, success rate 100.0%, mean execution time"), std::string::npos)
+  EXPECT_NE(r.output.find("3 episodes, success rate 100.0%, mean execution time"),
+            std::string::npos)
       << r.output;
   const std::string summary = read_file(json);
   EXPECT_EQ(summary.rfind("{\"episodes\": 3, \"success_rate\": 1.0, \"mean_time_s\": ", 0), 0u)
@@ -240,34 +242,39 @@ TEST_F(Cli, ExpertEpisodesWithJsonVideoAndAnExactRepeat) {
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_EQ(read_file(out + "/metrics.csv"), read_file(dir_ + "/again/metrics.csv"));
 
-  const Result unknown = ohprl("run " + pipeline("tasks/press_bell.yaml") + " --policy oracle --out " +
-                               dir_ + "/unknown");
+  const Result unknown = ohprl("run " + pipeline("tasks/press_bell.yaml") +
+                               " --policy oracle --out " + dir_ + "/unknown");
   EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.output.find("unknown policy 'oracle'"), std::string::npos) << unknown.output;
 }
 
 TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
-  const std::string base = "train " + pipeline("press_bell.yaml") + " --ticks 300 --demos 3 --workers 2";
+  const std::string base =
+      "train " + pipeline("press_bell.yaml") + " --ticks 300 --demos 3 --workers 2";
   const Result first = ohprl(base + " --seed 1 --out " + dir_ + "/a");
   ASSERT_EQ(first.code, 0) << first.output;
-  for (const char* f : {"checkpoint.safetensors", "demos.safetensors", "pipeline.yaml", "metrics.csv",
-                        "plots/success_rate.png", "profile.txt", "learner.csv",
+  for (const char* f : {"checkpoint.safetensors", "demos.safetensors", "pipeline.yaml",
+                        "metrics.csv", "plots/success_rate.png", "profile.txt", "learner.csv",
                         "plots/learner_losses.png", "plots/beta.png"}) {
     EXPECT_TRUE(fs::exists(dir_ + "/a/" + f)) << f;
   }
   const std::string learner = read_file(dir_ + "/a/learner.csv");
-  EXPECT_EQ(learner.rfind("tick,iterations,critic_loss,actor_loss,", 0), 0u) << learner.substr(0, 200);
+  EXPECT_EQ(learner.rfind("tick,iterations,critic_loss,actor_loss,", 0), 0u)
+      << learner.substr(0, 200);
   EXPECT_NE(learner.find("\n300,"), std::string::npos) << learner;  // a row every 100 ticks
   // sync mode: the same seed gives the same run to the bit (2 workers included), another does not
   const Result same = ohprl(base + " --seed 1 --out " + dir_ + "/b");
   const Result other = ohprl(base + " --seed 2 --out " + dir_ + "/c");
   ASSERT_EQ(same.code, 0) << same.output;
   ASSERT_EQ(other.code, 0) << other.output;
-  EXPECT_TRUE(read_file(dir_ + "/a/checkpoint.safetensors") == read_file(dir_ + "/b/checkpoint.safetensors"));
-  EXPECT_FALSE(read_file(dir_ + "/a/checkpoint.safetensors") == read_file(dir_ + "/c/checkpoint.safetensors"));
+  EXPECT_TRUE(read_file(dir_ + "/a/checkpoint.safetensors") ==
+              read_file(dir_ + "/b/checkpoint.safetensors"));
+  EXPECT_FALSE(read_file(dir_ + "/a/checkpoint.safetensors") ==
+               read_file(dir_ + "/c/checkpoint.safetensors"));
 
-  const Result eval = ohprl("eval " + dir_ + "/a/checkpoint.safetensors --episodes 2 --json " + dir_ +
-                            "/eval.json --out " + dir_ + "/eval --video " + dir_ + "/eval.mp4");
+  const Result eval =
+      ohprl("eval " + dir_ + "/a/checkpoint.safetensors --episodes 2 --json " + dir_ +
+            "/eval.json --out " + dir_ + "/eval --video " + dir_ + "/eval.mp4");
   ASSERT_EQ(eval.code, 0) << eval.output;
   EXPECT_NE(eval.output.find("2 episodes, success rate"), std::string::npos) << eval.output;
   EXPECT_NE(read_file(dir_ + "/eval.json").find("\"success_rate\""), std::string::npos);
@@ -278,8 +285,9 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
   ASSERT_TRUE(clip.isOpened());
   EXPECT_GE(clip.get(cv::CAP_PROP_FRAME_COUNT), 20);  // a frame per step of two episodes
 
-  const Result field = ohprl("beta-field " + dir_ + "/a/checkpoint.safetensors --resolution 8 --out " +
-                             dir_ + "/beta.png --csv " + dir_ + "/beta.csv");
+  const Result field =
+      ohprl("beta-field " + dir_ + "/a/checkpoint.safetensors --resolution 8 --out " + dir_ +
+            "/beta.png --csv " + dir_ + "/beta.csv");
   ASSERT_EQ(field.code, 0) << field.output;
   EXPECT_FALSE(cv::imread(dir_ + "/beta.png").empty());
   const std::string cells = read_file(dir_ + "/beta.csv");
@@ -297,7 +305,8 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
 // pipelines/base/ohp.yaml's, with modes of its own, trains, evaluates and draws its gate.
 TEST_F(Cli, EvalRunsOnAPipelineWhoseSystemsAreNamedDifferently) {
   const std::string file = dir_ + "/renamed.yaml";
-  std::ofstream(file) << "include: " << pipeline("tasks/press_bell.yaml") << "\n" << R"(
+  std::ofstream(file) << "include: " << pipeline("tasks/press_bell.yaml") << "\n"
+                      << R"(
 run: {policy: mine, training: sync, updates_per_step: 1}
 policies:
   mine: {type: learned_policy, params: {mode: sample}}
@@ -342,8 +351,8 @@ modes:
   const std::string run = dir_ + "/renamed";
   const Result train = ohprl("train " + file + " --ticks 200 --demos 2 --out " + run);
   ASSERT_EQ(train.code, 0) << train.output;
-  const Result eval = ohprl("eval " + run + "/checkpoint.safetensors --episodes 2 --out " + dir_ +
-                            "/renamed-eval");
+  const Result eval =
+      ohprl("eval " + run + "/checkpoint.safetensors --episodes 2 --out " + dir_ + "/renamed-eval");
   ASSERT_EQ(eval.code, 0) << eval.output;
   EXPECT_NE(eval.output.find("2 episodes, success rate"), std::string::npos) << eval.output;
   // the evaluated pipeline: the person and the learner's updates are gone, the policy's mean acts
@@ -367,7 +376,8 @@ modes:
 
 TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) {
   EXPECT_EQ(ohprl("record-rewards " + pipeline("press_bell.yaml") + " --episodes 2 --out " + dir_ +
-                  "/none.safetensors").code,
+                  "/none.safetensors")
+                .code,
             2);  // no reward_features to label
   const std::string labels = dir_ + "/labels.safetensors", model = dir_ + "/model.safetensors";
   const Result record = ohprl("record-rewards " + pipeline("press_bell_classifier.yaml") +
@@ -376,8 +386,7 @@ TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) 
   EXPECT_NE(record.output.find("(40 successes) from 40 episodes"), std::string::npos)
       << record.output;  // the noisy expert still presses every time
   EXPECT_NE(read_file(labels).find("ohprl-reward-labels"), std::string::npos);
-  const Result trained =
-      ohprl("reward-classifier train " + labels + " --steps 400 --out " + model);
+  const Result trained = ohprl("reward-classifier train " + labels + " --steps 400 --out " + model);
   ASSERT_EQ(trained.code, 0) << trained.output;
   EXPECT_NE(trained.output.find("held out: "), std::string::npos) << trained.output;
   EXPECT_NE(trained.output.find("precision"), std::string::npos) << trained.output;
@@ -387,7 +396,8 @@ TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) 
   EXPECT_EQ(ohprl("reward-classifier guess " + labels).code, 2);
 
   // a label file where a model belongs: refused at start, naming the file
-  const std::string base = "train " + pipeline("press_bell_classifier.yaml") + " --ticks 200 --demos 2";
+  const std::string base =
+      "train " + pipeline("press_bell_classifier.yaml") + " --ticks 200 --demos 2";
   const Result wrong = ohprl(base + " --set systems.reward_classifier.params.model=" + labels +
                              " --out " + dir_ + "/wrong");
   EXPECT_EQ(wrong.code, 1) << wrong.output;
@@ -404,12 +414,14 @@ TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) 
   EXPECT_NE(train.output.find("reward classifier: "), std::string::npos) << train.output;
 
   // evaluation judges by the detector, and still scores the classifier
-  const Result eval = ohprl("eval " + dir_ + "/run/checkpoint.safetensors --episodes 2 --out " +
-                            dir_ + "/eval");
+  const Result eval =
+      ohprl("eval " + dir_ + "/run/checkpoint.safetensors --episodes 2 --out " + dir_ + "/eval");
   ASSERT_EQ(eval.code, 0) << eval.output;
-  EXPECT_NE(read_file(dir_ + "/eval/pipeline.yaml").find("reward: ground_truth"), std::string::npos);
-  EXPECT_NE(read_file(dir_ + "/eval/summary.json").find("\"reward_classifier\": {\"true_successes\""),
+  EXPECT_NE(read_file(dir_ + "/eval/pipeline.yaml").find("reward: ground_truth"),
             std::string::npos);
+  EXPECT_NE(
+      read_file(dir_ + "/eval/summary.json").find("\"reward_classifier\": {\"true_successes\""),
+      std::string::npos);
 }
 
 TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
@@ -427,8 +439,7 @@ TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
   const std::int64_t tick = stopped.i64("world.tick", 1)[0];
   ASSERT_GT(tick, 0);
 
-  const Result resumed =
-      ohprl("train --resume " + out + " --ticks " + std::to_string(tick + 40));
+  const Result resumed = ohprl("train --resume " + out + " --ticks " + std::to_string(tick + 40));
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   const ohprl::nn::SafetensorsFile after(out + "/checkpoint.safetensors");
   EXPECT_EQ(after.i64("world.tick", 1)[0], tick + 40);
@@ -441,8 +452,9 @@ TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
     ASSERT_GE(now.size(), before.size()) << name;
     EXPECT_TRUE(std::equal(before.begin(), before.end(), now.begin())) << name;
   }
-  EXPECT_GT(after.record("online/obs").bytes.size() + after.record("preference/obs").bytes.size(),
-            stopped.record("online/obs").bytes.size() + stopped.record("preference/obs").bytes.size());
+  EXPECT_GT(
+      after.record("online/obs").bytes.size() + after.record("preference/obs").bytes.size(),
+      stopped.record("online/obs").bytes.size() + stopped.record("preference/obs").bytes.size());
   EXPECT_GE(after.i64("snapshot.version", 1)[0], stopped.i64("snapshot.version", 1)[0]);
   // the resumed run's metrics begin with the stopped run's episodes, and its own episodes
   // continue their numbering (column 3: episode)
@@ -470,8 +482,22 @@ TEST_F(Cli, SystemsListsTypesAndShowsParameters) {
   const Result one = ohprl("systems pd_policy");
   EXPECT_EQ(one.code, 0);
   EXPECT_NE(one.output.find("kp (number) = 6.0"), std::string::npos) << one.output;
-  EXPECT_NE(one.output.find("reads:  ReachObservation"), std::string::npos) << one.output;
+  EXPECT_NE(one.output.find("reads:   ReachObservation"), std::string::npos) << one.output;
+  EXPECT_NE(one.output.find("writes:  PointMassCommand"), std::string::npos) << one.output;
   EXPECT_EQ(ohprl("systems pd_polcy").code, 2);
+}
+
+// docs/systems.md is the registry's own account of every type; it must match the program
+TEST_F(Cli, TheSystemsReferenceInDocsIsGeneratedFromTheRegistry) {
+  const std::string fresh = dir_ + "/systems.md";
+  ASSERT_EQ(ohprl("systems --markdown " + fresh).code, 0);
+  const std::string generated = read_file(fresh);
+  EXPECT_NE(generated.find("### `base_rl_update`"), std::string::npos);
+  EXPECT_NE(generated.find("- writes: CriticNetworks, Temperature, ActorGradient"),
+            std::string::npos)
+      << generated.substr(0, 2000);
+  EXPECT_TRUE(generated == read_file(std::string(OHPRL_SOURCE_DIR) + "/docs/systems.md"))
+      << "docs/systems.md is stale: run ohprl systems --markdown docs/systems.md";
 }
 
 }  // namespace

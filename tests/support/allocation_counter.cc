@@ -27,9 +27,12 @@ inline void note() {
 #include <sanitizer/allocator_interface.h>
 
 namespace {
-void on_malloc(const volatile void*, std::size_t) { note(); }
+void on_malloc(const volatile void*, std::size_t) {
+  note();
+}
 void on_free(const volatile void*) {}
-[[maybe_unused]] const int installed = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+[[maybe_unused]] const int installed =
+    __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
 }  // namespace
 
 #else
@@ -72,13 +75,17 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 
 namespace ohprl::testing {
 
-std::int64_t allocations_counted() { return counted.load(); }
+std::int64_t allocations_counted() {
+  return counted.load();
+}
 
 CountAllocations::CountAllocations() {
   counted.store(0);
   counting.store(true);
 }
 
-CountAllocations::~CountAllocations() { counting.store(false); }
+CountAllocations::~CountAllocations() {
+  counting.store(false);
+}
 
 }  // namespace ohprl::testing

@@ -104,7 +104,8 @@ void MoveSandbagExpert::run(SystemContext& context, const View& data) const {
   const auto memories = data.get<ExpertMemory>();
   context.for_each_entity([&](Entity e) {
     if (clocks[e].step == 0) memories[e] = ExpertMemory{};  // a new episode
-    task::store_expert_action(context, params_.output, e, act(params_, m, states[e].data.get(), bag, tcps[e], memories[e]));
+    task::store_expert_action(context, params_.output, e,
+                              act(params_, m, states[e].data.get(), bag, tcps[e], memories[e]));
   });
 }
 

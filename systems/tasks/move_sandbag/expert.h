@@ -40,8 +40,10 @@ class MoveSandbagExpert final
       v("release_steps", release_steps, Spec("steps to wait while they open").min(1));
       v("tolerance", tolerance, Spec("position error that counts as arrived, m").above(0));
       v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
-      v("output", output, Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
-                               "the simulated operator's corrections").one_of({"policy", "reference"}));
+      v("output", output,
+        Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
+             "the simulated operator's corrections")
+            .one_of({"policy", "reference"}));
     }
   };
   enum Stage : int { approach, descend, close, lift, carry, lower, release, rise };

@@ -1,8 +1,8 @@
 // @system move_sandbag_judge
 // Success: the bag rests inside the bin (its centre over the bin's footprint, below rest_height,
-// slower than rest_speed) and the arm no longer touches it. Failure: once lifted above lift_height, the bag came to rest
-// on the table outside the bin (dropped), or the arm pressed the table harder than
-// max_table_force. Sparse reward 1 on success.
+// slower than rest_speed) and the arm no longer touches it. Failure: once lifted above lift_height,
+// the bag came to rest on the table outside the bin (dropped), or the arm pressed the table harder
+// than max_table_force. Sparse reward 1 on success.
 #pragma once
 
 #include "engine/pipeline/params.h"

@@ -42,6 +42,8 @@ class MoveSandbag final : public Task {
 
 }  // namespace
 
-std::unique_ptr<const Task> make_move_sandbag_task() { return std::make_unique<MoveSandbag>(); }
+std::unique_ptr<const Task> make_move_sandbag_task() {
+  return std::make_unique<MoveSandbag>();
+}
 
 }  // namespace ohprl

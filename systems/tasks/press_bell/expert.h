@@ -29,14 +29,17 @@ class PressBellExpert final
     void visit(V& v) {
       v("hover_height", hover_height, Spec("TCP height while moving over, m").above(0.1));
       v("press_depth", press_depth, Spec("how far below the button's top to aim, m").above(0));
-      v("align_tolerance", align_tolerance, Spec("horizontal error allowed before descending, m").above(0));
+      v("align_tolerance", align_tolerance,
+        Spec("horizontal error allowed before descending, m").above(0));
       v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
       v("action_noise", action_noise,
         Spec("std of Gaussian noise added to each step's move, m: an imperfect demonstrator, "
              "whose near misses are the negatives a reward classifier must learn")
             .min(0));
-      v("output", output, Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
-                               "the simulated operator's corrections").one_of({"policy", "reference"}));
+      v("output", output,
+        Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
+             "the simulated operator's corrections")
+            .one_of({"policy", "reference"}));
     }
   };
   explicit PressBellExpert(Params params) : params_(params) {}

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "systems/tasks/task_systems.h"
 #include "systems/tasks/press_bell/scene.h"
+#include "systems/tasks/task_systems.h"
 
 namespace ohprl {
 

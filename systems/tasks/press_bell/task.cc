@@ -1,9 +1,9 @@
 // Press Bell: press the bell's button from above without tipping the bell or pushing it away.
+#include "systems/tasks/task.h"
 #include "systems/tasks/press_bell/expert.h"
 #include "systems/tasks/press_bell/judge.h"
 #include "systems/tasks/press_bell/reset.h"
 #include "systems/tasks/press_bell/scene.h"
-#include "systems/tasks/task.h"
 
 namespace ohprl {
 namespace {
@@ -34,6 +34,8 @@ class PressBell final : public Task {
 
 }  // namespace
 
-std::unique_ptr<const Task> make_press_bell_task() { return std::make_unique<PressBell>(); }
+std::unique_ptr<const Task> make_press_bell_task() {
+  return std::make_unique<PressBell>();
+}
 
 }  // namespace ohprl

@@ -62,7 +62,8 @@ void PushBallExpert::run(SystemContext& context, const View& data) const {
   const auto tcps = data.get<TcpState>();
   const auto layouts = data.get<TaskLayout>();
   context.for_each_entity([&](Entity e) {
-    task::store_expert_action(context, params_.output, e, act(params_, states[e].data.get(), ball, layouts[e], tcps[e]));
+    task::store_expert_action(context, params_.output, e,
+                              act(params_, states[e].data.get(), ball, layouts[e], tcps[e]));
   });
 }
 

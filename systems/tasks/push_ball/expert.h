@@ -28,13 +28,17 @@ class PushBallExpert final : public TypedSystem<Phase::decide, const MujocoScene
     std::string output = "policy";
     template <class V>
     void visit(V& v) {
-      v("travel_height", travel_height, Spec("TCP height when moving around the ball, m").above(0.06));
+      v("travel_height", travel_height,
+        Spec("TCP height when moving around the ball, m").above(0.06));
       v("push_height", push_height, Spec("TCP height while pushing, m").above(0.01));
       v("standoff", standoff, Spec("gap behind the ball before the push, m").above(0));
-      v("push_gain", push_gain, Spec("fraction of the ball-to-goal error per push step").range(0.05, 1));
+      v("push_gain", push_gain,
+        Spec("fraction of the ball-to-goal error per push step").range(0.05, 1));
       v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
-      v("output", output, Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
-                               "the simulated operator's corrections").one_of({"policy", "reference"}));
+      v("output", output,
+        Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
+             "the simulated operator's corrections")
+            .one_of({"policy", "reference"}));
     }
   };
   explicit PushBallExpert(Params params) : params_(params) {}

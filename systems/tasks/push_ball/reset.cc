@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "systems/tasks/task_systems.h"
 #include "systems/tasks/push_ball/scene.h"
+#include "systems/tasks/task_systems.h"
 
 namespace ohprl {
 
@@ -18,8 +18,9 @@ PushBallReset::PushBallReset(Params params) : params_(std::move(params)) {
 void PushBallReset::prepare(SystemContext& context) const {
   const task::BallIndex ball = task::index_ball(context.read<MujocoScene>().model.get());
   if (params_.goal_distance[0] <= ball.goal_radius + ball.radius) {
-    throw std::invalid_argument("goal_distance must start beyond the goal zone's radius plus the "
-                                "ball's, or episodes begin already solved");
+    throw std::invalid_argument(
+        "goal_distance must start beyond the goal zone's radius plus the "
+        "ball's, or episodes begin already solved");
   }
   reset(context, View(context), true);
 }
@@ -46,8 +47,9 @@ void PushBallReset::draw_layout(RandomStream& rng, const task::BallIndex& ball,
       }
     }
     if (attempt == 100) {
-      throw RuntimeError("push_ball_reset drew no goal inside goal_x_range x goal_y_range at "
-                         "goal_distance from the ball in 100 tries; widen the goal patch");
+      throw RuntimeError(
+          "push_ball_reset drew no goal inside goal_x_range x goal_y_range at "
+          "goal_distance from the ball in 100 tries; widen the goal patch");
     }
   }
 }

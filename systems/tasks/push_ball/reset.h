@@ -28,7 +28,8 @@ class PushBallReset final : public task::TaskReset {
     void visit(V& v) {
       v("ball_x_range", ball_x_range, Spec("ball start x, m: [low, high]").length(2));
       v("ball_y_range", ball_y_range, Spec("ball start y, m: [low, high]").length(2));
-      v("goal_distance", goal_distance, Spec("goal's distance from the ball, m: [min, max]").length(2));
+      v("goal_distance", goal_distance,
+        Spec("goal's distance from the ball, m: [min, max]").length(2));
       v("goal_x_range", goal_x_range, Spec("goal x, m: [low, high]").length(2));
       v("goal_y_range", goal_y_range, Spec("goal y, m: [low, high]").length(2));
       v("arm_jitter", arm_jitter, Spec("std of the start joint angles around home, rad").min(0));

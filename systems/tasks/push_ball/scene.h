@@ -14,7 +14,7 @@ struct BallIndex {
   int arm_root = -1;
   double radius = 0.0;
   double goal_radius = 0.0;
-  std::array<double, 2> table_low{};   // x, y of the table top's corners
+  std::array<double, 2> table_low{};  // x, y of the table top's corners
   std::array<double, 2> table_high{};
 };
 

@@ -43,6 +43,8 @@ class PushBall final : public Task {
 
 }  // namespace
 
-std::unique_ptr<const Task> make_push_ball_task() { return std::make_unique<PushBall>(); }
+std::unique_ptr<const Task> make_push_ball_task() {
+  return std::make_unique<PushBall>();
+}
 
 }  // namespace ohprl

@@ -11,10 +11,13 @@ namespace {
 
 using Mat = Eigen::MatrixXd;
 
-Mat apply(Op op, const Mat& m) { return op == Op::none ? m : Mat(m.transpose()); }
+Mat apply(Op op, const Mat& m) {
+  return op == Op::none ? m : Mat(m.transpose());
+}
 
 TEST(Gemm, MatchesEigenOnEveryShapeAndTranspose) {
-  const Eigen::Index sizes[][3] = {{5, 4, 3}, {1, 4, 3}, {5, 1, 3}, {1, 1, 3}, {5, 4, 1}, {2, 3, 7}};
+  const Eigen::Index sizes[][3] = {{5, 4, 3}, {1, 4, 3}, {5, 1, 3},
+                                   {1, 1, 3}, {5, 4, 1}, {2, 3, 7}};
   for (const auto& mnk : sizes) {
     const Eigen::Index m = mnk[0], n = mnk[1], k = mnk[2];
     for (Op op_a : {Op::none, Op::transpose}) {
@@ -47,8 +50,9 @@ TEST(Gemm, WorksOnStridedBlocksAndAnEmptyInnerDimension) {
   // a one-column block of a wider matrix
   auto column = big_c.block(0, 9, 4, 1);
   gemm<double>(Op::none, Op::none, 1.0, a, big_b.block(0, 0, 3, 1), 0.0, column);
-  EXPECT_LT((Mat(big_c.block(0, 9, 4, 1)) - Mat(a) * Mat(big_b.block(0, 0, 3, 1))).cwiseAbs().maxCoeff(),
-            1e-12);
+  EXPECT_LT(
+      (Mat(big_c.block(0, 9, 4, 1)) - Mat(a) * Mat(big_b.block(0, 0, 3, 1))).cwiseAbs().maxCoeff(),
+      1e-12);
 
   Mat c2 = Mat::Constant(3, 2, 4.0);
   gemm<double>(Op::none, Op::none, 1.0, Mat(3, 0), Mat(0, 2), 0.5, c2);

@@ -35,8 +35,8 @@ inline double relative_error(double analytic, double numeric) {
 /// Checks d loss / d values[i] for every i against central differences. `loss` must recompute
 /// everything from `values`.
 template <class Values, class Analytic>
-void expect_gradient(Values& values, const Analytic& analytic,
-                     const std::function<double()>& loss, const std::string& what) {
+void expect_gradient(Values& values, const Analytic& analytic, const std::function<double()>& loss,
+                     const std::string& what) {
   ASSERT_EQ(values.size(), analytic.size());
   double worst = 0;
   std::size_t worst_index = 0;

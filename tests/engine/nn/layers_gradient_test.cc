@@ -148,7 +148,8 @@ TEST(PolicyGradient, LogProbabilityIsTheDensityOfTheSquashedGaussian) {
   policy.sample(params, obs, noise, s);
   const double mu = s.mean(0, 0), sigma = s.sigma(0, 0);
   const double u = mu + sigma * 0.7;
-  const double density_u = std::exp(-0.5 * 0.7 * 0.7) / (sigma * std::sqrt(2 * 3.14159265358979323846));
+  const double density_u =
+      std::exp(-0.5 * 0.7 * 0.7) / (sigma * std::sqrt(2 * 3.14159265358979323846));
   const double expected = std::log(density_u / (1 - std::tanh(u) * std::tanh(u)));
   EXPECT_NEAR(s.log_prob(0, 0), expected, 1e-12);
   EXPECT_NEAR(s.action(0, 0), std::tanh(u), 1e-15);
@@ -163,34 +164,34 @@ const ReversedParallelFor kReversed;
 const ParallelFor* const kMemberOrders[] = {nullptr, &kReversed};
 
 TEST(CriticGradient, EnsembleParametersAndActionMatchFiniteDifferences) {
- for (const ParallelFor* parallel : kMemberOrders) {
-  RandomStream rng(14);
-  Parameters<double> params;
-  const CriticEnsemble<double> critic(params, "q", 4, 3, 2, {6, 5});
-  critic.initialize(params, rng);
-  for (double& v : params.values()) v += rng.uniform(-0.1, 0.1);
-  const Matrix<double> obs = random_matrix(rng, 4, 5);
-  Matrix<double> action = random_matrix(rng, 3, 5);
-  const Matrix<double> w = random_matrix(rng, 2, 5);
-  auto loss = [&] {
-    CriticTapes<double> t;
-    critic.forward(params, obs, action, t, parallel);
-    return (t.q.array() * w.array()).sum();
-  };
-  CriticTapes<double> tapes;
-  critic.forward(params, obs, action, tapes, parallel);
-  params.zero_grad();
-  Matrix<double> d_action;
-  critic.backward(params, tapes, w, &d_action, &params.grads(), parallel);
-  const std::string what = parallel == nullptr ? "critic, " : "critic members reversed, ";
-  expect_gradient(params.values(), params.grads(), loss, what + "params");
-  std::vector<double> as = flatten(action);
-  auto action_loss = [&] {
-    action = Eigen::Map<Matrix<double>>(as.data(), 3, 5);
-    return loss();
-  };
-  expect_gradient(as, flatten(d_action), action_loss, what + "action");
- }
+  for (const ParallelFor* parallel : kMemberOrders) {
+    RandomStream rng(14);
+    Parameters<double> params;
+    const CriticEnsemble<double> critic(params, "q", 4, 3, 2, {6, 5});
+    critic.initialize(params, rng);
+    for (double& v : params.values()) v += rng.uniform(-0.1, 0.1);
+    const Matrix<double> obs = random_matrix(rng, 4, 5);
+    Matrix<double> action = random_matrix(rng, 3, 5);
+    const Matrix<double> w = random_matrix(rng, 2, 5);
+    auto loss = [&] {
+      CriticTapes<double> t;
+      critic.forward(params, obs, action, t, parallel);
+      return (t.q.array() * w.array()).sum();
+    };
+    CriticTapes<double> tapes;
+    critic.forward(params, obs, action, tapes, parallel);
+    params.zero_grad();
+    Matrix<double> d_action;
+    critic.backward(params, tapes, w, &d_action, &params.grads(), parallel);
+    const std::string what = parallel == nullptr ? "critic, " : "critic members reversed, ";
+    expect_gradient(params.values(), params.grads(), loss, what + "params");
+    std::vector<double> as = flatten(action);
+    auto action_loss = [&] {
+      action = Eigen::Map<Matrix<double>>(as.data(), 3, 5);
+      return loss();
+    };
+    expect_gradient(as, flatten(d_action), action_loss, what + "action");
+  }
 }
 
 TEST(GateGradient, ParametersMatchFiniteDifferencesAndBetaIsInTheOpenUnitInterval) {

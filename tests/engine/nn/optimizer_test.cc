@@ -40,7 +40,8 @@ TEST(Adam, TwoStepsFollowTheTextbookFormula) {
 }
 
 TEST(Adam, ANonFiniteGradientChangesNothingAndIsCounted) {
-  for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+  for (float bad :
+       {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
     Parameters<float> p = random_parameters(40000, 2);
     Adam<float> adam(p.size(), {});
     ASSERT_TRUE(adam.step(p));

@@ -199,11 +199,13 @@ TEST_F(LoaderErrors, IncludeCycle) {
 }
 
 TEST_F(LoaderErrors, DuplicateSystemNameInsideAVariant) {
-  file("base.yaml", std::string(kHeader) + "  - {name: x, type: synthetic, params: {writes: [Synth0]}}\n");
-  expect_error(file("p.yaml", "include: base.yaml\n"
-                              "systems:\n"
-                              "  - {name: y, type: synthetic, params: {writes: [Synth1]}}\n"
-                              "  - {name: y, type: synthetic, params: {writes: [Synth2]}}\n"),
+  file("base.yaml",
+       std::string(kHeader) + "  - {name: x, type: synthetic, params: {writes: [Synth0]}}\n");
+  expect_error(file("p.yaml",
+                    "include: base.yaml\n"
+                    "systems:\n"
+                    "  - {name: y, type: synthetic, params: {writes: [Synth1]}}\n"
+                    "  - {name: y, type: synthetic, params: {writes: [Synth2]}}\n"),
                {4, 5, "systems[y]", "duplicate system name 'y'"});
 }
 
@@ -215,7 +217,8 @@ TEST_F(LoaderErrors, ConstructorRejectsACombinationOfValues) {
 }
 
 TEST_F(LoaderErrors, IncludeCannotBeSetFromTheCommandLine) {
-  const std::string path = file("p.yaml", "systems:\n  - type: synthetic\n    params: {writes: [Synth0]}\n");
+  const std::string path =
+      file("p.yaml", "systems:\n  - type: synthetic\n    params: {writes: [Synth0]}\n");
   try {
     (void)load_pipeline(path, test_registry(), {parse_override("include=other.yaml")});
     FAIL();
@@ -225,9 +228,11 @@ TEST_F(LoaderErrors, IncludeCannotBeSetFromTheCommandLine) {
 }
 
 TEST_F(LoaderErrors, OverrideThroughAScalarIsAnError) {
-  const std::string path = file("p.yaml", "systems:\n  - type: synthetic\n    params: {writes: [Synth0]}\n");
+  const std::string path =
+      file("p.yaml", "systems:\n  - type: synthetic\n    params: {writes: [Synth0]}\n");
   try {
-    (void)load_pipeline(path, test_registry(), {parse_override("run.ticks=5"), parse_override("run.ticks.x=1")});
+    (void)load_pipeline(path, test_registry(),
+                        {parse_override("run.ticks=5"), parse_override("run.ticks.x=1")});
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "run.ticks.x");

@@ -170,8 +170,8 @@ systems:
 
 TEST_F(Pipelines, EveryPipelineInTheRepositoryLoads) {
   int count = 0;
-  for (const auto& entry :
-       std::filesystem::recursive_directory_iterator(std::string(OHPRL_SOURCE_DIR) + "/pipelines")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::string(OHPRL_SOURCE_DIR) + "/pipelines")) {
     if (entry.path().extension() != ".yaml") continue;
     // pipelines/base/ holds fragments that other files include, not pipelines of their own
     if (entry.path().parent_path().filename() == "base") continue;

@@ -217,8 +217,8 @@ TEST(Schedule, RandomPipelinesOrderExactlyTheConflictingPairs) {
       }
       for (std::size_t j = i + 1; j < n; ++j) {
         // every conflicting pair is ordered, and only chains of conflicts order anything
-        EXPECT_EQ(path[i][j], ordered[i][j]) << "seed " << seed << ": " << s.entry(i).name
-                                             << ", " << s.entry(j).name;
+        EXPECT_EQ(path[i][j], ordered[i][j])
+            << "seed " << seed << ": " << s.entry(i).name << ", " << s.entry(j).name;
         EXPECT_EQ(s.may_overlap(i, j), !ordered[i][j]);
         if (conflict(s.entry(i).declaration, s.entry(j).declaration)) {
           EXPECT_TRUE(path[i][j]);

@@ -59,7 +59,7 @@ TEST(InterventionArbiter, ATakeoverExecutesTheOperatorAndRecordsThePreferenceTup
   std::vector<bool> starts;
   for (int t = 0; t < 4; ++t) {
     OperatorAction& op = h.component<OperatorAction>(0);
-    op.takeover = t >= 1 && t <= 2;  // steps 1 and 2 are one segment
+    op.takeover = t >= 1 && t <= 2;           // steps 1 and 2 are one segment
     op.action = {{0.0, 0.0, 0.05}, {}, 0.0};  // up, fast: the step limit applies to it too
     h.run();
     const Intervention& rec = h.component<Intervention>(0);
@@ -114,7 +114,7 @@ TEST(InterventionArbiter, HeldOrientationAndGripperIgnoreTheCommandAndLeaveTheMo
   EXPECT_NEAR(a.action.delta_rotation[1], -0.05, 1e-9);
   EXPECT_NEAR(a.action.delta_rotation[2], 0.0, 1e-9);
   EXPECT_DOUBLE_EQ(a.action.gripper, 0.0);
-  EXPECT_DOUBLE_EQ(a.action.delta_position[0], 0.01);  // the move is the command's
+  EXPECT_DOUBLE_EQ(a.action.delta_position[0], 0.01);             // the move is the command's
   EXPECT_EQ(a.commanded.delta_position, command.delta_position);  // the command as it was
   EXPECT_EQ(a.commanded.delta_rotation, command.delta_rotation);
   EXPECT_DOUBLE_EQ(a.commanded.gripper, 0.9);

@@ -47,8 +47,10 @@ void take(SystemHarness& h, const Step& s) {
 TEST(TransitionRecorder, RoutesTakeoversToThePreferenceBufferAndTheRestOnline) {
   SystemHarness h = recorder_harness(ActionScale{0.05, 0.3}, 2, kActionSize);
   // an episode of three steps ending in success on a takeover, then two more steps
-  const std::vector<Step> steps = {{0, 1, false, 0, false, false}, {1, 2, true, 0, false, false},
-                                   {2, 3, true, 1, true, false},   {10, 11, false, 0, false, false},
+  const std::vector<Step> steps = {{0, 1, false, 0, false, false},
+                                   {1, 2, true, 0, false, false},
+                                   {2, 3, true, 1, true, false},
+                                   {10, 11, false, 0, false, false},
                                    {11, 12, false, 0, false, false}};
   for (const Step& s : steps) take(h, s);
   const ReplayRing& online = h.resource<OnlineBuffer>().ring;
@@ -113,9 +115,9 @@ TEST(TransitionRecorder, TheLastStepOfAnEpisodeKeepsItsTrueNextObservationAndIts
   EXPECT_EQ(prefs.obs[1], -7.0f);
   EXPECT_EQ(prefs.next_obs[0], 8.0f);
   EXPECT_EQ(prefs.next_obs[1], -8.0f);
-  EXPECT_FLOAT_EQ(prefs.action[2], 0.5f);   // a_p
+  EXPECT_FLOAT_EQ(prefs.action[2], 0.5f);  // a_p
   EXPECT_FLOAT_EQ(prefs.action[6], -1.0f);
-  EXPECT_FLOAT_EQ(prefs.weak[1], -1.0f);    // a_w
+  EXPECT_FLOAT_EQ(prefs.weak[1], -1.0f);  // a_w
   EXPECT_FLOAT_EQ(prefs.weak[6], 1.0f);
   EXPECT_EQ(prefs.reward[0], 1.0f);
   EXPECT_EQ(prefs.done[0], 1.0f);

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
+#include <Eigen/Dense>
 #include "components/arm.h"
 #include "components/sim.h"
 #include "engine/core/errors.h"
 #include "engine/math/rotation.h"
 #include "engine/testing/system_harness.h"
 #include "systems/control/cartesian_impedance.h"
-#include <Eigen/Dense>
 
 #include "systems/control/opspace.h"
 #include "systems/sim/mujoco_physics.h"
@@ -59,7 +59,7 @@ void run_checked(SystemHarness& h, int ticks) {
 }
 
 TEST(ImpedanceLaw, FifteenCentimetreOffsetsConvergeUnderTwoMillimetresWithinOneSecond) {
-  const math::Vec3 offsets[] = {{0.15, 0, 0},  {0, 0.15, 0},     {0, 0, -0.15},
+  const math::Vec3 offsets[] = {{0.15, 0, 0},  {0, 0.15, 0},      {0, 0, -0.15},
                                 {0, -0.15, 0}, {0.1, 0.1, -0.05}, {-0.05, 0.1, 0.1}};
   for (const math::Vec3& offset : offsets) {
     auto h = SystemHarness::of<MujocoPhysics>(arm_scene());

@@ -53,7 +53,8 @@ Watch watch(const std::string& waypoints, int steps, int ticks) {
 }
 
 TEST(SimulatedOperator, TakesOverASideApproachAfterItsReactionDelay) {
-  const Watch w = watch("0.5, -0.2, 0.16, 0.0,  0.5, -0.2, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0", 12, 80);
+  const Watch w =
+      watch("0.5, -0.2, 0.16, 0.0,  0.5, -0.2, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0", 12, 80);
   ASSERT_GE(w.first_flag, 0);
   EXPECT_EQ(w.first_takeover, w.first_flag + 1);  // reaction_delay: 1
   EXPECT_GT(w.takeovers, 3);
@@ -91,7 +92,8 @@ TEST(SimulatedOperator, SegmentsLastBetweenTheirShortestAndLongest) {
   // trouble for one step: noticed, 2 steps later a takeover of the shortest length
   std::vector<bool> seen;
   for (int t = 0; t < 10; ++t) seen.push_back(a.step(t == 0));
-  EXPECT_EQ(seen, (std::vector<bool>{false, false, true, true, true, true, false, false, false, false}));
+  EXPECT_EQ(seen,
+            (std::vector<bool>{false, false, true, true, true, true, false, false, false, false}));
   // trouble that persists: segments of the longest length, each after the delay again
   seen.clear();
   for (int t = 0; t < 12; ++t) seen.push_back(a.step(true));
@@ -107,7 +109,11 @@ TEST(SimulatedOperator, SafeRegionCorrectionsOnlyIncreaseClearance) {
   const geometry::Bounds bounds{{0.2, -0.3, 0.0}, {0.8, 0.3, 0.4}};
   Alone a(p, [&](World& w) {
     WorkspaceMaps& maps = w.emplace_resource<WorkspaceMaps>();
-    WorkspaceMap map{geometry::OccupancyMap(0.01, bounds, 1.0), geometry::UnsafeGrid(bounds, 0.01), {"box"}, 0, 0};
+    WorkspaceMap map{geometry::OccupancyMap(0.01, bounds, 1.0),
+                     geometry::UnsafeGrid(bounds, 0.01),
+                     {"box"},
+                     0,
+                     0};
     geometry::Volume box;
     box.center = {0.5, 0.0, 0.05};
     box.half_extents = {0.06, 0.04, 0.05};
@@ -126,7 +132,8 @@ TEST(SimulatedOperator, SafeRegionCorrectionsOnlyIncreaseClearance) {
   RandomStream rng(7);
   int corrections = 0;
   for (int i = 0; i < 300; ++i) {
-    const Eigen::Vector3d at(rng.uniform(0.25, 0.75), rng.uniform(-0.25, 0.25), rng.uniform(0.01, 0.3));
+    const Eigen::Vector3d at(rng.uniform(0.25, 0.75), rng.uniform(-0.25, 0.25),
+                             rng.uniform(0.01, 0.3));
     const double before = grid.clearance(at, 0.3);
     if (before <= 0.0 || before >= 0.25) continue;  // inside, or nothing near
     a.h->component<TcpState>(0).position = {at.x(), at.y(), at.z()};

@@ -23,12 +23,12 @@ std::unique_ptr<SystemHarness> with_fake(std::vector<SpaceMouseReading> script,
 
 TEST(SpaceMouseOperator, TakesOverWhileThePuckIsDeflectedOrAButtonHeld) {
   const std::vector<SpaceMouseReading> script = {
-      {{0, 0, 0, 0, 0, 0}, 0},       // at rest
-      {{10, -12, 5, 0, 0, 0}, 0},    // inside the deadzone (5% of 350 = 17.5)
-      {{350, 0, 0, 0, 0, 0}, 0},     // full right
-      {{0, 0, 0, 0, 0, 0}, 1u},      // left button only: close the gripper
-      {{0, 0, -175, 0, 0, 0}, 2u},   // half away from the user, right button: open
-      {{0, 0, 0, 0, 700, 0}, 0},     // beyond full scale: clipped
+      {{0, 0, 0, 0, 0, 0}, 0},      // at rest
+      {{10, -12, 5, 0, 0, 0}, 0},   // inside the deadzone (5% of 350 = 17.5)
+      {{350, 0, 0, 0, 0, 0}, 0},    // full right
+      {{0, 0, 0, 0, 0, 0}, 1u},     // left button only: close the gripper
+      {{0, 0, -175, 0, 0, 0}, 2u},  // half away from the user, right button: open
+      {{0, 0, 0, 0, 700, 0}, 0},    // beyond full scale: clipped
   };
   auto h = with_fake(script);
   h->component<PolicyAction>(0).action.gripper = 0.3;
@@ -69,7 +69,8 @@ TEST(SpaceMouseOperator, FollowsItsAxisMap) {
 TEST(SpaceMouseOperator, TheSuccessButtonLabelsTheStateWithoutTakingOver) {
   SpaceMouseOperator::Params p;
   p.success_button = 2;
-  auto h = with_fake({{{0, 0, 0, 0, 0, 0}, 4u}, {{0, 0, 0, 0, 0, 0}, 0}, {{0, 0, 0, 0, 0, 0}, 5u}}, p);
+  auto h =
+      with_fake({{{0, 0, 0, 0, 0, 0}, 4u}, {{0, 0, 0, 0, 0, 0}, 0}, {{0, 0, 0, 0, 0, 0}, 5u}}, p);
   h->run();
   EXPECT_TRUE(h->component<OperatorLabel>(0).success_held);
   EXPECT_FALSE(h->component<OperatorAction>(0).takeover);  // labelling is not a takeover

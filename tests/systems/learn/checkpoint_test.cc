@@ -31,16 +31,19 @@ Pipeline ohp_learner(const std::string& hidden = "[16, 16]",
       "run: {entities: 0, ticks: 1, seed: 9}\n"
       "systems:\n"
       "  - {name: setup, type: learner_setup, params: {observation_size: 3, action_size: 2,\n"
-      "     hidden: " + hidden + ", seed: 4}}\n"
-      "  - {name: buffers, type: replay_buffers, params: {observation_size: 3, action_size: 2,\n"
-      "     online_capacity: 500, preference_capacity: 500}}\n"
-      "  - {name: sample, type: replay_sample, params: {batch_size: 32, batches: 2}}\n"
-      "  - {name: base, type: base_rl_update}\n"
-      "  - {name: online_gate, type: online_gate_update}\n"
-      "  - {name: preference_gate, type: preference_gate_update}\n"
-      "  - {name: guided, type: gate_guided_actor_update}\n"
-      "  - {name: actor_step, type: actor_step}\n"
-      "  - {name: publish, type: policy_publish, period: 10}\n",
+      "     hidden: " +
+          hidden +
+          ", seed: 4}}\n"
+          "  - {name: buffers, type: replay_buffers, params: {observation_size: 3, action_size: "
+          "2,\n"
+          "     online_capacity: 500, preference_capacity: 500}}\n"
+          "  - {name: sample, type: replay_sample, params: {batch_size: 32, batches: 2}}\n"
+          "  - {name: base, type: base_rl_update}\n"
+          "  - {name: online_gate, type: online_gate_update}\n"
+          "  - {name: preference_gate, type: preference_gate_update}\n"
+          "  - {name: guided, type: gate_guided_actor_update}\n"
+          "  - {name: actor_step, type: actor_step}\n"
+          "  - {name: publish, type: policy_publish, period: 10}\n",
       "ohp-learner.yaml", builtin_registry(), overrides);
 }
 
@@ -225,7 +228,8 @@ TEST_F(Checkpoints, TruncatedCorruptedAndMismatchedFilesAreRefusedAndChangeNothi
             std::string::npos)
       << message;
 
-  const Pipeline smaller = ohp_learner("[16, 16]", {{"systems.buffers.params.online_capacity", "400", ""}});
+  const Pipeline smaller =
+      ohp_learner("[16, 16]", {{"systems.buffers.params.online_capacity", "400", ""}});
   PipelineRun resized(smaller, nullptr);
   const std::string capacity = load_error(good, resized.world());
   EXPECT_NE(capacity.find("replay buffer 'online' of another capacity (500, this pipeline's 400)"),
@@ -244,7 +248,8 @@ TEST_F(Checkpoints, BuffersKeepOnlyTheirFilledSlots) {
   const nn::SafetensorsFile f(file);
   const std::size_t filled = run.world().resource<OnlineBuffer>().ring.size();
   ASSERT_LT(filled, 500u);
-  EXPECT_EQ(f.record("online/obs").shape, (std::vector<std::int64_t>{static_cast<std::int64_t>(filled), 3}));
+  EXPECT_EQ(f.record("online/obs").shape,
+            (std::vector<std::int64_t>{static_cast<std::int64_t>(filled), 3}));
   EXPECT_EQ(f.i64("online/capacity", 1)[0], 500);
 }
 
@@ -258,7 +263,8 @@ TEST(NumericalSafety, NonFiniteLossesSkipTheirUpdateAndLeaveTheParametersIntact)
   EXPECT_EQ(net.params.values(), critic);
   EXPECT_EQ(net.updates, 0);
   EXPECT_GE(net.skipped, 20);  // two critic batches per iteration
-  for (float v : run.world().resource<ActorNetwork>().params.values()) ASSERT_TRUE(std::isfinite(v));
+  for (float v : run.world().resource<ActorNetwork>().params.values())
+    ASSERT_TRUE(std::isfinite(v));
   for (float v : run.world().resource<GateNetwork>().params.values()) ASSERT_TRUE(std::isfinite(v));
 }
 
@@ -349,7 +355,8 @@ std::string run_error(const std::string& modules, Pipeline* kept = nullptr,
       "     hidden: [8], seed: 4}}\n"
       "  - {name: buffers, type: replay_buffers, params: {observation_size: 3, action_size: 2,\n"
       "     online_capacity: 500, preference_capacity: 500}}\n"
-      "  - {name: sample, type: replay_sample, params: {batch_size: 16}}\n" + modules;
+      "  - {name: sample, type: replay_sample, params: {batch_size: 16}}\n" +
+      modules;
   Pipeline local;
   Pipeline& pipeline = kept != nullptr ? *kept : local;
   pipeline = load_pipeline_text(text, "handoff.yaml", builtin_registry());

@@ -25,9 +25,10 @@ struct Recorded {
 Recorded record(const std::string& task, const std::string& overlay, int episodes,
                 int attempts = 0) {
   const Pipeline p = task_pipeline(
-      task, overlay + "  - {name: demonstrations, type: demonstration_recorder, params: "
-                      "{episodes: " + std::to_string(episodes) + ", max_attempts: " +
-                      std::to_string(attempts) + "}}\n");
+      task, overlay +
+                "  - {name: demonstrations, type: demonstration_recorder, params: "
+                "{episodes: " +
+                std::to_string(episodes) + ", max_attempts: " + std::to_string(attempts) + "}}\n");
   PipelineRun run(p, nullptr);
   Recorded out;
   out.ticks = run.run(5000);  // the recorder stops it long before
@@ -53,7 +54,8 @@ TEST(Demonstrations, KeepOnlySuccessfulEpisodesAsChainedTransitionsEndingInTheir
       EXPECT_EQ(d.reward[i], 1.0f);  // every kept episode ends in success
       // the press moved the arm: the last step's s' is the state it left, not its s
       bool moved = false;
-      for (std::size_t k = 0; k < s; ++k) moved = moved || d.next_obs[i * s + k] != d.obs[i * s + k];
+      for (std::size_t k = 0; k < s; ++k)
+        moved = moved || d.next_obs[i * s + k] != d.obs[i * s + k];
       EXPECT_TRUE(moved) << "transition " << i << " stores s' = s";
       continue;
     }
@@ -68,8 +70,8 @@ TEST(Demonstrations, DropFailedEpisodesAndGiveUpAfterTheAttemptsAllowed) {
   // a sweep through the bell at button height tips it: every episode fails
   const Recorded r = record(
       "press_bell",
-      press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0"),
-      2, 2);
+      press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0"), 2,
+      2);
   EXPECT_EQ(r.recording.kept_episodes, 0);
   EXPECT_EQ(r.recording.dropped_episodes, 2);
   EXPECT_EQ(r.recording.kept.count(), 0u);
@@ -79,12 +81,13 @@ TEST(Demonstrations, DropFailedEpisodesAndGiveUpAfterTheAttemptsAllowed) {
 TEST(Demonstrations, AFileOfAnotherLayoutIsRefusedSayingWhatDiffers) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "ohprl-demos-test.safetensors").string();
-  learn::write_demonstrations(path,
-                              record("press_bell", "run: {policy: expert}\nsystems:\n", 1).recording.kept);
+  learn::write_demonstrations(
+      path, record("press_bell", "run: {policy: expert}\nsystems:\n", 1).recording.kept);
   // push_ball observes the ball and the goal, not the bell
-  const std::string prefill = "systems:\n  - name: buffers\n    type: replay_buffers\n"
-                              "    params: {observation_size: 0, action_size: 0, demonstrations: " +
-                              path + "}\n";
+  const std::string prefill =
+      "systems:\n  - name: buffers\n    type: replay_buffers\n"
+      "    params: {observation_size: 0, action_size: 0, demonstrations: " +
+      path + "}\n";
   try {
     const Pipeline p = task_pipeline("push_ball", "run: {policy: expert}\n" + prefill);
     PipelineRun run(p, nullptr);

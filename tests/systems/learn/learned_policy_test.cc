@@ -23,15 +23,13 @@ LearnerConfig small() {
 std::unique_ptr<SystemHarness> harness(const std::string& mode) {
   LearnedPolicy::Params p;
   p.mode = mode;
-  return std::make_unique<SystemHarness>(std::make_shared<const LearnedPolicy>(p), 1, 0, "policy",
-                                         [](World& w) {
-                                           RandomStream init(small().seed);
-                                           const ActorNetwork& actor =
-                                               w.emplace_resource<ActorNetwork>(small(), init);
-                                           w.emplace_resource<PolicySnapshot>(
-                                               initial_snapshot(small(), actor));
-                                           w.emplace_resource<ActionScale>(ActionScale{0.05, 0.3});
-                                         });
+  return std::make_unique<SystemHarness>(
+      std::make_shared<const LearnedPolicy>(p), 1, 0, "policy", [](World& w) {
+        RandomStream init(small().seed);
+        const ActorNetwork& actor = w.emplace_resource<ActorNetwork>(small(), init);
+        w.emplace_resource<PolicySnapshot>(initial_snapshot(small(), actor));
+        w.emplace_resource<ActionScale>(ActionScale{0.05, 0.3});
+      });
 }
 
 // the scaled mean action of `values` on observation o, computed here independently

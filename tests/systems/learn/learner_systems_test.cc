@@ -59,7 +59,8 @@ void learner_resources(World& w, const LearnerConfig& c = small_config()) {
   t.done.resize(1, kBatch);
   for (int i = 0; i < kBatch; ++i) {
     const bool preference = i >= kBatch / 2;
-    t.obs.col(i) << (preference ? 1.0f : -1.0f), preference ? 0.0f : 0.1f * static_cast<float>(i % 3);
+    t.obs.col(i) << (preference ? 1.0f : -1.0f),
+        preference ? 0.0f : 0.1f * static_cast<float>(i % 3);
     t.next_obs.col(i) = t.obs.col(i);
     t.action(0, i) = preference ? 0.8f : 0.1f * static_cast<float>(i % 5) - 0.2f;
     t.weak_action(0, i) = preference ? -0.8f : 0.0f;
@@ -108,20 +109,21 @@ TEST(LearnerSetup, CreatesEveryResourceSizedFromThePipelineAndSeeded) {
   p.config.action_size = 0;       // from the arbiter
   const auto make = [&](std::uint64_t seed) {
     p.config.seed = seed;
-    return std::make_unique<SystemHarness>(std::make_shared<const LearnerSetup>(p), 0, 0, "learner",
-                                           [](World& w) {
-                                             ObservationLayout& l = w.emplace_resource<ObservationLayout>();
-                                             l.size = 5;
-                                             ActionScale& s = w.emplace_resource<ActionScale>();
-                                             s.learned = {true, true, true, false, false, false, false};
-                                           });
+    return std::make_unique<SystemHarness>(
+        std::make_shared<const LearnerSetup>(p), 0, 0, "learner", [](World& w) {
+          ObservationLayout& l = w.emplace_resource<ObservationLayout>();
+          l.size = 5;
+          ActionScale& s = w.emplace_resource<ActionScale>();
+          s.learned = {true, true, true, false, false, false, false};
+        });
   };
   auto a = make(5), b = make(5), c = make(6);
   const ActorNetwork& actor = a->resource<ActorNetwork>();
   EXPECT_EQ(actor.policy.observations(), 5);
   EXPECT_EQ(actor.policy.actions(), 3);
   EXPECT_EQ(a->resource<CriticNetworks>().ensemble.size(), 2);
-  EXPECT_EQ(a->resource<CriticNetworks>().target.values(), a->resource<CriticNetworks>().params.values());
+  EXPECT_EQ(a->resource<CriticNetworks>().target.values(),
+            a->resource<CriticNetworks>().params.values());
   EXPECT_EQ(a->resource<ActorGradient>().values.size(), actor.params.size());
   EXPECT_EQ(a->resource<ActorGradient>().state, ActorGradient::State::empty);
   EXPECT_NEAR(a->resource<Temperature>().alpha(), 0.01, 1e-7);
@@ -131,7 +133,8 @@ TEST(LearnerSetup, CreatesEveryResourceSizedFromThePipelineAndSeeded) {
   EXPECT_NE(actor.params.values(), c->resource<ActorNetwork>().params.values()) << "other seed";
   EXPECT_NE(a->resource<GateNetwork>().params.values(), c->resource<GateNetwork>().params.values());
   a->run(3);  // nothing per tick
-  EXPECT_EQ(a->resource<ActorNetwork>().params.values(), b->resource<ActorNetwork>().params.values());
+  EXPECT_EQ(a->resource<ActorNetwork>().params.values(),
+            b->resource<ActorNetwork>().params.values());
 }
 
 TEST(BaseRlUpdate, StepsTheCriticsPolyaksTheirTargetsAndAddsTheActorsTermWithoutSteppingIt) {
@@ -202,8 +205,8 @@ TEST(OnlineGateUpdate, PullsTheGateTowardZeroOnOnlineStatesOnly) {
 }
 
 TEST(PreferenceGateUpdate, FitsTheGateToSigmaOfTheAdvantageComputedByHandForAFixedCritic) {
-  SystemHarness h(std::make_shared<const PreferenceGateUpdate>(NoParams{}), 0, 0,
-                  "preference_gate", [](World& w) { learner_resources(w); });
+  SystemHarness h(std::make_shared<const PreferenceGateUpdate>(NoParams{}), 0, 0, "preference_gate",
+                  [](World& w) { learner_resources(w); });
   ActorNetwork& actor = h.resource<ActorNetwork>();
   // a near-deterministic policy, so the target does not depend on the sampled noise
   actor.params.value(block(actor.params, "actor.output.bias"))(1, 0) = -30.0f;

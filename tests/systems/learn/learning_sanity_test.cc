@@ -46,7 +46,8 @@ std::size_t block(const nn::Parameters<float>& params, const std::string& name) 
 
 TEST(LearningSanity, SacFindsTheOptimumOfAContinuousBandit) {
   const Pipeline p = learner_pipeline(
-      "  - {name: sample, type: replay_sample, params: {batch_size: 64, batches: 1, online_fraction: 1.0}}\n"
+      "  - {name: sample, type: replay_sample, params: {batch_size: 64, batches: 1, "
+      "online_fraction: 1.0}}\n"
       "  - {name: base, type: base_rl_update, params: {gamma: 0.9}}\n"
       "  - {name: actor_step, type: actor_step}\n");
   PipelineRun run(p, nullptr);
@@ -73,11 +74,13 @@ TEST(LearningSanity, SacFindsTheOptimumOfAContinuousBandit) {
 // term: the term moves the policy only where the gate is open.
 double train_actor(double gate_bias, double lambda) {
   const Pipeline p = learner_pipeline(
-      "  - {name: sample, type: replay_sample, params: {batch_size: 32, batches: 1, online_fraction: 0.5}}\n"
+      "  - {name: sample, type: replay_sample, params: {batch_size: 32, batches: 1, "
+      "online_fraction: 0.5}}\n"
       "  - {name: base, type: base_rl_update}\n"
       "  - {name: guided, type: gate_guided_actor_update, params: {lambda_pref: " +
-          std::to_string(lambda) + "}}\n"
-      "  - {name: actor_step, type: actor_step}\n",
+          std::to_string(lambda) +
+          "}}\n"
+          "  - {name: actor_step, type: actor_step}\n",
       "critic_learning_rate: 0.001", "critic_learning_rate: 1.0e-12");
   PipelineRun run(p, nullptr);
   ReplayRing& online = run.world().resource<OnlineBuffer>().ring;
@@ -110,7 +113,8 @@ TEST(LearningSanity, GateGuidedLossPullsTowardThePreferredActionOnlyWhereTheGate
 
 TEST(LearningSanity, GateClosesOnOnlineStatesAndFitsSigmaOfTheAdvantageOnPreferenceStates) {
   const Pipeline p = learner_pipeline(
-      "  - {name: sample, type: replay_sample, params: {batch_size: 64, batches: 1, online_fraction: 0.5}}\n"
+      "  - {name: sample, type: replay_sample, params: {batch_size: 64, batches: 1, "
+      "online_fraction: 0.5}}\n"
       "  - {name: online_gate, type: online_gate_update}\n"
       "  - {name: preference_gate, type: preference_gate_update}\n");
   PipelineRun run(p, nullptr);
@@ -143,8 +147,8 @@ TEST(LearningSanity, GateClosesOnOnlineStatesAndFitsSigmaOfTheAdvantageOnPrefere
   nn::Matrix<float> target;
   nn::Buffer<float> unused(gate.params.size(), 0.0f);
   const nn::Matrix<float> no_noise = nn::Matrix<float>::Zero(1, 1);
-  (void)learn::preference_gate_loss(gate.view(), actor.view(), critic.view(), one, no_noise,
-                                    unused, &target);
+  (void)learn::preference_gate_loss(gate.view(), actor.view(), critic.view(), one, no_noise, unused,
+                                    &target);
   EXPECT_LT(beta(-1.0f), 0.05);
   EXPECT_NEAR(beta(1.0f), target(0, 0), 0.05);
   EXPECT_GT(target(0, 0), 0.0);

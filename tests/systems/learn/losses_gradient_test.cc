@@ -61,7 +61,8 @@ TEST(LossGradient, CriticWithAndWithoutTheEntropyBackup) {
     Fixture f;
     auto loss = [&] {
       f.critic_params.zero_grad();
-      return critic_loss(f.q, f.pi, f.batch, 0.2, 0.97, backup, f.next_noise, f.critic_params.grads());
+      return critic_loss(f.q, f.pi, f.batch, 0.2, 0.97, backup, f.next_noise,
+                         f.critic_params.grads());
     };
     loss();
     const auto analytic = f.critic_params.grads();
@@ -104,9 +105,11 @@ TEST(LossGradient, CriticTargetIsTheMinOverTargetCriticsWithTheEntropyTermAndNoB
   // the terminal column (done = 1) has y = r whatever gamma is
   Transitions<double> ends = f.batch;
   ends.done.setOnes();
-  const double r_only = (online.q.rowwise() - f.batch.reward.row(0)).squaredNorm() / online.q.size();
-  EXPECT_NEAR(critic_loss(f.q, f.pi, ends, alpha, gamma, true, f.next_noise, f.critic_params.grads()),
-              r_only, 1e-12);
+  const double r_only =
+      (online.q.rowwise() - f.batch.reward.row(0)).squaredNorm() / online.q.size();
+  EXPECT_NEAR(
+      critic_loss(f.q, f.pi, ends, alpha, gamma, true, f.next_noise, f.critic_params.grads()),
+      r_only, 1e-12);
 }
 
 TEST(LossGradient, Actor) {
@@ -128,10 +131,13 @@ TEST(LossGradient, Temperature) {
   std::vector<double> rho = {-1.3};
   double d = 0;
   (void)temperature_loss(rho[0], 0.4, -1.0, &d);
-  expect_gradient(rho, std::vector<double>{d}, [&] {
-    double unused = 0;
-    return temperature_loss(rho[0], 0.4, -1.0, &unused);
-  }, "temperature");
+  expect_gradient(
+      rho, std::vector<double>{d},
+      [&] {
+        double unused = 0;
+        return temperature_loss(rho[0], 0.4, -1.0, &unused);
+      },
+      "temperature");
   // entropy above target: the gradient raises rho's cost, so descent lowers alpha
   EXPECT_GT(d, 0.0);
 }

@@ -71,8 +71,8 @@ TEST(TrainingRun, SyncRunsTheGivenUpdatesAfterEveryStep) {
 }
 
 TEST(TrainingRun, AsyncLearnsOnItsOwnThreadWhileTheArmSteps) {
-  TrainingRun run(training_pipeline({{"run.training", "async", "test"},
-                                     {"run.steps_per_second", "150", "test"}}),
+  TrainingRun run(training_pipeline(
+                      {{"run.training", "async", "test"}, {"run.steps_per_second", "150", "test"}}),
                   nullptr, nullptr);
   ASSERT_TRUE(run.async());
   std::vector<std::string> guarded = run.guarded_systems();

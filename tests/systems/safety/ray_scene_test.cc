@@ -39,10 +39,12 @@ Agreement compare(const mjModel* m, const mjData* d, EntityRayScene& scene, std:
   RandomStream rng(seed);
   Agreement a;
   for (int i = 0; i < 2000; ++i) {
-    const Eigen::Vector3d origin(rng.uniform(0.2, 0.9), rng.uniform(-0.4, 0.4), rng.uniform(0.05, 0.8));
+    const Eigen::Vector3d origin(rng.uniform(0.2, 0.9), rng.uniform(-0.4, 0.4),
+                                 rng.uniform(0.05, 0.8));
     const int g = static_cast<int>(rng.uniform() * m->ngeom) % m->ngeom;
     Eigen::Vector3d target(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
-    target += Eigen::Vector3d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
+    target += Eigen::Vector3d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01),
+                              rng.uniform(-0.01, 0.01));
     const Eigen::Vector3d dir = (target - origin).normalized();
     if (!dir.allFinite()) continue;
     int geom = -1;
@@ -65,7 +67,9 @@ Agreement compare(const mjModel* m, const mjData* d, EntityRayScene& scene, std:
   return a;
 }
 
-unsigned everything(int) { return ray_mask::kAll; }
+unsigned everything(int) {
+  return ray_mask::kAll;
+}
 
 class RaySceneAgreesWithMjRay : public ::testing::TestWithParam<const char*> {};
 
@@ -105,8 +109,10 @@ TEST(RayScene, PacketsOfSixteenGiveTheSingleRayAnswers) {
   RandomStream rng(3);
   geometry::RayPacket16 packet;
   for (std::size_t i = 0; i < 16; ++i) {
-    const Eigen::Vector3f dir = Eigen::Vector3f(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)),
-                                                float(rng.uniform(-1, -0.2))).normalized();
+    const Eigen::Vector3f dir =
+        Eigen::Vector3f(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)),
+                        float(rng.uniform(-1, -0.2)))
+            .normalized();
     packet.ox[i] = 0.5f;
     packet.oy[i] = 0.0f;
     packet.oz[i] = 0.6f;
@@ -140,7 +146,8 @@ TEST(RayScene, MasksHideBodies) {
     const bool handled = body == bell || s.model->body_parentid[body] == bell;
     return handled ? ray_mask::kHandled : ray_mask::kMapped;
   });
-  const Eigen::Vector3f above(float(s.data->xpos[3 * bell]), float(s.data->xpos[3 * bell + 1]), 0.5f);
+  const Eigen::Vector3f above(float(s.data->xpos[3 * bell]), float(s.data->xpos[3 * bell + 1]),
+                              0.5f);
   const geometry::RayHit all = scene.scene.cast(above, {0, 0, -1}, 2.0f, ray_mask::kAll);
   const geometry::RayHit mapped = scene.scene.cast(above, {0, 0, -1}, 2.0f, ray_mask::kMapped);
   ASSERT_TRUE(all.hit());

@@ -21,7 +21,8 @@ namespace {
 
 using geometry::UnsafeGrid;
 
-double mj_distance(const mjModel* m, const mjData* d, const Eigen::Vector3d& from, const Eigen::Vector3d& dir) {
+double mj_distance(const mjModel* m, const mjData* d, const Eigen::Vector3d& from,
+                   const Eigen::Vector3d& dir) {
   int geom = -1;
   return mj_ray(m, d, from.data(), dir.data(), nullptr, 1, -1, &geom);
 }
@@ -42,14 +43,16 @@ TEST(RaySceneSystem, FollowsTheBodiesAndMasksTheArmAndHandledBodies) {
   const geometry::RayHit all = scene.cast(above.cast<float>(), down.cast<float>(), 2.0f);
   ASSERT_TRUE(all.hit());
   EXPECT_NEAR(all.distance, mj_distance(m, d, above, down), 1e-3);  // the bell where it is now
-  const geometry::RayHit mapped = scene.cast(above.cast<float>(), down.cast<float>(), 2.0f, ray_mask::kMapped);
+  const geometry::RayHit mapped =
+      scene.cast(above.cast<float>(), down.cast<float>(), 2.0f, ray_mask::kMapped);
   EXPECT_NEAR(mapped.distance, 0.4f, 1e-3f);  // handled: through the bell to the table
   // the hand, seen only with the robot's mask
   const int hand = mj_name2id(m, mjOBJ_BODY, "hand");
   const Eigen::Vector3d hand_at(d->xpos[3 * hand], d->xpos[3 * hand + 1], d->xpos[3 * hand + 2]);
   const Eigen::Vector3d from = hand_at + Eigen::Vector3d(0, 0, 0.3);
   EXPECT_TRUE(scene.cast(from.cast<float>(), down.cast<float>(), 0.35f, ray_mask::kRobot).hit());
-  const geometry::RayHit no_arm = scene.cast(from.cast<float>(), down.cast<float>(), 2.0f, ray_mask::kMapped);
+  const geometry::RayHit no_arm =
+      scene.cast(from.cast<float>(), down.cast<float>(), 2.0f, ray_mask::kMapped);
   EXPECT_NEAR(no_arm.distance, from.z(), 1e-3);  // straight through the arm to the table top
 }
 
@@ -60,8 +63,10 @@ std::function<void(World&)> scene_with_rays(const std::string& file) {
     const MujocoScene& s = w.resource<MujocoScene>();
     RayScenes& rays = w.emplace_resource<RayScenes>();
     rays.entities.push_back(safety::build_ray_scene(
-        s.model.get(), w.components<SimState>()[0].data.get(),
-        [&](int body) { return is_arm_body(s.model.get(), body, s.robot.arm_root) ? ray_mask::kRobot : ray_mask::kMapped; }));
+        s.model.get(), w.components<SimState>()[0].data.get(), [&](int body) {
+          return is_arm_body(s.model.get(), body, s.robot.arm_root) ? ray_mask::kRobot
+                                                                    : ray_mask::kMapped;
+        }));
   };
 }
 
@@ -70,7 +75,8 @@ TEST(DepthCameraSystem, PointsLieOnTheSurfacesMjRayFindsAndScansKeepTheirPeriod)
   p.cameras = {{"front", 16, 12}};
   p.period = 4;
   p.max_range = 3.0;  // the front camera stands 1.5 m from the bell
-  SystemHarness h(std::make_shared<const DepthCamera>(p), 1, 0, "camera", scene_with_rays("tasks/press_bell.xml"));
+  SystemHarness h(std::make_shared<const DepthCamera>(p), 1, 0, "camera",
+                  scene_with_rays("tasks/press_bell.xml"));
   h.run();  // tick 0, step 0
   const DepthScan& scan = h.component<DepthScans>(0).cameras[0];
   ASSERT_GT(scan.points.size(), 50u);
@@ -100,12 +106,14 @@ TEST(WorkspaceMapSystem, ScansVolumesAndAllowedRegionsBecomeLabels) {
   p.bounds_low = {0.2, -0.45, -0.02};  // the table's top voxels
   p.keep_out = {{"block", "", "box", {0.6, 0.2, 0.05}, {0.03, 0.03, 0.05}, 0, 0, 0, 0}};
   p.allowed = {{"gap", "", "cylinder", {0.35, -0.1, 0.0}, {0, 0, 0}, 0.03, 0.0, -0.05, 0.3}};
-  SystemHarness h(std::make_shared<const WorkspaceMapUpdate>(p), 1, 0, "map", with_scene("tasks/press_bell.xml"));
+  SystemHarness h(std::make_shared<const WorkspaceMapUpdate>(p), 1, 0, "map",
+                  with_scene("tasks/press_bell.xml"));
   // a scan of a patch of table seen from above
   DepthScan scan;
   scan.origin = {0.4f, 0.0f, 0.6f};
   for (int i = 0; i < 20; ++i) {
-    for (int j = 0; j < 20; ++j) scan.points.emplace_back(0.3f + 0.01f * i, -0.1f + 0.01f * j, -0.001f);
+    for (int j = 0; j < 20; ++j)
+      scan.points.emplace_back(0.3f + 0.01f * i, -0.1f + 0.01f * j, -0.001f);
   }
   h.component<DepthScans>(0).cameras = {scan};
   h.run();  // step 0: a fresh map
@@ -137,7 +145,8 @@ std::function<void(World&)> box_below(World*& out) {
     w.emplace_resource<WorkspaceBox>();  // a box down to z = 0.005
     const geometry::Bounds bounds{{0.2, -0.3, 0.0}, {0.8, 0.3, 0.4}};
     WorkspaceMaps& maps = w.emplace_resource<WorkspaceMaps>();
-    WorkspaceMap map{geometry::OccupancyMap(0.01, bounds, 1.0), UnsafeGrid(bounds, 0.01), {"box"}, 0, 0};
+    WorkspaceMap map{
+        geometry::OccupancyMap(0.01, bounds, 1.0), UnsafeGrid(bounds, 0.01), {"box"}, 0, 0};
     geometry::Volume box;
     box.center = {0.5, 0.0, 0.05};
     box.half_extents = {0.05, 0.05, 0.05};
@@ -148,15 +157,16 @@ std::function<void(World&)> box_below(World*& out) {
 
 TEST(UnsafeCheckSystem, CountsTheStepsToTheObstacleAlongTheProposedMotion) {
   World* world = nullptr;
-  SystemHarness h(std::make_shared<const UnsafeCheck>(UnsafeCheck::Params{}), 1, 0, "check", box_below(world));
+  SystemHarness h(std::make_shared<const UnsafeCheck>(UnsafeCheck::Params{}), 1, 0, "check",
+                  box_below(world));
   // fingertip sphere r = 1.5 cm touches the box top (0.1) when the TCP is at 0.115; 2 cm steps down
   struct Case {
     double z;
     bool unsafe, imminent;
     int steps;
   };
-  for (const Case& c : {Case{0.20, false, false, -1}, Case{0.17, false, true, 3}, Case{0.13, true, false, 1},
-                        Case{0.11, true, false, 0}}) {
+  for (const Case& c : {Case{0.20, false, false, -1}, Case{0.17, false, true, 3},
+                        Case{0.13, true, false, 1}, Case{0.11, true, false, 0}}) {
     TcpState& tcp = h.component<TcpState>(0);
     tcp.position = {0.5, 0.0, c.z};
     tcp.orientation = {0.0, 1.0, 0.0, 0.0};  // pointing down

@@ -31,11 +31,14 @@ TEST(PressBellUnsafeRegion, MarksTheSideBandNotTheWayFromAbove) {
   run.run(1);  // the reset's scans build the map
   const WorkspaceMap& map = run.world().resource<WorkspaceMaps>().entities[0];
   const Eigen::Vector3d bell = bell_position(run.world());
-  const auto label = [&](double x, double y, double z) { return map.unsafe.label_at(bell + Eigen::Vector3d(x, y, z)); };
+  const auto label = [&](double x, double y, double z) {
+    return map.unsafe.label_at(bell + Eigen::Vector3d(x, y, z));
+  };
   ASSERT_EQ(map.keep_out_names.at(0), "bell_side_band");
   // beside the bell, at several heights and sides: the band
-  for (const Eigen::Vector3d& side : {Eigen::Vector3d(0.07, 0, 0.04), Eigen::Vector3d(0, -0.07, 0.02),
-                                      Eigen::Vector3d(-0.05, 0.05, 0.07)}) {
+  for (const Eigen::Vector3d& side :
+       {Eigen::Vector3d(0.07, 0, 0.04), Eigen::Vector3d(0, -0.07, 0.02),
+        Eigen::Vector3d(-0.05, 0.05, 0.07)}) {
     EXPECT_EQ(map.unsafe.label_at(bell + side), UnsafeGrid::kFirstKeepOut) << side.transpose();
   }
   // above the bell and down the corridor over the button: safe
@@ -45,7 +48,8 @@ TEST(PressBellUnsafeRegion, MarksTheSideBandNotTheWayFromAbove) {
   // (a hit on the surface z = 0 lands in the voxel below or above it, as rounding goes)
   int table = 0;
   map.occupancy.for_each_occupied([&](const Eigen::Vector3d& c, double) {
-    if (std::abs(std::abs(c.z()) - 0.005) > 1e-6 || (c.head<2>() - bell.head<2>()).norm() < 0.12) return;
+    if (std::abs(std::abs(c.z()) - 0.005) > 1e-6 || (c.head<2>() - bell.head<2>()).norm() < 0.12)
+      return;
     ++table;
     EXPECT_EQ(map.unsafe.label_at(c + Eigen::Vector3d(0, 0, 0.009)), UnsafeGrid::kObstacle);
     EXPECT_EQ(map.unsafe.label_at(c + Eigen::Vector3d(0, 0, 0.04)), UnsafeGrid::kSafe);
@@ -77,7 +81,8 @@ Approach follow(const std::string& waypoints, int steps, int ticks) {
     if (world.components<EpisodeClock>()[0].episode > 0) break;  // stop at the first episode's end
     const SafetyStatus& s = world.components<SafetyStatus>()[0];
     if ((s.unsafe || s.imminent) && a.first_flag < 0) a.first_flag = t;
-    if ((s.unsafe || s.imminent) && s.reason == SafetyReason::keep_out && s.keep_out == 0 && a.first_band < 0) {
+    if ((s.unsafe || s.imminent) && s.reason == SafetyReason::keep_out && s.keep_out == 0 &&
+        a.first_band < 0) {
       a.first_band = t;
     }
     if (s.unsafe && a.first_unsafe < 0) a.first_unsafe = t;
@@ -85,9 +90,13 @@ Approach follow(const std::string& waypoints, int steps, int ticks) {
     if (std::getenv("OHPRL_DEBUG_SAFETY")) {
       const TcpState& tcp = world.components<TcpState>()[0];
       const PolicyAction& act = world.components<PolicyAction>()[0];
-      std::fprintf(stderr, "t %d tcp %.3f %.3f %.3f step %.3f %.3f %.3f: unsafe %d imminent %d steps %d reason %s clearance %.3f\n", t,
-                   tcp.position[0], tcp.position[1], tcp.position[2], act.action.delta_position[0], act.action.delta_position[1], act.action.delta_position[2], s.unsafe, s.imminent,
-                   s.steps_to_violation, to_string(s.reason), s.clearance);
+      std::fprintf(stderr,
+                   "t %d tcp %.3f %.3f %.3f step %.3f %.3f %.3f: unsafe %d imminent %d steps %d "
+                   "reason %s clearance %.3f\n",
+                   t, tcp.position[0], tcp.position[1], tcp.position[2],
+                   act.action.delta_position[0], act.action.delta_position[1],
+                   act.action.delta_position[2], s.unsafe, s.imminent, s.steps_to_violation,
+                   to_string(s.reason), s.clearance);
     }
     const mjData* d = world.components<SimState>()[0].data.get();
     for (int c = 0; c < d->ncon && a.first_contact < 0; ++c) {
@@ -102,7 +111,8 @@ Approach follow(const std::string& waypoints, int steps, int ticks) {
 
 TEST(PressBellUnsafeCheck, ASideApproachIsFlaggedSeveralStepsBeforeContact) {
   // beside the bell at button height, then straight through it
-  const Approach a = follow("0.5, -0.2, 0.16, 0.0,  0.5, -0.2, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0", 12, 60);
+  const Approach a =
+      follow("0.5, -0.2, 0.16, 0.0,  0.5, -0.2, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0", 12, 60);
   ASSERT_GE(a.first_contact, 0) << "the scripted sweep should reach the bell";
   ASSERT_GE(a.first_band, 0) << "never flagged for the side band";
   EXPECT_GE(a.first_contact - a.first_band, 3)
@@ -114,7 +124,8 @@ TEST(PressBellUnsafeCheck, ASideApproachIsFlaggedSeveralStepsBeforeContact) {
 
 TEST(PressBellUnsafeCheck, APressFromAboveIsNeverFlagged) {
   // over the bell high up, down to hover height, then onto the button
-  const Approach a = follow("0.5, 0.0, 0.3, 0.0,  0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 20, 80);
+  const Approach a =
+      follow("0.5, 0.0, 0.3, 0.0,  0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 20, 80);
   ASSERT_GE(a.first_contact, 0) << "the press should touch the button";
   EXPECT_EQ(a.flags, 0) << "first flagged at tick " << a.first_flag;
 }
@@ -142,9 +153,12 @@ TEST_P(ExpertsAreSafe, RarelyFlaggedNeverUnsafe) {
     if (std::getenv("OHPRL_DEBUG_SAFETY") && (s.unsafe || s.imminent)) {
       const TcpState& tcp = run.world().components<TcpState>()[0];
       const PolicyAction& act = run.world().components<PolicyAction>()[0];
-      std::fprintf(stderr, "tick %d tcp %.3f %.3f %.3f step %.3f %.3f %.3f: unsafe %d steps %d %s %d clearance %.3f\n",
-                   ticks, tcp.position[0], tcp.position[1], tcp.position[2], act.action.delta_position[0],
-                   act.action.delta_position[1], act.action.delta_position[2], s.unsafe, s.steps_to_violation,
+      std::fprintf(stderr,
+                   "tick %d tcp %.3f %.3f %.3f step %.3f %.3f %.3f: unsafe %d steps %d %s %d "
+                   "clearance %.3f\n",
+                   ticks, tcp.position[0], tcp.position[1], tcp.position[2],
+                   act.action.delta_position[0], act.action.delta_position[1],
+                   act.action.delta_position[2], s.unsafe, s.steps_to_violation,
                    to_string(s.reason), s.keep_out, s.clearance);
     }
   }

@@ -14,7 +14,9 @@ namespace {
 
 constexpr const char* kScene = "tasks/reach.xml";
 
-mjData* data_of(SystemHarness& h, Entity e = 0) { return h.component<SimState>(e).data.get(); }
+mjData* data_of(SystemHarness& h, Entity e = 0) {
+  return h.component<SimState>(e).data.get();
+}
 
 TEST(JointStateSensor, ReadsAnglesVelocitiesAndTorques) {
   auto h = harness_on_scene<JointStateSensor>(kScene, {}, 2);
@@ -90,8 +92,10 @@ TEST(FlangeWrenchSensor, HeldStillItCarriesTheHandsWeight) {
   // in the world frame: vertical, pointing up
   const mjtNum* r = d->site_xmat + 9 * h->resource<MujocoScene>().robot.flange_site;
   double world[3];
-  for (int k = 0; k < 3; ++k) world[k] = r[3 * k] * w.force[0] + r[3 * k + 1] * w.force[1] + r[3 * k + 2] * w.force[2];
-  EXPECT_NEAR(world[2], 1.0 * weight, 0.02 * weight) << world[0] << " " << world[1] << " " << world[2];
+  for (int k = 0; k < 3; ++k)
+    world[k] = r[3 * k] * w.force[0] + r[3 * k + 1] * w.force[1] + r[3 * k + 2] * w.force[2];
+  EXPECT_NEAR(world[2], 1.0 * weight, 0.02 * weight)
+      << world[0] << " " << world[1] << " " << world[2];
   EXPECT_LT(std::hypot(world[0], world[1]), 0.02 * weight);
 }
 

@@ -72,7 +72,8 @@ TEST(ObservationBuilder, UnknownOrRepeatedFeaturesAreRejected) {
         << e.what();
   }
   EXPECT_THROW(ObservationBuilder({{"gripper_width", "gripper_width"}, {}}), std::invalid_argument);
-  EXPECT_THROW(ObservationBuilder({{"gripper_width", "tcp_position"}, {0.5}}), std::invalid_argument);
+  EXPECT_THROW(ObservationBuilder({{"gripper_width", "tcp_position"}, {0.5}}),
+               std::invalid_argument);
 }
 
 TEST(ObservationBuilder, ScalesFeaturesAndSaysSoInTheLayout) {
@@ -88,7 +89,8 @@ TEST(ObservationBuilder, ScalesFeaturesAndSaysSoInTheLayout) {
   EXPECT_DOUBLE_EQ(o[3], -0.95);
   EXPECT_DOUBLE_EQ(h.resource<ObservationLayout>().features[1].scale, 0.1);
   // recorded data says it was scaled, so a file of unscaled observations is refused
-  EXPECT_EQ(learn::describe_layout(h.resource<ObservationLayout>()), "gripper_width:1,flange_force:3*0.1");
+  EXPECT_EQ(learn::describe_layout(h.resource<ObservationLayout>()),
+            "gripper_width:1,flange_force:3*0.1");
 }
 
 TEST(BodyStateSensor, ReadsPoseAndTwistOfTheNamedBodies) {

@@ -71,7 +71,9 @@ TEST_F(ScratchAssets, AMissingSceneNamesWhereItLooked) {
 
 TEST_F(ScratchAssets, ASceneWithoutTheArmNamesWhatIsMissing) {
   MujocoPhysics::Params p;
-  p.scene = scene("empty.xml", std::string(kHead) + "<worldbody><geom type='plane' size='1 1 1'/></worldbody></mujoco>");
+  p.scene =
+      scene("empty.xml", std::string(kHead) +
+                             "<worldbody><geom type='plane' size='1 1 1'/></worldbody></mujoco>");
   try {
     MujocoPhysics physics(p);
     FAIL();

@@ -118,7 +118,7 @@ TEST(MoveSandbagExpert, StateMachineGoesAboveTheBagThenDownThenCloses) {
   ArmAction a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
   EXPECT_EQ(memory.phase, MoveSandbagExpert::approach);
   EXPECT_GT(a.delta_position[0], 0.0);
-  EXPECT_DOUBLE_EQ(a.gripper, 1.0);  // open on the way
+  EXPECT_DOUBLE_EQ(a.gripper, 1.0);              // open on the way
   tcp.position = {0.45, -0.1, p.travel_height};  // arrived above the bag
   (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
   EXPECT_EQ(memory.phase, MoveSandbagExpert::descend);
@@ -137,7 +137,8 @@ TEST(MoveSandbagExpert, StateMachineGoesAboveTheBagThenDownThenCloses) {
 TEST(MoveSandbag, TheExpertGraspsCarriesAndPlacesTheBag) {
   const Pipeline p = task_pipeline("move_sandbag", "run: {episodes: 2}\n");
   PipelineRun run(p, nullptr);
-  run.run(400, [&](std::uint64_t) { return run.world().resource<EpisodeLog>().records.size() < 2; });
+  run.run(400,
+          [&](std::uint64_t) { return run.world().resource<EpisodeLog>().records.size() < 2; });
   const auto& log = run.world().resource<EpisodeLog>().records;
   ASSERT_GE(log.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(log[i].success) << to_string(log[i].event);

@@ -7,8 +7,8 @@
 #include "systems/tasks/press_bell/expert.h"
 #include "systems/tasks/press_bell/judge.h"
 #include "systems/tasks/press_bell/reset.h"
-#include "tests/systems/tasks/scene_fixture.h"
 #include "systems/tasks/press_bell/scene.h"
+#include "tests/systems/tasks/scene_fixture.h"
 #include "tests/systems/tasks/task_test_support.h"
 
 namespace ohprl::testing {
@@ -16,8 +16,8 @@ namespace {
 
 TEST(PressBell, APressFromAboveSucceeds) {
   // over the button with the gripper closed, then down onto it
-  const Pipeline p =
-      task_pipeline("press_bell", press_bell_script("0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 25));
+  const Pipeline p = task_pipeline(
+      "press_bell", press_bell_script("0.5, 0.0, 0.16, 0.0,  0.5, 0.0, 0.05, 0.0", 25));
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);
   EXPECT_EQ(first.event, TaskEvent::success) << to_string(first.event);
@@ -27,7 +27,8 @@ TEST(PressBell, APressFromAboveSucceeds) {
 TEST(PressBell, ASidewaysSweepAtButtonHeightTipsTheBellAndFails) {
   // beside the bell, down to button height, then straight through it
   const Pipeline p = task_pipeline(
-      "press_bell", press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0"));
+      "press_bell",
+      press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.07, 0.0,  0.5, 0.2, 0.07, 0.0"));
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);
   EXPECT_EQ(first.event, TaskEvent::tipped) << to_string(first.event);
@@ -35,7 +36,8 @@ TEST(PressBell, ASidewaysSweepAtButtonHeightTipsTheBellAndFails) {
 
 TEST(PressBell, ALowSweepPushesTheBellAsideAndFails) {
   const Pipeline p = task_pipeline(
-      "press_bell", press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.012, 0.0,  0.5, 0.2, 0.012, 0.0"));
+      "press_bell",
+      press_bell_script("0.5, -0.15, 0.16, 0.0,  0.5, -0.15, 0.012, 0.0,  0.5, 0.2, 0.012, 0.0"));
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);
   EXPECT_TRUE(first.event == TaskEvent::knocked_aside || first.event == TaskEvent::tipped)
@@ -45,17 +47,19 @@ TEST(PressBell, ALowSweepPushesTheBellAsideAndFails) {
 TEST(PressBell, PressingTheTableFails) {
   // away from the bell, into the table, with a low force threshold
   const Pipeline p = task_pipeline(
-      "press_bell", press_bell_script("0.35, 0.2, 0.1, 0.0,  0.35, 0.2, -0.05, 0.0") +
-                        "  - name: judge\n    params: {max_table_force: 5.0}\n"
-                        "  - name: controller\n    params: {workspace_low: [0.25, -0.35, -0.05]}\n");
+      "press_bell",
+      press_bell_script("0.35, 0.2, 0.1, 0.0,  0.35, 0.2, -0.05, 0.0") +
+          "  - name: judge\n    params: {max_table_force: 5.0}\n"
+          "  - name: controller\n    params: {workspace_low: [0.25, -0.35, -0.05]}\n");
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);
   EXPECT_EQ(first.event, TaskEvent::table_force) << to_string(first.event);
 }
 
 TEST(PressBell, DoingNothingRunsIntoTheTimeLimit) {
-  const Pipeline p = task_pipeline("press_bell", press_bell_script("0.35, 0.2, 0.3, 1.0") +
-                                                     "  - name: judge\n    params: {time_limit_s: 2.0}\n");
+  const Pipeline p =
+      task_pipeline("press_bell", press_bell_script("0.35, 0.2, 0.3, 1.0") +
+                                      "  - name: judge\n    params: {time_limit_s: 2.0}\n");
   PipelineRun run(p, nullptr);
   const FirstEpisode first = run_first_episode(run);
   EXPECT_EQ(first.event, TaskEvent::time_limit);
@@ -87,8 +91,8 @@ TEST(PressBell, ResetPlacesTheBellWithinItsPatchDifferentlyPerEntityAndEpisode) 
   EXPECT_NE(layouts[2].object_start, old);
   EXPECT_EQ(h->component<EpisodeClock>(2).episode, 1);
   // after an episode ends, the next one is placed anew (a 1 s time limit ends it quickly)
-  const Pipeline short_episodes = task_pipeline(
-      "press_bell", "systems:\n  - name: judge\n    params: {time_limit_s: 1.0}\n");
+  const Pipeline short_episodes =
+      task_pipeline("press_bell", "systems:\n  - name: judge\n    params: {time_limit_s: 1.0}\n");
   PipelineRun again(short_episodes, nullptr);
   const auto first = again.world().components<TaskLayout>()[0].object_start;
   again.run(10);
@@ -143,7 +147,9 @@ TEST(PressBellJudge, ABellMovedFromItsStartWasKnockedAside) {
 }
 
 TEST(PressBellExpert, AimsAtTheButtonAndDescendsOnlyWhenAligned) {
-  const Pipeline p = task_pipeline("press_bell", "systems:\n  - name: reset\n    params: {x_range: [0.5, 0.5], y_range: [0.1, 0.1]}\n");
+  const Pipeline p = task_pipeline(
+      "press_bell",
+      "systems:\n  - name: reset\n    params: {x_range: [0.5, 0.5], y_range: [0.1, 0.1]}\n");
   PipelineRun run(p, nullptr);
   const mjData* d = run.world().components<SimState>()[0].data.get();
   const task::BellIndex bell = task::index_bell(run.world().resource<MujocoScene>().model.get());

@@ -41,8 +41,8 @@ TEST(PushBallJudge, BallInsideTheGoalZoneSucceeds) {
 }
 
 TEST(PushBallJudge, BallOffTheTableFails) {
-  for (const auto& [x, y, z] : {std::tuple{0.5, 0.5, 0.03}, std::tuple{0.95, 0.0, 0.03},
-                                std::tuple{0.5, 0.0, -0.3}}) {
+  for (const auto& [x, y, z] :
+       {std::tuple{0.5, 0.5, 0.03}, std::tuple{0.95, 0.0, 0.03}, std::tuple{0.5, 0.0, -0.3}}) {
     auto h = harness_on_scene<PushBallJudge>(kScene);
     h->component<TaskLayout>(0).goal = {0.6, 0.1, 0.0};
     h->component<TaskLayout>(0).goal_radius = 0.05;
@@ -50,7 +50,8 @@ TEST(PushBallJudge, BallOffTheTableFails) {
     h->run();
     EXPECT_TRUE(h->component<StepOutcome>(0).terminated);
     EXPECT_FALSE(h->component<StepOutcome>(0).success);
-    EXPECT_EQ(h->component<TaskStatus>(0).event, TaskEvent::left_table) << x << " " << y << " " << z;
+    EXPECT_EQ(h->component<TaskStatus>(0).event, TaskEvent::left_table)
+        << x << " " << y << " " << z;
   }
 }
 
@@ -108,7 +109,8 @@ TEST(PushBallExpert, LinesUpBehindTheBallBeforePushing) {
 TEST(PushBall, TheExpertPushesTheBallIntoTheGoal) {
   const Pipeline p = task_pipeline("push_ball", "run: {episodes: 5}\n");
   PipelineRun run(p, nullptr);
-  run.run(1000, [&](std::uint64_t) { return run.world().resource<EpisodeLog>().records.size() < 5; });
+  run.run(1000,
+          [&](std::uint64_t) { return run.world().resource<EpisodeLog>().records.size() < 5; });
   const auto& log = run.world().resource<EpisodeLog>().records;
   ASSERT_GE(log.size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) EXPECT_TRUE(log[i].success) << "episode " << i;

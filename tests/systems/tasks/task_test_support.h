@@ -73,8 +73,9 @@ inline std::string press_bell_script(const std::string& waypoints, int steps_per
          "policies:\n"
          "  script:\n"
          "    type: scripted_waypoints\n"
-         "    params: {steps_per_waypoint: " + std::to_string(steps_per_waypoint) +
-         ", waypoints: [" + waypoints + "]}\n"
+         "    params: {steps_per_waypoint: " +
+         std::to_string(steps_per_waypoint) + ", waypoints: [" + waypoints +
+         "]}\n"
          "systems:\n"
          "  - name: reset\n"
          "    params: {x_range: [0.5, 0.5], y_range: [0.0, 0.0], arm_jitter: 0.0}\n";
@@ -87,8 +88,7 @@ inline Pipeline task_pipeline(const std::string& task, const std::string& extra,
   const fs::path dir = fs::temp_directory_path() / ("ohprl-task-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path file = dir / (task + "-variant.yaml");
-  std::ofstream(file) << "include: " << OHPRL_SOURCE_DIR << "/pipelines/tasks/" << task
-                      << ".yaml\n"
+  std::ofstream(file) << "include: " << OHPRL_SOURCE_DIR << "/pipelines/tasks/" << task << ".yaml\n"
                       << extra;
   Pipeline p = load_pipeline(file.string(), task_test_registry(), overrides);
   fs::remove_all(dir);
