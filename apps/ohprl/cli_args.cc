@@ -98,6 +98,37 @@ std::vector<std::string> Args::values(const std::string& flag) const {
   return out;
 }
 
+std::optional<double> Args::number(const std::string& flag, double lo, double hi) const {
+  const auto text = value(flag);
+  if (!text) return std::nullopt;
+  const auto parsed = parse_double(*text);
+  if (!parsed || !(*parsed >= lo && *parsed <= hi)) {
+    throw UsageError("--" + flag + " expects a number in [" + format_double(lo) + ", " +
+                     format_double(hi) + "], got '" + *text + "'");
+  }
+  return parsed;
+}
+
+std::optional<std::vector<std::int64_t>> Args::integers(const std::string& flag, std::int64_t lo,
+                                                        std::int64_t hi) const {
+  const auto text = value(flag);
+  if (!text) return std::nullopt;
+  std::vector<std::int64_t> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text->find(',', start);
+    const auto n = parse_int64(text->substr(start, comma - start));
+    if (!n || *n < lo || *n > hi) {
+      throw UsageError("--" + flag + " expects integers in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "] separated by commas, got '" + *text + "'");
+    }
+    out.push_back(*n);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 std::optional<long long> Args::integer(const std::string& flag, long long lo) const {
   const auto text = value(flag);
   if (!text) return std::nullopt;

@@ -2,6 +2,7 @@
 // value or a missing positional argument is a UsageError (exit code 2).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,12 @@ class Args {
   [[nodiscard]] std::vector<std::string> values(const std::string& flag) const;
   /// A flag's value as an integer >= lo, or nothing when absent; UsageError when malformed.
   [[nodiscard]] std::optional<long long> integer(const std::string& flag, long long lo) const;
+  /// A flag's value as a number in [lo, hi], or nothing when absent; UsageError otherwise.
+  [[nodiscard]] std::optional<double> number(const std::string& flag, double lo, double hi) const;
+  /// A flag's comma-separated integers, each in [lo, hi] ("64,64"), or nothing when absent.
+  [[nodiscard]] std::optional<std::vector<std::int64_t>> integers(const std::string& flag,
+                                                                  std::int64_t lo,
+                                                                  std::int64_t hi) const;
 
  private:
   bool help_ = false;

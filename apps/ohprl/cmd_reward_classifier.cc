@@ -1,38 +1,11 @@
 // ohprl reward-classifier: train a success classifier on a label file (ohprl record-rewards) and
 // report it on held-out episodes, or score a trained model on another label file
 // (runs/classifier_session.h).
-#include <sstream>
-
 #include "apps/ohprl/commands.h"
-#include "engine/pipeline/scalar_format.h"
 #include "runs/classifier_session.h"
 
 namespace ohprl::cli {
 namespace {
-
-std::optional<double> fraction(const Args& args, const std::string& flag, double lo, double hi) {
-  const auto text = args.value(flag);
-  if (!text) return std::nullopt;
-  const auto parsed = parse_double(*text);
-  if (!parsed || !(*parsed >= lo && *parsed <= hi)) {
-    throw UsageError("--" + flag + " expects a number in [" + format_double(lo) + ", " +
-                     format_double(hi) + "], got '" + *text + "'");
-  }
-  return parsed;
-}
-
-std::vector<std::int64_t> widths(const std::string& text) {
-  std::vector<std::int64_t> sizes;
-  std::stringstream list(text);
-  std::string item;
-  while (std::getline(list, item, ',')) {
-    const auto n = parse_int64(item);
-    if (!n || *n < 1 || *n > 4096) throw UsageError("--hidden expects sizes such as 64,64");
-    sizes.push_back(*n);
-  }
-  if (sizes.empty()) throw UsageError("--hidden expects sizes such as 64,64");
-  return sizes;
-}
 
 int reward_classifier(const Args& args) {
   const std::string& action = args.positional(0);
@@ -49,12 +22,12 @@ int reward_classifier(const Args& args) {
   if (!out) throw UsageError("--out MODEL is required");
   request.model = *out;
   request.settings = args.value("settings").value_or("");
-  if (auto h = args.value("hidden")) request.hidden = widths(*h);
+  request.hidden = args.integers("hidden", 1, 4096);
   if (auto n = args.integer("steps", 1)) request.steps = *n;
   if (auto n = args.integer("batch", 2)) request.batch = *n;
   if (auto n = args.integer("seed", 0)) request.seed = static_cast<std::uint64_t>(*n);
-  request.holdout = fraction(args, "holdout", 0.05, 0.5);
-  request.min_precision = fraction(args, "min-precision", 0.5, 1.0);
+  request.holdout = args.number("holdout", 0.05, 0.5);
+  request.min_precision = args.number("min-precision", 0.5, 1.0);
   return runs::train_classifier(request);
 }
 
