@@ -43,7 +43,7 @@ find_package(octomap REQUIRED)
 add_subdirectory(engine)
 add_subdirectory(components)
 add_subdirectory(systems)
-add_subdirectory(runs)
+add_subdirectory(sessions)
 add_subdirectory(apps)
 
 if(OHPRL_BUILD_TESTS)

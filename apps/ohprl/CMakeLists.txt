@@ -12,7 +12,7 @@ add_library(ohprl_cli
   cmd_train.cc
   cmd_validate.cc
   commands.cc)
-target_link_libraries(ohprl_cli PUBLIC ohprl_runs)
+target_link_libraries(ohprl_cli PUBLIC ohprl_sessions)
 target_compile_definitions(ohprl_cli PRIVATE OHPRL_VERSION="${PROJECT_VERSION}")
 
 add_executable(ohprl main.cc)

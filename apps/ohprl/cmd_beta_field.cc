@@ -1,13 +1,13 @@
 // ohprl beta-field: a checkpoint's preference gate beta(s) over gripper positions in its task's
-// plane, the paper's Fig. 6 (runs/beta_field_session.h).
+// plane, the paper's Fig. 6 (sessions/beta_field_session.h).
 #include "apps/ohprl/commands.h"
-#include "runs/beta_field_session.h"
+#include "sessions/beta_field_session.h"
 
 namespace ohprl::cli {
 namespace {
 
 int beta_field(const Args& args) {
-  runs::BetaFieldRequest request;
+  sessions::BetaFieldRequest request;
   request.checkpoint = args.positional(0);
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE.png is required");
@@ -16,7 +16,7 @@ int beta_field(const Args& args) {
   request.resolution = static_cast<int>(args.integer("resolution", 4).value_or(60));
   request.pipeline = args.value("pipeline").value_or("");
   request.overrides = set_overrides(args);
-  return runs::beta_field(request);
+  return sessions::beta_field(request);
 }
 
 }  // namespace

@@ -1,20 +1,20 @@
 // ohprl demos: record successful episodes of a pipeline's expert as a demonstration file that
-// prefills D_p (the pipeline's demonstrate mode; runs/recording.h).
+// prefills D_p (the pipeline's demonstrate mode; sessions/recording.h).
 #include "apps/ohprl/commands.h"
-#include "runs/recording.h"
+#include "sessions/recording.h"
 
 namespace ohprl::cli {
 namespace {
 
 int demos(const Args& args) {
-  runs::DemonstrationRequest request;
+  sessions::DemonstrationRequest request;
   request.pipeline = recording_choice(args);
   const auto path = args.value("out");
   if (!path) throw UsageError("--out FILE is required");
   request.path = *path;
   request.episodes = args.integer("episodes", 1).value_or(20);
   request.max_attempts = args.integer("max-attempts", 1).value_or(0);
-  return runs::demonstrate(request);
+  return sessions::demonstrate(request);
 }
 
 }  // namespace

@@ -1,13 +1,13 @@
 // ohprl eval: a trained policy's mean action, nobody taking over, over N episodes: the success
-// rate and the mean execution time (runs/evaluation_session.h).
+// rate and the mean execution time (sessions/evaluation_session.h).
 #include "apps/ohprl/commands.h"
-#include "runs/evaluation_session.h"
+#include "sessions/evaluation_session.h"
 
 namespace ohprl::cli {
 namespace {
 
 int eval(const Args& args) {
-  runs::EvalRequest request;
+  sessions::EvalRequest request;
   request.checkpoint = args.positional(0);
   request.pipeline = args.value("pipeline").value_or("");
   request.overrides = set_overrides(args);
@@ -16,7 +16,7 @@ int eval(const Args& args) {
   request.out = args.value("out").value_or("");
   request.json = args.value("json").value_or("");
   request.video = args.value("video").value_or("");
-  return runs::evaluate(request);
+  return sessions::evaluate(request);
 }
 
 }  // namespace

@@ -1,17 +1,17 @@
 // ohprl profile: run a pipeline and print where the time goes, per system
-// (runs/pipeline_session.h).
+// (sessions/pipeline_session.h).
 #include "apps/ohprl/commands.h"
-#include "runs/pipeline_session.h"
+#include "sessions/pipeline_session.h"
 
 namespace ohprl::cli {
 namespace {
 
 int profile(const Args& args) {
-  runs::ProfileRequest request;
+  sessions::ProfileRequest request;
   request.pipeline = pipeline_choice(args);
   request.out = args.value("out").value_or("");
   request.trace = args.value("trace").value_or("");
-  return runs::profile_pipeline(request);
+  return sessions::profile_pipeline(request);
 }
 
 }  // namespace

@@ -1,20 +1,20 @@
 // ohprl record-rewards: store every step's reward features with a success label, for
-// `ohprl reward-classifier train` (the pipeline's label mode; runs/recording.h).
+// `ohprl reward-classifier train` (the pipeline's label mode; sessions/recording.h).
 #include "apps/ohprl/commands.h"
-#include "runs/recording.h"
+#include "sessions/recording.h"
 
 namespace ohprl::cli {
 namespace {
 
 int record_rewards(const Args& args) {
-  runs::LabelRequest request;
+  sessions::LabelRequest request;
   request.pipeline = recording_choice(args);
   const auto path = args.value("out");
   if (!path) throw UsageError("--out FILE is required");
   request.path = *path;
   request.label = args.value("label").value_or("detector");
   request.episodes = args.integer("episodes", 1).value_or(100);
-  return runs::record_labels(request);
+  return sessions::record_labels(request);
 }
 
 }  // namespace

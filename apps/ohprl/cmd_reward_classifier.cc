@@ -1,8 +1,8 @@
 // ohprl reward-classifier: train a success classifier on a label file (ohprl record-rewards) and
 // report it on held-out episodes, or score a trained model on another label file
-// (runs/classifier_session.h).
+// (sessions/classifier_session.h).
 #include "apps/ohprl/commands.h"
-#include "runs/classifier_session.h"
+#include "sessions/classifier_session.h"
 
 namespace ohprl::cli {
 namespace {
@@ -11,12 +11,12 @@ int reward_classifier(const Args& args) {
   const std::string& action = args.positional(0);
   if (action == "evaluate") {
     if (args.positional_count() < 3) throw UsageError("evaluate needs MODEL and LABELS");
-    return runs::score_classifier(args.positional(1), args.positional(2));
+    return sessions::score_classifier(args.positional(1), args.positional(2));
   }
   if (action != "train") {
     throw UsageError("reward-classifier ACTION is train or evaluate, not '" + action + "'");
   }
-  runs::ClassifierRequest request;
+  sessions::ClassifierRequest request;
   request.labels = args.positional(1);
   const auto out = args.value("out");
   if (!out) throw UsageError("--out MODEL is required");
@@ -28,7 +28,7 @@ int reward_classifier(const Args& args) {
   if (auto n = args.integer("seed", 0)) request.seed = static_cast<std::uint64_t>(*n);
   request.holdout = args.number("holdout", 0.05, 0.5);
   request.min_precision = args.number("min-precision", 0.5, 1.0);
-  return runs::train_classifier(request);
+  return sessions::train_classifier(request);
 }
 
 }  // namespace

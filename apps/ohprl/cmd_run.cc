@@ -1,18 +1,18 @@
 // ohprl run: run a pipeline and leave its resolved file, metrics, plots and profile in a
-// directory (runs/pipeline_session.h).
+// directory (sessions/pipeline_session.h).
 #include "apps/ohprl/commands.h"
-#include "runs/pipeline_session.h"
+#include "sessions/pipeline_session.h"
 
 namespace ohprl::cli {
 namespace {
 
 int run(const Args& args) {
-  runs::RunRequest request;
+  sessions::RunRequest request;
   request.pipeline = pipeline_choice(args);
   request.out = args.value("out").value_or("");
   request.json = args.value("json").value_or("");
   request.video = args.value("video").value_or("");
-  return runs::run_pipeline(request);
+  return sessions::run_pipeline(request);
 }
 
 }  // namespace

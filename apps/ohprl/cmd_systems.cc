@@ -1,22 +1,22 @@
 // ohprl systems: the registered system types, each one's data and parameters, generated from the
-// registry; --markdown writes the reference docs/systems.md (runs/inspection.h).
+// registry; --markdown writes the reference docs/systems.md (sessions/inspection.h).
 #include <iostream>
 
 #include "apps/ohprl/commands.h"
 #include "engine/core/atomic_file.h"
-#include "runs/inspection.h"
+#include "sessions/inspection.h"
 
 namespace ohprl::cli {
 namespace {
 
 int systems(const Args& args) {
   if (auto path = args.value("markdown")) {
-    write_file_atomically(*path, runs::systems_reference());
+    write_file_atomically(*path, sessions::systems_reference());
     std::cout << "wrote the reference of every system type to " << *path << "\n";
   } else if (args.positional_count() == 0) {
-    std::cout << runs::systems_listing();
+    std::cout << sessions::systems_listing();
   } else {
-    std::cout << runs::describe_system_type(args.positional(0), false);
+    std::cout << sessions::describe_system_type(args.positional(0), false);
   }
   return kExitOk;
 }

@@ -1,13 +1,13 @@
 // ohprl train: demonstrations for D_p, then training with the simulated operator; a checkpoint
-// at the end and on Ctrl-C, from which --resume continues (runs/training_session.h).
+// at the end and on Ctrl-C, from which --resume continues (sessions/training_session.h).
 #include "apps/ohprl/commands.h"
-#include "runs/training_session.h"
+#include "sessions/training_session.h"
 
 namespace ohprl::cli {
 namespace {
 
 int train(const Args& args) {
-  runs::TrainRequest request;
+  sessions::TrainRequest request;
   request.pipeline = pipeline_choice(args, /*positional=*/args.positional_count() > 0);
   request.out = args.value("out").value_or("");
   request.resume = args.value("resume").value_or("");
@@ -15,7 +15,7 @@ int train(const Args& args) {
   if (request.resume.empty() && args.positional_count() == 0) {
     throw UsageError("name a training pipeline, or --resume DIR");
   }
-  return runs::train(request);
+  return sessions::train(request);
 }
 
 }  // namespace

@@ -1,17 +1,17 @@
 // ohprl validate: load a pipeline strictly (and each of its modes), show its schedule, without
-// running it (runs/inspection.h).
+// running it (sessions/inspection.h).
 #include "apps/ohprl/commands.h"
-#include "runs/inspection.h"
+#include "sessions/inspection.h"
 
 namespace ohprl::cli {
 namespace {
 
 int validate(const Args& args) {
-  runs::ValidateRequest request;
+  sessions::ValidateRequest request;
   request.pipeline = pipeline_choice(args);
   request.dot = args.value("dot").value_or("");
   request.resolved = args.has("resolved");
-  return runs::validate(request);
+  return sessions::validate(request);
 }
 
 }  // namespace

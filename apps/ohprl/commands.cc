@@ -78,8 +78,8 @@ std::vector<ConfigOverride> set_overrides(const Args& args) {
   return out;
 }
 
-runs::PipelineChoice recording_choice(const Args& args) {
-  runs::PipelineChoice choice = pipeline_choice(args);
+sessions::PipelineChoice recording_choice(const Args& args) {
+  sessions::PipelineChoice choice = pipeline_choice(args);
   auto& o = choice.overrides;
   o.erase(std::remove_if(o.begin(), o.end(),
                          [](const ConfigOverride& c) { return c.path == "run.episodes"; }),
@@ -87,7 +87,7 @@ runs::PipelineChoice recording_choice(const Args& args) {
   return choice;
 }
 
-runs::PipelineChoice pipeline_choice(const Args& args, bool positional) {
+sessions::PipelineChoice pipeline_choice(const Args& args, bool positional) {
   return {positional ? args.positional(0) : std::string(), args.value("mode").value_or(""),
           pipeline_overrides(args)};
 }

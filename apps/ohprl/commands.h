@@ -7,14 +7,14 @@
 
 #include "apps/ohprl/cli_args.h"
 #include "engine/pipeline/pipeline.h"
-#include "runs/session.h"
+#include "sessions/session.h"
 
 namespace ohprl::cli {
 
-using runs::kExitFailure;
-using runs::kExitInterrupted;
-using runs::kExitOk;
-using runs::kExitUsage;
+using sessions::kExitFailure;
+using sessions::kExitInterrupted;
+using sessions::kExitOk;
+using sessions::kExitUsage;
 
 struct Command {
   CommandSpec spec;
@@ -42,9 +42,9 @@ Command systems_command();
 [[nodiscard]] std::vector<ConfigOverride> set_overrides(const Args& args);
 /// The pipeline the first positional argument names (empty without `positional`), its --mode
 /// and the flags' overrides.
-[[nodiscard]] runs::PipelineChoice pipeline_choice(const Args& args, bool positional = true);
+[[nodiscard]] sessions::PipelineChoice pipeline_choice(const Args& args, bool positional = true);
 /// The same where --episodes counts what a recorder keeps, not run.episodes.
-[[nodiscard]] runs::PipelineChoice recording_choice(const Args& args);
+[[nodiscard]] sessions::PipelineChoice recording_choice(const Args& args);
 
 /// The whole program: dispatch, errors to messages, exceptions to exit codes.
 int run_main(const std::vector<std::string>& argv);

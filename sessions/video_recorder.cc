@@ -1,4 +1,4 @@
-#include "runs/video_recorder.h"
+#include "sessions/video_recorder.h"
 
 #include <cmath>
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include "engine/core/errors.h"
 #include "systems/sim/scene_renderer.h"
 
-namespace ohprl::runs {
+namespace ohprl::sessions {
 
 VideoRecorder::VideoRecorder(std::string path, World& world, int width, int height)
     : path_(std::move(path)), world_(world) {
@@ -56,4 +56,4 @@ void VideoRecorder::finish() {
   finished_ = true;
 }
 
-}  // namespace ohprl::runs
+}  // namespace ohprl::sessions

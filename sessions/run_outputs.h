@@ -13,7 +13,7 @@
 #include "engine/pipeline/pipeline.h"
 #include "engine/schedule/profiler.h"
 
-namespace ohprl::runs {
+namespace ohprl::sessions {
 
 struct RunInfo {
   std::string pipeline;
@@ -61,4 +61,4 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
 void write_profile_outputs(const std::string& directory, const Schedule& schedule,
                            const Profiler& profiler, const std::string& stem = "profile");
 
-}  // namespace ohprl::runs
+}  // namespace ohprl::sessions

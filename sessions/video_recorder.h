@@ -19,7 +19,7 @@ namespace ohprl {
 class SceneRenderer;
 }
 
-namespace ohprl::runs {
+namespace ohprl::sessions {
 
 class VideoRecorder {
  public:
@@ -41,4 +41,4 @@ class VideoRecorder {
   bool finished_ = false;
 };
 
-}  // namespace ohprl::runs
+}  // namespace ohprl::sessions

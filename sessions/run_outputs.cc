@@ -1,4 +1,4 @@
-#include "runs/run_outputs.h"
+#include "sessions/run_outputs.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,7 +14,7 @@
 #include "engine/run/run_loop.h"
 #include "engine/schedule/profile_report.h"
 
-namespace ohprl::runs {
+namespace ohprl::sessions {
 namespace {
 
 namespace fs = std::filesystem;
@@ -234,4 +234,4 @@ void write_profile_outputs(const std::string& directory, const Schedule& schedul
   write_file_atomically(directory + "/" + stem + ".csv", profile_csv(schedule, profiler));
 }
 
-}  // namespace ohprl::runs
+}  // namespace ohprl::sessions

@@ -1,0 +1,18 @@
+# What a command starts, as one call each: a run, a training, an evaluation, a recording, a
+# classifier's training, the beta field; and what runs leave behind (metrics, plots, profiles,
+# learner.csv, videos). The CLI (apps/ohprl) parses arguments and calls these.
+add_library(ohprl_sessions
+  beta_field_session.cc
+  classifier_session.cc
+  evaluation_session.cc
+  inspection.cc
+  learner_outputs.cc
+  pipeline_session.cc
+  progress.cc
+  recording.cc
+  run_outputs.cc
+  session.cc
+  training_session.cc
+  video_recorder.cc)
+target_link_libraries(ohprl_sessions PUBLIC ohprl_run ohprl_systems ohprl_plot ohprl_render
+                                 PRIVATE opencv_videoio opencv_imgproc)

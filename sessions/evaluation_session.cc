@@ -1,0 +1,88 @@
+#include "sessions/evaluation_session.h"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "components/episode.h"
+#include "components/sim.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/errors.h"
+#include "engine/core/run_control.h"
+#include "engine/run/run_loop.h"
+#include "engine/run/stop_signal.h"
+#include "sessions/run_outputs.h"
+#include "sessions/video_recorder.h"
+#include "systems/learn/checkpoint.h"
+
+namespace ohprl::sessions {
+
+Evaluation load_evaluation(const std::string& checkpoint, const std::string& pipeline_file,
+                           const std::vector<ConfigOverride>& overrides) {
+  namespace fs = std::filesystem;
+  Evaluation out;
+  out.checkpoint = checkpoint;
+  if (!fs::exists(checkpoint)) throw UsageError("no checkpoint at '" + checkpoint + "'");
+  out.run_directory = fs::path(checkpoint).parent_path().string();
+  out.file = pipeline_file.empty() ? out.run_directory + "/pipeline.yaml" : pipeline_file;
+  out.pipeline = load({out.file, "evaluate", overrides});
+  return out;
+}
+
+int evaluate(const EvalRequest& request) {
+  install_stop_handlers();
+  namespace fs = std::filesystem;
+  std::vector<ConfigOverride> overrides = {{"run.episodes", std::to_string(request.episodes),
+                                            "--episodes " + std::to_string(request.episodes)}};
+  if (request.seed) {
+    overrides.push_back(
+        {"run.seed", std::to_string(*request.seed), "--seed " + std::to_string(*request.seed)});
+  }
+  overrides.insert(overrides.end(), request.overrides.begin(), request.overrides.end());
+  const Evaluation loaded = load_evaluation(request.checkpoint, request.pipeline, overrides);
+  const Pipeline& pipeline = loaded.pipeline;
+  // <run>/eval-<time>: beside what it evaluates
+  const std::string out =
+      !request.out.empty()
+          ? request.out
+          : (fs::path(loaded.run_directory) / fs::path(default_run_directory("eval")).filename())
+                .string();
+  prepare_run_directory(out);
+  write_file_atomically(out + "/pipeline.yaml", resolved_pipeline_yaml(pipeline));
+
+  PipelineRun run(pipeline, nullptr);
+  World& world = run.world();
+  if (!world.has<EpisodeLog>()) {
+    throw UsageError(loaded.file + ": an evaluation counts episodes, and the pipeline logs none");
+  }
+  learn::load_checkpoint(loaded.checkpoint, world);
+  world.resource<EpisodeLog>().records.clear();  // the training's episodes are not the evaluation's
+  RunInfo info;
+  info.pipeline = loaded.file;
+  info.episode_limit = static_cast<std::size_t>(pipeline.run.episodes);
+  if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
+  std::unique_ptr<VideoRecorder> video;
+  if (!request.video.empty()) video = std::make_unique<VideoRecorder>(request.video, world);
+  const auto start = std::chrono::steady_clock::now();
+  const std::uint64_t first = world.tick();
+  if (video) video->add_frame();
+  run.run(~std::uint64_t{0}, [&](std::uint64_t) {  // until run.episodes have finished
+    if (video) video->add_frame();
+    return true;
+  });
+  run.finish();
+  if (video) video->finish();
+  info.ticks = world.tick() - first;
+  info.interrupted = counted_episodes(world, info.episode_limit) < info.episode_limit;
+  info.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const EpisodeSummary summary = write_episode_outputs(out, world, info);
+  if (!request.json.empty()) {
+    write_file_atomically(request.json, episode_summary_json(summary) + "\n");
+  }
+  std::cout << format_summary(summary, info) << "outputs in " << out << "/\n";
+  return info.interrupted ? kExitInterrupted : kExitOk;
+}
+
+}  // namespace ohprl::sessions

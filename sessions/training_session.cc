@@ -1,0 +1,147 @@
+#include "sessions/training_session.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "components/learner.h"
+#include "components/replay.h"
+#include "components/sim.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/errors.h"
+#include "engine/run/stop_signal.h"
+#include "engine/run/training_run.h"
+#include "engine/schedule/profiler.h"
+#include "sessions/learner_outputs.h"
+#include "sessions/progress.h"
+#include "sessions/recording.h"
+#include "sessions/run_outputs.h"
+#include "systems/learn/checkpoint.h"
+
+namespace ohprl::sessions {
+namespace {
+
+namespace fs = std::filesystem;
+
+// the training pipeline, its D_p prefilled from `demos` (the replay buffers found by type)
+Pipeline training_pipeline(const PipelineChoice& choice, const std::string& demos) {
+  const std::string buffers =
+      the_system_of_type(load(choice), "replay_buffers", "prefilling D_p with demonstrations");
+  return load(choice,
+              {set_string("systems." + buffers + ".params.demonstrations", demos, "ohprl train")});
+}
+
+void record_for_training(const PipelineChoice& choice, std::int64_t wanted,
+                         const std::string& path) {
+  DemonstrationRequest request;
+  request.pipeline = {choice.file, "demonstrate", choice.overrides};
+  request.path = path;
+  request.episodes = wanted;
+  const DemonstrationResult r = record_demonstrations(request);
+  if (r.interrupted) throw RuntimeError("stopped while recording demonstrations");
+  if (!r.complete) {
+    throw RuntimeError("the expert succeeded in only " + std::to_string(r.kept) + " of " +
+                       std::to_string(r.kept + r.dropped) + " episodes: not enough demonstrations");
+  }
+  std::cerr << "demonstrations: " << r.kept << " successful episodes (" << r.transitions
+            << " transitions) in " << path << "\n";
+}
+
+}  // namespace
+
+int train(const TrainRequest& request) {
+  install_stop_handlers();
+  std::string directory;
+  PipelineChoice choice = request.pipeline;
+  if (!request.resume.empty()) {
+    directory = request.resume;
+    choice.file = directory + "/pipeline.yaml";
+    if (!fs::exists(directory + "/checkpoint.safetensors")) {
+      throw UsageError("--resume: no checkpoint.safetensors in '" + directory + "'");
+    }
+  } else {
+    if (choice.file.empty()) throw UsageError("name a training pipeline, or --resume DIR");
+    directory = request.out.empty() ? default_run_directory(choice.file) : request.out;
+    prepare_run_directory(directory);
+  }
+  const std::string demos = directory + "/demos.safetensors";
+  if (request.resume.empty()) record_for_training(choice, request.demonstrations, demos);
+  const Pipeline pipeline =
+      request.resume.empty() ? training_pipeline(choice, demos) : load(choice);
+  if (request.resume.empty()) {
+    write_file_atomically(directory + "/pipeline.yaml", resolved_pipeline_yaml(pipeline));
+  }
+
+  const auto [acting_size, learner_size] = TrainingRun::split_sizes(*pipeline.schedule);
+  const int workers = static_cast<int>(pipeline.run.workers);
+  Profiler acting_profiler(acting_size, workers), learner_profiler(learner_size, workers);
+  TrainingRun run(pipeline, &acting_profiler, &learner_profiler);
+  World& world = run.world();
+  const std::string checkpoint = directory + "/checkpoint.safetensors";
+  if (!request.resume.empty()) learn::load_checkpoint(checkpoint, world);
+  const auto total = static_cast<std::uint64_t>(pipeline.run.ticks);
+  const std::uint64_t first = world.tick();
+  RunInfo info;
+  info.pipeline = choice.file;
+  if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
+  const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start;
+  const bool learns = world.has<ActorNetwork>();
+  const std::int64_t first_update = learns ? world.resource<ActorNetwork>().iterations : 0;
+  std::atomic<std::int64_t> learner_updates{0};  // since the start of this process
+  try {
+    run.run(
+        total,
+        [&] {
+          const auto now = std::chrono::steady_clock::now();
+          if (now - last > std::chrono::seconds(terminal ? 1 : 30)) {
+            last = now;
+            const double seconds = std::chrono::duration<double>(now - start).count();
+            std::fprintf(
+                stderr, terminal ? "\r%s" : "%s\n",
+                progress_line(world, total, seconds, first, learner_updates.load()).c_str());
+          }
+          return true;
+        },
+        [&] {
+          if (learns) learner_updates = world.resource<ActorNetwork>().iterations - first_update;
+        },
+        [](const World& w) {  // the sampler skipped: the buffers are still filling
+          if (!w.has<LearnerBatch>()) return false;
+          const LearnerBatch& b = w.resource<LearnerBatch>();
+          return b.online + b.preference == 0;
+        });
+    run.finish();
+  } catch (const std::exception& e) {
+    info.failure = e.what();
+  }
+  if (terminal) std::fprintf(stderr, "\n");
+  info.ticks = world.tick();
+  info.interrupted = info.failure.empty() && world.tick() < total && run.stop_reason().empty();
+  info.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // what was learned is kept whatever stopped the run
+  if (info.failure.empty()) learn::save_checkpoint(checkpoint, world);
+  const EpisodeSummary summary = write_episode_outputs(directory, world, info);
+  write_profile_outputs(directory, run.acting_schedule(), acting_profiler);
+  write_profile_outputs(directory, run.learner_schedule(), learner_profiler, "learner_profile");
+  if (world.has<LearnerLog>()) write_learner_outputs(directory, world.resource<LearnerLog>().rows);
+  std::cout << format_summary(summary, info) << "checkpoint and outputs in " << directory << "/\n";
+  if (!info.failure.empty()) {
+    std::cerr << "ohprl train: error: " << info.failure << "\n";
+    return kExitFailure;
+  }
+  if (info.interrupted) {
+    std::cerr << "ohprl train: stopped at step " << world.tick() << "; --resume " << directory
+              << " continues\n";
+    return kExitInterrupted;
+  }
+  return kExitOk;
+}
+
+}  // namespace ohprl::sessions
