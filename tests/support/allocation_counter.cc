@@ -24,7 +24,11 @@ inline void note() {
 }  // namespace
 
 #ifdef OHPRL_UNDER_ASAN
-#include <sanitizer/allocator_interface.h>
+// the sanitizers' allocation hooks (compiler-rt's allocator_interface.h; GCC's libasan exports
+// the function without shipping that header)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 void on_malloc(const volatile void*, std::size_t) {
