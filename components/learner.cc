@@ -33,7 +33,8 @@ CriticNetworks::CriticNetworks(const LearnerConfig& c, RandomStream& init)
 }
 
 ActorNetwork::ActorNetwork(const LearnerConfig& c, RandomStream& init)
-    : policy(params, "actor", c.observation_size, c.action_size, sizes(c.hidden), c.layer_norm) {
+    : config(c),
+      policy(params, "actor", c.observation_size, c.action_size, sizes(c.hidden), c.layer_norm) {
   check_sizes(c);
   nn::configure_blas_threads();
   policy.initialize(params, init);

@@ -44,12 +44,13 @@ struct CriticNetworks {
   nn::CriticEnsemble<float> ensemble;
   nn::CriticEnsemble<float> target_layout;  // gives `target` the ensemble's layout
   nn::Adam<float> optimizer;
-  int blocks = 1;                         // column blocks of a batch (LearnerConfig)
-  learn::LossWorkspace<float> workspace;  // scratch of the critic loss
-  nn::Matrix<float> noise;                // scratch: the next actions' noise
-  std::int64_t updates = 0;               // critic steps taken
-  std::int64_t skipped = 0;               // steps refused: a non-finite loss or gradient
-  double loss = 0.0;                      // the last step's
+  int blocks = 1;                               // column blocks of a batch (LearnerConfig)
+  learn::LossWorkspace<float> workspace;        // scratch of the critic loss
+  learn::LossWorkspace<float> extra_workspace;  // scratch of a baseline's added critic term
+  nn::Matrix<float> noise, mask;                // scratch: the next actions' noise, a term's rows
+  std::int64_t updates = 0;                     // critic steps taken
+  std::int64_t skipped = 0;                     // steps refused: a non-finite loss or gradient
+  double loss = 0.0;                            // the last step's
 };
 
 /// The actor pi and its optimiser. Only actor_step changes its parameters.
@@ -58,6 +59,7 @@ struct ActorNetwork {
   ActorNetwork(const LearnerConfig& config, RandomStream& init);
   [[nodiscard]] learn::Actor<float> view() const { return {policy, params}; }
 
+  LearnerConfig config;  // what the learner was made with (the baselines' networks take it)
   nn::Parameters<float> params;
   nn::TanhGaussianPolicy<float> policy;
   nn::Adam<float> optimizer;

@@ -60,6 +60,7 @@ int evaluate(const EvalRequest& request) {
   world.resource<EpisodeLog>().records.clear();  // the training's episodes are not the evaluation's
   RunInfo info;
   info.pipeline = loaded.file;
+  describe_method(pipeline, info);
   info.episode_limit = static_cast<std::size_t>(pipeline.run.episodes);
   if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
   std::unique_ptr<VideoRecorder> video;

@@ -173,6 +173,20 @@ std::string describe_system_type(const std::string& type, bool markdown) {
   return describe(*info, markdown);
 }
 
+std::string methods_listing() {
+  const SystemRegistry& registry = builtin_registry();
+  std::string out;
+  for (const auto& [name, description] : registry.methods()) {
+    std::string left = "  " + name;
+    left.resize(22, ' ');
+    out += left + description + "\n";
+  }
+  if (out.empty()) return "no methods in " + registry.methods_directory() + "\n";
+  return out +
+         "\nohprl train PIPELINE --method NAME trains with one (pipelines/methods/NAME.yaml; " +
+         "docs/methods.md).\n";
+}
+
 std::string systems_listing() {
   const SystemRegistry& registry = builtin_registry();
   std::string out;

@@ -24,5 +24,7 @@ int validate(const ValidateRequest& request);
 [[nodiscard]] std::string systems_reference();
 /// The list of types, a line each.
 [[nodiscard]] std::string systems_listing();
+/// The learning rules `method:` can name (pipelines/methods), a line each.
+[[nodiscard]] std::string methods_listing();
 
 }  // namespace ohprl::sessions

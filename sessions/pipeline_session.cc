@@ -51,6 +51,7 @@ int run_pipeline(const RunRequest& request) {
 
   RunInfo info;
   info.pipeline = pipeline.source;
+  describe_method(pipeline, info);
   info.episode_limit = episodes;
   if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
 

@@ -1,5 +1,7 @@
 #include "sessions/run_outputs.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
@@ -79,9 +81,9 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   std::ostringstream csv;
   csv << "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments";
   // a reward classifier's episodes: `success` is its verdict, true_success the detector's
-  csv << (summary.classifier_judged
-              ? ",true_success,reward_false_positives,reward_false_negatives\n"
-              : "\n");
+  csv << (summary.classifier_judged ? ",true_success,reward_false_positives,reward_false_negatives"
+                                    : "");
+  csv << (info.method.empty() ? "\n" : ",method\n");
   for (const EpisodeRecord& r : records) {
     summary.true_successes += r.true_success ? 1 : 0;
     summary.reward_false_positives += r.reward_false_positives;
@@ -98,6 +100,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
       csv << ',' << (r.true_success ? 1 : 0) << ',' << r.reward_false_positives << ','
           << r.reward_false_negatives;
     }
+    if (!info.method.empty()) csv << ',' << info.method;
     csv << '\n';
   }
   summary.episodes = records.size();
@@ -110,7 +113,15 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   const double mean_return = records.empty() ? 0.0 : return_sum / n;
 
   std::ostringstream json;
+  std::string settings;
+  for (const RunInfo::SystemSettings& s : info.method_settings) {
+    settings += std::string(settings.empty() ? "" : ",\n") + "    " + json_quote(s.name) +
+                ": {\"type\": " + json_quote(s.type) + ", \"params\": " + json_quote(s.params) +
+                "}";
+  }
   json << "{\n  \"pipeline\": " << json_quote(info.pipeline) << ",\n"
+       << "  \"method\": " << (info.method.empty() ? "null" : json_quote(info.method)) << ",\n"
+       << "  \"method_settings\": {" << (settings.empty() ? "" : "\n" + settings + "\n  ") << "},\n"
        << "  \"ticks\": " << info.ticks << ",\n"
        << "  \"entities\": " << world.entities() << ",\n"
        << "  \"interrupted\": " << (info.interrupted ? "true" : "false") << ",\n"
@@ -232,6 +243,22 @@ void write_profile_outputs(const std::string& directory, const Schedule& schedul
                            const Profiler& profiler, const std::string& stem) {
   write_file_atomically(directory + "/" + stem + ".txt", format_profile_table(schedule, profiler));
   write_file_atomically(directory + "/" + stem + ".csv", profile_csv(schedule, profiler));
+}
+
+void describe_method(const Pipeline& pipeline, RunInfo& info) {
+  info.method = pipeline.method;
+  info.method_settings.clear();
+  for (const Pipeline::DeclaredSystem& declared : pipeline.declared) {
+    const std::size_t i = pipeline.schedule->find(declared.name);
+    if (i == pipeline.schedule->size()) continue;
+    const SystemEntry& entry = pipeline.schedule->entry(i);
+    if (entry.declaration.phase < Phase::sample) continue;
+    YAML::Emitter out;
+    out << YAML::Flow << YAML::BeginMap;
+    declared.params->write(out);
+    out << YAML::EndMap;
+    info.method_settings.push_back({entry.name, entry.type, out.c_str()});
+  }
 }
 
 }  // namespace ohprl::sessions

@@ -23,7 +23,16 @@ struct RunInfo {
   double wall_seconds = 0.0;
   std::size_t episode_limit = 0;     // > 0: the episodes that count (see episode_quotas)
   std::optional<double> control_dt;  // s per tick, when the pipeline simulates time
+  std::string method;                // the learning rule (`method:`), or empty
+  /// Each learner system's settings as it ran: name, type, its parameters in YAML flow style.
+  struct SystemSettings {
+    std::string name, type, params;
+  };
+  std::vector<SystemSettings> method_settings;
 };
+
+/// The run's method and its learner systems' parameters (phases sample..publish), for RunInfo.
+void describe_method(const Pipeline& pipeline, RunInfo& info);
 
 /// The numbers of a run's episodes.
 struct EpisodeSummary {

@@ -87,6 +87,7 @@ int train(const TrainRequest& request) {
   const std::uint64_t first = world.tick();
   RunInfo info;
   info.pipeline = choice.file;
+  describe_method(pipeline, info);
   if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();

@@ -32,6 +32,14 @@ add_library(ohprl_systems
   learn/actor_step.cc
   learn/actor_terms.cc
   learn/base_rl_update.cc
+  learn/bc_actor_update.cc
+  learn/cost_actor_update.cc
+  learn/cost_critic_update.cc
+  learn/imitation_update.cc
+  learn/lagrangian_actor_update.cc
+  learn/multiplier_update.cc
+  learn/silri_terms.cc
+  learn/target_actor_update.cc
   learn/checkpoint.cc
   learn/demonstration_recorder.cc
   learn/demonstrations.cc
@@ -77,6 +85,10 @@ target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components ohprl
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(ohprl_render sim/scene_renderer.cc)
 target_link_libraries(ohprl_render PUBLIC ohprl_systems PRIVATE ${OSMESA_LIBRARY})
+
+# where `method:` finds pipelines/methods unless $OHPRL_PIPELINES says otherwise
+set_source_files_properties(register_builtin.cc PROPERTIES
+  COMPILE_DEFINITIONS OHPRL_PIPELINES_DIR="${PROJECT_SOURCE_DIR}/pipelines")
 
 # where scenes are found unless $OHPRL_ASSETS says otherwise
 set_source_files_properties(sim/mujoco_scene.cc PROPERTIES

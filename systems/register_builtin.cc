@@ -1,5 +1,8 @@
 #include "systems/register_builtin.h"
 
+#include <cstdlib>
+#include <string>
+
 #include "systems/arbiter/intervention_arbiter.h"
 #include "systems/buffers/transition_recorder.h"
 #include "systems/control/cartesian_impedance.h"
@@ -12,16 +15,23 @@
 #include "systems/human/spacemouse_operator.h"
 #include "systems/learn/actor_step.h"
 #include "systems/learn/base_rl_update.h"
+#include "systems/learn/bc_actor_update.h"
+#include "systems/learn/cost_actor_update.h"
+#include "systems/learn/cost_critic_update.h"
 #include "systems/learn/demonstration_recorder.h"
 #include "systems/learn/gate_guided_actor_update.h"
+#include "systems/learn/imitation_update.h"
+#include "systems/learn/lagrangian_actor_update.h"
 #include "systems/learn/learned_policy.h"
 #include "systems/learn/learner_log.h"
 #include "systems/learn/learner_setup.h"
+#include "systems/learn/multiplier_update.h"
 #include "systems/learn/online_gate_update.h"
 #include "systems/learn/policy_publish.h"
 #include "systems/learn/preference_gate_update.h"
 #include "systems/learn/replay_buffers.h"
 #include "systems/learn/replay_sample.h"
+#include "systems/learn/target_actor_update.h"
 #include "systems/metrics/episode_log.h"
 #include "systems/reward/reward_classifier.h"
 #include "systems/reward/reward_features.h"
@@ -38,7 +48,18 @@
 
 namespace ohprl {
 
+namespace {
+
+// pipelines/ of the source tree, or $OHPRL_PIPELINES when set
+std::string pipelines_directory() {
+  if (const char* env = std::getenv("OHPRL_PIPELINES"); env != nullptr && *env != '\0') return env;
+  return OHPRL_PIPELINES_DIR;
+}
+
+}  // namespace
+
 void register_builtin_systems(SystemRegistry& registry) {
+  registry.set_methods_directory(pipelines_directory() + "/methods");
   // point-mass reaching demo
   registry.add<ReachObserve>("reach_observe", "target offset and velocity of a point mass");
   registry.add<PdPolicy>("pd_policy", "PD controller toward the target, with exploration noise");
@@ -81,6 +102,14 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<ActorStep>("actor_step", "the actor's step on the summed gradient");
   registry.add<PolicyPublish>("policy_publish", "actor parameters to the acting pipeline");
   registry.add<LearnerLogSystem>("learner_log", "the learner's losses and gate, for learner.csv");
+  // the baselines' updates (pipelines/methods/, docs/methods.md)
+  registry.add<BcActorUpdate>("bc_actor_update", "HG-DAgger: the actor's mean cloned onto a_p");
+  registry.add<CostCriticUpdate>("cost_critic_update", "HACO: the twin cost critic on a_n");
+  registry.add<CostActorUpdate>("cost_actor_update", "HACO: + min Qc in the actor's term");
+  registry.add<ImitationUpdate>("imitation_update", "SiLRI: pi_E by log-likelihood on D_p");
+  registry.add<MultiplierUpdate>("multiplier_update", "SiLRI: the state-wise multiplier");
+  registry.add<LagrangianActorUpdate>("lagrangian_actor_update", "SiLRI: the Lagrangian actor");
+  registry.add<TargetActorUpdate>("target_actor_update", "SiLRI: the Polyak target actor");
   registry.add<DemonstrationRecorder>("demonstration_recorder", "successful episodes, to a file");
   // learned reward
   registry.add<RewardFeatureSystem>("reward_features", "the reward classifier's input, post-step");

@@ -32,6 +32,7 @@ ohprl_test(systems_learn_test
           systems/learn/checkpoint_test.cc systems/learn/demonstration_recorder_test.cc
           systems/learn/learned_policy_test.cc systems/learn/replay_sample_test.cc
           systems/learn/training_run_test.cc systems/learn/learner_systems_test.cc
+          systems/learn/baseline_losses_gradient_test.cc systems/learn/baseline_systems_test.cc
   LIBS ohprl_systems ohprl_run)
 
 # its own executable: it replaces the process's allocator entry points to count allocations

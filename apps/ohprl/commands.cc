@@ -13,7 +13,7 @@ const std::vector<Command>& all_commands() {
       validate_command(),   profile_command(),        run_command(),
       demos_command(),      train_command(),          eval_command(),
       beta_field_command(), record_rewards_command(), reward_classifier_command(),
-      systems_command()};
+      systems_command(),    methods_command()};
   return commands;
 }
 
@@ -45,6 +45,7 @@ std::vector<FlagSpec> pipeline_flags() {
           {"executor", "serial|tbb", "executor (run.executor)"},
           {"workers", "W", "tbb workers (run.workers); W > 1 selects tbb"},
           {"mode", "NAME", "one of the pipeline's modes (its `modes:` section)"},
+          {"method", "NAME", "the learning rule, pipelines/methods/NAME.yaml (ohprl methods)"},
           {"set", "KEY=VALUE", "override any key, e.g. systems.controller.params.kp_position=300",
            true}};
 }
@@ -64,6 +65,7 @@ std::vector<ConfigOverride> pipeline_overrides(const Args& args) {
       out.push_back({std::string("run.") + flag, *value, "--" + std::string(flag) + " " + *value});
     }
   }
+  if (auto method = args.value("method")) out.push_back({"method", *method, "--method " + *method});
   if (auto workers = args.value("workers"); workers && !args.has("executor") && *workers != "1") {
     out.push_back({"run.executor", "tbb", "--workers " + *workers});
   }

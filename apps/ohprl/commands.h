@@ -31,6 +31,7 @@ Command reward_classifier_command();
 Command profile_command();
 Command run_command();
 Command systems_command();
+Command methods_command();
 
 /// Flags that override the pipeline's `run:` section, --mode and --set.
 [[nodiscard]] std::vector<FlagSpec> pipeline_flags();

@@ -123,11 +123,12 @@ LossWorkspace<T>& workspace_of(const Execution<T>& run, LossWorkspace<T>& local)
 /// Soft Bellman residual, averaged over the ensemble and the batch:
 ///   y = r + gamma (1 - d) (min_i Qbar_i(s', a') - [backup_entropy] alpha log pi(a'|s')),
 ///   a' ~ pi(.|s') with `next_noise`. The min over target critics is HIL-SERL's; the entropy term
-/// is the paper's equation (HIL-SERL drops it: backup_entropy false there). Trains the critic.
+/// is the paper's equation (HIL-SERL drops it: backup_entropy false there). `reward_scale`
+/// multiplies r (0: HACO's reward-free critic). Trains the critic.
 template <class T>
 T critic_loss(const Critic<T>& critic, const Actor<T>& actor, const Transitions<T>& batch, T alpha,
               T gamma, bool backup_entropy, const Matrix<T>& next_noise, Buffer<T>& gradient,
-              const Execution<T>& run = {}) {
+              const Execution<T>& run = {}, T reward_scale = T(1)) {
   LossWorkspace<T> local;
   const T count = T(critic.ensemble.size()) * T(batch.size());
   return over_column_blocks(
@@ -140,7 +141,8 @@ T critic_loss(const Critic<T>& critic, const Actor<T>& actor, const Transitions<
         critic.ensemble.forward(critic.target, b.next_obs, w.sample.action, w.first, run.parallel);
         w.per_column = w.first.q.colwise().minCoeff();  // the next state's value, then y
         if (backup_entropy) w.per_column -= alpha * w.sample.log_prob;
-        w.per_column = b.reward.array() + gamma * (T(1) - b.done.array()) * w.per_column.array();
+        w.per_column = reward_scale * b.reward.array() +
+                       gamma * (T(1) - b.done.array()) * w.per_column.array();
         critic.ensemble.forward(critic.params, b.obs, b.action, w.second, run.parallel);
         w.error = w.second.q.rowwise() - w.per_column.row(0);
         w.d_q = T(2) / count * w.error;
@@ -150,12 +152,12 @@ T critic_loss(const Critic<T>& critic, const Actor<T>& actor, const Transitions<
 }
 
 /// alpha log pi(a|s) - mean_i Q_i(s, a), a ~ pi(.|s) reparameterised with `noise`, averaged over
-/// the batch. The ensemble mean follows HIL-SERL. `entropy` receives -mean log pi (for the
-/// temperature). Trains the actor.
+/// the batch. The ensemble mean follows HIL-SERL; `min_over_members` takes min_i instead (HACO).
+/// `entropy` receives -mean log pi (for the temperature). Trains the actor.
 template <class T>
 T actor_loss(const Actor<T>& actor, const Critic<T>& critic, const Matrix<T>& obs, T alpha,
              const Matrix<T>& noise, Buffer<T>& gradient, T* entropy = nullptr,
-             const Execution<T>& run = {}) {
+             const Execution<T>& run = {}, bool min_over_members = false) {
   LossWorkspace<T> local;
   LossWorkspace<T>& ws = detail::workspace_of(run, local);
   const T batch = T(obs.cols());
@@ -167,11 +169,23 @@ T actor_loss(const Actor<T>& actor, const Critic<T>& critic, const Matrix<T>& ob
         w.noise = noise.middleCols(begin, size);
         actor.policy.sample(actor.params, w.obs, w.noise, w.sample);
         critic.ensemble.forward(critic.params, w.obs, w.sample.action, w.first, run.parallel);
-        w.d_q.setConstant(w.first.q.rows(), w.first.q.cols(), -T(1) / q_count);
+        if (min_over_members) {
+          // the gradient through the member that is the minimum, column by column; per_column
+          // then holds the minima times the ensemble size, so the total below reads alike
+          w.d_q.setZero(w.first.q.rows(), w.first.q.cols());
+          w.per_column.resize(1, size);
+          for (Eigen::Index c = 0; c < size; ++c) {
+            Eigen::Index lowest = 0;
+            w.per_column(0, c) = w.first.q.col(c).minCoeff(&lowest) * T(critic.ensemble.size());
+            w.d_q(lowest, c) = -T(1) / batch;
+          }
+        } else {
+          w.d_q.setConstant(w.first.q.rows(), w.first.q.cols(), -T(1) / q_count);
+        }
         critic.ensemble.backward(critic.params, w.first, w.d_q, &w.d_action, nullptr, run.parallel);
         w.d_log_prob.setConstant(1, size, alpha / batch);
         actor.policy.backward(actor.params, w.sample, w.d_action, w.d_log_prob, nullptr, into);
-        w.per_column = w.first.q.colwise().sum();  // for the loss's Q term below
+        if (!min_over_members) w.per_column = w.first.q.colwise().sum();  // for the Q term below
         return w.sample.log_prob.sum();
       });
   T q_total = 0;
@@ -267,13 +281,11 @@ T preference_gate_loss(const GateNet<T>& gate, const Actor<T>& actor, const Crit
   return loss;
 }
 
-/// Gate-guided actor loss: lambda mean beta(s) (||a~ - a_p|| - weak ||a~ - a_w||), a~ ~ pi(.|s)
-/// reparameterised with `noise`, beta detached; `weak` 1 is the paper's loss. The norms are
-/// smoothed by `epsilon` so the gradient exists where a~ meets a_p or a_w. Trains the actor.
-template <class T>
-T preference_actor_loss(const Actor<T>& actor, const GateNet<T>& gate, const Transitions<T>& prefs,
-                        T lambda, const Matrix<T>& noise, Buffer<T>& gradient, T epsilon = T(1e-6),
-                        T weak = T(1), const Execution<T>& run = {}) {
+namespace detail {
+// the gate-guided term with beta per column from fill_beta(w, size) into w.gate.beta
+template <class T, class FillBeta>
+T guided_term(const Actor<T>& actor, const Transitions<T>& prefs, T lambda, const Matrix<T>& noise,
+              Buffer<T>& gradient, T epsilon, T weak, const Execution<T>& run, FillBeta fill_beta) {
   LossWorkspace<T> local;
   const T batch = T(prefs.size());
   return over_column_blocks(
@@ -282,7 +294,7 @@ T preference_actor_loss(const Actor<T>& actor, const GateNet<T>& gate, const Tra
         prefs.slice(begin, size, w.batch);
         w.noise = noise.middleCols(begin, size);
         actor.policy.sample(actor.params, w.batch.obs, w.noise, w.sample);
-        gate.gate.forward(gate.params, w.batch.obs, w.gate);
+        fill_beta(w, size);
         w.to_preferred = w.sample.action - w.batch.action;
         w.to_weak = w.sample.action - w.batch.weak_action;
         w.norm_p = (w.to_preferred.colwise().squaredNorm().array() + epsilon * epsilon).sqrt();
@@ -299,6 +311,59 @@ T preference_actor_loss(const Actor<T>& actor, const GateNet<T>& gate, const Tra
         actor.policy.backward(actor.params, w.sample, w.d_action, w.d_log_prob, nullptr, into);
         return (w.weight.array() * (w.norm_p.array() - weak * w.norm_w.array())).sum();
       });
+}
+}  // namespace detail
+
+/// Gate-guided actor loss: lambda mean beta(s) (||a~ - a_p|| - weak ||a~ - a_w||), a~ ~ pi(.|s)
+/// reparameterised with `noise`, beta detached; `weak` 1 is the paper's loss. The norms are
+/// smoothed by `epsilon` so the gradient exists where a~ meets a_p or a_w. Trains the actor.
+template <class T>
+T preference_actor_loss(const Actor<T>& actor, const GateNet<T>& gate, const Transitions<T>& prefs,
+                        T lambda, const Matrix<T>& noise, Buffer<T>& gradient, T epsilon = T(1e-6),
+                        T weak = T(1), const Execution<T>& run = {}) {
+  return detail::guided_term(actor, prefs, lambda, noise, gradient, epsilon, weak, run,
+                             [&](BlockWorkspace<T>& w, Eigen::Index) {
+                               gate.gate.forward(gate.params, w.batch.obs, w.gate);
+                             });
+}
+
+/// The same term with one beta for every state (the Fixed-beta ablation: no gate at all).
+template <class T>
+T preference_actor_loss(const Actor<T>& actor, T beta, const Transitions<T>& prefs, T lambda,
+                        const Matrix<T>& noise, Buffer<T>& gradient, T epsilon = T(1e-6),
+                        T weak = T(1), const Execution<T>& run = {}) {
+  return detail::guided_term(
+      actor, prefs, lambda, noise, gradient, epsilon, weak, run,
+      [&](BlockWorkspace<T>& w, Eigen::Index size) { w.gate.beta.setConstant(1, size, beta); });
+}
+
+/// The gate regressed to one value everywhere: mean (beta(s) - target)^2 (the Off-target
+/// ablation's preference gate, target 0.5). `mean_beta` receives mean beta. Trains the gate.
+template <class T>
+T gate_regression_loss(const GateNet<T>& gate, const Matrix<T>& obs, T target, Buffer<T>& gradient,
+                       T* mean_beta = nullptr, const Execution<T>& run = {}) {
+  LossWorkspace<T> local;
+  LossWorkspace<T>& ws = detail::workspace_of(run, local);
+  const T batch = T(obs.cols());
+  const T loss = over_column_blocks(
+      run, ws, gradient, obs.cols(),
+      [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, Buffer<T>* into) {
+        w.obs = obs.middleCols(begin, size);
+        gate.gate.forward(gate.params, w.obs, w.gate);
+        w.error = (w.gate.beta.array() - target).matrix();
+        w.d_q = T(2) / batch * w.error;
+        gate.gate.backward(gate.params, w.gate, w.d_q, into);
+        w.per_column = w.gate.beta;
+        return w.error.squaredNorm() / batch;
+      });
+  if (mean_beta != nullptr) {
+    T sum = 0;
+    for (std::size_t c = 0; c < block_count(run, obs.cols()); ++c) {
+      sum += ws.blocks[c].per_column.sum();
+    }
+    *mean_beta = sum / batch;
+  }
+  return loss;
 }
 
 }  // namespace ohprl::learn

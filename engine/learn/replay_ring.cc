@@ -13,6 +13,8 @@ ReplayRing::ReplayRing(std::size_t capacity, std::size_t observation_size, std::
       reward(capacity),
       done(capacity),
       next_obs(capacity * observation_size),
+      segment_start(capacity),
+      demo(capacity),
       capacity_(capacity),
       obs_size_(observation_size),
       act_size_(action_size),
@@ -21,7 +23,7 @@ ReplayRing::ReplayRing(std::size_t capacity, std::size_t observation_size, std::
 }
 
 void ReplayRing::push(const double* o, const double* a, const double* w, double r, bool d,
-                      const double* next) {
+                      const double* next, RowFlags flags) {
   const std::size_t slot = next_;
   std::copy(o, o + obs_size_, obs.begin() + static_cast<std::ptrdiff_t>(slot * obs_size_));
   std::copy(next, next + obs_size_,
@@ -33,6 +35,8 @@ void ReplayRing::push(const double* o, const double* a, const double* w, double 
   }
   reward[slot] = static_cast<float>(r);
   done[slot] = d ? 1.0f : 0.0f;
+  segment_start[slot] = flags.segment_start ? 1.0f : 0.0f;
+  demo[slot] = flags.demo ? 1.0f : 0.0f;
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
   ++inserted_;
@@ -53,6 +57,8 @@ void ReplayRing::sample_into(RandomStream& rng, std::size_t count, learn::Transi
     }
     out.reward(0, c) = reward[slot];
     out.done(0, c) = done[slot];
+    out.segment_start(0, c) = segment_start[slot];
+    out.demo(0, c) = demo[slot];
   }
 }
 

@@ -11,6 +11,13 @@
 
 namespace ohprl {
 
+/// What a row is, beyond its transition: the baselines tell intervention onsets and
+/// demonstrations apart (HACO's cost and PVP*'s labels use onsets only).
+struct RowFlags {
+  bool segment_start = false;  // the first step of a takeover segment
+  bool demo = false;           // recorded from a demonstration, not online
+};
+
 class ReplayRing {
  public:
   ReplayRing(std::size_t capacity, std::size_t observation_size, std::size_t action_size,
@@ -18,10 +25,11 @@ class ReplayRing {
 
   /// Appends one transition, overwriting the oldest when full. `weak` may be null for D_online.
   void push(const double* obs, const double* action, const double* weak, double reward, bool done,
-            const double* next_obs);
+            const double* next_obs, RowFlags flags = {});
 
   /// Writes `count` transitions drawn uniformly (with replacement) into columns
-  /// [column, column + count) of `out`, whose matrices must already have room.
+  /// [column, column + count) of `out`, whose matrices must already have room (segment_start
+  /// and demo included).
   void sample_into(RandomStream& rng, std::size_t count, learn::Transitions<float>& out,
                    Eigen::Index column) const;
 
@@ -33,7 +41,7 @@ class ReplayRing {
   [[nodiscard]] std::uint64_t inserted() const noexcept { return inserted_; }
 
   // storage, for checkpoints: column-major, one column per slot
-  std::vector<float> obs, action, weak, reward, done, next_obs;
+  std::vector<float> obs, action, weak, reward, done, next_obs, segment_start, demo;
   /// Restores the ring's position after its storage was loaded.
   void restore(std::size_t size, std::size_t next, std::uint64_t inserted);
   [[nodiscard]] std::size_t next_slot() const noexcept { return next_; }

@@ -9,12 +9,14 @@ using nn::Matrix;
 
 template <class T>
 struct Transitions {
-  Matrix<T> obs;          // S x B
-  Matrix<T> action;       // A x B (for preference tuples: the preferred action a_p)
-  Matrix<T> reward;       // 1 x B
-  Matrix<T> done;         // 1 x B: 1 where the episode terminated (not truncated)
-  Matrix<T> next_obs;     // S x B
-  Matrix<T> weak_action;  // A x B, preference tuples only: the rejected a_w
+  Matrix<T> obs;            // S x B
+  Matrix<T> action;         // A x B (for preference tuples: the preferred action a_p)
+  Matrix<T> reward;         // 1 x B
+  Matrix<T> done;           // 1 x B: 1 where the episode terminated (not truncated)
+  Matrix<T> next_obs;       // S x B
+  Matrix<T> weak_action;    // A x B, preference tuples only: the rejected a_w
+  Matrix<T> segment_start;  // 1 x B: 1 on the first step of a takeover segment
+  Matrix<T> demo;           // 1 x B: 1 where the row came from a demonstration
   [[nodiscard]] Eigen::Index size() const { return obs.cols(); }
 
   /// The columns [begin, begin + n) into `out`, reusing its storage.
@@ -32,6 +34,8 @@ struct Transitions {
     cut(done, out.done);
     cut(next_obs, out.next_obs);
     cut(weak_action, out.weak_action);
+    cut(segment_start, out.segment_start);
+    cut(demo, out.demo);
   }
 };
 

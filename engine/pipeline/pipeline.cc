@@ -11,8 +11,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopLevelKeys = {"include",  "description", "task", "run",
-                                                "policies", "systems",     "modes"};
+const std::vector<std::string> kTopLevelKeys = {"include", "description", "task",    "method",
+                                                "run",     "policies",    "systems", "modes"};
+const std::vector<std::string> kMethodKeys = {"description", "run", "policies", "systems", "modes"};
 const std::vector<std::string> kModeKeys = {"extends", "description", "run", "policies", "systems"};
 const std::vector<std::string> kPolicyKeys = {"type", "params"};
 const char* const kPolicySystem = "policy";
@@ -196,6 +197,13 @@ void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
   }
 }
 
+template <class T>
+T read_field(const ConfigNode& node, const std::string& key, const Spec& spec) {
+  T value{};
+  ParamReader::read(node, key, value, spec);
+  return value;
+}
+
 std::vector<std::string> mode_names_of(const ConfigNode& tree) {
   std::vector<std::string> names;
   const ConfigNode* modes = tree.find("modes");
@@ -244,6 +252,32 @@ ConfigNode mode_patch(const ConfigNode& tree, const std::string& name, const Sou
   return patch;
 }
 
+// Merges the learner overlay of the tree's `method: NAME` (methods directory/NAME.yaml) over
+// the tree; returns the name, or "" without a method. The overlay keeps being named in the tree,
+// and merging it again changes nothing, so a resolved pipeline loads as it was.
+std::string apply_method(ConfigNode& tree, const SystemRegistry& registry,
+                         std::vector<std::string>& files) {
+  const ConfigNode* node = tree.find("method");
+  if (node == nullptr || node->is_null()) return "";
+  const std::string name = read_field<std::string>(*node, "method", Spec());
+  std::vector<std::string> names;
+  for (const auto& [n, description] : registry.methods()) names.push_back(n);
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    const std::string where = registry.methods_directory().empty()
+                                  ? std::string("no methods directory")
+                                  : registry.methods_directory();
+    throw ConfigError(node->mark(), "method",
+                      unknown_name_message("method", name, names) + " (in " + where + ")");
+  }
+  const std::string file = registry.methods_directory() + "/" + name + ".yaml";
+  std::vector<std::string> stack;
+  ConfigNode overlay = load_file_tree(file, node->mark(), stack, files);
+  reject_unknown_keys(overlay, "method " + name, kMethodKeys);
+  overlay.erase("description");
+  merge_pipeline(tree, overlay);
+  return name;
+}
+
 // Applies mode `name` (when not empty) to the merged tree; the modes stay in it.
 void apply_mode(ConfigNode& tree, const std::string& name, const std::string& source) {
   if (name.empty()) return;
@@ -251,13 +285,6 @@ void apply_mode(ConfigNode& tree, const std::string& name, const std::string& so
   ConfigNode patch = mode_patch(tree, name, {source, 1, 1}, stack);
   patch.erase("description");
   merge_pipeline(tree, patch);
-}
-
-template <class T>
-T read_field(const ConfigNode& node, const std::string& key, const Spec& spec) {
-  T value{};
-  ParamReader::read(node, key, value, spec);
-  return value;
 }
 
 std::vector<OrderConstraint> read_order(const ConfigNode* node, const std::string& key) {
@@ -412,6 +439,11 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
                const SystemRegistry& registry, const std::vector<ConfigOverride>& overrides,
                const std::string& mode) {
   reject_unknown_keys(tree, "", kTopLevelKeys);
+  // the method first (--method is an override of `method`), then the mode, then the overrides
+  for (const ConfigOverride& o : overrides) {
+    if (o.path == "method") apply_override(tree, o);
+  }
+  const std::string method = apply_method(tree, registry, files);
   apply_mode(tree, mode, source);
   for (const ConfigOverride& o : overrides) apply_override(tree, o);
   reject_unknown_keys(tree, "", kTopLevelKeys);
@@ -419,6 +451,7 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
   Pipeline pipeline;
   pipeline.source = source;
   pipeline.files = std::move(files);
+  pipeline.method = method;
   pipeline.mode = mode;
   pipeline.mode_names = mode_names_of(tree);
   if (const ConfigNode* modes = tree.find("modes")) {
@@ -549,6 +582,7 @@ std::string resolved_pipeline_yaml(const Pipeline& pipeline) {
     out << YAML::Key << "description" << YAML::Value << pipeline.description;
   }
   if (!pipeline.task.empty()) out << YAML::Key << "task" << YAML::Value << pipeline.task;
+  if (!pipeline.method.empty()) out << YAML::Key << "method" << YAML::Value << pipeline.method;
   out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
   RunSettings run = pipeline.run;
   ParamWriter run_writer(out);

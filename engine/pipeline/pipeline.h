@@ -3,6 +3,7 @@
 //   include: base.yaml            # optional: one file or a list, paths relative to this file
 //   description: "..."            # optional
 //   task: press_bell              # optional: the task (systems/tasks/<task>/) the file runs
+//   method: hil_serl              # optional: merges the learner overlay pipelines/methods/<m>.yaml
 //   run: {entities: 4, ticks: 1000, seed: 1, executor: tbb, workers: 2, policy: expert}
 //   policies:                     # optional: alternatives for the system named `policy`
 //     expert: {type: press_bell_expert, params: {...}}
@@ -92,7 +93,8 @@ struct Pipeline {
   std::string source;              // the file given
   std::vector<std::string> files;  // every file read, includes first
   std::string description;
-  std::string task;  // the task named by `task:`, or empty
+  std::string task;    // the task named by `task:`, or empty
+  std::string method;  // the learner overlay merged (`method:`), or empty
   RunSettings run;
   std::unique_ptr<Schedule> schedule;
   /// Systems in the order the (merged) file lists them, with their loaded parameters.

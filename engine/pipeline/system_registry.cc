@@ -1,6 +1,10 @@
 #include "engine/pipeline/system_registry.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <stdexcept>
+
+#include "engine/pipeline/config_node.h"
 
 namespace ohprl {
 
@@ -19,6 +23,28 @@ const SystemTypeInfo* SystemRegistry::find(std::string_view type) const {
 std::vector<std::string> SystemRegistry::types() const {
   std::vector<std::string> out;
   for (const auto& [type, info] : types_) out.push_back(type);
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> SystemRegistry::methods() const {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, std::string>> out;
+  std::error_code error;
+  if (methods_directory_.empty() || !fs::is_directory(methods_directory_, error)) return out;
+  for (const auto& file : fs::directory_iterator(methods_directory_)) {
+    if (file.path().extension() != ".yaml") continue;
+    std::string description;
+    try {
+      const ConfigNode doc = ConfigNode::parse_file(file.path().string());
+      if (const ConfigNode* d = doc.find("description"); d != nullptr && d->is_scalar()) {
+        description = d->scalar();
+      }
+    } catch (const std::exception& e) {
+      description = std::string("(unreadable: ") + e.what() + ")";
+    }
+    out.emplace_back(file.path().stem().string(), description);
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -104,6 +104,12 @@ class SystemRegistry {
   [[nodiscard]] const SystemTypeInfo* find(std::string_view type) const;
   [[nodiscard]] std::vector<std::string> types() const;
 
+  /// Where `method: NAME` finds its learner overlay, NAME.yaml (pipelines/methods).
+  void set_methods_directory(std::string directory) { methods_directory_ = std::move(directory); }
+  [[nodiscard]] const std::string& methods_directory() const noexcept { return methods_directory_; }
+  /// The methods there, by name, each with its file's description.
+  [[nodiscard]] std::vector<std::pair<std::string, std::string>> methods() const;
+
   /// A task a pipeline's `task:` may name (systems/tasks/task.h registers them), with a line.
   void add_task(std::string name, std::string doc) { tasks_[std::move(name)] = std::move(doc); }
   [[nodiscard]] const std::map<std::string, std::string, std::less<>>& tasks() const noexcept {
@@ -114,6 +120,7 @@ class SystemRegistry {
   void add(SystemTypeInfo info);
   std::map<std::string, SystemTypeInfo, std::less<>> types_;
   std::map<std::string, std::string, std::less<>> tasks_;
+  std::string methods_directory_;
 };
 
 }  // namespace ohprl

@@ -5,6 +5,9 @@
 # routes transitions to D_online and D_p, then the learner's systems (pipelines/learn) update
 # and publish. Settings follow the paper where it gives them, HIL-SERL elsewhere.
 include: ../learn/ohp_learner.yaml
+# the learning rule: pipelines/methods/<method>.yaml patches the learner (ohprl methods lists
+# them; --method NAME picks another)
+method: ohp_rl
 run:
   entities: 1
   ticks: 30000

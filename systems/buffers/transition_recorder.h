@@ -5,7 +5,8 @@
 // made of the state it left (Observation::previous and ::values), so every step is stored in
 // its own tick with its true s', the last step of an episode included; d is 1 only when the
 // episode terminated (success or failure): a step the time limit truncated keeps d = 0 and
-// bootstraps from its s', as HIL-SERL's masks do.
+// bootstraps from its s', as HIL-SERL's masks do. Each row keeps whether it began a takeover
+// segment (RowFlags). With takeovers_online a takeover step goes to D_online too (HIL-SERL).
 #pragma once
 
 #include "components/arm.h"
@@ -21,10 +22,20 @@ class TransitionRecorder final
     : public TypedSystem<Phase::record, const Observation, const ExecutedAction, const Intervention,
                          const StepOutcome, const ActionScale, OnlineBuffer, PreferenceBuffer> {
  public:
-  using Params = NoParams;
-  explicit TransitionRecorder(Params) {}
+  struct Params {
+    bool takeovers_online = false;
+    template <class V>
+    void visit(V& v) {
+      v("takeovers_online", takeovers_online,
+        Spec("a takeover step also goes to D_online (HIL-SERL: interventions in both buffers)"));
+    }
+  };
+  explicit TransitionRecorder(Params params) : params_(params) {}
   void prepare(SystemContext& context) const override;
   void run(SystemContext& context, const View& data) const override;
+
+ private:
+  Params params_;
 };
 
 }  // namespace ohprl

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "components/baselines.h"
 #include "engine/core/errors.h"
+#include "engine/learn/baseline_losses.h"
 #include "engine/learn/noise.h"
 #include "systems/learn/actor_terms.h"
 
@@ -26,7 +28,21 @@ void check_sizes(const LearnerBatch& batch, const ActorNetwork& actor) {
   }
 }
 
+// the rows of batch `b` a term applies to: the D_p columns that are not demonstrations, and
+// with `onsets` only the first step of each takeover segment
+void term_rows(const learn::Transitions<float>& b, Eigen::Index online, bool onsets,
+               nn::Matrix<float>& mask) {
+  mask.setZero(1, b.size());
+  for (Eigen::Index c = online; c < b.size(); ++c) {
+    mask(0, c) = (1.0f - b.demo(0, c)) * (onsets ? b.segment_start(0, c) : 1.0f);
+  }
+}
+
 }  // namespace
+
+void BaseRlUpdate::declare_extra(Declaration& d) const {
+  if (params_.backup == "target_actor") d.read<TargetActor>();
+}
 
 void BaseRlUpdate::run(SystemContext& context, const View& data) const {
   const LearnerBatch& batch = data.get<LearnerBatch>();
@@ -36,18 +52,39 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
   ActorGradient& gradient = data.get<ActorGradient>();
   Temperature& temperature = data.get<Temperature>();
   check_sizes(batch, actor);
-  learn::open_actor_terms(gradient, context.tick(), "base_rl_update");
+  if (params_.actor_term) learn::open_actor_terms(gradient, context.tick(), "base_rl_update");
   const Eigen::Index actions = actor.policy.actions();
   const float alpha = temperature.alpha();
 
   const learn::Execution<float> critic_run{&critic.workspace, context.parallel(), critic.blocks};
+  const learn::Execution<float> extra_run{&critic.extra_workspace, context.parallel(),
+                                          critic.blocks};
   for (std::size_t k = 0; k < batch.batches.size(); ++k) {
     const learn::Transitions<float>& b = batch.batches[k];
     critic.params.zero_grad();
     learn::fill_normal(context.rng_global(k), actions, b.size(), critic.noise);
-    const float loss =
-        learn::critic_loss(critic.view(), actor.view(), b, alpha, float(params_.gamma),
-                           params_.backup_entropy, critic.noise, critic.params.grads(), critic_run);
+    float loss = 0;
+    if (params_.backup == "target_actor") {
+      loss = learn::target_actor_critic_loss(critic.view(), context.read<TargetActor>().view(), b,
+                                             float(params_.gamma), float(params_.backup_sigma),
+                                             critic.noise, critic.params.grads(), critic_run);
+    } else {
+      loss = learn::critic_loss(critic.view(), actor.view(), b, alpha, float(params_.gamma),
+                                params_.backup_entropy, critic.noise, critic.params.grads(),
+                                critic_run, float(params_.reward_scale));
+    }
+    // the baselines' terms, in the same step: one gradient of the sum
+    if (params_.proxy_weight > 0) {
+      term_rows(b, batch.online, false, critic.mask);
+      loss += learn::proxy_value_loss(critic.view(), b, critic.mask, float(params_.proxy_weight),
+                                      critic.params.grads(), extra_run);
+    }
+    if (params_.alignment_weight > 0) {
+      term_rows(b, batch.online, true, critic.mask);
+      loss += learn::value_alignment_loss(
+          critic.view(), b, critic.mask, float(params_.alignment_bound),
+          float(params_.alignment_weight), critic.params.grads(), extra_run);
+    }
     if (std::isfinite(loss) && critic.optimizer.step(critic.params, context.parallel())) {
       critic.target.polyak_from(critic.params, float(params_.tau), context.parallel());
       ++critic.updates;
@@ -57,12 +94,13 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
     }
   }
 
+  if (!params_.actor_term) return;  // the critic alone (another system trains the actor)
   const learn::Transitions<float>& last = batch.batches.back();
   learn::fill_normal(context.rng_global(kActorStream), actions, last.size(), gradient.actor_noise);
   float entropy = 0;
   const float actor_loss = learn::actor_loss(
       actor.view(), critic.view(), last.obs, alpha, gradient.actor_noise, gradient.values, &entropy,
-      {&gradient.actor_workspace, context.parallel(), gradient.blocks});
+      {&gradient.actor_workspace, context.parallel(), gradient.blocks}, params_.actor_q == "min");
   if (gradient.state == ActorGradient::State::refused) {
     // a term before this one failed: the iteration takes no actor step
   } else if (!std::isfinite(actor_loss) || !learn::all_finite(gradient.values)) {

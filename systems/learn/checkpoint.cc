@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <utility>
 
+#include "components/baselines.h"
 #include "components/episode.h"
 #include "components/learner.h"
 #include "components/replay.h"
@@ -81,6 +83,34 @@ std::vector<OptimizerGroup> optimizer_groups(World& world) {
     Temperature& t = world.resource<Temperature>();
     out.push_back({"temperature", &t.param, &t.optimizer});
   }
+  // the baselines' networks (components/baselines.h)
+  if (world.has<CostCritic>()) {
+    CostCritic& c = world.resource<CostCritic>();
+    out.push_back({"cost", &c.params, &c.optimizer});
+  }
+  if (world.has<ImitationPolicy>()) {
+    ImitationPolicy& p = world.resource<ImitationPolicy>();
+    out.push_back({"imitation", &p.params, &p.optimizer});
+  }
+  if (world.has<Multiplier>()) {
+    Multiplier& m = world.resource<Multiplier>();
+    out.push_back({"multiplier", &m.params, &m.optimizer});
+  }
+  return out;
+}
+
+// parameter sets kept without an optimiser: the Polyak targets
+struct TargetGroup {
+  const char* name;
+  nn::Parameters<float>* params;
+};
+std::vector<TargetGroup> target_groups(World& world) {
+  std::vector<TargetGroup> out;
+  if (world.has<CriticNetworks>())
+    out.push_back({"target", &world.resource<CriticNetworks>().target});
+  if (world.has<CostCritic>()) out.push_back({"cost_target", &world.resource<CostCritic>().target});
+  if (world.has<TargetActor>())
+    out.push_back({"target_actor", &world.resource<TargetActor>().params});
   return out;
 }
 
@@ -121,6 +151,8 @@ void add_ring(std::vector<TensorRecord>& out, const std::string& name, const Rep
   out.push_back(nn::tensor(name + "/reward", head(r.reward, 1), {n}));
   out.push_back(nn::tensor(name + "/done", head(r.done, 1), {n}));
   out.push_back(nn::tensor(name + "/next_obs", head(r.next_obs, obs), {n, obs}));
+  out.push_back(nn::tensor(name + "/segment_start", head(r.segment_start, 1), {n}));
+  out.push_back(nn::tensor(name + "/demo", head(r.demo, 1), {n}));
   out.push_back(nn::tensor(name + "/capacity",
                            std::vector<std::int64_t>{static_cast<std::int64_t>(r.capacity())}));
   out.push_back(nn::tensor(name + "/position",
@@ -166,6 +198,15 @@ std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string&
   load(staged->reward, "reward", 1);
   load(staged->done, "done", 1);
   load(staged->next_obs, "next_obs", obs);
+  // the rows' flags, absent from files before the baselines: no onsets, no demonstrations
+  for (auto [column, tensor] :
+       {std::pair{&staged->segment_start, "segment_start"}, std::pair{&staged->demo, "demo"}}) {
+    if (f.has(name + "/" + tensor)) {
+      load(*column, tensor, 1);
+    } else {
+      std::fill(column->begin(), column->end(), 0.0f);
+    }
+  }
   staged->restore(n, static_cast<std::size_t>(pos[1]), static_cast<std::uint64_t>(pos[2]));
   return [&r, staged] { r = *staged; };
 }
@@ -290,9 +331,14 @@ void save_checkpoint(const std::string& path, const World& const_world) {
     tensors.push_back(nn::tensor(std::string(g.name) + ".adam_counts",
                                  std::vector<std::int64_t>{adam.steps(), adam.skipped()}));
   }
-  if (world.has<CriticNetworks>()) {
-    const CriticNetworks& critic = world.resource<CriticNetworks>();
-    add_blocks(tensors, "target", critic.target, critic.target.values());
+  for (const TargetGroup& g : target_groups(world)) {
+    add_blocks(tensors, g.name, *g.params, g.params->values());
+  }
+  if (world.has<ImitationPolicy>()) {
+    const ImitationPolicy& p = world.resource<ImitationPolicy>();
+    tensors.push_back(nn::tensor(
+        "imitation.counters",
+        std::vector<std::int64_t>{static_cast<std::int64_t>(p.trained_at), p.steps, p.skipped}));
   }
   const Counters counters = counters_of(world);
   const auto value = [](const std::int64_t* p) { return p != nullptr ? *p : 0; };
@@ -368,12 +414,20 @@ void load_checkpoint(const std::string& path, World& world) {
       adam.set_counts(counts[0], counts[1]);
     });
   }
-  if (world.has<CriticNetworks>()) {
-    CriticNetworks& critic = world.resource<CriticNetworks>();
-    auto target = std::make_shared<std::vector<float>>();
-    read_blocks(f, "target", critic.target, *target);
-    commit.push_back(
-        [&critic, target] { critic.target.values().assign(target->begin(), target->end()); });
+  for (const TargetGroup& g : target_groups(world)) {
+    auto values = std::make_shared<std::vector<float>>();
+    read_blocks(f, g.name, *g.params, *values);
+    nn::Parameters<float>* params = g.params;
+    commit.push_back([params, values] { params->values().assign(values->begin(), values->end()); });
+  }
+  if (world.has<ImitationPolicy>()) {
+    ImitationPolicy& p = world.resource<ImitationPolicy>();
+    const std::vector<std::int64_t> c = f.i64("imitation.counters", 3);
+    commit.push_back([&p, c] {
+      p.trained_at = static_cast<std::uint64_t>(c[0]);
+      p.steps = c[1];
+      p.skipped = c[2];
+    });
   }
   const std::vector<std::int64_t> totals = f.i64("learner.counters", 3);
   const Counters counters = counters_of(world);

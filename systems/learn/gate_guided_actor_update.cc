@@ -7,11 +7,14 @@
 
 namespace ohprl {
 
+void GateGuidedActorUpdate::declare_extra(Declaration& d) const {
+  if (gated()) d.read<GateNetwork>();
+}
+
 void GateGuidedActorUpdate::run(SystemContext& context, const View& data) const {
   const LearnerBatch& batch = data.get<LearnerBatch>();
   if (batch.preference == 0 || params_.lambda_pref <= 0) return;
   const ActorNetwork& actor = data.get<ActorNetwork>();
-  const GateNetwork& gate = data.get<GateNetwork>();
   ActorGradient& gradient = data.get<ActorGradient>();
   learn::open_actor_terms(gradient, context.tick(), "gate_guided_actor_update");
   if (gradient.state == ActorGradient::State::refused) return;  // no actor step this iteration
@@ -19,10 +22,16 @@ void GateGuidedActorUpdate::run(SystemContext& context, const View& data) const 
   const learn::Transitions<float>& prefs = batch.preference_part;
   learn::fill_normal(context.rng_global(), actor.policy.actions(), prefs.size(),
                      gradient.guided_noise);
-  const float loss = learn::preference_actor_loss(
-      actor.view(), gate.view(), prefs, float(params_.lambda_pref), gradient.guided_noise,
-      gradient.values, 1e-6f, float(params_.weak_weight),
-      {&gradient.guided_workspace, context.parallel(), gradient.blocks});
+  const learn::Execution<float> run{&gradient.guided_workspace, context.parallel(),
+                                    gradient.blocks};
+  const float loss =
+      gated()
+          ? learn::preference_actor_loss(actor.view(), context.read<GateNetwork>().view(), prefs,
+                                         float(params_.lambda_pref), gradient.guided_noise,
+                                         gradient.values, 1e-6f, float(params_.weak_weight), run)
+          : learn::preference_actor_loss(actor.view(), float(params_.fixed_beta), prefs,
+                                         float(params_.lambda_pref), gradient.guided_noise,
+                                         gradient.values, 1e-6f, float(params_.weak_weight), run);
   if (std::isfinite(loss) && learn::all_finite(gradient.values)) {
     gradient.preference_actor_loss = loss;
     gradient.state = ActorGradient::State::ready;

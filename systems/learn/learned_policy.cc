@@ -4,6 +4,7 @@
 #include "components/learner.h"
 #include "components/operator.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +51,13 @@ void LearnedPolicy::run(SystemContext& context, const View& data) const {
       acting.obs(static_cast<Eigen::Index>(k), 0) = static_cast<float>(o[k]);
     if (params_.mode == "mean") {
       acting.policy.mean_action(acting.params, acting.obs, acting.action, acting.tape);
+    } else if (params_.mode == "fixed_sigma") {
+      acting.policy.mean_action(acting.params, acting.obs, acting.action, acting.tape);
+      RandomStream rng = context.rng(e);
+      for (Eigen::Index k = 0; k < actions_size; ++k) {
+        const double a = acting.action(k, 0) + params_.sigma * rng.normal();
+        acting.action(k, 0) = static_cast<float>(std::clamp(a, -1.0 + 1e-6, 1.0 - 1e-6));
+      }
     } else {
       RandomStream rng = context.rng(e);
       acting.noise.resize(actions_size, 1);

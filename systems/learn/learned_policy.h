@@ -1,7 +1,8 @@
 // @system learned_policy
 // The learner's actor as the pipeline's policy: each entity's observation through the latest
 // published snapshot (copied in when its version changes), `sample` drawing a ~ pi(.|s) for
-// training (HIL-SERL's actor), `mean` the deterministic tanh(mu) for evaluation; the normalised
+// training (HIL-SERL's actor), `mean` the deterministic tanh(mu) for evaluation, `fixed_sigma`
+// tanh(mu) + sigma eps, clipped (SiLRI's acting: a Gaussian of fixed width); the normalised
 // action is scaled by ActionScale. Until a snapshot is published the proposal is marked
 // PolicyAction::prior, so an intervention records a prior sample as a_w.
 #pragma once
@@ -24,11 +25,14 @@ class LearnedPolicy final
  public:
   struct Params {
     std::string mode = "sample";
+    double sigma = 0.05;
     template <class V>
     void visit(V& v) {
       v("mode", mode,
-        Spec("sample: a ~ pi(.|s), for training; mean: tanh(mu), for evaluation")
-            .one_of({"sample", "mean"}));
+        Spec("sample: a ~ pi(.|s), for training; mean: tanh(mu), for evaluation; fixed_sigma: "
+             "tanh(mu) + sigma eps (SiLRI)")
+            .one_of({"sample", "mean", "fixed_sigma"}));
+      v("sigma", sigma, Spec("fixed_sigma's noise").min(0));
     }
   };
   explicit LearnedPolicy(Params params) : params_(std::move(params)) {}

@@ -16,13 +16,18 @@ void PreferenceGateUpdate::run(SystemContext& context, const View& data) const {
   gate.params.zero_grad();
   learn::fill_normal(context.rng_global(), actor.policy.actions(), prefs.size(), gate.noise);
   float mean_beta = 0;
-  const float loss = learn::preference_gate_loss(
-      gate.view(), actor.view(), critic.view(), prefs, gate.noise, gate.params.grads(),
-      &gate.target, &mean_beta, {&gate.preference_workspace, context.parallel(), gate.blocks});
+  const learn::Execution<float> run{&gate.preference_workspace, context.parallel(), gate.blocks};
+  const bool constant = params_.target == "constant";
+  const float loss =
+      constant
+          ? learn::gate_regression_loss(gate.view(), prefs.obs, float(params_.constant_target),
+                                        gate.params.grads(), &mean_beta, run)
+          : learn::preference_gate_loss(gate.view(), actor.view(), critic.view(), prefs, gate.noise,
+                                        gate.params.grads(), &gate.target, &mean_beta, run);
   if (std::isfinite(loss) && gate.optimizer.step(gate.params, context.parallel())) {
     gate.preference_loss = loss;
     gate.beta_preference = mean_beta;
-    gate.beta_target = gate.target.mean();
+    gate.beta_target = constant ? params_.constant_target : gate.target.mean();
   } else {
     ++gate.skipped;
   }

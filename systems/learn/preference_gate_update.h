@@ -2,7 +2,11 @@
 // One gate step on mean (beta(s) - sigma(Q(s, a_p) - Q(s, a~_w)))^2 over the last batch's
 // preference states, a~_w ~ pi(.|s) freshly sampled: the gate learns where the operator's action
 // is worth more than the policy's own. It reads the critics after base_rl_update's steps.
+// `target: constant` regresses the gate to constant_target instead (the Off-target ablation:
+// 0.5, whatever the critics say).
 #pragma once
+
+#include <string>
 
 #include "components/learner.h"
 #include "components/replay.h"
@@ -15,9 +19,23 @@ class PreferenceGateUpdate final
     : public TypedSystem<Phase::update, const LearnerBatch, const ActorNetwork,
                          const CriticNetworks, GateNetwork> {
  public:
-  using Params = NoParams;
-  explicit PreferenceGateUpdate(Params) {}
+  struct Params {
+    std::string target = "advantage";
+    double constant_target = 0.5;
+    template <class V>
+    void visit(V& v) {
+      v("target", target,
+        Spec("the gate's target on preference states: sigma of the advantage (the paper's), or "
+             "constant_target (Off-target ablation)")
+            .one_of({"advantage", "constant"}));
+      v("constant_target", constant_target, Spec("the constant target").range(0, 1));
+    }
+  };
+  explicit PreferenceGateUpdate(Params params) : params_(std::move(params)) {}
   void run(SystemContext& context, const View& data) const override;
+
+ private:
+  Params params_;
 };
 
 }  // namespace ohprl

@@ -41,7 +41,7 @@ void ReplayBuffers::prepare(SystemContext& context) const {
       weak[k] = rng.uniform(-1.0, 1.0);  // the uniform action prior
     }
     prefs.ring.push(o.data(), a.data(), weak.data(), demos.reward[i], demos.done[i] > 0.5f,
-                    next.data());
+                    next.data(), RowFlags{false, true});
   }
 }
 

@@ -97,7 +97,7 @@ TEST_F(Cli, HelpListsOnlyWorkingCommandsAndEachHasHelp) {
   const Result help = ohprl("help");
   EXPECT_EQ(help.code, 0);
   for (const char* command : {"validate", "profile", "run", "demos", "train", "eval", "beta-field",
-                              "record-rewards", "reward-classifier", "systems"}) {
+                              "record-rewards", "reward-classifier", "systems", "methods"}) {
     EXPECT_NE(help.output.find(command), std::string::npos) << command;
     const Result own = ohprl(std::string(command) + " --help");
     EXPECT_EQ(own.code, 0) << command;
@@ -372,6 +372,45 @@ modes:
                             pipeline("tasks/press_bell.yaml") + " --out " + dir_ + "/none");
   EXPECT_EQ(none.code, 2) << none.output;
   EXPECT_NE(none.output.find("unknown mode 'evaluate'"), std::string::npos) << none.output;
+}
+
+// every method of pipelines/methods trains a few hundred steps, checkpoints, resumes from it,
+// evaluates; its run says which method it was and every learner system's settings
+TEST_F(Cli, EveryMethodTrainsResumesAndEvaluates) {
+  const Result list = ohprl("methods");
+  ASSERT_EQ(list.code, 0) << list.output;
+  const std::vector<std::string> methods = {"ohp_rl",
+                                            "hil_serl",
+                                            "silri",
+                                            "hg_dagger",
+                                            "haco",
+                                            "pvp_star",
+                                            "ohp_rl_fixed_beta",
+                                            "ohp_rl_off_target",
+                                            "ohp_rl_without_rl"};
+  for (const std::string& m : methods) {
+    EXPECT_NE(list.output.find("  " + m + " "), std::string::npos) << m << "\n" << list.output;
+    const std::string run = dir_ + "/" + m;
+    const Result train = ohprl("train " + pipeline("press_bell.yaml") + " --method " + m +
+                               " --ticks 300 --demos 2 --out " + run);
+    ASSERT_EQ(train.code, 0) << m << "\n" << train.output;
+    const std::string summary = read_file(run + "/summary.json");
+    EXPECT_NE(summary.find("\"method\": \"" + m + "\""), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"method_settings\""), std::string::npos);
+    const std::string metrics = read_file(run + "/metrics.csv");
+    EXPECT_NE(metrics.find("," + m + "\n"), std::string::npos) << m;
+    EXPECT_NE(read_file(run + "/pipeline.yaml").find("method: " + m), std::string::npos);
+    const Result resumed = ohprl("train --resume " + run + " --ticks 400");
+    ASSERT_EQ(resumed.code, 0) << m << "\n" << resumed.output;
+    const Result eval =
+        ohprl("eval " + run + "/checkpoint.safetensors --episodes 1 --out " + run + "/eval");
+    ASSERT_EQ(eval.code, 0) << m << "\n" << eval.output;
+    EXPECT_NE(eval.output.find("1 episodes, success rate"), std::string::npos) << eval.output;
+  }
+  const Result unknown =
+      ohprl("train " + pipeline("press_bell.yaml") + " --method hal --out " + dir_ + "/hal");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.output.find("unknown method 'hal'"), std::string::npos) << unknown.output;
 }
 
 TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) {

@@ -24,8 +24,8 @@ struct Step {
 };
 
 SystemHarness recorder_harness(const ActionScale& scale, std::size_t obs, std::size_t act) {
-  return SystemHarness(std::make_shared<const TransitionRecorder>(NoParams{}), 1, 0, "recorder",
-                       [&](World& w) {
+  return SystemHarness(std::make_shared<const TransitionRecorder>(TransitionRecorder::Params{}), 1,
+                       0, "recorder", [&](World& w) {
                          w.emplace_resource<OnlineBuffer>(16, obs, act);
                          w.emplace_resource<PreferenceBuffer>(16, obs, act);
                          w.emplace_resource<ActionScale>(scale);
@@ -143,8 +143,8 @@ TEST(TransitionRecorder, BuffersSizedForAnotherActionSpaceAreRefused) {
   ActionScale scale{0.05, 0.3};
   scale.learned = {true, true, true, false, false, false, false};
   const auto build = [&] {
-    SystemHarness h(std::make_shared<const TransitionRecorder>(NoParams{}), 1, 0, "recorder",
-                    [&](World& w) {
+    SystemHarness h(std::make_shared<const TransitionRecorder>(TransitionRecorder::Params{}), 1, 0,
+                    "recorder", [&](World& w) {
                       w.emplace_resource<OnlineBuffer>(16, 1, kActionSize);
                       w.emplace_resource<PreferenceBuffer>(16, 1, kActionSize);
                       w.emplace_resource<ActionScale>(scale);

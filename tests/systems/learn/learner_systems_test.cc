@@ -205,8 +205,8 @@ TEST(OnlineGateUpdate, PullsTheGateTowardZeroOnOnlineStatesOnly) {
 }
 
 TEST(PreferenceGateUpdate, FitsTheGateToSigmaOfTheAdvantageComputedByHandForAFixedCritic) {
-  SystemHarness h(std::make_shared<const PreferenceGateUpdate>(NoParams{}), 0, 0, "preference_gate",
-                  [](World& w) { learner_resources(w); });
+  SystemHarness h(std::make_shared<const PreferenceGateUpdate>(PreferenceGateUpdate::Params{}), 0,
+                  0, "preference_gate", [](World& w) { learner_resources(w); });
   ActorNetwork& actor = h.resource<ActorNetwork>();
   // a near-deterministic policy, so the target does not depend on the sampled noise
   actor.params.value(block(actor.params, "actor.output.bias"))(1, 0) = -30.0f;

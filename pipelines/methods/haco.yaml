@@ -1,0 +1,18 @@
+# HACO (Li et al. 2022; baselines.md §4): no environment reward; the proxy value term
+# -c_p mean I (Q(s,a_p) - Q(s,a_w)) with c_p 10; a twin cost critic on the policy's action with
+# cost 1 - cos(a_w, a_p) on each takeover's first step; + min Qc and the critics' min in the
+# actor's term.
+description: "HACO: rewards zeroed, the proxy value term (c_p 10), a cost critic on takeover onsets, + min Qc in the actor"
+systems:
+  - name: base
+    params: {reward_scale: 0.0, proxy_weight: 10.0, actor_q: min}
+  - {name: online_gate, enabled: false}
+  - {name: preference_gate, enabled: false}
+  - {name: guided, enabled: false}
+  - {name: cost_critic, type: cost_critic_update, after: [base], params: {gamma: 0.97, tau: 0.005}}
+  - {name: cost_actor, type: cost_actor_update, after: [cost_critic], before: [actor_step]}
+modes:
+  evaluate:
+    systems:
+      - {name: cost_critic, enabled: false}
+      - {name: cost_actor, enabled: false}

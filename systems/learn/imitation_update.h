@@ -1,0 +1,45 @@
+// @system imitation_update
+// SiLRI's imitation actor pi_E, fitted by log-likelihood to D_p's preferred actions (the
+// demonstrations and every intervention): `pretrain_steps` steps on its first run, then
+// `steps` more whenever `every` new rows have reached D_p (SiLRI's expert_training: 50 after
+// every 50), each on `batch_size` rows drawn here from D_p. It does nothing in between.
+#pragma once
+
+#include <cstdint>
+
+#include "components/baselines.h"
+#include "components/replay.h"
+#include "engine/core/typed_system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+// ImitationPolicy is written and Created: made in prepare() from the learner's configuration
+class ImitationUpdate final
+    : public TypedSystem<Phase::update, const PreferenceBuffer, const ActorNetwork,
+                         ImitationPolicy, Created<ImitationPolicy>> {
+ public:
+  struct Params {
+    std::int64_t pretrain_steps = 500;
+    std::int64_t every = 50;
+    std::int64_t steps = 50;
+    std::int64_t batch_size = 256;
+    double learning_rate = 3e-4;
+    template <class V>
+    void visit(V& v) {
+      v("pretrain_steps", pretrain_steps, Spec("steps on D_p's first contents").min(0));
+      v("every", every, Spec("new D_p rows between trainings").min(1));
+      v("steps", steps, Spec("steps per training").min(1));
+      v("batch_size", batch_size, Spec("rows per step").min(1));
+      v("learning_rate", learning_rate, Spec("Adam step size").above(0));
+    }
+  };
+  explicit ImitationUpdate(Params params) : params_(params) {}
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
+
+ private:
+  Params params_;
+};
+
+}  // namespace ohprl
