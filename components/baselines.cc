@@ -12,8 +12,8 @@ std::vector<Eigen::Index> sizes(const std::vector<std::int64_t>& hidden) {
 CostCritic::CostCritic(const LearnerConfig& c, RandomStream& init)
     : ensemble(params, "cost", c.observation_size, c.action_size, static_cast<int>(c.critics),
                sizes(c.hidden), c.layer_norm),
-      target_layout(target, "cost", c.observation_size, c.action_size,
-                    static_cast<int>(c.critics), sizes(c.hidden), c.layer_norm) {
+      target_layout(target, "cost", c.observation_size, c.action_size, static_cast<int>(c.critics),
+                    sizes(c.hidden), c.layer_norm) {
   ensemble.initialize(params, init);
   target.copy_values_from(params);
   optimizer = nn::Adam<float>(params.size(), {c.critic_learning_rate});
@@ -29,7 +29,8 @@ ImitationPolicy::ImitationPolicy(const LearnerConfig& c, RandomStream& init, dou
 }
 
 Multiplier::Multiplier(const LearnerConfig& c, RandomStream& init, double learning_rate)
-    : mlp(params, "multiplier", nn::MlpShape{c.observation_size, sizes(c.hidden), 1, c.layer_norm}) {
+    : mlp(params, "multiplier",
+          nn::MlpShape{c.observation_size, sizes(c.hidden), 1, c.layer_norm}) {
   mlp.initialize(params, init);
   // the output layer starts at zero: lambda = softplus(0) = ln 2 everywhere (SiLRI's init)
   for (const nn::ParameterBlock& b : params.blocks()) {

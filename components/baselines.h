@@ -33,9 +33,7 @@ struct CostCritic {
 struct ImitationPolicy {
   OHPRL_RESOURCE(ImitationPolicy);
   ImitationPolicy(const LearnerConfig& config, RandomStream& init, double learning_rate);
-  [[nodiscard]] learn::GaussianPolicy<float> view() const {
-    return {mlp, params, actions, 2.0f};
-  }
+  [[nodiscard]] learn::GaussianPolicy<float> view() const { return {mlp, params, actions, 2.0f}; }
 
   nn::Parameters<float> params;
   Eigen::Index actions = 0;

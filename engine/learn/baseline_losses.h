@@ -219,8 +219,8 @@ void gaussian_mean_and_spread(const GaussianPolicy<T>& pi, const Matrix<T>& obs,
 /// given (held fixed). The norm is smoothed by `epsilon`. Trains the actor.
 template <class T>
 T lagrangian_actor_loss(const Actor<T>& actor, const Critic<T>& critic, const Matrix<T>& obs,
-                        const Matrix<T>& expert_mean, const Matrix<T>& lambda,
-                        Buffer<T>& gradient, T epsilon = T(1e-6), const Execution<T>& run = {}) {
+                        const Matrix<T>& expert_mean, const Matrix<T>& lambda, Buffer<T>& gradient,
+                        T epsilon = T(1e-6), const Execution<T>& run = {}) {
   LossWorkspace<T> local;
   const T batch = T(obs.cols());
   return over_column_blocks(
@@ -301,8 +301,7 @@ T target_actor_critic_loss(const Critic<T>& critic, const Actor<T>& target,
                          .cwiseMin(edge);
         critic.ensemble.forward(critic.target, b.next_obs, w.d_action, w.first, run.parallel);
         w.per_column = w.first.q.colwise().minCoeff();
-        w.per_column =
-            b.reward.array() + gamma * (T(1) - b.done.array()) * w.per_column.array();
+        w.per_column = b.reward.array() + gamma * (T(1) - b.done.array()) * w.per_column.array();
         critic.ensemble.forward(critic.params, b.obs, b.action, w.second, run.parallel);
         w.error = w.second.q.rowwise() - w.per_column.row(0);
         w.d_q = T(2) / count * w.error;

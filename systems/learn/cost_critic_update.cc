@@ -43,10 +43,9 @@ void CostCriticUpdate::run(SystemContext& context, const View& data) const {
   cost.mean_cost = cost.cost.mean();
   cost.params.zero_grad();
   learn::fill_normal(context.rng_global(), actions, b.size(), cost.noise);
-  const float loss = learn::cost_critic_loss(cost.view(), actor.view(), b, cost.agent_action,
-                                             cost.cost, float(params_.gamma), cost.noise,
-                                             cost.params.grads(),
-                                             {&cost.workspace, context.parallel(), cost.blocks});
+  const float loss = learn::cost_critic_loss(
+      cost.view(), actor.view(), b, cost.agent_action, cost.cost, float(params_.gamma), cost.noise,
+      cost.params.grads(), {&cost.workspace, context.parallel(), cost.blocks});
   if (std::isfinite(loss) && cost.optimizer.step(cost.params, context.parallel())) {
     cost.target.polyak_from(cost.params, float(params_.tau), context.parallel());
     ++cost.updates;

@@ -20,7 +20,8 @@ void ImitationUpdate::run(SystemContext& context, const View& data) const {
   const bool first = pi.steps == 0;
   const std::uint64_t fresh = prefs.inserted() - pi.trained_at;
   if (!first && fresh < static_cast<std::uint64_t>(params_.every)) return;
-  const std::int64_t steps = first ? std::max(params_.pretrain_steps, params_.steps) : params_.steps;
+  const std::int64_t steps =
+      first ? std::max(params_.pretrain_steps, params_.steps) : params_.steps;
   const auto size = static_cast<Eigen::Index>(params_.batch_size);
   const auto obs = static_cast<Eigen::Index>(prefs.observation_size());
   const auto act = static_cast<Eigen::Index>(prefs.action_size());

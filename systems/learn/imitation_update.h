@@ -16,8 +16,8 @@ namespace ohprl {
 
 // ImitationPolicy is written and Created: made in prepare() from the learner's configuration
 class ImitationUpdate final
-    : public TypedSystem<Phase::update, const PreferenceBuffer, const ActorNetwork,
-                         ImitationPolicy, Created<ImitationPolicy>> {
+    : public TypedSystem<Phase::update, const PreferenceBuffer, const ActorNetwork, ImitationPolicy,
+                         Created<ImitationPolicy>> {
  public:
   struct Params {
     std::int64_t pretrain_steps = 500;

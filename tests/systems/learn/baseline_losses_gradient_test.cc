@@ -81,21 +81,22 @@ void check(Fixture& f, Parameters<double>& trained, const std::function<double()
 
 TEST(BaselineGradient, HacosProxyValueTermTrainsTheCritic) {
   Fixture f;
-  check(f, f.critic_params,
-        [&] { return proxy_value_loss(f.q, f.batch, f.mask, 10.0, f.critic_params.grads()); },
-        "proxy value");
+  check(
+      f, f.critic_params,
+      [&] { return proxy_value_loss(f.q, f.batch, f.mask, 10.0, f.critic_params.grads()); },
+      "proxy value");
 }
 
 TEST(BaselineGradient, PvpValueAlignmentTrainsTheCriticOnMaskedRowsOnly) {
   Fixture f;
-  check(f, f.critic_params,
-        [&] {
-          return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads());
-        },
-        "value alignment");
+  check(
+      f, f.critic_params,
+      [&] { return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads()); },
+      "value alignment");
   // an unmasked row's actions do not matter at all
   f.critic_params.zero_grad();
-  const double before = value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads());
+  const double before =
+      value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads());
   const auto grads = f.critic_params.grads();
   f.batch.action.col(0).setConstant(0.3);
   f.batch.weak_action.col(3).setConstant(-0.6);
@@ -111,12 +112,13 @@ TEST(BaselineGradient, PvpValueAlignmentTrainsTheCriticOnMaskedRowsOnly) {
 
 TEST(BaselineGradient, HacosCostCriticTrainsItselfAndNotTheActor) {
   Fixture f;
-  check(f, f.critic_params,
-        [&] {
-          return cost_critic_loss(f.q, f.pi, f.batch, f.agent_action, f.cost, 0.97, f.next_noise,
-                                  f.critic_params.grads());
-        },
-        "cost critic");
+  check(
+      f, f.critic_params,
+      [&] {
+        return cost_critic_loss(f.q, f.pi, f.batch, f.agent_action, f.cost, 0.97, f.next_noise,
+                                f.critic_params.grads());
+      },
+      "cost critic");
   f.actor_params.zero_grad();
   (void)cost_critic_loss(f.q, f.pi, f.batch, f.agent_action, f.cost, 0.97, f.next_noise,
                          f.critic_params.grads());
@@ -125,30 +127,33 @@ TEST(BaselineGradient, HacosCostCriticTrainsItselfAndNotTheActor) {
 
 TEST(BaselineGradient, HacosCostActorTermTrainsTheActor) {
   Fixture f;
-  check(f, f.actor_params,
-        [&] { return cost_actor_loss(f.pi, f.q, f.batch.obs, f.noise, f.actor_params.grads()); },
-        "cost actor");
+  check(
+      f, f.actor_params,
+      [&] { return cost_actor_loss(f.pi, f.q, f.batch.obs, f.noise, f.actor_params.grads()); },
+      "cost actor");
 }
 
 TEST(BaselineGradient, TheActorTermWithTheCriticsMinimum) {
   Fixture f;
-  check(f, f.actor_params,
-        [&] {
-          double* no_entropy = nullptr;
-          return actor_loss(f.pi, f.q, f.batch.obs, 0.3, f.noise, f.actor_params.grads(),
-                            no_entropy, Execution<double>{}, /*min_over_members=*/true);
-        },
-        "actor (min)");
+  check(
+      f, f.actor_params,
+      [&] {
+        double* no_entropy = nullptr;
+        return actor_loss(f.pi, f.q, f.batch.obs, 0.3, f.noise, f.actor_params.grads(), no_entropy,
+                          Execution<double>{}, /*min_over_members=*/true);
+      },
+      "actor (min)");
 }
 
 TEST(BaselineGradient, ACriticWithoutRewardIgnoresThem) {
   Fixture f;
-  check(f, f.critic_params,
-        [&] {
-          return critic_loss(f.q, f.pi, f.batch, 0.2, 0.97, true, f.next_noise,
-                             f.critic_params.grads(), Execution<double>{}, 0.0);
-        },
-        "critic (no reward)");
+  check(
+      f, f.critic_params,
+      [&] {
+        return critic_loss(f.q, f.pi, f.batch, 0.2, 0.97, true, f.next_noise,
+                           f.critic_params.grads(), Execution<double>{}, 0.0);
+      },
+      "critic (no reward)");
   const auto value = [&] {
     f.critic_params.zero_grad();
     return critic_loss(f.q, f.pi, f.batch, 0.2, 0.97, true, f.next_noise, f.critic_params.grads(),
@@ -161,28 +166,33 @@ TEST(BaselineGradient, ACriticWithoutRewardIgnoresThem) {
 
 TEST(BaselineGradient, BehaviourCloningOfTheMean) {
   Fixture f;
-  check(f, f.actor_params,
-        [&] {
-          return mean_imitation_loss(f.pi, f.batch.obs, f.batch.action, f.actor_params.grads());
-        },
-        "mean imitation");
+  check(
+      f, f.actor_params,
+      [&] {
+        return mean_imitation_loss(f.pi, f.batch.obs, f.batch.action, f.actor_params.grads());
+      },
+      "mean imitation");
 }
 
 TEST(BaselineGradient, TheImitationActorsLogLikelihood) {
   Fixture f;
-  check(f, f.expert_params,
-        [&] { return gaussian_nll_loss(f.pi_e, f.batch.obs, f.batch.action, f.expert_params.grads()); },
-        "gaussian nll");
+  check(
+      f, f.expert_params,
+      [&] {
+        return gaussian_nll_loss(f.pi_e, f.batch.obs, f.batch.action, f.expert_params.grads());
+      },
+      "gaussian nll");
 }
 
 TEST(BaselineGradient, SilrisLagrangianActor) {
   Fixture f;
-  check(f, f.actor_params,
-        [&] {
-          return lagrangian_actor_loss(f.pi, f.q, f.batch.obs, f.expert_mean, f.lambda,
-                                       f.actor_params.grads());
-        },
-        "lagrangian actor");
+  check(
+      f, f.actor_params,
+      [&] {
+        return lagrangian_actor_loss(f.pi, f.q, f.batch.obs, f.expert_mean, f.lambda,
+                                     f.actor_params.grads());
+      },
+      "lagrangian actor");
   f.critic_params.zero_grad();
   (void)lagrangian_actor_loss(f.pi, f.q, f.batch.obs, f.expert_mean, f.lambda,
                               f.actor_params.grads());
@@ -191,38 +201,42 @@ TEST(BaselineGradient, SilrisLagrangianActor) {
 
 TEST(BaselineGradient, SilrisMultiplier) {
   Fixture f;
-  check(f, f.multiplier_params,
-        [&] {
-          return multiplier_loss(f.multiplier, f.multiplier_params, f.batch.obs, f.slack,
-                                 f.multiplier_params.grads());
-        },
-        "multiplier");
+  check(
+      f, f.multiplier_params,
+      [&] {
+        return multiplier_loss(f.multiplier, f.multiplier_params, f.batch.obs, f.slack,
+                               f.multiplier_params.grads());
+      },
+      "multiplier");
 }
 
 TEST(BaselineGradient, SilrisCriticBacksUpFromTheTargetActor) {
   Fixture f;
-  check(f, f.critic_params,
-        [&] {
-          return target_actor_critic_loss(f.q, f.pi_target, f.batch, 0.97, 0.05, f.next_noise,
-                                          f.critic_params.grads());
-        },
-        "target-actor critic");
+  check(
+      f, f.critic_params,
+      [&] {
+        return target_actor_critic_loss(f.q, f.pi_target, f.batch, 0.97, 0.05, f.next_noise,
+                                        f.critic_params.grads());
+      },
+      "target-actor critic");
 }
 
 TEST(BaselineGradient, TheOffTargetGateRegression) {
   Fixture f;
-  check(f, f.gate_params,
-        [&] { return gate_regression_loss(f.beta, f.batch.obs, 0.5, f.gate_params.grads()); },
-        "gate regression");
+  check(
+      f, f.gate_params,
+      [&] { return gate_regression_loss(f.beta, f.batch.obs, 0.5, f.gate_params.grads()); },
+      "gate regression");
 }
 
 TEST(BaselineGradient, TheFixedBetaPreferenceTerm) {
   Fixture f;
-  check(f, f.actor_params,
-        [&] {
-          return preference_actor_loss(f.pi, 0.5, f.batch, 0.7, f.noise, f.actor_params.grads());
-        },
-        "fixed-beta preference");
+  check(
+      f, f.actor_params,
+      [&] {
+        return preference_actor_loss(f.pi, 0.5, f.batch, 0.7, f.noise, f.actor_params.grads());
+      },
+      "fixed-beta preference");
 }
 
 // the losses cut into column blocks and run in any order give the one-block result
@@ -247,27 +261,45 @@ TEST(BaselineGradient, InColumnBlocksRunInAnyOrder) {
   };
   auto critic = [](Fixture& f) -> Parameters<double>& { return f.critic_params; };
   auto actor = [](Fixture& f) -> Parameters<double>& { return f.actor_params; };
-  compare("proxy", [](Fixture& f, const Execution<double>& e) {
-    return proxy_value_loss(f.q, f.batch, f.mask, 10.0, f.critic_params.grads(), e);
-  }, critic);
-  compare("alignment", [](Fixture& f, const Execution<double>& e) {
-    return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads(), e);
-  }, critic);
-  compare("cost critic", [](Fixture& f, const Execution<double>& e) {
-    return cost_critic_loss(f.q, f.pi, f.batch, f.agent_action, f.cost, 0.97, f.next_noise,
-                            f.critic_params.grads(), e);
-  }, critic);
-  compare("cost actor", [](Fixture& f, const Execution<double>& e) {
-    return cost_actor_loss(f.pi, f.q, f.batch.obs, f.noise, f.actor_params.grads(), e);
-  }, actor);
-  compare("lagrangian", [](Fixture& f, const Execution<double>& e) {
-    return lagrangian_actor_loss(f.pi, f.q, f.batch.obs, f.expert_mean, f.lambda,
-                                 f.actor_params.grads(), 1e-6, e);
-  }, actor);
-  compare("target critic", [](Fixture& f, const Execution<double>& e) {
-    return target_actor_critic_loss(f.q, f.pi_target, f.batch, 0.97, 0.05, f.next_noise,
-                                    f.critic_params.grads(), e);
-  }, critic);
+  compare(
+      "proxy",
+      [](Fixture& f, const Execution<double>& e) {
+        return proxy_value_loss(f.q, f.batch, f.mask, 10.0, f.critic_params.grads(), e);
+      },
+      critic);
+  compare(
+      "alignment",
+      [](Fixture& f, const Execution<double>& e) {
+        return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads(), e);
+      },
+      critic);
+  compare(
+      "cost critic",
+      [](Fixture& f, const Execution<double>& e) {
+        return cost_critic_loss(f.q, f.pi, f.batch, f.agent_action, f.cost, 0.97, f.next_noise,
+                                f.critic_params.grads(), e);
+      },
+      critic);
+  compare(
+      "cost actor",
+      [](Fixture& f, const Execution<double>& e) {
+        return cost_actor_loss(f.pi, f.q, f.batch.obs, f.noise, f.actor_params.grads(), e);
+      },
+      actor);
+  compare(
+      "lagrangian",
+      [](Fixture& f, const Execution<double>& e) {
+        return lagrangian_actor_loss(f.pi, f.q, f.batch.obs, f.expert_mean, f.lambda,
+                                     f.actor_params.grads(), 1e-6, e);
+      },
+      actor);
+  compare(
+      "target critic",
+      [](Fixture& f, const Execution<double>& e) {
+        return target_actor_critic_loss(f.q, f.pi_target, f.batch, 0.97, 0.05, f.next_noise,
+                                        f.critic_params.grads(), e);
+      },
+      critic);
 }
 
 }  // namespace

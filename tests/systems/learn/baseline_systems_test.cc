@@ -180,7 +180,8 @@ TEST(WithoutRl, TheActorsGradientHasNoCriticTerm) {
   PipelineRun a(p, nullptr), b(p, nullptr);
   fill(a.world(), 0.1);
   fill(b.world(), 0.1);
-  for (float& v : b.world().resource<CriticNetworks>().params.values()) v *= 1.5f;  // another critic
+  for (float& v : b.world().resource<CriticNetworks>().params.values())
+    v *= 1.5f;  // another critic
   const double before = mean_at(a.world(), 1.0f);
   a.run(20);
   b.run(20);
