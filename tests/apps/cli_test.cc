@@ -447,7 +447,7 @@ TEST_F(Cli, RewardLabelsTrainAClassifierThatRewardsTrainingAndEvaluationScores) 
                              " --out " + dir_ + "/run");
   ASSERT_EQ(train.code, 0) << train.output;
   const std::string metrics = read_file(dir_ + "/run/metrics.csv");
-  EXPECT_NE(metrics.find(",true_success,reward_false_positives,reward_false_negatives\n"),
+  EXPECT_NE(metrics.find(",true_success,reward_false_positives,reward_false_negatives,method\n"),
             std::string::npos)
       << metrics.substr(0, 300);
   EXPECT_NE(train.output.find("reward classifier: "), std::string::npos) << train.output;

@@ -173,14 +173,31 @@ TEST_F(Pipelines, EveryPipelineInTheRepositoryLoads) {
   for (const auto& entry : std::filesystem::recursive_directory_iterator(
            std::string(OHPRL_SOURCE_DIR) + "/pipelines")) {
     if (entry.path().extension() != ".yaml") continue;
-    // pipelines/base/ holds fragments that other files include, not pipelines of their own
-    if (entry.path().parent_path().filename() == "base") continue;
+    // base/ holds fragments that other files include and methods/ learner overlays that
+    // `method:` merges (loaded over every task below), not pipelines of their own
+    const std::string folder = entry.path().parent_path().filename().string();
+    if (folder == "base" || folder == "methods") continue;
     SCOPED_TRACE(entry.path().string());
     const Pipeline p = load_pipeline(entry.path().string(), builtin_registry());
     EXPECT_GT(p.schedule->size(), 0u);
     ++count;
   }
   EXPECT_GE(count, 7);  // demo (3), tasks (3), learn (1)
+}
+
+TEST_F(Pipelines, EveryMethodLoadsOverEveryTask) {
+  const auto methods = builtin_registry().methods();
+  ASSERT_GE(methods.size(), 9u);  // six methods and three ablations
+  for (const std::string task : {"press_bell", "push_ball", "move_sandbag"}) {
+    for (const auto& [name, description] : methods) {
+      SCOPED_TRACE(task + " --method " + name);
+      const Pipeline p =
+          load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/" + task + ".yaml",
+                        builtin_registry(), {parse_override("method=" + name)});
+      EXPECT_EQ(p.method, name);
+      EXPECT_GT(p.schedule->size(), 0u);
+    }
+  }
 }
 
 }  // namespace
