@@ -7,3 +7,7 @@ systems:
     type: move_sandbag_expert
     params: {output: reference, travel_height: 0.16, grasp_height: 0.028, place_height: 0.1,
              close_steps: 5, release_steps: 4, tolerance: 0.008, gain: 0.6}
+  - name: operator
+    # the gripper is the policy's here: a person does not let go of a takeover while the policy
+    # would open the fingers on the bag (or close them on nothing)
+    params: {gripper_agreement: 0.5}

@@ -21,13 +21,17 @@ Eigen::Vector3d vec(const Vec3& v) {
 // an expert move this small means it is where it wants to be: nothing to make progress on
 constexpr double kSettled = 0.002;
 
-// two moves head the same way: the cosine of their angle is at least `agreement`, or the
-// expert's is too small to say
-bool heads_alike(const ArmAction& policy, const ArmAction& reference, double agreement) {
+// the policy would do what the expert does: its move heads the same way (the cosine of their
+// angle is at least `agreement`, or the expert's move is too small to say) and its gripper
+// command is within `gripper_agreement` of the expert's (a grip about to be let go is not a
+// policy doing the right thing)
+bool acts_alike(const ArmAction& policy, const ArmAction& reference,
+                const SimulatedOperator::Params& params) {
+  if (std::abs(policy.gripper - reference.gripper) > params.gripper_agreement) return false;
   const Eigen::Vector3d p = vec(policy.delta_position), r = vec(reference.delta_position);
   if (r.norm() < kSettled) return true;
   if (p.norm() < 1e-9) return false;
-  return p.dot(r) >= agreement * p.norm() * r.norm();
+  return p.dot(r) >= params.agreement * p.norm() * r.norm();
 }
 
 // a person's version of the expert's move: biased, noisy, and coarse
@@ -146,10 +150,10 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
         (params_.on_unsafe && s.unsafe) || (params_.on_imminent && s.imminent) || stalled;
 
     // a person hands back once the arm would do the right thing itself: in trajectory mode the
-    // policy's own proposal heads where the expert's does
+    // policy's own proposal does what the expert's does
     const bool agrees =
-        !trajectory || heads_alike(proposals[e].action, context.read<ReferenceAction>()[e].action,
-                                   params_.agreement);
+        !trajectory ||
+        acts_alike(proposals[e].action, context.read<ReferenceAction>()[e].action, params_);
     bool active = st.segment_steps > 0;
     if (active && (st.segment_steps >= params_.max_segment ||
                    (st.segment_steps >= params_.min_segment && !trouble && agrees))) {

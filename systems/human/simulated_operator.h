@@ -8,7 +8,8 @@
 // in safe_region mode, when the TCP has moved less than stall_distance;
 // after reaction_delay steps it takes over, for at least min_segment and at most max_segment
 // steps, and lets go once min_segment is done, nothing is wrong any more and (trajectory mode)
-// the policy's own proposal heads where the expert's does (cosine >= agreement). Its corrections:
+// the policy's own proposal heads where the expert's does (cosine >= agreement) with a gripper
+// command within gripper_agreement of the expert's. Its corrections:
 //   trajectory   the task expert's action (ReferenceAction) as a person would give it: moves
 //                rounded to `quantum`, with a constant `bias` and Gaussian `noise` (m per step);
 //   safe_region  only away from the unsafe region (the paper's SR variant): safe_step straight
@@ -43,6 +44,7 @@ class SimulatedOperator final
     int min_segment = 3;
     int max_segment = 15;
     double agreement = 0.7;
+    double gripper_agreement = 1.0;
     std::string mode = "trajectory";
     double noise = 0.003;
     std::vector<double> bias = {0.002, -0.002, 0.0};
@@ -69,6 +71,10 @@ class SimulatedOperator final
       v("agreement", agreement,
         Spec("trajectory: hand back when the policy's move and the expert's have this cosine")
             .range(-1, 1));
+      v("gripper_agreement", gripper_agreement,
+        Spec("trajectory: hand back only when the policy's gripper command is within this of "
+             "the expert's; 1: not compared (where the arbiter holds the gripper)")
+            .range(0, 1));
       v("mode", mode, Spec("intervention target").one_of({"trajectory", "safe_region"}));
       v("noise", noise, Spec("trajectory: standard deviation of each move, m").min(0));
       v("bias", bias, Spec("trajectory: constant offset of each move, m").length(3));

@@ -12,11 +12,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double distance(const TcpState& tcp, const std::array<double, 3>& goal) {
-  return std::sqrt(std::pow(goal[0] - tcp.position[0], 2) + std::pow(goal[1] - tcp.position[1], 2) +
-                   std::pow(goal[2] - tcp.position[2], 2));
-}
-
 // the gripper is symmetric under a half turn: the equivalent yaw nearest zero
 double grip_yaw(double yaw) {
   while (yaw > kPi / 2) yaw -= kPi;
@@ -31,62 +26,82 @@ void MoveSandbagExpert::declare_extra(Declaration& d) const {
   task::declare_expert_output(d, params_.output);
 }
 
+MoveSandbagExpert::Stage MoveSandbagExpert::stage_now(const Params& p, const mjtNum* bag_at,
+                                                      const mjtNum* bin, bool held,
+                                                      bool bag_over_bin, const TcpState& tcp,
+                                                      const ExpertMemory& memory) {
+  const auto stage = static_cast<Stage>(memory.phase);
+  const double* x = tcp.position.data();
+  const double over_bag = std::hypot(x[0] - bag_at[0], x[1] - bag_at[1]);
+  const double over_bin = std::hypot(x[0] - bin[0], x[1] - bin[1]);
+  // the fingers take steps to close or open: a grip or a release once begun is seen through
+  if (stage == close && memory.steps_in_phase < p.close_steps) return close;
+  if (stage == release && memory.steps_in_phase < p.release_steps) return release;
+  if (held) {
+    const double reach = stage == lower ? 3 * p.tolerance : 2 * p.tolerance;
+    if (over_bin < reach) return x[2] > p.place_height + p.tolerance ? lower : release;
+    return x[2] > p.travel_height - 2 * p.tolerance ? carry : lift;
+  }
+  if (bag_over_bin) return rise;
+  // a grip that closed on nothing: up and open before the next try
+  if (stage == close || (stage == regrasp && x[2] < p.travel_height - 2 * p.tolerance)) {
+    return regrasp;
+  }
+  const double reach = stage == descend ? 3 * p.tolerance : 2 * p.tolerance;
+  if (over_bag < reach) return x[2] < p.grasp_height + 0.5 * p.tolerance ? close : descend;
+  return approach;
+}
+
 ArmAction MoveSandbagExpert::act(const Params& p, const mjModel* m, const mjData* d,
                                  const task::SandbagIndex& bag, const TcpState& tcp,
                                  ExpertMemory& memory) {
   const mjtNum* at = d->xpos + 3 * bag.bag.body;
   const mjtNum* bin = d->mocap_pos + 3 * bag.bin_mocap;
   const double yaw = grip_yaw(task::yaw_of(d, bag.bag.body));
-  const bool held = task::bag_grasped(m, d, bag);
-  auto next = [&](int stage) {
+  // the stage is read from the scene, not remembered: whoever moved the arm last (the policy,
+  // the operator, this expert), a held bag is carried and a loose one is fetched
+  const Stage stage =
+      stage_now(p, at, bin, task::bag_grasped(m, d, bag),
+                task::over_bin(d, bag, 0.005) && at[2] < p.place_height, tcp, memory);
+  if (stage != memory.phase) {
     memory.phase = stage;
     memory.steps_in_phase = 0;
-  };
+  }
   ++memory.steps_in_phase;
 
-  // a grasp lost on the way starts over
-  if ((memory.phase == lift || memory.phase == carry) && !held && memory.steps_in_phase > 2) {
-    next(approach);
-  }
   std::array<double, 3> goal{};
   double gripper = 1.0, turn = yaw;
-  switch (memory.phase) {
+  switch (stage) {
     case approach:
+    case regrasp:
       goal = {at[0], at[1], p.travel_height};
-      if (distance(tcp, goal) < 2 * p.tolerance) next(descend);
       break;
     case descend:
       goal = {at[0], at[1], p.grasp_height};
-      if (std::abs(tcp.position[2] - p.grasp_height) < 0.5 * p.tolerance) next(close);
       break;
     case close:
       goal = {at[0], at[1], p.grasp_height};
       gripper = 0.0;
-      if (memory.steps_in_phase >= p.close_steps) next(lift);
       break;
     case lift:
       goal = {tcp.position[0], tcp.position[1], p.travel_height};
       gripper = 0.0;
-      if (tcp.position[2] > p.travel_height - 2 * p.tolerance) next(carry);
       break;
     case carry:
       goal = {bin[0], bin[1], p.travel_height};
       gripper = 0.0;
       turn = 0.0;
-      if (distance(tcp, goal) < 2 * p.tolerance) next(lower);
       break;
     case lower:
       goal = {bin[0], bin[1], p.place_height};
       gripper = 0.0;
       turn = 0.0;
-      if (std::abs(tcp.position[2] - p.place_height) < p.tolerance) next(release);
       break;
     case release:
       goal = {bin[0], bin[1], p.place_height};
       turn = 0.0;
-      if (memory.steps_in_phase >= p.release_steps) next(rise);
       break;
-    default:  // rise and wait for the judge
+    case rise:  // and wait for the judge
       goal = {bin[0], bin[1], p.travel_height};
       turn = 0.0;
       break;

@@ -1,7 +1,10 @@
 // @system move_sandbag_expert
-// The scripted expert, from privileged simulator state, as a state machine kept in ExpertMemory:
-// above the bag with the fingers across it, down to grasp_height, close, lift, carry over the bin,
-// lower to place_height, open, rise. A lost grasp starts over.
+// The scripted expert, from privileged simulator state: above the bag with the fingers across
+// it, down to grasp_height, close, lift, carry over the bin, lower to place_height, open, rise.
+// Each step's stage is read from the scene (is the bag held, where are the arm, the bag and the
+// bin), so it is right whoever drove the arm before, as the simulated operator's reference must
+// be: a held bag is never told to open outside the bin. ExpertMemory keeps only what the scene
+// cannot show: how long the fingers have been closing or opening, and a grip that missed.
 #pragma once
 
 #include <string>
@@ -46,12 +49,17 @@ class MoveSandbagExpert final
             .one_of({"policy", "reference"}));
     }
   };
-  enum Stage : int { approach, descend, close, lift, carry, lower, release, rise };
+  enum Stage : int { approach, descend, close, lift, carry, lower, release, rise, regrasp };
 
   explicit MoveSandbagExpert(Params params) : params_(params) {}
   void run(SystemContext& context, const View& data) const override;
 
-  /// One step of the state machine: the action, and `memory` advanced.
+  /// The stage for this step, from the scene and the stage of the step before.
+  [[nodiscard]] static Stage stage_now(const Params& params, const mjtNum* bag_at,
+                                       const mjtNum* bin, bool held, bool bag_over_bin,
+                                       const TcpState& tcp, const ExpertMemory& memory);
+
+  /// One step: the action, and `memory` advanced.
   [[nodiscard]] static ArmAction act(const Params& params, const mjModel* model, const mjData* data,
                                      const task::SandbagIndex& bag, const TcpState& tcp,
                                      ExpertMemory& memory);

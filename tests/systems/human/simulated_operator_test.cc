@@ -186,5 +186,31 @@ TEST(SimulatedOperator, StallTravelCountsFollowingTheExpertAsProgress) {
   EXPECT_EQ(first_stall_takeover(0.01, -0.005), 6);
 }
 
+// a takeover that holds the gripper closed while the policy would open it: the policy's move
+// heads where the expert's does, so only the gripper tells them apart. Returns the takeover's
+// length in steps (the segment ends at max_segment when the gripper keeps it going).
+int takeover_length(double gripper_agreement) {
+  SimulatedOperator::Params p;
+  p.stall_steps = 0;
+  p.reaction_delay = 0;
+  p.min_segment = 2;
+  p.max_segment = 12;
+  p.gripper_agreement = gripper_agreement;
+  Alone a(p);
+  a.h->component<ReferenceAction>(0).action.delta_position = {0.02, 0.0, 0.0};
+  a.h->component<ReferenceAction>(0).action.gripper = 0.0;  // keep holding
+  a.h->component<PolicyAction>(0).action.delta_position = {0.02, 0.0, 0.0};
+  a.h->component<PolicyAction>(0).action.gripper = 0.9;  // would let go
+  EXPECT_TRUE(a.step(true));                             // trouble: it takes over
+  int length = 1;
+  while (a.step(false) && length < 40) ++length;
+  return length;
+}
+
+TEST(SimulatedOperator, DoesNotHandBackAGripThePolicyWouldLetGo) {
+  EXPECT_EQ(takeover_length(1.0), 2);   // gripper not compared: back after min_segment
+  EXPECT_EQ(takeover_length(0.5), 12);  // compared: held to max_segment
+}
+
 }  // namespace
 }  // namespace ohprl::testing

@@ -103,7 +103,7 @@ TEST(MoveSandbagReset, BagAndBinWithinTheirPatchesAndTheBagAtRest) {
   }
 }
 
-TEST(MoveSandbagExpert, StateMachineGoesAboveTheBagThenDownThenCloses) {
+TEST(MoveSandbagExpert, GoesAboveTheBagThenDownClosesAndRisesAfterAMissedGrip) {
   auto h = harness_on_scene<MoveSandbagJudge>(kScene);
   put_bin(*h, 0.5, 0.2);
   put_bag(*h, 0.45, -0.1, 0.034);
@@ -120,18 +120,85 @@ TEST(MoveSandbagExpert, StateMachineGoesAboveTheBagThenDownThenCloses) {
   EXPECT_GT(a.delta_position[0], 0.0);
   EXPECT_DOUBLE_EQ(a.gripper, 1.0);              // open on the way
   tcp.position = {0.45, -0.1, p.travel_height};  // arrived above the bag
+  a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::descend);
+  EXPECT_LT(a.delta_position[2], 0.0);
+  tcp.position[2] = p.grasp_height;  // down
+  a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::close);
+  EXPECT_DOUBLE_EQ(a.gripper, 0.0);
+  for (int i = 1; i < p.close_steps; ++i) {
+    a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+    EXPECT_EQ(memory.phase, MoveSandbagExpert::close) << i;  // the fingers get their time
+  }
+  // nothing between the fingers (no contact in this hand-set scene): up and open, and no new
+  // grip until it is back at the travel height
+  a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::regrasp);
+  EXPECT_DOUBLE_EQ(a.gripper, 1.0);
+  EXPECT_GT(a.delta_position[2], 0.0);
+  tcp.position[2] = 0.5 * (p.grasp_height + p.travel_height);
+  (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::regrasp);
+  tcp.position[2] = p.travel_height;
   (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
   EXPECT_EQ(memory.phase, MoveSandbagExpert::descend);
-  tcp.position[2] = p.grasp_height;  // down
-  (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
-  EXPECT_EQ(memory.phase, MoveSandbagExpert::close);
-  a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
-  EXPECT_DOUBLE_EQ(a.gripper, 0.0);
-  for (int i = 0; i < p.close_steps; ++i) (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
-  EXPECT_EQ(memory.phase, MoveSandbagExpert::lift);
-  // not holding the bag while lifting: start over
-  for (int i = 0; i < 4; ++i) (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
-  EXPECT_EQ(memory.phase, MoveSandbagExpert::approach);
+}
+
+TEST(MoveSandbagExpert, ReadsItsStageFromTheSceneWhoeverMovedTheArm) {
+  auto h = harness_on_scene<MoveSandbagJudge>(kScene);
+  put_bin(*h, 0.5, 0.2);
+  put_bag(*h, 0.45, -0.1, 0.034);
+  const mjModel* m = h->resource<MujocoScene>().model.get();
+  const task::SandbagIndex bag = task::index_sandbag(m);
+  const mjData* d = h->component<SimState>(0).data.get();
+  MoveSandbagExpert::Params p;
+  TcpState tcp;
+  tcp.orientation = {0, 1, 0, 0};
+  // someone else brought the open fingers down around the bag: close now, whatever the memory
+  tcp.position = {0.45, -0.1, p.grasp_height};
+  for (int stage :
+       {MoveSandbagExpert::approach, MoveSandbagExpert::carry, MoveSandbagExpert::rise}) {
+    ExpertMemory memory{stage, 40};
+    const ArmAction a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+    EXPECT_EQ(memory.phase, MoveSandbagExpert::close) << stage;
+    EXPECT_DOUBLE_EQ(a.gripper, 0.0) << stage;
+  }
+  // the bag lying in the bin: rise and wait, whatever the memory says
+  put_bag(*h, 0.5, 0.2, 0.034);
+  tcp.position = {0.5, 0.2, p.place_height};
+  for (int stage : {MoveSandbagExpert::approach, MoveSandbagExpert::lower}) {
+    ExpertMemory memory{stage, 40};
+    const ArmAction a = MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+    EXPECT_EQ(memory.phase, MoveSandbagExpert::rise) << stage;
+    EXPECT_GT(a.delta_position[2], 0.0) << stage;
+  }
+}
+
+// the simulated operator's reference must never drop a bag the policy has picked up: the old
+// phase machine, left at approach while the policy grasped, commanded the fingers open
+TEST(MoveSandbagExpert, AHeldBagIsNeverToldToOpenOutsideTheBin) {
+  const Pipeline p = task_pipeline("move_sandbag", "run: {episodes: 1}\n");
+  PipelineRun run(p, nullptr);
+  const mjModel* m = run.world().resource<MujocoScene>().model.get();
+  const task::SandbagIndex bag = task::index_sandbag(m);
+  auto held_high = [&] {
+    const mjData* d = run.world().components<SimState>()[0].data.get();
+    return task::bag_grasped(m, d, bag) && d->xpos[3 * bag.bag.body + 2] > 0.06;
+  };
+  run.run(300, [&](std::uint64_t) { return !held_high(); });
+  ASSERT_TRUE(held_high()) << "the expert did not lift the bag";
+  const mjData* d = run.world().components<SimState>()[0].data.get();
+  const TcpState tcp = run.world().components<TcpState>()[0];
+  ASSERT_FALSE(task::over_bin(d, bag, 0.0));
+  const MoveSandbagExpert::Params params;
+  for (int stage = MoveSandbagExpert::approach; stage <= MoveSandbagExpert::regrasp; ++stage) {
+    ExpertMemory memory{stage, 40};
+    const ArmAction a = MoveSandbagExpert::act(params, m, d, bag, tcp, memory);
+    EXPECT_DOUBLE_EQ(a.gripper, 0.0) << "remembered stage " << stage;
+    EXPECT_TRUE(memory.phase == MoveSandbagExpert::lift || memory.phase == MoveSandbagExpert::carry)
+        << "remembered stage " << stage << " became " << memory.phase;
+  }
 }
 
 TEST(MoveSandbag, TheExpertGraspsCarriesAndPlacesTheBag) {
