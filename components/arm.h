@@ -32,6 +32,9 @@ struct PolicyAction {
 struct ReferenceAction {
   OHPRL_COMPONENT(ReferenceAction);
   ArmAction action;
+  // how far the task's object still is from where it must go, m, as a person watching sees it
+  // (Push Ball: the ball from the goal); negative: this expert does not say
+  double task_to_go = -1.0;
 };
 
 /// What the arm executes (the arbiter's choice, within the hard limits).

@@ -32,6 +32,7 @@ struct OperatorState {
   Vec3 stall_anchor{};        // TCP position when the stall count last restarted
   double remaining = 0.0;     // trajectory: the expert's remaining move then
   Vec3 stall_heading{};       // trajectory: the expert's direction then (unit, or zero)
+  double task_to_go = -1.0;   // trajectory: the task's distance to go then (ReferenceAction)
   std::int64_t segments = 0;  // takeovers started this run
 };
 

@@ -127,16 +127,20 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
     const Eigen::Vector3d travelled = vec(tcp.position) - vec(st.stall_anchor);
     const bool followed =
         params_.stall_travel > 0.0 && travelled.dot(vec(st.stall_heading)) > params_.stall_travel;
-    const bool progress =
-        trajectory ? (remaining < kSettled ||
-                      remaining < (1.0 - params_.stall_fraction) * st.remaining || followed)
-                   : travelled.norm() > params_.stall_distance;
+    const double to_go = trajectory ? context.read<ReferenceAction>()[e].task_to_go : -1.0;
+    const bool closer = params_.stall_progress > 0.0 && to_go >= 0.0 && st.task_to_go >= 0.0 &&
+                        st.task_to_go - to_go > params_.stall_progress;
+    const bool progress = trajectory ? (remaining < kSettled ||
+                                        remaining < (1.0 - params_.stall_fraction) * st.remaining ||
+                                        followed || closer)
+                                     : travelled.norm() > params_.stall_distance;
     auto restart_stall_count = [&] {
       st.stall_anchor = tcp.position;
       st.remaining = remaining;
       const Eigen::Vector3d heading =
           remaining > 0.0 ? Eigen::Vector3d(reference / remaining) : Eigen::Vector3d::Zero();
       st.stall_heading = {heading.x(), heading.y(), heading.z()};
+      st.task_to_go = to_go;
       st.stalled_steps = 0;
     };
     if (progress || clocks[e].step == 0) {

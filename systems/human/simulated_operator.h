@@ -4,7 +4,9 @@
 // the expert's remaining move (the reference action's size) has not shrunk by stall_fraction
 // (the arm is not getting where the expert would take it) and, with stall_travel, the TCP has
 // not travelled that far along the expert's direction either (a target that moves with the arm,
-// as behind a pushed ball, keeps the remaining move the same while the arm follows it well);
+// as behind a pushed ball, keeps the remaining move the same while the arm follows it well)
+// and, with stall_progress, the task's object has not come that much closer to where it must go
+// (a push off the expert's line that still brings the ball toward the goal is progress);
 // in safe_region mode, when the TCP has moved less than stall_distance;
 // after reaction_delay steps it takes over, for at least min_segment and at most max_segment
 // steps, and lets go once min_segment is done, nothing is wrong any more and (trajectory mode)
@@ -40,6 +42,7 @@ class SimulatedOperator final
     double stall_distance = 0.01;
     double stall_fraction = 0.1;
     double stall_travel = 0.0;
+    double stall_progress = 0.0;
     int reaction_delay = 2;
     int min_segment = 3;
     int max_segment = 15;
@@ -64,6 +67,10 @@ class SimulatedOperator final
       v("stall_travel", stall_travel,
         Spec("trajectory: travel along the expert's direction that also counts as progress, m; "
              "0: only the shrink counts")
+            .min(0));
+      v("stall_progress", stall_progress,
+        Spec("trajectory: shrink of the task's distance to go (the ball to the goal) that also "
+             "counts as progress, m; 0: not read")
             .min(0));
       v("reaction_delay", reaction_delay, Spec("steps from noticing to taking over").min(0));
       v("min_segment", min_segment, Spec("shortest takeover, steps").min(1));

@@ -70,9 +70,11 @@ void declare_expert_output(Declaration& d, const std::string& output) {
 }
 
 void store_expert_action(const SystemContext& context, const std::string& output, Entity entity,
-                         const ArmAction& action) {
+                         const ArmAction& action, double task_to_go) {
   if (output == "reference") {
-    context.write<ReferenceAction>()[entity].action = action;
+    ReferenceAction& r = context.write<ReferenceAction>()[entity];
+    r.action = action;
+    r.task_to_go = task_to_go;
   } else {
     PolicyAction& p = context.write<PolicyAction>()[entity];
     p.action = action;

@@ -43,10 +43,11 @@ void end_step(bool success, TaskEvent failure, std::int64_t time_limit, StepOutc
 void restart_clock(EpisodeClock& clock, bool first);
 
 /// An expert writes PolicyAction (it is the pipeline's policy), or ReferenceAction when its
-/// `output` is "reference" (it guides the simulated operator).
+/// `output` is "reference" (it guides the simulated operator), with the task's distance to go
+/// when the expert can say it (ReferenceAction::task_to_go; negative: it does not).
 void declare_expert_output(Declaration& d, const std::string& output);
 void store_expert_action(const SystemContext& context, const std::string& output, Entity entity,
-                         const ArmAction& action);
+                         const ArmAction& action, double task_to_go = -1.0);
 
 /// The expert's move: a delta toward `position` with gain `gain` (per step), keeping the
 /// gripper pointing straight down with its fingers across `yaw`, and opening `gripper`.

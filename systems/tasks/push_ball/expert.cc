@@ -62,8 +62,12 @@ void PushBallExpert::run(SystemContext& context, const View& data) const {
   const auto tcps = data.get<TcpState>();
   const auto layouts = data.get<TaskLayout>();
   context.for_each_entity([&](Entity e) {
+    const mjData* d = states[e].data.get();
+    const mjtNum* at = d->xpos + 3 * ball.ball.body;
+    // what a person sees of the task: how far the ball still is from the goal
+    const double to_goal = std::hypot(layouts[e].goal[0] - at[0], layouts[e].goal[1] - at[1]);
     task::store_expert_action(context, params_.output, e,
-                              act(params_, states[e].data.get(), ball, layouts[e], tcps[e]));
+                              act(params_, d, ball, layouts[e], tcps[e]), to_goal);
   });
 }
 

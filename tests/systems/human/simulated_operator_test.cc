@@ -186,6 +186,47 @@ TEST(SimulatedOperator, StallTravelCountsFollowingTheExpertAsProgress) {
   EXPECT_EQ(first_stall_takeover(0.01, -0.005), 6);
 }
 
+// a push off the expert's line: the expert wants to lift and line up again (its move points up
+// and stays the same size) while the arm pushes on along x and the ball comes `closing` closer to
+// the goal each step. Returns the first takeover tick.
+int first_off_line_takeover(double stall_progress, double closing) {
+  SimulatedOperator::Params p;
+  p.stall_steps = 5;
+  p.reaction_delay = 1;
+  p.on_unsafe = false;
+  p.stall_travel = 0.01;
+  p.stall_progress = stall_progress;
+  Alone a(p);
+  double to_go = 0.3;
+  for (int t = 0; t < 30; ++t) {
+    a.h->component<ReferenceAction>(0).action.delta_position = {0.0, 0.0, 0.03};
+    a.h->component<ReferenceAction>(0).task_to_go = to_go;
+    a.h->component<PolicyAction>(0).action.delta_position = {0.005, 0.0, 0.0};
+    bool takeover;
+    if (t == 0) {
+      a.h->run();
+      takeover = a.h->component<OperatorAction>(0).takeover;
+    } else {
+      takeover = a.step(false);
+    }
+    if (takeover) return t;
+    a.h->component<TcpState>(0).position[0] += 0.005;
+    to_go -= closing;
+  }
+  return -1;
+}
+
+TEST(SimulatedOperator, APushThatBringsTheBallCloserIsNotAStall) {
+  // the expert's plan alone: pushing off its line reads as a stall
+  EXPECT_EQ(first_off_line_takeover(0.0, 0.005), 6);
+  // with the task's progress read, a ball closing 5 mm a step is progress
+  EXPECT_EQ(first_off_line_takeover(0.01, 0.005), -1);
+  // a ball that stays, creeps or rolls away is not
+  EXPECT_EQ(first_off_line_takeover(0.01, 0.0), 6);
+  EXPECT_EQ(first_off_line_takeover(0.01, 0.001), 6);
+  EXPECT_EQ(first_off_line_takeover(0.01, -0.005), 6);
+}
+
 // a takeover that holds the gripper closed while the policy would open it: the policy's move
 // heads where the expert's does, so only the gripper tells them apart. Returns the takeover's
 // length in steps (the segment ends at max_segment when the gripper keeps it going).

@@ -106,6 +106,21 @@ TEST(PushBallExpert, LinesUpBehindTheBallBeforePushing) {
   EXPECT_NEAR(push.delta_position[2], 0.0, 1e-9);
 }
 
+TEST(PushBallExpert, TellsTheOperatorHowFarTheBallIsFromTheGoal) {
+  PushBallExpert::Params p;
+  p.output = "reference";
+  auto h = harness_on_scene<PushBallExpert>(kScene, p);
+  put_ball(*h, 0.5, 0.0, 0.03);
+  h->component<TaskLayout>(0).goal = {0.6, 0.2, 0.0};
+  h->component<TcpState>(0).position = {0.5, 0.1, 0.2};
+  h->component<TcpState>(0).orientation = {0, 1, 0, 0};
+  h->run();
+  EXPECT_NEAR(h->component<ReferenceAction>(0).task_to_go, std::hypot(0.1, 0.2), 1e-9);
+  put_ball(*h, 0.6, 0.15, 0.03);  // pushed nearer
+  h->run();
+  EXPECT_NEAR(h->component<ReferenceAction>(0).task_to_go, 0.05, 1e-9);
+}
+
 TEST(PushBall, TheExpertPushesTheBallIntoTheGoal) {
   const Pipeline p = task_pipeline("push_ball", "run: {episodes: 5}\n");
   PipelineRun run(p, nullptr);
