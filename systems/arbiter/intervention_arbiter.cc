@@ -37,7 +37,8 @@ InterventionArbiter::InterventionArbiter(Params params)
       learn_yaw_(params_.orientation == "yaw"),
       held_gripper_(params_.gripper == "open"     ? 1.0
                     : params_.gripper == "closed" ? 0.0
-                                                  : -1.0) {
+                                                  : -1.0),
+      binary_gripper_(params_.gripper == "binary") {
   for (std::size_t k = 0; k < 3; ++k) {
     if (params_.workspace_high[k] <= params_.workspace_low[k]) {
       throw std::invalid_argument("workspace_high must be above workspace_low on every axis");
@@ -82,6 +83,7 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
     }
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
+    if (binary_gripper_) out.gripper = out.gripper > 0.5 ? 1.0 : 0.0;
     executed[e].commanded = a;
     // the whole way back to down, within the step limit (with "yaw", a large tilt to undo shares
     // that limit with the commanded yaw, and a_p records the yaw as executed)

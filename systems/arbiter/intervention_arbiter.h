@@ -10,6 +10,9 @@
 // down at yaw 0 whatever is commanded, "yaw" keeps it pointing down but turns it about the
 // vertical as commanded (a grasp that must line up with an object), gripper "closed"/"open"
 // keeps the fingers so; the held dimensions are not the learner's (ActionScale::learned).
+// Gripper "binary" executes the command as fully open or fully closed (above or below 0.5), as
+// HIL-SERL's grasping tasks treat the gripper as discrete: a hesitant mean near the middle then
+// grips hard instead of holding the object loosely.
 #pragma once
 
 #include <string>
@@ -46,8 +49,9 @@ class InterventionArbiter final
              "pointing down, the command turns it about the vertical only")
             .one_of({"free", "fixed", "yaw"}));
       v("gripper", gripper,
-        Spec("free: the command opens and closes; closed or open: held so")
-            .one_of({"free", "closed", "open"}));
+        Spec("free: the command opens and closes; binary: fully open above 0.5, else closed; "
+             "closed or open: held so")
+            .one_of({"free", "binary", "closed", "open"}));
     }
   };
   explicit InterventionArbiter(Params params);
@@ -60,6 +64,7 @@ class InterventionArbiter final
   bool hold_orientation_;  // "fixed" or "yaw": roll and pitch held pointing down
   bool learn_yaw_;         // "yaw": the command's turn about world z is kept
   double held_gripper_;    // the opening held, or -1: the command's
+  bool binary_gripper_;    // "binary": the command's opening becomes 0 or 1
 };
 
 }  // namespace ohprl

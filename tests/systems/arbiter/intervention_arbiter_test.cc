@@ -41,6 +41,24 @@ TEST(InterventionArbiter, ExecutesThePolicyWithinTheHardLimits) {
   EXPECT_DOUBLE_EQ(h.resource<ActionScale>().position, 0.02);
 }
 
+TEST(InterventionArbiter, ABinaryGripperOpensFullyOrClosesFully) {
+  InterventionArbiter::Params p = limits(false);
+  p.gripper = "binary";
+  auto h = SystemHarness::of<InterventionArbiter>(p, 4);
+  const double commands[4] = {0.45, 0.55, -2.0, 0.5};
+  for (Entity e = 0; e < 4; ++e) {
+    h.component<TcpState>(e).position = {0.5, 0.0, 0.2};
+    h.component<PolicyAction>(e).action = {{0.01, 0.0, 0.0}, {}, commands[e]};
+  }
+  h.run();
+  EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(0).action.gripper, 0.0);  // a hesitant close grips
+  EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(1).action.gripper, 1.0);
+  EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(2).action.gripper, 0.0);
+  EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(3).action.gripper, 0.0);  // the middle closes
+  EXPECT_TRUE(h.resource<ActionScale>().learned[6]);  // still the learner's to command
+  EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(0).commanded.gripper, 0.45);
+}
+
 TEST(InterventionArbiter, KeepsTheTargetInTheWorkspaceBox) {
   auto h = SystemHarness::of<InterventionArbiter>(limits(false));
   h.component<TcpState>(0).position = {0.79, 0.0, 0.01};  // box: x <= 0.8, z >= 0.005
