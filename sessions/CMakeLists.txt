@@ -7,9 +7,11 @@ add_library(ohprl_sessions
   evaluation_session.cc
   inspection.cc
   learner_outputs.cc
+  metrics_file.cc
   pipeline_session.cc
   progress.cc
   recording.cc
+  run_checkpoints.cc
   run_outputs.cc
   session.cc
   training_session.cc

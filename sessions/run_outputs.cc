@@ -15,6 +15,7 @@
 #include "engine/plot/line_plot.h"
 #include "engine/run/run_loop.h"
 #include "engine/schedule/profile_report.h"
+#include "sessions/metrics_file.h"
 
 namespace ohprl::sessions {
 namespace {
@@ -78,12 +79,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   summary.classifier_judged = std::any_of(
       records.begin(), records.end(), [](const EpisodeRecord& r) { return r.classifier_judged; });
   double length_sum = 0, success_steps = 0, return_sum = 0;
-  std::ostringstream csv;
-  csv << "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments";
-  // a reward classifier's episodes: `success` is its verdict, true_success the detector's
-  csv << (summary.classifier_judged ? ",true_success,reward_false_positives,reward_false_negatives"
-                                    : "");
-  csv << (info.method.empty() ? "\n" : ",method\n");
+  std::string csv = metrics_header(summary.classifier_judged, !info.method.empty());
   for (const EpisodeRecord& r : records) {
     summary.true_successes += r.true_success ? 1 : 0;
     summary.reward_false_positives += r.reward_false_positives;
@@ -93,15 +89,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
     success_steps += r.success ? static_cast<double>(r.length) : 0.0;
     return_sum += r.episode_return;
     ++summary.events[to_string(r.event)];
-    csv << r.end_tick << ',' << r.entity << ',' << r.episode << ',' << r.length << ','
-        << format_double(r.episode_return) << ',' << (r.success ? 1 : 0) << ','
-        << to_string(r.event) << ',' << r.takeover_steps << ',' << r.takeover_segments;
-    if (summary.classifier_judged) {
-      csv << ',' << (r.true_success ? 1 : 0) << ',' << r.reward_false_positives << ','
-          << r.reward_false_negatives;
-    }
-    if (!info.method.empty()) csv << ',' << info.method;
-    csv << '\n';
+    csv += metrics_row(r, summary.classifier_judged, info.method);
   }
   summary.episodes = records.size();
   const double n = static_cast<double>(records.size());
@@ -134,7 +122,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
        << "  \"summary\": " << episode_summary_json(summary) << "}\n";
   write_file_atomically(directory + "/summary.json", json.str());
   if (!has_log) return summary;
-  write_file_atomically(directory + "/metrics.csv", csv.str());
+  write_file_atomically(directory + "/metrics.csv", csv);
 
   // rolling success rate and mean length against the tick each episode ended
   PlotSeries rate{"success rate (last " + std::to_string(kRollingWindow) + " episodes)", {}, {}};

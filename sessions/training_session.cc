@@ -5,8 +5,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "components/learner.h"
 #include "components/replay.h"
@@ -17,15 +17,14 @@
 #include "engine/run/training_run.h"
 #include "engine/schedule/profiler.h"
 #include "sessions/learner_outputs.h"
+#include "sessions/metrics_file.h"
 #include "sessions/progress.h"
 #include "sessions/recording.h"
+#include "sessions/run_checkpoints.h"
 #include "sessions/run_outputs.h"
-#include "systems/learn/checkpoint.h"
 
 namespace ohprl::sessions {
 namespace {
-
-namespace fs = std::filesystem;
 
 // the training pipeline, its D_p prefilled from `demos` (the replay buffers found by type)
 Pipeline training_pipeline(const PipelineChoice& choice, const std::string& demos) {
@@ -60,7 +59,7 @@ int train(const TrainRequest& request) {
   if (!request.resume.empty()) {
     directory = request.resume;
     choice.file = directory + "/pipeline.yaml";
-    if (!fs::exists(directory + "/checkpoint.safetensors")) {
+    if (!has_run_checkpoint(directory)) {
       throw UsageError("--resume: no checkpoint.safetensors in '" + directory + "'");
     }
   } else {
@@ -81,13 +80,20 @@ int train(const TrainRequest& request) {
   Profiler acting_profiler(acting_size, workers), learner_profiler(learner_size, workers);
   TrainingRun run(pipeline, &acting_profiler, &learner_profiler);
   World& world = run.world();
-  const std::string checkpoint = directory + "/checkpoint.safetensors";
-  if (!request.resume.empty()) learn::load_checkpoint(checkpoint, world);
-  const auto total = static_cast<std::uint64_t>(pipeline.run.ticks);
-  const std::uint64_t first = world.tick();
   RunInfo info;
   info.pipeline = choice.file;
   describe_method(pipeline, info);
+  // metrics.csv grows as episodes end; a resume starts it again from the checkpoint's episodes
+  const bool logs = world.has<EpisodeLog>();
+  std::optional<MetricsAppender> metrics;
+  if (logs) metrics.emplace(directory + "/metrics.csv", info.method);
+  if (!request.resume.empty()) {
+    load_run_checkpoint(directory, world);
+    if (logs) metrics->rewrite(world.resource<EpisodeLog>().records);
+  }
+  const auto total = static_cast<std::uint64_t>(pipeline.run.ticks);
+  const auto every = static_cast<std::uint64_t>(pipeline.run.checkpoint_every);
+  const std::uint64_t first = world.tick();
   if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
@@ -95,28 +101,40 @@ int train(const TrainRequest& request) {
   const bool learns = world.has<ActorNetwork>();
   const std::int64_t first_update = learns ? world.resource<ActorNetwork>().iterations : 0;
   std::atomic<std::int64_t> learner_updates{0};  // since the start of this process
+  const auto after_step = [&] {
+    if (logs) metrics->append_new(world.resource<EpisodeLog>().records);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last > std::chrono::seconds(terminal ? 1 : 30)) {
+      last = now;
+      const double seconds = std::chrono::duration<double>(now - start).count();
+      std::fprintf(stderr, terminal ? "\r%s" : "%s\n",
+                   progress_line(world, total, seconds, first, learner_updates.load()).c_str());
+    }
+    return true;
+  };
+  const auto after_update = [&] {
+    if (learns) learner_updates = world.resource<ActorNetwork>().iterations - first_update;
+  };
+  const auto learner_idle = [](const World& w) {  // the sampler skipped: buffers still filling
+    if (!w.has<LearnerBatch>()) return false;
+    const LearnerBatch& b = w.resource<LearnerBatch>();
+    return b.online + b.preference == 0;
+  };
   try {
-    run.run(
-        total,
-        [&] {
-          const auto now = std::chrono::steady_clock::now();
-          if (now - last > std::chrono::seconds(terminal ? 1 : 30)) {
-            last = now;
-            const double seconds = std::chrono::duration<double>(now - start).count();
-            std::fprintf(
-                stderr, terminal ? "\r%s" : "%s\n",
-                progress_line(world, total, seconds, first, learner_updates.load()).c_str());
-          }
-          return true;
-        },
-        [&] {
-          if (learns) learner_updates = world.resource<ActorNetwork>().iterations - first_update;
-        },
-        [](const World& w) {  // the sampler skipped: the buffers are still filling
-          if (!w.has<LearnerBatch>()) return false;
-          const LearnerBatch& b = w.resource<LearnerBatch>();
-          return b.online + b.preference == 0;
-        });
+    // in stretches of checkpoint_every steps, each ended by a checkpoint (both sides at rest)
+    for (;;) {
+      const std::uint64_t until =
+          every == 0 ? total : std::min(total, (world.tick() / every + 1) * every);
+      run.run(until, after_step, after_update, learner_idle);
+      const bool stretch_done =
+          world.tick() >= until && run.stop_reason().empty() && !stop_requested();
+      if (!stretch_done || world.tick() >= total) break;
+      save_run_checkpoint(directory, world);
+      if (logs) metrics->sync();
+      if (world.has<LearnerLog>()) {
+        write_learner_outputs(directory, world.resource<LearnerLog>().rows);
+      }
+    }
     run.finish();
   } catch (const std::exception& e) {
     info.failure = e.what();
@@ -127,7 +145,8 @@ int train(const TrainRequest& request) {
   info.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // what was learned is kept whatever stopped the run
-  if (info.failure.empty()) learn::save_checkpoint(checkpoint, world);
+  if (info.failure.empty()) save_run_checkpoint(directory, world);
+  metrics.reset();  // written whole below
   const EpisodeSummary summary = write_episode_outputs(directory, world, info);
   write_profile_outputs(directory, run.acting_schedule(), acting_profiler);
   write_profile_outputs(directory, run.learner_schedule(), learner_profiler, "learner_profile");

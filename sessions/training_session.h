@@ -1,7 +1,9 @@
 // ohprl train as one call: demonstrations for D_p (the pipeline's `demonstrate` mode, recorded
 // by the task's expert), then training (engine/run/training_run.h, sync or async), a checkpoint
-// at the end and on Ctrl-C or SIGTERM, and the run's outputs: metrics, plots, learner.csv,
-// profiles. `resume` continues a run directory from its checkpoint.
+// every run.checkpoint_every steps, at the end and on Ctrl-C or SIGTERM (run_checkpoints.h: the
+// last two kept), metrics.csv appended as episodes end, and the run's outputs: metrics, plots,
+// learner.csv, profiles. `resume` continues a run directory from its newest checkpoint, even
+// after a SIGKILL, with metrics.csv cut back to that checkpoint's episodes.
 #pragma once
 
 #include <cstdint>

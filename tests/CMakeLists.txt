@@ -74,6 +74,12 @@ ohprl_test(apps_cli_test
 target_compile_definitions(apps_cli_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
 add_dependencies(apps_cli_test ohprl)
 
+ohprl_test(apps_crash_test
+  SOURCES apps/crash_test.cc
+  LIBS ohprl_core ohprl_nn)
+target_compile_definitions(apps_crash_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
+add_dependencies(apps_crash_test ohprl)
+
 ohprl_test(systems_safety_test
   SOURCES systems/safety/ray_scene_test.cc systems/safety/unsafe_region_test.cc
           systems/safety/safety_systems_test.cc

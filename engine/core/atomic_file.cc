@@ -45,6 +45,23 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     ::unlink(temp.c_str());
     fail("rename to", path, error);
   }
+  sync_parent_directory(path);
+}
+
+void sync_parent_directory(const std::string& path) {
+  std::string directory = std::filesystem::path(path).parent_path().string();
+  if (directory.empty()) directory = ".";
+  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) fail("open directory", directory, errno);
+  const int synced = ::fsync(fd) == 0 ? 0 : errno;
+  ::close(fd);
+  // EINVAL: a file system that cannot flush directories (it has nothing pending to lose)
+  if (synced != 0 && synced != EINVAL) fail("flush directory", directory, synced);
+}
+
+void rename_durably(const std::string& from, const std::string& to) {
+  if (::rename(from.c_str(), to.c_str()) != 0) fail("rename '" + from + "' to", to, errno);
+  sync_parent_directory(to);
 }
 
 void sync_file(const std::string& path) {

@@ -56,6 +56,7 @@ struct RunSettings {
   std::string training = "sync";
   std::int64_t updates_per_step = 1;
   double steps_per_second = 0.0;
+  std::int64_t checkpoint_every = 5000;
 
   template <class V>
   void visit(V& v) {
@@ -76,6 +77,10 @@ struct RunSettings {
     v("steps_per_second", steps_per_second,
       Spec("async training: the acting side's pace in environment steps per second (a real "
            "arm's control rate); 0: as fast as it can")
+          .min(0));
+    v("checkpoint_every", checkpoint_every,
+      Spec("ohprl train: environment steps between checkpoints (the last two kept; a killed "
+           "run resumes from the newer); 0: only at the end")
           .min(0));
   }
   [[nodiscard]] ExecutorKind executor_kind() const;

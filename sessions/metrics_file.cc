@@ -1,0 +1,95 @@
+#include "sessions/metrics_file.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "engine/core/atomic_file.h"
+#include "engine/core/errors.h"
+#include "engine/pipeline/scalar_format.h"
+
+namespace ohprl::sessions {
+
+std::string metrics_header(bool judged, bool with_method) {
+  std::string out =
+      "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments";
+  // a reward classifier's episodes: `success` is its verdict, true_success the detector's
+  if (judged) out += ",true_success,reward_false_positives,reward_false_negatives";
+  out += with_method ? ",method\n" : "\n";
+  return out;
+}
+
+std::string metrics_row(const EpisodeRecord& r, bool judged, const std::string& method) {
+  std::string out = std::to_string(r.end_tick) + ',' + std::to_string(r.entity) + ',' +
+                    std::to_string(r.episode) + ',' + std::to_string(r.length) + ',' +
+                    format_double(r.episode_return) + ',' + (r.success ? "1" : "0") + ',' +
+                    to_string(r.event) + ',' + std::to_string(r.takeover_steps) + ',' +
+                    std::to_string(r.takeover_segments);
+  if (judged) {
+    out += std::string(",") + (r.true_success ? "1" : "0") + ',' +
+           std::to_string(r.reward_false_positives) + ',' +
+           std::to_string(r.reward_false_negatives);
+  }
+  if (!method.empty()) out += ',' + method;
+  return out + '\n';
+}
+
+MetricsAppender::MetricsAppender(std::string path, std::string method)
+    : path_(std::move(path)), method_(std::move(method)) {}
+
+MetricsAppender::~MetricsAppender() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void MetricsAppender::rewrite(const std::vector<EpisodeRecord>& records) {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+    file_ = nullptr;
+  }
+  written_ = records.size();
+  if (records.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(path_, ignored);
+    return;
+  }
+  judged_ = records.front().classifier_judged;
+  std::string content = metrics_header(judged_, !method_.empty());
+  for (const EpisodeRecord& r : records) content += metrics_row(r, judged_, method_);
+  write_file_atomically(path_, content);
+}
+
+void MetricsAppender::open_for_append() {
+  file_ = std::fopen(path_.c_str(), "a");
+  if (file_ == nullptr) {
+    throw RuntimeError("cannot append to '" + path_ + "': " + std::strerror(errno));
+  }
+}
+
+void MetricsAppender::append_new(const std::vector<EpisodeRecord>& records) {
+  if (records.size() <= written_) return;
+  std::string rows;
+  if (written_ == 0) {  // the first episode fixes the columns
+    judged_ = records.front().classifier_judged;
+    rows = metrics_header(judged_, !method_.empty());
+    std::error_code ignored;
+    std::filesystem::remove(path_, ignored);
+  }
+  for (std::size_t i = written_; i < records.size(); ++i) {
+    rows += metrics_row(records[i], judged_, method_);
+  }
+  if (file_ == nullptr) open_for_append();
+  if (std::fwrite(rows.data(), 1, rows.size(), file_) != rows.size() || std::fflush(file_) != 0) {
+    throw RuntimeError("cannot append to '" + path_ + "': " + std::strerror(errno));
+  }
+  written_ = records.size();
+}
+
+void MetricsAppender::sync() {
+  if (file_ != nullptr && ::fsync(::fileno(file_)) != 0) {
+    throw RuntimeError("cannot flush '" + path_ + "': " + std::strerror(errno));
+  }
+}
+
+}  // namespace ohprl::sessions

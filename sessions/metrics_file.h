@@ -1,0 +1,44 @@
+// metrics.csv, one row per finished episode. A training run appends each episode's row as it
+// ends and flushes it, so a crash keeps every finished episode; a resumed run rewrites the file
+// with its checkpoint's episodes first, so no row repeats. The end of a run writes it whole
+// (run_outputs.h), from the same header and rows.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "components/episode.h"
+
+namespace ohprl::sessions {
+
+/// The header line. `judged`: a reward classifier judged the episodes (its three columns);
+/// `with_method`: the method's column.
+[[nodiscard]] std::string metrics_header(bool judged, bool with_method);
+/// One row, with the method's column when `method` is not empty.
+[[nodiscard]] std::string metrics_row(const EpisodeRecord& r, bool judged,
+                                      const std::string& method);
+
+class MetricsAppender {
+ public:
+  MetricsAppender(std::string path, std::string method);
+  ~MetricsAppender();
+  MetricsAppender(const MetricsAppender&) = delete;
+  MetricsAppender& operator=(const MetricsAppender&) = delete;
+
+  /// The file anew, atomically, with these records (none: no file until the first one ends).
+  void rewrite(const std::vector<EpisodeRecord>& records);
+  /// Appends the records after those already written and flushes them to the system.
+  void append_new(const std::vector<EpisodeRecord>& records);
+  /// Flushes what was appended to the disk (at a checkpoint).
+  void sync();
+
+ private:
+  void open_for_append();
+  std::string path_, method_;
+  std::size_t written_ = 0;  // records in the file
+  bool judged_ = false;      // the header's columns, fixed by the first record
+  std::FILE* file_ = nullptr;
+};
+
+}  // namespace ohprl::sessions
