@@ -5,6 +5,9 @@ add_library(ohprl_sessions
   beta_field_session.cc
   classifier_session.cc
   evaluation_session.cc
+  experiment.cc
+  experiment_cell.cc
+  experiment_local.cc
   inspection.cc
   learner_outputs.cc
   metrics_file.cc

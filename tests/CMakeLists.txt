@@ -74,6 +74,12 @@ ohprl_test(apps_cli_test
 target_compile_definitions(apps_cli_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
 add_dependencies(apps_cli_test ohprl)
 
+ohprl_test(apps_experiment_test
+  SOURCES apps/experiment_test.cc
+  LIBS ohprl_sessions)
+target_compile_definitions(apps_experiment_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
+add_dependencies(apps_experiment_test ohprl)
+
 ohprl_test(apps_crash_test
   SOURCES apps/crash_test.cc
   LIBS ohprl_core ohprl_nn)

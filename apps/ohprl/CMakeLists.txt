@@ -6,6 +6,7 @@ add_library(ohprl_cli
   cmd_reward_classifier.cc
   cmd_demos.cc
   cmd_eval.cc
+  cmd_experiment.cc
   cmd_methods.cc
   cmd_profile.cc
   cmd_run.cc

@@ -32,6 +32,7 @@ Command profile_command();
 Command run_command();
 Command systems_command();
 Command methods_command();
+Command experiment_command();
 
 /// Flags that override the pipeline's `run:` section, --mode and --set.
 [[nodiscard]] std::vector<FlagSpec> pipeline_flags();

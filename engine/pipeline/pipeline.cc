@@ -147,7 +147,7 @@ ConfigNode load_tree(const ConfigNode& doc, const std::string& path,
 }
 
 // Applies "a.b.c=value"; inside `systems`, a segment names an entry.
-void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
+void override_tree(ConfigNode& root, const ConfigOverride& override_value) {
   const SourceMark mark{override_value.origin.empty()
                             ? "--set " + override_value.path + "=" + override_value.value
                             : override_value.origin,
@@ -441,11 +441,11 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
   reject_unknown_keys(tree, "", kTopLevelKeys);
   // the method first (--method is an override of `method`), then the mode, then the overrides
   for (const ConfigOverride& o : overrides) {
-    if (o.path == "method") apply_override(tree, o);
+    if (o.path == "method") override_tree(tree, o);
   }
   const std::string method = apply_method(tree, registry, files);
   apply_mode(tree, mode, source);
-  for (const ConfigOverride& o : overrides) apply_override(tree, o);
+  for (const ConfigOverride& o : overrides) override_tree(tree, o);
   reject_unknown_keys(tree, "", kTopLevelKeys);
 
   Pipeline pipeline;
@@ -542,6 +542,10 @@ void emit_config(YAML::Emitter& out, const ConfigNode& node) {
 }
 
 }  // namespace
+
+void apply_override(ConfigNode& root, const ConfigOverride& override_value) {
+  override_tree(root, override_value);
+}
 
 ExecutorKind RunSettings::executor_kind() const {
   return executor == "tbb" ? ExecutorKind::tbb : ExecutorKind::serial;

@@ -142,4 +142,8 @@ struct Pipeline {
 /// Parses "path=value" as given to --set.
 [[nodiscard]] ConfigOverride parse_override(const std::string& text);
 
+/// Applies one override to a parsed tree ("a.b.c=value"; inside a `systems` list a segment
+/// names an entry): how --set reaches a pipeline, and an experiment file.
+void apply_override(ConfigNode& root, const ConfigOverride& override_value);
+
 }  // namespace ohprl

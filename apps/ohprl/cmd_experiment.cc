@@ -1,0 +1,111 @@
+// ohprl experiment: a methods x tasks x seeds matrix of trainings and evaluations
+// (sessions/experiment.h): validate prints the cells, run runs what is not done, cell runs one
+// (what both backends start), status reads a directory.
+#include <iostream>
+
+#include "apps/ohprl/commands.h"
+#include "engine/core/atomic_file.h"
+#include "sessions/experiment.h"
+#include "sessions/experiment_cell.h"
+#include "sessions/experiment_local.h"
+
+namespace ohprl::cli {
+namespace {
+
+std::string required(const Args& args, const std::string& flag) {
+  const auto value = args.value(flag);
+  if (!value) throw UsageError("--" + flag + " is required");
+  return *value;
+}
+
+void print_cells(const sessions::Experiment& e) {
+  std::cout << e.file << ": " << e.cells.size() << " cells (" << e.spec.tasks.size() << " tasks x "
+            << e.spec.methods.size() << " methods x " << e.spec.seeds.size() << " seeds), "
+            << e.spec.steps << " steps each, " << e.spec.eval_episodes
+            << " evaluation episodes with seed " << e.spec.eval_seed << "\n";
+  for (const sessions::ExperimentCell& c : e.cells) {
+    std::cout << "  " << c.id;
+    for (const ConfigOverride& o : c.overrides) std::cout << "  --set " << o.path << "=" << o.value;
+    std::cout << "\n";
+  }
+}
+
+int status(const std::string& out) {
+  const sessions::Experiment e = sessions::load_experiment(out + "/experiment.yaml");
+  std::size_t counts[4] = {0, 0, 0, 0};
+  for (const sessions::ExperimentCell& c : e.cells) {
+    const sessions::CellStatus s = sessions::cell_status(e, c, out);
+    ++counts[static_cast<int>(s.state)];
+    std::cout << "  " << c.id << "  " << sessions::to_string(s.state) << "  " << s.steps << "/"
+              << e.spec.steps << " steps";
+    if (s.state == sessions::CellState::failed) std::cout << "  exit " << s.exit_code;
+    std::cout << "\n";
+  }
+  std::cout << e.cells.size() << " cells: " << counts[3] << " done, " << counts[1] << " partial, "
+            << counts[2] << " failed, " << counts[0] << " pending\n";
+  return kExitOk;
+}
+
+int experiment(const Args& args) {
+  const std::string& action = args.positional(0);
+  if (action == "status") return status(args.positional(1));
+  const std::string& file = args.positional(1);
+  const std::vector<ConfigOverride> overrides = set_overrides(args);
+  if (action == "validate") {
+    print_cells(sessions::load_experiment(file, overrides));
+    return kExitOk;
+  }
+  if (action == "cell") {
+    const sessions::Experiment e = sessions::load_experiment(file, overrides);
+    const int workers = static_cast<int>(args.integer("workers", 1).value_or(1));
+    return sessions::run_cell(e, sessions::find_cell(e, required(args, "cell")),
+                              required(args, "out"), workers);
+  }
+  if (action != "run") {
+    throw UsageError("experiment ACTION is validate, run, cell or status, not '" + action + "'");
+  }
+  const std::string backend = args.value("backend").value_or("local");
+  if (backend != "local") throw UsageError("--backend is local (slurm: not built yet)");
+  const sessions::Experiment e = sessions::load_experiment(file, overrides);
+  sessions::LocalRunRequest request;
+  request.out = required(args, "out");
+  request.jobs = static_cast<int>(args.integer("jobs", 1).value_or(1));
+  request.cores = static_cast<int>(args.integer("cores", 1).value_or(0));
+  // the cells load the experiment as resolved now, --set lines included
+  create_directories(request.out);
+  request.experiment_file = request.out + "/experiment.yaml";
+  write_file_atomically(request.experiment_file, sessions::resolved_experiment_yaml(e));
+  return sessions::run_local(e, request);
+}
+
+}  // namespace
+
+Command experiment_command() {
+  CommandSpec spec;
+  spec.name = "experiment";
+  spec.summary = "a methods x tasks x seeds matrix: validate, run (resumable), status";
+  spec.positionals = {"ACTION", "FILE"};
+  spec.flags = {{"out", "DIR", "run, cell: the experiment's directory"},
+                {"jobs", "N", "run: cells at a time (default 1)"},
+                {"cores", "N", "run: cores to share among the jobs (default the machine's)"},
+                {"backend", "B", "run: local (default)"},
+                {"cell", "ID", "cell: the cell to run (task/method/seed-S)"},
+                {"workers", "W", "cell: worker threads (default 1)"},
+                {"set", "KEY=VALUE", "override a key of the experiment file", true}};
+  spec.details =
+      "  ohprl experiment validate FILE [--set KEY=VALUE]...\n"
+      "  ohprl experiment run FILE --out DIR [--jobs N] [--set KEY=VALUE]...\n"
+      "  ohprl experiment status DIR\n"
+      "  ohprl experiment cell DIR/experiment.yaml --out DIR --cell ID [--workers W]\n"
+      "validate loads the file and every cell's training pipeline and prints the cells. run\n"
+      "writes DIR/experiment.yaml (the file resolved, --set applied) and runs each cell that is\n"
+      "not done as its own process, N at a time with cores / N workers each: a finished cell\n"
+      "is skipped, a killed one resumes from its checkpoint, a failed one is reported with its\n"
+      "log (DIR/<cell>/cell.log) and the others go on; Ctrl-C stops every cell cleanly.\n"
+      "Each cell is DIR/<task>/<method>/seed-<s>/ with train/ (ohprl train's run directory)\n"
+      "and eval/ (ohprl eval's outputs). Example: ohprl experiment run experiments/table2.yaml\n"
+      "--out runs/table2 --jobs 2";
+  return {spec, experiment};
+}
+
+}  // namespace ohprl::cli

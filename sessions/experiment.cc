@@ -1,0 +1,148 @@
+#include "sessions/experiment.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "engine/pipeline/config_node.h"
+#include "systems/register_builtin.h"
+
+namespace ohprl::sessions {
+namespace {
+
+namespace fs = std::filesystem;
+
+// the mark of item i of list `key`, or of the file's root
+SourceMark item_mark(const ConfigNode& root, const char* key, std::size_t i) {
+  const ConfigNode* list = root.find(key);
+  if (list != nullptr && list->is_sequence() && i < list->items().size()) {
+    return list->items()[i].mark();
+  }
+  return root.mark();
+}
+
+template <class T>
+void refuse_repeats(const ConfigNode& root, const char* key, const std::vector<T>& values) {
+  std::set<T> seen;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!seen.insert(values[i]).second) {
+      throw ConfigError(item_mark(root, key, i), std::string(key) + "[" + std::to_string(i) + "]",
+                        "listed twice");
+    }
+  }
+  if (values.empty()) throw ConfigError(root.mark(), key, "lists nothing");
+}
+
+// pipelines/ beside the methods' directory
+std::string task_pipeline(const std::string& task) {
+  return (fs::path(builtin_registry().methods_directory()).parent_path() / (task + ".yaml"))
+      .string();
+}
+
+}  // namespace
+
+Experiment load_experiment(const std::string& path, const std::vector<ConfigOverride>& overrides) {
+  if (!fs::exists(path)) throw UsageError("no experiment file '" + path + "'");
+  ConfigNode root = ConfigNode::parse_file(path);
+  if (!root.is_map()) throw ConfigError(root.mark(), "", "an experiment file is a map");
+  for (const ConfigOverride& o : overrides) apply_override(root, o);
+  Experiment experiment;
+  experiment.file = path;
+  ParamReader reader(&root, "", root.mark());
+  experiment.spec.visit(reader);
+  reader.finish();
+  const ExperimentSpec& spec = experiment.spec;
+  refuse_repeats(root, "tasks", spec.tasks);
+  refuse_repeats(root, "methods", spec.methods);
+  refuse_repeats(root, "seeds", spec.seeds);
+
+  std::vector<std::string> known_methods;
+  for (const auto& [name, description] : builtin_registry().methods()) {
+    known_methods.push_back(name);
+  }
+  for (std::size_t i = 0; i < spec.tasks.size(); ++i) {
+    if (!fs::exists(task_pipeline(spec.tasks[i]))) {
+      throw ConfigError(item_mark(root, "tasks", i), "tasks[" + std::to_string(i) + "]",
+                        "no training pipeline " + task_pipeline(spec.tasks[i]));
+    }
+  }
+  for (std::size_t i = 0; i < spec.methods.size(); ++i) {
+    if (std::find(known_methods.begin(), known_methods.end(), spec.methods[i]) ==
+        known_methods.end()) {
+      throw ConfigError(item_mark(root, "methods", i), "methods[" + std::to_string(i) + "]",
+                        unknown_name_message("method", spec.methods[i], known_methods));
+    }
+  }
+  for (std::size_t i = 0; i < spec.overrides.size(); ++i) {
+    const ExperimentOverride& o = spec.overrides[i];
+    const std::string key = "overrides[" + std::to_string(i) + "]";
+    const auto& tasks = spec.tasks;
+    const auto& methods = spec.methods;
+    if (!o.task.empty() && std::find(tasks.begin(), tasks.end(), o.task) == tasks.end()) {
+      throw ConfigError(item_mark(root, "overrides", i), key + ".task",
+                        unknown_name_message("task", o.task, tasks));
+    }
+    if (!o.method.empty() && std::find(methods.begin(), methods.end(), o.method) == methods.end()) {
+      throw ConfigError(item_mark(root, "overrides", i), key + ".method",
+                        unknown_name_message("method", o.method, methods));
+    }
+  }
+
+  for (const std::string& task : spec.tasks) {
+    for (const std::string& method : spec.methods) {
+      std::vector<ConfigOverride> lines;
+      for (std::size_t i = 0; i < spec.overrides.size(); ++i) {
+        const ExperimentOverride& o = spec.overrides[i];
+        if ((!o.task.empty() && o.task != task) || (!o.method.empty() && o.method != method)) {
+          continue;
+        }
+        const SourceMark at = item_mark(root, "overrides", i);
+        for (const std::string& text : o.set) {
+          ConfigOverride line = parse_override(text);
+          line.origin =
+              at.to_string() + " (overrides[" + std::to_string(i) + "].set: " + text + ")";
+          lines.push_back(line);
+        }
+      }
+      // what the cell's training runs with, loaded now so that a mistake shows before any run
+      std::vector<ConfigOverride> check = lines;
+      check.push_back({"method", method, path + ": method " + method});
+      check.push_back({"run.ticks", std::to_string(spec.steps), path + ": steps"});
+      (void)load_pipeline(task_pipeline(task), builtin_registry(), check);
+      for (const std::int64_t seed : spec.seeds) {
+        ExperimentCell cell;
+        cell.task = task;
+        cell.method = method;
+        cell.seed = seed;
+        cell.id = task + "/" + method + "/seed-" + std::to_string(seed);
+        cell.pipeline = task_pipeline(task);
+        cell.overrides = lines;
+        experiment.cells.push_back(std::move(cell));
+      }
+    }
+  }
+  return experiment;
+}
+
+std::string resolved_experiment_yaml(const Experiment& experiment) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  ParamWriter writer(out);
+  ExperimentSpec spec = experiment.spec;
+  spec.visit(writer);
+  out << YAML::EndMap;
+  return "# resolved from " + experiment.file + "\n" + out.c_str() + "\n";
+}
+
+const ExperimentCell& find_cell(const Experiment& experiment, const std::string& id) {
+  std::vector<std::string> ids;
+  for (const ExperimentCell& c : experiment.cells) {
+    if (c.id == id) return c;
+    ids.push_back(c.id);
+  }
+  throw UsageError(unknown_name_message("cell", id, ids));
+}
+
+}  // namespace ohprl::sessions

@@ -1,0 +1,168 @@
+// Experiment files and the local backend: strict loading with file:line errors, cells and their
+// overrides, --set on the experiment; a 2-cell matrix run with two jobs, run again (nothing to
+// do), extended to more steps (each cell resumes from its checkpoint), and a cell made to fail
+// at run time (reported with its log, the other one finishes).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "engine/core/errors.h"
+#include "sessions/experiment.h"
+#include "sessions/experiment_cell.h"
+
+namespace ohprl::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string output;
+};
+
+Result ohprl(const std::string& args) {
+  FILE* pipe = ::popen((std::string(OHPRL_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  Result result;
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+class Experiments : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = (fs::temp_directory_path() / ("ohprl-exp-" + std::to_string(::getpid()))).string();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string path = dir_ + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string dir_;
+};
+
+constexpr const char* kSmall =
+    "description: two short cells\n"
+    "tasks: [press_bell]\n"
+    "methods: [ohp_rl, hg_dagger]\n"
+    "seeds: [3]\n"
+    "steps: 150\n"
+    "eval_episodes: 2\n"
+    "demos: 2\n"
+    "overrides:\n"
+    "  - {set: [\"systems.sample.params.start_after=1\"]}\n"
+    "  - {method: hg_dagger, set: [\"run.updates_per_step=1\"]}\n";
+
+TEST_F(Experiments, CellsAreTheMatrixWithTheirOverridesInFileOrder) {
+  const sessions::Experiment e = sessions::load_experiment(write("e.yaml", kSmall));
+  ASSERT_EQ(e.cells.size(), 2u);
+  EXPECT_EQ(e.cells[0].id, "press_bell/ohp_rl/seed-3");
+  EXPECT_EQ(e.cells[1].id, "press_bell/hg_dagger/seed-3");
+  ASSERT_EQ(e.cells[0].overrides.size(), 1u);
+  ASSERT_EQ(e.cells[1].overrides.size(), 2u);
+  EXPECT_EQ(e.cells[1].overrides[1].path, "run.updates_per_step");
+  EXPECT_EQ(e.spec.eval_seed, 4242);  // the default: not a training seed
+  // --set on the experiment's own keys
+  const sessions::Experiment more = sessions::load_experiment(
+      dir_ + "/e.yaml", {parse_override("seeds=[5,6]"), parse_override("steps=300")});
+  EXPECT_EQ(more.cells.size(), 4u);
+  EXPECT_EQ(more.spec.steps, 300);
+  EXPECT_EQ(more.cells[3].id, "press_bell/hg_dagger/seed-6");
+  // the resolved file loads to the same cells
+  const std::string resolved = write("resolved.yaml", sessions::resolved_experiment_yaml(more));
+  const sessions::Experiment again = sessions::load_experiment(resolved);
+  ASSERT_EQ(again.cells.size(), 4u);
+  EXPECT_EQ(again.cells[3].overrides[1].value, "1");
+}
+
+TEST_F(Experiments, MistakesNameTheFileLineAndKey) {
+  const auto error_of = [&](const std::string& text) {
+    try {
+      (void)sessions::load_experiment(write("bad.yaml", text));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string base = "tasks: [press_bell]\nmethods: [ohp_rl]\nseeds: [0]\n";
+  EXPECT_NE(error_of(base + "steps: 100\nstep: 3\n").find("bad.yaml:5"), std::string::npos);
+  EXPECT_NE(error_of(base + "steps: 100\nstep: 3\n").find("did you mean 'steps'"),
+            std::string::npos);
+  EXPECT_NE(error_of(base).find("missing required key 'steps'"), std::string::npos);
+  EXPECT_NE(error_of("tasks: [press_bell]\nmethods: [ohp_rl, hil_serk]\nseeds: [0]\nsteps: 9\n")
+                .find("bad.yaml:2"),
+            std::string::npos);
+  EXPECT_NE(error_of("tasks: [press_bell]\nmethods: [ohp_rl]\nseeds: [0, 0]\nsteps: 9\n")
+                .find("listed twice"),
+            std::string::npos);
+  EXPECT_NE(error_of("tasks: [press_bel]\nmethods: [ohp_rl]\nseeds: [0]\nsteps: 9\n")
+                .find("no training pipeline"),
+            std::string::npos);
+  // an override naming a task the matrix lacks, and one the pipeline refuses
+  EXPECT_NE(error_of(base + "steps: 9\noverrides:\n  - {task: push_ball, set: [\"run.seed=1\"]}\n")
+                .find("bad.yaml:6"),
+            std::string::npos);
+  const std::string refused = error_of(
+      base + "steps: 9\noverrides:\n  - {set: [\"systems.operator.params.agremeent=1\"]}\n");
+  EXPECT_NE(refused.find("bad.yaml:6"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("agremeent"), std::string::npos) << refused;
+}
+
+TEST_F(Experiments, RunsEveryCellOnceResumesAndReportsAFailureWithoutStoppingTheOthers) {
+  const std::string file = write("e.yaml", kSmall), out = dir_ + "/out";
+  const Result validate = ohprl("experiment validate " + file);
+  ASSERT_EQ(validate.code, 0) << validate.output;
+  EXPECT_NE(validate.output.find("2 cells"), std::string::npos) << validate.output;
+
+  const Result run = ohprl("experiment run " + file + " --out " + out + " --jobs 2");
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("2 of 2 cells done"), std::string::npos) << run.output;
+  for (const char* cell : {"press_bell/ohp_rl/seed-3", "press_bell/hg_dagger/seed-3"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + cell + "/eval/summary.json")) << cell;
+    EXPECT_TRUE(fs::exists(out + "/" + cell + "/train/metrics.csv")) << cell;
+  }
+  const sessions::Experiment e = sessions::load_experiment(out + "/experiment.yaml");
+  EXPECT_EQ(sessions::cell_status(e, e.cells[0], out).state, sessions::CellState::done);
+  EXPECT_EQ(sessions::cell_status(e, e.cells[0], out).steps, 150);
+
+  // nothing left to do; then more steps: each cell resumes from its checkpoint and is evaluated
+  // again
+  const Result again = ohprl("experiment run " + file + " --out " + out + " --jobs 2");
+  EXPECT_NE(again.output.find("2 already done, 0 to run"), std::string::npos) << again.output;
+  const Result longer =
+      ohprl("experiment run " + file + " --out " + out + " --jobs 2 --set steps=200");
+  ASSERT_EQ(longer.code, 0) << longer.output;
+  EXPECT_NE(ohprl("experiment status " + out).output.find("2 done"), std::string::npos);
+  const std::string log = out + "/press_bell/ohp_rl/seed-3/cell.log";
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("resuming from"), std::string::npos) << text.str();
+
+  // a cell whose training fails is reported with its log; the other one still finishes
+  const Result failing = ohprl(
+      "experiment run " + file + " --out " + dir_ + "/fail --jobs 2 --set steps=150" +
+      " --set 'overrides=[{method: hg_dagger, set: [\"systems.judge.params.time_limit_s=0.3\"]}]'");
+  EXPECT_EQ(failing.code, 1) << failing.output;
+  EXPECT_NE(failing.output.find("press_bell/hg_dagger/seed-3 failed"), std::string::npos)
+      << failing.output;
+  EXPECT_TRUE(fs::exists(dir_ + "/fail/press_bell/ohp_rl/seed-3/eval/summary.json"));
+}
+
+}  // namespace
+}  // namespace ohprl::testing
