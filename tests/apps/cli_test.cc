@@ -376,37 +376,41 @@ modes:
 
 // every method of pipelines/methods trains a few hundred steps, checkpoints, resumes from it,
 // evaluates; its run says which method it was and every learner system's settings
-TEST_F(Cli, EveryMethodTrainsResumesAndEvaluates) {
+// one test per method (each within the test timeout under the sanitizers): it trains with a
+// learner update on every step from the first, resumes and evaluates
+class CliMethod : public Cli, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(CliMethod, TrainsResumesAndEvaluates) {
+  const std::string& m = GetParam();
   const Result list = ohprl("methods");
   ASSERT_EQ(list.code, 0) << list.output;
-  const std::vector<std::string> methods = {"ohp_rl",
-                                            "hil_serl",
-                                            "silri",
-                                            "hg_dagger",
-                                            "haco",
-                                            "pvp_star",
-                                            "ohp_rl_fixed_beta",
-                                            "ohp_rl_off_target",
-                                            "ohp_rl_without_rl"};
-  for (const std::string& m : methods) {
-    EXPECT_NE(list.output.find("  " + m + " "), std::string::npos) << m << "\n" << list.output;
-    const std::string run = dir_ + "/" + m;
-    const Result train = ohprl("train " + pipeline("press_bell.yaml") + " --method " + m +
-                               " --ticks 300 --demos 2 --out " + run);
-    ASSERT_EQ(train.code, 0) << m << "\n" << train.output;
-    const std::string summary = read_file(run + "/summary.json");
-    EXPECT_NE(summary.find("\"method\": \"" + m + "\""), std::string::npos) << summary;
-    EXPECT_NE(summary.find("\"method_settings\""), std::string::npos);
-    const std::string metrics = read_file(run + "/metrics.csv");
-    EXPECT_NE(metrics.find("," + m + "\n"), std::string::npos) << m;
-    EXPECT_NE(read_file(run + "/pipeline.yaml").find("method: " + m), std::string::npos);
-    const Result resumed = ohprl("train --resume " + run + " --ticks 400");
-    ASSERT_EQ(resumed.code, 0) << m << "\n" << resumed.output;
-    const Result eval =
-        ohprl("eval " + run + "/checkpoint.safetensors --episodes 1 --out " + run + "/eval");
-    ASSERT_EQ(eval.code, 0) << m << "\n" << eval.output;
-    EXPECT_NE(eval.output.find("1 episodes, success rate"), std::string::npos) << eval.output;
-  }
+  EXPECT_NE(list.output.find("  " + m + " "), std::string::npos) << m << "\n" << list.output;
+  const std::string run = dir_ + "/" + m;
+  const Result train = ohprl("train " + pipeline("press_bell.yaml") + " --method " + m +
+                             " --ticks 120 --demos 2 --set run.updates_per_step=1"
+                             " --set systems.sample.params.start_after=1 --out " +
+                             run);
+  ASSERT_EQ(train.code, 0) << m << "\n" << train.output;
+  const std::string summary = read_file(run + "/summary.json");
+  EXPECT_NE(summary.find("\"method\": \"" + m + "\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"method_settings\""), std::string::npos);
+  const std::string metrics = read_file(run + "/metrics.csv");
+  EXPECT_NE(metrics.find("," + m + "\n"), std::string::npos) << m;
+  EXPECT_NE(read_file(run + "/pipeline.yaml").find("method: " + m), std::string::npos);
+  const Result resumed = ohprl("train --resume " + run + " --ticks 160");
+  ASSERT_EQ(resumed.code, 0) << m << "\n" << resumed.output;
+  const Result eval =
+      ohprl("eval " + run + "/checkpoint.safetensors --episodes 1 --out " + run + "/eval");
+  ASSERT_EQ(eval.code, 0) << m << "\n" << eval.output;
+  EXPECT_NE(eval.output.find("1 episodes, success rate"), std::string::npos) << eval.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, CliMethod,
+                         ::testing::Values("ohp_rl", "hil_serl", "silri", "hg_dagger", "haco",
+                                           "pvp_star", "ohp_rl_fixed_beta", "ohp_rl_off_target",
+                                           "ohp_rl_without_rl"));
+
+TEST_F(Cli, AnUnknownMethodIsRefusedByName) {
   const Result unknown =
       ohprl("train " + pipeline("press_bell.yaml") + " --method hal --out " + dir_ + "/hal");
   EXPECT_EQ(unknown.code, 2);

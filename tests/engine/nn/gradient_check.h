@@ -26,6 +26,10 @@ class ReversedParallelFor final : public ParallelFor {
 
 inline constexpr double kStep = 1e-6;
 inline constexpr double kTolerance = 1e-6;
+// below this the two agree whatever their ratio: a central difference of a loss of order 1
+// carries rounding noise of about 1e-16 / kStep = 1e-10 (the ASan build's code shows it on
+// components of order 1e-5)
+inline constexpr double kAbsoluteTolerance = 1e-9;
 
 /// |analytic - numeric| relative to their size, with a floor so that two tiny numbers agree.
 inline double relative_error(double analytic, double numeric) {
@@ -48,7 +52,9 @@ void expect_gradient(Values& values, const Analytic& analytic, const std::functi
     const double down = loss();
     values[i] = saved;
     const double numeric = (up - down) / (2 * kStep);
-    const double error = relative_error(analytic[i], numeric);
+    const double error = std::abs(analytic[i] - numeric) < kAbsoluteTolerance
+                             ? 0.0
+                             : relative_error(analytic[i], numeric);
     if (error > worst) {
       worst = error;
       worst_index = i;
