@@ -8,6 +8,7 @@ add_library(ohprl_sessions
   experiment.cc
   experiment_cell.cc
   experiment_local.cc
+  experiment_results.cc
   inspection.cc
   learner_outputs.cc
   metrics_file.cc

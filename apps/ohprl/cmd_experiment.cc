@@ -8,6 +8,7 @@
 #include "sessions/experiment.h"
 #include "sessions/experiment_cell.h"
 #include "sessions/experiment_local.h"
+#include "sessions/experiment_results.h"
 
 namespace ohprl::cli {
 namespace {
@@ -49,6 +50,12 @@ int status(const std::string& out) {
 int experiment(const Args& args) {
   const std::string& action = args.positional(0);
   if (action == "status") return status(args.positional(1));
+  if (action == "collect") {
+    const std::string out = args.positional(1);
+    std::cout << sessions::write_results(sessions::load_experiment(out + "/experiment.yaml"), out)
+              << "results.csv and table.md in " << out << "/\n";
+    return kExitOk;
+  }
   const std::string& file = args.positional(1);
   const std::vector<ConfigOverride> overrides = set_overrides(args);
   if (action == "validate") {
@@ -62,7 +69,8 @@ int experiment(const Args& args) {
                               required(args, "out"), workers);
   }
   if (action != "run") {
-    throw UsageError("experiment ACTION is validate, run, cell or status, not '" + action + "'");
+    throw UsageError("experiment ACTION is validate, run, cell, status or collect, not '" + action +
+                     "'");
   }
   const std::string backend = args.value("backend").value_or("local");
   if (backend != "local") throw UsageError("--backend is local (slurm: not built yet)");
@@ -83,7 +91,7 @@ int experiment(const Args& args) {
 Command experiment_command() {
   CommandSpec spec;
   spec.name = "experiment";
-  spec.summary = "a methods x tasks x seeds matrix: validate, run (resumable), status";
+  spec.summary = "a methods x tasks x seeds matrix: validate, run (resumable), status, collect";
   spec.positionals = {"ACTION", "FILE"};
   spec.flags = {{"out", "DIR", "run, cell: the experiment's directory"},
                 {"jobs", "N", "run: cells at a time (default 1)"},
@@ -96,6 +104,7 @@ Command experiment_command() {
       "  ohprl experiment validate FILE [--set KEY=VALUE]...\n"
       "  ohprl experiment run FILE --out DIR [--jobs N] [--set KEY=VALUE]...\n"
       "  ohprl experiment status DIR\n"
+      "  ohprl experiment collect DIR\n"
       "  ohprl experiment cell DIR/experiment.yaml --out DIR --cell ID [--workers W]\n"
       "validate loads the file and every cell's training pipeline and prints the cells. run\n"
       "writes DIR/experiment.yaml (the file resolved, --set applied) and runs each cell that is\n"
@@ -103,7 +112,10 @@ Command experiment_command() {
       "is skipped, a killed one resumes from its checkpoint, a failed one is reported with its\n"
       "log (DIR/<cell>/cell.log) and the others go on; Ctrl-C stops every cell cleanly.\n"
       "Each cell is DIR/<task>/<method>/seed-<s>/ with train/ (ohprl train's run directory)\n"
-      "and eval/ (ohprl eval's outputs). Example: ohprl experiment run experiments/table2.yaml\n"
+      "and eval/ (ohprl eval's outputs). collect writes DIR/results.csv (one row per done\n"
+      "cell) and DIR/table.md (per task x method: mean success over seeds with 95% bootstrap\n"
+      "and Wilson intervals, execution time, operator share, the paper's figure). Example: ohprl "
+      "experiment run experiments/table2.yaml\n"
       "--out runs/table2 --jobs 2";
   return {spec, experiment};
 }

@@ -17,6 +17,7 @@
 #include "engine/core/errors.h"
 #include "sessions/experiment.h"
 #include "sessions/experiment_cell.h"
+#include "sessions/experiment_results.h"
 
 namespace ohprl::testing {
 namespace {
@@ -90,6 +91,30 @@ TEST_F(Experiments, CellsAreTheMatrixWithTheirOverridesInFileOrder) {
   EXPECT_EQ(again.cells[3].overrides[1].value, "1");
 }
 
+TEST(ExperimentIntervals, WilsonAndBootstrapGiveTheTextbookBounds) {
+  // Wilson score interval, z = 1.96, by hand: 50 of 50 -> 1 / (1 + z^2/50) = 0.9287; 28 of 50:
+  // (0.56 + z^2/100 -+ z sqrt(0.56 * 0.44 / 50 + z^2/10^4)) / (1 + z^2/50) = [0.4231, 0.6884]
+  EXPECT_NEAR(sessions::wilson_interval(50, 50).first, 0.9287, 1e-4);
+  EXPECT_DOUBLE_EQ(sessions::wilson_interval(50, 50).second, 1.0);
+  EXPECT_NEAR(sessions::wilson_interval(28, 50).first, 0.4231, 1e-4);
+  EXPECT_NEAR(sessions::wilson_interval(28, 50).second, 0.6884, 1e-4);
+  // the bootstrap of equal values has no width; of 0 and 1 it spans them
+  const sessions::Interval same = sessions::bootstrap_mean({0.7, 0.7, 0.7});
+  EXPECT_DOUBLE_EQ(same.low, 0.7);
+  EXPECT_DOUBLE_EQ(same.high, 0.7);
+  const sessions::Interval split = sessions::bootstrap_mean({0.0, 1.0});
+  EXPECT_DOUBLE_EQ(split.mean, 0.5);
+  EXPECT_DOUBLE_EQ(split.low, 0.0);
+  EXPECT_DOUBLE_EQ(split.high, 1.0);
+  const sessions::Interval three = sessions::bootstrap_mean({0.2, 0.5, 0.9});
+  EXPECT_GT(three.low, 0.2 - 1e-12);
+  EXPECT_LT(three.low, three.mean);
+  EXPECT_GT(three.high, three.mean);
+  EXPECT_LT(three.high, 0.9 + 1e-12);
+  ASSERT_TRUE(sessions::paper_figure("push_ball", "ohp_rl"));
+  EXPECT_DOUBLE_EQ(sessions::paper_figure("push_ball", "ohp_rl")->success, 70);
+}
+
 TEST_F(Experiments, MistakesNameTheFileLineAndKey) {
   const auto error_of = [&](const std::string& text) {
     try {
@@ -144,6 +169,17 @@ TEST_F(Experiments, RunsEveryCellOnceResumesAndReportsAFailureWithoutStoppingThe
   // again
   const Result again = ohprl("experiment run " + file + " --out " + out + " --jobs 2");
   EXPECT_NE(again.output.find("2 already done, 0 to run"), std::string::npos) << again.output;
+  const Result collected = ohprl("experiment collect " + out);
+  ASSERT_EQ(collected.code, 0) << collected.output;
+  std::ifstream results(out + "/results.csv");
+  std::string header, row;
+  std::getline(results, header);
+  EXPECT_EQ(header.rfind("task,method,seed,steps,eval_episodes,eval_success_rate", 0), 0u);
+  int rows = 0;
+  while (std::getline(results, row)) ++rows;
+  EXPECT_EQ(rows, 2);
+  EXPECT_NE(collected.output.find("| ohp_rl | 1 |"), std::string::npos) << collected.output;
+  EXPECT_NE(collected.output.find("100 / 2.435"), std::string::npos) << collected.output;
   const Result longer =
       ohprl("experiment run " + file + " --out " + out + " --jobs 2 --set steps=200");
   ASSERT_EQ(longer.code, 0) << longer.output;
