@@ -7,6 +7,7 @@ add_library(ohprl_sessions
   evaluation_session.cc
   experiment.cc
   experiment_cell.cc
+  experiment_curves.cc
   experiment_local.cc
   experiment_results.cc
   inspection.cc

@@ -7,6 +7,7 @@
 #include "engine/core/atomic_file.h"
 #include "sessions/experiment.h"
 #include "sessions/experiment_cell.h"
+#include "sessions/experiment_curves.h"
 #include "sessions/experiment_local.h"
 #include "sessions/experiment_results.h"
 
@@ -52,8 +53,9 @@ int experiment(const Args& args) {
   if (action == "status") return status(args.positional(1));
   if (action == "collect") {
     const std::string out = args.positional(1);
-    std::cout << sessions::write_results(sessions::load_experiment(out + "/experiment.yaml"), out)
-              << "results.csv and table.md in " << out << "/\n";
+    const sessions::Experiment e = sessions::load_experiment(out + "/experiment.yaml");
+    std::cout << sessions::write_results(e, out) << "results.csv and table.md in " << out << "/\n";
+    for (const std::string& png : sessions::write_curves(e, out)) std::cout << png << "\n";
     return kExitOk;
   }
   const std::string& file = args.positional(1);
@@ -114,7 +116,9 @@ Command experiment_command() {
       "Each cell is DIR/<task>/<method>/seed-<s>/ with train/ (ohprl train's run directory)\n"
       "and eval/ (ohprl eval's outputs). collect writes DIR/results.csv (one row per done\n"
       "cell) and DIR/table.md (per task x method: mean success over seeds with 95% bootstrap\n"
-      "and Wilson intervals, execution time, operator share, the paper's figure). Example: ohprl "
+      "and Wilson intervals, execution time, operator share, the paper's figure) and per task\n"
+      "DIR/curves_<task>_{success,intervention,length}.png (mean over seeds, 95% band). Example: "
+      "ohprl "
       "experiment run experiments/table2.yaml\n"
       "--out runs/table2 --jobs 2";
   return {spec, experiment};

@@ -61,15 +61,33 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 
 void write_line_plot(const std::string& path, const PlotSpec& spec,
                      const std::vector<PlotSeries>& series) {
+  write_line_plot(path, spec, series, {});
+}
+
+void write_line_plot(const std::string& path, const PlotSpec& spec,
+                     const std::vector<PlotSeries>& series, const std::vector<PlotBand>& bands) {
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo;
   double y_lo = x_lo, y_hi = -x_lo;
-  for (const PlotSeries& s : series) {
+  // a band's point counts where its series has a point, and only when both ends are finite
+  const auto band_at = [&](std::size_t k, std::size_t i, double& low, double& high) {
+    if (k >= bands.size() || i >= bands[k].low.size() || i >= bands[k].high.size()) return false;
+    low = bands[k].low[i];
+    high = bands[k].high[i];
+    return std::isfinite(low) && std::isfinite(high);
+  };
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const PlotSeries& s = series[k];
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       x_lo = std::min(x_lo, s.x[i]);
       x_hi = std::max(x_hi, s.x[i]);
       y_lo = std::min(y_lo, s.y[i]);
       y_hi = std::max(y_hi, s.y[i]);
+      double low, high;
+      if (band_at(k, i, low, high)) {
+        y_lo = std::min(y_lo, low);
+        y_hi = std::max(y_hi, high);
+      }
     }
   }
   if (!std::isfinite(x_lo)) x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;  // no data: empty axes
@@ -111,6 +129,24 @@ void write_line_plot(const std::string& path, const PlotSpec& spec,
   text(image, spec.x_label, {(left + right) / 2 - text_width(spec.x_label) / 2, spec.height - 14});
 
   cv::Mat plot_area = image(cv::Rect(left, top, right - left + 1, bottom - top + 1));
+  // the bands first, translucent, under every line
+  for (std::size_t k = 0; k < series.size() && k < bands.size(); ++k) {
+    const PlotSeries& s = series[k];
+    std::vector<cv::Point> upper, lower;
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+      double low, high;
+      if (!std::isfinite(s.x[i]) || !band_at(k, i, low, high)) continue;
+      upper.push_back({px(s.x[i]) - left, py(high) - top});
+      lower.push_back({px(s.x[i]) - left, py(low) - top});
+    }
+    if (upper.size() < 2) continue;
+    std::vector<cv::Point> outline(upper.begin(), upper.end());
+    outline.insert(outline.end(), lower.rbegin(), lower.rend());
+    cv::Mat overlay = plot_area.clone();
+    cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{outline},
+                 kPalette[k % (sizeof kPalette / sizeof kPalette[0])], cv::LINE_AA);
+    cv::addWeighted(overlay, 0.2, plot_area, 0.8, 0.0, plot_area);
+  }
   for (std::size_t k = 0; k < series.size(); ++k) {
     const PlotSeries& s = series[k];
     const cv::Scalar colour = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];

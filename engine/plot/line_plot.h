@@ -23,9 +23,19 @@ struct PlotSpec {
   int height = 480;
 };
 
+/// A shaded band around series k of the same index: from low[i] to high[i] at its x[i] (an
+/// interval over seeds, say). Empty: none.
+struct PlotBand {
+  std::vector<double> low;
+  std::vector<double> high;
+};
+
 /// Renders the series and writes the PNG atomically. Throws RuntimeError on failure.
 void write_line_plot(const std::string& path, const PlotSpec& spec,
                      const std::vector<PlotSeries>& series);
+/// The same with bands (bands[k] belongs to series[k]; fewer bands than series is fine).
+void write_line_plot(const std::string& path, const PlotSpec& spec,
+                     const std::vector<PlotSeries>& series, const std::vector<PlotBand>& bands);
 
 /// Axis tick positions at 1, 2 or 5 times a power of ten, about `target` of them.
 [[nodiscard]] std::vector<double> nice_ticks(double lo, double hi, int target = 6);

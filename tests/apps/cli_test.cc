@@ -387,7 +387,7 @@ TEST_P(CliMethod, TrainsResumesAndEvaluates) {
   EXPECT_NE(list.output.find("  " + m + " "), std::string::npos) << m << "\n" << list.output;
   const std::string run = dir_ + "/" + m;
   const Result train = ohprl("train " + pipeline("press_bell.yaml") + " --method " + m +
-                             " --ticks 120 --demos 2 --set run.updates_per_step=1"
+                             " --ticks 200 --demos 2 --set run.updates_per_step=1"
                              " --set systems.sample.params.start_after=1 --out " +
                              run);
   ASSERT_EQ(train.code, 0) << m << "\n" << train.output;
@@ -397,7 +397,7 @@ TEST_P(CliMethod, TrainsResumesAndEvaluates) {
   const std::string metrics = read_file(run + "/metrics.csv");
   EXPECT_NE(metrics.find("," + m + "\n"), std::string::npos) << m;
   EXPECT_NE(read_file(run + "/pipeline.yaml").find("method: " + m), std::string::npos);
-  const Result resumed = ohprl("train --resume " + run + " --ticks 160");
+  const Result resumed = ohprl("train --resume " + run + " --ticks 300");
   ASSERT_EQ(resumed.code, 0) << m << "\n" << resumed.output;
   const Result eval =
       ohprl("eval " + run + "/checkpoint.safetensors --episodes 1 --out " + run + "/eval");

@@ -180,6 +180,9 @@ TEST_F(Experiments, RunsEveryCellOnceResumesAndReportsAFailureWithoutStoppingThe
   EXPECT_EQ(rows, 2);
   EXPECT_NE(collected.output.find("| ohp_rl | 1 |"), std::string::npos) << collected.output;
   EXPECT_NE(collected.output.find("100 / 2.435"), std::string::npos) << collected.output;
+  for (const char* curve : {"success", "intervention", "length"}) {
+    EXPECT_GT(fs::file_size(out + "/curves_press_bell_" + std::string(curve) + ".png"), 1000u);
+  }
   const Result longer =
       ohprl("experiment run " + file + " --out " + out + " --jobs 2 --set steps=200");
   ASSERT_EQ(longer.code, 0) << longer.output;

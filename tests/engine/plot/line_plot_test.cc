@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <opencv2/imgcodecs.hpp>
 
 namespace ohprl {
@@ -34,6 +36,41 @@ TEST(LinePlot, WritesAPngOfTheRequestedSizeWithTheSeriesDrawn) {
   }
   EXPECT_GT(coloured, 100);
   std::remove(path.c_str());
+}
+
+// pixels of the first palette colour at 20% over white (the band's tint) between 25% and 40%
+// of the way up the plot (400 high, its frame 50 px in from top and bottom), clear of the line
+int band_pixels(const cv::Mat& image) {
+  int n = 0;
+  for (int y = 350 - static_cast<int>(0.4 * 300); y < 350 - static_cast<int>(0.25 * 300); ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
+      if (std::abs(p[0] - 240) <= 2 && std::abs(p[1] - 228) <= 2 && std::abs(p[2] - 210) <= 2) ++n;
+    }
+  }
+  return n;
+}
+
+TEST(LinePlot, ABandShadesBetweenItsLowAndHighUnderTheLine) {
+  const std::string path = "/tmp/ohprl-plot-band-" + std::to_string(::getpid()) + ".png";
+  const PlotSpec spec{"Band", "x", "y", 0.0, 1.0, 640, 400};
+  const PlotSeries s{"mean", {0, 1, 2, 3}, {0.5, 0.5, 0.5, 0.5}};
+  write_line_plot(path, spec, {s}, {PlotBand{{0.2, 0.2, 0.2, 0.2}, {0.8, 0.8, 0.8, 0.8}}});
+  const cv::Mat banded = cv::imread(path);
+  write_line_plot(path, spec, {s});
+  const cv::Mat plain = cv::imread(path);
+  std::remove(path.c_str());
+  ASSERT_FALSE(banded.empty());
+  EXPECT_EQ(band_pixels(plain), 0);
+  // that strip is shaded over (nearly) the plot's whole width, 550 px
+  EXPECT_GT(band_pixels(banded), 0.9 * 550 * 45);
+  // a quarter of the way up the plot is inside the band, a tenth of the way is not
+  const int x = 320, bottom = 400 - 50, top = 50;
+  const auto at = [&](double fraction) {
+    return banded.at<cv::Vec3b>(bottom - static_cast<int>(fraction * (bottom - top)), x);
+  };
+  EXPECT_NEAR(at(0.3)[0], 240, 2);
+  EXPECT_EQ(at(0.1)[0], 255);
 }
 
 TEST(LinePlot, EmptySeriesStillGiveAnImage) {
