@@ -248,7 +248,23 @@ TEST_F(Cli, ExpertEpisodesWithJsonVideoAndAnExactRepeat) {
   EXPECT_NE(unknown.output.find("unknown policy 'oracle'"), std::string::npos) << unknown.output;
 }
 
-TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
+// sync mode: the same seed gives the same run to the bit (2 workers included), another does not
+TEST_F(Cli, SyncTrainingRepeatsToTheBitForASeed) {
+  const std::string base =
+      "train " + pipeline("press_bell.yaml") + " --ticks 280 --demos 2 --workers 2";
+  const Result first = ohprl(base + " --seed 1 --out " + dir_ + "/a");
+  const Result same = ohprl(base + " --seed 1 --out " + dir_ + "/b");
+  const Result other = ohprl(base + " --seed 2 --out " + dir_ + "/c");
+  ASSERT_EQ(first.code, 0) << first.output;
+  ASSERT_EQ(same.code, 0) << same.output;
+  ASSERT_EQ(other.code, 0) << other.output;
+  EXPECT_TRUE(read_file(dir_ + "/a/checkpoint.safetensors") ==
+              read_file(dir_ + "/b/checkpoint.safetensors"));
+  EXPECT_FALSE(read_file(dir_ + "/a/checkpoint.safetensors") ==
+               read_file(dir_ + "/c/checkpoint.safetensors"));
+}
+
+TEST_F(Cli, TrainCheckpointsEvaluatesAndResumes) {
   const std::string base =
       "train " + pipeline("press_bell.yaml") + " --ticks 300 --demos 3 --workers 2";
   const Result first = ohprl(base + " --seed 1 --out " + dir_ + "/a");
@@ -262,15 +278,6 @@ TEST_F(Cli, TrainCheckpointsEvaluatesResumesAndRepeatsForASeed) {
   EXPECT_EQ(learner.rfind("tick,iterations,critic_loss,actor_loss,", 0), 0u)
       << learner.substr(0, 200);
   EXPECT_NE(learner.find("\n300,"), std::string::npos) << learner;  // a row every 100 ticks
-  // sync mode: the same seed gives the same run to the bit (2 workers included), another does not
-  const Result same = ohprl(base + " --seed 1 --out " + dir_ + "/b");
-  const Result other = ohprl(base + " --seed 2 --out " + dir_ + "/c");
-  ASSERT_EQ(same.code, 0) << same.output;
-  ASSERT_EQ(other.code, 0) << other.output;
-  EXPECT_TRUE(read_file(dir_ + "/a/checkpoint.safetensors") ==
-              read_file(dir_ + "/b/checkpoint.safetensors"));
-  EXPECT_FALSE(read_file(dir_ + "/a/checkpoint.safetensors") ==
-               read_file(dir_ + "/c/checkpoint.safetensors"));
 
   const Result eval =
       ohprl("eval " + dir_ + "/a/checkpoint.safetensors --episodes 2 --json " + dir_ +
