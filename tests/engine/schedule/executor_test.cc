@@ -124,9 +124,10 @@ TEST(Executors, TwoReadersOfTheSameDataRunAtTheSameTimeWithTwoWorkers) {
 
 TEST(Executors, NoWriterEverOverlapsAReaderOrWriterOfTheSameData) {
   int concurrent_pairs = 0;
-  // more patterns while nothing has run concurrently yet (a loaded machine may serialise a few)
-  for (std::uint64_t seed = 11; seed <= 14 || (concurrent_pairs == 0 && seed <= 60); ++seed) {
-    const Schedule schedule = schedule_of(random_pipeline(seed, 10), 20000);
+  // more patterns while nothing has run concurrently yet, with ten times the work each (a
+  // loaded machine may serialise short systems: both cores busy with other processes)
+  for (std::uint64_t seed = 11; seed <= 14 || (concurrent_pairs == 0 && seed <= 40); ++seed) {
+    const Schedule schedule = schedule_of(random_pipeline(seed, 10), seed <= 14 ? 20000 : 200000);
     AccessMonitor monitor;
     const auto intervals = traced_run(schedule, 2, 150, &monitor);
     EXPECT_EQ(monitor.violations.load(), 0) << "pattern seed " << seed;
