@@ -1,12 +1,19 @@
 include(GoogleTest)
 
 # One test executable per module, as in the source tree.
+# a test's limit; the sanitizers slow the end-to-end tests (whole trainings) three to five times
+if(OHPRL_SANITIZE)
+  set(OHPRL_TEST_TIMEOUT 900)
+else()
+  set(OHPRL_TEST_TIMEOUT 300)
+endif()
+
 function(ohprl_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${OHPRL_TEST_TIMEOUT})
 endfunction()
 
 ohprl_test(engine_core_test

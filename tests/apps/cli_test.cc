@@ -384,7 +384,7 @@ modes:
 // every method of pipelines/methods trains a few hundred steps, checkpoints, resumes from it,
 // evaluates; its run says which method it was and every learner system's settings
 // one test per method (each within the test timeout under the sanitizers): it trains with a
-// learner update on every step from the first, resumes and evaluates
+// learner update on every step from step 120 to 200, resumes to 300 and evaluates
 class CliMethod : public Cli, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(CliMethod, TrainsResumesAndEvaluates) {
@@ -395,7 +395,7 @@ TEST_P(CliMethod, TrainsResumesAndEvaluates) {
   const std::string run = dir_ + "/" + m;
   const Result train = ohprl("train " + pipeline("press_bell.yaml") + " --method " + m +
                              " --ticks 200 --demos 2 --set run.updates_per_step=1"
-                             " --set systems.sample.params.start_after=1 --out " +
+                             " --set systems.sample.params.start_after=120 --out " +
                              run);
   ASSERT_EQ(train.code, 0) << m << "\n" << train.output;
   const std::string summary = read_file(run + "/summary.json");

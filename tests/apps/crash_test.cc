@@ -173,22 +173,24 @@ TEST_F(Crash, ASigkilledRunResumesFromItsNewestCheckpoint) {
 
 // killed inside the second checkpoint: after its file is whole but before it is renamed in, and
 // between the two renames (no checkpoint.safetensors at all for a moment)
-TEST_F(Crash, AKillInsideACheckpointsRotationResumesFromTheNewOne) {
-  for (const char* point : {"checkpoint_written:2", "checkpoint_rotation:2"}) {
-    SCOPED_TRACE(point);
-    const std::string out = dir_ + "/" + std::string(point).substr(0, 18);
-    const Result killed = shell(std::string("OHPRL_KILL_AT=") + point + " " + training(out, 600));
-    EXPECT_TRUE(killed.code == -1 || killed.code == 128 + SIGKILL) << killed.output;
-    ASSERT_TRUE(fs::exists(out + "/checkpoint.next.safetensors"));
-    EXPECT_EQ(tick_of(out + "/checkpoint.next.safetensors"), 120);
-    fs::copy_file(out + "/checkpoint.next.safetensors", dir_ + "/kept.safetensors",
-                  fs::copy_options::overwrite_existing);
-    resume_and_check(out, dir_ + "/kept.safetensors", lines_of(read_file(out + "/metrics.csv")),
-                     200);
-    EXPECT_FALSE(fs::exists(out + "/checkpoint.next.safetensors"));
-    EXPECT_EQ(tick_of(out + "/checkpoint.previous.safetensors"), 180);
-  }
+class CrashAt : public Crash, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(CrashAt, AKillInsideACheckpointsRotationResumesFromTheNewOne) {
+  const char* point = GetParam();
+  const std::string out = dir_ + "/" + std::string(point).substr(0, 18);
+  const Result killed = shell(std::string("OHPRL_KILL_AT=") + point + " " + training(out, 600));
+  EXPECT_TRUE(killed.code == -1 || killed.code == 128 + SIGKILL) << killed.output;
+  ASSERT_TRUE(fs::exists(out + "/checkpoint.next.safetensors"));
+  EXPECT_EQ(tick_of(out + "/checkpoint.next.safetensors"), 120);
+  fs::copy_file(out + "/checkpoint.next.safetensors", dir_ + "/kept.safetensors",
+                fs::copy_options::overwrite_existing);
+  resume_and_check(out, dir_ + "/kept.safetensors", lines_of(read_file(out + "/metrics.csv")), 200);
+  EXPECT_FALSE(fs::exists(out + "/checkpoint.next.safetensors"));
+  EXPECT_EQ(tick_of(out + "/checkpoint.previous.safetensors"), 180);
 }
+
+INSTANTIATE_TEST_SUITE_P(Points, CrashAt,
+                         ::testing::Values("checkpoint_written:2", "checkpoint_rotation:2"));
 
 // files may not grow past a size between the first checkpoint's and the second's (a size-limited
 // file, as a full disk would): the second write fails, naming its file, the first checkpoint is
