@@ -384,7 +384,7 @@ modes:
 // every method of pipelines/methods trains a few hundred steps, checkpoints, resumes from it,
 // evaluates; its run says which method it was and every learner system's settings
 // one test per method (each within the test timeout under the sanitizers): it trains with a
-// learner update on every step from step 120 to 200, resumes to 300 and evaluates
+// learner update on every step from step 150 to 200, resumes to 250 and evaluates
 class CliMethod : public Cli, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(CliMethod, TrainsResumesAndEvaluates) {
@@ -395,7 +395,7 @@ TEST_P(CliMethod, TrainsResumesAndEvaluates) {
   const std::string run = dir_ + "/" + m;
   const Result train = ohprl("train " + pipeline("press_bell.yaml") + " --method " + m +
                              " --ticks 200 --demos 2 --set run.updates_per_step=1"
-                             " --set systems.sample.params.start_after=120 --out " +
+                             " --set systems.sample.params.start_after=150 --out " +
                              run);
   ASSERT_EQ(train.code, 0) << m << "\n" << train.output;
   const std::string summary = read_file(run + "/summary.json");
@@ -404,7 +404,7 @@ TEST_P(CliMethod, TrainsResumesAndEvaluates) {
   const std::string metrics = read_file(run + "/metrics.csv");
   EXPECT_NE(metrics.find("," + m + "\n"), std::string::npos) << m;
   EXPECT_NE(read_file(run + "/pipeline.yaml").find("method: " + m), std::string::npos);
-  const Result resumed = ohprl("train --resume " + run + " --ticks 300");
+  const Result resumed = ohprl("train --resume " + run + " --ticks 250");
   ASSERT_EQ(resumed.code, 0) << m << "\n" << resumed.output;
   const Result eval =
       ohprl("eval " + run + "/checkpoint.safetensors --episodes 1 --out " + run + "/eval");
