@@ -18,27 +18,17 @@
 #include "sessions/experiment.h"
 #include "sessions/experiment_cell.h"
 #include "sessions/experiment_results.h"
+#include "tests/support/shell_command.h"
 
 namespace ohprl::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;
-};
+using Result = CommandResult;
 
 Result ohprl(const std::string& args) {
-  FILE* pipe = ::popen((std::string(OHPRL_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  Result result;
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return run_command(std::string(OHPRL_BINARY) + " " + args);
 }
 
 class Experiments : public ::testing::Test {
