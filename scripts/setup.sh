@@ -16,6 +16,9 @@ packages=(
   libspnav-dev libx11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the experiment runner's Slurm backend, tested against a one-node cluster on this machine
+  # (scripts/slurm_local.sh)
+  slurm-wlm munge
 )
 
 missing=()

@@ -2,8 +2,24 @@
 # Checks the code's formatting, then builds and runs every test twice: optimised (release preset)
 # and under AddressSanitizer + UndefinedBehaviorSanitizer (asan preset). Tests run one at a time:
 # some of them measure concurrency on the machine's two cores.
+#
+# The Slurm backend's test submits to a one-node Slurm on this machine (scripts/slurm_local.sh),
+# started here and stopped at the end. OHPRL_SLURM_TEST=required (what .ci/run sets) makes a
+# cluster that cannot start an error; otherwise it is reported and that one test skips.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+export OHPRL_SLURM_DIR=${OHPRL_SLURM_DIR:-/tmp/ohprl-slurm}
+if ./scripts/slurm_local.sh start; then
+  export SLURM_CONF=$OHPRL_SLURM_DIR/slurm.conf OHPRL_REQUIRE_SLURM=1
+  trap './scripts/slurm_local.sh stop' EXIT
+elif [ "${OHPRL_SLURM_TEST:-}" = required ]; then
+  echo "test: the local Slurm cluster did not start (OHPRL_SLURM_TEST=required)" >&2
+  exit 1
+else
+  echo "test: WARNING: no local Slurm (scripts/slurm_local.sh start failed); the Slurm" \
+    "backend's submission test will skip" >&2
+fi
 
 jobs=$(nproc)
 echo "== format: every C++ file as .clang-format says"

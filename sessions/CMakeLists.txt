@@ -9,6 +9,7 @@ add_library(ohprl_sessions
   experiment_cell.cc
   experiment_curves.cc
   experiment_local.cc
+  experiment_slurm.cc
   experiment_results.cc
   inspection.cc
   learner_outputs.cc

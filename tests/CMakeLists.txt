@@ -87,6 +87,13 @@ ohprl_test(apps_experiment_test
 target_compile_definitions(apps_experiment_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
 add_dependencies(apps_experiment_test ohprl)
 
+# submits to a real Slurm when one answers (scripts/slurm_local.sh; scripts/test.sh starts it)
+ohprl_test(apps_experiment_slurm_test
+  SOURCES apps/experiment_slurm_test.cc
+  LIBS ohprl_sessions)
+target_compile_definitions(apps_experiment_slurm_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
+add_dependencies(apps_experiment_slurm_test ohprl)
+
 ohprl_test(apps_crash_test
   SOURCES apps/crash_test.cc
   LIBS ohprl_core ohprl_nn)

@@ -1,6 +1,7 @@
 // ohprl experiment: a methods x tasks x seeds matrix of trainings and evaluations
 // (sessions/experiment.h): validate prints the cells, run runs what is not done, cell runs one
 // (what both backends start), status reads a directory.
+#include <filesystem>
 #include <iostream>
 
 #include "apps/ohprl/commands.h"
@@ -10,6 +11,7 @@
 #include "sessions/experiment_curves.h"
 #include "sessions/experiment_local.h"
 #include "sessions/experiment_results.h"
+#include "sessions/experiment_slurm.h"
 
 namespace ohprl::cli {
 namespace {
@@ -45,6 +47,42 @@ int status(const std::string& out) {
   }
   std::cout << e.cells.size() << " cells: " << counts[3] << " done, " << counts[1] << " partial, "
             << counts[2] << " failed, " << counts[0] << " pending\n";
+  const std::string queue = sessions::slurm_queue_summary(out);
+  if (!queue.empty()) std::cout << queue << "\n";
+  return kExitOk;
+}
+
+// the experiment as resolved now, --set lines included, in DIR/experiment.yaml: what the cells
+// load, whichever backend starts them
+std::string write_resolved(const sessions::Experiment& e, const std::string& out) {
+  create_directories(out);
+  const std::string file = out + "/experiment.yaml";
+  write_file_atomically(file, sessions::resolved_experiment_yaml(e));
+  return file;
+}
+
+int submit_to_slurm(const sessions::Experiment& e, const Args& args, const std::string& out) {
+  sessions::SlurmRunRequest request;
+  // absolute: the array tasks start wherever the cluster puts them
+  request.out = std::filesystem::absolute(out).lexically_normal().string();
+  request.experiment_file = write_resolved(e, request.out);
+  request.partition = args.value("partition").value_or("");
+  request.time = args.value("time").value_or("");
+  request.cpus = static_cast<int>(args.integer("cpus", 1).value_or(1));
+  request.submit = !args.has("no-submit");
+  const sessions::SlurmSubmission s = sessions::run_slurm(e, request);
+  if (s.cells.empty()) {
+    std::cout << "experiment: all " << e.cells.size() << " cells are done; nothing to submit\n";
+    return kExitOk;
+  }
+  std::cout << "experiment: " << s.cells.size() << " of " << e.cells.size()
+            << " cells as one array job: " << s.script << "\n";
+  if (s.job_id.empty()) {
+    std::cout << "not submitted (--no-submit): sbatch " << s.script << "\n";
+  } else {
+    std::cout << "submitted slurm job " << s.job_id << "; watch it with `ohprl experiment status "
+              << out << "`, then `ohprl experiment collect " << out << "`\n";
+  }
   return kExitOk;
 }
 
@@ -75,16 +113,21 @@ int experiment(const Args& args) {
                      "'");
   }
   const std::string backend = args.value("backend").value_or("local");
-  if (backend != "local") throw UsageError("--backend is local (slurm: not built yet)");
+  if (backend != "local" && backend != "slurm") {
+    throw UsageError("--backend is local or slurm, not '" + backend + "'");
+  }
   const sessions::Experiment e = sessions::load_experiment(file, overrides);
+  if (backend == "slurm") return submit_to_slurm(e, args, required(args, "out"));
+  for (const char* slurm_only : {"partition", "time", "cpus", "no-submit"}) {
+    if (args.has(slurm_only)) {
+      throw UsageError(std::string("--") + slurm_only + " is for --backend slurm");
+    }
+  }
   sessions::LocalRunRequest request;
   request.out = required(args, "out");
   request.jobs = static_cast<int>(args.integer("jobs", 1).value_or(1));
   request.cores = static_cast<int>(args.integer("cores", 1).value_or(0));
-  // the cells load the experiment as resolved now, --set lines included
-  create_directories(request.out);
-  request.experiment_file = request.out + "/experiment.yaml";
-  write_file_atomically(request.experiment_file, sessions::resolved_experiment_yaml(e));
+  request.experiment_file = write_resolved(e, request.out);
   return sessions::run_local(e, request);
 }
 
@@ -98,13 +141,19 @@ Command experiment_command() {
   spec.flags = {{"out", "DIR", "run, cell: the experiment's directory"},
                 {"jobs", "N", "run: cells at a time (default 1)"},
                 {"cores", "N", "run: cores to share among the jobs (default the machine's)"},
-                {"backend", "B", "run: local (default)"},
+                {"backend", "B", "run: local (default) or slurm"},
+                {"partition", "P", "run --backend slurm: the partition (default the cluster's)"},
+                {"time", "T", "run --backend slurm: each cell's time limit, as sbatch --time"},
+                {"cpus", "N", "run --backend slurm: CPUs (and workers) per cell (default 1)"},
+                {"no-submit", "", "run --backend slurm: write the sbatch script, do not submit"},
                 {"cell", "ID", "cell: the cell to run (task/method/seed-S)"},
                 {"workers", "W", "cell: worker threads (default 1)"},
                 {"set", "KEY=VALUE", "override a key of the experiment file", true}};
   spec.details =
       "  ohprl experiment validate FILE [--set KEY=VALUE]...\n"
       "  ohprl experiment run FILE --out DIR [--jobs N] [--set KEY=VALUE]...\n"
+      "  ohprl experiment run FILE --out DIR --backend slurm [--partition P] [--time T]\n"
+      "                          [--cpus N] [--no-submit]\n"
       "  ohprl experiment status DIR\n"
       "  ohprl experiment collect DIR\n"
       "  ohprl experiment cell DIR/experiment.yaml --out DIR --cell ID [--workers W]\n"
@@ -113,6 +162,10 @@ Command experiment_command() {
       "not done as its own process, N at a time with cores / N workers each: a finished cell\n"
       "is skipped, a killed one resumes from its checkpoint, a failed one is reported with its\n"
       "log (DIR/<cell>/cell.log) and the others go on; Ctrl-C stops every cell cleanly.\n"
+      "With --backend slurm, run writes DIR/slurm/experiment.sbatch, an array job with one\n"
+      "task per cell that is not done (each runs `ohprl experiment cell` as above, so DIR\n"
+      "must be on a file system the nodes share), and submits it with sbatch; status adds\n"
+      "the job's queue states.\n"
       "Each cell is DIR/<task>/<method>/seed-<s>/ with train/ (ohprl train's run directory)\n"
       "and eval/ (ohprl eval's outputs). collect writes DIR/results.csv (one row per done\n"
       "cell) and DIR/table.md (per task x method: mean success over seeds with 95% bootstrap\n"

@@ -1,0 +1,196 @@
+#include "sessions/experiment_slurm.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "engine/core/atomic_file.h"
+#include "engine/core/errors.h"
+#include "sessions/experiment_cell.h"
+
+namespace ohprl::sessions {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProgramResult {
+  int code = -1;  // -1: it could not be started or did not exit normally
+  std::string output;
+};
+
+// runs `args` (no shell: nothing to quote), capturing its stdout and stderr
+ProgramResult run_program(std::vector<std::string> args) {
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) return {};
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    return {};
+  }
+  if (child == 0) {
+    ::dup2(pipe_fds[1], STDOUT_FILENO);
+    ::dup2(pipe_fds[1], STDERR_FILENO);
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execvp(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(pipe_fds[1]);
+  ProgramResult result;
+  char buffer[4096];
+  ssize_t n;
+  while ((n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0) {
+    result.output.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+// a word for the shell, whatever it holds
+std::string quoted(const std::string& word) {
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string this_binary() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  if (error) throw RuntimeError("cannot find the ohprl executable: " + error.message());
+  return self.string();
+}
+
+std::string newest_job(const std::string& out) {
+  std::ifstream in(out + "/slurm/jobs");
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+// the states of the job's array tasks still in the queue (empty: none, or no squeue)
+std::map<std::string, int> queued_states(const std::string& job) {
+  std::map<std::string, int> states;
+  if (job.empty()) return states;
+  const ProgramResult r = run_program({"squeue", "-h", "-r", "-j", job, "-o", "%T"});
+  if (r.code != 0) return states;  // a job Slurm has forgotten is not queued
+  std::istringstream lines(r.output);
+  std::string state;
+  while (lines >> state) ++states[state];
+  return states;
+}
+
+}  // namespace
+
+std::string sbatch_script(const SlurmRunRequest& request, const std::string& name,
+                          const std::string& working_directory, std::size_t cells) {
+  const std::string out = quoted(request.out);
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+    << "# Written by `ohprl experiment run --backend slurm`: one array task per line of\n"
+    << "# slurm/cells.txt, each running the cell as the local backend does. Resubmit with\n"
+    << "# `sbatch` on this file after editing cells.txt, or run the experiment again.\n"
+    << "#SBATCH --job-name=" << name << "\n"
+    << "#SBATCH --array=0-" << (cells - 1) << "\n"
+    << "#SBATCH --ntasks=1\n"
+    << "#SBATCH --cpus-per-task=" << request.cpus << "\n"
+    << "#SBATCH --chdir=" << working_directory << "\n"
+    << "#SBATCH --output=" << request.out << "/slurm/%A_%a.out\n";
+  if (!request.partition.empty()) s << "#SBATCH --partition=" << request.partition << "\n";
+  if (!request.time.empty()) s << "#SBATCH --time=" << request.time << "\n";
+  s << "set -u\n"
+    << "cell=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << out << "/slurm/cells.txt)\n"
+    << "[ -n \"$cell\" ] || { echo \"no cell for array task $SLURM_ARRAY_TASK_ID\" >&2; exit 2; "
+       "}\n"
+    << "dir=" << out << "/\"$cell\"\n"
+    << "mkdir -p \"$dir\" && rm -f \"$dir/cell.exit\"\n"
+    << "echo \"== slurm job ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID} on $(hostname), "
+       "$(date -Is)\" >> \"$dir/cell.log\"\n"
+    // a time limit's SIGTERM reaches the cell too: it writes its checkpoint and exits 130
+    << quoted(request.binary) << " experiment cell " << quoted(request.experiment_file) << " --out "
+    << out << " --cell \"$cell\" --workers " << request.cpus << " >> \"$dir/cell.log\" 2>&1\n"
+    << "code=$?\n"
+    << "echo \"$code\" > \"$dir/cell.exit.tmp\" && mv \"$dir/cell.exit.tmp\" \"$dir/cell.exit\"\n"
+    << "exit \"$code\"\n";
+  return s.str();
+}
+
+SlurmSubmission run_slurm(const Experiment& experiment, const SlurmRunRequest& given) {
+  SlurmRunRequest request = given;
+  if (request.binary.empty()) request.binary = this_binary();
+  if (request.cpus < 1) throw UsageError("--cpus must be at least 1");
+  const std::string previous = newest_job(request.out);
+  const std::map<std::string, int> queued = queued_states(previous);
+  if (!queued.empty()) {
+    throw RuntimeError("slurm job " + previous + " of " + request.out +
+                       " is still queued or running (squeue -j " + previous +
+                       "); wait for it or cancel it (scancel " + previous + ") first");
+  }
+
+  SlurmSubmission submission;
+  for (const ExperimentCell& cell : experiment.cells) {
+    if (cell_status(experiment, cell, request.out).state != CellState::done) {
+      submission.cells.push_back(cell.id);
+    }
+  }
+  if (submission.cells.empty()) return submission;
+
+  const std::string slurm = request.out + "/slurm";
+  create_directories(slurm);
+  std::string list;
+  for (const std::string& id : submission.cells) list += id + "\n";
+  write_file_atomically(slurm + "/cells.txt", list);
+  const std::string name = "ohprl-" + fs::path(request.out).filename().string();
+  submission.script = slurm + "/experiment.sbatch";
+  write_file_atomically(submission.script, sbatch_script(request, name, fs::current_path().string(),
+                                                         submission.cells.size()));
+  if (!request.submit) return submission;
+
+  const ProgramResult r = run_program({"sbatch", "--parsable", submission.script});
+  if (r.code != 0) {
+    throw RuntimeError("sbatch " + submission.script + " failed" +
+                       (r.code == 127 ? std::string(" (is Slurm installed? sbatch not found)")
+                                      : " (exit " + std::to_string(r.code) + ")") +
+                       ": " + trimmed(r.output));
+  }
+  // --parsable prints "<job id>[;<cluster>]"
+  const std::string printed = trimmed(r.output);
+  submission.job_id = printed.substr(0, printed.find(';'));
+  std::ofstream(slurm + "/jobs", std::ios::app) << submission.job_id << "\n";
+  return submission;
+}
+
+std::string slurm_queue_summary(const std::string& out) {
+  const std::string job = newest_job(out);
+  const std::map<std::string, int> states = queued_states(job);
+  if (states.empty()) return "";
+  std::string text = "slurm job " + job + ":";
+  const char* separator = " ";
+  for (const auto& [state, count] : states) {
+    std::string lower = state;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    text += separator + std::to_string(count) + " " + lower;
+    separator = ", ";
+  }
+  return text;
+}
+
+}  // namespace ohprl::sessions
