@@ -75,6 +75,19 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
                         unknown_name_message("method", spec.methods[i], known_methods));
     }
   }
+  std::vector<std::string> variant_names;
+  for (std::size_t i = 0; i < spec.variants.size(); ++i) {
+    const std::string& name = spec.variants[i].name;
+    const std::string key = "variants[" + std::to_string(i) + "].name";
+    if (name.empty() || name.find_first_of("/+ ") != std::string::npos) {
+      throw ConfigError(item_mark(root, "variants", i), key,
+                        "'" + name + "': a variant's name is a word (no '/', '+' or space)");
+    }
+    if (std::find(variant_names.begin(), variant_names.end(), name) != variant_names.end()) {
+      throw ConfigError(item_mark(root, "variants", i), key, "'" + name + "' is listed twice");
+    }
+    variant_names.push_back(name);
+  }
   for (std::size_t i = 0; i < spec.overrides.size(); ++i) {
     const ExperimentOverride& o = spec.overrides[i];
     const std::string key = "overrides[" + std::to_string(i) + "]";
@@ -88,14 +101,43 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
       throw ConfigError(item_mark(root, "overrides", i), key + ".method",
                         unknown_name_message("method", o.method, methods));
     }
+    if (!o.variant.empty() &&
+        std::find(variant_names.begin(), variant_names.end(), o.variant) == variant_names.end()) {
+      throw ConfigError(item_mark(root, "overrides", i), key + ".variant",
+                        unknown_name_message("variant", o.variant, variant_names));
+    }
+  }
+
+  // the arms: each method, or each method once per variant
+  std::vector<const ExperimentVariant*> variants;
+  for (const ExperimentVariant& v : spec.variants) variants.push_back(&v);
+  if (variants.empty()) variants.push_back(nullptr);
+  for (const std::string& method : spec.methods) {
+    for (const ExperimentVariant* v : variants) {
+      ExperimentArm arm;
+      arm.method = method;
+      arm.variant = v != nullptr ? v->name : "";
+      arm.label = v != nullptr ? method + "+" + v->name : method;
+      experiment.arms.push_back(arm);
+    }
   }
 
   for (const std::string& task : spec.tasks) {
-    for (const std::string& method : spec.methods) {
+    for (const ExperimentArm& arm : experiment.arms) {
       std::vector<ConfigOverride> lines;
+      for (std::size_t i = 0; i < spec.variants.size(); ++i) {
+        if (spec.variants[i].name != arm.variant) continue;
+        const SourceMark at = item_mark(root, "variants", i);
+        for (const std::string& text : spec.variants[i].set) {
+          ConfigOverride line = parse_override(text);
+          line.origin = at.to_string() + " (variants[" + std::to_string(i) + "].set: " + text + ")";
+          lines.push_back(line);
+        }
+      }
       for (std::size_t i = 0; i < spec.overrides.size(); ++i) {
         const ExperimentOverride& o = spec.overrides[i];
-        if ((!o.task.empty() && o.task != task) || (!o.method.empty() && o.method != method)) {
+        if ((!o.task.empty() && o.task != task) || (!o.method.empty() && o.method != arm.method) ||
+            (!o.variant.empty() && o.variant != arm.variant)) {
           continue;
         }
         const SourceMark at = item_mark(root, "overrides", i);
@@ -108,15 +150,17 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
       }
       // what the cell's training runs with, loaded now so that a mistake shows before any run
       std::vector<ConfigOverride> check = lines;
-      check.push_back({"method", method, path + ": method " + method});
+      check.push_back({"method", arm.method, path + ": method " + arm.method});
       check.push_back({"run.ticks", std::to_string(spec.steps), path + ": steps"});
       (void)load_pipeline(task_pipeline(task), builtin_registry(), check);
       for (const std::int64_t seed : spec.seeds) {
         ExperimentCell cell;
         cell.task = task;
-        cell.method = method;
+        cell.method = arm.method;
+        cell.variant = arm.variant;
+        cell.arm = arm.label;
         cell.seed = seed;
-        cell.id = task + "/" + method + "/seed-" + std::to_string(seed);
+        cell.id = task + "/" + arm.label + "/seed-" + std::to_string(seed);
         cell.pipeline = task_pipeline(task);
         cell.overrides = lines;
         experiment.cells.push_back(std::move(cell));

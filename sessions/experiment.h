@@ -11,10 +11,17 @@
 //   steps: 15000
 //   eval_episodes: 50
 //   eval_seed: 4242                     # not a training seed: held-out layouts
+//   variants:                           # optional: every method once per variant (Table III)
+//     - {name: trajectory}                                       # the pipelines as they are
+//     - {name: safe_region, set: ["systems.operator.params.mode=safe_region"]}
 //   overrides:                          # --set lines of the training pipeline, in file order
 //     - {set: ["run.updates_per_step=2"]}                        # every cell
 //     - {task: push_ball, set: ["systems.operator.params.stall_progress=0.01"]}
 //     - {task: press_bell, method: silri, set: ["..."]}          # one task x method
+//     - {variant: safe_region, set: ["..."]}                     # one variant
+//
+// A variant's lines come first, then the overrides that apply. A cell of a variant is
+// <task>/<method>+<variant>/seed-<s>, and its rows are "<method>+<variant>" in the tables.
 #pragma once
 
 #include <cstdint>
@@ -27,14 +34,27 @@
 namespace ohprl::sessions {
 
 struct ExperimentOverride {
-  std::string task;    // empty: every task
-  std::string method;  // empty: every method
+  std::string task;     // empty: every task
+  std::string method;   // empty: every method
+  std::string variant;  // empty: every variant
   std::vector<std::string> set;
   template <class V>
   void visit(V& v) {
     v("task", task, Spec("the task these lines apply to; absent: every task"));
     v("method", method, Spec("the method these lines apply to; absent: every method"));
+    v("variant", variant, Spec("the variant these lines apply to; absent: every variant"));
     v("set", set, Spec("KEY=VALUE lines for the training pipeline, as --set").required());
+  }
+};
+
+/// Another axis of the matrix: each method runs once per variant, with the variant's lines.
+struct ExperimentVariant {
+  std::string name;
+  std::vector<std::string> set;
+  template <class V>
+  void visit(V& v) {
+    v("name", name, Spec("the variant's name, in cell ids and table rows").required());
+    v("set", set, Spec("KEY=VALUE lines for the training pipeline, as --set"));
   }
 };
 
@@ -47,6 +67,7 @@ struct ExperimentSpec {
   std::int64_t eval_episodes = 50;
   std::int64_t eval_seed = 4242;
   std::int64_t demos = 20;
+  std::vector<ExperimentVariant> variants;
   std::vector<ExperimentOverride> overrides;
   template <class V>
   void visit(V& v) {
@@ -58,14 +79,23 @@ struct ExperimentSpec {
     v("eval_episodes", eval_episodes, Spec("evaluation episodes of each cell").min(1));
     v("eval_seed", eval_seed, Spec("the evaluation's seed, the same for every cell").min(0));
     v("demos", demos, Spec("successful expert episodes recorded into D_p").min(1));
-    v("overrides", overrides, Spec("pipeline overrides per task, method or task x method"));
+    v("variants", variants, Spec("each method once per variant; absent: one, the pipelines"));
+    v("overrides", overrides,
+      Spec("pipeline overrides per task, method, variant or a combination"));
   }
+};
+
+/// A method, or a method under one variant: a row of the tables, a line of the curves.
+struct ExperimentArm {
+  std::string method, variant;  // variant empty: none
+  std::string label;            // "<method>" or "<method>+<variant>"
 };
 
 /// One training run of the matrix.
 struct ExperimentCell {
-  std::string id;  // "<task>/<method>/seed-<s>", also its directory under the experiment's
-  std::string task, method;
+  std::string id;  // "<task>/<arm label>/seed-<s>", also its directory under the experiment's
+  std::string task, method, variant;
+  std::string arm;  // the arm's label
   std::int64_t seed = 0;
   std::string pipeline;                   // the training pipeline file
   std::vector<ConfigOverride> overrides;  // the cell's --set lines, in order
@@ -74,7 +104,8 @@ struct ExperimentCell {
 struct Experiment {
   std::string file;  // as given
   ExperimentSpec spec;
-  std::vector<ExperimentCell> cells;  // task-major, then method, then seed
+  std::vector<ExperimentArm> arms;    // method-major, then variant
+  std::vector<ExperimentCell> cells;  // task-major, then arm, then seed
 };
 
 /// Loads, applies `overrides` (--set on the experiment's own keys) and checks every cell's

@@ -86,15 +86,15 @@ std::vector<std::string> write_curves(const Experiment& experiment, const std::s
   for (const std::string& task : spec.tasks) {
     std::vector<PlotSeries> success, intervention, length;
     std::vector<PlotBand> success_band, intervention_band, length_band;
-    for (const std::string& method : spec.methods) {
+    for (const ExperimentArm& arm : experiment.arms) {
       std::vector<SeedCurves> seeds;
       for (const ExperimentCell& cell : experiment.cells) {
-        if (cell.task != task || cell.method != method) continue;
+        if (cell.task != task || cell.arm != arm.label) continue;
         if (cell_status(experiment, cell, out).state != CellState::done) continue;
         seeds.push_back(seed_curves(cell_directory(out, cell) + "/train/metrics.csv", grid));
       }
       if (seeds.empty()) continue;
-      const std::string label = method + " (" + std::to_string(seeds.size()) +
+      const std::string label = arm.label + " (" + std::to_string(seeds.size()) +
                                 (seeds.size() == 1 ? " seed)" : " seeds, 95% band)");
       PlotSeries s{label, {}, {}}, v{label, {}, {}}, l{label, {}, {}};
       PlotBand sb, vb, lb;

@@ -86,6 +86,7 @@ std::vector<CellResult> collect_results(const Experiment& experiment, const std:
     CellResult r;
     r.task = cell.task;
     r.method = cell.method;
+    r.variant = cell.variant;
     r.seed = cell.seed;
     r.steps = status.steps;
     r.episodes = static_cast<std::int64_t>(json_number(evaluated, "episodes", summary).value_or(0));
@@ -131,7 +132,15 @@ std::pair<double, double> wilson_interval(std::int64_t k, std::int64_t n) {
           std::min(1.0, (centre + half) / denominator)};
 }
 
-std::optional<PaperFigure> paper_figure(const std::string& task, const std::string& method) {
+std::optional<PaperFigure> paper_figure(const std::string& task, const std::string& method,
+                                        const std::string& variant) {
+  if (variant == "safe_region") {  // Table III, Move Sand Bag with safe-region interventions
+    if (task != "move_sandbag") return std::nullopt;
+    if (method == "silri") return PaperFigure{30, 7.370};
+    if (method == "ohp_rl") return PaperFigure{52, 8.748};
+    return std::nullopt;
+  }
+  if (!variant.empty() && variant != "trajectory") return std::nullopt;
   // Table I (success %, time s; HACO on Press Bell has no time) and Table II (Press Bell)
   static const std::map<std::pair<std::string, std::string>, PaperFigure> figures = {
       {{"press_bell", "hil_serl"}, {98, 2.808}},
@@ -164,11 +173,11 @@ std::optional<PaperFigure> paper_figure(const std::string& task, const std::stri
 std::string write_results(const Experiment& experiment, const std::string& out) {
   const std::vector<CellResult> results = collect_results(experiment, out);
   std::string csv =
-      "task,method,seed,steps,eval_episodes,eval_success_rate,mean_time_s,"
+      "task,method,variant,seed,steps,eval_episodes,eval_success_rate,mean_time_s,"
       "operator_share_1,operator_share_2,operator_share_3,train_wall_s\n";
   for (const CellResult& r : results) {
-    csv += r.task + "," + r.method + "," + std::to_string(r.seed) + "," + std::to_string(r.steps) +
-           "," + std::to_string(r.episodes) + "," +
+    csv += r.task + "," + r.method + "," + r.variant + "," + std::to_string(r.seed) + "," +
+           std::to_string(r.steps) + "," + std::to_string(r.episodes) + "," +
            format_double(r.episodes > 0
                              ? static_cast<double>(r.successes) / static_cast<double>(r.episodes)
                              : 0.0) +
@@ -192,13 +201,16 @@ std::string write_results(const Experiment& experiment, const std::string& out) 
     md += "\n## " + task +
           "\n\n| method | seeds | success % | bootstrap | Wilson | time (s) | operator % "
           "(thirds) | paper % / s |\n|---|---|---|---|---|---|---|---|\n";
-    for (const std::string& method : spec.methods) {
+    for (const ExperimentArm& arm : experiment.arms) {
       std::vector<double> rates;
       std::int64_t k = 0, n = 0;
       double time_sum = 0, shares[3] = {0, 0, 0};
       int timed = 0;
       for (const CellResult& r : results) {
-        if (r.task != task || r.method != method || r.episodes == 0) continue;
+        if (r.task != task || r.method != arm.method || r.variant != arm.variant ||
+            r.episodes == 0) {
+          continue;
+        }
         rates.push_back(static_cast<double>(r.successes) / static_cast<double>(r.episodes));
         k += r.successes;
         n += r.episodes;
@@ -208,19 +220,19 @@ std::string write_results(const Experiment& experiment, const std::string& out) 
         }
         for (int i = 0; i < 3; ++i) shares[i] += r.operator_share[i];
       }
-      const auto paper = paper_figure(task, method);
+      const auto paper = paper_figure(task, arm.method, arm.variant);
       const std::string paper_text = paper ? fixed(paper->success, 0) + " / " +
                                                  (paper->time_s ? fixed(*paper->time_s, 3) : "-")
                                            : "-";
       if (rates.empty()) {
-        md += "| " + method + " | 0 of " + std::to_string(spec.seeds.size()) +
+        md += "| " + arm.label + " | 0 of " + std::to_string(spec.seeds.size()) +
               " done | | | | | | " + paper_text + " |\n";
         continue;
       }
       const Interval b = bootstrap_mean(rates);
       const auto [wl, wh] = wilson_interval(k, n);
       const double seeds = static_cast<double>(rates.size());
-      md += "| " + method + " | " + std::to_string(rates.size()) + " | " + percent(b.mean) +
+      md += "| " + arm.label + " | " + std::to_string(rates.size()) + " | " + percent(b.mean) +
             " | [" + percent(b.low) + ", " + percent(b.high) + "] | [" + percent(wl) + ", " +
             percent(wh) + "] | " + (timed > 0 ? fixed(time_sum / timed, 2) : "-") + " | " +
             percent(shares[0] / seeds) + ", " + percent(shares[1] / seeds) + ", " +

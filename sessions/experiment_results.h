@@ -1,9 +1,9 @@
 // What `ohprl experiment collect DIR` makes of the cells there: results.csv (one row per cell:
-// task, method, seed, steps, evaluation success, mean execution time, the operator's share of
-// the steps per third of training, training wall time) and table.md (per task x method: the
-// mean success over seeds with a 95% bootstrap interval over seeds and a 95% Wilson interval
-// over the pooled evaluation episodes, the mean execution time, the paper's figure beside).
-// Cells not done are listed as missing, never guessed.
+// task, method, variant, seed, steps, evaluation success, mean execution time, the operator's share
+// of the steps per third of training, training wall time) and table.md (per task x method: the mean
+// success over seeds with a 95% bootstrap interval over seeds and a 95% Wilson interval over the
+// pooled evaluation episodes, the mean execution time, the paper's figure beside). Cells not done
+// are listed as missing, never guessed.
 #pragma once
 
 #include <optional>
@@ -16,7 +16,7 @@
 namespace ohprl::sessions {
 
 struct CellResult {
-  std::string task, method;
+  std::string task, method, variant;
   std::int64_t seed = 0, steps = 0;
   std::int64_t episodes = 0, successes = 0;  // evaluation
   std::optional<double> mean_time_s;         // of the successful evaluation episodes
@@ -38,13 +38,15 @@ struct Interval {
 [[nodiscard]] std::pair<double, double> wilson_interval(std::int64_t k, std::int64_t n);
 
 /// The paper's success rate (%) and mean execution time (s) for a task and method (Tables I
-/// and II), when it reports one.
+/// and II; variant empty or "trajectory"), or a method under the variant "safe_region" (Table
+/// III's "+ SR" rows), when it reports one.
 struct PaperFigure {
   double success = 0;
   std::optional<double> time_s;
 };
 [[nodiscard]] std::optional<PaperFigure> paper_figure(const std::string& task,
-                                                      const std::string& method);
+                                                      const std::string& method,
+                                                      const std::string& variant = "");
 
 /// Writes results.csv and table.md into `out` and returns table.md's text.
 std::string write_results(const Experiment& experiment, const std::string& out);

@@ -24,9 +24,12 @@ std::string required(const Args& args, const std::string& flag) {
 
 void print_cells(const sessions::Experiment& e) {
   std::cout << e.file << ": " << e.cells.size() << " cells (" << e.spec.tasks.size() << " tasks x "
-            << e.spec.methods.size() << " methods x " << e.spec.seeds.size() << " seeds), "
-            << e.spec.steps << " steps each, " << e.spec.eval_episodes
-            << " evaluation episodes with seed " << e.spec.eval_seed << "\n";
+            << e.spec.methods.size() << " methods x "
+            << (e.spec.variants.empty() ? std::string()
+                                        : std::to_string(e.spec.variants.size()) + " variants x ")
+            << e.spec.seeds.size() << " seeds), " << e.spec.steps << " steps each, "
+            << e.spec.eval_episodes << " evaluation episodes with seed " << e.spec.eval_seed
+            << "\n";
   for (const sessions::ExperimentCell& c : e.cells) {
     std::cout << "  " << c.id;
     for (const ConfigOverride& o : c.overrides) std::cout << "  --set " << o.path << "=" << o.value;

@@ -81,6 +81,61 @@ TEST_F(Experiments, CellsAreTheMatrixWithTheirOverridesInFileOrder) {
   EXPECT_EQ(again.cells[3].overrides[1].value, "1");
 }
 
+TEST_F(Experiments, VariantsAreAnotherAxisWithTheirOwnLinesAndRows) {
+  const sessions::Experiment e = sessions::load_experiment(
+      write("v.yaml",
+            "tasks: [move_sandbag]\n"
+            "methods: [silri, ohp_rl]\n"
+            "seeds: [0, 1]\n"
+            "steps: 100\n"
+            "variants:\n"
+            "  - {name: trajectory}\n"
+            "  - {name: safe_region, set: [\"systems.operator.params.mode=safe_region\"]}\n"
+            "overrides:\n"
+            "  - {variant: safe_region, set: [\"systems.operator.params.safe_step=0.03\"]}\n"
+            "  - {method: silri, set: [\"run.updates_per_step=1\"]}\n"));
+  ASSERT_EQ(e.arms.size(), 4u);
+  EXPECT_EQ(e.arms[1].label, "silri+safe_region");
+  ASSERT_EQ(e.cells.size(), 8u);
+  EXPECT_EQ(e.cells[0].id, "move_sandbag/silri+trajectory/seed-0");
+  const sessions::ExperimentCell& sr = e.cells[3];
+  EXPECT_EQ(sr.id, "move_sandbag/silri+safe_region/seed-1");
+  EXPECT_EQ(sr.variant, "safe_region");
+  // the variant's line first, then the overrides that apply, in file order
+  ASSERT_EQ(sr.overrides.size(), 3u);
+  EXPECT_EQ(sr.overrides[0].path, "systems.operator.params.mode");
+  EXPECT_EQ(sr.overrides[1].path, "systems.operator.params.safe_step");
+  EXPECT_EQ(sr.overrides[2].path, "run.updates_per_step");
+  EXPECT_EQ(e.cells[4].overrides.size(), 0u);  // ohp_rl+trajectory: nothing
+  // the paper's figures: Table III's + SR rows, the main rows for the trajectory variant
+  EXPECT_DOUBLE_EQ(sessions::paper_figure("move_sandbag", "silri", "safe_region")->success, 30);
+  EXPECT_DOUBLE_EQ(sessions::paper_figure("move_sandbag", "ohp_rl", "trajectory")->success, 68);
+  EXPECT_FALSE(sessions::paper_figure("move_sandbag", "ohp_rl", "noback").has_value());
+  // resolved and loaded again: the same cells
+  const sessions::Experiment again =
+      sessions::load_experiment(write("v2.yaml", sessions::resolved_experiment_yaml(e)));
+  ASSERT_EQ(again.cells.size(), 8u);
+  EXPECT_EQ(again.cells[3].overrides.size(), 3u);
+  // an override naming a variant the file lacks, a name that would break the cell ids
+  const auto error_of = [&](const std::string& text) {
+    try {
+      (void)sessions::load_experiment(write("bad.yaml", text));
+    } catch (const ConfigError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  const std::string base = "tasks: [press_bell]\nmethods: [ohp_rl]\nseeds: [0]\nsteps: 9\n";
+  const std::string unknown = error_of(base + "variants: [{name: a}]\noverrides:\n" +
+                                       "  - {variant: b, set: [\"run.seed=1\"]}\n");
+  EXPECT_NE(unknown.find("bad.yaml:7"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("variant"), std::string::npos) << unknown;
+  EXPECT_NE(error_of(base + "variants: [{name: a/b}]\n").find("variants[0].name"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "variants: [{name: a}, {name: a}]\n").find("listed twice"),
+            std::string::npos);
+}
+
 TEST(ExperimentIntervals, WilsonAndBootstrapGiveTheTextbookBounds) {
   // Wilson score interval, z = 1.96, by hand: 50 of 50 -> 1 / (1 + z^2/50) = 0.9287; 28 of 50:
   // (0.56 + z^2/100 -+ z sqrt(0.56 * 0.44 / 50 + z^2/10^4)) / (1 + z^2/50) = [0.4231, 0.6884]
@@ -164,7 +219,7 @@ TEST_F(Experiments, RunsEveryCellOnceResumesAndReportsAFailureWithoutStoppingThe
   std::ifstream results(out + "/results.csv");
   std::string header, row;
   std::getline(results, header);
-  EXPECT_EQ(header.rfind("task,method,seed,steps,eval_episodes,eval_success_rate", 0), 0u);
+  EXPECT_EQ(header.rfind("task,method,variant,seed,steps,eval_episodes,eval_success_rate", 0), 0u);
   int rows = 0;
   while (std::getline(results, row)) ++rows;
   EXPECT_EQ(rows, 2);
