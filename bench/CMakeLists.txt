@@ -15,3 +15,7 @@ target_compile_definitions(learner_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOU
 add_executable(safety_bench safety_bench.cc)
 target_link_libraries(safety_bench PRIVATE ohprl_run ohprl_systems)
 target_compile_definitions(safety_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# a plain program: checksummed against plain checkpoint writes and reads, interleaved
+add_executable(checkpoint_bench checkpoint_bench.cc)
+target_link_libraries(checkpoint_bench PRIVATE ohprl_nn)

@@ -3,6 +3,7 @@
 
 add_library(ohprl_core
   core/atomic_file.cc
+  core/crc32c.cc
   core/data_registry.cc
   core/declaration.cc
   core/errors.cc

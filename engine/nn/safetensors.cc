@@ -3,12 +3,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <numeric>
 #include <sstream>
 
 #include "engine/core/atomic_file.h"
+#include "engine/core/crc32c.h"
 #include "engine/core/errors.h"
 #include "engine/core/text_format.h"
 
@@ -62,6 +64,50 @@ std::vector<T> values_of(const TensorRecord& r, DType want, std::size_t expected
   return out;
 }
 
+// two entries, so that a flip in one's key leaves the other to say the file had checksums (one
+// entry per tensor would be as safe, but the header's JSON parse costs more than the CRCs)
+constexpr const char* kHeaderChecksum = "crc32c";
+constexpr const char* kTensorChecksums = "crc32c.tensors";  // the tensors', in name order
+
+bool is_checksum_key(const std::string& key) {
+  return key.rfind(kHeaderChecksum, 0) == 0;
+}
+
+std::string hex(std::uint32_t value) {
+  char text[9];
+  std::snprintf(text, sizeof text, "%08x", value);
+  return text;
+}
+
+// a tensor's: its dtype and shape, then its bytes
+std::uint32_t tensor_checksum(const TensorRecord& t) {
+  const std::string dtype = to_string(t.dtype);
+  std::uint32_t c = crc32c(dtype.data(), dtype.size());
+  for (const std::int64_t d : t.shape) c = crc32c(&d, sizeof d, c);
+  return crc32c(t.bytes.data(), t.bytes.size(), c);
+}
+
+// the rest of the header: every metadata entry but the checksums, and the tensors' names
+// (sorted: the checksum does not depend on how a JSON reader orders them)
+std::uint32_t header_checksum(const std::map<std::string, std::string>& metadata,
+                              std::vector<std::string> names) {
+  std::uint32_t c = 0;
+  const char nul = '\0';
+  for (const auto& [k, v] : metadata) {
+    if (is_checksum_key(k)) continue;
+    c = crc32c(k.data(), k.size(), c);
+    c = crc32c(&nul, 1, c);
+    c = crc32c(v.data(), v.size(), c);
+    c = crc32c(&nul, 1, c);
+  }
+  std::sort(names.begin(), names.end());
+  for (const std::string& n : names) {
+    c = crc32c(n.data(), n.size(), c);
+    c = crc32c(&nul, 1, c);
+  }
+  return c;
+}
+
 }  // namespace
 
 const char* to_string(DType dtype) {
@@ -106,7 +152,26 @@ TensorRecord tensor(std::string name, const std::vector<std::int64_t>& values,
 }
 
 void write_safetensors(const std::string& path, const std::vector<TensorRecord>& tensors,
-                       const std::map<std::string, std::string>& metadata) {
+                       const std::map<std::string, std::string>& given, Checksums checksums) {
+  std::map<std::string, std::string> metadata = given;
+  for (const auto& [k, v] : given) {
+    if (is_checksum_key(k)) {
+      throw std::invalid_argument(path + ": metadata key '" + k + "' is the checksums'");
+    }
+  }
+  if (checksums == Checksums::write) {
+    std::vector<std::string> names;
+    std::vector<std::pair<std::string, std::uint32_t>> sums;
+    for (const TensorRecord& t : tensors) {
+      names.push_back(t.name);
+      sums.emplace_back(t.name, tensor_checksum(t));
+    }
+    std::sort(sums.begin(), sums.end());
+    std::string list;
+    for (const auto& [name, sum] : sums) list += (list.empty() ? "" : " ") + hex(sum);
+    metadata[kTensorChecksums] = list;
+    metadata[kHeaderChecksum] = hex(header_checksum(given, names));
+  }
   std::string header = "{";
   if (!metadata.empty()) {
     header += "\"__metadata__\":{";
@@ -158,7 +223,9 @@ SafetensorsFile::SafetensorsFile(const std::string& path) : path_(path) {
   const std::size_t available = data.size() - start;
   const std::string text = data.substr(8, static_cast<std::size_t>(n));
   if (text.find_first_not_of(" \t\r\n") == std::string::npos ||
-      text[text.find_first_not_of(" \t\r\n")] != '{') {
+      text[text.find_first_not_of(" \t\r\n")] != '{' ||
+      text[text.find_last_not_of(" \t\r\n")] != '}') {
+    // the padding after the object is spaces: anything else there is damage too
     throw RuntimeError(path + ": corrupted header (not a JSON object)");
   }
   YAML::Node header;
@@ -228,6 +295,56 @@ SafetensorsFile::SafetensorsFile(const std::string& path) : path_(path) {
     throw RuntimeError(path + ": " + std::to_string(available - covered) +
                        " bytes after the last tensor (damaged file?)");
   }
+  verify_checksums();
+}
+
+void SafetensorsFile::verify_checksums() {
+  std::map<std::string, std::string> stored;
+  for (auto it = metadata_.begin(); it != metadata_.end();) {
+    if (is_checksum_key(it->first)) {
+      stored.insert(*it);
+      it = metadata_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  if (stored.empty()) return;  // an older ohprl's file, or another tool's
+  const std::string damaged = " (the file is damaged)";
+  const auto header = stored.find(kHeaderChecksum);
+  if (header == stored.end()) {
+    throw RuntimeError(path_ + ": the header's checksum is missing" + damaged);
+  }
+  if (header->second != hex(header_checksum(metadata_, names()))) {
+    throw RuntimeError(path_ +
+                       ": the header fails its checksum (a metadata entry or a tensor's name "
+                       "differs from what was written)" +
+                       damaged);
+  }
+  const auto listed = stored.find(kTensorChecksums);
+  if (listed == stored.end() || stored.size() != 2) {
+    throw RuntimeError(path_ + ": the tensors' checksums are missing" + damaged);
+  }
+  std::vector<const TensorRecord*> sorted;
+  for (const TensorRecord& t : tensors_) sorted.push_back(&t);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const TensorRecord* a, const TensorRecord* b) { return a->name < b->name; });
+  std::istringstream written(listed->second);
+  for (const TensorRecord* t : sorted) {
+    std::string entry;
+    if (!(written >> entry)) {
+      throw RuntimeError(path_ + ": tensor '" + t->name + "' has no checksum" + damaged);
+    }
+    const std::string computed = hex(tensor_checksum(*t));
+    if (entry != computed) {
+      throw RuntimeError(path_ + ": tensor '" + t->name + "' fails its checksum (crc32c " +
+                         computed + ", written " + entry + ")" + damaged);
+    }
+  }
+  std::string extra;
+  if (written >> extra) {
+    throw RuntimeError(path_ + ": more checksums than tensors" + damaged);
+  }
+  checksummed_ = true;
 }
 
 bool SafetensorsFile::has(const std::string& name) const {

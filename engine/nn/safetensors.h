@@ -3,6 +3,14 @@
 // "__metadata__": {string: string}}, then the raw little-endian tensor bytes. Python's
 // safetensors and numpy read it. Writing is atomic (temporary file, fsync, rename); reading
 // checks every offset and size and fails with a message naming the file.
+//
+// Checksums: ohprl writes a CRC-32C of every tensor (its dtype, shape and bytes) into the
+// metadata, in the tensors' name order, as "crc32c.tensors", and one of the rest of the header
+// (the other metadata entries and the tensor names) as "crc32c"; other safetensors readers see
+// plain metadata. Reading a file
+// that has them verifies all of them, so a flipped bit anywhere, header or data, is refused with
+// the file and the tensor named. A file with none (an older ohprl's, or another tool's) is read
+// as it is.
 #pragma once
 
 #include <cstdint>
@@ -32,15 +40,24 @@ TensorRecord tensor(std::string name, const std::vector<double>& values,
 TensorRecord tensor(std::string name, const std::vector<std::int64_t>& values,
                     std::vector<std::int64_t> shape = {});
 
-/// Writes the tensors and metadata to `path` atomically. Throws RuntimeError on failure.
+enum class Checksums { write, skip };
+
+/// Writes the tensors and metadata to `path` atomically, with their checksums (`skip`: without,
+/// as an older ohprl did; for benchmarks and compatibility tests). Throws RuntimeError on
+/// failure, and std::invalid_argument for metadata keys that are the checksums'.
 void write_safetensors(const std::string& path, const std::vector<TensorRecord>& tensors,
-                       const std::map<std::string, std::string>& metadata);
+                       const std::map<std::string, std::string>& metadata,
+                       Checksums checksums = Checksums::write);
 
 class SafetensorsFile {
  public:
   /// Reads and validates the whole file. Throws RuntimeError naming the file and what is wrong
-  /// (truncated, bad header, overlapping or out-of-range tensors, wrong sizes).
+  /// (truncated, bad header, overlapping or out-of-range tensors, wrong sizes, a checksum that
+  /// does not match).
   explicit SafetensorsFile(const std::string& path);
+
+  /// Whether the file carried checksums (and so passed them); metadata() leaves them out.
+  [[nodiscard]] bool checksummed() const noexcept { return checksummed_; }
 
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   [[nodiscard]] const std::map<std::string, std::string>& metadata() const noexcept {
@@ -58,9 +75,11 @@ class SafetensorsFile {
                                               std::size_t expected_size) const;
 
  private:
+  void verify_checksums();
   std::string path_;
   std::map<std::string, std::string> metadata_;
   std::vector<TensorRecord> tensors_;
+  bool checksummed_ = false;
 };
 
 /// For ohprl's own file kinds: the metadata says which kind (`format`) and version a file is.
