@@ -38,14 +38,15 @@ void TransitionRecorder::run(SystemContext& context, const View& data) const {
     std::array<double, kActionSize> action{}, weak{};
     to_learned(rec.takeover ? rec.preferred : executed[e].commanded, scale, action.data());
     const RowFlags flags{rec.takeover && rec.segment_start, false};
+    const bool done = params_.failures_terminal ? outcome.terminated : outcome.success;
     if (rec.takeover) {
       to_learned(rec.weak, scale, weak.data());
-      preference.push(o.previous.data(), action.data(), weak.data(), outcome.reward,
-                      outcome.terminated, o.values.data(), flags);
+      preference.push(o.previous.data(), action.data(), weak.data(), outcome.reward, done,
+                      o.values.data(), flags);
     }
     if (!rec.takeover || params_.takeovers_online) {
-      online.push(o.previous.data(), action.data(), nullptr, outcome.reward, outcome.terminated,
-                  o.values.data(), flags);
+      online.push(o.previous.data(), action.data(), nullptr, outcome.reward, done, o.values.data(),
+                  flags);
     }
   }
 }

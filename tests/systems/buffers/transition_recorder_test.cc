@@ -1,7 +1,8 @@
 // The recorder alone, on hand-set steps: each step is stored in its own tick as
 // (s, a, r, d, s') with s and s' from the observe phase (Observation::previous and ::values),
 // takeover steps in D_p with their a_p and a_w, all others in D_online; an episode's last step
-// keeps its true s', with d = 0 when the time limit truncated it and d = 1 when it terminated.
+// keeps its true s', with d = 1 only when it ended in success: d = 0 when the time limit
+// truncated it or the judge ended a failure (unless failures_terminal).
 #include "systems/buffers/transition_recorder.h"
 
 #include <gtest/gtest.h>
@@ -21,11 +22,13 @@ struct Step {
   double reward;
   bool terminated;
   bool truncated;
+  bool failed = false;  // terminated by a failure, not a success
 };
 
-SystemHarness recorder_harness(const ActionScale& scale, std::size_t obs, std::size_t act) {
-  return SystemHarness(std::make_shared<const TransitionRecorder>(TransitionRecorder::Params{}), 1,
-                       0, "recorder", [&](World& w) {
+SystemHarness recorder_harness(const ActionScale& scale, std::size_t obs, std::size_t act,
+                               TransitionRecorder::Params params = {}) {
+  return SystemHarness(std::make_shared<const TransitionRecorder>(params), 1, 0, "recorder",
+                       [&](World& w) {
                          w.emplace_resource<OnlineBuffer>(16, obs, act);
                          w.emplace_resource<PreferenceBuffer>(16, obs, act);
                          w.emplace_resource<ActionScale>(scale);
@@ -40,7 +43,8 @@ void take(SystemHarness& h, const Step& s) {
   rec.takeover = s.takeover;
   rec.preferred = {{0.0, 0.0, 0.025}, {}, 0.0};       // normalised: z 0.5, gripper -1
   rec.weak = {{0.0, -0.05, 0.0}, {0.15, 0, 0}, 1.0};  // y -1, rx 0.5, gripper 1
-  h.component<StepOutcome>(0) = StepOutcome{s.reward, s.terminated, s.terminated, s.truncated};
+  h.component<StepOutcome>(0) =
+      StepOutcome{s.reward, s.terminated && !s.failed, s.terminated, s.truncated};
   h.run();
 }
 
@@ -85,12 +89,13 @@ TEST(TransitionRecorder, RoutesTakeoversToThePreferenceBufferAndTheRestOnline) {
 
 // The three ways an episode ends, each checked field by field where it lands: the time limit
 // (d = 0, s' the state the step left, in D_online), success on a takeover (d = 1, reward 1, in
-// D_p with a_p and a_w) and a failure (d = 1, reward 0, in D_online).
+// D_p with a_p and a_w) and a failure (d = 0, reward 0, in D_online: bootstrapped, as HIL-SERL
+// whose episodes end only on success or the time limit).
 TEST(TransitionRecorder, TheLastStepOfAnEpisodeKeepsItsTrueNextObservationAndItsKindOfEnd) {
   SystemHarness h = recorder_harness(ActionScale{0.05, 0.3}, 2, kActionSize);
-  take(h, {4, 5, false, 0.0, false, true});  // the time limit truncates: d = 0
-  take(h, {7, 8, true, 1.0, true, false});   // success while the operator drives: d = 1
-  take(h, {9, 6, false, 0.0, true, false});  // a failure (the bell tipped): d = 1, r = 0
+  take(h, {4, 5, false, 0.0, false, true});        // the time limit truncates: d = 0
+  take(h, {7, 8, true, 1.0, true, false});         // success while the operator drives: d = 1
+  take(h, {9, 6, false, 0.0, true, false, true});  // a failure (the bell tipped): d = 0, r = 0
   const ReplayRing& online = h.resource<OnlineBuffer>().ring;
   const ReplayRing& prefs = h.resource<PreferenceBuffer>().ring;
   ASSERT_EQ(online.size(), 2u);
@@ -109,7 +114,7 @@ TEST(TransitionRecorder, TheLastStepOfAnEpisodeKeepsItsTrueNextObservationAndIts
   EXPECT_EQ(online.next_obs[3], -6.0f);
   EXPECT_FLOAT_EQ(online.action[kActionSize], 0.002f * 9 / 0.05f);
   EXPECT_EQ(online.reward[1], 0.0f);
-  EXPECT_EQ(online.done[1], 1.0f);
+  EXPECT_EQ(online.done[1], 0.0f) << "a failure bootstraps from its s'";
   // success on a takeover
   EXPECT_EQ(prefs.obs[0], 7.0f);
   EXPECT_EQ(prefs.obs[1], -7.0f);
@@ -121,6 +126,20 @@ TEST(TransitionRecorder, TheLastStepOfAnEpisodeKeepsItsTrueNextObservationAndIts
   EXPECT_FLOAT_EQ(prefs.weak[6], 1.0f);
   EXPECT_EQ(prefs.reward[0], 1.0f);
   EXPECT_EQ(prefs.done[0], 1.0f);
+}
+
+TEST(TransitionRecorder, FailuresTerminalStoresAFailureWithDoneOne) {
+  TransitionRecorder::Params params;
+  params.failures_terminal = true;
+  SystemHarness h = recorder_harness(ActionScale{0.05, 0.3}, 2, kActionSize, params);
+  take(h, {9, 6, false, 0.0, true, false, true});  // a failure
+  take(h, {4, 5, false, 0.0, false, true});        // the time limit: still d = 0
+  take(h, {7, 8, false, 1.0, true, false});        // a success
+  const ReplayRing& online = h.resource<OnlineBuffer>().ring;
+  ASSERT_EQ(online.size(), 3u);
+  EXPECT_EQ(online.done[0], 1.0f);
+  EXPECT_EQ(online.done[1], 0.0f);
+  EXPECT_EQ(online.done[2], 1.0f);
 }
 
 TEST(TransitionRecorder, StoresOnlyTheDimensionsTheArbiterLeavesToThePolicy) {
