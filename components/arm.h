@@ -45,6 +45,9 @@ struct ExecutedAction {
   // environment it acts in, so the critic never has to guess what an over-long command would
   // have done). An operator's or an expert's stores `action`, as executed (the paper's a_p).
   ArmAction commanded;
+  // Commands with a NaN or an infinity the arbiter replaced by holding still, this run: never
+  // executed, never stored.
+  std::int64_t non_finite_replaced = 0;
 };
 
 /// The arm's rest posture: TCP above the table, pointing down (rad).

@@ -25,7 +25,13 @@ Evaluation load_evaluation(const std::string& checkpoint, const std::string& pip
   out.checkpoint = checkpoint;
   if (!fs::exists(checkpoint)) throw UsageError("no checkpoint at '" + checkpoint + "'");
   out.run_directory = fs::path(checkpoint).parent_path().string();
+  if (out.run_directory.empty()) out.run_directory = ".";
   out.file = pipeline_file.empty() ? out.run_directory + "/pipeline.yaml" : pipeline_file;
+  if (pipeline_file.empty() && !fs::exists(out.file)) {
+    throw UsageError(checkpoint + ": no pipeline.yaml beside it (" + out.file +
+                     "): evaluation runs in the pipeline its training wrote; name one with "
+                     "--pipeline FILE");
+  }
   out.pipeline = load({out.file, "evaluate", overrides});
   return out;
 }

@@ -58,13 +58,13 @@ ohprl_test(systems_control_test
 
 ohprl_test(systems_tasks_test
   SOURCES systems/tasks/press_bell_test.cc systems/tasks/push_ball_test.cc
-          systems/tasks/move_sandbag_test.cc
+          systems/tasks/move_sandbag_test.cc systems/tasks/adversarial_policy_test.cc
   LIBS ohprl_systems ohprl_run)
 
 ohprl_test(systems_sim_test
   SOURCES systems/sim/mujoco_physics_test.cc systems/sensors/arm_sensors_test.cc
           systems/sensors/observation_test.cc
-          systems/arbiter/intervention_arbiter_test.cc
+          systems/arbiter/intervention_arbiter_test.cc systems/arbiter/adversarial_commands_test.cc
           systems/buffers/transition_recorder_test.cc
   LIBS ohprl_systems ohprl_testing)
 

@@ -309,7 +309,8 @@ struct LoadedEntry {
   SourceMark type_mark;
 };
 
-LoadedEntry load_entry(const ConfigNode& item, std::size_t index, const SystemRegistry& registry) {
+LoadedEntry load_entry(const ConfigNode& item, std::size_t index, const SystemRegistry& registry,
+                       const std::vector<std::string>& known_systems = {}) {
   const std::string position =
       "systems[" + std::to_string(index) + "]";  // before the name is known
   if (!item.is_map()) {
@@ -320,8 +321,14 @@ LoadedEntry load_entry(const ConfigNode& item, std::size_t index, const SystemRe
   std::string name =
       name_node ? read_field<std::string>(*name_node, position + ".name", Spec()) : "";
   if (type_node == nullptr) {
-    throw ConfigError(item.mark(), name.empty() ? position : system_key(name),
-                      "missing required key 'type' (the registered system type)");
+    std::string why = "missing required key 'type' (the registered system type)";
+    if (!name.empty() && !known_systems.empty()) {
+      // most often a misspelt name: an entry meant to change a system of an included file
+      why += ": no included file has a system '" + name +
+             "' for this entry to change, so it adds one (" +
+             unknown_name_message("system", name, known_systems) + ")";
+    }
+    throw ConfigError(item.mark(), name.empty() ? position : system_key(name), why);
   }
   const std::string type = read_field<std::string>(*type_node, position + ".type", Spec());
   if (name.empty()) name = type;
@@ -491,6 +498,10 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
 
   std::vector<LoadedEntry> loaded;
   load_policies(tree, run, registry, pipeline, loaded);
+  std::vector<std::string> typed_names;  // for a message about an entry without a type
+  for (const ConfigNode& item : systems->items()) {
+    if (item.is_map() && item.find("type") != nullptr) typed_names.push_back(entry_name(item));
+  }
   for (std::size_t index = 0; index < systems->items().size(); ++index) {
     const ConfigNode& item = systems->items()[index];
     if (item.is_map()) {
@@ -499,7 +510,7 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
         if (!read_field<bool>(*enabled, system_key(name) + ".enabled", Spec())) continue;
       }
     }
-    loaded.push_back(load_entry(item, index, registry));
+    loaded.push_back(load_entry(item, index, registry, typed_names));
   }
   if (loaded.empty()) throw ConfigError(systems->mark(), "systems", "the pipeline has no systems");
   check_every_read_component_is_written(loaded);

@@ -12,6 +12,13 @@
 namespace ohprl {
 namespace {
 
+bool finite(const ArmAction& a) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!std::isfinite(a.delta_position[k]) || !std::isfinite(a.delta_rotation[k])) return false;
+  }
+  return std::isfinite(a.gripper);
+}
+
 // the tool pointing down: 180 degrees about x (the experts' orientation at yaw 0)
 constexpr math::Quat kPointingDown{0.0, 1.0, 0.0, 0.0};
 
@@ -73,14 +80,21 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
   const auto interventions = data.get<Intervention>();
   context.for_each_entity([&](Entity e) {
     const bool takeover = params_.with_operator && context.read<OperatorAction>()[e].takeover;
-    const ArmAction& a = takeover ? context.read<OperatorAction>()[e].action : proposals[e].action;
+    ArmAction a = takeover ? context.read<OperatorAction>()[e].action : proposals[e].action;
     ArmAction& out = executed[e].action;
+    if (!finite(a)) {  // hold still, the gripper as it was
+      a = ArmAction{};
+      a.gripper = out.gripper;
+      ++executed[e].non_finite_replaced;
+    }
     out.delta_position = math::clamp_norm(a.delta_position, params_.max_position_step);
     for (std::size_t k = 0; k < 3; ++k) {  // the target stays in the box
       const double p = tcps[e].position[k], target = p + out.delta_position[k];
       if (target < box.low[k]) out.delta_position[k] = box.low[k] - p;
       if (target > box.high[k]) out.delta_position[k] = box.high[k] - p;
     }
+    // from outside the box (contact pushed it there) the way back is a step at a time too
+    out.delta_position = math::clamp_norm(out.delta_position, params_.max_position_step);
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
     if (binary_gripper_) out.gripper = out.gripper > 0.5 ? 1.0 : 0.0;
@@ -108,8 +122,11 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
       double sample[kActionSize];
       for (double& x : sample) x = rng.uniform(-1.0, 1.0);
       record.weak = from_normalized(sample, scale);
-    } else {
+    } else if (finite(proposals[e].action)) {
       record.weak = proposals[e].action;
+    } else {
+      record.weak = ArmAction{};  // a non-finite proposal is not stored either
+      record.weak.gripper = out.gripper;
     }
   });
 }

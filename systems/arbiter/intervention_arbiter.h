@@ -4,7 +4,11 @@
 // max_rotation_step, a TCP target inside the workspace box, a gripper opening in [0, 1]. On a
 // takeover step it records a_p (the operator's action as executed) and a_w (the policy's
 // proposal at that state, or a uniform sample of the action space while the policy is only a
-// prior), and marks the first step of each takeover segment.
+// prior), and marks the first step of each takeover segment. A command holding a NaN or an
+// infinity (a diverged network, a broken device) is never executed: the arm holds still with
+// the gripper as it was, the replacement is what the step records, and
+// ExecutedAction::non_finite_replaced counts it. A TCP pushed outside the box is brought back
+// at most one step at a time: the step limit holds even then.
 // A task that needs no turn or no grasp lets the arbiter hold them (HIL-SERL fixes the gripper
 // and bounds the orientation per task the same way): orientation "fixed" keeps the tool pointing
 // down at yaw 0 whatever is commanded, "yaw" keeps it pointing down but turns it about the

@@ -300,6 +300,11 @@ TEST_F(Cli, TrainCheckpointsEvaluatesAndResumes) {
   const std::string cells = read_file(dir_ + "/beta.csv");
   EXPECT_EQ(std::count(cells.begin(), cells.end(), '\n'), 1 + 64) << cells.substr(0, 200);
   EXPECT_EQ(ohprl("beta-field " + dir_ + "/a/checkpoint.safetensors").code, 2);  // no --out
+  // a checkpoint moved away from its run's pipeline.yaml: said so, not a crash
+  fs::copy_file(dir_ + "/a/checkpoint.safetensors", dir_ + "/alone.safetensors");
+  const Result alone = ohprl("eval " + dir_ + "/alone.safetensors --episodes 1");
+  EXPECT_EQ(alone.code, 2) << alone.output;
+  EXPECT_NE(alone.output.find("no pipeline.yaml beside it"), std::string::npos) << alone.output;
 
   const Result resumed = ohprl("train --resume " + dir_ + "/a --ticks 400");
   ASSERT_EQ(resumed.code, 0) << resumed.output;

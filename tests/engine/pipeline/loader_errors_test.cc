@@ -165,6 +165,14 @@ TEST_F(LoaderErrors, WorkersWithTheSerialExecutor) {
                {3, 12, "run.workers", "need 'executor: tbb'"});
 }
 
+TEST_F(LoaderErrors, AnEntryWithAMisspeltNameSuggestsTheSystemItMeantToChange) {
+  file("base.yaml", std::string(kHeader) + "  - {name: controller, type: pd_policy}\n");
+  expect_error(file("p.yaml",
+                    "include: base.yaml\nsystems:\n  - name: controler\n"
+                    "    params: {kp: 2.0}\n"),
+               {3, 5, "systems[controler]", "did you mean 'controller'?"});
+}
+
 TEST_F(LoaderErrors, ErrorInAnIncludedFileNamesThatFile) {
   const std::string base = file("base.yaml", "run:\n  ticks: 10\n  seeds: 3\nsystems: []\n");
   const std::string child = file("child.yaml", "include: base.yaml\nrun: {ticks: 20}\n");
