@@ -245,6 +245,49 @@ void add_episodes(std::vector<TensorRecord>& out, const EpisodeLog& log) {
   out.push_back(nn::tensor("episodes/reward_classifier", reward, {n, 4}));
 }
 
+// learner.csv's rows, so that a resumed run's file still starts at the first one
+constexpr std::int64_t kLearnerStatColumns = 10;
+
+void add_learner_log(std::vector<TensorRecord>& out, const LearnerLog& log) {
+  std::vector<std::int64_t> counters;
+  std::vector<double> stats;
+  for (const LearnerRow& r : log.rows) {
+    counters.push_back(static_cast<std::int64_t>(r.step));
+    counters.push_back(r.iterations);
+    const LearnerStats& s = r.stats;
+    for (double v : {s.critic_loss, s.actor_loss, s.preference_actor_loss, s.online_gate_loss,
+                     s.preference_gate_loss, s.temperature, s.entropy, s.beta_online,
+                     s.beta_preference, s.beta_target}) {
+      stats.push_back(v);
+    }
+  }
+  const auto n = static_cast<std::int64_t>(log.rows.size());
+  out.push_back(nn::tensor("learner_log/counters", counters, {n, 2}));
+  out.push_back(nn::tensor("learner_log/stats", stats, {n, kLearnerStatColumns}));
+}
+
+std::function<void()> read_learner_log(const nn::SafetensorsFile& f, LearnerLog& log) {
+  const std::vector<std::int64_t> shape = f.record("learner_log/stats").shape;
+  if (shape.size() != 2 || shape[1] != kLearnerStatColumns ||
+      f.record("learner_log/counters").shape != std::vector<std::int64_t>{shape[0], 2}) {
+    throw RuntimeError(f.path() + ": the learner log's tensors have unexpected shapes");
+  }
+  const auto n = static_cast<std::size_t>(shape[0]);
+  const std::vector<std::int64_t> counters = f.i64("learner_log/counters", 2 * n);
+  const std::vector<double> stats =
+      f.f64("learner_log/stats", n * static_cast<std::size_t>(kLearnerStatColumns));
+  std::vector<LearnerRow> rows(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (counters[2 * i] < 0)
+      throw RuntimeError(f.path() + ": a learner log row at a negative step");
+    rows[i].step = static_cast<std::uint64_t>(counters[2 * i]);
+    rows[i].iterations = counters[2 * i + 1];
+    const double* v = &stats[i * static_cast<std::size_t>(kLearnerStatColumns)];
+    rows[i].stats = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]};
+  }
+  return [&log, rows = std::move(rows)] { log.rows = rows; };
+}
+
 std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& log) {
   const std::vector<double> returns = f.f64("episodes/return", 0);
   const std::vector<std::int64_t> shape{static_cast<std::int64_t>(returns.size()), kEpisodeColumns};
@@ -364,6 +407,7 @@ void save_checkpoint(const std::string& path, const World& const_world) {
     tensors.push_back(nn::tensor("snapshot.version", std::vector<std::int64_t>{s.version}));
   }
   if (world.has<EpisodeLog>()) add_episodes(tensors, world.resource<EpisodeLog>());
+  if (world.has<LearnerLog>()) add_learner_log(tensors, world.resource<LearnerLog>());
   tensors.push_back(
       nn::tensor("world.tick", std::vector<std::int64_t>{static_cast<std::int64_t>(world.tick())}));
   tensors.push_back(nn::tensor(
@@ -468,6 +512,9 @@ void load_checkpoint(const std::string& path, World& world) {
   }
   if (world.has<EpisodeLog>() && f.has("episodes/return")) {
     commit.push_back(read_episodes(f, world.resource<EpisodeLog>()));
+  }
+  if (world.has<LearnerLog>() && f.has("learner_log/stats")) {  // older checkpoints lack it
+    commit.push_back(read_learner_log(f, world.resource<LearnerLog>()));
   }
   const std::int64_t tick = f.i64("world.tick", 1)[0];
   // a single-schedule run steps its learner on the main timeline

@@ -483,12 +483,14 @@ TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
   const std::string out = dir_ + "/stopped";
   // one update per step from the first one, so the resumed run's count is exact; pipeline.yaml
   // is written once the demonstrations are recorded, before the first step
-  ASSERT_EQ(stopped_by_sigterm({"train", pipeline("press_bell.yaml"), "--ticks", "100000000",
-                                "--demos", "2", "--set", "run.updates_per_step=1", "--set",
-                                "systems.sample.params.start_after=1", "--out", out},
-                               out, std::chrono::milliseconds(3000)),
+  ASSERT_EQ(stopped_by_sigterm(
+                {"train", pipeline("press_bell.yaml"), "--ticks", "100000000", "--demos", "2",
+                 "--set", "run.updates_per_step=1", "--set", "systems.sample.params.start_after=1",
+                 "--set", "systems.learner_log.params.every=5", "--out", out},
+                out, std::chrono::milliseconds(3000)),
             130);
   const std::string metrics = read_file(out + "/metrics.csv");
+  const std::string learner = read_file(out + "/learner.csv");
   fs::copy_file(out + "/checkpoint.safetensors", dir_ + "/stopped.safetensors");
   const ohprl::nn::SafetensorsFile stopped(dir_ + "/stopped.safetensors");
   const std::int64_t tick = stopped.i64("world.tick", 1)[0];
@@ -528,6 +530,10 @@ TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
   std::vector<std::string> unique = numbers;
   std::sort(unique.begin(), unique.end());
   EXPECT_EQ(std::unique(unique.begin(), unique.end()), unique.end()) << all;
+  // and its learner.csv with the stopped run's rows
+  const std::string learner_after = read_file(out + "/learner.csv");
+  EXPECT_GT(std::count(learner.begin(), learner.end(), '\n'), 1) << learner;
+  EXPECT_EQ(learner_after.rfind(learner, 0), 0u) << learner << "\n---\n" << learner_after;
 }
 
 TEST_F(Cli, SystemsListsTypesAndShowsParameters) {

@@ -157,6 +157,31 @@ TEST_F(Checkpoints, TheEpisodeLogKeepsTheRewardClassifiersColumns) {
   EXPECT_EQ(back[0].takeover_steps, 4);
 }
 
+// learner.csv of a resumed run still holds the rows from before the resume
+TEST_F(Checkpoints, TheLearnerLogRowsComeBack) {
+  const Pipeline pipeline = ohp_learner();
+  const std::string file = (dir_ / "learner-log.safetensors").string();
+  PipelineRun first(pipeline, nullptr);
+  LearnerRow a{100, 50, {}}, b{200, 100, {}};
+  a.stats = {1.5, -2.0, 0.25, 0.1, 0.2, 0.03, -9.5, 0.4, 0.6, 0.55};
+  b.stats.critic_loss = 0.75;
+  b.stats.beta_target = 0.125;
+  first.world().emplace_resource<LearnerLog>().rows = {a, b};
+  learn::save_checkpoint(file, first.world());
+  PipelineRun resumed(pipeline, nullptr);
+  resumed.world().emplace_resource<LearnerLog>();
+  learn::load_checkpoint(file, resumed.world());
+  const auto& rows = resumed.world().resource<LearnerLog>().rows;
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].step, 100u);
+  EXPECT_EQ(rows[0].iterations, 50);
+  EXPECT_DOUBLE_EQ(rows[0].stats.entropy, -9.5);
+  EXPECT_DOUBLE_EQ(rows[0].stats.beta_target, 0.55);
+  EXPECT_EQ(rows[1].step, 200u);
+  EXPECT_DOUBLE_EQ(rows[1].stats.critic_loss, 0.75);
+  EXPECT_DOUBLE_EQ(rows[1].stats.beta_target, 0.125);
+}
+
 TEST_F(Checkpoints, TheFileIsPlainSafetensors) {
   const Pipeline pipeline = ohp_learner();
   PipelineRun run(pipeline, nullptr);
