@@ -19,7 +19,10 @@ systems:
                  goal_position, object0_from_tcp, goal_from_tcp]
       scales: [1, 0.05, 1, 1, 1, 10, 10]   # as in press_bell.yaml
   - name: arbiter           # no turn or grasp in this task: the arbiter holds both
-    params: {orientation: fixed, gripper: closed}
+    # the floor 2 cm up (the base's is 5 mm; the expert pushes at 3 cm): pressed into the table,
+    # the closed fingers ended 14 of 27 failed evaluations on the table-force limit, and a policy
+    # trained with this floor evaluates at 76% against 46% (docs/training-notes.md)
+    params: {orientation: fixed, gripper: closed, workspace_low: [0.25, -0.35, 0.02]}
   - name: judge
     type: push_ball_judge
     params: {max_table_force: 40.0, time_limit_s: 10.0}

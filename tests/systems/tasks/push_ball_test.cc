@@ -131,5 +131,45 @@ TEST(PushBall, TheExpertPushesTheBallIntoTheGoal) {
   for (std::size_t i = 0; i < 5; ++i) EXPECT_TRUE(log[i].success) << "episode " << i;
 }
 
+// The arbiter's floor (2 cm, pipelines/tasks/push_ball.yaml): a policy that drives the closed
+// fingers down onto the table, away from the ball, is held with the TCP at the floor and the
+// episode runs into the time limit; with the base's 5 mm floor the same policy gets the TCP
+// lower, into the table.
+TEST(PushBall, AFingerDrivenIntoTheTableStopsAtTheFloor) {
+  const std::string script =
+      "run: {policy: script}\n"
+      "policies:\n"
+      "  script:\n"
+      "    type: scripted_waypoints\n"
+      "    params: {steps_per_waypoint: 10, waypoints: [0.62, 0.25, 0.05, 0.0, 0.62, 0.25, -0.2, "
+      "0.0]}\n";
+  double lowest[2] = {1.0, 1.0};
+  for (const bool base_floor : {false, true}) {
+    std::vector<ConfigOverride> overrides;
+    if (base_floor) {
+      overrides.push_back(
+          parse_override("systems.arbiter.params.workspace_low=[0.25,-0.35,0.005]"));
+    }
+    const Pipeline p = task_pipeline("push_ball", script, overrides);
+    PipelineRun run(p, nullptr);
+    double& low = lowest[base_floor ? 1 : 0];
+    TaskEvent event = TaskEvent::none;
+    for (int t = 0; t < 200 && event == TaskEvent::none; ++t) {
+      run.run(1);
+      const auto& log = run.world().resource<EpisodeLog>().records;
+      if (!log.empty()) event = log.front().event;
+      if (event == TaskEvent::none) {
+        low = std::min(low, run.world().components<TcpState>()[0].position[2]);
+      }
+    }
+    if (!base_floor) {
+      EXPECT_EQ(event, TaskEvent::time_limit) << to_string(event);
+      EXPECT_GT(low, 0.02 - 0.003) << "the TCP went below the floor";
+    }
+  }
+  EXPECT_LT(lowest[1], lowest[0] - 0.005)
+      << "the base floor lets it lower: " << lowest[1] << " against " << lowest[0];
+}
+
 }  // namespace
 }  // namespace ohprl::testing
