@@ -5,7 +5,8 @@
 #
 #   scripts/slurm_local.sh start    # then: export SLURM_CONF=$OHPRL_SLURM_DIR/slurm.conf
 #   scripts/slurm_local.sh status
-#   scripts/slurm_local.sh stop
+#   scripts/slurm_local.sh running  # exit 0 when both daemons are up
+#   scripts/slurm_local.sh stop     # munged is left running: other programs may use it
 #
 # OHPRL_SLURM_DIR (default /tmp/ohprl-slurm) holds slurm.conf, the daemons' logs, pid files and
 # state. Needs root (slurmd starts jobs as their user); `start` fails, saying why, when the
@@ -81,7 +82,7 @@ start() {
     fi
   fi
   running "$dir/slurmctld.pid" || slurmctld -f "$conf" || fail "slurmctld did not start"
-  running "$dir/slurmd.pid" || slurmd -f "$conf" || fail "slurmd did not start"
+  running "$dir/slurmd.pid" || slurmd -f "$conf" || { stop >&2; fail "slurmd did not start"; }
   for _ in $(seq 60); do
     if sinfo -h -o '%T' 2>/dev/null | grep -qE '^(idle|mixed|allocated)'; then
       echo "slurm_local: up ($(sinfo -h -o '%D node, %c CPUs, partition %P')); SLURM_CONF=$conf"
@@ -91,6 +92,7 @@ start() {
   done
   echo "slurm_local: the node did not come up; the ends of the logs:" >&2
   tail -n 5 "$dir/slurmctld.log" "$dir/slurmd.log" >&2 || true
+  stop >&2  # nothing half-started is left behind
   exit 1
 }
 
@@ -109,6 +111,7 @@ stop() {
 
 case "${1:-}" in
   start) start ;;
+  running) running "$dir/slurmctld.pid" && running "$dir/slurmd.pid" ;;
   stop) stop ;;
   status) sinfo && squeue ;;
   *) fail "usage: scripts/slurm_local.sh start|stop|status" ;;

@@ -10,9 +10,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 export OHPRL_SLURM_DIR=${OHPRL_SLURM_DIR:-/tmp/ohprl-slurm}
+started_here=yes
+./scripts/slurm_local.sh running && started_here=no  # someone's cluster: leave it running
 if ./scripts/slurm_local.sh start; then
   export SLURM_CONF=$OHPRL_SLURM_DIR/slurm.conf OHPRL_REQUIRE_SLURM=1
-  trap './scripts/slurm_local.sh stop' EXIT
+  [ "$started_here" = yes ] && trap './scripts/slurm_local.sh stop' EXIT
 elif [ "${OHPRL_SLURM_TEST:-}" = required ]; then
   echo "test: the local Slurm cluster did not start (OHPRL_SLURM_TEST=required)" >&2
   exit 1

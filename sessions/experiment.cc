@@ -79,9 +79,12 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
   for (std::size_t i = 0; i < spec.variants.size(); ++i) {
     const std::string& name = spec.variants[i].name;
     const std::string key = "variants[" + std::to_string(i) + "].name";
-    if (name.empty() || name.find_first_of("/+ ") != std::string::npos) {
+    // it goes into directory names, cell ids, results.csv's columns and slurm/cells.txt's lines
+    if (name.empty() ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                               "0123456789_.-") != std::string::npos) {
       throw ConfigError(item_mark(root, "variants", i), key,
-                        "'" + name + "': a variant's name is a word (no '/', '+' or space)");
+                        "'" + name + "': a variant's name is letters, digits, '_', '.' and '-'");
     }
     if (std::find(variant_names.begin(), variant_names.end(), name) != variant_names.end()) {
       throw ConfigError(item_mark(root, "variants", i), key, "'" + name + "' is listed twice");

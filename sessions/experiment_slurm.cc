@@ -20,38 +20,50 @@ namespace fs = std::filesystem;
 
 struct ProgramResult {
   int code = -1;  // -1: it could not be started or did not exit normally
-  std::string output;
+  std::string out, err;
 };
 
-// runs `args` (no shell: nothing to quote), capturing its stdout and stderr
+std::string read_all(int fd) {
+  std::string text;
+  char buffer[4096];
+  ssize_t n;
+  while ((n = ::read(fd, buffer, sizeof buffer)) > 0)
+    text.append(buffer, static_cast<std::size_t>(n));
+  return text;
+}
+
+// runs `args` (no shell: nothing to quote), capturing stdout and stderr apart (both are short:
+// sbatch's and squeue's answers)
 ProgramResult run_program(std::vector<std::string> args) {
-  int pipe_fds[2];
-  if (::pipe(pipe_fds) != 0) return {};
+  int out_fds[2], err_fds[2];
+  if (::pipe(out_fds) != 0) return {};
+  if (::pipe(err_fds) != 0) {
+    ::close(out_fds[0]);
+    ::close(out_fds[1]);
+    return {};
+  }
   const pid_t child = ::fork();
   if (child < 0) {
-    ::close(pipe_fds[0]);
-    ::close(pipe_fds[1]);
+    for (int fd : {out_fds[0], out_fds[1], err_fds[0], err_fds[1]}) ::close(fd);
     return {};
   }
   if (child == 0) {
-    ::dup2(pipe_fds[1], STDOUT_FILENO);
-    ::dup2(pipe_fds[1], STDERR_FILENO);
-    ::close(pipe_fds[0]);
-    ::close(pipe_fds[1]);
+    ::dup2(out_fds[1], STDOUT_FILENO);
+    ::dup2(err_fds[1], STDERR_FILENO);
+    for (int fd : {out_fds[0], out_fds[1], err_fds[0], err_fds[1]}) ::close(fd);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     ::execvp(argv[0], argv.data());
     ::_exit(127);
   }
-  ::close(pipe_fds[1]);
+  ::close(out_fds[1]);
+  ::close(err_fds[1]);
   ProgramResult result;
-  char buffer[4096];
-  ssize_t n;
-  while ((n = ::read(pipe_fds[0], buffer, sizeof buffer)) > 0) {
-    result.output.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(pipe_fds[0]);
+  result.out = read_all(out_fds[0]);
+  result.err = read_all(err_fds[0]);
+  ::close(out_fds[0]);
+  ::close(err_fds[0]);
   int status = 0;
   ::waitpid(child, &status, 0);
   result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -86,13 +98,19 @@ std::string newest_job(const std::string& out) {
   return last;
 }
 
-// the states of the job's array tasks still in the queue (empty: none, or no squeue)
+// the states of the job's array tasks still in the queue: none when Slurm has forgotten the
+// job; a RuntimeError when squeue cannot say (a controller down, squeue missing), since a guess
+// of "not queued" would let the same cells run twice
 std::map<std::string, int> queued_states(const std::string& job) {
   std::map<std::string, int> states;
   if (job.empty()) return states;
   const ProgramResult r = run_program({"squeue", "-h", "-r", "-j", job, "-o", "%T"});
-  if (r.code != 0) return states;  // a job Slurm has forgotten is not queued
-  std::istringstream lines(r.output);
+  if (r.code != 0) {
+    if (r.err.find("Invalid job id") != std::string::npos) return states;
+    throw RuntimeError("cannot tell whether slurm job " + job + " is still queued: squeue " +
+                       (r.code == 127 ? std::string("not found") : "failed: " + trimmed(r.err)));
+  }
+  std::istringstream lines(r.out);
   std::string state;
   while (lines >> state) ++states[state];
   return states;
@@ -100,20 +118,36 @@ std::map<std::string, int> queued_states(const std::string& job) {
 
 }  // namespace
 
+std::vector<std::string> sbatch_path_options(const SlurmRunRequest& request,
+                                             const std::string& name) {
+  std::string output = request.out;  // sbatch expands %: a literal one is %%
+  std::string escaped;
+  for (char c : output) escaped += c == '%' ? std::string("%%") : std::string(1, c);
+  return {"--job-name=" + name, "--chdir=" + request.out,
+          "--output=" + escaped + "/slurm/%A_%a.out"};
+}
+
+std::string sbatch_path_arguments(const SlurmRunRequest& request, const std::string& name) {
+  std::string text;
+  for (const std::string& option : sbatch_path_options(request, name)) {
+    text += (text.empty() ? "" : " ") + quoted(option);
+  }
+  return text;
+}
+
 std::string sbatch_script(const SlurmRunRequest& request, const std::string& name,
-                          const std::string& working_directory, std::size_t cells) {
+                          std::size_t cells) {
   const std::string out = quoted(request.out);
   std::ostringstream s;
   s << "#!/bin/bash\n"
     << "# Written by `ohprl experiment run --backend slurm`: one array task per line of\n"
     << "# slurm/cells.txt, each running the cell as the local backend does. Resubmit with\n"
     << "# `sbatch` on this file after editing cells.txt, or run the experiment again.\n"
-    << "#SBATCH --job-name=" << name << "\n"
+    << "# The paths are sbatch's arguments, not #SBATCH lines (those split at spaces):\n"
+    << "#   sbatch " << sbatch_path_arguments(request, name) << " <this file>\n"
     << "#SBATCH --array=0-" << (cells - 1) << "\n"
     << "#SBATCH --ntasks=1\n"
-    << "#SBATCH --cpus-per-task=" << request.cpus << "\n"
-    << "#SBATCH --chdir=" << working_directory << "\n"
-    << "#SBATCH --output=" << request.out << "/slurm/%A_%a.out\n";
+    << "#SBATCH --cpus-per-task=" << request.cpus << "\n";
   if (!request.partition.empty()) s << "#SBATCH --partition=" << request.partition << "\n";
   if (!request.time.empty()) s << "#SBATCH --time=" << request.time << "\n";
   s << "set -u\n"
@@ -133,17 +167,20 @@ std::string sbatch_script(const SlurmRunRequest& request, const std::string& nam
   return s.str();
 }
 
+void refuse_if_queued(const std::string& out) {
+  const std::string job = newest_job(out);
+  if (!queued_states(job).empty()) {
+    throw RuntimeError("slurm job " + job + " of " + out +
+                       " is still queued or running (squeue -j " + job +
+                       "); wait for it or cancel it (scancel " + job + ") first");
+  }
+}
+
 SlurmSubmission run_slurm(const Experiment& experiment, const SlurmRunRequest& given) {
   SlurmRunRequest request = given;
   if (request.binary.empty()) request.binary = this_binary();
   if (request.cpus < 1) throw UsageError("--cpus must be at least 1");
-  const std::string previous = newest_job(request.out);
-  const std::map<std::string, int> queued = queued_states(previous);
-  if (!queued.empty()) {
-    throw RuntimeError("slurm job " + previous + " of " + request.out +
-                       " is still queued or running (squeue -j " + previous +
-                       "); wait for it or cancel it (scancel " + previous + ") first");
-  }
+  refuse_if_queued(request.out);
 
   SlurmSubmission submission;
   for (const ExperimentCell& cell : experiment.cells) {
@@ -160,27 +197,40 @@ SlurmSubmission run_slurm(const Experiment& experiment, const SlurmRunRequest& g
   write_file_atomically(slurm + "/cells.txt", list);
   const std::string name = "ohprl-" + fs::path(request.out).filename().string();
   submission.script = slurm + "/experiment.sbatch";
-  write_file_atomically(submission.script, sbatch_script(request, name, fs::current_path().string(),
-                                                         submission.cells.size()));
+  write_file_atomically(submission.script, sbatch_script(request, name, submission.cells.size()));
   if (!request.submit) return submission;
 
-  const ProgramResult r = run_program({"sbatch", "--parsable", submission.script});
+  std::vector<std::string> command = {"sbatch", "--parsable"};
+  for (const std::string& option : sbatch_path_options(request, name)) command.push_back(option);
+  command.push_back(submission.script);
+  const ProgramResult r = run_program(command);
   if (r.code != 0) {
     throw RuntimeError("sbatch " + submission.script + " failed" +
                        (r.code == 127 ? std::string(" (is Slurm installed? sbatch not found)")
                                       : " (exit " + std::to_string(r.code) + ")") +
-                       ": " + trimmed(r.output));
+                       ": " + trimmed(r.err + r.out));
   }
-  // --parsable prints "<job id>[;<cluster>]"
-  const std::string printed = trimmed(r.output);
+  // --parsable prints "<job id>[;<cluster>]" on its last line
+  std::string printed = trimmed(r.out);
+  printed = printed.substr(printed.find_last_of('\n') + 1);
   submission.job_id = printed.substr(0, printed.find(';'));
+  if (submission.job_id.empty() ||
+      submission.job_id.find_first_not_of("0123456789") != std::string::npos) {
+    throw RuntimeError("sbatch " + submission.script + " answered '" + trimmed(r.out) +
+                       "', not a job id; check squeue before submitting again");
+  }
   std::ofstream(slurm + "/jobs", std::ios::app) << submission.job_id << "\n";
   return submission;
 }
 
 std::string slurm_queue_summary(const std::string& out) {
   const std::string job = newest_job(out);
-  const std::map<std::string, int> states = queued_states(job);
+  std::map<std::string, int> states;
+  try {
+    states = queued_states(job);
+  } catch (const RuntimeError& e) {
+    return e.what();
+  }
   if (states.empty()) return "";
   std::string text = "slurm job " + job + ":";
   const char* separator = " ";

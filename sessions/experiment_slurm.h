@@ -30,9 +30,18 @@ struct SlurmSubmission {
   std::string job_id;              // empty when nothing was submitted
 };
 
-/// The sbatch script for `cells` (pure: what run_slurm writes).
+/// The sbatch script for `cells` (pure: what run_slurm writes). Its paths are not #SBATCH lines
+/// (sbatch splits those at spaces) but sbatch's arguments: sbatch_path_options.
 [[nodiscard]] std::string sbatch_script(const SlurmRunRequest& request, const std::string& name,
-                                        const std::string& working_directory, std::size_t cells);
+                                        std::size_t cells);
+/// --job-name, --chdir (the experiment's directory: the cells' paths are absolute) and --output
+/// (under <out>/slurm/, a % of the path doubled), as sbatch takes them.
+[[nodiscard]] std::vector<std::string> sbatch_path_options(const SlurmRunRequest& request,
+                                                           const std::string& name);
+
+/// A RuntimeError when the newest job <out>/slurm/jobs names is still queued or running (or
+/// squeue cannot say): what either backend checks before touching the directory.
+void refuse_if_queued(const std::string& out);
 
 /// Writes <out>/slurm/ for the unfinished cells and submits it with `sbatch`; refuses while a
 /// job this directory submitted is still queued or running (a second array would run the same

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "components/arm.h"
 #include "components/episode.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/text_format.h"
@@ -92,6 +93,11 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
     csv += metrics_row(r, summary.classifier_judged, info.method);
   }
   summary.episodes = records.size();
+  if (world.has<ExecutedAction>()) {
+    for (const ExecutedAction& a : world.components<ExecutedAction>()) {
+      summary.non_finite_commands += a.non_finite_replaced;
+    }
+  }
   const double n = static_cast<double>(records.size());
   summary.success_rate = records.empty() ? 0.0 : static_cast<double>(summary.successes) / n;
   summary.mean_length = records.empty() ? 0.0 : length_sum / n;
@@ -119,6 +125,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
        << (info.control_dt ? format_double(*info.control_dt) : std::string("null")) << ",\n"
        << "  \"mean_episode_length\": " << format_double(summary.mean_length) << ",\n"
        << "  \"mean_return\": " << format_double(mean_return) << ",\n"
+       << "  \"non_finite_commands_replaced\": " << summary.non_finite_commands << ",\n"
        << "  \"summary\": " << episode_summary_json(summary) << "}\n";
   write_file_atomically(directory + "/summary.json", json.str());
   if (!has_log) return summary;
@@ -223,6 +230,10 @@ std::string format_summary(const EpisodeSummary& summary, const RunInfo& info) {
            " episodes succeeded by the detector; " +
            std::to_string(summary.reward_false_positives) + " false positive and " +
            std::to_string(summary.reward_false_negatives) + " false negative steps";
+  }
+  if (summary.non_finite_commands > 0) {
+    out += "\nwarning: " + std::to_string(summary.non_finite_commands) +
+           " commands held a NaN or an infinity; the arm held still instead (a diverged policy?)";
   }
   return out + "\n";
 }

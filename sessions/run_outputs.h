@@ -46,6 +46,8 @@ struct EpisodeSummary {
   bool classifier_judged = false;
   std::size_t true_successes = 0;
   std::int64_t reward_false_positives = 0, reward_false_negatives = 0;
+  // commands with a NaN or an infinity the arbiter replaced by holding still (this process)
+  std::int64_t non_finite_commands = 0;
 };
 
 /// The records that count toward a quota (engine/run/run_loop.h's episode_quotas): each

@@ -68,6 +68,7 @@ int submit_to_slurm(const sessions::Experiment& e, const Args& args, const std::
   sessions::SlurmRunRequest request;
   // absolute: the array tasks start wherever the cluster puts them
   request.out = std::filesystem::absolute(out).lexically_normal().string();
+  sessions::refuse_if_queued(request.out);  // before the resolved file changes under its cells
   request.experiment_file = write_resolved(e, request.out);
   request.partition = args.value("partition").value_or("");
   request.time = args.value("time").value_or("");
@@ -130,6 +131,7 @@ int experiment(const Args& args) {
   request.out = required(args, "out");
   request.jobs = static_cast<int>(args.integer("jobs", 1).value_or(1));
   request.cores = static_cast<int>(args.integer("cores", 1).value_or(0));
+  sessions::refuse_if_queued(request.out);  // an array on Slurm would run the same cells
   request.experiment_file = write_resolved(e, request.out);
   return sessions::run_local(e, request);
 }

@@ -70,7 +70,7 @@ constexpr const char* kHeaderChecksum = "crc32c";
 constexpr const char* kTensorChecksums = "crc32c.tensors";  // the tensors', in name order
 
 bool is_checksum_key(const std::string& key) {
-  return key.rfind(kHeaderChecksum, 0) == 0;
+  return key == kHeaderChecksum || key == kTensorChecksums;
 }
 
 std::string hex(std::uint32_t value) {
@@ -321,7 +321,7 @@ void SafetensorsFile::verify_checksums() {
                        damaged);
   }
   const auto listed = stored.find(kTensorChecksums);
-  if (listed == stored.end() || stored.size() != 2) {
+  if (listed == stored.end()) {
     throw RuntimeError(path_ + ": the tensors' checksums are missing" + damaged);
   }
   std::vector<const TensorRecord*> sorted;

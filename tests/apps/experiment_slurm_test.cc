@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "sessions/experiment.h"
@@ -53,17 +54,32 @@ TEST_F(SlurmExperiments, TheScriptRunsOneCellPerArrayTaskWithTheRequestedResourc
   request.partition = "gpu";
   request.time = "02:00:00";
   request.cpus = 4;
-  const std::string script = sessions::sbatch_script(request, "ohprl-t", "/home/u", 6);
+  const std::string script = sessions::sbatch_script(request, "ohprl-t", 6);
   EXPECT_EQ(script.rfind("#!/bin/bash\n", 0), 0u);
   for (const char* line :
        {"#SBATCH --array=0-5\n", "#SBATCH --cpus-per-task=4\n", "#SBATCH --partition=gpu\n",
-        "#SBATCH --time=02:00:00\n", "#SBATCH --chdir=/home/u\n", "--workers 4",
+        "#SBATCH --time=02:00:00\n", "--workers 4",
         "'/opt/ohprl/bin/ohprl' experiment cell '/shared/it'\\''s here/experiment.yaml'"}) {
     EXPECT_NE(script.find(line), std::string::npos) << line << "\n" << script;
   }
+  // no path in an #SBATCH line: sbatch splits those at spaces
+  std::istringstream lines(script);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("#SBATCH", 0) == 0) {
+      EXPECT_EQ(line.find("/shared"), std::string::npos) << line;
+    }
+  }
+  // the paths go on sbatch's command line, whole; a % in them doubled (sbatch expands %)
+  request.out = "/shared/100% sure";
+  const std::vector<std::string> options = sessions::sbatch_path_options(request, "ohprl-t");
+  ASSERT_EQ(options.size(), 3u);
+  EXPECT_EQ(options[0], "--job-name=ohprl-t");
+  EXPECT_EQ(options[1], "--chdir=/shared/100% sure");
+  EXPECT_EQ(options[2], "--output=/shared/100%% sure/slurm/%A_%a.out");
   request.partition.clear();
   request.time.clear();
-  const std::string defaults = sessions::sbatch_script(request, "ohprl-t", "/home/u", 1);
+  const std::string defaults = sessions::sbatch_script(request, "ohprl-t", 1);
   EXPECT_EQ(defaults.find("--partition"), std::string::npos);
   EXPECT_EQ(defaults.find("--time"), std::string::npos);
   EXPECT_NE(defaults.find("#SBATCH --array=0-0\n"), std::string::npos);
@@ -99,21 +115,24 @@ TEST_F(SlurmExperiments, ASubmittedMatrixRunsOnSlurmAndIsCollected) {
                  << "); start one: scripts/slurm_local.sh start && export "
                     "SLURM_CONF=/tmp/ohprl-slurm/slurm.conf";
   }
-  const std::string out = dir_ + "/slurm-run";
+  const std::string out = dir_ + "/slurm run";  // a space: sbatch's arguments, not #SBATCH lines
   const CommandResult submitted =
-      ohprl("experiment run " + file_ + " --out " + out + " --backend slurm --time 00:20:00");
+      ohprl("experiment run " + file_ + " --out '" + out + "' --backend slurm --time 00:20:00");
   ASSERT_EQ(submitted.code, 0) << submitted.output;
   ASSERT_NE(submitted.output.find("submitted slurm job"), std::string::npos) << submitted.output;
   // a second submission while the first is queued would run the same cells twice
   const CommandResult twice =
-      ohprl("experiment run " + file_ + " --out " + out + " --backend slurm");
+      ohprl("experiment run " + file_ + " --out '" + out + "' --backend slurm");
+  const CommandResult local = ohprl("experiment run " + file_ + " --out '" + out + "'");
   EXPECT_NE(twice.code, 0) << twice.output;
   EXPECT_NE(twice.output.find("is still queued or running"), std::string::npos) << twice.output;
+  EXPECT_NE(local.code, 0) << local.output;  // nor may the local backend run them beside it
+  EXPECT_NE(local.output.find("is still queued or running"), std::string::npos) << local.output;
 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(15);
   std::string status;
   while (std::chrono::steady_clock::now() < deadline) {
-    status = ohprl("experiment status " + out).output;
+    status = ohprl("experiment status '" + out + "'").output;
     if (status.find("2 done") != std::string::npos &&
         status.find("slurm job") == std::string::npos) {
       break;
@@ -133,14 +152,14 @@ TEST_F(SlurmExperiments, ASubmittedMatrixRunsOnSlurmAndIsCollected) {
     EXPECT_TRUE(fs::exists(dir + "/train/checkpoint.safetensors")) << cell;
   }
   EXPECT_TRUE(fs::exists(out + "/slurm/" + id + "_0.out"));
-  const CommandResult collected = ohprl("experiment collect " + out);
+  const CommandResult collected = ohprl("experiment collect '" + out + "'");
   ASSERT_EQ(collected.code, 0) << collected.output;
   EXPECT_NE(read_whole_file(out + "/results.csv").find("press_bell,hg_dagger,,4,150"),
             std::string::npos)
       << read_whole_file(out + "/results.csv");
   // done: a new submission has nothing to run
   const CommandResult again =
-      ohprl("experiment run " + file_ + " --out " + out + " --backend slurm");
+      ohprl("experiment run " + file_ + " --out '" + out + "' --backend slurm");
   EXPECT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("nothing to submit"), std::string::npos) << again.output;
 }

@@ -132,6 +132,8 @@ TEST_F(Experiments, VariantsAreAnotherAxisWithTheirOwnLinesAndRows) {
   EXPECT_NE(unknown.find("variant"), std::string::npos) << unknown;
   EXPECT_NE(error_of(base + "variants: [{name: a/b}]\n").find("variants[0].name"),
             std::string::npos);
+  EXPECT_NE(error_of(base + "variants: [{name: \"a,b\"}]\n").find("variants[0].name"),
+            std::string::npos);
   EXPECT_NE(error_of(base + "variants: [{name: a}, {name: a}]\n").find("listed twice"),
             std::string::npos);
 }

@@ -130,6 +130,11 @@ TEST_F(Safetensors, AFileWithoutChecksumsStillReads) {
   EXPECT_FALSE(f.checksummed());
   EXPECT_EQ(f.i64("c", 2)[1], 8);
   EXPECT_THROW(write_safetensors(file, small(), {{"crc32c.tensors", "0"}}), std::invalid_argument);
+  // a caller's key that only starts like the checksums' is the caller's
+  write_safetensors(file, small(), {{"crc32c_algorithm", "theirs"}});
+  const SafetensorsFile theirs(file);
+  EXPECT_TRUE(theirs.checksummed());
+  EXPECT_EQ(theirs.metadata().at("crc32c_algorithm"), "theirs");
 }
 
 }  // namespace

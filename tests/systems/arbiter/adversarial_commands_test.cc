@@ -95,7 +95,9 @@ void drive(const InterventionArbiter::Params& params) {
       h.component<OperatorAction>(0).action = adversary.action();
     }
     const ArmAction& chosen = takeover ? h.component<OperatorAction>(0).action : proposal;
-    sent_non_finite += finite(chosen) ? 0 : 1;
+    const bool replaced = !finite(chosen);
+    sent_non_finite += replaced ? 1 : 0;
+    const double gripper_before = h.component<ExecutedAction>(0).action.gripper;
     h.run();
 
     const ExecutedAction& ex = h.component<ExecutedAction>(0);
@@ -117,6 +119,17 @@ void drive(const InterventionArbiter::Params& params) {
       ASSERT_LE(distance_to_box(target, box), before) << "step " << step;
     }
     ASSERT_EQ(ex.non_finite_replaced, sent_non_finite) << "step " << step;
+    if (replaced) {  // held still, the gripper as it was, whatever the command's finite parts
+      if (distance_to_box(tcp.position, box) == 0.0) {
+        ASSERT_EQ(math::norm(a.delta_position), 0.0) << "step " << step;
+      }
+      if (params.orientation == "free") {
+        ASSERT_EQ(math::norm(a.delta_rotation), 0.0) << "step " << step;
+      }
+      if (params.gripper == "free") {
+        ASSERT_EQ(a.gripper, gripper_before) << "step " << step;
+      }
+    }
     const Intervention& rec = h.component<Intervention>(0);
     if (rec.takeover) {
       ASSERT_TRUE(finite(rec.preferred));
