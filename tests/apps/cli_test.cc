@@ -530,10 +530,16 @@ TEST_F(Cli, TrainStoppedBySigtermResumesWithEverythingItCheckpointed) {
   std::vector<std::string> unique = numbers;
   std::sort(unique.begin(), unique.end());
   EXPECT_EQ(std::unique(unique.begin(), unique.end()), unique.end()) << all;
-  // and its learner.csv with the stopped run's rows
+  // and its learner.csv with the stopped run's rows; resumed once more, with the first resume's
+  // (which has rows whatever the machine's speed: a row every 5 of its 40 learner iterations)
+  const std::string learner_mid = read_file(out + "/learner.csv");
+  EXPECT_EQ(learner_mid.rfind(learner, 0), 0u) << learner << "\n---\n" << learner_mid;
+  EXPECT_GE(std::count(learner_mid.begin(), learner_mid.end(), '\n'), 1 + 8) << learner_mid;
+  const Result again = ohprl("train --resume " + out + " --ticks " + std::to_string(tick + 60));
+  ASSERT_EQ(again.code, 0) << again.output;
   const std::string learner_after = read_file(out + "/learner.csv");
-  EXPECT_GT(std::count(learner.begin(), learner.end(), '\n'), 1) << learner;
-  EXPECT_EQ(learner_after.rfind(learner, 0), 0u) << learner << "\n---\n" << learner_after;
+  EXPECT_EQ(learner_after.rfind(learner_mid, 0), 0u) << learner_mid << "\n---\n" << learner_after;
+  EXPECT_GT(learner_after.size(), learner_mid.size());
 }
 
 TEST_F(Cli, SystemsListsTypesAndShowsParameters) {
