@@ -11,3 +11,10 @@ systems:
     # the gripper is the policy's here: a person does not let go of a takeover while the policy
     # would open the fingers on the bag (or close them on nothing)
     params: {gripper_agreement: 0.5}
+  - name: base
+    # no entropy in the critic's backup (HIL-SERL's choice) on this task, by measurement: with it
+    # the soft values of these 70-step, 5-dimension episodes are dominated by -alpha log pi (about
+    # -0.25 a step) and the policy's mean action gets stuck or ends episodes on the table (0% on
+    # seed 0, with and without failures terminal); without it 60% and 64% (seeds 0, 1). Push Ball
+    # and Press Bell keep it (docs/training-notes.md)
+    params: {backup_entropy: false}
