@@ -64,7 +64,10 @@ running() {
 }
 
 start() {
-  [ "$(id -u)" -eq 0 ] || fail "needs root to start slurmd"
+  if [ "$(id -u)" -ne 0 ]; then  # the daemons need root; jobs still run as their submitter
+    command -v sudo >/dev/null 2>&1 || fail "needs root (or sudo) to start slurmd"
+    exec sudo --preserve-env=OHPRL_SLURM_DIR "$0" start
+  fi
   command -v slurmctld >/dev/null || fail "slurmctld is missing: run scripts/setup.sh"
   command -v munged >/dev/null || fail "munged is missing: run scripts/setup.sh"
   write_conf
@@ -97,6 +100,9 @@ start() {
 }
 
 stop() {
+  if [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1; then
+    exec sudo --preserve-env=OHPRL_SLURM_DIR "$0" stop
+  fi
   for daemon in slurmd slurmctld; do
     if running "$dir/$daemon.pid"; then
       kill "$(cat "$dir/$daemon.pid")" || true
