@@ -9,7 +9,7 @@
 #   scripts/slurm_local.sh stop     # munged is left running: other programs may use it
 #
 # OHPRL_SLURM_DIR (default /tmp/ohprl-slurm) holds slurm.conf, the daemons' logs, pid files and
-# state. Needs root (slurmd starts jobs as their user); `start` fails, saying why, when the
+# state. Needs root, or sudo (slurmd starts jobs as their user); `start` fails, saying why, when the
 # controller does not answer within 30 s.
 set -euo pipefail
 
