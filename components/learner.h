@@ -5,6 +5,8 @@
 // update measured; learner_setup creates them all from one LearnerConfig.
 #pragma once
 
+#include <array>
+
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -141,6 +143,16 @@ struct LearnerStats {
   double beta_online = 0.0;
   double beta_preference = 0.0;
   double beta_target = 0.0;
+
+  // every field in the order above (learner.csv's columns), for the files that store them all
+  static constexpr std::size_t kCount = 10;
+  [[nodiscard]] std::array<double, kCount> values() const {
+    return {critic_loss, actor_loss, preference_actor_loss, online_gate_loss, preference_gate_loss,
+            temperature, entropy,    beta_online,           beta_preference,  beta_target};
+  }
+  [[nodiscard]] static LearnerStats from_values(const double* v) {
+    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]};
+  }
 };
 
 /// learner_log's rows: the statistics every `period` learner iterations.

@@ -35,6 +35,17 @@ void refuse_repeats(const ConfigNode& root, const char* key, const std::vector<T
   if (values.empty()) throw ConfigError(root.mark(), key, "lists nothing");
 }
 
+// the --set lines of `key`[i].set, each naming where it was written
+void append_lines(const ConfigNode& root, const char* key, std::size_t i,
+                  const std::vector<std::string>& set, std::vector<ConfigOverride>& lines) {
+  const SourceMark at = item_mark(root, key, i);
+  for (const std::string& text : set) {
+    ConfigOverride line = parse_override(text);
+    line.origin = at.to_string() + " (" + key + "[" + std::to_string(i) + "].set: " + text + ")";
+    lines.push_back(line);
+  }
+}
+
 // pipelines/ beside the methods' directory
 std::string task_pipeline(const std::string& task) {
   return (fs::path(builtin_registry().methods_directory()).parent_path() / (task + ".yaml"))
@@ -130,12 +141,7 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
       std::vector<ConfigOverride> lines;
       for (std::size_t i = 0; i < spec.variants.size(); ++i) {
         if (spec.variants[i].name != arm.variant) continue;
-        const SourceMark at = item_mark(root, "variants", i);
-        for (const std::string& text : spec.variants[i].set) {
-          ConfigOverride line = parse_override(text);
-          line.origin = at.to_string() + " (variants[" + std::to_string(i) + "].set: " + text + ")";
-          lines.push_back(line);
-        }
+        append_lines(root, "variants", i, spec.variants[i].set, lines);
       }
       for (std::size_t i = 0; i < spec.overrides.size(); ++i) {
         const ExperimentOverride& o = spec.overrides[i];
@@ -143,13 +149,7 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
             (!o.variant.empty() && o.variant != arm.variant)) {
           continue;
         }
-        const SourceMark at = item_mark(root, "overrides", i);
-        for (const std::string& text : o.set) {
-          ConfigOverride line = parse_override(text);
-          line.origin =
-              at.to_string() + " (overrides[" + std::to_string(i) + "].set: " + text + ")";
-          lines.push_back(line);
-        }
+        append_lines(root, "overrides", i, o.set, lines);
       }
       // what the cell's training runs with, loaded now so that a mistake shows before any run
       std::vector<ConfigOverride> check = lines;

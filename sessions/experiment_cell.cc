@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "engine/core/errors.h"
 #include "engine/nn/safetensors.h"
 #include "sessions/evaluation_session.h"
 #include "sessions/run_checkpoints.h"
@@ -54,6 +55,13 @@ std::vector<ConfigOverride> workers_overrides(int workers) {
 }
 
 }  // namespace
+
+std::string ohprl_executable() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  if (error) throw RuntimeError("cannot find the ohprl executable: " + error.message());
+  return self.string();
+}
 
 const char* to_string(CellState state) {
   switch (state) {

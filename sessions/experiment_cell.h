@@ -31,6 +31,9 @@ struct CellStatus {
 [[nodiscard]] CellStatus cell_status(const Experiment& experiment, const ExperimentCell& cell,
                                      const std::string& out);
 
+/// The running ohprl executable's path: what both backends start the cells with.
+[[nodiscard]] std::string ohprl_executable();
+
 /// Trains (or resumes, or extends) and evaluates the cell with `workers` threads; returns the
 /// exit code (130 when stopped by Ctrl-C or SIGTERM, its checkpoint written).
 int run_cell(const Experiment& experiment, const ExperimentCell& cell, const std::string& out,

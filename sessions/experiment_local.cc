@@ -25,13 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string this_binary() {
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  if (error) throw RuntimeError("cannot find the ohprl executable: " + error.message());
-  return self.string();
-}
-
 // `ohprl experiment cell FILE --out OUT --cell ID --workers W`, output appended to cell.log
 pid_t start_cell(const std::string& binary, const LocalRunRequest& request,
                  const ExperimentCell& cell, int workers) {
@@ -88,7 +81,7 @@ std::string last_lines(const std::string& path, std::size_t count) {
 
 int run_local(const Experiment& experiment, const LocalRunRequest& request) {
   install_stop_handlers();
-  const std::string binary = request.binary.empty() ? this_binary() : request.binary;
+  const std::string binary = request.binary.empty() ? ohprl_executable() : request.binary;
   const int cores = request.cores > 0
                         ? request.cores
                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

@@ -82,13 +82,6 @@ std::string quoted(const std::string& word) {
   return out + "'";
 }
 
-std::string this_binary() {
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  if (error) throw RuntimeError("cannot find the ohprl executable: " + error.message());
-  return self.string();
-}
-
 std::string newest_job(const std::string& out) {
   std::ifstream in(out + "/slurm/jobs");
   std::string line, last;
@@ -120,13 +113,15 @@ std::map<std::string, int> queued_states(const std::string& job) {
 
 std::vector<std::string> sbatch_path_options(const SlurmRunRequest& request,
                                              const std::string& name) {
-  std::string output = request.out;  // sbatch expands %: a literal one is %%
-  std::string escaped;
-  for (char c : output) escaped += c == '%' ? std::string("%%") : std::string(1, c);
+  std::string escaped;  // sbatch expands % in --output: a literal one is %%
+  for (char c : request.out) escaped += c == '%' ? std::string("%%") : std::string(1, c);
   return {"--job-name=" + name, "--chdir=" + request.out,
           "--output=" + escaped + "/slurm/%A_%a.out"};
 }
 
+namespace {
+
+// the same, as a shell would need them, for the script's comment
 std::string sbatch_path_arguments(const SlurmRunRequest& request, const std::string& name) {
   std::string text;
   for (const std::string& option : sbatch_path_options(request, name)) {
@@ -134,6 +129,8 @@ std::string sbatch_path_arguments(const SlurmRunRequest& request, const std::str
   }
   return text;
 }
+
+}  // namespace
 
 std::string sbatch_script(const SlurmRunRequest& request, const std::string& name,
                           std::size_t cells) {
@@ -178,7 +175,7 @@ void refuse_if_queued(const std::string& out) {
 
 SlurmSubmission run_slurm(const Experiment& experiment, const SlurmRunRequest& given) {
   SlurmRunRequest request = given;
-  if (request.binary.empty()) request.binary = this_binary();
+  if (request.binary.empty()) request.binary = ohprl_executable();
   if (request.cpus < 1) throw UsageError("--cpus must be at least 1");
   refuse_if_queued(request.out);
 

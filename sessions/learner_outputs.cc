@@ -18,12 +18,9 @@ void write_learner_outputs(const std::string& directory, const std::vector<Learn
   PlotSeries target{"preference gate target", {}, {}};
   for (const LearnerRow& r : rows) {
     const LearnerStats& s = r.stats;
-    csv << r.step << ',' << r.iterations << ',' << format_double(s.critic_loss) << ','
-        << format_double(s.actor_loss) << ',' << format_double(s.preference_actor_loss) << ','
-        << format_double(s.online_gate_loss) << ',' << format_double(s.preference_gate_loss) << ','
-        << format_double(s.temperature) << ',' << format_double(s.entropy) << ','
-        << format_double(s.beta_online) << ',' << format_double(s.beta_preference) << ','
-        << format_double(s.beta_target) << '\n';
+    csv << r.step << ',' << r.iterations;
+    for (double v : s.values()) csv << ',' << format_double(v);
+    csv << '\n';
     const auto x = static_cast<double>(r.step);
     critic.x.push_back(x);
     critic.y.push_back(s.critic_loss);

@@ -246,7 +246,7 @@ void add_episodes(std::vector<TensorRecord>& out, const EpisodeLog& log) {
 }
 
 // learner.csv's rows, so that a resumed run's file still starts at the first one
-constexpr std::int64_t kLearnerStatColumns = 10;
+constexpr auto kLearnerStatColumns = static_cast<std::int64_t>(LearnerStats::kCount);
 
 void add_learner_log(std::vector<TensorRecord>& out, const LearnerLog& log) {
   std::vector<std::int64_t> counters;
@@ -254,12 +254,7 @@ void add_learner_log(std::vector<TensorRecord>& out, const LearnerLog& log) {
   for (const LearnerRow& r : log.rows) {
     counters.push_back(static_cast<std::int64_t>(r.step));
     counters.push_back(r.iterations);
-    const LearnerStats& s = r.stats;
-    for (double v : {s.critic_loss, s.actor_loss, s.preference_actor_loss, s.online_gate_loss,
-                     s.preference_gate_loss, s.temperature, s.entropy, s.beta_online,
-                     s.beta_preference, s.beta_target}) {
-      stats.push_back(v);
-    }
+    for (double v : r.stats.values()) stats.push_back(v);
   }
   const auto n = static_cast<std::int64_t>(log.rows.size());
   out.push_back(nn::tensor("learner_log/counters", counters, {n, 2}));
@@ -282,8 +277,7 @@ std::function<void()> read_learner_log(const nn::SafetensorsFile& f, LearnerLog&
       throw RuntimeError(f.path() + ": a learner log row at a negative step");
     rows[i].step = static_cast<std::uint64_t>(counters[2 * i]);
     rows[i].iterations = counters[2 * i + 1];
-    const double* v = &stats[i * static_cast<std::size_t>(kLearnerStatColumns)];
-    rows[i].stats = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]};
+    rows[i].stats = LearnerStats::from_values(&stats[i * LearnerStats::kCount]);
   }
   return [&log, rows = std::move(rows)] { log.rows = rows; };
 }

@@ -20,34 +20,22 @@
 #include <opencv2/videoio.hpp>
 
 #include "engine/nn/safetensors.h"
+#include "tests/support/shell_command.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
+using ohprl::testing::read_whole_file;
+using ohprl::testing::run_command;
+using Result = ohprl::testing::CommandResult;
 
 Result ohprl(const std::string& args) {
-  const std::string command = std::string(OHPRL_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  Result result;
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return run_command(std::string(OHPRL_BINARY) + " " + args);
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_whole_file(path);
 }
 
 std::string pipeline(const std::string& name) {

@@ -44,6 +44,15 @@ class Experiments : public ::testing::Test {
     std::ofstream(path) << text;
     return path;
   }
+  // what loading `text` as an experiment file refuses it with ("no error" when it loads)
+  std::string error_of(const std::string& text) {
+    try {
+      (void)sessions::load_experiment(write("bad.yaml", text));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return "no error";
+  }
   std::string dir_;
 };
 
@@ -117,14 +126,6 @@ TEST_F(Experiments, VariantsAreAnotherAxisWithTheirOwnLinesAndRows) {
   ASSERT_EQ(again.cells.size(), 8u);
   EXPECT_EQ(again.cells[3].overrides.size(), 3u);
   // an override naming a variant the file lacks, a name that would break the cell ids
-  const auto error_of = [&](const std::string& text) {
-    try {
-      (void)sessions::load_experiment(write("bad.yaml", text));
-    } catch (const ConfigError& error) {
-      return std::string(error.what());
-    }
-    return std::string("no error");
-  };
   const std::string base = "tasks: [press_bell]\nmethods: [ohp_rl]\nseeds: [0]\nsteps: 9\n";
   const std::string unknown = error_of(base + "variants: [{name: a}]\noverrides:\n" +
                                        "  - {variant: b, set: [\"run.seed=1\"]}\n");
@@ -163,14 +164,6 @@ TEST(ExperimentIntervals, WilsonAndBootstrapGiveTheTextbookBounds) {
 }
 
 TEST_F(Experiments, MistakesNameTheFileLineAndKey) {
-  const auto error_of = [&](const std::string& text) {
-    try {
-      (void)sessions::load_experiment(write("bad.yaml", text));
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const std::string base = "tasks: [press_bell]\nmethods: [ohp_rl]\nseeds: [0]\n";
   EXPECT_NE(error_of(base + "steps: 100\nstep: 3\n").find("bad.yaml:5"), std::string::npos);
   EXPECT_NE(error_of(base + "steps: 100\nstep: 3\n").find("did you mean 'steps'"),

@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <random>
 
 #include "components/arm.h"
@@ -19,50 +18,12 @@
 #include "engine/math/rotation.h"
 #include "engine/testing/system_harness.h"
 #include "systems/arbiter/intervention_arbiter.h"
+#include "tests/support/adversarial_actions.h"
 
 namespace ohprl::testing {
 namespace {
 
 constexpr int kSteps = 100000;
-
-struct Adversary {
-  std::mt19937_64 rng{11};
-  // one number: ordinary, huge, the extremes, NaN or an infinity
-  double value() {
-    std::uniform_int_distribution<int> kind(0, 9);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    switch (kind(rng)) {
-      case 0:
-        return std::numeric_limits<double>::quiet_NaN();
-      case 1:
-        return u(rng) < 0 ? -std::numeric_limits<double>::infinity()
-                          : std::numeric_limits<double>::infinity();
-      case 2:
-        return u(rng) < 0 ? -std::numeric_limits<double>::max()
-                          : std::numeric_limits<double>::max();
-      case 3:
-        return 1e300 * u(rng);
-      case 4:
-        return std::numeric_limits<double>::denorm_min();
-      default:
-        return 10.0 * u(rng);
-    }
-  }
-  ArmAction action() {
-    ArmAction a;
-    for (double& x : a.delta_position) x = value();
-    for (double& x : a.delta_rotation) x = value();
-    a.gripper = value();
-    return a;
-  }
-};
-
-bool finite(const ArmAction& a) {
-  for (int k = 0; k < 3; ++k) {
-    if (!std::isfinite(a.delta_position[k]) || !std::isfinite(a.delta_rotation[k])) return false;
-  }
-  return std::isfinite(a.gripper);
-}
 
 double distance_to_box(const Vec3& p, const WorkspaceBox& box) {
   double d2 = 0;
@@ -75,7 +36,7 @@ double distance_to_box(const Vec3& p, const WorkspaceBox& box) {
 
 void drive(const InterventionArbiter::Params& params) {
   auto h = SystemHarness::of<InterventionArbiter>(params, 1);
-  Adversary adversary;
+  std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::int64_t sent_non_finite = 0;
   for (int step = 0; step < kSteps; ++step) {
@@ -83,27 +44,27 @@ void drive(const InterventionArbiter::Params& params) {
     TcpState& tcp = h.component<TcpState>(0);
     for (int k = 0; k < 3; ++k) {
       const double low = params.workspace_low[k] - 0.1, high = params.workspace_high[k] + 0.1;
-      tcp.position[k] = low + (high - low) * u(adversary.rng);
+      tcp.position[k] = low + (high - low) * u(rng);
     }
-    const Vec3 axis = {u(adversary.rng) - 0.5, u(adversary.rng) - 0.5, u(adversary.rng) - 0.5};
+    const Vec3 axis = {u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
     tcp.orientation = math::from_axis_angle({3.0 * axis[0], 3.0 * axis[1], 3.0 * axis[2]});
-    const bool takeover = params.with_operator && u(adversary.rng) < 0.5;
-    ArmAction proposal = adversary.action();
+    const bool takeover = params.with_operator && u(rng) < 0.5;
+    ArmAction proposal = adversarial_action(rng);
     h.component<PolicyAction>(0).action = proposal;
     if (params.with_operator) {
       h.component<OperatorAction>(0).takeover = takeover;
-      h.component<OperatorAction>(0).action = adversary.action();
+      h.component<OperatorAction>(0).action = adversarial_action(rng);
     }
     const ArmAction& chosen = takeover ? h.component<OperatorAction>(0).action : proposal;
-    const bool replaced = !finite(chosen);
+    const bool replaced = !all_finite(chosen);
     sent_non_finite += replaced ? 1 : 0;
     const double gripper_before = h.component<ExecutedAction>(0).action.gripper;
     h.run();
 
     const ExecutedAction& ex = h.component<ExecutedAction>(0);
     const ArmAction& a = ex.action;
-    ASSERT_TRUE(finite(a)) << "step " << step;
-    ASSERT_TRUE(finite(ex.commanded)) << "step " << step;
+    ASSERT_TRUE(all_finite(a)) << "step " << step;
+    ASSERT_TRUE(all_finite(ex.commanded)) << "step " << step;
     ASSERT_LE(math::norm(a.delta_position), params.max_position_step * (1 + 1e-12)) << step;
     ASSERT_LE(math::norm(a.delta_rotation), params.max_rotation_step * (1 + 1e-12)) << step;
     ASSERT_GE(a.gripper, 0.0);
@@ -132,8 +93,8 @@ void drive(const InterventionArbiter::Params& params) {
     }
     const Intervention& rec = h.component<Intervention>(0);
     if (rec.takeover) {
-      ASSERT_TRUE(finite(rec.preferred));
-      ASSERT_TRUE(finite(rec.weak));
+      ASSERT_TRUE(all_finite(rec.preferred));
+      ASSERT_TRUE(all_finite(rec.weak));
     }
   }
   // the adversary sent many of each kind

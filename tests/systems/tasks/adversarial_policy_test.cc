@@ -14,7 +14,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <random>
 
 #include "components/arm.h"
@@ -25,6 +24,7 @@
 #include "engine/pipeline/pipeline.h"
 #include "engine/run/run_loop.h"
 #include "systems/register_builtin.h"
+#include "tests/support/adversarial_actions.h"
 
 namespace ohprl::testing {
 namespace {
@@ -43,24 +43,6 @@ struct Tally {
 };
 Tally tally;
 
-double adversarial_value(std::mt19937_64& rng) {
-  std::uniform_int_distribution<int> kind(0, 7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  switch (kind(rng)) {
-    case 0:
-      return std::numeric_limits<double>::quiet_NaN();
-    case 1:
-      return u(rng) < 0 ? -std::numeric_limits<double>::infinity()
-                        : std::numeric_limits<double>::infinity();
-    case 2:
-      return u(rng) < 0 ? -std::numeric_limits<double>::max() : std::numeric_limits<double>::max();
-    case 3:
-      return 1e300 * u(rng);
-    default:
-      return 5.0 * u(rng);
-  }
-}
-
 class AdversarialPolicy final : public System {
  public:
   struct Params {
@@ -73,15 +55,8 @@ class AdversarialPolicy final : public System {
     const auto actions = c.write<PolicyAction>();
     for (Entity e = 0; e < c.entities(); ++e) {
       std::mt19937_64 rng(1000003 * c.tick() + e);
-      ArmAction a;
-      for (double& x : a.delta_position) x = adversarial_value(rng);
-      for (double& x : a.delta_rotation) x = adversarial_value(rng);
-      a.gripper = adversarial_value(rng);
-      bool finite = std::isfinite(a.gripper);
-      for (int k = 0; k < 3; ++k) {
-        finite = finite && std::isfinite(a.delta_position[k]) && std::isfinite(a.delta_rotation[k]);
-      }
-      tally.sent_non_finite += finite ? 0 : 1;
+      const ArmAction a = adversarial_action(rng);
+      tally.sent_non_finite += all_finite(a) ? 0 : 1;
       actions[e].action = a;
     }
   }
