@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain, and the one code style (scripts/format.sh)
   cmake g++ ninja-build pkg-config clang-format
+  # libFuzzer targets (scripts/fuzz.sh): clang and its sanitizer runtimes
+  clang libclang-rt-14-dev
   # engine: scheduler, pipeline files, plots
   libtbb-dev libyaml-cpp-dev libopencv-dev
   # simulation, geometry and learning (MuJoCo's CMake target needs libqhull-dev's include dir)

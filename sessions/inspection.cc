@@ -1,5 +1,6 @@
 #include "sessions/inspection.h"
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -189,11 +190,13 @@ std::string methods_listing() {
 
 std::string systems_listing() {
   const SystemRegistry& registry = builtin_registry();
+  std::size_t width = 0;  // the longest name, so that every phase column starts after it
+  for (const std::string& type : registry.types()) width = std::max(width, type.size());
   std::string out;
   for (const std::string& type : registry.types()) {
     const SystemTypeInfo& info = *registry.find(type);
     std::string left = "  " + type;
-    left.resize(26, ' ');
+    left.resize(width + 4, ' ');
     out += left + to_string(info.declaration.phase) + "  " + info.doc + "\n";
   }
   return out + "\nohprl systems TYPE shows a type's data and parameters.\n";

@@ -2,7 +2,7 @@ include(GoogleTest)
 
 # One test executable per module, as in the source tree.
 # a test's limit; the sanitizers slow the end-to-end tests (whole trainings) three to five times
-if(OHPRL_SANITIZE)
+if(OHPRL_SANITIZE OR OHPRL_TSAN)
   set(OHPRL_TEST_TIMEOUT 900)
 else()
   set(OHPRL_TEST_TIMEOUT 300)
@@ -15,6 +15,19 @@ function(ohprl_test name)
   target_compile_definitions(${name} PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${OHPRL_TEST_TIMEOUT})
 endfunction()
+
+if(OHPRL_TSAN)
+  # The threaded code under ThreadSanitizer: both executors on random pipelines, the async
+  # training run (learner thread beside the acting side), the learner's parallel blocks and
+  # critic members under tbb, the demo pipeline on 1 and 2 workers; the other tests run no
+  # threads of their own and stay out of this slow build.
+  ohprl_test(threads_test
+    SOURCES engine/schedule/executor_test.cc engine/schedule/profiler_test.cc
+            systems/learn/training_run_test.cc systems/learn/checkpoint_test.cc
+            systems/demo/demo_systems_test.cc
+    LIBS ohprl_systems ohprl_testing ohprl_run)
+  return()
+endif()
 
 ohprl_test(engine_core_test
   SOURCES engine/core/world_test.cc engine/core/system_context_test.cc engine/core/random_test.cc
