@@ -28,6 +28,13 @@ if(OHPRL_SANITIZE)
   # (_flow_graph_impl.h:368); only this file instantiates them, so only it skips the vptr check.
   set_source_files_properties(schedule/tbb_executor.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
+if(OHPRL_TSAN)
+  # Debian's libtbb is not instrumented, so oneTBB's header code (task objects, the flow graph's
+  # caches) must not be either: instrumented, it races with the library's uninstrumented half.
+  # This file is where it is instantiated; it states the graph's happens-before edges to TSan
+  # itself (thread_sanitizer.h), and the systems it runs are instrumented as everywhere.
+  set_source_files_properties(schedule/tbb_executor.cc PROPERTIES COMPILE_OPTIONS -fno-sanitize=thread)
+endif()
 
 add_library(ohprl_pipeline
   pipeline/config_node.cc

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Checks the code's formatting, then builds and runs every test twice: optimised (release preset)
-# and under AddressSanitizer + UndefinedBehaviorSanitizer (asan preset). Tests run one at a time:
-# some of them measure concurrency on the machine's two cores.
+# and under AddressSanitizer + UndefinedBehaviorSanitizer (asan preset); then the threaded test set
+# under ThreadSanitizer (tsan preset: the executors, the async training run, the learner's parallel
+# blocks). Tests run one at a time: some of them measure concurrency on the machine's two cores.
 #
 # The Slurm backend's test submits to a one-node Slurm on this machine (scripts/slurm_local.sh),
 # started here and stopped at the end. OHPRL_SLURM_TEST=required (what .ci/run sets) makes a
@@ -26,7 +27,7 @@ fi
 jobs=$(nproc)
 echo "== format: every C++ file as .clang-format says"
 ./scripts/format.sh --check
-for preset in release asan; do
+for preset in release asan tsan; do
   echo "== $preset: configure and build"
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset" -j "$jobs"

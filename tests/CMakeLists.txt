@@ -22,7 +22,8 @@ if(OHPRL_TSAN)
   # critic members under tbb, the demo pipeline on 1 and 2 workers; the other tests run no
   # threads of their own and stay out of this slow build.
   ohprl_test(threads_test
-    SOURCES engine/schedule/executor_test.cc engine/schedule/profiler_test.cc
+    SOURCES engine/schedule/thread_sanitizer_test.cc
+            engine/schedule/executor_test.cc engine/schedule/profiler_test.cc
             systems/learn/training_run_test.cc systems/learn/checkpoint_test.cc
             systems/demo/demo_systems_test.cc
     LIBS ohprl_systems ohprl_testing ohprl_run)

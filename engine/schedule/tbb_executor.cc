@@ -3,6 +3,8 @@
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 
+#include "engine/schedule/thread_sanitizer.h"
+
 namespace ohprl {
 
 namespace flow = oneapi::tbb::flow;
@@ -40,15 +42,21 @@ TbbExecutor::~TbbExecutor() {
 }
 
 void TbbExecutor::run_node(std::size_t i) {
-  if (failed_.load(std::memory_order_relaxed)) return;  // a failed tick runs nothing more
-  const int worker = oneapi::tbb::this_task_arena::current_thread_index();
-  try {
-    run_system(schedule_, i, *world_, tick_, worker, workers_ > 1 ? this : nullptr, profiler_);
-  } catch (...) {
-    std::lock_guard<std::mutex> lock(error_mutex_);
-    if (!error_) error_ = std::current_exception();
-    failed_.store(true);
+  // the graph's edges, for ThreadSanitizer: the tick's start, then each predecessor's end
+  tsan_acquire(start_.get());
+  for (std::size_t p : schedule_.predecessors(i)) tsan_acquire(nodes_[p].get());
+  if (!failed_.load(std::memory_order_relaxed)) {  // a failed tick runs nothing more
+    const int worker = oneapi::tbb::this_task_arena::current_thread_index();
+    try {
+      run_system(schedule_, i, *world_, tick_, worker, workers_ > 1 ? this : nullptr, profiler_);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex_);
+      if (!error_) error_ = std::current_exception();
+      failed_.store(true);
+    }
   }
+  tsan_release(nodes_[i].get());
+  tsan_release(graph_.get());  // wait_for_all() returns after this
 }
 
 std::uint64_t TbbExecutor::run(World& world, std::uint64_t ticks, FunctionRef<bool()> keep_going) {
@@ -60,8 +68,10 @@ std::uint64_t TbbExecutor::run(World& world, std::uint64_t ticks, FunctionRef<bo
     while (done < ticks) {
       tick_ = world.tick(timeline_);
       const std::uint64_t start = profiler_ ? profiler_->clock().now_ns() : 0;
+      tsan_release(start_.get());
       start_->try_put(Message());
       graph_->wait_for_all();
+      tsan_acquire(graph_.get());
       if (failed_.load()) return;
       if (profiler_) profiler_->record_tick(start, profiler_->clock().now_ns());
       world.advance_tick(timeline_);
@@ -77,12 +87,18 @@ void TbbExecutor::run(std::size_t n, std::size_t grain,
                       FunctionRef<void(std::size_t, std::size_t)> chunk) const {
   // isolated: while this system waits for its chunks, its thread must not pick up another
   // system's node and run it nested (that would blur both timings and delay this system)
+  // for ThreadSanitizer: the caller's writes before the chunks, the chunks' before the return
+  const char begun = 0, ended = 0;
+  tsan_release(&begun);
   oneapi::tbb::this_task_arena::isolate([&] {
     oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<std::size_t>(0, n, grain),
-                              [&chunk](const oneapi::tbb::blocked_range<std::size_t>& range) {
+                              [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
+                                tsan_acquire(&begun);
                                 chunk(range.begin(), range.end());
+                                tsan_release(&ended);
                               });
   });
+  tsan_acquire(&ended);
 }
 
 }  // namespace ohprl
