@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace ohprl {
 namespace {
@@ -98,6 +99,14 @@ void merge_pipeline(ConfigNode& base, const ConfigNode& overlay) {
 ConfigNode load_tree(const ConfigNode& doc, const std::string& path,
                      std::vector<std::string>& stack, std::vector<std::string>& files);
 
+// what include cycles compare; a path the system cannot resolve (a name too long, say) is taken
+// as written, and opening it then says it cannot be used, with the include's line
+std::string include_identity(const fs::path& path) {
+  std::error_code unresolvable;
+  const fs::path canonical = fs::weakly_canonical(path, unresolvable);
+  return unresolvable ? path.lexically_normal().string() : canonical.string();
+}
+
 ConfigNode load_file_tree(const std::string& path, const SourceMark& included_at,
                           std::vector<std::string>& stack, std::vector<std::string>& files) {
   std::error_code error;
@@ -115,7 +124,7 @@ ConfigNode load_tree(const ConfigNode& doc, const std::string& path,
                       "a pipeline file is a map with the keys include, description, run, systems");
   }
   reject_unknown_keys(doc, "", kTopLevelKeys);
-  stack.push_back(fs::weakly_canonical(path).string());
+  stack.push_back(include_identity(path));
 
   ConfigNode merged = ConfigNode::make_map(doc.mark());
   if (const ConfigNode* include = doc.find("include")) {
@@ -130,7 +139,7 @@ ConfigNode load_tree(const ConfigNode& doc, const std::string& path,
           include->is_sequence() ? "include[" + std::to_string(i) + "]" : std::string("include");
       if (!names[i]->is_scalar()) param_detail::fail_kind(*names[i], key, "a file name");
       const fs::path child = fs::path(path).parent_path() / names[i]->scalar();
-      const std::string canonical = fs::weakly_canonical(child).string();
+      const std::string canonical = include_identity(child);
       if (std::find(stack.begin(), stack.end(), canonical) != stack.end()) {
         throw ConfigError(names[i]->mark(), key,
                           "include cycle: '" + child.string() + "' is already being included");

@@ -1,5 +1,7 @@
 #include "systems/learn/demonstrations.h"
 
+#include <optional>
+
 #include "engine/pipeline/scalar_format.h"
 
 #include "engine/core/errors.h"
@@ -65,8 +67,17 @@ Demonstrations read_demonstrations(const std::string& path, const std::string& e
   auto meta = [&](const std::string& key) { return kind.metadata(file, key); };
   Demonstrations d;
   d.observation_layout = meta("observation_layout");
-  d.observation_size = std::stoul(meta("observation_size"));
-  d.action_size = std::stoul(meta("action_size"));
+  // a size the file's own header states: a damaged one is refused, never parsed loosely
+  const auto size_of = [&](const std::string& key) {
+    const std::optional<std::int64_t> v = parse_int64(meta(key));
+    if (!v || *v < 0) {
+      throw RuntimeError(path + ": not a demonstrations file (metadata '" + key + "' is '" +
+                         meta(key) + "', not a size)");
+    }
+    return static_cast<std::size_t>(*v);
+  };
+  d.observation_size = size_of("observation_size");
+  d.action_size = size_of("action_size");
   if (!expected_layout.empty() && d.observation_layout != expected_layout) {
     throw RuntimeError(path + ": recorded with observations [" + d.observation_layout +
                        "], but this pipeline observes [" + expected_layout + "]");

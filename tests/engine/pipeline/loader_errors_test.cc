@@ -192,6 +192,13 @@ TEST_F(LoaderErrors, MissingIncludedFile) {
                {1, 10, "include", "cannot open included file"});
 }
 
+// found by fuzzing (fuzz/pipeline_fuzz.cc): a name longer than the file system allows made
+// resolving the include throw std::filesystem_error out of the loader
+TEST_F(LoaderErrors, AnIncludeNameTooLongForTheFileSystemCannotBeOpened) {
+  expect_error(file("p.yaml", "include: " + std::string(300, 'a') + ".yaml\nsystems: []\n"),
+               {1, 10, "include", "cannot open included file"});
+}
+
 TEST_F(LoaderErrors, IncludeCycle) {
   file("a.yaml", "include: b.yaml\nsystems: []\n");
   const std::string b = file("b.yaml", "include: a.yaml\nsystems: []\n");

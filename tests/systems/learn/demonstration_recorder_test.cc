@@ -7,9 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <vector>
 
 #include "components/replay.h"
 #include "engine/core/errors.h"
+#include "engine/nn/safetensors.h"
 #include "engine/run/run_loop.h"
 #include "tests/systems/tasks/task_test_support.h"
 
@@ -102,6 +105,39 @@ TEST(Demonstrations, AFileOfAnotherLayoutIsRefusedSayingWhatDiffers) {
   const Pipeline p = task_pipeline("press_bell", "run: {policy: expert}\n" + prefill);
   PipelineRun run(p, nullptr);
   EXPECT_GT(run.world().resource<PreferenceBuffer>().ring.size(), 10u);
+  std::filesystem::remove(path);
+}
+
+// found by fuzzing (fuzz/demonstrations_fuzz.cc): a size in the metadata that is not a number
+// escaped the reader as std::invalid_argument ("stoul"), naming neither the file nor the key
+TEST(Demonstrations, MetadataSizesThatAreNotSizesAreRefusedNamingTheFileAndKey) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "ohprl-demos-sizes.safetensors").string();
+  learn::Demonstrations d;
+  d.observation_size = 2;
+  d.action_size = 1;
+  d.observation_layout = "tcp_position:2";
+  const double o[2] = {0.1, 0.2}, a[1] = {0.5}, next[2] = {0.1, 0.3};
+  d.append(o, a, 1.0, true, next);
+  learn::write_demonstrations(path, d);
+  const nn::SafetensorsFile good(path);
+  std::vector<nn::TensorRecord> tensors;
+  for (const std::string& name : good.names()) tensors.push_back(good.record(name));
+  for (const char* key : {"observation_size", "action_size"}) {
+    for (const char* value : {"two", "-1", "3x", "", "99999999999999999999999"}) {
+      std::map<std::string, std::string> metadata = good.metadata();
+      metadata[key] = value;
+      nn::write_safetensors(path, tensors, metadata);  // checksummed: only the value is wrong
+      try {
+        (void)learn::read_demonstrations(path, "", 2, 1);
+        FAIL() << key << " = '" << value << "' was accepted";
+      } catch (const RuntimeError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find(path), std::string::npos) << message;
+        EXPECT_NE(message.find(key), std::string::npos) << message;
+      }
+    }
+  }
   std::filesystem::remove(path);
 }
 
