@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "engine/plot/line_plot.h"
 #include "sessions/experiment_cell.h"
 #include "sessions/experiment_results.h"
+#include "sessions/metrics_file.h"
 
 namespace ohprl::sessions {
 namespace {
@@ -23,26 +22,13 @@ struct Episode {
 };
 
 std::vector<Episode> read_episodes(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
   std::vector<Episode> out;
-  if (!std::getline(in, line)) return out;
-  std::vector<std::string> header;
-  for (std::istringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
-  const auto column = [&](const char* name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const std::size_t end = column("end_tick"), success = column("success"),
-                    length = column("length"), takeover = column("takeover_steps");
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
-    if (cells.size() < header.size()) continue;
+  for (const MetricsRow& row : read_metrics_rows(path)) {
     Episode e;
-    e.end = std::stod(cells[end]);
-    e.success = std::stod(cells[success]);
-    e.length = std::stod(cells[length]);
-    e.share = e.length > 0 ? std::stod(cells[takeover]) / e.length : 0.0;
+    e.end = static_cast<double>(row.end_tick);
+    e.success = static_cast<double>(row.success);
+    e.length = static_cast<double>(row.length);
+    e.share = e.length > 0 ? static_cast<double>(row.takeover_steps) / e.length : 0.0;
     out.push_back(e);
   }
   return out;

@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
 #include "engine/core/atomic_file.h"
 #include "engine/pipeline/scalar_format.h"
 #include "sessions/experiment_cell.h"
+#include "sessions/metrics_file.h"
 
 namespace ohprl::sessions {
 namespace {
@@ -39,24 +41,12 @@ std::optional<double> json_number(const std::string& text, const std::string& ke
 
 // takeover steps over steps per third of training, from metrics.csv
 void operator_shares(const std::string& metrics, std::int64_t steps, double out[3]) {
-  std::istringstream in(read_text(metrics));
-  std::string line;
-  if (!std::getline(in, line)) return;
-  std::vector<std::string> header;
-  for (std::istringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
-  const auto column = [&](const char* name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const std::size_t end = column("end_tick"), length = column("length"),
-                    takeover = column("takeover_steps");
   double taken[3] = {0, 0, 0}, all[3] = {0, 0, 0};
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
-    if (cells.size() < header.size()) continue;
-    const auto third = std::min<std::int64_t>(2, std::stoll(cells[end]) * 3 / steps);
-    taken[third] += std::stod(cells[takeover]);
-    all[third] += std::stod(cells[length]);
+  for (const MetricsRow& row : read_metrics_rows(metrics)) {
+    const auto third =
+        std::min<std::int64_t>(2, row.end_tick * 3 / std::max<std::int64_t>(steps, 1));
+    taken[third] += static_cast<double>(row.takeover_steps);
+    all[third] += static_cast<double>(row.length);
   }
   for (int i = 0; i < 3; ++i) out[i] = all[i] > 0 ? taken[i] / all[i] : 0.0;
 }

@@ -2,9 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
 
 #include "engine/core/atomic_file.h"
 #include "engine/core/errors.h"
@@ -34,6 +38,39 @@ std::string metrics_row(const EpisodeRecord& r, bool judged, const std::string& 
   }
   if (!method.empty()) out += ',' + method;
   return out + '\n';
+}
+
+std::vector<MetricsRow> read_metrics_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<MetricsRow> out;
+  if (!std::getline(in, line)) return out;
+  std::vector<std::string> header;
+  for (std::istringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
+  const auto column = [&](const char* name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    if (at == header.end()) {
+      throw RuntimeError(path + ":1: no column '" + name + "' (not an ohprl metrics.csv?)");
+    }
+    return static_cast<std::size_t>(at - header.begin());
+  };
+  const std::size_t end = column("end_tick"), length = column("length"),
+                    success = column("success"), takeover = column("takeover_steps");
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::vector<std::string> cells;
+    for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    if (cells.size() < header.size()) continue;  // the last row, cut short by a kill
+    const auto count = [&](std::size_t c) {
+      const std::optional<std::int64_t> v = parse_int64(cells[c]);
+      if (!v || *v < 0) {
+        throw RuntimeError(path + ":" + std::to_string(number) + ": " + header[c] + " '" +
+                           cells[c] + "' is not a count");
+      }
+      return *v;
+    };
+    out.push_back({count(end), count(length), count(success), count(takeover)});
+  }
+  return out;
 }
 
 MetricsAppender::MetricsAppender(std::string path, std::string method)

@@ -4,6 +4,7 @@
 // (run_outputs.h), from the same header and rows.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -18,6 +19,15 @@ namespace ohprl::sessions {
 /// One row, with the method's column when `method` is not empty.
 [[nodiscard]] std::string metrics_row(const EpisodeRecord& r, bool judged,
                                       const std::string& method);
+
+/// The columns other commands read back from a metrics.csv (experiment results and curves).
+struct MetricsRow {
+  std::int64_t end_tick = 0, length = 0, success = 0, takeover_steps = 0;
+};
+
+/// Reads a metrics.csv; a missing file gives no rows, a row a kill cut short is skipped. A
+/// missing column or a cell that is not a count is a RuntimeError naming the file and line.
+[[nodiscard]] std::vector<MetricsRow> read_metrics_rows(const std::string& path);
 
 class MetricsAppender {
  public:

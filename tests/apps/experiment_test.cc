@@ -223,6 +223,22 @@ TEST_F(Experiments, RunsEveryCellOnceResumesAndReportsAFailureWithoutStoppingThe
   for (const char* curve : {"success", "intervention", "length"}) {
     EXPECT_GT(fs::file_size(out + "/curves_press_bell_" + std::string(curve) + ".png"), 1000u);
   }
+  // a metrics.csv that is not what ohprl wrote is an error naming its file and line, not a crash
+  const std::string metrics = out + "/press_bell/hg_dagger/seed-3/train/metrics.csv";
+  fs::copy_file(metrics, dir_ + "/metrics.good");
+  {
+    std::ifstream good(metrics);
+    std::string line, last;
+    while (std::getline(good, line)) last = line;
+    std::ofstream(metrics, std::ios::app) << "12x" << last.substr(last.find(',')) << "\n";
+  }
+  const Result damaged = ohprl("experiment collect " + out);
+  EXPECT_NE(damaged.code, 0) << damaged.output;
+  EXPECT_NE(damaged.output.find(metrics + ":"), std::string::npos) << damaged.output;
+  EXPECT_NE(damaged.output.find("end_tick '12x' is not a count"), std::string::npos)
+      << damaged.output;
+  fs::copy_file(dir_ + "/metrics.good", metrics, fs::copy_options::overwrite_existing);
+
   const Result longer =
       ohprl("experiment run " + file + " --out " + out + " --jobs 2 --set steps=200");
   ASSERT_EQ(longer.code, 0) << longer.output;
