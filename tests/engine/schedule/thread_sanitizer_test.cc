@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include <oneapi/tbb/info.h>
+
 #include "engine/core/system.h"
 #include "engine/core/world.h"
 #include "engine/schedule/executor.h"
@@ -69,6 +71,9 @@ std::string run_child(const std::string& test, int& status) {
 }
 
 TEST(ThreadSanitizer, ReportsTwoSystemsTheGraphRunsTogetherWritingOneVariable) {
+  if (oneapi::tbb::info::default_concurrency() < 2) {
+    GTEST_SKIP() << "this process may use only one CPU: tbb runs both systems on one thread";
+  }
   int status = 0;
   const std::string out = run_child("Unordered", status);
   EXPECT_NE(status, 0) << out;
