@@ -4,6 +4,7 @@
 // (engine/schedule/thread_sanitizer.h); too many edges would hide this race, too few would
 // report the ordered pair below. Only in the tsan build (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <chrono>
