@@ -32,5 +32,12 @@ for preset in release asan tsan; do
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset" -j "$jobs"
   echo "== $preset: test"
-  ctest --preset "$preset"
+  if [ "$preset" = tsan ] && setarch "$(uname -m)" -R true 2>/dev/null; then
+    # GCC 12's TSan cannot place its shadow memory under the larger address randomisation of
+    # newer kernels (vm.mmap_rnd_bits above 28: "unexpected memory mapping"); without
+    # randomisation, for this run only, it always can
+    setarch "$(uname -m)" -R ctest --preset "$preset"
+  else
+    ctest --preset "$preset"
+  fi
 done
