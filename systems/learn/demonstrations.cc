@@ -2,10 +2,9 @@
 
 #include <optional>
 
-#include "engine/pipeline/scalar_format.h"
-
 #include "engine/core/errors.h"
 #include "engine/nn/safetensors.h"
+#include "engine/pipeline/scalar_format.h"
 
 namespace ohprl::learn {
 
