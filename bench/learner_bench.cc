@@ -7,7 +7,8 @@
 // falls on every configuration alike (medians over rounds):
 //   - ms per step on the serial executor and on tbb with 1 and 2 workers;
 //   - the step's GEMM FLOPs (every product the networks ran, recorded through nn::gemm), the
-//     achieved GFLOP/s, and the ratio of the step to the same GEMMs replayed alone through BLAS;
+//     achieved GFLOP/s, the same GEMMs replayed alone on every backend the build has (OpenBLAS,
+//     oneDNN), and the ratio of the step to its GEMMs alone on the backend it ran on (OHPRL_GEMM);
 //   - the speedup of 2 workers over 1;
 //   - batch-1 policy inference (the mean action, tape reused);
 //   - with python3-torch installed, the same step written plainly in PyTorch
@@ -27,6 +28,7 @@
 #include "components/learner.h"
 #include "components/replay.h"
 #include "engine/nn/gemm.h"
+#include "engine/nn/gemm_backend.h"
 #include "engine/pipeline/pipeline.h"
 #include "engine/run/run_loop.h"
 #include "engine/schedule/profiler.h"
@@ -142,6 +144,10 @@ int main(int argc, char** argv) {
   }
   nn::GemmReplay replay(shapes);
   replay.run();
+  // the same products on every backend the build has (the learners run on the active one)
+  const nn::GemmBackend active = nn::gemm_backend();
+  const std::vector<nn::GemmBackend> backends = nn::available_gemm_backends();
+  std::vector<std::vector<double>> t_backend(backends.size());
 
   // batch-1 inference: the actor's mean action on one observation, tape reused
   const ActorNetwork& net = serial.run->world().resource<ActorNetwork>();
@@ -150,15 +156,19 @@ int main(int argc, char** argv) {
   nn::MlpTape<float> tape;
   net.policy.mean_action(net.params, one_obs, action, tape);
 
-  std::vector<double> t_serial, t_tbb1, t_tbb2, t_gemm, t_infer;
+  std::vector<double> t_serial, t_tbb1, t_tbb2, t_infer;
   for (int round = 0; round < kRounds; ++round) {
     t_serial.push_back(seconds([&] { serial.run->run(kStepsPerRound); }) / kStepsPerRound);
     t_tbb1.push_back(seconds([&] { tbb1.run->run(kStepsPerRound); }) / kStepsPerRound);
     t_tbb2.push_back(seconds([&] { tbb2.run->run(kStepsPerRound); }) / kStepsPerRound);
-    t_gemm.push_back(seconds([&] {
-                       for (int i = 0; i < kStepsPerRound; ++i) replay.run();
-                     }) /
-                     kStepsPerRound);
+    for (std::size_t b = 0; b < backends.size(); ++b) {
+      nn::set_gemm_backend(backends[b]);
+      t_backend[b].push_back(seconds([&] {
+                               for (int i = 0; i < kStepsPerRound; ++i) replay.run();
+                             }) /
+                             kStepsPerRound);
+    }
+    nn::set_gemm_backend(active);
     constexpr int kCalls = 2000;
     t_infer.push_back(seconds([&] {
                         for (int i = 0; i < kCalls; ++i) {
@@ -168,20 +178,29 @@ int main(int argc, char** argv) {
                       kCalls);
   }
   const double serial_s = median(t_serial), tbb1_s = median(t_tbb1), tbb2_s = median(t_tbb2),
-               gemm_s = median(t_gemm), infer_s = median(t_infer);
+               gemm_s = median(t_backend[std::find(backends.begin(), backends.end(), active) -
+                                         backends.begin()]),
+               infer_s = median(t_infer);
   const double flops = replay.flops();
 
   std::printf(
       "\nOHP-RL learner step at the reference size (obs %d, actions %d, 256x256 + "
       "LayerNorm, 2 critics, gate 256x256, batch 256 = 128 + 128, 2 critic updates)\n",
       kObservation, kAction);
-  std::printf("%zu GEMMs per step, %.3f GFLOP per step; medians of %d rounds of %d steps\n\n",
+  std::printf("%zu GEMMs per step, %.3f GFLOP per step; medians of %d rounds of %d steps\n",
               shapes.size(), flops / 1e9, kRounds, kStepsPerRound);
+  std::printf("matrix products on: %s (OHPRL_GEMM chooses; this build has",
+              nn::gemm_backend_name(active));
+  for (nn::GemmBackend b : backends) std::printf(" %s", nn::gemm_backend_name(b));
+  std::printf(")\n\n");
   std::printf("%-26s %10s %10s %14s\n", "", "ms/step", "GFLOP/s", "x GEMM alone");
   const auto row = [&](const char* label, double s) {
     std::printf("%-26s %10.2f %10.1f %14.2f\n", label, 1e3 * s, flops / s / 1e9, s / gemm_s);
   };
-  row("GEMMs alone through BLAS", gemm_s);
+  for (std::size_t b = 0; b < backends.size(); ++b) {
+    const std::string label = std::string("GEMMs alone, ") + nn::gemm_backend_name(backends[b]);
+    row(label.c_str(), median(t_backend[b]));
+  }
   row("serial executor", serial_s);
   row("tbb, 1 worker", tbb1_s);
   row("tbb, 2 workers", tbb2_s);

@@ -51,13 +51,29 @@ add_library(ohprl_run
   run/stop_signal.cc)
 target_link_libraries(ohprl_run PUBLIC ohprl_pipeline)
 
-add_library(ohprl_nn nn/blas.cc nn/gemm.cc nn/safetensors.cc)
+add_library(ohprl_nn nn/blas.cc nn/gemm.cc nn/gemm_backend.cc nn/safetensors.cc)
 target_link_libraries(ohprl_nn PUBLIC ohprl_core Eigen3::Eigen PRIVATE yaml-cpp)
 # Eigen's matrix products through OpenBLAS, which picks AVX2/AVX-512 kernels at run time
 # (Eigen alone is built for the baseline x86-64 here: SSE2)
 find_library(OPENBLAS_LIBRARY openblas REQUIRED)
 target_compile_definitions(ohprl_nn PUBLIC EIGEN_USE_BLAS)
 target_link_libraries(ohprl_nn PUBLIC ${OPENBLAS_LIBRARY})
+# oneDNN's sgemm reaches AVX-512 whatever OPENBLAS_CORETYPE says (engine/nn/gemm_backend.h);
+# without it the build has OpenBLAS alone
+option(OHPRL_ONEDNN "run the networks' float products through oneDNN when it is installed" ON)
+if(OHPRL_ONEDNN)
+  find_library(DNNL_LIBRARY dnnl)
+  find_path(DNNL_INCLUDE_DIR dnnl.h)
+  find_library(GOMP_LIBRARY NAMES gomp libgomp.so.1)
+endif()
+if(OHPRL_ONEDNN AND DNNL_LIBRARY AND DNNL_INCLUDE_DIR AND GOMP_LIBRARY)
+  target_compile_definitions(ohprl_nn PRIVATE OHPRL_HAVE_ONEDNN)
+  target_include_directories(ohprl_nn SYSTEM PRIVATE ${DNNL_INCLUDE_DIR})
+  target_link_libraries(ohprl_nn PUBLIC ${DNNL_LIBRARY} ${GOMP_LIBRARY})
+  message(STATUS "matrix products: oneDNN (${DNNL_LIBRARY}) and OpenBLAS")
+else()
+  message(STATUS "matrix products: OpenBLAS only (apt-get install libdnnl-dev for oneDNN)")
+endif()
 
 # The learner's math below the components: transitions, the replay ring, the OHP-RL losses.
 add_library(ohprl_learn learn/replay_ring.cc)

@@ -13,6 +13,8 @@ packages=(
   # simulation, geometry and learning (MuJoCo's CMake target needs libqhull-dev's include dir)
   libmujoco-dev libqhull-dev libosmesa6-dev libembree-dev liboctomap-dev libeigen3-dev
   libopenblas-dev
+  # the learner's float products on AVX-512 whatever OPENBLAS_CORETYPE says (engine/nn/gemm_backend.h)
+  libdnnl-dev
   # a real SpaceMouse operator (spacenavd's client library; its header includes Xlib.h, which
   # libspnav-dev does not pull in)
   libspnav-dev libx11-dev

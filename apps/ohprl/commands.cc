@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "engine/core/errors.h"
+#include "engine/nn/gemm_backend.h"
 
 namespace ohprl::cli {
 namespace {
@@ -121,6 +122,7 @@ int run_main(const std::vector<std::string>& argv) {
         std::cout << c.spec.help();
         return kExitOk;
       }
+      (void)nn::gemm_backend();  // a bad OHPRL_GEMM is refused before any work starts
       return c.run(args);
     } catch (const UsageError& e) {
       std::cerr << e.what() << "\n";

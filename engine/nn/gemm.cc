@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+
+#include "engine/nn/gemm_backend.h"
 
 // OpenBLAS's CBLAS entry points, declared here so the build does not depend on which
 // implementation Debian's cblas.h alternative points at (we link OpenBLAS itself).
@@ -72,6 +75,15 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
   const auto ld = [](Eigen::Index stride, Eigen::Index rows) {
     return static_cast<int>(std::max<Eigen::Index>({stride, rows, 1}));
   };
+  if constexpr (std::is_same_v<T, float>) {
+    if (gemm_backend() == GemmBackend::onednn) {
+      onednn_sgemm(op_a == Op::none ? 'N' : 'T', op_b == Op::none ? 'N' : 'T', static_cast<int>(m),
+                   static_cast<int>(n), static_cast<int>(k), alpha, a.data(),
+                   ld(a.outerStride(), a.rows()), b.data(), ld(b.outerStride(), b.rows()), beta,
+                   c.data(), ld(c.outerStride(), c.rows()));
+      return;
+    }
+  }
   // one column or one row: a matrix-vector product (sgemm's packing costs more than it saves)
   if (n == 1 && c.cols() == 1) {  // c = alpha op(a) x + beta c, x a column of b or a row of b^T
     const int incx =

@@ -69,7 +69,8 @@ class SimulatedOperator final
              "0: only the shrink counts")
             .min(0));
       v("stall_progress", stall_progress,
-        Spec("trajectory: shrink of the task's distance to go (the ball to the goal) that also "
+        Spec("trajectory: shrink of the task's distance to go (the ball to the goal, the bag to "
+             "the bin) that also "
              "counts as progress, m; 0: not read")
             .min(0));
       v("reaction_delay", reaction_delay, Spec("steps from noticing to taking over").min(0));

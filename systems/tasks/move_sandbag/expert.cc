@@ -119,8 +119,13 @@ void MoveSandbagExpert::run(SystemContext& context, const View& data) const {
   const auto memories = data.get<ExpertMemory>();
   context.for_each_entity([&](Entity e) {
     if (clocks[e].step == 0) memories[e] = ExpertMemory{};  // a new episode
+    const mjData* d = states[e].data.get();
+    // what a person sees of the task: how far (across the table) the bag still is from the bin
+    const mjtNum* at = d->xpos + 3 * bag.bag.body;
+    const mjtNum* bin = d->mocap_pos + 3 * bag.bin_mocap;
+    const double to_bin = std::hypot(bin[0] - at[0], bin[1] - at[1]);
     task::store_expert_action(context, params_.output, e,
-                              act(params_, m, states[e].data.get(), bag, tcps[e], memories[e]));
+                              act(params_, m, d, bag, tcps[e], memories[e]), to_bin);
   });
 }
 

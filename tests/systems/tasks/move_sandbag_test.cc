@@ -175,6 +175,21 @@ TEST(MoveSandbagExpert, ReadsItsStageFromTheSceneWhoeverMovedTheArm) {
   }
 }
 
+TEST(MoveSandbagExpert, TellsTheOperatorHowFarTheBagIsFromTheBin) {
+  MoveSandbagExpert::Params p;
+  p.output = "reference";
+  auto h = harness_on_scene<MoveSandbagExpert>(kScene, p);
+  put_bin(*h, 0.5, 0.2);
+  put_bag(*h, 0.45, -0.1, 0.034);
+  h->component<TcpState>(0).position = {0.45, -0.1, 0.2};
+  h->component<TcpState>(0).orientation = {0, 1, 0, 0};
+  h->run();
+  EXPECT_NEAR(h->component<ReferenceAction>(0).task_to_go, std::hypot(0.05, 0.3), 1e-9);
+  put_bag(*h, 0.5, 0.12, 0.14);  // carried nearer, and up: only the way across counts
+  h->run();
+  EXPECT_NEAR(h->component<ReferenceAction>(0).task_to_go, 0.08, 1e-9);
+}
+
 // the simulated operator's reference must never drop a bag the policy has picked up: the old
 // phase machine, left at approach while the policy grasped, commanded the fingers open
 TEST(MoveSandbagExpert, AHeldBagIsNeverToldToOpenOutsideTheBin) {
