@@ -14,8 +14,9 @@
 //   - with python3-torch installed, the same step written plainly in PyTorch
 //     (bench/torch_learner_step.py, one thread), and the ratio.
 // Arguments path=value override the learner pipeline (systems.learner.params.batch_blocks=4).
-// Goals (issue 4): step under 1.3x its GEMM time on one worker; 2 workers at least 1.7x faster
-// than one; at least 2x faster than the PyTorch step; inference under 20 us.
+// Goals (issue 18): 2 workers at 6 ms or less per step and at least 9x the PyTorch step; one
+// worker at least 4x PyTorch; each within 1.3x of its GEMMs alone (2 workers: of half of them);
+// batch-1 inference under 15 us.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -204,12 +205,16 @@ int main(int argc, char** argv) {
   row("serial executor", serial_s);
   row("tbb, 1 worker", tbb1_s);
   row("tbb, 2 workers", tbb2_s);
-  std::printf("\none worker vs its GEMMs alone: %.2fx (goal under 1.3x)  %s\n", tbb1_s / gemm_s,
-              verdict(tbb1_s / gemm_s < 1.3));
-  std::printf("2 workers vs 1:               %.2fx faster (goal at least 1.7x)  %s\n",
-              tbb1_s / tbb2_s, verdict(tbb1_s / tbb2_s >= 1.7));
-  std::printf("batch-1 policy inference:     %.2f us (goal under 20 us)  %s\n", 1e6 * infer_s,
-              verdict(infer_s < 20e-6));
+  // issue 18's goals; the 2-worker step against its GEMMs split evenly over the two cores
+  std::printf("\none worker vs its GEMMs alone:  %.2fx (goal within 1.3x)  %s\n", tbb1_s / gemm_s,
+              verdict(tbb1_s / gemm_s <= 1.3));
+  std::printf("2 workers vs half its GEMMs:   %.2fx (goal within 1.3x)  %s\n",
+              tbb2_s / (gemm_s / 2), verdict(tbb2_s / (gemm_s / 2) <= 1.3));
+  std::printf("2 workers:                     %.2f ms (goal 6 ms or less)  %s\n", 1e3 * tbb2_s,
+              verdict(tbb2_s <= 6e-3));
+  std::printf("2 workers vs 1:                %.2fx faster\n", tbb1_s / tbb2_s);
+  std::printf("batch-1 policy inference:      %.2f us (goal under 15 us)  %s\n", 1e6 * infer_s,
+              verdict(infer_s < 15e-6));
 
   std::printf("\nwhere a step's time goes (mean ms per run, over all rounds)\n");
   std::printf("%-18s %14s %14s %9s\n", "system", "tbb, 1 worker", "tbb, 2 workers", "speedup");
@@ -223,11 +228,12 @@ int main(int argc, char** argv) {
 
   const double torch_ms = torch_step_ms();
   if (torch_ms > 0) {
-    const double ratio = torch_ms / (1e3 * serial_s);
-    std::printf(
-        "PyTorch step, one thread:     %.2f ms; ohprl serial is %.2fx faster (goal at "
-        "least 2x)  %s\n",
-        torch_ms, ratio, verdict(ratio >= 2.0));
+    const double one = torch_ms / (1e3 * tbb1_s), two = torch_ms / (1e3 * tbb2_s);
+    std::printf("\nPyTorch step, one thread:      %.2f ms\n", torch_ms);
+    std::printf("  ohprl, 1 worker:             %.2fx faster (goal at least 4x)  %s\n", one,
+                verdict(one >= 4.0));
+    std::printf("  ohprl, 2 workers:            %.2fx faster (goal at least 9x)  %s\n", two,
+                verdict(two >= 9.0));
   }
   return 0;
 }

@@ -106,13 +106,7 @@ class Mlp {
       auto& h = tape.hidden[i];
       h.output.resize(shape_.hidden[i], batch);
       gemm<T>(Op::none, Op::none, T(1), params.value(l.weight), *in, T(0), h.output);
-      h.output.colwise() += params.value(l.bias).col(0);
-      if (shape_.layer_norm) normalize(params, l, h);
-      if (shape_.activation == Activation::tanh) {
-        h.output.array() = h.output.array().tanh();
-      } else {
-        h.output.array() = h.output.array().max(T(0));
-      }
+      bias_normalize_activate(params, l, h);
       in = &h.output;
     }
     tape.output.resize(shape_.outputs, batch);
@@ -145,15 +139,13 @@ class Mlp {
     for (std::size_t k = layers_.size(); k-- > 0;) {
       const Layer& l = layers_[k];
       const auto& h = tape.hidden[k];
-      // through the activation, in place: d becomes d(loss)/d(pre-activation)
-      if (shape_.activation == Activation::tanh) {
-        d->array() *= T(1) - h.output.array().square();
-      } else {
-        d->array() *= (h.output.array() > T(0)).template cast<T>();
-      }
-      if (shape_.layer_norm) normalize_backward(params, sink, l, h, *d);
+      // d becomes d(loss)/d(W x + b), and the bias, scale and shift gradients are summed
+      activate_normalize_backward(params, sink, l, h, *d);
       const Matrix<T>& input = k == 0 ? tape.input : tape.hidden[k - 1].output;
-      if (sink != nullptr) accumulate(params, sink, l.weight, l.bias, *d, input);
+      if (sink != nullptr) {
+        MatrixMap<T> weight_grad = gradient_of(params, sink, l.weight);
+        gemm<T>(Op::none, Op::transpose, T(1), *d, input, T(1), weight_grad);
+      }
       if (k > 0) {
         input_gradient(params, l.weight, *d, *below);
         std::swap(d, below);
@@ -174,40 +166,72 @@ class Mlp {
     return MatrixMap<T>(sink + (b.offset - param_begin_), b.rows, b.cols);
   }
 
-  // z <- LayerNorm(z) scale + shift, keeping x-hat and 1/std for backward
-  void normalize(const Parameters<T>& params, const Layer& l,
-                 typename MlpTape<T>::Hidden& h) const {
+  // Each column in turn, while it is in the cache: z = W x + b (W x already in h.output), then
+  // LayerNorm (keeping x-hat and 1/std for backward) and the activation, in place.
+  void bias_normalize_activate(const Parameters<T>& params, const Layer& l,
+                               typename MlpTape<T>::Hidden& h) const {
     const Eigen::Index batch = h.output.cols();
+    const auto bias = params.value(l.bias).col(0);
+    if (!shape_.layer_norm) {
+      for (Eigen::Index c = 0; c < batch; ++c) {
+        h.output.col(c) += bias;
+        activate(h.output.col(c).array());
+      }
+      return;
+    }
     const T features = T(h.output.rows());
     h.normalized.resize(h.output.rows(), batch);
     h.inv_std.resize(1, batch);
     const auto scale = params.value(l.scale).col(0).array();
     const auto shift = params.value(l.shift).col(0).array();
     for (Eigen::Index c = 0; c < batch; ++c) {
-      const T mean = h.output.col(c).mean();
-      h.normalized.col(c).array() = h.output.col(c).array() - mean;
-      const T var = h.normalized.col(c).squaredNorm() / features;
-      h.inv_std(0, c) = T(1) / std::sqrt(var + kLayerNormEpsilon);
-      h.normalized.col(c) *= h.inv_std(0, c);
-      h.output.col(c).array() = h.normalized.col(c).array() * scale + shift;
+      auto x_hat = h.normalized.col(c);
+      x_hat = h.output.col(c) + bias;
+      x_hat.array() -= x_hat.mean();
+      const T inv_std = T(1) / std::sqrt(x_hat.squaredNorm() / features + kLayerNormEpsilon);
+      h.inv_std(0, c) = inv_std;
+      x_hat *= inv_std;
+      h.output.col(c).array() = x_hat.array() * scale + shift;
+      activate(h.output.col(c).array());
     }
   }
 
-  // d: d(loss)/d(LayerNorm output) in, d(loss)/d(z) out
-  void normalize_backward(const Parameters<T>& params, T* sink, const Layer& l,
-                          const typename MlpTape<T>::Hidden& h, Matrix<T>& d) const {
-    if (sink != nullptr) {
-      gradient_of(params, sink, l.scale) +=
-          (d.array() * h.normalized.array()).rowwise().sum().matrix();
-      gradient_of(params, sink, l.shift) += d.rowwise().sum();
+  template <class Column>
+  void activate(Column&& z) const {
+    if (shape_.activation == Activation::tanh) {
+      z = z.tanh();
+    } else {
+      z = z.max(T(0));
     }
-    d.array().colwise() *= params.value(l.scale).col(0).array();  // d(loss)/d(x-hat)
+  }
+
+  // d: d(loss)/d(activation output) in, d(loss)/d(W x + b) out, column by column; the bias
+  // (and LayerNorm's scale and shift) gradients are summed into sink on the way
+  void activate_normalize_backward(const Parameters<T>& params, T* sink, const Layer& l,
+                                   const typename MlpTape<T>::Hidden& h, Matrix<T>& d) const {
     const T features = T(d.rows());
+    const bool tanh = shape_.activation == Activation::tanh;
     for (Eigen::Index c = 0; c < d.cols(); ++c) {
-      const T sum = d.col(c).sum();
-      const T dot = d.col(c).dot(h.normalized.col(c));
-      d.col(c).array() = (h.inv_std(0, c) / features) *
-                         (features * d.col(c).array() - sum - h.normalized.col(c).array() * dot);
+      auto g = d.col(c);
+      const auto y = h.output.col(c).array();
+      if (tanh) {
+        g.array() *= T(1) - y.square();
+      } else {
+        g.array() *= (y > T(0)).template cast<T>();
+      }
+      if (shape_.layer_norm) {
+        const auto x_hat = h.normalized.col(c);
+        if (sink != nullptr) {
+          gradient_of(params, sink, l.scale).col(0) += g.cwiseProduct(x_hat);
+          gradient_of(params, sink, l.shift).col(0) += g;
+        }
+        g.array() *= params.value(l.scale).col(0).array();  // d(loss)/d(x-hat)
+        const T sum = g.sum();
+        const T dot = g.dot(x_hat);
+        g.array() =
+            (h.inv_std(0, c) / features) * (features * g.array() - sum - x_hat.array() * dot);
+      }
+      if (sink != nullptr) gradient_of(params, sink, l.bias).col(0) += g;
     }
   }
 

@@ -6,7 +6,8 @@
 // not travelled that far along the expert's direction either (a target that moves with the arm,
 // as behind a pushed ball, keeps the remaining move the same while the arm follows it well)
 // and, with stall_progress, the task's object has not come that much closer to where it must go
-// (a push off the expert's line that still brings the ball toward the goal is progress);
+// (a push off the expert's line that still brings the ball toward the goal is progress, and so
+// is a carry that brings the bag toward the bin);
 // in safe_region mode, when the TCP has moved less than stall_distance;
 // after reaction_delay steps it takes over, for at least min_segment and at most max_segment
 // steps, and lets go once min_segment is done, nothing is wrong any more and (trajectory mode)
@@ -70,8 +71,7 @@ class SimulatedOperator final
             .min(0));
       v("stall_progress", stall_progress,
         Spec("trajectory: shrink of the task's distance to go (the ball to the goal, the bag to "
-             "the bin) that also "
-             "counts as progress, m; 0: not read")
+             "the bin) that also counts as progress, m; 0: not read")
             .min(0));
       v("reaction_delay", reaction_delay, Spec("steps from noticing to taking over").min(0));
       v("min_segment", min_segment, Spec("shortest takeover, steps").min(1));

@@ -3,12 +3,17 @@
 // against finite differences in double) come out of each backend within 1e-5 of OpenBLAS's, at
 // the learner's own sizes. Also how a backend is chosen.
 #include <gtest/gtest.h>
+#include <pthread.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "engine/core/random.h"
@@ -223,6 +228,74 @@ INSTANTIATE_TEST_SUITE_P(Backends, NetworksOnBackend,
                          [](const ::testing::TestParamInfo<GemmBackend>& info) {
                            return std::string(gemm_backend_name(info.param));
                          });
+
+std::atomic<int> signals_handled{0};
+extern "C" void count_signal(int) {
+  signals_handled.fetch_add(1);
+}
+
+// oneDNN's AVX-512 sgemm points the stack pointer into the heap; a signal handled on the thread
+// during a product wrote its frame there and corrupted the heap (a crash at the next free, or
+// later). A thread is sent a signal every 20 us while it runs the learner's products, with a
+// handler installed, as Ctrl-C and SIGTERM have one during training.
+TEST_P(GemmOnBackend, SignalsHandledDuringProductsLeaveTheHeapAndTheResultsIntact) {
+  BackendScope restore;
+  set_gemm_backend(GetParam());
+  struct sigaction action {};
+  action.sa_handler = count_signal;
+  sigemptyset(&action.sa_mask);
+  struct sigaction previous {};
+  ASSERT_EQ(sigaction(SIGUSR1, &action, &previous), 0);
+  signals_handled = 0;
+  // the learner's shapes (m, n, k, op_a, op_b): forward, weight and input gradients, gemv
+  const int shapes[][5] = {{256, 128, 256, 0, 0}, {256, 128, 39, 0, 0},  {1, 128, 256, 0, 0},
+                           {256, 64, 256, 0, 0},  {256, 128, 256, 1, 0}, {256, 256, 128, 0, 1},
+                           {14, 128, 256, 0, 0},  {256, 39, 128, 0, 1},  {39, 128, 256, 1, 0},
+                           {256, 128, 1, 1, 0},   {14, 256, 64, 0, 1},   {256, 64, 14, 1, 0}};
+  RandomStream rng(23);
+  struct Product {
+    Op op_a, op_b;
+    Matrix<float> a, b, first, c;
+  };
+  std::vector<Product> products;
+  for (const auto& s : shapes) {
+    Product p{Op(s[3]), Op(s[4]), {}, {}, {}, {}};
+    p.a = p.op_a == Op::none ? random_float(rng, s[0], s[2]) : random_float(rng, s[2], s[0]);
+    p.b = p.op_b == Op::none ? random_float(rng, s[2], s[1]) : random_float(rng, s[1], s[2]);
+    p.first.resize(s[0], s[1]);
+    p.c.resize(s[0], s[1]);
+    gemm<float>(p.op_a, p.op_b, 1.0f, p.a, p.b, 0.0f, p.first);
+    products.push_back(std::move(p));
+  }
+  std::atomic<bool> done{false};
+  const pthread_t computing = pthread_self();
+  std::thread sender([&] {
+    while (!done) {
+      pthread_kill(computing, SIGUSR1);
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
+  });
+  int wrong = 0;
+  for (int round = 0; round < 60; ++round) {
+    for (Product& p : products) {
+      gemm<float>(p.op_a, p.op_b, 1.0f, p.a, p.b, 0.0f, p.c);
+      wrong += p.c == p.first ? 0 : 1;
+      std::vector<char> churn(1000 + 37 * std::size_t(round));  // the heap in use meanwhile
+      churn[0] = 1;
+    }
+  }
+  done = true;
+  sender.join();
+  sigaction(SIGUSR1, &previous, nullptr);
+  EXPECT_GT(signals_handled.load(), 100) << "the signals did not come";
+  EXPECT_EQ(wrong, 0);
+  // the heap: a burst of allocations of every size, each written and freed (glibc checks its
+  // chunks' headers here and aborts on the corruption)
+  for (std::size_t size = 16; size < (1u << 22); size *= 3) {
+    std::vector<float> block(size, 1.0f);
+    EXPECT_EQ(block.back(), 1.0f);
+  }
+}
 
 TEST(GemmBackendChoice, NamesParseAndAnUnknownNameListsWhatTheBuildHas) {
   for (GemmBackend backend : available_gemm_backends()) {
