@@ -10,5 +10,7 @@ systems:
   - name: operator
     # the expert's push aims a few centimetres ahead of the ball, so its remaining move stays the
     # same while the arm pushes well: travelling 1 cm its way counts as progress too
-    # (docs/performance.md, "Settings chosen by measurement")
-    params: {stall_travel: 0.01}
+    # (docs/performance.md, "Settings chosen by measurement"); so does the ball coming 1 cm
+    # closer to the goal, on the expert's line or off it (seeds 0-2: 96%, 92%, 92% against 76%,
+    # 74%, 68% without; docs/training-notes.md)
+    params: {stall_travel: 0.01, stall_progress: 0.01}
