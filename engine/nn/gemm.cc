@@ -75,15 +75,6 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
   const auto ld = [](Eigen::Index stride, Eigen::Index rows) {
     return static_cast<int>(std::max<Eigen::Index>({stride, rows, 1}));
   };
-  if constexpr (std::is_same_v<T, float>) {
-    if (gemm_backend() == GemmBackend::onednn) {
-      onednn_sgemm(op_a == Op::none ? 'N' : 'T', op_b == Op::none ? 'N' : 'T', static_cast<int>(m),
-                   static_cast<int>(n), static_cast<int>(k), alpha, a.data(),
-                   ld(a.outerStride(), a.rows()), b.data(), ld(b.outerStride(), b.rows()), beta,
-                   c.data(), ld(c.outerStride(), c.rows()));
-      return;
-    }
-  }
   // one column or one row: a matrix-vector product (sgemm's packing costs more than it saves)
   if (n == 1 && c.cols() == 1) {  // c = alpha op(a) x + beta c, x a column of b or a row of b^T
     const int incx =
@@ -100,6 +91,17 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
               static_cast<int>(b.cols()), alpha, b.data(), ld(b.outerStride(), b.rows()), a.data(),
               incx, beta, c.data(), static_cast<int>(ld(c.outerStride(), c.rows())));
     return;
+  }
+  // matrix-vector products stay on OpenBLAS's gemv above (batch-1 inference: 3 us against
+  // oneDNN's 11, learner_bench)
+  if constexpr (std::is_same_v<T, float>) {
+    if (gemm_backend() == GemmBackend::onednn) {
+      onednn_sgemm(op_a == Op::none ? 'N' : 'T', op_b == Op::none ? 'N' : 'T', static_cast<int>(m),
+                   static_cast<int>(n), static_cast<int>(k), alpha, a.data(),
+                   ld(a.outerStride(), a.rows()), b.data(), ld(b.outerStride(), b.rows()), beta,
+                   c.data(), ld(c.outerStride(), c.rows()));
+      return;
+    }
   }
   blas(op_a == Op::none ? kNoTrans : kTrans, op_b == Op::none ? kNoTrans : kTrans,
        static_cast<int>(m), static_cast<int>(n), static_cast<int>(k), alpha, a.data(),

@@ -2,7 +2,8 @@
 // (when the build found it) reaches AVX-512 whatever OPENBLAS_CORETYPE pins OpenBLAS to, and is
 // about twice as fast on the learner's products here (docs/performance.md). The choice is made
 // once per process: OHPRL_GEMM=openblas|onednn in the environment, else the build's default.
-// Double-precision products (the gradient checks) always go through OpenBLAS.
+// Double-precision products (the gradient checks) and matrix-vector products (batch-1
+// inference: OpenBLAS's gemv is about three times faster here) always go through OpenBLAS.
 #pragma once
 
 #include <string>
