@@ -1,8 +1,8 @@
 // Every matrix product of the networks goes through gemm(): C = alpha op(A) op(B) + beta C on
 // column-major operands, straight to the chosen backend (gemm_backend.h: OpenBLAS or oneDNN)
-// with no temporary and no zero-fill. One entry
-// point lets a benchmark record the exact products of a learner step (GemmRecorder) and replay
-// them through BLAS alone, which is the yardstick for the networks' own overhead.
+// with no temporary and no zero-fill. One entry point lets a benchmark record the exact
+// products of a learner step (GemmRecorder) and replay them alone on each backend, which is the
+// yardstick for the networks' own overhead.
 #pragma once
 
 #include <Eigen/Core>

@@ -80,7 +80,7 @@ void onednn_sgemm(char trans_a, char trans_b, int m, int n, int k, float alpha, 
   // points the stack pointer into its heap buffer, so a handler's frame would be written over
   // the heap (oneDNN issue #4845; Ctrl-C during training corrupted it here). Signals that come
   // meanwhile wait until the product is done; the faults a bug would raise stay deliverable.
-  static thread_local const sigset_t asynchronous = [] {
+  static const sigset_t asynchronous = [] {
     sigset_t set;
     sigfillset(&set);
     for (int fault : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGABRT}) sigdelset(&set, fault);
