@@ -28,6 +28,11 @@ add_library(ohprl_systems
   demo/reach_reset.cc
   human/simulated_operator.cc
   human/spacemouse_operator.cc
+  human/keyboard.cc
+  human/keyboard_operator.cc
+  human/gamepad.cc
+  human/gamepad_operator.cc
+  human/evdev_gamepad.cc
   human/spacenav_source.cc
   learn/actor_step.cc
   learn/actor_terms.cc

@@ -11,6 +11,8 @@
 #include "systems/demo/reach_judge.h"
 #include "systems/demo/reach_observe.h"
 #include "systems/demo/reach_reset.h"
+#include "systems/human/gamepad_operator.h"
+#include "systems/human/keyboard_operator.h"
 #include "systems/human/simulated_operator.h"
 #include "systems/human/spacemouse_operator.h"
 #include "systems/learn/actor_step.h"
@@ -81,6 +83,9 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<LearnedPolicy>("learned_policy", "the learner's published actor as the policy");
   registry.add<SimulatedOperator>("simulated_operator", "an imperfect person who takes over");
   registry.add<SpaceMouseOperator>("spacemouse_operator", "a person at a SpaceMouse takes over");
+  registry.add<KeyboardOperator>("keyboard_operator",
+                                 "a person at the viewer window's keyboard takes over");
+  registry.add<GamepadOperator>("gamepad_operator", "a person with a gamepad (evdev) takes over");
   registry.add<RaySceneUpdate>("ray_scene", "Embree scene of the MuJoCo geoms, posed every tick");
   registry.add<DepthCamera>("depth_camera", "depth images by ray packets, as point clouds");
   registry.add<WorkspaceMapUpdate>("workspace_map", "OctoMap occupancy and the unsafe region");
