@@ -1,1 +1,7 @@
 add_subdirectory(ohprl)
+find_package(glfw3 3.3 QUIET)
+if(glfw3_FOUND)
+  add_subdirectory(viewer)
+else()
+  message(STATUS "libglfw3-dev not found: no viewer window (--view) in this build")
+endif()

@@ -18,6 +18,9 @@ packages=(
   # a real SpaceMouse operator (spacenavd's client library; its header includes Xlib.h, which
   # libspnav-dev does not pull in)
   libspnav-dev libx11-dev
+  # the --view window (apps/viewer: GLFW over GLX, Mesa's software GL) and its tests under a
+  # virtual X server, keys pressed by xdotool
+  libglfw3-dev libglx-mesa0 libgl1-mesa-dri xvfb xauth xdotool
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the experiment runner's Slurm backend, tested against a one-node cluster on this machine

@@ -21,6 +21,12 @@ add_library(ohprl_sessions
   run_outputs.cc
   session.cc
   training_session.cc
+  live_view.cc
   video_recorder.cc)
 target_link_libraries(ohprl_sessions PUBLIC ohprl_run ohprl_systems ohprl_plot ohprl_render
                                  PRIVATE opencv_videoio opencv_imgproc)
+
+# the messages between a run and its viewer window (apps/viewer): no GL, no engine
+add_library(ohprl_viewer_protocol viewer_protocol.cc)
+target_include_directories(ohprl_viewer_protocol PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ohprl_sessions PUBLIC ohprl_viewer_protocol)

@@ -12,6 +12,7 @@
 #include "engine/core/run_control.h"
 #include "engine/run/run_loop.h"
 #include "engine/run/stop_signal.h"
+#include "sessions/live_view.h"
 #include "sessions/run_outputs.h"
 #include "sessions/video_recorder.h"
 #include "systems/learn/checkpoint.h"
@@ -38,6 +39,7 @@ Evaluation load_evaluation(const std::string& checkpoint, const std::string& pip
 
 int evaluate(const EvalRequest& request) {
   install_stop_handlers();
+  check_view_request(request.view, request.screenshot);
   namespace fs = std::filesystem;
   std::vector<ConfigOverride> overrides = {{"run.episodes", std::to_string(request.episodes),
                                             "--episodes " + std::to_string(request.episodes)}};
@@ -71,15 +73,20 @@ int evaluate(const EvalRequest& request) {
   if (world.has<MujocoScene>()) info.control_dt = world.resource<MujocoScene>().control_dt;
   std::unique_ptr<VideoRecorder> video;
   if (!request.video.empty()) video = std::make_unique<VideoRecorder>(request.video, world);
+  std::unique_ptr<LiveView> view =
+      open_live_view(request.view, world, "ohprl eval " + loaded.checkpoint, request.screenshot);
   const auto start = std::chrono::steady_clock::now();
   const std::uint64_t first = world.tick();
   if (video) video->add_frame();
+  if (view) view->add_frame();
   run.run(~std::uint64_t{0}, [&](std::uint64_t) {  // until run.episodes have finished
     if (video) video->add_frame();
+    if (view) view->add_frame();
     return true;
   });
   run.finish();
   if (video) video->finish();
+  if (view) view->finish();
   info.ticks = world.tick() - first;
   info.interrupted = counted_episodes(world, info.episode_limit) < info.episode_limit;
   info.wall_seconds =

@@ -35,6 +35,8 @@ struct EvalRequest {
   std::string out;                    // empty: <run>/eval-<time>
   std::string json;                   // also write the summary here
   std::string video;                  // record entity 0 here (mp4)
+  bool view = false;                  // show entity 0 in a window (live_view.h)
+  std::string screenshot;             // with view: a PNG of the window at the end
 };
 
 /// Evaluates, writes the outputs and reports on stdout; returns the exit code.

@@ -16,6 +16,7 @@
 #include "engine/run/run_loop.h"
 #include "engine/run/stop_signal.h"
 #include "engine/schedule/profile_report.h"
+#include "sessions/live_view.h"
 #include "sessions/run_outputs.h"
 #include "sessions/video_recorder.h"
 
@@ -29,6 +30,7 @@ constexpr std::size_t kMaxTraceEvents = 4'000'000;
 
 int run_pipeline(const RunRequest& request) {
   install_stop_handlers();
+  check_view_request(request.view, request.screenshot);
   const Pipeline pipeline = load(request.pipeline);
   const std::string directory =
       request.out.empty() ? default_run_directory(pipeline.source) : request.out;
@@ -48,6 +50,8 @@ int run_pipeline(const RunRequest& request) {
   }
   std::unique_ptr<VideoRecorder> video;
   if (!request.video.empty()) video = std::make_unique<VideoRecorder>(request.video, world);
+  std::unique_ptr<LiveView> view =
+      open_live_view(request.view, world, "ohprl run " + pipeline.source, request.screenshot);
 
   RunInfo info;
   info.pipeline = pipeline.source;
@@ -62,8 +66,10 @@ int run_pipeline(const RunRequest& request) {
                                            : static_cast<std::uint64_t>(pipeline.run.ticks);
   try {
     if (video) video->add_frame();
+    if (view) view->add_frame();
     info.ticks = run.run(total, [&](std::uint64_t done) {
       if (video) video->add_frame();
+      if (view) view->add_frame();
       const auto now = std::chrono::steady_clock::now();
       if (progress && now - last_print > std::chrono::milliseconds(200)) {
         last_print = now;
@@ -80,6 +86,7 @@ int run_pipeline(const RunRequest& request) {
       return true;
     });
     run.finish();
+    if (view) view->finish();
   } catch (const std::exception& e) {
     info.failure = e.what();
     info.ticks = world.tick();

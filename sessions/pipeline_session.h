@@ -11,9 +11,11 @@ namespace ohprl::sessions {
 
 struct RunRequest {
   PipelineChoice pipeline;
-  std::string out;    // empty: runs/<name>-<time>
-  std::string json;   // also write the summary here
-  std::string video;  // record entity 0 here (mp4)
+  std::string out;         // empty: runs/<name>-<time>
+  std::string json;        // also write the summary here
+  std::string video;       // record entity 0 here (mp4)
+  bool view = false;       // show entity 0 in a window (live_view.h)
+  std::string screenshot;  // with view: a PNG of the window at the end
 };
 
 /// Runs, writes every output and reports on stdout; returns the exit code.

@@ -17,6 +17,7 @@
 #include "engine/run/training_run.h"
 #include "engine/schedule/profiler.h"
 #include "sessions/learner_outputs.h"
+#include "sessions/live_view.h"
 #include "sessions/metrics_file.h"
 #include "sessions/progress.h"
 #include "sessions/recording.h"
@@ -54,6 +55,7 @@ void record_for_training(const PipelineChoice& choice, std::int64_t wanted,
 
 int train(const TrainRequest& request) {
   install_stop_handlers();
+  check_view_request(request.view, request.screenshot);
   std::string directory;
   PipelineChoice choice = request.pipeline;
   if (!request.resume.empty()) {
@@ -80,6 +82,8 @@ int train(const TrainRequest& request) {
   Profiler acting_profiler(acting_size, workers), learner_profiler(learner_size, workers);
   TrainingRun run(pipeline, &acting_profiler, &learner_profiler);
   World& world = run.world();
+  std::unique_ptr<LiveView> view =
+      open_live_view(request.view, world, "ohprl train " + choice.file, request.screenshot);
   RunInfo info;
   info.pipeline = choice.file;
   describe_method(pipeline, info);
@@ -102,6 +106,7 @@ int train(const TrainRequest& request) {
   const std::int64_t first_update = learns ? world.resource<ActorNetwork>().iterations : 0;
   std::atomic<std::int64_t> learner_updates{0};  // since the start of this process
   const auto after_step = [&] {
+    if (view) view->add_frame();
     if (logs) metrics->append_new(world.resource<EpisodeLog>().records);
     const auto now = std::chrono::steady_clock::now();
     if (now - last > std::chrono::seconds(terminal ? 1 : 30)) {
@@ -136,6 +141,7 @@ int train(const TrainRequest& request) {
       }
     }
     run.finish();
+    if (view) view->finish();
   } catch (const std::exception& e) {
     info.failure = e.what();
   }

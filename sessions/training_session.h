@@ -18,6 +18,8 @@ struct TrainRequest {
   std::string out;          // the run directory; empty: runs/<name>-<time>
   std::string resume;       // a run directory to continue, or empty
   std::int64_t demonstrations = 20;  // successful expert episodes recorded into D_p
+  bool view = false;                 // show entity 0 in a window while training (live_view.h)
+  std::string screenshot;            // with view: a PNG of the window at the end
 };
 
 /// Trains, writes every output and reports on stdout; returns the exit code.

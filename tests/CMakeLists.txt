@@ -126,3 +126,16 @@ ohprl_test(systems_reward_test
   SOURCES systems/reward/reward_classifier_test.cc systems/reward/reward_model_test.cc
           systems/reward/classifier_training_test.cc systems/reward/reward_features_test.cc
   LIBS ohprl_systems ohprl_testing ohprl_run)
+
+ohprl_test(apps_viewer_test
+  SOURCES apps/viewer_test.cc
+  LIBS ohprl_render mujoco::mujoco opencv_imgcodecs opencv_imgproc opencv_core)
+target_compile_definitions(apps_viewer_test PRIVATE OHPRL_BINARY="$<TARGET_FILE:ohprl>")
+add_dependencies(apps_viewer_test ohprl)
+if(TARGET ohprl-viewer)
+  add_dependencies(apps_viewer_test ohprl-viewer)
+endif()
+
+ohprl_test(sessions_viewer_protocol_test
+  SOURCES sessions/viewer_protocol_test.cc
+  LIBS ohprl_viewer_protocol)

@@ -14,6 +14,8 @@ int eval(const Args& args) {
   request.episodes = args.integer("episodes", 1).value_or(50);
   if (auto seed = args.integer("seed", 0)) request.seed = static_cast<std::uint64_t>(*seed);
   request.out = args.value("out").value_or("");
+  request.view = args.has("view");
+  request.screenshot = args.value("screenshot").value_or("");
   request.json = args.value("json").value_or("");
   request.video = args.value("video").value_or("");
   return sessions::evaluate(request);
@@ -33,6 +35,7 @@ Command eval_command() {
                 {"json", "FILE", "also write {episodes, success_rate, mean_time_s} here"},
                 {"video", "FILE.mp4", "record entity 0 from the front camera"},
                 {"set", "KEY=VALUE", "override a pipeline key", true}};
+  for (FlagSpec& f : view_flags()) spec.flags.push_back(std::move(f));
   spec.details =
       "Loads the pipeline in its evaluate mode (pipelines/base/ohp.yaml: the policy's mean\n"
       "action, the operator, the recorder and the learner off, success by the task's detector),\n"

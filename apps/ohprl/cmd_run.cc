@@ -10,6 +10,8 @@ int run(const Args& args) {
   sessions::RunRequest request;
   request.pipeline = pipeline_choice(args);
   request.out = args.value("out").value_or("");
+  request.view = args.has("view");
+  request.screenshot = args.value("screenshot").value_or("");
   request.json = args.value("json").value_or("");
   request.video = args.value("video").value_or("");
   return sessions::run_pipeline(request);
@@ -26,6 +28,7 @@ Command run_command() {
   spec.flags.push_back({"out", "DIR", "output directory (default runs/<name>-<time>)"});
   spec.flags.push_back({"json", "FILE", "also write {episodes, success_rate, mean_time_s} here"});
   spec.flags.push_back({"video", "FILE.mp4", "record entity 0 from the front camera"});
+  for (FlagSpec& f : view_flags()) spec.flags.push_back(std::move(f));
   spec.details =
       "DIR receives pipeline.yaml (the fully-resolved pipeline: `ohprl run DIR/pipeline.yaml`\n"
       "repeats the run), metrics.csv, summary.json, plots/*.png, profile.txt and profile.csv.\n"

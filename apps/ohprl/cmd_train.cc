@@ -10,6 +10,8 @@ int train(const Args& args) {
   sessions::TrainRequest request;
   request.pipeline = pipeline_choice(args, /*positional=*/args.positional_count() > 0);
   request.out = args.value("out").value_or("");
+  request.view = args.has("view");
+  request.screenshot = args.value("screenshot").value_or("");
   request.resume = args.value("resume").value_or("");
   request.demonstrations = args.integer("demos", 1).value_or(20);
   if (request.resume.empty() && args.positional_count() == 0) {
@@ -29,6 +31,7 @@ Command train_command() {
   spec.flags.push_back({"out", "DIR", "run directory (default runs/<name>-<time>)"});
   spec.flags.push_back({"resume", "DIR", "continue the run in DIR from its checkpoint"});
   spec.flags.push_back({"demos", "N", "successful expert episodes recorded for D_p (default 20)"});
+  for (FlagSpec& f : view_flags()) spec.flags.push_back(std::move(f));
   spec.details =
       "Records --demos successful episodes of the task's expert into DIR/demos.safetensors (the\n"
       "pipeline's demonstrate mode; they prefill D_p), then trains for run.ticks environment\n"

@@ -37,6 +37,13 @@ std::string overview() {
 
 }  // namespace
 
+std::vector<FlagSpec> view_flags() {
+  return {{"view", "", "show entity 0 live in a window (needs DISPLAY); closing it stops the run"},
+          {"screenshot", "FILE.png",
+           "with --view: a picture of the window at the end, and the "
+           "state it shows in FILE.png.json"}};
+}
+
 std::vector<FlagSpec> pipeline_flags() {
   return {{"ticks", "N", "ticks to run (run.ticks)"},
           {"episodes", "N", "run until N episodes have finished (run.episodes)"},

@@ -34,6 +34,8 @@ Command systems_command();
 Command methods_command();
 Command experiment_command();
 
+/// --view and --screenshot (sessions/live_view.h).
+[[nodiscard]] std::vector<FlagSpec> view_flags();
 /// Flags that override the pipeline's `run:` section, --mode and --set.
 [[nodiscard]] std::vector<FlagSpec> pipeline_flags();
 /// Those flags as overrides, in a fixed order, each numeric one checked here (a UsageError

@@ -39,6 +39,20 @@ class UnsafeGrid {
                                  std::uint8_t* label = nullptr,
                                  Eigen::Vector3d* nearest = nullptr) const;
   [[nodiscard]] std::size_t unsafe_cells() const;
+  /// Calls visit(centre, label) for every unsafe cell, x fastest, then y, then z (the viewer
+  /// draws runs along x as one box).
+  template <class Visit>
+  void for_each_unsafe(Visit&& visit) const {
+    for (int z = 0; z < size_.z(); ++z) {
+      for (int y = 0; y < size_.y(); ++y) {
+        for (int x = 0; x < size_.x(); ++x) {
+          const Eigen::Vector3i c(x, y, z);
+          const std::uint8_t label = labels_[index(c)];
+          if (label != kSafe) visit(centre_of(c), label);
+        }
+      }
+    }
+  }
   [[nodiscard]] double resolution() const noexcept { return resolution_; }
   [[nodiscard]] const Bounds& bounds() const noexcept { return bounds_; }
 

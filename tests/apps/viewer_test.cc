@@ -1,0 +1,334 @@
+// The viewer window (`--view`) under Xvfb: after 100 steps its screenshot shows the arm where the
+// model puts it for the state the run reports (compared with an offscreen picture of that state
+// and of the arm moved elsewhere), the unsafe region is drawn, closing the window stops a
+// training run with its checkpoint (exit 130), and without DISPLAY the error names it. Needs
+// Xvfb and the viewer (libglfw3-dev), and xdotool for the keys; skipped without them unless
+// OHPRL_VIEW_TEST=required (CI). A key held in the window (xdotool, through the X server) is a
+// takeover of the keyboard operator, and the person's pipeline keeps its pace.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "systems/sim/scene_renderer.h"
+#include "tests/support/shell_command.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ohprl::testing::run_command;
+
+const std::string kViewer = fs::path(OHPRL_BINARY).parent_path().string() + "/ohprl-viewer";
+
+bool required() {
+  const char* v = std::getenv("OHPRL_VIEW_TEST");
+  return v != nullptr && std::string(v) == "required";
+}
+
+// An X server of its own: Xvfb picks a free display and writes its number to a pipe.
+class VirtualDisplay {
+ public:
+  VirtualDisplay() {
+    int fds[2];
+    if (::pipe(fds) != 0) return;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const int devnull = ::open("/dev/null", O_WRONLY);
+      ::dup2(devnull, STDOUT_FILENO);
+      ::dup2(devnull, STDERR_FILENO);
+      ::close(fds[0]);
+      const std::string fd = std::to_string(fds[1]);
+      ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1024x768x24", "-nolisten",
+               "tcp", static_cast<char*>(nullptr));
+      ::_exit(99);
+    }
+    ::close(fds[1]);
+    // the number, then a newline: read both (Xvfb dies when its second write finds no reader)
+    std::string text;
+    pollfd p{fds[0], POLLIN, 0};
+    char c = 0;
+    while (text.find('\n') == std::string::npos && ::poll(&p, 1, 20000) == 1 &&
+           ::read(fds[0], &c, 1) == 1) {
+      text += c;
+    }
+    if (text.find('\n') != std::string::npos)
+      display_ = ":" + std::to_string(std::atoi(text.c_str()));
+    reader_ = fds[0];
+  }
+  ~VirtualDisplay() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGTERM);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    if (reader_ >= 0) ::close(reader_);
+  }
+  [[nodiscard]] const std::string& display() const { return display_; }
+
+ private:
+  pid_t pid_ = -1;
+  int reader_ = -1;
+  std::string display_;
+};
+
+class Viewer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const bool have =
+        ::access(kViewer.c_str(), X_OK) == 0 && run_command("command -v Xvfb").code == 0;
+    if (!have) {
+      if (required())
+        FAIL() << "OHPRL_VIEW_TEST=required, but Xvfb or " << kViewer << " is missing";
+      GTEST_SKIP() << "no Xvfb or no viewer in this build (libglfw3-dev)";
+    }
+    dir_ = (fs::temp_directory_path() / ("ohprl-view-" + std::to_string(::getpid()))).string();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    x_ = std::make_unique<VirtualDisplay>();
+    ASSERT_FALSE(x_->display().empty()) << "Xvfb did not start";
+  }
+  void TearDown() override {
+    x_.reset();
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  [[nodiscard]] std::string ohprl(const std::string& args) const {
+    return "DISPLAY=" + x_->display() + " " + OHPRL_BINARY + " " + args;
+  }
+  std::string dir_;
+  std::unique_ptr<VirtualDisplay> x_;
+};
+
+// the numbers of the JSON array after "key": in the screenshot's state file
+std::vector<double> json_array(const std::string& text, const std::string& key) {
+  const auto at = text.find("\"" + key + "\": [");
+  if (at == std::string::npos) return {};
+  std::istringstream in(text.substr(text.find('[', at) + 1));
+  std::vector<double> values;
+  for (double v; in >> v;) {
+    values.push_back(v);
+    char separator = 0;
+    in >> separator;
+    if (separator == ']') break;
+  }
+  return values;
+}
+
+cv::Mat offscreen(const mjModel* m, mjData* d, const std::vector<double>& qpos) {
+  mju_copy(d->qpos, qpos.data(), m->nq);
+  mj_forward(m, d);
+  ohprl::SceneRenderer renderer(m, 640, 480);
+  std::vector<unsigned char> rgb;
+  renderer.render(d, "front", rgb);
+  return cv::Mat(480, 640, CV_8UC3, rgb.data()).clone();
+}
+
+int difference(const cv::Vec3b& a, const cv::Vec3b& b) {
+  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+}
+
+pid_t child_named(pid_t parent, const std::string& name);
+
+bool in_overlay(int x, int y) {  // the text the window draws over the scene
+  return (x < 280 && y < 150) || (x > 320 && y > 440);
+}
+
+TEST_F(Viewer, TheScreenshotShowsTheArmWhereTheModelPutsIt) {
+  const std::string shot = dir_ + "/shot.png";
+  const auto r = run_command(ohprl("run " OHPRL_SOURCE_DIR "/pipelines/tasks/press_bell.yaml "
+                                   "--policy expert --ticks 100 --view --screenshot " +
+                                   shot + " --out " + dir_ + "/run"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(shot + ".json");
+  std::stringstream state;
+  state << in.rdbuf();
+  EXPECT_NE(state.str().find("\"tick\": 100"), std::string::npos) << state.str();
+  std::vector<double> qpos = json_array(state.str(), "qpos");
+
+  char error[1000] = "";
+  mjModel* m =
+      mj_loadXML(OHPRL_SOURCE_DIR "/assets/tasks/press_bell.xml", nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  ASSERT_EQ(qpos.size(), static_cast<std::size_t>(m->nq)) << state.str();
+  mjData* d = mj_makeData(m);
+  const cv::Mat expected = offscreen(m, d, qpos);
+  std::vector<double> moved = qpos;
+  moved[0] += 0.9;  // the arm turned away about its base and folded: its pixels move
+  moved[1] -= 0.5;
+  const cv::Mat elsewhere = offscreen(m, d, moved);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+
+  cv::Mat seen = cv::imread(shot, cv::IMREAD_COLOR);
+  ASSERT_FALSE(seen.empty());
+  ASSERT_EQ(seen.cols, 640);
+  ASSERT_EQ(seen.rows, 480);
+  cv::cvtColor(seen, seen, cv::COLOR_BGR2RGB);
+
+  // where the arm is in one state and not in the other, the window must look like the model's
+  // state, not like the arm moved elsewhere
+  long long mask = 0, to_expected = 0, to_elsewhere = 0, tinted = 0;
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      if (in_overlay(x, y)) continue;
+      const cv::Vec3b s = seen.at<cv::Vec3b>(y, x);
+      const cv::Vec3b e = expected.at<cv::Vec3b>(y, x);
+      const cv::Vec3b o = elsewhere.at<cv::Vec3b>(y, x);
+      if (difference(e, o) > 90) {
+        ++mask;
+        to_expected += difference(s, e);
+        to_elsewhere += difference(s, o);
+      } else if (s[0] > e[0] + 15 && s[2] + 15 < e[2]) {
+        ++tinted;  // redder and less blue than the bare scene: the unsafe region drawn over it
+      }
+    }
+  }
+  ASSERT_GT(mask, 3000) << "the two states barely differ on screen";
+  EXPECT_LT(to_expected, to_elsewhere / 4)
+      << "the window's arm pixels: " << to_expected / mask << " per pixel from the model's state, "
+      << to_elsewhere / mask << " from the arm moved elsewhere";
+  EXPECT_GT(tinted, 1000) << "the unsafe region is not drawn";
+}
+
+TEST_F(Viewer, ClosingTheWindowStopsTrainingWithItsCheckpoint) {
+  const std::string out = dir_ + "/train";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, STDOUT_FILENO);
+    ::dup2(devnull, STDERR_FILENO);
+    ::setenv("DISPLAY", x_->display().c_str(), 1);
+    ::execl(OHPRL_BINARY, "ohprl", "train", OHPRL_SOURCE_DIR "/pipelines/press_bell.yaml",
+            "--ticks", "100000", "--demos", "1", "--view", "--out", out.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(99);
+  }
+  pid_t window = -1;
+  for (int i = 0; i < 1200 && window < 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    window = child_named(child, "ohprl-viewer");
+  }
+  ASSERT_GT(window, 0) << "the training run opened no window";
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // training under way
+  ::kill(window, SIGTERM);  // the viewer closes its window as its close button does
+  int status = 0;
+  for (int i = 0; i < 1200; ++i) {  // a minute at most
+    if (::waitpid(child, &status, WNOHANG) == child) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (i == 1199) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      FAIL() << "the run did not stop when its window closed";
+    }
+  }
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_TRUE(fs::exists(out + "/checkpoint.safetensors"));
+  EXPECT_TRUE(fs::exists(out + "/summary.json"));
+}
+
+// the run's children named `name` (the window is the run's ohprl-viewer)
+pid_t child_named(pid_t parent, const std::string& name) {
+  std::ifstream list("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) +
+                     "/children");
+  for (pid_t p; list >> p;) {
+    std::ifstream comm("/proc/" + std::to_string(p) + "/comm");
+    std::string n;
+    comm >> n;
+    if (n == name) return p;
+  }
+  return -1;
+}
+
+TEST_F(Viewer, AKeyHeldInTheWindowIsATakeoverOfTheKeyboardOperator) {
+  if (run_command("command -v xdotool").code != 0) {
+    if (required()) FAIL() << "OHPRL_VIEW_TEST=required, but xdotool is missing";
+    GTEST_SKIP() << "no xdotool to press keys";
+  }
+  // the person's pipeline at 20 steps a second: 150 steps, the first episode 100 of them
+  const std::string out = dir_ + "/keys";
+  const auto started = std::chrono::steady_clock::now();
+  const pid_t run = ::fork();
+  if (run == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, STDOUT_FILENO);
+    ::dup2(devnull, STDERR_FILENO);
+    ::setenv("DISPLAY", x_->display().c_str(), 1);
+    ::execl(OHPRL_BINARY, "ohprl", "train", OHPRL_SOURCE_DIR "/pipelines/press_bell_keyboard.yaml",
+            "--ticks", "150", "--demos", "1", "--view", "--set", "run.steps_per_second=20", "--out",
+            out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(99);
+  }
+  pid_t window = -1;
+  for (int i = 0; i < 1200 && window < 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    window = child_named(run, "ohprl-viewer");
+  }
+  ASSERT_GT(window, 0) << "no window";
+  // space (hold still) held for 3 s of the first episode's 5, through the X server to the window
+  const std::string x = "DISPLAY=" + x_->display() + " xdotool ";
+  std::string id;
+  for (int i = 0; i < 100 && id.empty(); ++i) {
+    id = run_command(x + "search --name 'ohprl train' 2>/dev/null | head -1").output;
+    if (id.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_FALSE(id.empty());
+  id = id.substr(0, id.find('\n'));
+  ASSERT_EQ(run_command(x + "windowfocus --sync " + id + " keydown space").code, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  ASSERT_EQ(run_command(x + "keyup space").code, 0);
+  int status = 0;
+  ::waitpid(run, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  const double took =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_GT(took, 7.0) << "150 steps at 20 a second take 7.5 s at least";
+  // metrics.csv: the first episode's takeover steps and segments (columns 8 and 9)
+  std::ifstream metrics(out + "/metrics.csv");
+  std::string header, row;
+  std::getline(metrics, header);
+  std::getline(metrics, row);
+  std::vector<std::string> cells;
+  std::stringstream line(row);
+  for (std::string c; std::getline(line, c, ',');) cells.push_back(c);
+  ASSERT_GE(cells.size(), 9u) << row;
+  EXPECT_GE(std::stoi(cells[7]), 40) << "takeover steps of 100: " << row;
+  EXPECT_LE(std::stoi(cells[7]), 80) << "takeover steps of 100: " << row;
+  EXPECT_EQ(std::stoi(cells[8]), 1) << "one key held is one takeover: " << row;
+}
+
+TEST(ViewerWithoutDisplay, TheErrorNamesDisplayAndNoViewOpensNoDisplay) {
+  const std::string out =
+      (fs::temp_directory_path() / ("ohprl-noview-" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  const auto r = run_command("env -u DISPLAY " OHPRL_BINARY " run " OHPRL_SOURCE_DIR
+                             "/pipelines/tasks/press_bell.yaml --policy expert --ticks 5 --view "
+                             "--out " +
+                             out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("DISPLAY"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "refused before it wrote anything";
+  // no --view: a display that does not exist is never touched
+  const auto plain = run_command("DISPLAY=:999 " OHPRL_BINARY " run " OHPRL_SOURCE_DIR
+                                 "/pipelines/tasks/press_bell.yaml --policy expert --ticks 5 "
+                                 "--out " +
+                                 out);
+  EXPECT_EQ(plain.code, 0) << plain.output;
+  fs::remove_all(out);
+}
+
+}  // namespace
