@@ -10,7 +10,10 @@ systems:
   - name: operator
     # the gripper is the policy's here: a person does not let go of a takeover while the policy
     # would open the fingers on the bag (or close them on nothing)
-    params: {gripper_agreement: 0.5}
+    # The bag coming 1 cm closer to the bin across the table counts as progress, on the expert's
+    # line or off it (seeds 0-2: 84%, 68%, 82% against 60%, 76%, 64% without, the operator's
+    # share a quarter of what it was; docs/training-notes.md)
+    params: {gripper_agreement: 0.5, stall_progress: 0.01}
   - name: base
     # no entropy in the critic's backup (HIL-SERL's choice) on this task, by measurement: with it
     # the soft values of these 70-step, 5-dimension episodes are dominated by -alpha log pi (about
