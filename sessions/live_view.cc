@@ -224,12 +224,16 @@ void LiveView::add_frame() {
   }
   f.status = names.str();
   f.status_values = values.str();
-  channel_->send(viewer::MessageType::frame, viewer::encode(f), /*droppable=*/true);
+  if (channel_->send(viewer::MessageType::frame, viewer::encode(f), /*droppable=*/true)) {
+    ++frames_sent_;
+  }
   last_frame_ = std::move(f);
 }
 
 void LiveView::finish() {
   poll_window();
+  std::cerr << "--view: " << frames_sent_ << " frames sent to the window, " << channel_->dropped()
+            << " dropped while it was busy\n";
   if (channel_->closed()) {
     if (!screenshot_.empty()) {
       throw RuntimeError("--screenshot: the viewer window was closed before the end");

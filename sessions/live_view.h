@@ -46,6 +46,7 @@ class LiveView {
   std::int64_t region_updates_ = -1;  // the map update last sent
   bool told_closed_ = false;
   viewer::Frame last_frame_;
+  std::uint64_t frames_sent_ = 0;
 };
 
 /// Refuses --view without DISPLAY, and --screenshot without --view, before a run writes anything.

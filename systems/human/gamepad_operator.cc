@@ -68,8 +68,6 @@ void GamepadOperator::prepare(SystemContext& context) const {
   if (context.entities() != 1) {
     throw std::invalid_argument("one person drives one arm: the pipeline needs run.entities: 1");
   }
-  GamepadDevice& device = context.write<GamepadDevice>();
-  if (device.source == nullptr) device.source = open_evdev_gamepad(params_.device);
 }
 
 bool GamepadOperator::held(const GamepadReading& r, int control) const {
@@ -78,7 +76,9 @@ bool GamepadOperator::held(const GamepadReading& r, int control) const {
 }
 
 void GamepadOperator::run(SystemContext& context, const View& data) const {
-  const GamepadReading r = data.get<GamepadDevice>().source->read();
+  GamepadDevice& device = data.get<GamepadDevice>();
+  if (device.source == nullptr) device.source = open_evdev_gamepad(params_.device);
+  const GamepadReading r = device.source->read();
   const ArmAction& proposal = data.get<PolicyAction>()[0].action;
   OperatorAction& out = data.get<OperatorAction>()[0];
   if (success_ >= 0) context.write<OperatorLabel>()[0].success_held = r.pressed(success_);

@@ -8,7 +8,8 @@
 // front camera's side (left stick: move in the table's plane, right stick up / down: raise /
 // lower, right stick sideways: turn). close / open buttons close or open the gripper while held
 // (and take over); success, when set, is the "this is a success" button for reward labels.
-// The pad is read through Linux evdev (evdev_gamepad.h): `device: auto` takes the first one.
+// The pad is read through Linux evdev (evdev_gamepad.h): `device: auto` takes the first one,
+// opened at the first step (unless a test put a fake in GamepadDevice).
 #pragma once
 
 #include <array>
@@ -24,8 +25,7 @@
 namespace ohprl {
 
 class GamepadOperator final
-    : public TypedSystem<Phase::decide, GamepadDevice, Created<GamepadDevice>, const PolicyAction,
-                         OperatorAction> {
+    : public TypedSystem<Phase::decide, GamepadDevice, const PolicyAction, OperatorAction> {
  public:
   struct Params {
     std::string device = "auto";
