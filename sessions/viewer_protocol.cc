@@ -50,7 +50,7 @@ class Reader {
     if (n > bytes_.size() / sizeof(T)) throw std::runtime_error("viewer message: bad length");
     need(n * sizeof(T));
     std::vector<T> values(n);
-    std::memcpy(values.data(), bytes_.data() + at_, n * sizeof(T));
+    if (n > 0) std::memcpy(values.data(), bytes_.data() + at_, n * sizeof(T));
     at_ += n * sizeof(T);
     return values;
   }

@@ -96,7 +96,8 @@ ViewerWindow::~ViewerWindow() {
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
   if (window_) glfwDestroyWindow(window_);
-  glfwTerminate();
+  // no glfwTerminate(): it unloads Mesa's driver, whose few leftover allocations would then be
+  // reported by LeakSanitizer from an unknown module (scripts/lsan.supp names the driver)
   mj_deleteData(data_);
   mj_deleteModel(model_);
 }

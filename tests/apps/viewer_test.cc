@@ -287,7 +287,14 @@ TEST_F(Viewer, AKeyHeldInTheWindowIsATakeoverOfTheKeyboardOperator) {
   }
   ASSERT_FALSE(id.empty());
   id = id.substr(0, id.find('\n'));
-  ASSERT_EQ(run_command(x + "windowfocus --sync " + id + " keydown space").code, 0);
+  // the window may be found before it is mapped (and can take focus): try for a few seconds
+  bool focused = false;
+  for (int i = 0; i < 50 && !focused; ++i) {
+    focused = run_command(x + "windowfocus --sync " + id).code == 0;
+    if (!focused) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(focused) << "xdotool could not give the window the focus";
+  ASSERT_EQ(run_command(x + "keydown space").code, 0);
   std::this_thread::sleep_for(std::chrono::seconds(3));
   ASSERT_EQ(run_command(x + "keyup space").code, 0);
   int status = 0;
