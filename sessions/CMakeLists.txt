@@ -27,6 +27,6 @@ target_link_libraries(ohprl_sessions PUBLIC ohprl_run ohprl_systems ohprl_plot o
                                  PRIVATE opencv_videoio opencv_imgproc)
 
 # the messages between a run and its viewer window (apps/viewer): no GL, no engine
-add_library(ohprl_viewer_protocol viewer_protocol.cc)
+add_library(ohprl_viewer_protocol viewer_protocol.cc region_boxes.cc)
 target_include_directories(ohprl_viewer_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ohprl_sessions PUBLIC ohprl_viewer_protocol)

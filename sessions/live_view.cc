@@ -81,6 +81,9 @@ LiveView::LiveView(World& world, const std::string& title, std::string screensho
   if (model_fd < 0) throw RuntimeError("--view: cannot create a temporary model file in /tmp");
   ::close(model_fd);
   mj_saveModel(world.resource<MujocoScene>().model.get(), model_path, nullptr, 0);
+  // a little under the control period, so that a run paced at the control rate sends every step
+  frame_interval_ = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(0.8 * world.resource<MujocoScene>().control_dt));
 
   int fds[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
@@ -97,9 +100,11 @@ LiveView::LiveView(World& world, const std::string& title, std::string screensho
   posix_spawnattr_setsigmask(&attributes, &none);  // a signal mask the run holds is not its
   posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   std::string fd_text = "3";
-  std::vector<char*> argv = {const_cast<char*>(program.c_str()), model_path,
-                             const_cast<char*>(fd_text.c_str()), const_cast<char*>(title.c_str()),
-                             nullptr};
+  // the window draws the run's frames at most at the control rate (real time)
+  std::string rate = std::to_string(1.0 / world.resource<MujocoScene>().control_dt);
+  std::vector<char*> argv = {
+      const_cast<char*>(program.c_str()), model_path,  const_cast<char*>(fd_text.c_str()),
+      const_cast<char*>(title.c_str()),   rate.data(), nullptr};
   const int spawned =
       ::posix_spawn(&pid_, program.c_str(), &actions, &attributes, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -170,6 +175,18 @@ void LiveView::add_frame() {
   poll_window();
   if (channel_->closed()) return;
   send_region();
+  // at most the control rate in real time: a faster run's other states would not be drawn, and
+  // each message wakes the window's process, which takes a core from a 2-worker learner
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_sent_ < frame_interval_) return;
+  last_sent_ = now;
+  viewer::Frame f = current_frame();
+  if (channel_->send(viewer::MessageType::frame, viewer::encode(f), /*droppable=*/true)) {
+    ++frames_sent_;
+  }
+}
+
+viewer::Frame LiveView::current_frame() const {
   const mjModel* model = world_.resource<MujocoScene>().model.get();
   const mjData* data = world_.components<SimState>()[0].data.get();
   viewer::Frame f;
@@ -224,10 +241,7 @@ void LiveView::add_frame() {
   }
   f.status = names.str();
   f.status_values = values.str();
-  if (channel_->send(viewer::MessageType::frame, viewer::encode(f), /*droppable=*/true)) {
-    ++frames_sent_;
-  }
-  last_frame_ = std::move(f);
+  return f;
 }
 
 void LiveView::finish() {
@@ -242,6 +256,7 @@ void LiveView::finish() {
   }
   if (screenshot_.empty()) return;
   // the last frame must reach the window whole, then the picture is taken of it
+  last_frame_ = current_frame();
   channel_->flush(10000);
   channel_->send(viewer::MessageType::frame, viewer::encode(last_frame_));
   channel_->send(viewer::MessageType::screenshot, viewer::text_payload(screenshot_));

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <bitset>
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -37,6 +38,7 @@ class LiveView {
 
  private:
   void poll_window();
+  [[nodiscard]] viewer::Frame current_frame() const;
   void send_region();
   World& world_;
   std::string screenshot_;
@@ -47,6 +49,8 @@ class LiveView {
   bool told_closed_ = false;
   viewer::Frame last_frame_;
   std::uint64_t frames_sent_ = 0;
+  std::chrono::steady_clock::duration frame_interval_{};
+  std::chrono::steady_clock::time_point last_sent_{};
 };
 
 /// Refuses --view without DISPLAY, and --screenshot without --view, before a run writes anything.

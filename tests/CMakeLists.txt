@@ -138,4 +138,4 @@ endif()
 
 ohprl_test(sessions_viewer_protocol_test
   SOURCES sessions/viewer_protocol_test.cc
-  LIBS ohprl_viewer_protocol)
+  LIBS ohprl_viewer_protocol ohprl_core)

@@ -19,7 +19,11 @@ namespace {
 
 constexpr int kWidth = 640, kHeight = 480;  // the scenes' offscreen size: a screenshot compares
 constexpr int kMaxRegionBoxes = 20000;
-constexpr auto kFrameInterval = std::chrono::milliseconds(33);  // draw at most 30 times a second
+// the unsafe region is drawn in 2 cm cells: each box costs a software GL about 50 us a frame,
+// and a table's inflated obstacle at the map's 1 cm is some 500 boxes even merged
+constexpr double kRegionDisplayCell = 0.02;
+// the camera's motion is drawn at most 30 times a second, the run's frames at its control rate
+constexpr auto kFrameInterval = std::chrono::milliseconds(33);
 
 static_assert(GLFW_KEY_LAST + 1 == kKeyCount, "keyboard.h numbers keys as GLFW does");
 static_assert(GLFW_KEY_UP == 265 && GLFW_KEY_SPACE == 32 && GLFW_KEY_A == 65 &&
@@ -43,7 +47,10 @@ ViewerWindow* owner(GLFWwindow* w) {
 
 }  // namespace
 
-ViewerWindow::ViewerWindow(const std::string& model_path, const std::string& title) {
+ViewerWindow::ViewerWindow(const std::string& model_path, const std::string& title,
+                           double frame_rate)
+    : frame_interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(0.8 / (frame_rate > 0 ? frame_rate : 10.0)))) {
   mju_user_error = on_mujoco_error;
   model_ = mj_loadModel(model_path.c_str(), nullptr);
   if (model_ == nullptr) throw std::runtime_error("cannot load the model '" + model_path + "'");
@@ -162,34 +169,12 @@ void ViewerWindow::handle(const Message& message, Channel& channel) {
                                  " joint positions for a model with " + std::to_string(model_->nq));
       }
       frame_ = std::move(f);
-      dirty_ = true;
+      new_frame_ = true;
       break;
     }
     case MessageType::region: {
       region_ = decode_region(message.payload);
-      // runs of neighbouring cells along x (the grid's order) become one box each
-      boxes_.clear();
-      box_labels_.clear();
-      const double c = region_.cell;
-      for (std::size_t i = 0; i < region_.labels.size();) {
-        std::size_t j = i + 1;
-        const float* a = &region_.centres[3 * i];
-        while (j < region_.labels.size()) {
-          const float* b = &region_.centres[3 * j];
-          const float* p = &region_.centres[3 * (j - 1)];
-          if (region_.labels[j] != region_.labels[i] || std::abs(b[1] - a[1]) > 1e-5 ||
-              std::abs(b[2] - a[2]) > 1e-5 || std::abs(b[0] - p[0] - c) > 1e-4 * c + 1e-6) {
-            break;
-          }
-          ++j;
-        }
-        const float* last = &region_.centres[3 * (j - 1)];
-        boxes_.insert(boxes_.end(),
-                      {(a[0] + last[0]) / 2.0, static_cast<double>(a[1]), static_cast<double>(a[2]),
-                       (last[0] - a[0] + c) / 2.0, c / 2.0, c / 2.0});
-        box_labels_.push_back(region_.labels[i]);
-        i = j;
-      }
+      boxes_ = merge_cells(region_, kRegionDisplayCell);
       dirty_ = true;
       break;
     }
@@ -210,13 +195,13 @@ void ViewerWindow::handle(const Message& message, Channel& channel) {
 }
 
 void ViewerWindow::add_region_geoms() {
-  const std::size_t n = box_labels_.size();
-  for (std::size_t i = 0; i < n && scene_.ngeom < scene_.maxgeom; ++i) {
-    const float keep_out[4] = {0.9f, 0.1f, 0.1f, 0.22f};
-    const float obstacle[4] = {1.0f, 0.55f, 0.0f, 0.12f};
+  const float keep_out[4] = {0.9f, 0.1f, 0.1f, 0.22f};
+  const float obstacle[4] = {1.0f, 0.55f, 0.0f, 0.12f};
+  for (const RegionBox& box : boxes_) {
+    if (scene_.ngeom >= scene_.maxgeom) break;
     mjvGeom* g = scene_.geoms + scene_.ngeom++;
-    mjv_initGeom(g, mjGEOM_BOX, &boxes_[6 * i + 3], &boxes_[6 * i], nullptr,
-                 box_labels_[i] >= 2 ? keep_out : obstacle);
+    mjv_initGeom(g, mjGEOM_BOX, box.half_size.data(), box.centre.data(), nullptr,
+                 box.label >= 2 ? keep_out : obstacle);
     g->category = mjCAT_DECOR;
   }
 }
@@ -266,6 +251,7 @@ void ViewerWindow::request_close() noexcept {
 
 int ViewerWindow::run(Channel& channel) {
   auto last_draw = std::chrono::steady_clock::now() - kFrameInterval;
+  auto last_frame = std::chrono::steady_clock::now() - frame_interval_;
   while (glfwWindowShouldClose(window_) == GLFW_FALSE) {
     glfwPollEvents();
     if (close_requested != 0) glfwSetWindowShouldClose(window_, GLFW_TRUE);
@@ -277,10 +263,12 @@ int ViewerWindow::run(Channel& channel) {
     for (auto m = channel.receive(10); m; m = channel.receive(0)) handle(*m, channel);
     if (channel.closed()) return 0;  // the run ended
     const auto now = std::chrono::steady_clock::now();
-    if (dirty_ && now - last_draw >= kFrameInterval) {
+    const bool frame_due = new_frame_ && now - last_frame >= frame_interval_;
+    if ((dirty_ && now - last_draw >= kFrameInterval) || frame_due) {
       render();
       glfwSwapBuffers(window_);
-      dirty_ = false;
+      if (new_frame_) last_frame = now;
+      dirty_ = new_frame_ = false;
       last_draw = now;
     }
   }

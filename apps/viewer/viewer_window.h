@@ -3,11 +3,13 @@
 #pragma once
 
 #include <bitset>
+#include <chrono>
 #include <string>
 #include <vector>
 
 #include <mujoco/mujoco.h>
 
+#include "sessions/region_boxes.h"
 #include "sessions/viewer_protocol.h"
 
 struct GLFWwindow;
@@ -17,7 +19,8 @@ namespace ohprl::viewer {
 class ViewerWindow {
  public:
   /// Loads the model and opens the window; throws std::runtime_error saying why it cannot.
-  ViewerWindow(const std::string& model_path, const std::string& title);
+  /// `frame_rate`: the most of the run's frames drawn a second (its control rate).
+  ViewerWindow(const std::string& model_path, const std::string& title, double frame_rate);
   ~ViewerWindow();
   ViewerWindow(const ViewerWindow&) = delete;
   ViewerWindow& operator=(const ViewerWindow&) = delete;
@@ -47,11 +50,12 @@ class ViewerWindow {
   mjrContext context_{};
   Frame frame_;
   Region region_;
-  std::vector<double> boxes_;  // the region as boxes: centre, half size (6 each), label after
-  std::vector<std::uint8_t> box_labels_;
+  std::vector<RegionBox> boxes_;  // the region, merged
   std::bitset<kKeyCount> keys_;
   bool keys_changed_ = false;
-  bool dirty_ = true;  // something to draw
+  bool dirty_ = true;       // the camera moved, or the window was exposed: draw soon
+  bool new_frame_ = false;  // the run sent a frame not drawn yet
+  std::chrono::steady_clock::duration frame_interval_;
   bool dragging_left_ = false, dragging_right_ = false;
   double last_x_ = 0, last_y_ = 0;
 };

@@ -1,12 +1,19 @@
 // The messages between a run and its viewer window, over a real socket pair: each kind round
 // trips, a frame is dropped rather than queued while the window has not taken the last one (a
-// send never blocks), the other end's hang-up is seen, and a corrupt length is refused.
+// send never blocks), the other end's hang-up is seen, and a corrupt length is refused. And the
+// unsafe region's boxes: they cover exactly its cells, at its resolution and at the display's.
 #include "sessions/viewer_protocol.h"
 
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "engine/core/random.h"
+#include "sessions/region_boxes.h"
 
 namespace ohprl::viewer {
 namespace {
@@ -105,6 +112,65 @@ TEST(ViewerProtocol, ACorruptMessageIsRefused) {
   g.centres = {1, 2, 3};
   EXPECT_THROW(decode_region(encode(g)), std::runtime_error);  // 3 coordinates, no label
   ::close(fds[1]);
+}
+
+}  // namespace
+}  // namespace ohprl::viewer
+
+namespace ohprl::viewer {
+namespace {
+
+// the coarse cells a set of boxes covers, each with its label: index = floor((x - low) / cell)
+std::map<std::array<int, 3>, std::uint8_t> covered(const std::vector<RegionBox>& boxes, double low,
+                                                   double cell) {
+  std::map<std::array<int, 3>, std::uint8_t> cells;
+  for (const RegionBox& b : boxes) {
+    std::array<int, 3> from{}, to{};
+    for (std::size_t a = 0; a < 3; ++a) {
+      from[a] = static_cast<int>(std::lround((b.centre[a] - b.half_size[a] - low) / cell));
+      to[a] = static_cast<int>(std::lround((b.centre[a] + b.half_size[a] - low) / cell));
+    }
+    for (int x = from[0]; x < to[0]; ++x) {
+      for (int y = from[1]; y < to[1]; ++y) {
+        for (int z = from[2]; z < to[2]; ++z) {
+          EXPECT_TRUE(cells.emplace(std::array<int, 3>{x, y, z}, b.label).second)
+              << "two boxes cover one cell";
+        }
+      }
+    }
+  }
+  return cells;
+}
+
+TEST(RegionBoxes, CoverExactlyTheCellsWithFewBoxesAtTheFineAndTheCoarseResolution) {
+  RandomStream rng(7);
+  Region region;
+  region.cell = 0.01;
+  std::map<std::array<int, 3>, std::uint8_t> fine, coarse;
+  for (int z = 0; z < 4; ++z) {
+    for (int y = 0; y < 20; ++y) {
+      for (int x = 0; x < 30; ++x) {
+        const bool slab = z < 2;                 // a table's inflated top: full layers
+        const bool keep_out = x > 10 && x < 15;  // a keep-out band through it
+        if (!slab && !keep_out && rng.uniform() > 0.3) continue;  // sparse cells above
+        const std::uint8_t label = keep_out ? 2 : 1;
+        // cell centres at 0.005 + 0.01 i, as a grid whose bounds start at 0
+        region.centres.insert(region.centres.end(),
+                              {0.005f + 0.01f * x, 0.005f + 0.01f * y, 0.005f + 0.01f * z});
+        region.labels.push_back(label);
+        fine[{x, y, z}] = label;
+        std::uint8_t& c = coarse[{x / 2, y / 2, z / 2}];
+        c = std::max(c, label);
+      }
+    }
+  }
+  const std::vector<RegionBox> exact = merge_cells(region);
+  EXPECT_EQ(covered(exact, 0.0, 0.01), fine);
+  EXPECT_LT(exact.size(), region.labels.size() / 5);
+  const std::vector<RegionBox> drawn = merge_cells(region, 0.02);
+  EXPECT_EQ(covered(drawn, 0.0, 0.02), coarse);  // the keep-out label wins a shared coarse cell
+  EXPECT_LT(drawn.size(), exact.size());
+  EXPECT_TRUE(merge_cells(Region{}).empty());
 }
 
 }  // namespace
