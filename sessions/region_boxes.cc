@@ -33,7 +33,8 @@ std::vector<Block> merge_along(std::vector<Block> blocks, int axis) {
   });
   std::vector<Block> merged;
   for (const Block& b : blocks) {
-    if (!merged.empty() && key(merged.back()) == key(b) && merged.back().high[ax] + 1 == b.low[ax]) {
+    if (!merged.empty() && key(merged.back()) == key(b) &&
+        merged.back().high[ax] + 1 == b.low[ax]) {
       merged.back().high[ax] = b.high[ax];
     } else {
       merged.push_back(b);
@@ -50,7 +51,8 @@ std::vector<RegionBox> merge_cells(const Region& region, double resolution) {
   std::array<double, 3> origin{};
   origin.fill(std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t a = 0; a < 3; ++a) origin[a] = std::min(origin[a], double{region.centres[3 * i + a]});
+    for (std::size_t a = 0; a < 3; ++a)
+      origin[a] = std::min(origin[a], double{region.centres[3 * i + a]});
   }
   const int k = std::max(1, static_cast<int>(std::lround(resolution / region.cell)));
   const double cell = region.cell * k;

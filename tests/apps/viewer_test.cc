@@ -4,7 +4,8 @@
 // training run with its checkpoint (exit 130), and without DISPLAY the error names it. Needs
 // Xvfb and the viewer (libglfw3-dev), and xdotool for the keys; skipped without them unless
 // OHPRL_VIEW_TEST=required (CI). A key held in the window (xdotool, through the X server) is a
-// takeover of the keyboard operator, and the person's pipeline keeps its pace.
+// takeover of the keyboard operator, the person's pipeline keeps its pace, and a mouse drag
+// turns the camera.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -180,13 +181,14 @@ TEST_F(Viewer, TheScreenshotShowsTheArmWhereTheModelPutsIt) {
 
   // where the arm is in one state and not in the other, the window must look like the model's
   // state, not like the arm moved elsewhere
-  long long mask = 0, to_expected = 0, to_elsewhere = 0, tinted = 0;
+  long long mask = 0, to_expected = 0, to_elsewhere = 0, tinted = 0, unlike = 0;
   for (int y = 0; y < 480; ++y) {
     for (int x = 0; x < 640; ++x) {
       if (in_overlay(x, y)) continue;
       const cv::Vec3b s = seen.at<cv::Vec3b>(y, x);
       const cv::Vec3b e = expected.at<cv::Vec3b>(y, x);
       const cv::Vec3b o = elsewhere.at<cv::Vec3b>(y, x);
+      if (difference(s, e) > 90) ++unlike;
       if (difference(e, o) > 90) {
         ++mask;
         to_expected += difference(s, e);
@@ -201,6 +203,9 @@ TEST_F(Viewer, TheScreenshotShowsTheArmWhereTheModelPutsIt) {
       << "the window's arm pixels: " << to_expected / mask << " per pixel from the model's state, "
       << to_elsewhere / mask << " from the arm moved elsewhere";
   EXPECT_GT(tinted, 1000) << "the unsafe region is not drawn";
+  // nobody moved the camera: the window is the front camera's picture (the region's tint is
+  // faint), which the mouse test below relies on
+  EXPECT_LT(unlike, 640 * 480 / 50);
 }
 
 TEST_F(Viewer, ClosingTheWindowStopsTrainingWithItsCheckpoint) {
@@ -253,7 +258,7 @@ pid_t child_named(pid_t parent, const std::string& name) {
   return -1;
 }
 
-TEST_F(Viewer, AKeyHeldInTheWindowIsATakeoverOfTheKeyboardOperator) {
+TEST_F(Viewer, AKeyHeldIsATakeoverOfTheKeyboardOperatorAndADragTurnsTheCamera) {
   if (run_command("command -v xdotool").code != 0) {
     if (required()) FAIL() << "OHPRL_VIEW_TEST=required, but xdotool is missing";
     GTEST_SKIP() << "no xdotool to press keys";
@@ -267,9 +272,10 @@ TEST_F(Viewer, AKeyHeldInTheWindowIsATakeoverOfTheKeyboardOperator) {
     ::dup2(devnull, STDOUT_FILENO);
     ::dup2(devnull, STDERR_FILENO);
     ::setenv("DISPLAY", x_->display().c_str(), 1);
+    const std::string shot = out + ".png";
     ::execl(OHPRL_BINARY, "ohprl", "train", OHPRL_SOURCE_DIR "/pipelines/press_bell_keyboard.yaml",
-            "--ticks", "150", "--demos", "1", "--view", "--set", "run.steps_per_second=20", "--out",
-            out.c_str(), static_cast<char*>(nullptr));
+            "--ticks", "150", "--demos", "1", "--view", "--set", "run.steps_per_second=20",
+            "--screenshot", shot.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(99);
   }
   pid_t window = -1;
@@ -297,6 +303,12 @@ TEST_F(Viewer, AKeyHeldInTheWindowIsATakeoverOfTheKeyboardOperator) {
   ASSERT_EQ(run_command(x + "keydown space").code, 0);
   std::this_thread::sleep_for(std::chrono::seconds(3));
   ASSERT_EQ(run_command(x + "keyup space").code, 0);
+  // and a drag with the left button turns the camera away from the front view
+  ASSERT_EQ(run_command(x + "mousemove --window " + id +
+                        " 320 240 mousedown 1 mousemove_relative "
+                        "--sync 120 0 mousemove_relative --sync 120 40 mouseup 1")
+                .code,
+            0);
   int status = 0;
   ::waitpid(run, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
@@ -316,6 +328,34 @@ TEST_F(Viewer, AKeyHeldInTheWindowIsATakeoverOfTheKeyboardOperator) {
   EXPECT_GE(std::stoi(cells[7]), 40) << "takeover steps of 100: " << row;
   EXPECT_LE(std::stoi(cells[7]), 80) << "takeover steps of 100: " << row;
   EXPECT_EQ(std::stoi(cells[8]), 1) << "one key held is one takeover: " << row;
+
+  // the window's last picture is not the front camera's any more
+  std::ifstream in(out + ".png.json");
+  std::stringstream state;
+  state << in.rdbuf();
+  char error[1000] = "";
+  mjModel* m =
+      mj_loadXML(OHPRL_SOURCE_DIR "/assets/tasks/press_bell.xml", nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  mjData* d = mj_makeData(m);
+  const std::vector<double> qpos = json_array(state.str(), "qpos");
+  ASSERT_EQ(qpos.size(), static_cast<std::size_t>(m->nq)) << state.str();
+  const cv::Mat front = offscreen(m, d, qpos);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  cv::Mat seen = cv::imread(out + ".png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(seen.empty());
+  cv::cvtColor(seen, seen, cv::COLOR_BGR2RGB);
+  long long changed = 0;
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      if (!in_overlay(x, y) &&
+          difference(seen.at<cv::Vec3b>(y, x), front.at<cv::Vec3b>(y, x)) > 90) {
+        ++changed;
+      }
+    }
+  }
+  EXPECT_GT(changed, 640 * 480 / 10) << "the mouse did not move the camera: " << changed;
 }
 
 TEST(ViewerWithoutDisplay, TheErrorNamesDisplayAndNoViewOpensNoDisplay) {
