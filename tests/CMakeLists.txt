@@ -45,7 +45,7 @@ ohprl_test(engine_pipeline_test
   LIBS ohprl_pipeline ohprl_testing ohprl_systems)
 
 ohprl_test(engine_nn_test
-  SOURCES engine/nn/layers_gradient_test.cc engine/nn/gemm_test.cc
+  SOURCES engine/nn/layers_gradient_test.cc engine/nn/gemm_test.cc engine/nn/conv_gradient_test.cc
           engine/nn/gemm_backend_test.cc engine/nn/optimizer_test.cc engine/nn/safetensors_test.cc
   LIBS ohprl_nn)
 
