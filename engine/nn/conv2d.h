@@ -24,8 +24,12 @@ struct Conv2dShape {
   Eigen::Index kernel = 3, stride = 1, padding = 1;
   bool relu = true;
 
-  [[nodiscard]] Eigen::Index out_height() const { return (height + 2 * padding - kernel) / stride + 1; }
-  [[nodiscard]] Eigen::Index out_width() const { return (width + 2 * padding - kernel) / stride + 1; }
+  [[nodiscard]] Eigen::Index out_height() const {
+    return (height + 2 * padding - kernel) / stride + 1;
+  }
+  [[nodiscard]] Eigen::Index out_width() const {
+    return (width + 2 * padding - kernel) / stride + 1;
+  }
   [[nodiscard]] Eigen::Index inputs() const { return channels * height * width; }
   [[nodiscard]] Eigen::Index outputs() const { return filters * out_height() * out_width(); }
   [[nodiscard]] Eigen::Index taps() const { return channels * kernel * kernel; }

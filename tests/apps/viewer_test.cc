@@ -1,7 +1,8 @@
 // The viewer window (`--view`) under Xvfb: after 100 steps its screenshot shows the arm where the
 // model puts it for the state the run reports (compared with an offscreen picture of that state
 // and of the arm moved elsewhere), the unsafe region is drawn, closing the window stops a
-// training run with its checkpoint (exit 130), and without DISPLAY the error names it. Needs
+// training run with its checkpoint (exit 130), `ohprl eval --view` shows that checkpoint, and
+// without DISPLAY the error names it. Needs
 // Xvfb and the viewer (libglfw3-dev), and xdotool for the keys; skipped without them unless
 // OHPRL_VIEW_TEST=required (CI). A key held in the window (xdotool, through the X server) is a
 // takeover of the keyboard operator, the person's pipeline keeps its pace, and a mouse drag
@@ -208,7 +209,7 @@ TEST_F(Viewer, TheScreenshotShowsTheArmWhereTheModelPutsIt) {
   EXPECT_LT(unlike, 640 * 480 / 50);
 }
 
-TEST_F(Viewer, ClosingTheWindowStopsTrainingWithItsCheckpoint) {
+TEST_F(Viewer, ClosingTheWindowStopsTrainingWithItsCheckpointWhichEvaluatesInAWindow) {
   const std::string out = dir_ + "/train";
   const pid_t child = ::fork();
   if (child == 0) {
@@ -243,6 +244,14 @@ TEST_F(Viewer, ClosingTheWindowStopsTrainingWithItsCheckpoint) {
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_TRUE(fs::exists(out + "/checkpoint.safetensors"));
   EXPECT_TRUE(fs::exists(out + "/summary.json"));
+  // the checkpoint evaluates in a window too
+  const auto eval = run_command(ohprl("eval " + out +
+                                      "/checkpoint.safetensors --episodes 1 --view "
+                                      "--screenshot " +
+                                      dir_ + "/eval.png --out " + dir_ + "/eval"));
+  EXPECT_EQ(eval.code, 0) << eval.output;
+  EXPECT_TRUE(fs::exists(dir_ + "/eval.png"));
+  EXPECT_NE(eval.output.find("frames sent to the window"), std::string::npos) << eval.output;
 }
 
 // the run's children named `name` (the window is the run's ohprl-viewer)

@@ -57,8 +57,7 @@ TEST_P(ConvGradient, ForwardIsTheDirectConvolutionAndBackwardMatchesFiniteDiffer
   Matrix<double> x = random_matrix(rng, s.inputs(), 3);
   Conv2dTape<double> tape;
   conv.forward(params, x, tape);
-  const Matrix<double> reference = direct_convolution(
-      s, params.value(0), params.value(1), x);
+  const Matrix<double> reference = direct_convolution(s, params.value(0), params.value(1), x);
   ASSERT_EQ(tape.output.rows(), reference.rows());
   EXPECT_LT((tape.output - reference).cwiseAbs().maxCoeff(), 1e-12);
 
@@ -74,19 +73,22 @@ TEST_P(ConvGradient, ForwardIsTheDirectConvolutionAndBackwardMatchesFiniteDiffer
   expect_gradient(params.values(), params.grads(), loss, std::string(GetParam().name) + "_params");
   std::vector<double> xs = flatten(x);
   const std::vector<double> dxs = flatten(dx);
-  expect_gradient(xs, dxs, [&] {
-    x = Eigen::Map<const Matrix<double>>(xs.data(), x.rows(), x.cols());
-    return loss();
-  }, std::string(GetParam().name) + "_input");
+  expect_gradient(
+      xs, dxs,
+      [&] {
+        x = Eigen::Map<const Matrix<double>>(xs.data(), x.rows(), x.cols());
+        return loss();
+      },
+      std::string(GetParam().name) + "_input");
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Shapes, ConvGradient,
-    ::testing::Values(ConvCase{"same_padding", {2, 5, 6, 3, 3, 1, 1, true}},
-                      ConvCase{"stride_two", {3, 7, 7, 2, 3, 2, 0, false}},
-                      ConvCase{"wide_kernel_padded", {1, 6, 5, 4, 5, 2, 2, true}},
-                      ConvCase{"pointwise", {4, 3, 3, 2, 1, 1, 0, false}}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Shapes, ConvGradient,
+                         ::testing::Values(ConvCase{"same_padding", {2, 5, 6, 3, 3, 1, 1, true}},
+                                           ConvCase{"stride_two", {3, 7, 7, 2, 3, 2, 0, false}},
+                                           ConvCase{"wide_kernel_padded",
+                                                    {1, 6, 5, 4, 5, 2, 2, true}},
+                                           ConvCase{"pointwise", {4, 3, 3, 2, 1, 1, 0, false}}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Conv2d, RefusesAKernelThatDoesNotFitAndAnInputOfAnotherSize) {
   Parameters<double> params;
@@ -106,8 +108,8 @@ TEST(Conv2d, SinglePrecisionAgreesWithTheDirectConvolution) {
   const Matrix<double> x = random_matrix(rng, s.inputs(), 4);
   Conv2dTape<float> tape;
   conv.forward(params, x.cast<float>(), tape);
-  const Matrix<double> reference = direct_convolution(
-      s, params.value(0).cast<double>(), params.value(1).cast<double>(), x);
+  const Matrix<double> reference =
+      direct_convolution(s, params.value(0).cast<double>(), params.value(1).cast<double>(), x);
   EXPECT_LT((tape.output.cast<double>() - reference).cwiseAbs().maxCoeff(), 1e-5);
 }
 
@@ -126,11 +128,14 @@ TEST(SpatialSoftmax, ExpectedCoordinatesAndGradientMatchFiniteDifferences) {
   Matrix<double> dx;
   head.backward(tape, w, dx);
   std::vector<double> xs = flatten(x);
-  expect_gradient(xs, flatten(dx), [&] {
-    SpatialSoftmaxTape<double> t;
-    head.forward(Eigen::Map<const Matrix<double>>(xs.data(), x.rows(), x.cols()), t);
-    return (t.output.array() * w.array()).sum();
-  }, "spatial_softmax_input");
+  expect_gradient(
+      xs, flatten(dx),
+      [&] {
+        SpatialSoftmaxTape<double> t;
+        head.forward(Eigen::Map<const Matrix<double>>(xs.data(), x.rows(), x.cols()), t);
+        return (t.output.array() * w.array()).sum();
+      },
+      "spatial_softmax_input");
 }
 
 }  // namespace
