@@ -19,3 +19,8 @@ target_compile_definitions(safety_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOUR
 # a plain program: checksummed against plain checkpoint writes and reads, interleaved
 add_executable(checkpoint_bench checkpoint_bench.cc)
 target_link_libraries(checkpoint_bench PRIVATE ohprl_nn)
+
+# a plain program: camera settings interleaved in rounds (issue 19's acting cost)
+add_executable(vision_bench vision_bench.cc)
+target_link_libraries(vision_bench PRIVATE ohprl_run ohprl_systems)
+target_compile_definitions(vision_bench PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

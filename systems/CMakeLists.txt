@@ -86,10 +86,13 @@ add_library(ohprl_systems
 find_library(SPNAV_LIBRARY spnav REQUIRED)
 target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components ohprl_nn
                                             mujoco::mujoco Eigen3::Eigen PRIVATE ${SPNAV_LIBRARY})
-# offscreen rendering: the only GL library in a binary must be OSMesa (see scene_renderer.h)
+# offscreen rendering (the camera systems, videos): the only GL library in a binary must be
+# OSMesa (see scene_renderer.h); ohprl_render names it for the code that renders
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
-add_library(ohprl_render sim/scene_renderer.cc)
-target_link_libraries(ohprl_render PUBLIC ohprl_systems PRIVATE ${OSMESA_LIBRARY})
+target_sources(ohprl_systems PRIVATE sim/scene_renderer.cc sensors/rgb_camera.cc)
+target_link_libraries(ohprl_systems PRIVATE ${OSMESA_LIBRARY} opencv_imgproc opencv_core)
+add_library(ohprl_render INTERFACE)
+target_link_libraries(ohprl_render INTERFACE ohprl_systems)
 
 # where `method:` finds pipelines/methods unless $OHPRL_PIPELINES says otherwise
 set_source_files_properties(register_builtin.cc PROPERTIES

@@ -45,6 +45,7 @@
 #include "systems/sensors/arm_sensors.h"
 #include "systems/sensors/body_state_sensor.h"
 #include "systems/sensors/observation_builder.h"
+#include "systems/sensors/rgb_camera.h"
 #include "systems/sim/mujoco_physics.h"
 #include "systems/tasks/task.h"
 
@@ -83,6 +84,7 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<LearnedPolicy>("learned_policy", "the learner's published actor as the policy");
   registry.add<SimulatedOperator>("simulated_operator", "an imperfect person who takes over");
   registry.add<SpaceMouseOperator>("spacemouse_operator", "a person at a SpaceMouse takes over");
+  registry.add<RgbCamera>("rgb_camera", "images of the scene's cameras (OSMesa, OpenCV)");
   registry.add<KeyboardOperator>("keyboard_operator",
                                  "a person at the viewer window's keyboard takes over");
   registry.add<GamepadOperator>("gamepad_operator", "a person with a gamepad (evdev) takes over");

@@ -77,10 +77,10 @@ ohprl_test(systems_tasks_test
 
 ohprl_test(systems_sim_test
   SOURCES systems/sim/mujoco_physics_test.cc systems/sensors/arm_sensors_test.cc
-          systems/sensors/observation_test.cc
+          systems/sensors/observation_test.cc systems/sensors/rgb_camera_test.cc
           systems/arbiter/intervention_arbiter_test.cc systems/arbiter/adversarial_commands_test.cc
           systems/buffers/transition_recorder_test.cc
-  LIBS ohprl_systems ohprl_testing)
+  LIBS ohprl_systems ohprl_testing opencv_imgproc opencv_core)
 
 ohprl_test(engine_plot_test
   SOURCES engine/plot/line_plot_test.cc engine/plot/field_plot_test.cc

@@ -1,6 +1,6 @@
 <!--
   The shared workcell: a floor, a table whose top is the plane z = 0 with the arm's base at the
-  origin on it, lights and the fixed front camera. Included by every task scene.
+  origin on it, lights and the fixed front and side cameras. Included by every task scene.
 -->
 <mujoco>
   <asset>
@@ -16,5 +16,7 @@
     <geom name="table" type="box" size="0.55 0.45 0.02" pos="0.35 0 -0.02" material="table"
           friction="0.8 0.005 0.0001"/>
     <camera name="front" pos="1.55 0 0.85" xyaxes="0 1 0 -0.45 0 0.89" fovy="55"/>
+    <!-- the paper's third view: from the arm's left, looking across the table -->
+    <camera name="side" pos="0.5 1.05 0.75" xyaxes="-1 0 0 0 -0.6 1" fovy="55"/>
   </worldbody>
 </mujoco>

@@ -64,6 +64,10 @@ void SceneRenderer::release() noexcept {
   OSMesaDestroyContext(gl_->context);
 }
 
+void SceneRenderer::set_shadows(bool on) noexcept {
+  gl_->scene.flags[mjRND_SHADOW] = on ? 1 : 0;
+}
+
 void SceneRenderer::render(const mjData* data, const std::string& camera,
                            std::vector<unsigned char>& rgb) {
   const int id = mj_name2id(model_, mjOBJ_CAMERA, camera.c_str());

@@ -22,6 +22,8 @@ class SceneRenderer {
 
   [[nodiscard]] int width() const noexcept { return width_; }
   [[nodiscard]] int height() const noexcept { return height_; }
+  /// Shadows on or off (on by default, as MuJoCo draws them).
+  void set_shadows(bool on) noexcept;
 
   /// RGB pixels, rows top to bottom, from the named fixed camera. Throws std::invalid_argument
   /// for an unknown camera.

@@ -1,0 +1,69 @@
+// @system rgb_camera
+// Renders the scene's named cameras for every entity after each step (MuJoCo's renderer on
+// OSMesa, scene_renderer.h), then crops, resizes and orders the colours with OpenCV: the
+// images a vision policy and an image reward classifier see (issue 19), as the paper's three
+// views (wrist, front, side). Rendering is at render_width x render_height (at most the scene's
+// offscreen buffer), the crop [x, y, w, h] in those pixels (empty: all of it), then resized to
+// width x height by pixel area. Shadows are off unless asked for: a software GL's shadow pass
+// costs several times the picture.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/camera.h"
+#include "components/sim.h"
+#include "engine/core/typed_system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class SceneRenderer;
+
+/// The renderer an rgb_camera system draws with (one GL context), made in its prepare().
+struct CameraRenderer {
+  OHPRL_RESOURCE(CameraRenderer);
+  std::shared_ptr<SceneRenderer> renderer;
+};
+
+class RgbCamera final
+    : public TypedSystem<Phase::observe, const MujocoScene, const SimState, CameraImages,
+                         CameraRenderer, Created<CameraRenderer>> {
+ public:
+  struct Params {
+    std::vector<std::string> cameras = {"wrist", "front", "side"};
+    int width = 128;
+    int height = 128;
+    int render_width = 0;   // 0: width
+    int render_height = 0;  // 0: height
+    std::vector<int> crop;  // x, y, w, h in rendered pixels; empty: the whole picture
+    std::string order = "rgb";
+    bool shadows = false;
+    template <class V>
+    void visit(V& v) {
+      v("cameras", cameras, Spec("the scene's camera names, in the order the images are kept"));
+      v("width", width, Spec("image width after crop and resize, pixels").range(1, 4096));
+      v("height", height, Spec("image height after crop and resize, pixels").range(1, 4096));
+      v("render_width", render_width,
+        Spec("rendered width, pixels (0: width; at most the scene's offwidth)").range(0, 4096));
+      v("render_height", render_height,
+        Spec("rendered height, pixels (0: height; at most the scene's offheight)").range(0, 4096));
+      v("crop", crop, Spec("x, y, w, h of the rendered picture kept; empty: all"));
+      v("order", order, Spec("colour order of the pixels").one_of({"rgb", "bgr"}));
+      v("shadows", shadows, Spec("draw shadows (slow on a software GL)"));
+    }
+  };
+  explicit RgbCamera(Params params);
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
+
+ private:
+  [[nodiscard]] int render_width() const { return params_.render_width > 0 ? params_.render_width : params_.width; }
+  [[nodiscard]] int render_height() const {
+    return params_.render_height > 0 ? params_.render_height : params_.height;
+  }
+  Params params_;
+};
+
+}  // namespace ohprl

@@ -1,0 +1,112 @@
+// The camera system on a task scene: three views of the asked size, the crop and resize as
+// OpenCV does them on the renderer's own picture, the colour order, images that follow the arm,
+// and clear errors for a camera the scene lacks, a crop outside the picture and a picture larger
+// than the scene's offscreen buffer.
+#include "systems/sensors/rgb_camera.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "components/camera.h"
+#include "systems/sim/scene_renderer.h"
+#include "tests/systems/tasks/scene_fixture.h"
+
+namespace ohprl::testing {
+namespace {
+
+constexpr const char* kScene = "tasks/press_bell.xml";
+
+cv::Mat as_mat(const CameraImage& image) {
+  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.pixels.data()));
+}
+
+double mean_difference(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  return cv::mean(d)[0] + cv::mean(d)[1] + cv::mean(d)[2];
+}
+
+TEST(RgbCamera, ThreeViewsCroppedAndResizedAsOpenCvDoesOnTheRenderersPicture) {
+  RgbCamera::Params p;
+  p.width = 64;
+  p.height = 48;
+  p.render_width = 320;
+  p.render_height = 240;
+  p.crop = {40, 0, 240, 180};
+  auto h = harness_on_scene<RgbCamera>(kScene, p);
+  h->run();
+  const std::vector<CameraImage>& views = h->component<CameraImages>(0).views;
+  ASSERT_EQ(views.size(), 3u);
+  EXPECT_EQ(views[0].camera, "wrist");
+  EXPECT_EQ(views[2].camera, "side");
+  for (const CameraImage& v : views) {
+    EXPECT_EQ(v.width, 64);
+    EXPECT_EQ(v.height, 48);
+    EXPECT_EQ(v.pixels.size(), 64u * 48u * 3u);
+  }
+  // the front view, drawn again by a renderer of its own and cut down by hand
+  const mjModel* m = h->resource<MujocoScene>().model.get();
+  SceneRenderer renderer(m, 320, 240);
+  renderer.set_shadows(false);
+  std::vector<unsigned char> rgb;
+  renderer.render(h->component<SimState>(0).data.get(), "front", rgb);
+  cv::Mat full(240, 320, CV_8UC3, rgb.data()), expected;
+  cv::resize(full(cv::Rect(40, 0, 240, 180)), expected, cv::Size(64, 48), 0, 0, cv::INTER_AREA);
+  EXPECT_EQ(mean_difference(as_mat(views[1]), expected), 0.0);
+  // the three views are three different pictures
+  EXPECT_GT(mean_difference(as_mat(views[0]), as_mat(views[1])), 20.0);
+  EXPECT_GT(mean_difference(as_mat(views[1]), as_mat(views[2])), 20.0);
+}
+
+TEST(RgbCamera, BgrOrderSwapsTheChannelsAndTheImagesFollowTheArm) {
+  RgbCamera::Params rgb_params;
+  rgb_params.cameras = {"wrist", "front"};
+  rgb_params.width = rgb_params.height = 32;
+  RgbCamera::Params bgr_params = rgb_params;
+  bgr_params.order = "bgr";
+  auto rgb = harness_on_scene<RgbCamera>(kScene, rgb_params);
+  auto bgr = harness_on_scene<RgbCamera>(kScene, bgr_params);
+  rgb->run();
+  bgr->run();
+  cv::Mat swapped;
+  cv::cvtColor(as_mat(rgb->component<CameraImages>(0).views[1]), swapped, cv::COLOR_RGB2BGR);
+  EXPECT_EQ(mean_difference(swapped, as_mat(bgr->component<CameraImages>(0).views[1])), 0.0);
+
+  const cv::Mat wrist_before = as_mat(rgb->component<CameraImages>(0).views[0]).clone();
+  const cv::Mat front_before = as_mat(rgb->component<CameraImages>(0).views[1]).clone();
+  mjData* d = rgb->component<SimState>(0).data.get();
+  const RobotIndex& r = rgb->resource<MujocoScene>().robot;
+  d->qpos[r.qpos[0]] += 0.6;  // the arm turns about its base
+  mj_forward(rgb->resource<MujocoScene>().model.get(), d);
+  rgb->run();
+  EXPECT_GT(mean_difference(as_mat(rgb->component<CameraImages>(0).views[0]), wrist_before), 10.0);
+  EXPECT_GT(mean_difference(as_mat(rgb->component<CameraImages>(0).views[1]), front_before), 1.0);
+}
+
+TEST(RgbCamera, RefusesAMissingCameraABadCropAndAPictureLargerThanTheBuffer) {
+  RgbCamera::Params missing;
+  missing.cameras = {"front", "ceiling"};
+  try {
+    auto h = harness_on_scene<RgbCamera>(kScene, missing);
+    FAIL() << "a camera the scene lacks was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("'ceiling'"), std::string::npos) << e.what();
+  }
+  RgbCamera::Params crop;
+  crop.crop = {100, 0, 64, 64};  // past the 128-pixel width
+  EXPECT_THROW(RgbCamera{crop}, std::invalid_argument);
+  RgbCamera::Params large;
+  large.width = 1024;
+  large.height = 768;
+  try {
+    auto h = harness_on_scene<RgbCamera>(kScene, large);
+    FAIL() << "a picture larger than the offscreen buffer was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("offscreen buffer"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ohprl::testing
