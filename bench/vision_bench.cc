@@ -56,10 +56,9 @@ int main() {
   const std::vector<Setting> settings = {{64, false}, {96, false}, {128, false}, {128, true}};
   std::vector<Pipeline> pipelines;
   for (const Setting& s : settings) {
-    pipelines.push_back(load_pipeline(write_pipeline(dir, s), builtin_registry(),
-                                      {{"run.executor", "serial", ""},
-                                       {"run.entities", "1", ""},
-                                       {"run.policy", "expert", ""}}));
+    pipelines.push_back(load_pipeline(
+        write_pipeline(dir, s), builtin_registry(),
+        {{"run.executor", "serial", ""}, {"run.entities", "1", ""}, {"run.policy", "expert", ""}}));
   }
   std::vector<std::vector<double>> camera_ms(settings.size()), physics_ms(settings.size());
   for (int round = 0; round < kRounds; ++round) {

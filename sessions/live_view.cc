@@ -304,6 +304,17 @@ void check_view_request(bool view, const std::string& screenshot) {
   }
 }
 
+void check_keyboard_has_window(const Pipeline& pipeline, bool view) {
+  if (view) return;
+  for (std::size_t i = 0; i < pipeline.schedule->size(); ++i) {
+    if (pipeline.schedule->entry(i).type == "keyboard_operator") {
+      throw UsageError(pipeline.source + ": its keyboard_operator ('" +
+                       pipeline.schedule->entry(i).name +
+                       "') reads the keys pressed in the viewer window: run with --view");
+    }
+  }
+}
+
 std::unique_ptr<LiveView> open_live_view(bool view, World& world, const std::string& title,
                                          const std::string& screenshot) {
   check_view_request(view, screenshot);

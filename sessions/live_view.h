@@ -14,6 +14,7 @@
 #include <sys/types.h>
 
 #include "engine/core/world.h"
+#include "engine/pipeline/pipeline.h"
 #include "sessions/viewer_protocol.h"
 #include "systems/human/keyboard.h"
 
@@ -55,6 +56,10 @@ class LiveView {
 
 /// Refuses --view without DISPLAY, and --screenshot without --view, before a run writes anything.
 void check_view_request(bool view, const std::string& screenshot);
+
+/// Refuses, without --view, a pipeline whose keyboard_operator would have no window to read keys
+/// from: before demonstrations are recorded or a run directory is made.
+void check_keyboard_has_window(const Pipeline& pipeline, bool view);
 
 /// A LiveView when `view` is set (nullptr otherwise); without it, a pipeline whose
 /// keyboard_operator would have no keys is refused before it starts.

@@ -32,6 +32,7 @@ int run_pipeline(const RunRequest& request) {
   install_stop_handlers();
   check_view_request(request.view, request.screenshot);
   const Pipeline pipeline = load(request.pipeline);
+  check_keyboard_has_window(pipeline, request.view);
   const std::string directory =
       request.out.empty() ? default_run_directory(pipeline.source) : request.out;
   const auto episodes = static_cast<std::size_t>(pipeline.run.episodes);

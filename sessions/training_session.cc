@@ -66,6 +66,7 @@ int train(const TrainRequest& request) {
     }
   } else {
     if (choice.file.empty()) throw UsageError("name a training pipeline, or --resume DIR");
+    check_keyboard_has_window(load(choice), request.view);  // before demonstrations take minutes
     directory = request.out.empty() ? default_run_directory(choice.file) : request.out;
     prepare_run_directory(directory);
   }

@@ -57,8 +57,8 @@ void RgbCamera::run(SystemContext& /*context*/, const View& data) const {
       renderer.render(states[e].data.get(), params_.cameras[k], rendered);
       cv::Mat picture(render_height(), render_width(), CV_8UC3, rendered.data());
       if (!params_.crop.empty()) {
-        picture = picture(cv::Rect(params_.crop[0], params_.crop[1], params_.crop[2],
-                                   params_.crop[3]));
+        picture =
+            picture(cv::Rect(params_.crop[0], params_.crop[1], params_.crop[2], params_.crop[3]));
       }
       CameraImage& view = views[k];
       view.camera = params_.cameras[k];

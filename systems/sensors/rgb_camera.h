@@ -27,9 +27,8 @@ struct CameraRenderer {
   std::shared_ptr<SceneRenderer> renderer;
 };
 
-class RgbCamera final
-    : public TypedSystem<Phase::observe, const MujocoScene, const SimState, CameraImages,
-                         CameraRenderer, Created<CameraRenderer>> {
+class RgbCamera final : public TypedSystem<Phase::observe, const MujocoScene, const SimState,
+                                           CameraImages, CameraRenderer, Created<CameraRenderer>> {
  public:
   struct Params {
     std::vector<std::string> cameras = {"wrist", "front", "side"};
@@ -59,7 +58,9 @@ class RgbCamera final
   void run(SystemContext& context, const View& data) const override;
 
  private:
-  [[nodiscard]] int render_width() const { return params_.render_width > 0 ? params_.render_width : params_.width; }
+  [[nodiscard]] int render_width() const {
+    return params_.render_width > 0 ? params_.render_width : params_.width;
+  }
   [[nodiscard]] int render_height() const {
     return params_.render_height > 0 ? params_.render_height : params_.height;
   }

@@ -367,7 +367,7 @@ TEST_F(Viewer, AKeyHeldIsATakeoverOfTheKeyboardOperatorAndADragTurnsTheCamera) {
   EXPECT_GT(changed, 640 * 480 / 10) << "the mouse did not move the camera: " << changed;
 }
 
-TEST(ViewerWithoutDisplay, TheErrorNamesDisplayAndNoViewOpensNoDisplay) {
+TEST(ViewerWithoutDisplay, TheErrorNamesDisplayNoViewOpensNoDisplayAndTheKeyboardNeedsTheWindow) {
   const std::string out =
       (fs::temp_directory_path() / ("ohprl-noview-" + std::to_string(::getpid()))).string();
   fs::remove_all(out);
@@ -385,6 +385,12 @@ TEST(ViewerWithoutDisplay, TheErrorNamesDisplayAndNoViewOpensNoDisplay) {
                                  out);
   EXPECT_EQ(plain.code, 0) << plain.output;
   fs::remove_all(out);
+  // the keyboard operator without the window is refused before demonstrations are recorded
+  const auto keys = run_command(
+      OHPRL_BINARY " train " OHPRL_SOURCE_DIR "/pipelines/press_bell_keyboard.yaml --out " + out);
+  EXPECT_EQ(keys.code, 2) << keys.output;
+  EXPECT_NE(keys.output.find("run with --view"), std::string::npos) << keys.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

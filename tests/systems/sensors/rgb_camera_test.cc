@@ -19,7 +19,8 @@ namespace {
 constexpr const char* kScene = "tasks/press_bell.xml";
 
 cv::Mat as_mat(const CameraImage& image) {
-  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.pixels.data()));
+  return cv::Mat(image.height, image.width, CV_8UC3,
+                 const_cast<std::uint8_t*>(image.pixels.data()));
 }
 
 double mean_difference(const cv::Mat& a, const cv::Mat& b) {
