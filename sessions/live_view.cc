@@ -1,20 +1,18 @@
 #include "sessions/live_view.h"
 
-#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "components/episode.h"
 #include "components/operator.h"
@@ -22,6 +20,7 @@
 #include "components/sim.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/errors.h"
+#include "engine/geometry/unsafe_grid.h"
 #include "engine/run/stop_signal.h"
 #include "sessions/viewer_protocol.h"
 
@@ -31,6 +30,7 @@ namespace ohprl::sessions {
 namespace {
 
 constexpr std::size_t kRollingEpisodes = 20;
+static_assert(viewer::Region::kFirstKeepOut == geometry::UnsafeGrid::kFirstKeepOut);
 
 // the keys the window last sent, for a keyboard_operator
 class WindowKeys final : public KeyboardSource {
@@ -100,11 +100,8 @@ LiveView::LiveView(World& world, const std::string& title, std::string screensho
   posix_spawnattr_setsigmask(&attributes, &none);  // a signal mask the run holds is not its
   posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   std::string fd_text = "3";
-  // the window draws the run's frames at most at the control rate (real time)
-  std::string rate = std::to_string(1.0 / world.resource<MujocoScene>().control_dt);
-  std::vector<char*> argv = {
-      const_cast<char*>(program.c_str()), model_path,  const_cast<char*>(fd_text.c_str()),
-      const_cast<char*>(title.c_str()),   rate.data(), nullptr};
+  std::vector<char*> argv = {const_cast<char*>(program.c_str()), model_path, fd_text.data(),
+                             const_cast<char*>(title.c_str()), nullptr};
   const int spawned =
       ::posix_spawn(&pid_, program.c_str(), &actions, &attributes, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -122,6 +119,7 @@ LiveView::LiveView(World& world, const std::string& title, std::string screensho
     const std::string why = answer && answer->type == viewer::MessageType::error
                                 ? viewer::payload_text(answer->payload)
                                 : "it ended without saying why";
+    end_viewer();  // no destructor runs for a constructor that throws
     throw RuntimeError("--view: the viewer window did not open: " + why);
   }
   if (world.has<KeyboardDevice>()) {
@@ -131,14 +129,19 @@ LiveView::LiveView(World& world, const std::string& title, std::string screensho
 }
 
 LiveView::~LiveView() {
+  end_viewer();
+}
+
+void LiveView::end_viewer() noexcept {
   channel_.reset();  // the hang-up ends the viewer
   if (pid_ <= 0) return;
+  const pid_t pid = std::exchange(pid_, -1);
   for (int i = 0; i < 200; ++i) {  // 2 s to close its window
-    if (::waitpid(pid_, nullptr, WNOHANG) == pid_) return;
+    if (::waitpid(pid, nullptr, WNOHANG) == pid) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  ::kill(pid_, SIGKILL);
-  ::waitpid(pid_, nullptr, 0);
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
 }
 
 void LiveView::send_region() {
@@ -256,9 +259,9 @@ void LiveView::finish() {
   }
   if (screenshot_.empty()) return;
   // the last frame must reach the window whole, then the picture is taken of it
-  last_frame_ = current_frame();
+  const viewer::Frame last = current_frame();
   channel_->flush(10000);
-  channel_->send(viewer::MessageType::frame, viewer::encode(last_frame_));
+  channel_->send(viewer::MessageType::frame, viewer::encode(last));
   channel_->send(viewer::MessageType::screenshot, viewer::text_payload(screenshot_));
   channel_->flush(10000);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -276,20 +279,12 @@ void LiveView::finish() {
   // the state the picture shows, so that it can be checked or drawn again
   std::ostringstream json;
   json.precision(17);
-  json << "{\"tick\": " << last_frame_.tick << ", \"qpos\": [";
-  for (std::size_t i = 0; i < last_frame_.qpos.size(); ++i) {
-    json << (i ? ", " : "") << last_frame_.qpos[i];
-  }
+  json << "{\"tick\": " << last.tick << ", \"qpos\": [";
+  for (std::size_t i = 0; i < last.qpos.size(); ++i) json << (i ? ", " : "") << last.qpos[i];
   json << "], \"mocap\": [";
-  for (std::size_t i = 0; i < last_frame_.mocap.size(); ++i) {
-    json << (i ? ", " : "") << last_frame_.mocap[i];
-  }
+  for (std::size_t i = 0; i < last.mocap.size(); ++i) json << (i ? ", " : "") << last.mocap[i];
   json << "]}\n";
   write_file_atomically(screenshot_ + ".json", json.str());
-}
-
-std::uint64_t LiveView::dropped_frames() const {
-  return channel_->dropped();
 }
 
 void check_view_request(bool view, const std::string& screenshot) {

@@ -34,11 +34,10 @@ class LiveView {
   void add_frame();
   /// At the end of the run: the last frame, the screenshot when one was asked for.
   void finish();
-  /// Frames the window was too busy to take.
-  [[nodiscard]] std::uint64_t dropped_frames() const;
 
  private:
   void poll_window();
+  void end_viewer() noexcept;  // hangs up and reaps the viewer (killed after 2 s)
   [[nodiscard]] viewer::Frame current_frame() const;
   void send_region();
   World& world_;
@@ -48,7 +47,6 @@ class LiveView {
   std::shared_ptr<std::bitset<kKeyCount>> keys_;
   std::int64_t region_updates_ = -1;  // the map update last sent
   bool told_closed_ = false;
-  viewer::Frame last_frame_;
   std::uint64_t frames_sent_ = 0;
   std::chrono::steady_clock::duration frame_interval_{};
   std::chrono::steady_clock::time_point last_sent_{};

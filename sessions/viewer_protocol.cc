@@ -29,7 +29,10 @@ class Writer {
     const auto* p = reinterpret_cast<const std::uint8_t*>(values.data());
     bytes.insert(bytes.end(), p, p + values.size() * sizeof(T));
   }
-  void put_string(const std::string& s) { put_array(std::vector<char>(s.begin(), s.end())); }
+  void put_string(const std::string& s) {
+    put(static_cast<std::uint64_t>(s.size()));
+    bytes.insert(bytes.end(), s.begin(), s.end());
+  }
   std::vector<std::uint8_t> bytes;
 };
 

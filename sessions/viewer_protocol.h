@@ -41,9 +41,10 @@ struct Frame {
 };
 
 struct Region {
-  double cell = 0.0;                 // m, side of every cell
-  std::vector<float> centres;        // 3 per cell
-  std::vector<std::uint8_t> labels;  // per cell: UnsafeGrid's labels (1 obstacle, >= 2 keep-out)
+  static constexpr std::uint8_t kFirstKeepOut = 2;  // labels as UnsafeGrid's: 1 obstacle
+  double cell = 0.0;                                // m, side of every cell
+  std::vector<float> centres;                       // 3 per cell
+  std::vector<std::uint8_t> labels;                 // per cell
 };
 
 [[nodiscard]] std::vector<std::uint8_t> encode(const Frame& frame);

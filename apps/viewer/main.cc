@@ -1,10 +1,8 @@
 // ohprl-viewer: the window behind `--view`, in its own process. It links GLFW's GL and no other
 // (MuJoCo 2.2.2 takes the first GL loader it finds in the process, and ohprl links OSMesa for
 // its offscreen cameras; simulation notes), and rendering on its own core keeps the run's rate.
-//   ohprl-viewer MODEL.mjb FD TITLE RATE
-// FD is its end of the socket pair (sessions/viewer_protocol.h); RATE the run's control rate, the
-// most frames a second it draws of the run (a faster run's other frames are skipped: on a
-// software GL each frame drawn is CPU the run does not get). It draws each frame it gets,
+//   ohprl-viewer MODEL.mjb FD TITLE
+// FD is its end of the socket pair (sessions/viewer_protocol.h). It draws each frame it gets,
 // the unsafe region as translucent cells, and the overlay; sends the keys held; answers a
 // screenshot request; and ends when the window is closed (the run then stops, as on Ctrl-C) or
 // when the run hangs up.
@@ -30,8 +28,8 @@ void on_stop_signal(int /*signal*/) {
 int main(int argc, char** argv) {
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGINT, on_stop_signal);
-  if (argc != 5) {
-    std::fprintf(stderr, "usage: ohprl-viewer MODEL.mjb FD TITLE RATE (started by ohprl --view)\n");
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: ohprl-viewer MODEL.mjb FD TITLE (started by ohprl --view)\n");
     return 2;
   }
   // Mesa's software rasteriser takes a thread per core by default; one keeps the window to one
@@ -39,7 +37,7 @@ int main(int argc, char** argv) {
   ::setenv("LP_NUM_THREADS", "1", 0);
   ohprl::viewer::Channel channel(std::atoi(argv[2]));
   try {
-    ohprl::viewer::ViewerWindow window(argv[1], argv[3], std::atof(argv[4]));
+    ohprl::viewer::ViewerWindow window(argv[1], argv[3]);
     channel.send(ohprl::viewer::MessageType::ready, {});
     channel.flush(1000);
     return window.run(channel);

@@ -22,7 +22,7 @@ constexpr int kMaxRegionBoxes = 20000;
 // the unsafe region is drawn in 2 cm cells: each box costs a software GL about 50 us a frame,
 // and a table's inflated obstacle at the map's 1 cm is some 500 boxes even merged
 constexpr double kRegionDisplayCell = 0.02;
-// the camera's motion is drawn at most 30 times a second, the run's frames at its control rate
+// drawn at most 30 times a second (the run sends its frames at most at its control rate)
 constexpr auto kFrameInterval = std::chrono::milliseconds(33);
 
 static_assert(GLFW_KEY_LAST + 1 == kKeyCount, "keyboard.h numbers keys as GLFW does");
@@ -47,10 +47,7 @@ ViewerWindow* owner(GLFWwindow* w) {
 
 }  // namespace
 
-ViewerWindow::ViewerWindow(const std::string& model_path, const std::string& title,
-                           double frame_rate)
-    : frame_interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-          std::chrono::duration<double>(0.8 / (frame_rate > 0 ? frame_rate : 10.0)))) {
+ViewerWindow::ViewerWindow(const std::string& model_path, const std::string& title) {
   mju_user_error = on_mujoco_error;
   model_ = mj_loadModel(model_path.c_str(), nullptr);
   if (model_ == nullptr) throw std::runtime_error("cannot load the model '" + model_path + "'");
@@ -169,12 +166,11 @@ void ViewerWindow::handle(const Message& message, Channel& channel) {
                                  " joint positions for a model with " + std::to_string(model_->nq));
       }
       frame_ = std::move(f);
-      new_frame_ = true;
+      dirty_ = true;
       break;
     }
     case MessageType::region: {
-      region_ = decode_region(message.payload);
-      boxes_ = merge_cells(region_, kRegionDisplayCell);
+      boxes_ = merge_cells(decode_region(message.payload), kRegionDisplayCell);
       dirty_ = true;
       break;
     }
@@ -201,7 +197,7 @@ void ViewerWindow::add_region_geoms() {
     if (scene_.ngeom >= scene_.maxgeom) break;
     mjvGeom* g = scene_.geoms + scene_.ngeom++;
     mjv_initGeom(g, mjGEOM_BOX, box.half_size.data(), box.centre.data(), nullptr,
-                 box.label >= 2 ? keep_out : obstacle);
+                 box.label >= Region::kFirstKeepOut ? keep_out : obstacle);
     g->category = mjCAT_DECOR;
   }
 }
@@ -251,7 +247,6 @@ void ViewerWindow::request_close() noexcept {
 
 int ViewerWindow::run(Channel& channel) {
   auto last_draw = std::chrono::steady_clock::now() - kFrameInterval;
-  auto last_frame = std::chrono::steady_clock::now() - frame_interval_;
   while (glfwWindowShouldClose(window_) == GLFW_FALSE) {
     glfwPollEvents();
     if (close_requested != 0) glfwSetWindowShouldClose(window_, GLFW_TRUE);
@@ -263,12 +258,10 @@ int ViewerWindow::run(Channel& channel) {
     for (auto m = channel.receive(10); m; m = channel.receive(0)) handle(*m, channel);
     if (channel.closed()) return 0;  // the run ended
     const auto now = std::chrono::steady_clock::now();
-    const bool frame_due = new_frame_ && now - last_frame >= frame_interval_;
-    if ((dirty_ && now - last_draw >= kFrameInterval) || frame_due) {
+    if (dirty_ && now - last_draw >= kFrameInterval) {
       render();
       glfwSwapBuffers(window_);
-      if (new_frame_) last_frame = now;
-      dirty_ = new_frame_ = false;
+      dirty_ = false;
       last_draw = now;
     }
   }

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <bitset>
-#include <chrono>
 #include <string>
 #include <vector>
 
@@ -19,8 +18,7 @@ namespace ohprl::viewer {
 class ViewerWindow {
  public:
   /// Loads the model and opens the window; throws std::runtime_error saying why it cannot.
-  /// `frame_rate`: the most of the run's frames drawn a second (its control rate).
-  ViewerWindow(const std::string& model_path, const std::string& title, double frame_rate);
+  ViewerWindow(const std::string& model_path, const std::string& title);
   ~ViewerWindow();
   ViewerWindow(const ViewerWindow&) = delete;
   ViewerWindow& operator=(const ViewerWindow&) = delete;
@@ -49,13 +47,10 @@ class ViewerWindow {
   mjvOption option_{};
   mjrContext context_{};
   Frame frame_;
-  Region region_;
-  std::vector<RegionBox> boxes_;  // the region, merged
+  std::vector<RegionBox> boxes_;  // the unsafe region, merged
   std::bitset<kKeyCount> keys_;
   bool keys_changed_ = false;
-  bool dirty_ = true;       // the camera moved, or the window was exposed: draw soon
-  bool new_frame_ = false;  // the run sent a frame not drawn yet
-  std::chrono::steady_clock::duration frame_interval_;
+  bool dirty_ = true;  // a new frame or region, the camera moved, the window exposed: draw
   bool dragging_left_ = false, dragging_right_ = false;
   double last_x_ = 0, last_y_ = 0;
 };

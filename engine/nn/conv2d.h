@@ -41,6 +41,7 @@ struct Conv2dTape {
   Matrix<T> output;  // outputs x batch (after ReLU when chosen)
   Matrix<T> cols;    // scratch: one sample's unfolding
   Matrix<T> d_cols;  // scratch: its gradient
+  Matrix<T> d_out;   // scratch: one sample's output gradient (pixels x filters)
 };
 
 template <class T>
@@ -95,7 +96,7 @@ class Conv2d {
     const ParameterBlock& wb = params.blocks()[weight_];
     const ParameterBlock& bb = params.blocks()[bias_];
     if (dx != nullptr) dx->setZero(shape_.inputs(), tape.input.cols());
-    Matrix<T> d_out(pixels, shape_.filters);
+    Matrix<T>& d_out = tape.d_out;
     for (Eigen::Index b = 0; b < tape.input.cols(); ++b) {
       d_out = Eigen::Map<const Matrix<T>>(d_output.col(b).data(), pixels, shape_.filters);
       if (shape_.relu) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/core/data_registry.h"
+#include "systems/human/scripted_readings.h"
 
 namespace ohprl {
 
@@ -66,16 +67,10 @@ class GamepadSource {
 class FakeGamepad final : public GamepadSource {
  public:
   explicit FakeGamepad(std::vector<GamepadReading> script) : script_(std::move(script)) {}
-  GamepadReading read() override {
-    if (script_.empty()) return {};
-    const GamepadReading r = script_[std::min(next_, script_.size() - 1)];
-    ++next_;
-    return r;
-  }
+  GamepadReading read() override { return script_.next(); }
 
  private:
-  std::vector<GamepadReading> script_;
-  std::size_t next_ = 0;
+  ScriptedReadings<GamepadReading> script_;
 };
 
 /// The pad a gamepad_operator reads: opened in its prepare() unless a test put a fake here.

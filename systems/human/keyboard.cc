@@ -60,7 +60,9 @@ const std::vector<std::string>& key_names() {
   return names;
 }
 
-FakeKeyboard::FakeKeyboard(std::vector<std::vector<std::string>> script) {
+namespace {
+std::vector<KeyboardReading> readings_of(const std::vector<std::vector<std::string>>& script) {
+  std::vector<KeyboardReading> readings;
   for (const std::vector<std::string>& keys : script) {
     KeyboardReading r;
     for (const std::string& name : keys) {
@@ -68,15 +70,13 @@ FakeKeyboard::FakeKeyboard(std::vector<std::vector<std::string>> script) {
       if (code < 0) throw std::invalid_argument("FakeKeyboard: no key named '" + name + "'");
       r.held.set(static_cast<std::size_t>(code));
     }
-    script_.push_back(r);
+    readings.push_back(r);
   }
+  return readings;
 }
+}  // namespace
 
-KeyboardReading FakeKeyboard::read() {
-  if (script_.empty()) return {};
-  const KeyboardReading r = script_[std::min(next_, script_.size() - 1)];
-  ++next_;
-  return r;
-}
+FakeKeyboard::FakeKeyboard(std::vector<std::vector<std::string>> script)
+    : script_(readings_of(script)) {}
 
 }  // namespace ohprl

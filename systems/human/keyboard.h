@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/core/data_registry.h"
+#include "systems/human/scripted_readings.h"
 
 namespace ohprl {
 
@@ -39,11 +40,10 @@ class KeyboardSource {
 class FakeKeyboard final : public KeyboardSource {
  public:
   explicit FakeKeyboard(std::vector<std::vector<std::string>> script);
-  KeyboardReading read() override;
+  KeyboardReading read() override { return script_.next(); }
 
  private:
-  std::vector<KeyboardReading> script_;
-  std::size_t next_ = 0;
+  ScriptedReadings<KeyboardReading> script_;
 };
 
 /// The keyboard a keyboard_operator reads: the viewer window puts its keys here (`--view`), a

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/core/data_registry.h"
+#include "systems/human/scripted_readings.h"
 
 namespace ohprl {
 
@@ -30,16 +31,10 @@ std::unique_ptr<SpaceMouseSource> open_spacenav();
 class FakeSpaceMouse final : public SpaceMouseSource {
  public:
   explicit FakeSpaceMouse(std::vector<SpaceMouseReading> script) : script_(std::move(script)) {}
-  SpaceMouseReading read() override {
-    if (script_.empty()) return {};
-    const SpaceMouseReading r = script_[std::min(next_, script_.size() - 1)];
-    ++next_;
-    return r;
-  }
+  SpaceMouseReading read() override { return script_.next(); }
 
  private:
-  std::vector<SpaceMouseReading> script_;
-  std::size_t next_ = 0;
+  ScriptedReadings<SpaceMouseReading> script_;
 };
 
 /// The device a spacemouse_operator reads; a test puts a FakeSpaceMouse here before prepare().

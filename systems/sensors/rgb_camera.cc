@@ -46,15 +46,15 @@ void RgbCamera::prepare(SystemContext& context) const {
 }
 
 void RgbCamera::run(SystemContext& /*context*/, const View& data) const {
-  SceneRenderer& renderer = *data.get<CameraRenderer>().renderer;
+  CameraRenderer& camera = data.get<CameraRenderer>();
+  std::vector<unsigned char>& rendered = camera.picture;
   const auto states = data.get<SimState>();
   auto images = data.get<CameraImages>();
-  std::vector<unsigned char> rendered;
   for (std::size_t e = 0; e < states.size(); ++e) {
     std::vector<CameraImage>& views = images[e].views;
     views.resize(params_.cameras.size());
     for (std::size_t k = 0; k < params_.cameras.size(); ++k) {
-      renderer.render(states[e].data.get(), params_.cameras[k], rendered);
+      camera.renderer->render(states[e].data.get(), params_.cameras[k], rendered);
       cv::Mat picture(render_height(), render_width(), CV_8UC3, rendered.data());
       if (!params_.crop.empty()) {
         picture =

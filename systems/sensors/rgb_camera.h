@@ -21,10 +21,12 @@ namespace ohprl {
 
 class SceneRenderer;
 
-/// The renderer an rgb_camera system draws with (one GL context), made in its prepare().
+/// The renderer an rgb_camera system draws with (one GL context), made in its prepare(), and
+/// the picture it draws into (kept, so that a step allocates nothing).
 struct CameraRenderer {
   OHPRL_RESOURCE(CameraRenderer);
   std::shared_ptr<SceneRenderer> renderer;
+  std::vector<unsigned char> picture;
 };
 
 class RgbCamera final : public TypedSystem<Phase::observe, const MujocoScene, const SimState,

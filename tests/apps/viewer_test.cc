@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -129,20 +130,88 @@ std::vector<double> json_array(const std::string& text, const std::string& key) 
   return values;
 }
 
-cv::Mat offscreen(const mjModel* m, mjData* d, const std::vector<double>& qpos) {
-  mju_copy(d->qpos, qpos.data(), m->nq);
-  mj_forward(m, d);
-  ohprl::SceneRenderer renderer(m, 640, 480);
-  std::vector<unsigned char> rgb;
-  renderer.render(d, "front", rgb);
-  return cv::Mat(480, 640, CV_8UC3, rgb.data()).clone();
+// Press Bell's scene drawn offscreen from the front camera, in a state a screenshot reports
+class PressBellScene {
+ public:
+  PressBellScene() {
+    char error[1000] = "";
+    model_ =
+        mj_loadXML(OHPRL_SOURCE_DIR "/assets/tasks/press_bell.xml", nullptr, error, sizeof(error));
+    if (model_ == nullptr) throw std::runtime_error(error);
+    data_ = mj_makeData(model_);
+  }
+  ~PressBellScene() {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+  }
+  PressBellScene(const PressBellScene&) = delete;
+  PressBellScene& operator=(const PressBellScene&) = delete;
+  [[nodiscard]] std::size_t nq() const { return static_cast<std::size_t>(model_->nq); }
+  [[nodiscard]] cv::Mat front(const std::vector<double>& qpos) {
+    mju_copy(data_->qpos, qpos.data(), model_->nq);
+    mj_forward(model_, data_);
+    ohprl::SceneRenderer renderer(model_, 640, 480);
+    std::vector<unsigned char> rgb;
+    renderer.render(data_, "front", rgb);
+    return cv::Mat(480, 640, CV_8UC3, rgb.data()).clone();
+  }
+
+ private:
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+};
+
+// the joint positions a screenshot's state file reports
+std::vector<double> screenshot_qpos(const std::string& shot) {
+  std::ifstream in(shot + ".json");
+  std::stringstream state;
+  state << in.rdbuf();
+  return json_array(state.str(), "qpos");
+}
+
+// `ohprl ARGS` on the display, its output discarded
+pid_t start_ohprl(const std::string& display, const std::vector<std::string>& args) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, STDOUT_FILENO);
+    ::dup2(devnull, STDERR_FILENO);
+    ::setenv("DISPLAY", display.c_str(), 1);
+    std::vector<char*> argv{const_cast<char*>("ohprl")};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(OHPRL_BINARY, argv.data());
+    ::_exit(99);
+  }
+  return child;
+}
+
+// the run's window: its child process ohprl-viewer, waited for up to a minute; -1 if none
+pid_t window_of(pid_t run) {
+  const std::string children =
+      "/proc/" + std::to_string(run) + "/task/" + std::to_string(run) + "/children";
+  for (int i = 0; i < 1200; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::ifstream list(children);
+    for (pid_t p; list >> p;) {
+      std::ifstream comm("/proc/" + std::to_string(p) + "/comm");
+      std::string name;
+      comm >> name;
+      if (name == "ohprl-viewer") return p;
+    }
+  }
+  return -1;
+}
+
+cv::Mat read_rgb(const std::string& png) {
+  cv::Mat image = cv::imread(png, cv::IMREAD_COLOR);
+  if (!image.empty()) cv::cvtColor(image, image, cv::COLOR_BGR2RGB);
+  return image;
 }
 
 int difference(const cv::Vec3b& a, const cv::Vec3b& b) {
   return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
 }
-
-pid_t child_named(pid_t parent, const std::string& name);
 
 bool in_overlay(int x, int y) {  // the text the window draws over the scene
   return (x < 280 && y < 150) || (x > 320 && y > 440);
@@ -154,31 +223,21 @@ TEST_F(Viewer, TheScreenshotShowsTheArmWhereTheModelPutsIt) {
                                    "--policy expert --ticks 100 --view --screenshot " +
                                    shot + " --out " + dir_ + "/run"));
   ASSERT_EQ(r.code, 0) << r.output;
-  std::ifstream in(shot + ".json");
-  std::stringstream state;
-  state << in.rdbuf();
-  EXPECT_NE(state.str().find("\"tick\": 100"), std::string::npos) << state.str();
-  std::vector<double> qpos = json_array(state.str(), "qpos");
-
-  char error[1000] = "";
-  mjModel* m =
-      mj_loadXML(OHPRL_SOURCE_DIR "/assets/tasks/press_bell.xml", nullptr, error, sizeof(error));
-  ASSERT_NE(m, nullptr) << error;
-  ASSERT_EQ(qpos.size(), static_cast<std::size_t>(m->nq)) << state.str();
-  mjData* d = mj_makeData(m);
-  const cv::Mat expected = offscreen(m, d, qpos);
+  EXPECT_NE(ohprl::testing::read_whole_file(shot + ".json").find("\"tick\": 100"),
+            std::string::npos);
+  const std::vector<double> qpos = screenshot_qpos(shot);
+  PressBellScene scene;
+  ASSERT_EQ(qpos.size(), scene.nq());
+  const cv::Mat expected = scene.front(qpos);
   std::vector<double> moved = qpos;
   moved[0] += 0.9;  // the arm turned away about its base and folded: its pixels move
   moved[1] -= 0.5;
-  const cv::Mat elsewhere = offscreen(m, d, moved);
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  const cv::Mat elsewhere = scene.front(moved);
 
-  cv::Mat seen = cv::imread(shot, cv::IMREAD_COLOR);
+  const cv::Mat seen = read_rgb(shot);
   ASSERT_FALSE(seen.empty());
   ASSERT_EQ(seen.cols, 640);
   ASSERT_EQ(seen.rows, 480);
-  cv::cvtColor(seen, seen, cv::COLOR_BGR2RGB);
 
   // where the arm is in one state and not in the other, the window must look like the model's
   // state, not like the arm moved elsewhere
@@ -211,22 +270,10 @@ TEST_F(Viewer, TheScreenshotShowsTheArmWhereTheModelPutsIt) {
 
 TEST_F(Viewer, ClosingTheWindowStopsTrainingWithItsCheckpointWhichEvaluatesInAWindow) {
   const std::string out = dir_ + "/train";
-  const pid_t child = ::fork();
-  if (child == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, STDOUT_FILENO);
-    ::dup2(devnull, STDERR_FILENO);
-    ::setenv("DISPLAY", x_->display().c_str(), 1);
-    ::execl(OHPRL_BINARY, "ohprl", "train", OHPRL_SOURCE_DIR "/pipelines/press_bell.yaml",
-            "--ticks", "100000", "--demos", "1", "--view", "--out", out.c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(99);
-  }
-  pid_t window = -1;
-  for (int i = 0; i < 1200 && window < 0; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    window = child_named(child, "ohprl-viewer");
-  }
+  const pid_t child =
+      start_ohprl(x_->display(), {"train", OHPRL_SOURCE_DIR "/pipelines/press_bell.yaml", "--ticks",
+                                  "100000", "--demos", "1", "--view", "--out", out});
+  const pid_t window = window_of(child);
   ASSERT_GT(window, 0) << "the training run opened no window";
   std::this_thread::sleep_for(std::chrono::seconds(2));  // training under way
   ::kill(window, SIGTERM);  // the viewer closes its window as its close button does
@@ -254,19 +301,6 @@ TEST_F(Viewer, ClosingTheWindowStopsTrainingWithItsCheckpointWhichEvaluatesInAWi
   EXPECT_NE(eval.output.find("frames sent to the window"), std::string::npos) << eval.output;
 }
 
-// the run's children named `name` (the window is the run's ohprl-viewer)
-pid_t child_named(pid_t parent, const std::string& name) {
-  std::ifstream list("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) +
-                     "/children");
-  for (pid_t p; list >> p;) {
-    std::ifstream comm("/proc/" + std::to_string(p) + "/comm");
-    std::string n;
-    comm >> n;
-    if (n == name) return p;
-  }
-  return -1;
-}
-
 TEST_F(Viewer, AKeyHeldIsATakeoverOfTheKeyboardOperatorAndADragTurnsTheCamera) {
   if (run_command("command -v xdotool").code != 0) {
     if (required()) FAIL() << "OHPRL_VIEW_TEST=required, but xdotool is missing";
@@ -274,25 +308,13 @@ TEST_F(Viewer, AKeyHeldIsATakeoverOfTheKeyboardOperatorAndADragTurnsTheCamera) {
   }
   // the person's pipeline at 20 steps a second: 150 steps, the first episode 100 of them
   const std::string out = dir_ + "/keys";
+  const std::string shot = out + ".png";
   const auto started = std::chrono::steady_clock::now();
-  const pid_t run = ::fork();
-  if (run == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, STDOUT_FILENO);
-    ::dup2(devnull, STDERR_FILENO);
-    ::setenv("DISPLAY", x_->display().c_str(), 1);
-    const std::string shot = out + ".png";
-    ::execl(OHPRL_BINARY, "ohprl", "train", OHPRL_SOURCE_DIR "/pipelines/press_bell_keyboard.yaml",
-            "--ticks", "150", "--demos", "1", "--view", "--set", "run.steps_per_second=20",
-            "--screenshot", shot.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(99);
-  }
-  pid_t window = -1;
-  for (int i = 0; i < 1200 && window < 0; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    window = child_named(run, "ohprl-viewer");
-  }
-  ASSERT_GT(window, 0) << "no window";
+  const pid_t run =
+      start_ohprl(x_->display(), {"train", OHPRL_SOURCE_DIR "/pipelines/press_bell_keyboard.yaml",
+                                  "--ticks", "150", "--demos", "1", "--view", "--set",
+                                  "run.steps_per_second=20", "--screenshot", shot, "--out", out});
+  ASSERT_GT(window_of(run), 0) << "no window";
   // space (hold still) held for 3 s of the first episode's 5, through the X server to the window
   const std::string x = "DISPLAY=" + x_->display() + " xdotool ";
   std::string id;
@@ -339,22 +361,12 @@ TEST_F(Viewer, AKeyHeldIsATakeoverOfTheKeyboardOperatorAndADragTurnsTheCamera) {
   EXPECT_EQ(std::stoi(cells[8]), 1) << "one key held is one takeover: " << row;
 
   // the window's last picture is not the front camera's any more
-  std::ifstream in(out + ".png.json");
-  std::stringstream state;
-  state << in.rdbuf();
-  char error[1000] = "";
-  mjModel* m =
-      mj_loadXML(OHPRL_SOURCE_DIR "/assets/tasks/press_bell.xml", nullptr, error, sizeof(error));
-  ASSERT_NE(m, nullptr) << error;
-  mjData* d = mj_makeData(m);
-  const std::vector<double> qpos = json_array(state.str(), "qpos");
-  ASSERT_EQ(qpos.size(), static_cast<std::size_t>(m->nq)) << state.str();
-  const cv::Mat front = offscreen(m, d, qpos);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  cv::Mat seen = cv::imread(out + ".png", cv::IMREAD_COLOR);
+  const std::vector<double> qpos = screenshot_qpos(shot);
+  PressBellScene scene;
+  ASSERT_EQ(qpos.size(), scene.nq());
+  const cv::Mat front = scene.front(qpos);
+  const cv::Mat seen = read_rgb(shot);
   ASSERT_FALSE(seen.empty());
-  cv::cvtColor(seen, seen, cv::COLOR_BGR2RGB);
   long long changed = 0;
   for (int y = 0; y < 480; ++y) {
     for (int x = 0; x < 640; ++x) {
