@@ -6,6 +6,7 @@ add_library(ohprl_sessions
   classifier_session.cc
   evaluation_session.cc
   experiment.cc
+  experiment_archive.cc
   experiment_cell.cc
   experiment_curves.cc
   experiment_local.cc

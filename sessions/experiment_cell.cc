@@ -8,6 +8,7 @@
 #include "engine/core/errors.h"
 #include "engine/nn/safetensors.h"
 #include "sessions/evaluation_session.h"
+#include "sessions/experiment_archive.h"
 #include "sessions/run_checkpoints.h"
 #include "sessions/training_session.h"
 
@@ -85,6 +86,14 @@ CellStatus cell_status(const Experiment& experiment, const ExperimentCell& cell,
                        const std::string& out) {
   const std::string dir = cell_directory(out, cell), train = dir + "/train";
   CellStatus status;
+  if (fs::exists(dir + "/" + kArchivedMarker)) {  // results without checkpoints: done or not
+    const std::int64_t archived = summary_ticks(train + "/summary.json");
+    if (archived >= experiment.spec.steps && fs::exists(dir + "/eval/summary.json")) {
+      status.steps = archived;
+      status.state = CellState::done;
+    }  // else pending: nothing to extend, it trains again
+    return status;
+  }
   const std::int64_t finished = summary_ticks(train + "/summary.json");
   status.steps =
       fs::exists(checkpoint_path(train)) && finished >= 0 ? finished : checkpoint_steps(train);
@@ -126,7 +135,8 @@ int run_cell(const Experiment& experiment, const ExperimentCell& cell, const std
       request.resume = train_dir;  // killed, stopped, or shorter than asked: continue
       request.pipeline.overrides = workers_overrides(workers);
     } else {
-      fs::remove_all(train_dir);  // a start that left no checkpoint: start again
+      fs::remove_all(train_dir);  // a start that left no checkpoint, or archived: start again
+      fs::remove(dir + "/" + kArchivedMarker);
       request.out = train_dir;
       request.pipeline.file = cell.pipeline;
       request.pipeline.overrides = cell.overrides;

@@ -1,12 +1,14 @@
 // ohprl experiment: a methods x tasks x seeds matrix of trainings and evaluations
 // (sessions/experiment.h): validate prints the cells, run runs what is not done, cell runs one
-// (what both backends start), status reads a directory.
+// (what both backends start), status reads a directory, archive keeps its results without
+// checkpoints.
 #include <filesystem>
 #include <iostream>
 
 #include "apps/ohprl/commands.h"
 #include "engine/core/atomic_file.h"
 #include "sessions/experiment.h"
+#include "sessions/experiment_archive.h"
 #include "sessions/experiment_cell.h"
 #include "sessions/experiment_curves.h"
 #include "sessions/experiment_local.h"
@@ -92,12 +94,23 @@ int submit_to_slurm(const sessions::Experiment& e, const Args& args, const std::
 
 int experiment(const Args& args) {
   const std::string& action = args.positional(0);
+  if (action != "archive" && args.positional_count() > 2) {
+    throw UsageError("experiment " + action + ": unexpected argument '" + args.positional(2) + "'");
+  }
   if (action == "status") return status(args.positional(1));
   if (action == "collect") {
     const std::string out = args.positional(1);
     const sessions::Experiment e = sessions::load_experiment(out + "/experiment.yaml");
     std::cout << sessions::write_results(e, out) << "results.csv and table.md in " << out << "/\n";
     for (const std::string& png : sessions::write_curves(e, out)) std::cout << png << "\n";
+    return kExitOk;
+  }
+  if (action == "archive") {
+    if (args.positional_count() < 3) throw UsageError("experiment archive DIR DEST: name DEST");
+    const std::string out = args.positional(1), dest = args.positional(2);
+    const int copied = sessions::archive_experiment(out, dest);
+    std::cout << "experiment: " << copied << " done cells archived in " << dest
+              << "/ (no checkpoints); `ohprl experiment collect " << dest << "` reads them\n";
     return kExitOk;
   }
   const std::string& file = args.positional(1);
@@ -113,8 +126,8 @@ int experiment(const Args& args) {
                               required(args, "out"), workers);
   }
   if (action != "run") {
-    throw UsageError("experiment ACTION is validate, run, cell, status or collect, not '" + action +
-                     "'");
+    throw UsageError("experiment ACTION is validate, run, cell, status, collect or archive, not '" +
+                     action + "'");
   }
   const std::string backend = args.value("backend").value_or("local");
   if (backend != "local" && backend != "slurm") {
@@ -141,8 +154,10 @@ int experiment(const Args& args) {
 Command experiment_command() {
   CommandSpec spec;
   spec.name = "experiment";
-  spec.summary = "a methods x tasks x seeds matrix: validate, run (resumable), status, collect";
+  spec.summary =
+      "a methods x tasks x seeds matrix: validate, run (resumable), status, collect, archive";
   spec.positionals = {"ACTION", "FILE"};
+  spec.optional_positionals = {"DEST"};
   spec.flags = {{"out", "DIR", "run, cell: the experiment's directory"},
                 {"jobs", "N", "run: cells at a time (default 1)"},
                 {"cores", "N", "run: cores to share among the jobs (default the machine's)"},
@@ -161,6 +176,7 @@ Command experiment_command() {
       "                          [--cpus N] [--no-submit]\n"
       "  ohprl experiment status DIR\n"
       "  ohprl experiment collect DIR\n"
+      "  ohprl experiment archive DIR DEST\n"
       "  ohprl experiment cell DIR/experiment.yaml --out DIR --cell ID [--workers W]\n"
       "validate loads the file and every cell's training pipeline and prints the cells. run\n"
       "writes DIR/experiment.yaml (the file resolved, --set applied) and runs each cell that is\n"
@@ -175,7 +191,11 @@ Command experiment_command() {
       "and eval/ (ohprl eval's outputs). collect writes DIR/results.csv (one row per done\n"
       "cell) and DIR/table.md (per task x method: mean success over seeds with 95% bootstrap\n"
       "and Wilson intervals, execution time, operator share, the paper's figure) and per task\n"
-      "DIR/curves_<task>_{success,intervention,length}.png (mean over seeds, 95% band). Example: "
+      "DIR/curves_<task>_{success,intervention,length}.png (mean over seeds, 95% band).\n"
+      "archive copies what collect reads of each done cell, and what collect wrote, to DEST\n"
+      "without checkpoints or buffers (a few hundred kB a cell, to keep in a repository); an\n"
+      "archived cell counts as done, so a run into a copy of DEST continues the matrix.\n"
+      "Example: "
       "ohprl "
       "experiment run experiments/table2.yaml\n"
       "--out runs/table2 --jobs 2";

@@ -1,7 +1,8 @@
 // Experiment files and the local backend: strict loading with file:line errors, cells and their
 // overrides, --set on the experiment; a 2-cell matrix run with two jobs, run again (nothing to
 // do), extended to more steps (each cell resumes from its checkpoint), and a cell made to fail
-// at run time (reported with its log, the other one finishes).
+// at run time (reported with its log, the other one finishes); the results archived without
+// checkpoints and collected again.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -223,6 +224,34 @@ TEST_F(Experiments, RunsEveryCellOnceResumesAndReportsAFailureWithoutStoppingThe
   for (const char* curve : {"success", "intervention", "length"}) {
     EXPECT_GT(fs::file_size(out + "/curves_press_bell_" + std::string(curve) + ".png"), 1000u);
   }
+  // archived without checkpoints: the same results, done for run and status; a longer
+  // experiment finds nothing to extend
+  const std::string archive = dir_ + "/archive";
+  const Result archived = ohprl("experiment archive " + out + " " + archive);
+  ASSERT_EQ(archived.code, 0) << archived.output;
+  EXPECT_NE(archived.output.find("2 done cells archived"), std::string::npos) << archived.output;
+  for (const fs::directory_entry& f : fs::recursive_directory_iterator(archive)) {
+    EXPECT_NE(f.path().extension(), ".safetensors") << f.path();
+  }
+  const auto text_of = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  fs::remove(archive + "/results.csv");
+  ASSERT_EQ(ohprl("experiment collect " + archive).code, 0);
+  EXPECT_EQ(text_of(archive + "/results.csv"), text_of(out + "/results.csv"));
+  EXPECT_NE(ohprl("experiment status " + archive).output.find("2 done"), std::string::npos);
+  const Result over_archive = ohprl("experiment run " + file + " --out " + archive + " --jobs 2");
+  EXPECT_NE(over_archive.output.find("2 already done, 0 to run"), std::string::npos)
+      << over_archive.output;
+  const sessions::Experiment longer_e =
+      sessions::load_experiment(archive + "/experiment.yaml", {{"steps", "200", "test"}});
+  EXPECT_EQ(sessions::cell_status(longer_e, longer_e.cells[0], archive).state,
+            sessions::CellState::pending);
+  EXPECT_NE(ohprl("experiment archive " + out).code, 0);
+
   // a metrics.csv that is not what ohprl wrote is an error naming its file and line, not a crash
   const std::string metrics = out + "/press_bell/hg_dagger/seed-3/train/metrics.csv";
   fs::copy_file(metrics, dir_ + "/metrics.good");
