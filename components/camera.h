@@ -2,6 +2,7 @@
 // to bottom, so that OpenCV can wrap them without a copy (cv::Mat(height, width, CV_8UC3, data)).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,6 +22,41 @@ struct CameraImage {
 struct CameraImages {
   OHPRL_COMPONENT(CameraImages);
   std::vector<CameraImage> views;
+};
+
+/// What an rgb_camera system renders: its cameras in order, the images' size and colour order.
+struct CameraLayout {
+  OHPRL_RESOURCE(CameraLayout);
+  std::vector<std::string> cameras;
+  int width = 0;
+  int height = 0;
+  std::string order = "rgb";
+};
+
+/// This step's encoded images of an entity (the image_encoder system): every camera's features,
+/// in the layout's camera order, concatenated. The replay buffers keep these, never the pixels.
+struct ImageFeatures {
+  OHPRL_COMPONENT(ImageFeatures);
+  std::vector<double> values;
+};
+
+/// What ImageFeatures hold: the encoder that made them ("name@crc32c", the same id whatever file
+/// it came from) and each camera's share, in order.
+struct ImageFeatureLayout {
+  OHPRL_RESOURCE(ImageFeatureLayout);
+  struct Camera {
+    std::string name;
+    std::size_t size = 0;
+    std::size_t view = 0;  // its index in CameraImages
+  };
+  std::string encoder;
+  std::vector<Camera> cameras;
+  std::size_t size = 0;
+  /// The name a camera's features go by in observation and reward layouts, encoder included:
+  /// recorded data made with another encoder then differs by name.
+  [[nodiscard]] std::string feature_name(const Camera& camera) const {
+    return "image_" + camera.name + "[" + encoder + "]";
+  }
 };
 
 }  // namespace ohprl

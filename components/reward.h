@@ -19,7 +19,7 @@ struct RewardFeatureLayout {
     std::size_t offset = 0;
     std::size_t size = 0;
   };
-  std::string provider;  // what made them ("sensors"; rendered frames through an encoder next)
+  std::string provider;  // what made them: "sensors", or "images" (through a frozen encoder)
   std::vector<Feature> features;
   std::size_t size = 0;
 };

@@ -51,7 +51,8 @@ add_library(ohprl_run
   run/stop_signal.cc)
 target_link_libraries(ohprl_run PUBLIC ohprl_pipeline)
 
-add_library(ohprl_nn nn/blas.cc nn/gemm.cc nn/gemm_backend.cc nn/safetensors.cc)
+add_library(ohprl_nn nn/blas.cc nn/conv_encoder.cc nn/gemm.cc nn/gemm_backend.cc nn/onnx_writer.cc
+  nn/safetensors.cc)
 target_link_libraries(ohprl_nn PUBLIC ohprl_core Eigen3::Eigen PRIVATE yaml-cpp)
 # Eigen's matrix products through OpenBLAS, which picks AVX2/AVX-512 kernels at run time
 # (Eigen alone is built for the baseline x86-64 here: SSE2)

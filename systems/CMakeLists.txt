@@ -61,6 +61,7 @@ add_library(ohprl_systems
   register_builtin.cc
   reward/classifier_training.cc
   reward/feature_provider.cc
+  reward/image_features_source.cc
   reward/reward_classifier.cc
   reward/reward_features.cc
   reward/reward_label_recorder.cc
@@ -91,6 +92,9 @@ target_link_libraries(ohprl_systems PUBLIC ohprl_pipeline ohprl_components ohprl
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 target_sources(ohprl_systems PRIVATE sim/scene_renderer.cc sensors/rgb_camera.cc)
 target_link_libraries(ohprl_systems PRIVATE ${OSMESA_LIBRARY} opencv_imgproc opencv_core)
+# the frozen image encoders: ohprl's own, and ONNX networks through OpenCV's dnn module
+target_sources(ohprl_systems PRIVATE vision/frozen_encoder.cc vision/image_encoder.cc)
+target_link_libraries(ohprl_systems PRIVATE opencv_dnn)
 add_library(ohprl_render INTERFACE)
 target_link_libraries(ohprl_render INTERFACE ohprl_systems)
 

@@ -48,6 +48,7 @@
 #include "systems/sensors/rgb_camera.h"
 #include "systems/sim/mujoco_physics.h"
 #include "systems/tasks/task.h"
+#include "systems/vision/image_encoder.h"
 
 namespace ohprl {
 
@@ -85,6 +86,8 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<SimulatedOperator>("simulated_operator", "an imperfect person who takes over");
   registry.add<SpaceMouseOperator>("spacemouse_operator", "a person at a SpaceMouse takes over");
   registry.add<RgbCamera>("rgb_camera", "images of the scene's cameras (OSMesa, OpenCV)");
+  registry.add<ImageEncoder>("image_encoder",
+                             "camera images to features through a frozen encoder (own or ONNX)");
   registry.add<KeyboardOperator>("keyboard_operator",
                                  "a person at the viewer window's keyboard takes over");
   registry.add<GamepadOperator>("gamepad_operator", "a person with a gamepad (evdev) takes over");

@@ -47,6 +47,7 @@ ohprl_test(engine_pipeline_test
 ohprl_test(engine_nn_test
   SOURCES engine/nn/layers_gradient_test.cc engine/nn/gemm_test.cc engine/nn/conv_gradient_test.cc
           engine/nn/gemm_backend_test.cc engine/nn/optimizer_test.cc engine/nn/safetensors_test.cc
+          engine/nn/conv_encoder_test.cc
   LIBS ohprl_nn)
 
 ohprl_test(systems_learn_test
@@ -74,6 +75,10 @@ ohprl_test(systems_tasks_test
   SOURCES systems/tasks/press_bell_test.cc systems/tasks/push_ball_test.cc
           systems/tasks/move_sandbag_test.cc systems/tasks/adversarial_policy_test.cc
   LIBS ohprl_systems ohprl_run)
+
+ohprl_test(systems_vision_test
+  SOURCES systems/vision/image_encoder_test.cc
+  LIBS ohprl_systems ohprl_testing)
 
 ohprl_test(systems_sim_test
   SOURCES systems/sim/mujoco_physics_test.cc systems/sensors/arm_sensors_test.cc

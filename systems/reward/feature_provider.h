@@ -29,7 +29,8 @@ class FeatureProvider {
 };
 
 /// The providers ohprl has: "sensors" (any observation feature, read from the post-step physics
-/// state by the same code as the sensors). Throws std::invalid_argument for an unknown source or
+/// state by the same code as the sensors) and "images" (the image_encoder's features of the
+/// cameras named, all when none is). Throws std::invalid_argument for an unknown source or
 /// a feature the source lacks.
 [[nodiscard]] std::unique_ptr<FeatureProvider> make_feature_provider(
     const std::string& source, const std::vector<std::string>& features);

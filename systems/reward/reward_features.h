@@ -2,7 +2,8 @@
 // The reward classifier's input for the step just taken, from a feature provider
 // (systems/reward/feature_provider.h). `source: sensors` reads the named observation features
 // from the state the step left; the list must not, and cannot, hold the simulator's success flag:
-// only what a sensor on a real arm could measure is offered.
+// only what a sensor on a real arm could measure is offered. `source: images` reads the
+// image_encoder's features of the cameras named (the paper's image classifier).
 #pragma once
 
 #include <memory>
@@ -24,9 +25,10 @@ class RewardFeatureSystem final
     std::vector<std::string> features;
     template <class V>
     void visit(V& v) {
-      v("source", source, Spec("the feature provider").one_of({"sensors"}));
+      v("source", source, Spec("the feature provider").one_of({"sensors", "images"}));
       v("features", features,
-        Spec("feature names, in order (observation_builder's names for source sensors)")
+        Spec("feature names, in order: observation_builder's for source sensors, the "
+             "image_encoder's cameras for source images")
             .required());
     }
   };

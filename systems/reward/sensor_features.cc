@@ -9,7 +9,14 @@ namespace ohprl {
 
 SensorFeatures::SensorFeatures(const std::vector<std::string>& names)
     : features_(find_observation_features(names)), needs_(sensor_needs(features_)) {
-  for (const ObservationFeature* f : features_) max_object_ = std::max(max_object_, f->object);
+  for (const ObservationFeature* f : features_) {
+    max_object_ = std::max(max_object_, f->object);
+    if (f->size == 0) {
+      throw std::invalid_argument("'" + f->name +
+                                  "' is the images source's: source: images, features: the "
+                                  "cameras");
+    }
+  }
 }
 
 std::vector<RewardFeatureLayout::Feature> SensorFeatures::features() const {

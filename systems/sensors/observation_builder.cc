@@ -21,6 +21,17 @@ ObservationBuilder::ObservationBuilder(Params params)
                                 " numbers for " + std::to_string(params_.features.size()) +
                                 " features: give one per feature, or none");
   }
+  if ((needs_ & kNeedsImages) != 0 && (needs_ & kPrivilegedNeeds) != 0) {
+    for (const ObservationFeature* f : features_) {
+      if ((f->needs & kPrivilegedNeeds) == 0) continue;
+      throw std::invalid_argument(
+          "a vision observation (image_features) cannot hold the simulator's object state or "
+          "goal: '" +
+          f->name +
+          "' is not something a camera and the arm's sensors give; take "
+          "it out of features");
+    }
+  }
 }
 
 std::vector<std::string> ObservationBuilder::feature_names() {
@@ -30,6 +41,7 @@ std::vector<std::string> ObservationBuilder::feature_names() {
 // the sensor readings its features need
 void ObservationBuilder::declare_extra(Declaration& d) const {
   declare_sensor_readings(d, needs_);
+  if (needs_ & kNeedsImages) d.read<ImageFeatureLayout>();  // image_features' size and names
 }
 
 void ObservationBuilder::prepare(SystemContext& context) const {
@@ -37,6 +49,14 @@ void ObservationBuilder::prepare(SystemContext& context) const {
   for (std::size_t i = 0; i < features_.size(); ++i) {
     const ObservationFeature* f = features_[i];
     const double scale = params_.scales.empty() ? 1.0 : params_.scales[i];
+    if (f->size == 0) {  // image_features: one entry per camera, named with the encoder
+      const ImageFeatureLayout& images = context.read<ImageFeatureLayout>();
+      for (const ImageFeatureLayout::Camera& c : images.cameras) {
+        layout.features.push_back({images.feature_name(c), layout.size, c.size, scale});
+        layout.size += c.size;
+      }
+      continue;
+    }
     layout.features.push_back({f->name, layout.size, f->size, scale});
     layout.size += f->size;
   }
@@ -58,10 +78,11 @@ void ObservationBuilder::run(SystemContext& context, const View& data) const {
     for (std::size_t i = 0; i < features_.size(); ++i) {
       const ObservationFeature* f = features_[i];
       f->extract(readings, f->object, out);
+      const std::size_t size = f->size > 0 ? f->size : readings.images->values.size();
       if (!params_.scales.empty() && params_.scales[i] != 1.0) {
-        for (std::size_t k = 0; k < f->size; ++k) out[k] *= params_.scales[i];
+        for (std::size_t k = 0; k < size; ++k) out[k] *= params_.scales[i];
       }
-      out += f->size;
+      out += size;
     }
   });
 }

@@ -7,7 +7,10 @@
 //   flange_force (3), flange_torque (3), object<i>_position (3), object<i>_orientation (4),
 //   object<i>_linear_velocity (3), object<i>_from_tcp (3: its position minus the TCP's) for
 //   i = 0..3 (the body_state_sensor's bodies), object<i>_in_object0 (3: its position in object
-//   0's frame) for i = 1..3, goal_position (3), goal_from_tcp (3)
+//   0's frame) for i = 1..3, goal_position (3), goal_from_tcp (3), image_features (the
+//   image_encoder's, one layout entry per camera named with the encoder's id). A vision
+//   observation (image_features) refuses object and goal features: a camera is what a real arm
+//   has instead of them.
 // `scales` multiplies features (one number per feature, or none): forces in newtons are a
 // hundred times larger than positions in metres, and would swamp the networks' first layer.
 #pragma once

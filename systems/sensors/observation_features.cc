@@ -58,6 +58,8 @@ std::vector<ObservationFeature> make_features() {
       {"goal_position", 3, kNeedsLayout, [](R r, int, double* o) { put<3>(r.layout->goal, o); }},
       {"goal_from_tcp", 3, kNeedsLayout | kNeedsTcp,
        [](R r, int, double* o) { from_tcp(r.layout->goal, *r.tcp, o); }},
+      {"image_features", 0, kNeedsImages,
+       [](R r, int, double* o) { std::copy(r.images->values.begin(), r.images->values.end(), o); }},
   };
   for (int i = 0; i < ObjectStates::kMaxBodies; ++i) {
     const std::string prefix = "object" + std::to_string(i) + "_";
@@ -137,6 +139,7 @@ void declare_sensor_readings(Declaration& d, unsigned needs) {
   if (needs & kNeedsWrench) d.read<FlangeWrench>();
   if (needs & kNeedsObjects) d.read<ObjectStates>();
   if (needs & kNeedsLayout) d.read<TaskLayout>();
+  if (needs & kNeedsImages) d.read<ImageFeatures>();
 }
 
 SensorReadings sensor_readings(const SystemContext& c, unsigned needs, Entity e) {
@@ -145,7 +148,8 @@ SensorReadings sensor_readings(const SystemContext& c, unsigned needs, Entity e)
           reading<GripperState>(c, needs, kNeedsGripper, e),
           reading<FlangeWrench>(c, needs, kNeedsWrench, e),
           reading<ObjectStates>(c, needs, kNeedsObjects, e),
-          reading<TaskLayout>(c, needs, kNeedsLayout, e)};
+          reading<TaskLayout>(c, needs, kNeedsLayout, e),
+          reading<ImageFeatures>(c, needs, kNeedsImages, e)};
 }
 
 }  // namespace ohprl

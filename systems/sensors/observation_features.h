@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "components/arm.h"
+#include "components/camera.h"
 #include "components/sim.h"
 #include "components/task.h"
 #include "engine/core/declaration.h"
@@ -23,7 +24,11 @@ enum SensorNeed : unsigned {
   kNeedsWrench = 1u << 3,
   kNeedsObjects = 1u << 4,
   kNeedsLayout = 1u << 5,
+  kNeedsImages = 1u << 6,
 };
+
+/// What a real arm has no sensor for: the simulator's object states and the task's sampled goal.
+inline constexpr unsigned kPrivilegedNeeds = kNeedsObjects | kNeedsLayout;
 
 /// One entity's readings; only those a feature needs are read, the others may be null.
 struct SensorReadings {
@@ -33,11 +38,12 @@ struct SensorReadings {
   const FlangeWrench* wrench = nullptr;
   const ObjectStates* objects = nullptr;
   const TaskLayout* layout = nullptr;
+  const ImageFeatures* images = nullptr;
 };
 
 struct ObservationFeature {
   std::string name;
-  std::size_t size = 0;
+  std::size_t size = 0;  // 0: image_features, as many as the image encoder gives
   unsigned needs = 0;
   void (*extract)(const SensorReadings& readings, int object, double* out) = nullptr;
   int object = -1;  // object<i>_* features: i

@@ -43,6 +43,7 @@ void RgbCamera::prepare(SystemContext& context) const {
   CameraRenderer& r = context.write<CameraRenderer>();
   r.renderer = std::make_shared<SceneRenderer>(model, render_width(), render_height());
   r.renderer->set_shadows(params_.shadows);
+  context.emplace<CameraLayout>() = {params_.cameras, params_.width, params_.height, params_.order};
 }
 
 void RgbCamera::run(SystemContext& /*context*/, const View& data) const {

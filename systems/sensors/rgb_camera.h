@@ -29,8 +29,9 @@ struct CameraRenderer {
   std::vector<unsigned char> picture;
 };
 
-class RgbCamera final : public TypedSystem<Phase::observe, const MujocoScene, const SimState,
-                                           CameraImages, CameraRenderer, Created<CameraRenderer>> {
+class RgbCamera final
+    : public TypedSystem<Phase::observe, const MujocoScene, const SimState, CameraImages,
+                         CameraRenderer, Created<CameraRenderer>, Created<CameraLayout>> {
  public:
   struct Params {
     std::vector<std::string> cameras = {"wrist", "front", "side"};

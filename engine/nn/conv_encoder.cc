@@ -1,0 +1,230 @@
+#include "engine/nn/conv_encoder.h"
+
+#include <charconv>
+#include <cstdio>
+#include <sstream>
+
+#include "engine/core/crc32c.h"
+#include "engine/core/errors.h"
+#include "engine/nn/safetensors.h"
+
+namespace ohprl::nn {
+
+namespace {
+
+const FileKind kEncoderFile{"ohprl-encoder", 1, "an ohprl image encoder"};
+
+// each layer's input shape, the first the image's
+std::vector<Conv2dShape> layer_shapes(const ConvEncoderSpec& spec) {
+  if (spec.layers.empty()) throw std::invalid_argument("an encoder needs at least one layer");
+  if (spec.channels != 3) throw std::invalid_argument("an encoder takes 3-channel (RGB) images");
+  std::vector<Conv2dShape> shapes;
+  Eigen::Index channels = spec.channels, height = spec.height, width = spec.width;
+  for (const ConvLayerSpec& l : spec.layers) {
+    Conv2dShape s{channels, height, width, l.filters, l.kernel, l.stride, l.padding, l.relu};
+    shapes.push_back(s);
+    channels = l.filters;
+    height = s.out_height();
+    width = s.out_width();
+  }
+  return shapes;
+}
+
+SpatialSoftmax<float> softmax_after(const ConvEncoderSpec& spec) {
+  const Conv2dShape last = layer_shapes(spec).back();
+  return {last.filters, last.out_height(), last.out_width(), spec.temperature};
+}
+
+// the shortest text that reads back as the same float ("0.7", not "0.699999988")
+std::string shortest(float v) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof(text), v).ptr;
+  return std::string(text, end);
+}
+
+std::string numbers(const std::array<float, 3>& v) {
+  return shortest(v[0]) + "," + shortest(v[1]) + "," + shortest(v[2]);
+}
+
+std::array<float, 3> parse_numbers(const std::string& path, const std::string& key,
+                                   const std::string& text) {
+  std::array<float, 3> v{};
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%f,%f,%f%c", &v[0], &v[1], &v[2], &tail) != 3) {
+    throw RuntimeError(path + ": encoder metadata '" + key + "' is not three numbers: '" + text +
+                       "'");
+  }
+  return v;
+}
+
+// "3x64x64 16k5s2p2r 32k3s1p1 t1" back into a spec
+ConvEncoderSpec parse_architecture(const std::string& path, const std::string& text) {
+  ConvEncoderSpec spec;
+  spec.layers.clear();
+  std::istringstream in(text);
+  std::string word;
+  long long c = 0, h = 0, w = 0;
+  char tail = 0;
+  if (!(in >> word) || std::sscanf(word.c_str(), "%lldx%lldx%lld%c", &c, &h, &w, &tail) != 3) {
+    throw RuntimeError(path + ": encoder architecture '" + text + "' does not start CxHxW");
+  }
+  spec.channels = c;
+  spec.height = h;
+  spec.width = w;
+  while (in >> word) {
+    float t = 0;
+    if (std::sscanf(word.c_str(), "t%f%c", &t, &tail) == 1) {
+      spec.temperature = t;
+      continue;
+    }
+    long long f = 0, k = 0, s = 0, p = 0;
+    char relu = 0;
+    const int n =
+        std::sscanf(word.c_str(), "%lldk%llds%lldp%lld%c%c", &f, &k, &s, &p, &relu, &tail);
+    if (n < 4 || n > 5 || (n == 5 && relu != 'r')) {
+      throw RuntimeError(path + ": encoder layer '" + word + "' is not FkKsSpP[r]");
+    }
+    spec.layers.push_back({f, k, s, p, n == 5});
+  }
+  return spec;
+}
+
+// a layer's weights in PyTorch's [filters, channels, k, k] order from the column-major
+// (filters x taps) block, and back
+std::vector<float> torch_order(const ConstMatrixMap<float>& w) {
+  std::vector<float> out(static_cast<std::size_t>(w.size()));
+  for (Eigen::Index f = 0; f < w.rows(); ++f) {
+    for (Eigen::Index t = 0; t < w.cols(); ++t) out[f * w.cols() + t] = w(f, t);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string ConvEncoderSpec::architecture() const {
+  std::ostringstream out;
+  out << channels << "x" << height << "x" << width;
+  for (const ConvLayerSpec& l : layers) {
+    out << " " << l.filters << "k" << l.kernel << "s" << l.stride << "p" << l.padding
+        << (l.relu ? "r" : "");
+  }
+  out << " t" << shortest(temperature);
+  return out.str();
+}
+
+ConvEncoder::ConvEncoder(ConvEncoderSpec spec)
+    : spec_(std::move(spec)), softmax_(softmax_after(spec_)) {
+  const std::vector<Conv2dShape> shapes = layer_shapes(spec_);
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    convs_.emplace_back(params_, "conv" + std::to_string(i), shapes[i]);
+  }
+}
+
+void ConvEncoder::initialize(RandomStream& rng) {
+  for (const Conv2d<float>& c : convs_) c.initialize(params_, rng);
+}
+
+std::string ConvEncoder::id() const {
+  const std::string architecture =
+      spec_.architecture() + " m" + numbers(spec_.mean) + " s" + numbers(spec_.deviation);
+  std::uint32_t crc = crc32c(architecture.data(), architecture.size());
+  crc = crc32c(params_.values().data(), params_.values().size() * sizeof(float), crc);
+  char hex[9];
+  std::snprintf(hex, sizeof(hex), "%08x", crc);
+  return spec_.name + "@" + hex;
+}
+
+void ConvEncoder::forward(const Matrix<float>& images, ConvEncoderTape& tape) const {
+  tape.conv.resize(convs_.size());
+  const Matrix<float>* x = &images;
+  for (std::size_t i = 0; i < convs_.size(); ++i) {
+    convs_[i].forward(params_, *x, tape.conv[i]);
+    x = &tape.conv[i].output;
+  }
+  softmax_.forward(*x, tape.softmax);
+}
+
+void ConvEncoder::backward(ConvEncoderTape& tape, const Matrix<float>& d_features) {
+  Matrix<float> d, d_below;
+  softmax_.backward(tape.softmax, d_features, d);
+  for (std::size_t i = convs_.size(); i-- > 0;) {
+    convs_[i].backward(params_, tape.conv[i], d, i > 0 ? &d_below : nullptr, &params_.grads());
+    if (i > 0) std::swap(d, d_below);
+  }
+}
+
+void ConvEncoder::normalise(const std::uint8_t* rgb, Matrix<float>& out,
+                            Eigen::Index column) const {
+  const Eigen::Index pixels = spec_.height * spec_.width;
+  float* col = out.col(column).data();
+  for (Eigen::Index c = 0; c < spec_.channels; ++c) {
+    const float scale = 1.0f / (255.0f * spec_.deviation[c]),
+                shift = spec_.mean[c] / spec_.deviation[c];
+    for (Eigen::Index p = 0; p < pixels; ++p) {
+      col[c * pixels + p] = static_cast<float>(rgb[p * 3 + c]) * scale - shift;
+    }
+  }
+}
+
+void ConvEncoder::save(const std::string& path) const {
+  std::vector<TensorRecord> tensors;
+  for (std::size_t i = 0; i < convs_.size(); ++i) {
+    const Conv2dShape& s = convs_[i].shape();
+    const std::string name = "conv" + std::to_string(i);
+    const ParameterBlock& w = params_.blocks()[2 * i];
+    const ParameterBlock& b = params_.blocks()[2 * i + 1];
+    tensors.push_back(tensor(
+        name + ".weight",
+        torch_order(ConstMatrixMap<float>(params_.values().data() + w.offset, w.rows, w.cols)),
+        {s.filters, s.channels, s.kernel, s.kernel}));
+    tensors.push_back(tensor(name + ".bias",
+                             std::vector<float>(params_.values().begin() + b.offset,
+                                                params_.values().begin() + b.offset + b.size()),
+                             {s.filters}));
+  }
+  write_safetensors(path, tensors,
+                    {{"format", kEncoderFile.format},
+                     {"version", std::to_string(kEncoderFile.version)},
+                     {"name", spec_.name},
+                     {"architecture", spec_.architecture()},
+                     {"mean", numbers(spec_.mean)},
+                     {"std", numbers(spec_.deviation)},
+                     {"id", id()}});
+}
+
+ConvEncoder ConvEncoder::load(const std::string& path) {
+  const SafetensorsFile file(path);
+  kEncoderFile.check(file);
+  ConvEncoderSpec spec = parse_architecture(path, kEncoderFile.metadata(file, "architecture"));
+  spec.name = kEncoderFile.metadata(file, "name");
+  spec.mean = parse_numbers(path, "mean", kEncoderFile.metadata(file, "mean"));
+  spec.deviation = parse_numbers(path, "std", kEncoderFile.metadata(file, "std"));
+  ConvEncoder encoder = [&] {
+    try {
+      return ConvEncoder(spec);
+    } catch (const std::invalid_argument& e) {
+      throw RuntimeError(path + ": " + e.what());
+    }
+  }();
+  Buffer<float>& values = encoder.params_.values();
+  for (std::size_t i = 0; i < encoder.convs_.size(); ++i) {
+    const std::string name = "conv" + std::to_string(i);
+    const ParameterBlock& w = encoder.params_.blocks()[2 * i];
+    const ParameterBlock& b = encoder.params_.blocks()[2 * i + 1];
+    const std::vector<float> weight = file.f32(name + ".weight", w.size());
+    MatrixMap<float> into(values.data() + w.offset, w.rows, w.cols);
+    for (Eigen::Index f = 0; f < w.rows; ++f) {
+      for (Eigen::Index t = 0; t < w.cols; ++t) into(f, t) = weight[f * w.cols + t];
+    }
+    const std::vector<float> bias = file.f32(name + ".bias", b.size());
+    std::copy(bias.begin(), bias.end(), values.begin() + b.offset);
+  }
+  const std::string recorded = kEncoderFile.metadata(file, "id");
+  if (recorded != encoder.id()) {
+    throw RuntimeError(path + ": the encoder's id is " + recorded + " but its weights give " +
+                       encoder.id());
+  }
+  return encoder;
+}
+
+}  // namespace ohprl::nn

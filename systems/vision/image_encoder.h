@@ -1,0 +1,61 @@
+// @system image_encoder
+// Encodes the rgb_camera system's images with a frozen encoder (systems/vision/frozen_encoder.h)
+// into ImageFeatures after every step and reset: what the observation's `image_features` and
+// the reward_features source `images` read, and so what the replay buffers keep instead of
+// pixels (2 x 32 keypoints a camera for the shipped encoder: 200000 transitions of three views
+// are 0.3 GB). `encoder` is ohprl's own (.safetensors) or an ONNX network (.onnx, with its
+// normalisation `mean`/`std` and its feature maps' `pool`). The layout names each camera's
+// features with the encoder's id ("image_wrist[press_bell_keypoints@1a2b3c4d]"), so recorded
+// demonstrations, checkpoints and reward classifiers made with another encoder are refused.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/camera.h"
+#include "engine/core/typed_system.h"
+#include "engine/pipeline/params.h"
+
+namespace ohprl {
+
+class FrozenEncoder;
+
+class ImageEncoder final : public TypedSystem<Phase::observe, const CameraImages, ImageFeatures,
+                                              Created<ImageFeatureLayout>> {
+ public:
+  struct Params {
+    std::string encoder;
+    std::vector<std::string> cameras;
+    std::vector<double> mean;
+    std::vector<double> std;
+    std::string pool = "mean";
+    template <class V>
+    void visit(V& v) {
+      v("encoder", encoder,
+        Spec("the encoder file: ohprl's own (.safetensors, `ohprl encoder train`) or ONNX (.onnx)")
+            .required());
+      v("cameras", cameras, Spec("the rgb_camera's cameras to encode, in order; empty: all"));
+      v("mean", mean,
+        Spec("ONNX only: the per-channel mean after bytes / 255 (empty: ImageNet's)"));
+      v("std", std,
+        Spec("ONNX only: the per-channel deviation after bytes / 255 (empty: ImageNet's)"));
+      v("pool", pool,
+        Spec("ONNX only: how an [N, C, H, W] output becomes features")
+            .one_of({"mean", "spatial_softmax"}));
+    }
+  };
+  explicit ImageEncoder(Params params);
+  ~ImageEncoder() override;
+  void prepare(SystemContext& context) const override;
+  void run(SystemContext& context, const View& data) const override;
+
+ private:
+  void declare_extra(Declaration& d) const override;
+  Params params_;
+  // loaded when the pipeline is (a bad file fails `ohprl validate`); it keeps scratch that run()
+  // writes, and a system runs as one job at a time
+  std::shared_ptr<FrozenEncoder> encoder_;
+};
+
+}  // namespace ohprl

@@ -1,0 +1,130 @@
+// The own image encoder: its features against the six-loop reference (encoder_reference.h), its
+// gradient against finite differences through both convolutions and the spatial softmax, and
+// its file: saved and loaded to the same id and features, the architecture read back, an id that
+// does not match its weights refused, and an id that changes with any weight.
+#include "engine/nn/conv_encoder.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "engine/core/errors.h"
+#include "engine/nn/safetensors.h"
+#include "tests/engine/nn/encoder_reference.h"
+
+namespace ohprl::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+nn::Matrix<float> normalised(const nn::ConvEncoder& e, const std::vector<std::uint8_t>& image) {
+  nn::Matrix<float> x(e.inputs(), 1);
+  e.normalise(image.data(), x, 0);
+  return x;
+}
+
+TEST(ConvEncoder, FeaturesAreTheConvolutionsAndSpatialSoftmaxComputedByHand) {
+  const nn::ConvEncoder encoder = small_encoder();
+  ASSERT_EQ(encoder.outputs(), 8);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const std::vector<std::uint8_t> image = random_image(20, 16, seed);
+    nn::ConvEncoderTape tape;
+    encoder.forward(normalised(encoder, image), tape);
+    const std::vector<double> expected = reference_features(encoder, image.data());
+    ASSERT_EQ(tape.softmax.output.rows(), static_cast<Eigen::Index>(expected.size()));
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      EXPECT_NEAR(tape.softmax.output(static_cast<Eigen::Index>(k), 0), expected[k], 1e-5) << k;
+    }
+  }
+}
+
+TEST(ConvEncoder, GradientMatchesFiniteDifferencesThroughEveryLayer) {
+  nn::ConvEncoder encoder = small_encoder(12, 10);
+  const nn::Matrix<float> x = normalised(encoder, random_image(12, 10, 7));
+  nn::Matrix<float> weights(encoder.outputs(), 1);
+  RandomStream rng(11);
+  for (Eigen::Index k = 0; k < weights.size(); ++k) weights(k) = float(rng.uniform(-1, 1));
+  const auto loss = [&](nn::ConvEncoder& e) {
+    nn::ConvEncoderTape tape;
+    e.forward(x, tape);
+    return static_cast<double>((tape.softmax.output.array() * weights.array()).sum());
+  };
+  nn::ConvEncoderTape tape;
+  encoder.forward(x, tape);
+  encoder.parameters().zero_grad();
+  encoder.backward(tape, weights);
+  const nn::Buffer<float> grads = encoder.parameters().grads();
+  nn::Buffer<float>& values = encoder.parameters().values();
+  const double base = loss(encoder);
+  int checked = 0, kinks = 0;
+  for (std::size_t i = 0; i < values.size(); i += 7) {  // every block has indices on this stride
+    const float saved = values[i];
+    const float h = 2e-3f;
+    values[i] = saved + h;
+    const double up = loss(encoder);
+    values[i] = saved - h;
+    const double down = loss(encoder);
+    values[i] = saved;
+    // a step that switches a ReLU has one-sided slopes that disagree: no derivative to compare
+    if (std::abs((up - base) - (base - down)) > 1e-3 * h + 0.05 * std::abs(up - down)) {
+      ++kinks;
+      continue;
+    }
+    const double numeric = (up - down) / (2 * h);
+    EXPECT_NEAR(grads[i], numeric, 1e-3 + 1e-2 * std::abs(numeric)) << "parameter " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 60);
+  EXPECT_LT(kinks, 5);
+}
+
+TEST(ConvEncoder, FileRoundTripsAndItsIdNamesTheWeights) {
+  const std::string path =
+      (fs::temp_directory_path() / ("ohprl-encoder-" + std::to_string(::getpid()) + ".safetensors"))
+          .string();
+  nn::ConvEncoder encoder = small_encoder();
+  encoder.save(path);
+  const nn::ConvEncoder loaded = nn::ConvEncoder::load(path);
+  EXPECT_EQ(loaded.id(), encoder.id());
+  EXPECT_EQ(loaded.spec().architecture(), "3x20x16 6k5s2p2r 4k3s1p1 t0.7");
+  EXPECT_EQ(loaded.spec().mean, encoder.spec().mean);
+  EXPECT_EQ(loaded.spec().deviation, encoder.spec().deviation);
+  const std::vector<std::uint8_t> image = random_image(20, 16, 5);
+  nn::ConvEncoderTape a, b;
+  encoder.forward(normalised(encoder, image), a);
+  loaded.forward(normalised(loaded, image), b);
+  EXPECT_EQ(a.softmax.output, b.softmax.output);
+  // PyTorch's layout: [filters, channels, k, k]
+  const nn::SafetensorsFile file(path);
+  EXPECT_EQ(file.record("conv0.weight").shape, (std::vector<std::int64_t>{6, 3, 5, 5}));
+  EXPECT_FLOAT_EQ(file.f32("conv0.weight", 0)[1 * 75 + 2 * 25 + 3 * 5 + 4],
+                  encoder.parameters().value(0)(1, (2 * 5 + 3) * 5 + 4));
+
+  // one weight changed: another id
+  const std::string before = encoder.id();
+  encoder.parameters().values()[17] += 1e-3f;
+  EXPECT_NE(encoder.id(), before);
+  EXPECT_EQ(encoder.id().rfind("small@", 0), 0u);
+
+  // a file whose recorded id is not its weights' is refused, naming both
+  std::vector<nn::TensorRecord> tensors;
+  for (const std::string& name : file.names()) tensors.push_back(file.record(name));
+  std::map<std::string, std::string> meta = file.metadata();
+  meta["id"] = "small@00000000";
+  nn::write_safetensors(path, tensors, meta);
+  try {
+    (void)nn::ConvEncoder::load(path);
+    ADD_FAILURE() << "loaded";
+  } catch (const RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("small@00000000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(before), std::string::npos) << e.what();
+  }
+  meta["architecture"] = "3x20x16 6k5s2q2r";
+  nn::write_safetensors(path, tensors, meta);
+  EXPECT_THROW((void)nn::ConvEncoder::load(path), RuntimeError);
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace ohprl::testing

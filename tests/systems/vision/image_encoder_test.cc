@@ -1,0 +1,200 @@
+// The image_encoder system on synthetic camera images: ohprl's own encoder and the same encoder
+// exported to ONNX and run by OpenCV's dnn module give the six-loop reference's features (to
+// 1e-4); an ONNX network ending in a feature map is mean-pooled; the layout names the cameras and
+// the encoder's id, and the observation builder lays image features out under those names; a
+// vision observation refuses object state; mismatching sizes, colour orders, cameras and files
+// are clear errors.
+#include "systems/vision/image_encoder.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "components/arm.h"
+#include "components/camera.h"
+#include "engine/nn/onnx_writer.h"
+#include "engine/testing/system_harness.h"
+#include "systems/sensors/observation_builder.h"
+#include "tests/engine/nn/encoder_reference.h"
+
+namespace ohprl::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ImageEncoderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ohprl-image-encoder-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // a harness for the system with two 20x16 cameras of seeded random images, `entities` of them
+  std::unique_ptr<SystemHarness> harness(ImageEncoder::Params p, std::size_t entities = 2,
+                                         int width = 16, int height = 20,
+                                         const std::string& order = "rgb") {
+    auto h = std::make_unique<SystemHarness>(
+        std::make_shared<const ImageEncoder>(std::move(p)), entities, 0, "encoder", [=](World& w) {
+          w.emplace_resource<CameraLayout>() = {{"wrist", "front"}, width, height, order};
+          // before prepare: the first observation is encoded right after it
+          w.add_component<CameraImages>();
+          for (std::size_t e = 0; e < entities; ++e) {
+            std::vector<CameraImage>& views = w.components<CameraImages>()[e].views;
+            views.resize(2);
+            for (std::size_t k = 0; k < 2; ++k) {
+              views[k] = {k == 0 ? "wrist" : "front", width, height,
+                          random_image(height, width, 100 + 10 * e + k)};
+            }
+          }
+        });
+    return h;
+  }
+  fs::path dir_;
+};
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST_F(ImageEncoderTest, OwnAndOnnxEncodersGiveTheReferenceFeatures) {
+  const nn::ConvEncoder encoder = small_encoder();
+  encoder.save(path("small.safetensors"));
+  nn::write_onnx(path("small.onnx"), nn::encoder_onnx_graph(encoder));
+
+  ImageEncoder::Params own;
+  own.encoder = path("small.safetensors");
+  ImageEncoder::Params onnx;
+  onnx.encoder = path("small.onnx");
+  const auto& s = encoder.spec();
+  onnx.mean = {s.mean[0], s.mean[1], s.mean[2]};
+  onnx.std = {s.deviation[0], s.deviation[1], s.deviation[2]};
+  auto a = harness(own), b = harness(onnx);
+  a->run();
+  b->run();
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::vector<double>& native = a->component<ImageFeatures>(e).values;
+    const std::vector<double>& dnn = b->component<ImageFeatures>(e).values;
+    ASSERT_EQ(native.size(), 16u);  // 2 cameras x 2 x 4 keypoints
+    ASSERT_EQ(dnn.size(), 16u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::vector<double> expected =
+          reference_features(encoder, a->component<CameraImages>(e).views[k].pixels.data());
+      for (std::size_t i = 0; i < 8; ++i) {
+        EXPECT_NEAR(native[8 * k + i], expected[i], 1e-4) << e << " " << k << " " << i;
+        EXPECT_NEAR(dnn[8 * k + i], expected[i], 1e-4) << e << " " << k << " " << i;
+      }
+    }
+  }
+  // the two entities saw different images
+  EXPECT_NE(a->component<ImageFeatures>(0).values, a->component<ImageFeatures>(1).values);
+
+  const ImageFeatureLayout& layout = a->resource<ImageFeatureLayout>();
+  EXPECT_EQ(layout.encoder, encoder.id());
+  ASSERT_EQ(layout.cameras.size(), 2u);
+  EXPECT_EQ(layout.feature_name(layout.cameras[1]), "image_front[" + encoder.id() + "]");
+  EXPECT_EQ(b->resource<ImageFeatureLayout>().encoder.rfind("small@", 0), 0u);
+  EXPECT_NE(b->resource<ImageFeatureLayout>().encoder, encoder.id());  // the file's checksum
+}
+
+TEST_F(ImageEncoderTest, AnOnnxFeatureMapIsMeanPooledAndTheChosenCamerasKept) {
+  // one convolution, no softmax: [N, 4, H, W] out
+  nn::ConvEncoderSpec spec;
+  spec.name = "conv_only";
+  spec.height = 20;
+  spec.width = 16;
+  spec.layers = {{4, 3, 1, 1, true}};
+  nn::ConvEncoder conv(spec);
+  RandomStream rng(5);
+  conv.initialize(rng);
+  nn::OnnxGraph graph = nn::encoder_onnx_graph(conv);
+  graph.nodes.resize(2);  // Conv, Relu
+  graph.outputs = {{"conv0.relu", {-1, 4, 20, 16}}};
+  graph.initializers.resize(2);
+  nn::write_onnx(path("conv.onnx"), graph);
+  ImageEncoder::Params p;
+  p.encoder = path("conv.onnx");
+  p.cameras = {"front"};
+  p.mean = {spec.mean[0], spec.mean[1], spec.mean[2]};
+  p.std = {spec.deviation[0], spec.deviation[1], spec.deviation[2]};
+  auto h = harness(p, 1);
+  h->run();
+  const std::vector<double>& pooled = h->component<ImageFeatures>(0).values;
+  ASSERT_EQ(pooled.size(), 4u);
+  nn::Matrix<float> x(conv.inputs(), 1);
+  conv.normalise(h->component<CameraImages>(0).views[1].pixels.data(), x, 0);  // front
+  nn::Conv2dTape<float> tape;
+  conv.layers()[0].forward(conv.parameters(), x, tape);
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_NEAR(pooled[c], tape.output.col(0).segment(c * 320, 320).mean(), 1e-4) << c;
+  }
+  EXPECT_EQ(h->resource<ImageFeatureLayout>().cameras[0].view, 1u);
+}
+
+TEST_F(ImageEncoderTest, TheObservationLaysImageFeaturesOutPerCameraAndRefusesObjectState) {
+  ImageFeatureLayout layout;
+  layout.encoder = "enc@0badf00d";
+  layout.cameras = {{"wrist", 2, 0}, {"side", 2, 2}};
+  layout.size = 4;
+  ObservationBuilder::Params p;
+  p.features = {"image_features", "gripper_width"};
+  p.scales = {2.0, 1.0};
+  SystemHarness h(std::make_shared<const ObservationBuilder>(p), 1, 0, "observation",
+                  [&](World& w) {
+                    w.emplace_resource<ImageFeatureLayout>() = layout;
+                    w.add_component<ImageFeatures>();
+                  });
+  h.component<ImageFeatures>(0).values = {0.1, 0.2, 0.3, 0.4};
+  h.component<GripperState>(0).width = 0.05;
+  h.run();
+  const ObservationLayout& o = h.resource<ObservationLayout>();
+  ASSERT_EQ(o.features.size(), 3u);
+  EXPECT_EQ(o.features[0].name, "image_wrist[enc@0badf00d]");
+  EXPECT_EQ(o.features[1].name, "image_side[enc@0badf00d]");
+  EXPECT_EQ(o.features[1].offset, 2u);
+  EXPECT_EQ(o.size, 5u);
+  EXPECT_EQ(h.component<Observation>(0).values, (std::vector<double>{0.2, 0.4, 0.6, 0.8, 0.05}));
+
+  ObservationBuilder::Params privileged;
+  privileged.features = {"image_features", "tcp_position", "object0_position"};
+  const std::string refused = error_of([&] { ObservationBuilder b(privileged); });
+  EXPECT_NE(refused.find("'object0_position'"), std::string::npos) << refused;
+  privileged.features = {"image_features", "goal_from_tcp"};
+  EXPECT_NE(error_of([&] { ObservationBuilder b(privileged); }).find("goal_from_tcp"),
+            std::string::npos);
+}
+
+TEST_F(ImageEncoderTest, MismatchesAreClearErrors) {
+  const nn::ConvEncoder encoder = small_encoder();
+  encoder.save(path("small.safetensors"));
+  ImageEncoder::Params p;
+  p.encoder = path("small.safetensors");
+  EXPECT_NE(error_of([&] { harness(p, 1, 32, 32); }).find("takes 16x20 images"), std::string::npos);
+  EXPECT_NE(error_of([&] { harness(p, 1, 16, 20, "bgr"); }).find("RGB"), std::string::npos);
+  p.cameras = {"wrist", "side"};
+  EXPECT_NE(error_of([&] { harness(p, 1); }).find("no camera 'side'"), std::string::npos);
+  p.cameras = {};
+  p.mean = {0.5, 0.5, 0.5};
+  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("for ONNX encoders"), std::string::npos);
+  p.mean = {};
+  p.encoder = path("missing.safetensors");
+  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("no encoder file"), std::string::npos);
+  std::ofstream(path("junk.onnx")) << "not a protobuf";
+  p.encoder = path("junk.onnx");
+  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("cannot load it as ONNX"), std::string::npos);
+  std::ofstream(path("weights.bin")) << "x";
+  p.encoder = path("weights.bin");
+  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find(".onnx"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ohprl::testing
