@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <memory>
 #include <utility>
 
@@ -11,6 +12,7 @@
 #include "components/replay.h"
 #include "engine/core/errors.h"
 #include "engine/nn/safetensors.h"
+#include "systems/learn/demonstrations.h"
 
 namespace ohprl::learn {
 namespace {
@@ -407,10 +409,14 @@ void save_checkpoint(const std::string& path, const World& const_world) {
   tensors.push_back(nn::tensor(
       "world.learner_tick",
       std::vector<std::int64_t>{static_cast<std::int64_t>(world.tick(Timeline::learner))}));
-  nn::write_safetensors(path, tensors,
-                        {{"format", kCheckpointFormat},
-                         {"version", std::to_string(kCheckpointVersion)},
-                         {"learner", describe(config)}});
+  std::map<std::string, std::string> metadata = {{"format", kCheckpointFormat},
+                                                 {"version", std::to_string(kCheckpointVersion)},
+                                                 {"learner", describe(config)}};
+  // what the networks' inputs are: with image features, which cameras and encoder made them
+  if (world.has<ObservationLayout>()) {
+    metadata["observation_layout"] = describe_layout(world.resource<ObservationLayout>());
+  }
+  nn::write_safetensors(path, tensors, metadata);
 }
 
 void load_checkpoint(const std::string& path, World& world) {
@@ -433,6 +439,15 @@ void load_checkpoint(const std::string& path, World& world) {
   if (meta("learner") != describe(config)) {
     throw RuntimeError(path + ": saved from a learner with " + meta("learner") +
                        ", this pipeline's has " + describe(config));
+  }
+  // a checkpoint before this key existed has none: its sizes are still checked below
+  const auto layout = f.metadata().find("observation_layout");
+  if (layout != f.metadata().end() && world.has<ObservationLayout>()) {
+    const std::string here = describe_layout(world.resource<ObservationLayout>());
+    if (layout->second != here) {
+      throw RuntimeError(path + ": trained on observations [" + layout->second +
+                         "], but this pipeline observes [" + here + "]");
+    }
   }
   // stage everything, then commit: a bad file leaves the world as it was
   std::vector<std::function<void()>> commit;

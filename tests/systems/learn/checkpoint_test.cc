@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 
+#include "components/arm.h"
 #include "components/episode.h"
 #include "components/learner.h"
 #include "components/replay.h"
@@ -262,6 +263,36 @@ TEST_F(Checkpoints, TruncatedCorruptedAndMismatchedFilesAreRefusedAndChangeNothi
       << capacity;
 
   EXPECT_TRUE(state_of(other.world()) == before) << "a refused file changed the learner";
+}
+
+TEST_F(Checkpoints, AnotherEncodersObservationsAreRefusedByName) {
+  // same sizes, other names: a vision observation whose features came from another encoder
+  const auto layout = [](const std::string& encoder) {
+    ObservationLayout l;
+    l.features = {{"image_wrist[" + encoder + "]", 0, 2, 1.0}, {"gripper_width", 2, 1, 1.0}};
+    l.size = 3;
+    return l;
+  };
+  const Pipeline pipeline = ohp_learner();
+  PipelineRun run(pipeline, nullptr);
+  run.world().emplace_resource<ObservationLayout>() = layout("keypoints@1a2b3c4d");
+  fill(run.world());
+  run.run(3);
+  const std::string path = (dir_ / "vision.safetensors").string();
+  learn::save_checkpoint(path, run.world());
+
+  PipelineRun other(pipeline, nullptr);
+  other.world().emplace_resource<ObservationLayout>() = layout("keypoints@99999999");
+  const std::string refused = load_error(path, other.world());
+  EXPECT_NE(refused.find("trained on observations [image_wrist[keypoints@1a2b3c4d]:2,"),
+            std::string::npos)
+      << refused;
+  EXPECT_NE(refused.find("observes [image_wrist[keypoints@99999999]:2,"), std::string::npos)
+      << refused;
+
+  PipelineRun same(pipeline, nullptr);
+  same.world().emplace_resource<ObservationLayout>() = layout("keypoints@1a2b3c4d");
+  EXPECT_EQ(load_error(path, same.world()), "");
 }
 
 TEST_F(Checkpoints, BuffersKeepOnlyTheirFilledSlots) {
