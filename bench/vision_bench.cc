@@ -1,8 +1,9 @@
 // What images cost the acting side (issue 19, goal: render, preprocess and encode three views in
 // under 10 ms per step on one core): the rgb_camera system on press_bell with its scripted
 // expert, the paper's three views (wrist, front, side), at several sizes, with and without
-// shadows, Mesa's software GL on one thread. Medians over rounds interleaved in this one run.
-// The encoder is not built yet: what is printed is the render and preprocess share.
+// shadows, Mesa's software GL on one thread, and at 64x64 (pipelines/press_bell_vision.yaml's
+// size) through the shipped frozen encoder, natively and as its ONNX export in OpenCV's dnn.
+// Medians over rounds interleaved in this one run.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/nn/conv_encoder.h"
+#include "engine/nn/onnx_writer.h"
 #include "engine/pipeline/pipeline.h"
 #include "engine/run/run_loop.h"
 #include "engine/schedule/profiler.h"
@@ -25,7 +28,10 @@ constexpr int kTicksPerRound = 100;
 struct Setting {
   int size;
   bool shadows;
+  std::string encoder;  // "", or the encoder file an image_encoder system loads
 };
+
+constexpr const char* kEncoder = OHPRL_SOURCE_DIR "/models/press_bell_encoder.safetensors";
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -35,13 +41,26 @@ double median(std::vector<double> v) {
 // press_bell's task pipeline with an rgb_camera system added
 std::string write_pipeline(const std::filesystem::path& dir, const Setting& s) {
   const std::string path =
-      (dir / ("cameras_" + std::to_string(s.size) + (s.shadows ? "_shadows" : "") + ".yaml"))
+      (dir / ("cameras_" + std::to_string(s.size) + (s.shadows ? "_shadows" : "") +
+              std::filesystem::path(s.encoder).extension().string() + ".yaml"))
           .string();
   std::ofstream out(path);
   out << "include: " << OHPRL_SOURCE_DIR << "/pipelines/tasks/press_bell.yaml\n"
       << "systems:\n  - name: cameras\n    type: rgb_camera\n"
       << "    params: {cameras: [wrist, front, side], width: " << s.size << ", height: " << s.size
       << ", shadows: " << (s.shadows ? "true" : "false") << "}\n";
+  if (!s.encoder.empty()) {
+    out << "  - name: encoder\n    type: image_encoder\n    after: [cameras]\n"
+        << "    params: {encoder: " << s.encoder;
+    if (s.encoder.size() > 5 && s.encoder.substr(s.encoder.size() - 5) == ".onnx") {
+      const nn::ConvEncoder own = nn::ConvEncoder::load(kEncoder);
+      const auto& m = own.spec().mean;
+      const auto& d = own.spec().deviation;
+      out << ", mean: [" << m[0] << ", " << m[1] << ", " << m[2] << "], std: [" << d[0] << ", "
+          << d[1] << ", " << d[2] << "]";
+    }
+    out << "}\n";
+  }
   return path;
 }
 
@@ -53,14 +72,18 @@ int main() {
   ::setenv("LP_NUM_THREADS", "1", 1);  // one core, as the goal says
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ohprl-vision-bench";
   std::filesystem::create_directories(dir);
-  const std::vector<Setting> settings = {{64, false}, {96, false}, {128, false}, {128, true}};
+  const std::string onnx = (dir / "press_bell_encoder.onnx").string();
+  nn::write_onnx(onnx, nn::encoder_onnx_graph(nn::ConvEncoder::load(kEncoder)));
+  const std::vector<Setting> settings = {{64, false, ""}, {64, false, kEncoder}, {64, false, onnx},
+                                         {96, false, ""}, {128, false, ""},      {128, true, ""}};
   std::vector<Pipeline> pipelines;
   for (const Setting& s : settings) {
     pipelines.push_back(load_pipeline(
         write_pipeline(dir, s), builtin_registry(),
         {{"run.executor", "serial", ""}, {"run.entities", "1", ""}, {"run.policy", "expert", ""}}));
   }
-  std::vector<std::vector<double>> camera_ms(settings.size()), physics_ms(settings.size());
+  std::vector<std::vector<double>> camera_ms(settings.size()), physics_ms(settings.size()),
+      encoder_ms(settings.size());
   for (int round = 0; round < kRounds; ++round) {
     for (std::size_t k = 0; k < settings.size(); ++k) {
       const Pipeline& p = pipelines[k];
@@ -72,23 +95,31 @@ int main() {
         if (e.after_reset) continue;
         if (e.name == "cameras") camera_ms[k].push_back(profiler.system(i).mean_ns() / 1e6);
         if (e.name == "physics") physics_ms[k].push_back(profiler.system(i).mean_ns() / 1e6);
+        if (e.name == "encoder") encoder_ms[k].push_back(profiler.system(i).mean_ns() / 1e6);
       }
     }
   }
   std::printf(
       "Three camera views (wrist, front, side) on press_bell, render + crop/resize/colour with "
-      "OpenCV,\none GL thread, medians of %d rounds of %d steps\n\n%-22s %12s %16s\n",
-      kRounds, kTicksPerRound, "setting", "ms per step", "x physics step");
+      "OpenCV,\nthen the frozen encoder where named; one GL thread, one core, medians of %d "
+      "rounds of %d steps\n\n%-34s %10s %10s %10s %12s\n",
+      kRounds, kTicksPerRound, "setting", "render ms", "encode ms", "total ms", "x physics");
   for (std::size_t k = 0; k < settings.size(); ++k) {
     const double c = median(camera_ms[k]), ph = median(physics_ms[k]);
-    std::printf("%3dx%-3d %-14s %12.2f %16.2f\n", settings[k].size, settings[k].size,
-                settings[k].shadows ? "with shadows" : "no shadows", c, c / ph);
+    const double e = encoder_ms[k].empty() ? 0.0 : median(encoder_ms[k]);
+    const std::string encoder =
+        settings[k].encoder.empty()
+            ? ""
+            : (settings[k].encoder == kEncoder ? ", own encoder" : ", ONNX (OpenCV dnn)");
+    std::printf("%3dx%-3d %-26s %10.2f %10.2f %10.2f %12.2f\n", settings[k].size, settings[k].size,
+                ((settings[k].shadows ? "shadows" : "no shadows") + encoder).c_str(), c, e, c + e,
+                (c + e) / ph);
   }
-  const double chosen = median(camera_ms[2]);
+  const double chosen = median(camera_ms[1]) + median(encoder_ms[1]);
   std::printf(
-      "\n128x128, no shadows (the default): %.2f ms of the 10 ms budget for render, preprocess "
-      "and encode; %.2f ms left for the encoder\n",
-      chosen, 10.0 - chosen);
+      "\npipelines/press_bell_vision.yaml's setting (64x64, no shadows, own encoder): %.2f ms "
+      "per step for render, preprocess and encode, against the 10 ms goal (%.2fx)\n",
+      chosen, chosen / 10.0);
   std::filesystem::remove_all(dir);
   return 0;
 }

@@ -4,6 +4,7 @@
 add_library(ohprl_sessions
   beta_field_session.cc
   classifier_session.cc
+  encoder_session.cc
   evaluation_session.cc
   experiment.cc
   experiment_archive.cc

@@ -77,7 +77,7 @@ ohprl_test(systems_tasks_test
   LIBS ohprl_systems ohprl_run)
 
 ohprl_test(systems_vision_test
-  SOURCES systems/vision/image_encoder_test.cc
+  SOURCES systems/vision/image_encoder_test.cc systems/vision/encoder_training_test.cc
   LIBS ohprl_systems ohprl_testing)
 
 ohprl_test(systems_sim_test

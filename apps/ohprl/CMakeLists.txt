@@ -5,6 +5,7 @@ add_library(ohprl_cli
   cmd_record_rewards.cc
   cmd_reward_classifier.cc
   cmd_demos.cc
+  cmd_encoder.cc
   cmd_eval.cc
   cmd_experiment.cc
   cmd_methods.cc

@@ -14,7 +14,8 @@ const std::vector<Command>& all_commands() {
       validate_command(),   profile_command(),        run_command(),
       demos_command(),      train_command(),          eval_command(),
       beta_field_command(), record_rewards_command(), reward_classifier_command(),
-      systems_command(),    methods_command(),        experiment_command()};
+      systems_command(),    methods_command(),        experiment_command(),
+      encoder_command()};
   return commands;
 }
 

@@ -33,6 +33,7 @@ Command run_command();
 Command systems_command();
 Command methods_command();
 Command experiment_command();
+Command encoder_command();
 
 /// --view and --screenshot (sessions/live_view.h).
 [[nodiscard]] std::vector<FlagSpec> view_flags();

@@ -26,10 +26,9 @@ bool is_onnx(const std::string& path) {
 }  // namespace
 
 ImageEncoder::ImageEncoder(Params params) : params_(std::move(params)) {
-  OnnxEncoderOptions onnx;
-  onnx.mean = three(params_.mean, onnx.mean, "mean");
-  onnx.deviation = three(params_.std, onnx.deviation, "std");
-  onnx.pool = params_.pool;
+  onnx_.mean = three(params_.mean, onnx_.mean, "mean");
+  onnx_.deviation = three(params_.std, onnx_.deviation, "std");
+  onnx_.pool = params_.pool;
   if (!is_onnx(params_.encoder) &&
       (!params_.mean.empty() || !params_.std.empty() || params_.pool != "mean")) {
     throw std::invalid_argument(
@@ -38,34 +37,32 @@ ImageEncoder::ImageEncoder(Params params) : params_(std::move(params)) {
   for (const double d : params_.std) {
     if (!(d > 0)) throw std::invalid_argument("std: positive deviations");
   }
-  encoder_ = open_frozen_encoder(params_.encoder, onnx);
 }
-
-ImageEncoder::~ImageEncoder() = default;
 
 void ImageEncoder::declare_extra(Declaration& d) const {
   d.read<CameraLayout>();
 }
 
 void ImageEncoder::prepare(SystemContext& context) const {
+  std::shared_ptr<FrozenEncoder> encoder = open_frozen_encoder(params_.encoder, onnx_);
   const CameraLayout& cameras = context.read<CameraLayout>();
   if (cameras.order != "rgb") {
     throw std::invalid_argument("the encoders take RGB images; the rgb_camera's order is '" +
                                 cameras.order + "'");
   }
-  if (encoder_->width() > 0 &&
-      (encoder_->width() != cameras.width || encoder_->height() != cameras.height)) {
+  if (encoder->width() > 0 &&
+      (encoder->width() != cameras.width || encoder->height() != cameras.height)) {
     throw std::invalid_argument(
-        "encoder " + encoder_->id() + " takes " + std::to_string(encoder_->width()) + "x" +
-        std::to_string(encoder_->height()) + " images; the rgb_camera gives " +
+        "encoder " + encoder->id() + " takes " + std::to_string(encoder->width()) + "x" +
+        std::to_string(encoder->height()) + " images; the rgb_camera gives " +
         std::to_string(cameras.width) + "x" + std::to_string(cameras.height) +
         " (set its width and height)");
   }
   ImageFeatureLayout& layout = context.emplace<ImageFeatureLayout>();
-  layout.encoder = encoder_->id();
+  layout.encoder = encoder->id();
   const std::vector<std::string>& chosen =
       params_.cameras.empty() ? cameras.cameras : params_.cameras;
-  const std::size_t per_image = encoder_->outputs(cameras.width, cameras.height);
+  const std::size_t per_image = encoder->outputs(cameras.width, cameras.height);
   for (const std::string& name : chosen) {
     const auto it = std::find(cameras.cameras.begin(), cameras.cameras.end(), name);
     if (it == cameras.cameras.end()) {
@@ -80,12 +77,14 @@ void ImageEncoder::prepare(SystemContext& context) const {
     layout.size += per_image;
   }
   for (ImageFeatures& f : context.write<ImageFeatures>()) f.values.assign(layout.size, 0.0);
+  context.emplace<ImageEncoderModel>().encoder = std::move(encoder);
 }
 
 void ImageEncoder::run(SystemContext& context, const View& data) const {
   const ImageFeatureLayout& layout = data.get<ImageFeatureLayout>();
   const auto images = data.get<CameraImages>();
   const auto features = data.get<ImageFeatures>();
+  FrozenEncoder& encoder = *data.get<ImageEncoderModel>().encoder;
   std::vector<const std::uint8_t*> pixels(layout.cameras.size());
   // serially (one chunk): the encoder's scratch is shared
   context.for_each_entity(
@@ -98,7 +97,7 @@ void ImageEncoder::run(SystemContext& context, const View& data) const {
           width = view.width;
           height = view.height;
         }
-        encoder_->encode(pixels, width, height, features[e].values.data());
+        encoder.encode(pixels, width, height, features[e].values.data());
       },
       ~std::size_t{0});
 }

@@ -7,6 +7,8 @@
 // normalisation `mean`/`std` and its feature maps' `pool`). The layout names each camera's
 // features with the encoder's id ("image_wrist[press_bell_keypoints@1a2b3c4d]"), so recorded
 // demonstrations, checkpoints and reward classifiers made with another encoder are refused.
+// The file is loaded when the run is prepared (relative paths from the working directory, as a
+// reward classifier's model), so a pipeline loads before its encoder is trained.
 #pragma once
 
 #include <memory>
@@ -16,13 +18,21 @@
 #include "components/camera.h"
 #include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
+#include "systems/vision/frozen_encoder.h"
 
 namespace ohprl {
 
 class FrozenEncoder;
 
-class ImageEncoder final : public TypedSystem<Phase::observe, const CameraImages, ImageFeatures,
-                                              Created<ImageFeatureLayout>> {
+/// The encoder an image_encoder system loaded in its prepare(), with its scratch (run() writes it).
+struct ImageEncoderModel {
+  OHPRL_RESOURCE(ImageEncoderModel);
+  std::shared_ptr<FrozenEncoder> encoder;
+};
+
+class ImageEncoder final
+    : public TypedSystem<Phase::observe, const CameraImages, ImageFeatures, ImageEncoderModel,
+                         Created<ImageEncoderModel>, Created<ImageFeatureLayout>> {
  public:
   struct Params {
     std::string encoder;
@@ -46,16 +56,13 @@ class ImageEncoder final : public TypedSystem<Phase::observe, const CameraImages
     }
   };
   explicit ImageEncoder(Params params);
-  ~ImageEncoder() override;
   void prepare(SystemContext& context) const override;
   void run(SystemContext& context, const View& data) const override;
 
  private:
   void declare_extra(Declaration& d) const override;
   Params params_;
-  // loaded when the pipeline is (a bad file fails `ohprl validate`); it keeps scratch that run()
-  // writes, and a system runs as one job at a time
-  std::shared_ptr<FrozenEncoder> encoder_;
+  OnnxEncoderOptions onnx_;
 };
 
 }  // namespace ohprl

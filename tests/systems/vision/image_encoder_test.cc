@@ -2,7 +2,8 @@
 // exported to ONNX and run by OpenCV's dnn module give the six-loop reference's features (to
 // 1e-4); an ONNX network ending in a feature map is mean-pooled; the layout names the cameras and
 // the encoder's id, and the observation builder lays image features out under those names; a
-// vision observation refuses object state; mismatching sizes, colour orders, cameras and files
+// vision observation refuses object state; the reward source `images` copies the cameras chosen;
+// mismatching sizes, colour orders, cameras and files
 // are clear errors.
 #include "systems/vision/image_encoder.h"
 
@@ -15,8 +16,10 @@
 
 #include "components/arm.h"
 #include "components/camera.h"
+#include "components/reward.h"
 #include "engine/nn/onnx_writer.h"
 #include "engine/testing/system_harness.h"
+#include "systems/reward/reward_features.h"
 #include "systems/sensors/observation_builder.h"
 #include "tests/engine/nn/encoder_reference.h"
 
@@ -173,6 +176,42 @@ TEST_F(ImageEncoderTest, TheObservationLaysImageFeaturesOutPerCameraAndRefusesOb
             std::string::npos);
 }
 
+TEST_F(ImageEncoderTest, TheImagesRewardSourceCopiesTheChosenCamerasUnderTheirNames) {
+  ImageFeatureLayout layout;
+  layout.encoder = "enc@0badf00d";
+  layout.cameras = {{"wrist", 2, 0}, {"front", 3, 1}, {"side", 1, 2}};
+  layout.size = 6;
+  RewardFeatureSystem::Params p;
+  p.source = "images";
+  p.features = {"side", "wrist"};  // the encoder's order is kept
+  SystemHarness h(std::make_shared<const RewardFeatureSystem>(p), 1, 0, "reward_features",
+                  [&](World& w) {
+                    w.emplace_resource<ImageFeatureLayout>() = layout;
+                    w.add_component<ImageFeatures>();
+                    w.components<ImageFeatures>()[0].values = {1, 2, 3, 4, 5, 6};
+                  });
+  h.run();
+  const RewardFeatureLayout& r = h.resource<RewardFeatureLayout>();
+  EXPECT_EQ(r.provider, "images");
+  ASSERT_EQ(r.features.size(), 2u);
+  EXPECT_EQ(r.features[0].name, "image_wrist[enc@0badf00d]");
+  EXPECT_EQ(r.features[1].name, "image_side[enc@0badf00d]");
+  EXPECT_EQ(h.component<RewardFeatures>(0).values, (std::vector<double>{1, 2, 6}));
+
+  p.features = {"top"};
+  const std::string refused = error_of([&] {
+    SystemHarness bad(std::make_shared<const RewardFeatureSystem>(p), 1, 0, "reward_features",
+                      [&](World& w) {
+                        w.emplace_resource<ImageFeatureLayout>() = layout;
+                        w.add_component<ImageFeatures>();
+                      });
+  });
+  EXPECT_NE(refused.find("no camera 'top'"), std::string::npos) << refused;
+  p.source = "sensors";
+  p.features = {"image_features"};
+  EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("source: images"), std::string::npos);
+}
+
 TEST_F(ImageEncoderTest, MismatchesAreClearErrors) {
   const nn::ConvEncoder encoder = small_encoder();
   encoder.save(path("small.safetensors"));
@@ -186,14 +225,15 @@ TEST_F(ImageEncoderTest, MismatchesAreClearErrors) {
   p.mean = {0.5, 0.5, 0.5};
   EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("for ONNX encoders"), std::string::npos);
   p.mean = {};
+  // the file is read when the run is prepared
   p.encoder = path("missing.safetensors");
-  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("no encoder file"), std::string::npos);
+  EXPECT_NE(error_of([&] { harness(p, 1); }).find("no encoder file"), std::string::npos);
   std::ofstream(path("junk.onnx")) << "not a protobuf";
   p.encoder = path("junk.onnx");
-  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("cannot load it as ONNX"), std::string::npos);
+  EXPECT_NE(error_of([&] { harness(p, 1); }).find("cannot load it as ONNX"), std::string::npos);
   std::ofstream(path("weights.bin")) << "x";
   p.encoder = path("weights.bin");
-  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find(".onnx"), std::string::npos);
+  EXPECT_NE(error_of([&] { harness(p, 1); }).find(".onnx"), std::string::npos);
 }
 
 }  // namespace

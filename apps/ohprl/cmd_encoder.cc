@@ -1,0 +1,73 @@
+// ohprl encoder: train ohprl's own frozen image encoder on a task's camera images and simulator
+// labels, or export one to ONNX (sessions/encoder_session.h).
+#include "apps/ohprl/commands.h"
+#include "sessions/encoder_session.h"
+
+namespace ohprl::cli {
+namespace {
+
+int encoder(const Args& args) {
+  const std::string& action = args.positional(0);
+  if (action == "export") {
+    if (args.positional_count() < 3) throw UsageError("encoder export ENCODER OUT.onnx");
+    return sessions::export_encoder_onnx(args.positional(1), args.positional(2));
+  }
+  if (action != "train") {
+    throw UsageError("encoder ACTION is train or export, not '" + action + "'");
+  }
+  if (args.positional_count() > 2) {
+    throw UsageError("encoder train PIPELINE: unexpected argument '" + args.positional(2) + "'");
+  }
+  sessions::EncoderTrainRequest request;
+  request.pipeline = pipeline_choice(args, false);
+  request.pipeline.file = args.positional(1);
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out ENCODER.safetensors is required");
+  request.out = *out;
+  EncoderTrainingSettings& s = request.settings;
+  if (auto n = args.integer("steps", 1)) request.steps = *n;
+  if (auto n = args.integer("epochs", 0)) s.epochs = static_cast<int>(*n);
+  if (auto n = args.integer("batch", 2)) s.batch = static_cast<int>(*n);
+  if (auto n = args.integer("shift", 0)) s.random_shift = static_cast<int>(*n);
+  if (auto n = args.integer("train-seed", 0)) s.seed = static_cast<std::uint64_t>(*n);
+  if (auto r = args.number("learning-rate", 1e-6, 1.0)) s.learning_rate = *r;
+  if (auto h = args.number("holdout", 0.05, 0.5)) s.holdout = *h;
+  return sessions::train_encoder_file(request);
+}
+
+}  // namespace
+
+Command encoder_command() {
+  CommandSpec spec;
+  spec.name = "encoder";
+  spec.summary = "train ohprl's own image encoder on simulator labels, or export it to ONNX";
+  spec.positionals = {"ACTION", "FILE"};
+  spec.optional_positionals = {"OUT"};
+  spec.flags = {
+      {"out", "ENCODER", "train: the encoder file to write (.safetensors)"},
+      {"steps", "N", "train: ticks of frames to collect (default 6000)"},
+      {"epochs", "N", "train: passes over the frames (default 10)"},
+      {"batch", "N", "train: frames per Adam step (default 32)"},
+      {"learning-rate", "R", "train: Adam's step size (default 1e-3)"},
+      {"shift", "PIXELS", "train: random shift of each image, HIL-SERL's crop (default 4)"},
+      {"holdout", "F", "train: share of the frames held out and only measured (default 0.15)"},
+      {"train-seed", "S", "train: seed of the initialisation, batches and shifts (default 0)"},
+      {"policy", "NAME", "train: which of the pipeline's policies acts (run.policy)"},
+      {"seed", "S", "train: the pipeline's seed (run.seed)"},
+      {"entities", "N", "train: environment instances (run.entities)"},
+      {"mode", "NAME", "train: the pipeline's mode (default encoder_frames)"},
+      {"set", "KEY=VALUE", "train: override a pipeline key", true}};
+  spec.details =
+      "  ohprl encoder train PIPELINE --out ENCODER.safetensors [flags]\n"
+      "  ohprl encoder export ENCODER.safetensors OUT.onnx\n"
+      "train runs the pipeline's encoder_frames mode for --steps ticks (its rgb_camera's images,\n"
+      "and its observation: the objects' and the goal's features, the labels), trains the\n"
+      "encoder with a linear head on the labels, prints the held-out R^2 of each label, and\n"
+      "writes the encoder and ENCODER.report.yaml. export writes it as ONNX (OpenCV's dnn,\n"
+      "onnxruntime and PyTorch read it) and prints the image_encoder settings for it.\n"
+      "Example: ohprl encoder train pipelines/press_bell_vision.yaml --policy noisy_expert\n"
+      "--out models/press_bell_encoder.safetensors";
+  return {spec, encoder};
+}
+
+}  // namespace ohprl::cli

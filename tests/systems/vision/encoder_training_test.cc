@@ -1,0 +1,93 @@
+// Training the own encoder on labels: on synthetic pictures of a bright square at a random place
+// (and the same square mirrored in a second camera), the held-out R^2 of its position is near 1
+// after a few epochs, and far from it for an untrained encoder's keypoints; the same seed trains
+// the same encoder; datasets too small or inconsistent are refused.
+#include "systems/vision/encoder_training.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/core/random.h"
+
+namespace ohprl::testing {
+namespace {
+
+EncoderDataset squares(std::size_t samples, std::uint64_t seed) {
+  EncoderDataset d;
+  d.width = d.height = 24;
+  d.cameras = 2;
+  d.label_names = {"x", "y"};
+  RandomStream rng(seed);
+  const std::size_t size = 24 * 24 * 3;
+  d.images.resize(samples * 2 * size);
+  for (std::size_t i = 0; i < samples; ++i) {
+    const int x = static_cast<int>(rng.uniform(3, 19)), y = static_cast<int>(rng.uniform(3, 19));
+    for (int c = 0; c < 2; ++c) {
+      std::uint8_t* image = d.images.data() + (i * 2 + c) * size;
+      const int cx = c == 0 ? x : 23 - x;
+      for (int py = 0; py < 24; ++py) {
+        for (int px = 0; px < 24; ++px) {
+          const bool inside = std::abs(px - cx) <= 2 && std::abs(py - y) <= 2;
+          for (int ch = 0; ch < 3; ++ch) {
+            image[(py * 24 + px) * 3 + ch] =
+                static_cast<std::uint8_t>(inside ? 230 - 20 * ch : rng.uniform(10, 50));
+          }
+        }
+      }
+    }
+    d.labels.push_back(x);
+    d.labels.push_back(y);
+  }
+  return d;
+}
+
+EncoderTrainingSettings small_settings() {
+  EncoderTrainingSettings s;
+  s.name = "squares";
+  s.layers = {{8, 5, 2, 2, true}, {8, 3, 1, 1, false}};
+  s.epochs = 6;
+  s.batch = 16;
+  s.learning_rate = 3e-3;
+  s.random_shift = 0;  // the labels are positions: a shift would move them
+  return s;
+}
+
+TEST(EncoderTraining, LearnsWhereTheSquareIsOnHeldOutPictures) {
+  const EncoderDataset data = squares(500, 1);
+  EncoderReport report;
+  std::vector<double> losses;
+  const nn::ConvEncoder encoder =
+      train_encoder(data, small_settings(), report, [&](int, double l) { losses.push_back(l); });
+  ASSERT_EQ(report.labels.size(), 2u);
+  EXPECT_EQ(report.holdout_samples, 75u);
+  EXPECT_EQ(losses.size(), 6u);
+  EXPECT_LT(losses.back(), 0.5 * losses.front());
+  for (const EncoderReport::Label& l : report.labels) {
+    EXPECT_GT(l.r2, 0.9) << l.name;
+    EXPECT_LT(l.rmse, 1.5) << l.name << " (pixels; the positions spread over 16)";
+  }
+  EXPECT_EQ(encoder.spec().name, "squares");
+  EXPECT_EQ(encoder.outputs(), 16);
+
+  // the untrained encoder (no epochs): its random keypoints and a head fitted by nothing
+  EncoderTrainingSettings none = small_settings();
+  none.epochs = 0;
+  EncoderReport untrained;
+  (void)train_encoder(data, none, untrained);
+  EXPECT_LT(untrained.mean_r2(), 0.5);
+
+  // the same seed, the same encoder
+  EncoderReport again;
+  EXPECT_EQ(train_encoder(data, small_settings(), again).id(), encoder.id());
+}
+
+TEST(EncoderTraining, TooFewOrInconsistentSamplesAreRefused) {
+  EncoderReport report;
+  EncoderDataset few = squares(12, 2);
+  EXPECT_THROW((void)train_encoder(few, small_settings(), report), std::invalid_argument);
+  EncoderDataset bad = squares(100, 3);
+  bad.images.resize(bad.images.size() - 3);
+  EXPECT_THROW((void)train_encoder(bad, small_settings(), report), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ohprl::testing
