@@ -84,8 +84,9 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpListsOnlyWorkingCommandsAndEachHasHelp) {
   const Result help = ohprl("help");
   EXPECT_EQ(help.code, 0);
-  for (const char* command : {"validate", "profile", "run", "demos", "train", "eval", "beta-field",
-                              "record-rewards", "reward-classifier", "systems", "methods"}) {
+  for (const char* command :
+       {"validate", "profile", "run", "demos", "train", "eval", "beta-field", "record-rewards",
+        "reward-classifier", "systems", "methods", "experiment", "encoder"}) {
     EXPECT_NE(help.output.find(command), std::string::npos) << command;
     const Result own = ohprl(std::string(command) + " --help");
     EXPECT_EQ(own.code, 0) << command;
@@ -116,6 +117,38 @@ TEST_F(Cli, ValidateExitsZeroOnAGoodFileAndTwoWithFileLineColumnOnABadOne) {
   const Result missing = ohprl("validate " + dir_ + "/nothing.yaml");
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.output.find("cannot open the pipeline file"), std::string::npos);
+}
+
+TEST_F(Cli, EncoderTrainsOnAVisionPipelinesFramesAndExportsToOnnxThatThePipelineRuns) {
+  const std::string encoder = dir_ + "/tiny_encoder.safetensors", onnx = dir_ + "/tiny.onnx";
+  const Result trained =
+      ohprl("encoder train " + pipeline("press_bell_vision.yaml") +
+            " --policy frames_expert --steps 60 --epochs 1 --batch 8 --out " + encoder);
+  ASSERT_EQ(trained.code, 0) << trained.output;
+  EXPECT_NE(trained.output.find("61 frames of 3 cameras at 64x64, 6 labels"), std::string::npos)
+      << trained.output;
+  EXPECT_NE(trained.output.find("object1_from_tcp[2]  R^2"), std::string::npos) << trained.output;
+  std::ifstream report(dir_ + "/tiny_encoder.report.yaml");
+  std::stringstream text;
+  text << report.rdbuf();
+  EXPECT_NE(text.str().find("encoder: tiny_encoder@"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("holdout_mean_r2: "), std::string::npos) << text.str();
+
+  const Result exported = ohprl("encoder export " + encoder + " " + onnx);
+  ASSERT_EQ(exported.code, 0) << exported.output;
+  EXPECT_NE(exported.output.find("output features [N, 64]"), std::string::npos) << exported.output;
+  // both encoders in the vision pipeline, prepared as a run is
+  for (const std::string& file : {encoder, onnx}) {
+    const Result valid = ohprl("validate " + pipeline("press_bell_vision.yaml") +
+                               " --set systems.encoder.params.encoder=" + file);
+    EXPECT_EQ(valid.code, 0) << valid.output;
+  }
+  EXPECT_EQ(ohprl("encoder train " + pipeline("press_bell_vision.yaml") + " --out x.bin").code, 2);
+  const Result missing = ohprl("validate " + pipeline("press_bell_vision.yaml") +
+                               " --set systems.encoder.params.encoder=" + dir_ + "/none.onnx");
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("press_bell_vision.yaml:"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("no encoder file"), std::string::npos) << missing.output;
 }
 
 TEST_F(Cli, RunWritesItsOutputsAndTheResolvedFileRepeatsIt) {
