@@ -14,6 +14,12 @@ systems:
     # line or off it (seeds 0-2: 84%, 68%, 82% against 60%, 76%, 64% without, the operator's
     # share a quarter of what it was; docs/training-notes.md)
     params: {gripper_agreement: 0.5, stall_progress: 0.01}
+  - name: arbiter
+    # the gripper fully open or fully closed (the command's opening above 0.5 opens), as
+    # HIL-SERL's discrete gripper for grasping tasks: a hesitant mean no longer gives a weak grip
+    # or a half-open hand over the bin (seeds 0-2: 82%, 84%, 82% against 84%, 68%, 82% with the
+    # continuous opening; docs/training-notes.md)
+    params: {gripper: binary}
   - name: base
     # no entropy in the critic's backup (HIL-SERL's choice) on this task, by measurement: with it
     # the soft values of these 70-step, 5-dimension episodes are dominated by -alpha log pi (about
