@@ -19,6 +19,12 @@ namespace ohprl::sessions {
 
 namespace {
 
+// the folder a file goes in, made if missing (runs/, models/ on a fresh checkout)
+void make_parent(const std::string& file) {
+  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
 // the observation's entries that only the simulator knows: what the encoder learns to see
 std::vector<ObservationLayout::Feature> label_features(const ObservationLayout& layout,
                                                        const std::string& file) {
@@ -150,6 +156,7 @@ int train_encoder_file(const EncoderTrainRequest& request) {
     std::cout << "  " << l.name << "  R^2 " << l.r2 << "  rmse " << l.rmse
               << (l.constant ? "  (constant in the frames: not learned)" : "") << "\n";
   }
+  make_parent(request.out);
   encoder.save(request.out);
   const std::string report_path =
       (std::filesystem::path(request.out).replace_extension(".report.yaml")).string();
@@ -163,6 +170,7 @@ int train_encoder_file(const EncoderTrainRequest& request) {
 
 int export_encoder_onnx(const std::string& encoder_file, const std::string& onnx_file) {
   const nn::ConvEncoder encoder = nn::ConvEncoder::load(encoder_file);
+  make_parent(onnx_file);
   nn::write_onnx(onnx_file, nn::encoder_onnx_graph(encoder));
   const auto& s = encoder.spec();
   std::cout << encoder.id() << " as ONNX in " << onnx_file << ": input images [N, 3, " << s.height

@@ -120,7 +120,8 @@ TEST_F(Cli, ValidateExitsZeroOnAGoodFileAndTwoWithFileLineColumnOnABadOne) {
 }
 
 TEST_F(Cli, EncoderTrainsOnAVisionPipelinesFramesAndExportsToOnnxThatThePipelineRuns) {
-  const std::string encoder = dir_ + "/tiny_encoder.safetensors", onnx = dir_ + "/tiny.onnx";
+  // the ONNX file's folder does not exist yet: it is made
+  const std::string encoder = dir_ + "/tiny_encoder.safetensors", onnx = dir_ + "/onnx/tiny.onnx";
   const Result trained =
       ohprl("encoder train " + pipeline("press_bell_vision.yaml") +
             " --policy frames_expert --steps 60 --epochs 1 --batch 8 --out " + encoder);
