@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "engine/core/atomic_file.h"
 #include "engine/core/errors.h"
 #include "sessions/experiment_cell.h"
 
@@ -42,7 +43,8 @@ int archive_experiment(const std::string& out, const std::string& dest) {
                              "train/pipeline.yaml", "eval/summary.json", "eval/pipeline.yaml"}) {
       if (fs::exists(from / file)) copy_into(from / file, to / file);
     }
-    copy_into(from / "train/summary.json", to / kArchivedMarker);  // what was trained, kept
+    write_file_atomically((to / kArchivedMarker).string(),
+                          "results kept by `ohprl experiment archive`; checkpoints not\n");
     ++copied;
   }
   return copied;

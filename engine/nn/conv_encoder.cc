@@ -89,16 +89,6 @@ ConvEncoderSpec parse_architecture(const std::string& path, const std::string& t
   return spec;
 }
 
-// a layer's weights in PyTorch's [filters, channels, k, k] order from the column-major
-// (filters x taps) block, and back
-std::vector<float> torch_order(const ConstMatrixMap<float>& w) {
-  std::vector<float> out(static_cast<std::size_t>(w.size()));
-  for (Eigen::Index f = 0; f < w.rows(); ++f) {
-    for (Eigen::Index t = 0; t < w.cols(); ++t) out[f * w.cols() + t] = w(f, t);
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string ConvEncoderSpec::architecture() const {
@@ -122,6 +112,20 @@ ConvEncoder::ConvEncoder(ConvEncoderSpec spec)
 
 void ConvEncoder::initialize(RandomStream& rng) {
   for (const Conv2d<float>& c : convs_) c.initialize(params_, rng);
+}
+
+std::vector<float> ConvEncoder::torch_weights(std::size_t layer) const {
+  const ConstMatrixMap<float> w = params_.value(2 * layer);  // filters x taps, column-major
+  std::vector<float> out(static_cast<std::size_t>(w.size()));
+  for (Eigen::Index f = 0; f < w.rows(); ++f) {
+    for (Eigen::Index t = 0; t < w.cols(); ++t) out[f * w.cols() + t] = w(f, t);
+  }
+  return out;
+}
+
+std::vector<float> ConvEncoder::biases(std::size_t layer) const {
+  const ConstMatrixMap<float> b = params_.value(2 * layer + 1);
+  return {b.data(), b.data() + b.size()};
 }
 
 std::string ConvEncoder::id() const {
@@ -171,16 +175,9 @@ void ConvEncoder::save(const std::string& path) const {
   for (std::size_t i = 0; i < convs_.size(); ++i) {
     const Conv2dShape& s = convs_[i].shape();
     const std::string name = "conv" + std::to_string(i);
-    const ParameterBlock& w = params_.blocks()[2 * i];
-    const ParameterBlock& b = params_.blocks()[2 * i + 1];
-    tensors.push_back(tensor(
-        name + ".weight",
-        torch_order(ConstMatrixMap<float>(params_.values().data() + w.offset, w.rows, w.cols)),
-        {s.filters, s.channels, s.kernel, s.kernel}));
-    tensors.push_back(tensor(name + ".bias",
-                             std::vector<float>(params_.values().begin() + b.offset,
-                                                params_.values().begin() + b.offset + b.size()),
-                             {s.filters}));
+    tensors.push_back(
+        tensor(name + ".weight", torch_weights(i), {s.filters, s.channels, s.kernel, s.kernel}));
+    tensors.push_back(tensor(name + ".bias", biases(i), {s.filters}));
   }
   write_safetensors(path, tensors,
                     {{"format", kEncoderFile.format},

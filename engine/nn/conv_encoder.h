@@ -58,6 +58,11 @@ class ConvEncoder {
   [[nodiscard]] Parameters<float>& parameters() noexcept { return params_; }
   [[nodiscard]] const Parameters<float>& parameters() const noexcept { return params_; }
 
+  /// Layer `i`'s weights in PyTorch's [filters, channels, k, k] order (the file's and ONNX's).
+  [[nodiscard]] std::vector<float> torch_weights(std::size_t layer) const;
+  /// Layer `i`'s biases.
+  [[nodiscard]] std::vector<float> biases(std::size_t layer) const;
+
   /// The name and the CRC-32C of the architecture and weights, "name@1a2b3c4d".
   [[nodiscard]] std::string id() const;
 

@@ -161,19 +161,15 @@ OnnxGraph encoder_onnx_graph(const ConvEncoder& encoder) {
   OnnxGraph g;
   g.name = spec.name;
   g.inputs.push_back({"images", {-1, spec.channels, spec.height, spec.width}});
-  const Parameters<float>& params = encoder.parameters();
   std::string x = "images";
   for (std::size_t i = 0; i < encoder.layers().size(); ++i) {
     const Conv2dShape& s = encoder.layers()[i].shape();
     const std::string name = "conv" + std::to_string(i);
-    const ConstMatrixMap<float> w = params.value(2 * i);
-    OnnxTensor weight{name + ".weight", {s.filters, s.channels, s.kernel, s.kernel}, {}, {}};
-    for (Eigen::Index f = 0; f < w.rows(); ++f) {
-      for (Eigen::Index t = 0; t < w.cols(); ++t) weight.floats.push_back(w(f, t));
-    }
-    const ConstMatrixMap<float> b = params.value(2 * i + 1);
-    g.initializers.push_back(std::move(weight));
-    g.initializers.push_back({name + ".bias", {s.filters}, {b.data(), b.data() + b.size()}, {}});
+    g.initializers.push_back({name + ".weight",
+                              {s.filters, s.channels, s.kernel, s.kernel},
+                              encoder.torch_weights(i),
+                              {}});
+    g.initializers.push_back({name + ".bias", {s.filters}, encoder.biases(i), {}});
     g.nodes.push_back(
         {"Conv",
          {x, name + ".weight", name + ".bias"},

@@ -12,6 +12,7 @@
 
 #include "engine/core/crc32c.h"
 #include "engine/nn/conv_encoder.h"
+#include "engine/nn/spatial_softmax.h"
 
 namespace ohprl {
 
@@ -99,9 +100,8 @@ class OnnxEncoder final : public FrozenEncoder {
       for (int c = 0; c < 3; ++c) {
         planes[c] = cv::Mat(height, width, CV_32F, blob_.ptr<float>(i, c));
       }
-      cv::Mat as_float;
-      hwc.convertTo(as_float, CV_32FC3, 1.0 / 255.0);
-      cv::split(as_float, planes_);
+      hwc.convertTo(as_float_, CV_32FC3, 1.0 / 255.0);
+      cv::split(as_float_, planes_);
       for (int c = 0; c < 3; ++c) {
         planes_[c].convertTo(planes[c], CV_32F, 1.0 / options_.deviation[c],
                              -options_.mean[c] / options_.deviation[c]);
@@ -125,7 +125,7 @@ class OnnxEncoder final : public FrozenEncoder {
                                 std::to_string(output_.dims) +
                                 " dimensions; features are [N, F] or [N, C, H, W]");
   }
-  void pool(double* out, std::size_t n) const {
+  void pool(double* out, std::size_t n) {
     const float* y = output_.ptr<float>();
     if (output_.dims == 2) {
       const std::size_t f = static_cast<std::size_t>(output_.size[1]);
@@ -133,28 +133,24 @@ class OnnxEncoder final : public FrozenEncoder {
       return;
     }
     const int channels = output_.size[1], h = output_.size[2], w = output_.size[3];
+    if (options_.pool == "spatial_softmax") {
+      // engine/nn/spatial_softmax.h at temperature 1: a sample's [C, H, W] maps are already one
+      // channel-major column
+      const nn::SpatialSoftmax<float> softmax(channels, h, w);
+      maps_ =
+          Eigen::Map<const nn::Matrix<float>>(y, softmax.inputs(), static_cast<Eigen::Index>(n));
+      softmax.forward(maps_, softmax_tape_);
+      const nn::Matrix<float>& keypoints = softmax_tape_.output;
+      for (Eigen::Index k = 0; k < keypoints.size(); ++k) out[k] = keypoints.data()[k];
+      return;
+    }
     const int pixels = h * w;
     for (std::size_t i = 0; i < n; ++i) {
       for (int c = 0; c < channels; ++c) {
         const float* map = y + (i * channels + c) * pixels;
-        if (options_.pool == "mean") {
-          double sum = 0;
-          for (int p = 0; p < pixels; ++p) sum += map[p];
-          *out++ = sum / pixels;
-          continue;
-        }
-        // spatial softmax keypoints, as engine/nn/spatial_softmax.h (temperature 1)
-        float top = map[0];
-        for (int p = 1; p < pixels; ++p) top = std::max(top, map[p]);
-        double total = 0, ex = 0, ey = 0;
-        for (int p = 0; p < pixels; ++p) {
-          const double e = std::exp(static_cast<double>(map[p] - top));
-          total += e;
-          ex += e * (w == 1 ? 0.0 : -1.0 + 2.0 * (p % w) / (w - 1));
-          ey += e * (h == 1 ? 0.0 : -1.0 + 2.0 * (p / w) / (h - 1));
-        }
-        *out++ = ex / total;
-        *out++ = ey / total;
+        double sum = 0;
+        for (int p = 0; p < pixels; ++p) sum += map[p];
+        *out++ = sum / pixels;
       }
     }
   }
@@ -162,8 +158,10 @@ class OnnxEncoder final : public FrozenEncoder {
   OnnxEncoderOptions options_;
   cv::dnn::Net net_;
   std::string id_;
-  cv::Mat blob_, output_;
+  cv::Mat blob_, output_, as_float_;  // kept: a step allocates nothing once sizes are known
   cv::Mat planes_[3];
+  nn::Matrix<float> maps_;
+  nn::SpatialSoftmaxTape<float> softmax_tape_;
   std::size_t outputs_ = 0;
   int width_ = 0, height_ = 0;
 };

@@ -84,8 +84,10 @@ void ImageEncoder::run(SystemContext& context, const View& data) const {
   const ImageFeatureLayout& layout = data.get<ImageFeatureLayout>();
   const auto images = data.get<CameraImages>();
   const auto features = data.get<ImageFeatures>();
-  FrozenEncoder& encoder = *data.get<ImageEncoderModel>().encoder;
-  std::vector<const std::uint8_t*> pixels(layout.cameras.size());
+  ImageEncoderModel& model = data.get<ImageEncoderModel>();
+  FrozenEncoder& encoder = *model.encoder;
+  std::vector<const std::uint8_t*>& pixels = model.images;
+  pixels.resize(layout.cameras.size());
   // serially (one chunk): the encoder's scratch is shared
   context.for_each_entity(
       [&](Entity e) {

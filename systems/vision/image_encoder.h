@@ -11,6 +11,7 @@
 // reward classifier's model), so a pipeline loads before its encoder is trained.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ class FrozenEncoder;
 struct ImageEncoderModel {
   OHPRL_RESOURCE(ImageEncoderModel);
   std::shared_ptr<FrozenEncoder> encoder;
+  std::vector<const std::uint8_t*> images;  // one entity's cameras, reused every step
 };
 
 class ImageEncoder final

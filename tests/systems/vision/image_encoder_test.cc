@@ -1,10 +1,9 @@
 // The image_encoder system on synthetic camera images: ohprl's own encoder and the same encoder
 // exported to ONNX and run by OpenCV's dnn module give the six-loop reference's features (to
-// 1e-4); an ONNX network ending in a feature map is mean-pooled; the layout names the cameras and
-// the encoder's id, and the observation builder lays image features out under those names; a
-// vision observation refuses object state; the reward source `images` copies the cameras chosen;
-// mismatching sizes, colour orders, cameras and files
-// are clear errors.
+// 1e-4); an ONNX network ending in a feature map is pooled by mean or spatial softmax; the layout
+// names the cameras and the encoder's id, and the observation builder lays image features out under
+// those names; a vision observation refuses object state; the reward source `images` copies the
+// cameras chosen; mismatching sizes, colour orders, cameras and files are clear errors.
 #include "systems/vision/image_encoder.h"
 
 #include <gtest/gtest.h>
@@ -109,7 +108,7 @@ TEST_F(ImageEncoderTest, OwnAndOnnxEncodersGiveTheReferenceFeatures) {
   EXPECT_NE(b->resource<ImageFeatureLayout>().encoder, encoder.id());  // the file's checksum
 }
 
-TEST_F(ImageEncoderTest, AnOnnxFeatureMapIsMeanPooledAndTheChosenCamerasKept) {
+TEST_F(ImageEncoderTest, AnOnnxFeatureMapIsPooledByMeanOrSpatialSoftmaxAndTheChosenCamerasKept) {
   // one convolution, no softmax: [N, 4, H, W] out
   nn::ConvEncoderSpec spec;
   spec.name = "conv_only";
@@ -141,6 +140,17 @@ TEST_F(ImageEncoderTest, AnOnnxFeatureMapIsMeanPooledAndTheChosenCamerasKept) {
     EXPECT_NEAR(pooled[c], tape.output.col(0).segment(c * 320, 320).mean(), 1e-4) << c;
   }
   EXPECT_EQ(h->resource<ImageFeatureLayout>().cameras[0].view, 1u);
+
+  // the same maps pooled to keypoints: the reference's spatial softmax of that one layer
+  p.pool = "spatial_softmax";
+  auto k = harness(p, 1);
+  k->run();
+  const std::vector<double>& keypoints = k->component<ImageFeatures>(0).values;
+  const std::vector<double> expected =
+      reference_features(conv, k->component<CameraImages>(0).views[1].pixels.data());
+  ASSERT_EQ(keypoints.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_NEAR(keypoints[i], expected[i], 1e-4) << i;
+  EXPECT_NE(k->resource<ImageFeatureLayout>().encoder.find("+ssm@"), std::string::npos);
 }
 
 TEST_F(ImageEncoderTest, TheObservationLaysImageFeaturesOutPerCameraAndRefusesObjectState) {
