@@ -62,6 +62,7 @@ add_library(ohprl_systems
   reward/classifier_training.cc
   reward/feature_provider.cc
   reward/image_features_source.cc
+  reward/combined_features.cc
   reward/reward_classifier.cc
   reward/reward_features.cc
   reward/reward_label_recorder.cc

@@ -24,12 +24,15 @@ std::string overview() {
       "ohprl " OHPRL_VERSION
       " - human-in-the-loop reinforcement learning for robot manipulation\n"
       "\nusage: ohprl COMMAND [ARGS]   (ohprl COMMAND --help for details)\n\ncommands:\n";
-  out += "  help [COMMAND]   this overview, or a command's help\n";
-  for (const Command& c : all_commands()) {
-    std::string name = "  " + c.spec.name;
-    name.resize(19, ' ');
-    out += name + c.spec.summary + "\n";
-  }
+  // the summaries line up after the longest name, with two spaces at least
+  std::size_t width = std::string("help [COMMAND]").size();
+  for (const Command& c : all_commands()) width = std::max(width, c.spec.name.size());
+  const auto line = [&](std::string name, const std::string& summary) {
+    name.resize(width + 2, ' ');
+    out += "  " + name + summary + "\n";
+  };
+  line("help [COMMAND]", "this overview, or a command's help");
+  for (const Command& c : all_commands()) line(c.spec.name, c.spec.summary);
   out +=
       "\nexit codes: 0 ok, 1 run-time failure, 2 usage or configuration error,\n"
       "            130 stopped by Ctrl-C or SIGTERM (outputs written)\n";

@@ -30,10 +30,12 @@ class FeatureProvider {
 
 /// The providers ohprl has: "sensors" (any observation feature, read from the post-step physics
 /// state by the same code as the sensors) and "images" (the image_encoder's features of the
-/// cameras named, all when none is). Throws std::invalid_argument for an unknown source or
-/// a feature the source lacks.
+/// cameras named, all when none is), the latter followed by the `proprioception` sensor features
+/// when any is named. Throws std::invalid_argument for an unknown source, a feature the source
+/// lacks, proprioception beside sensors, or proprioception that is object or goal state.
 [[nodiscard]] std::unique_ptr<FeatureProvider> make_feature_provider(
-    const std::string& source, const std::vector<std::string>& features);
+    const std::string& source, const std::vector<std::string>& features,
+    const std::vector<std::string>& proprioception = {});
 [[nodiscard]] std::vector<std::string> feature_provider_sources();
 
 }  // namespace ohprl

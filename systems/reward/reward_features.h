@@ -3,7 +3,9 @@
 // (systems/reward/feature_provider.h). `source: sensors` reads the named observation features
 // from the state the step left; the list must not, and cannot, hold the simulator's success flag:
 // only what a sensor on a real arm could measure is offered. `source: images` reads the
-// image_encoder's features of the cameras named (the paper's image classifier).
+// image_encoder's features of the cameras named (the paper's image classifier), followed by the
+// robot's own sensors named in `proprioception` (TCP, joints, gripper, wrist force: never object
+// or goal state), as a vision policy observes both.
 #pragma once
 
 #include <memory>
@@ -23,6 +25,7 @@ class RewardFeatureSystem final
   struct Params {
     std::string source = "sensors";
     std::vector<std::string> features;
+    std::vector<std::string> proprioception;
     template <class V>
     void visit(V& v) {
       v("source", source, Spec("the feature provider").one_of({"sensors", "images"}));
@@ -30,6 +33,9 @@ class RewardFeatureSystem final
         Spec("feature names, in order: observation_builder's for source sensors, the "
              "image_encoder's cameras for source images")
             .required());
+      v("proprioception", proprioception,
+        Spec("source images only: the robot's own sensor features after the cameras' "
+             "(observation_builder's names; no object or goal state)"));
     }
   };
   explicit RewardFeatureSystem(Params params);

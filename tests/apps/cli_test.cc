@@ -87,7 +87,8 @@ TEST_F(Cli, HelpListsOnlyWorkingCommandsAndEachHasHelp) {
   for (const char* command :
        {"validate", "profile", "run", "demos", "train", "eval", "beta-field", "record-rewards",
         "reward-classifier", "systems", "methods", "experiment", "encoder"}) {
-    EXPECT_NE(help.output.find(command), std::string::npos) << command;
+    // the name, then at least two spaces: a long name never runs into its summary
+    EXPECT_NE(help.output.find("  " + std::string(command) + "  "), std::string::npos) << command;
     const Result own = ohprl(std::string(command) + " --help");
     EXPECT_EQ(own.code, 0) << command;
     EXPECT_NE(own.output.find("usage: ohprl " + std::string(command)), std::string::npos);

@@ -222,6 +222,53 @@ TEST_F(ImageEncoderTest, TheImagesRewardSourceCopiesTheChosenCamerasUnderTheirNa
   EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("source: images"), std::string::npos);
 }
 
+TEST_F(ImageEncoderTest, ProprioceptionFollowsTheCamerasAndObjectStateIsRefused) {
+  ImageFeatureLayout layout;
+  layout.encoder = "enc@0badf00d";
+  layout.cameras = {{"wrist", 2, 0}, {"side", 1, 1}};
+  layout.size = 3;
+  RewardFeatureSystem::Params p;
+  p.source = "images";
+  p.features = {"wrist"};
+  p.proprioception = {"tcp_position", "gripper_width"};
+  SystemHarness h(std::make_shared<const RewardFeatureSystem>(p), 2, 0, "reward_features",
+                  [&](World& w) {
+                    w.emplace_resource<ImageFeatureLayout>() = layout;
+                    w.add_component<ImageFeatures>();
+                    w.components<ImageFeatures>()[0].values = {1, 2, 3};
+                    w.components<ImageFeatures>()[1].values = {4, 5, 6};
+                  });
+  h.component<TcpState>(0).position = {0.5, -0.25, 0.125};
+  h.component<GripperState>(0).width = 0.04;
+  h.component<TcpState>(1).position = {0.1, 0.2, 0.3};
+  h.component<GripperState>(1).width = 0.07;
+  h.run();
+  const RewardFeatureLayout& r = h.resource<RewardFeatureLayout>();
+  EXPECT_EQ(r.provider, "images+sensors");  // a model of images alone is refused by name
+  ASSERT_EQ(r.features.size(), 3u);
+  EXPECT_EQ(r.features[0].name, "image_wrist[enc@0badf00d]");
+  EXPECT_EQ(r.features[1].name, "tcp_position");
+  EXPECT_EQ(r.features[1].offset, 2u);
+  EXPECT_EQ(r.features[2].name, "gripper_width");
+  EXPECT_EQ(r.size, 6u);
+  EXPECT_EQ(h.component<RewardFeatures>(0).values,
+            (std::vector<double>{1, 2, 0.5, -0.25, 0.125, 0.04}));
+  EXPECT_EQ(h.component<RewardFeatures>(1).values,
+            (std::vector<double>{4, 5, 0.1, 0.2, 0.3, 0.07}));
+
+  p.proprioception = {"tcp_position", "object1_in_object0"};
+  const std::string privileged = error_of([&] { RewardFeatureSystem s(p); });
+  EXPECT_NE(privileged.find("'object1_in_object0' is not the robot's own"), std::string::npos)
+      << privileged;
+  p.proprioception = {"goal_from_tcp"};
+  EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("goal_from_tcp"), std::string::npos);
+  p.source = "sensors";
+  p.features = {"tcp_position"};
+  p.proprioception = {"flange_force"};
+  EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("goes with source: images"),
+            std::string::npos);
+}
+
 TEST_F(ImageEncoderTest, MismatchesAreClearErrors) {
   const nn::ConvEncoder encoder = small_encoder();
   encoder.save(path("small.safetensors"));
