@@ -26,7 +26,7 @@ add_library(ohprl_sessions
   live_view.cc
   video_recorder.cc)
 target_link_libraries(ohprl_sessions PUBLIC ohprl_run ohprl_systems ohprl_plot ohprl_render
-                                 PRIVATE opencv_videoio opencv_imgproc)
+                                 PRIVATE opencv_videoio opencv_imgcodecs opencv_imgproc)
 
 # the messages between a run and its viewer window (apps/viewer): no GL, no engine
 add_library(ohprl_viewer_protocol viewer_protocol.cc region_boxes.cc)

@@ -6,6 +6,9 @@
 #include <iostream>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "components/arm.h"
 #include "components/camera.h"
 #include "engine/core/atomic_file.h"
@@ -166,6 +169,47 @@ int train_encoder_file(const EncoderTrainRequest& request) {
   std::cout << "encoder " << encoder.id() << " in " << request.out << " (report " << report_path
             << ")\n";
   return kExitOk;
+}
+
+int write_camera_frames(const CameraFramesRequest& request) {
+  install_stop_handlers();
+  PipelineChoice choice = request.pipeline;
+  if (choice.mode.empty()) choice.mode = "encoder_frames";
+  const Pipeline pipeline = load(choice);
+  PipelineRun run(pipeline, nullptr);
+  World& world = run.world();
+  if (!world.has<CameraLayout>()) {
+    throw UsageError(choice.file + " (mode " + choice.mode + "): it has no rgb_camera system");
+  }
+  const bool rgb = world.resource<CameraLayout>().order == "rgb";
+  std::filesystem::create_directories(request.out);
+  std::int64_t written = 0;
+  const auto write = [&](std::uint64_t tick) {
+    for (const CameraImage& view : world.components<CameraImages>()[0].views) {
+      // OpenCV writes BGR; the pixels are only wrapped, then converted into `bgr`
+      const cv::Mat pixels(view.height, view.width, CV_8UC3,
+                           const_cast<std::uint8_t*>(view.pixels.data()));
+      cv::Mat bgr;
+      if (rgb) {
+        cv::cvtColor(pixels, bgr, cv::COLOR_RGB2BGR);
+      } else {
+        bgr = pixels;
+      }
+      std::ostringstream name;
+      name << "tick-" << std::setw(6) << std::setfill('0') << tick << "_" << view.camera << ".png";
+      const std::string path = (std::filesystem::path(request.out) / name.str()).string();
+      if (!cv::imwrite(path, bgr)) throw std::runtime_error("cannot write '" + path + "'");
+      ++written;
+    }
+  };
+  write(0);
+  run.run(static_cast<std::uint64_t>(request.steps), [&](std::uint64_t done) {
+    if (static_cast<std::int64_t>(done) % request.every == 0) write(done);
+    return true;
+  });
+  run.finish();
+  std::cout << written << " pictures in " << request.out << "\n";
+  return stop_requested() ? kExitInterrupted : kExitOk;
 }
 
 int export_encoder_onnx(const std::string& encoder_file, const std::string& onnx_file) {

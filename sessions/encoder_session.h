@@ -27,6 +27,17 @@ int train_encoder_file(const EncoderTrainRequest& request);
 [[nodiscard]] EncoderDataset collect_encoder_frames(const PipelineChoice& choice,
                                                     std::int64_t steps);
 
+struct CameraFramesRequest {
+  PipelineChoice pipeline;  // mode "encoder_frames" unless named
+  std::string out;          // the folder the pictures go in
+  std::int64_t steps = 200;
+  std::int64_t every = 10;  // a picture of each camera every this many ticks, from the reset's
+};
+
+/// What the rgb_camera gives entity 0, as PNG files OUT/tick-NNNNNN_CAMERA.png: to see what a
+/// vision policy and its encoder see (after the crop and resize).
+int write_camera_frames(const CameraFramesRequest& request);
+
 /// Writes the encoder in `encoder_file` as ONNX to `onnx_file`, and prints the normalisation an
 /// image_encoder needs for it.
 int export_encoder_onnx(const std::string& encoder_file, const std::string& onnx_file);

@@ -1,5 +1,6 @@
 // ohprl encoder: train ohprl's own frozen image encoder on a task's camera images and simulator
-// labels, or export one to ONNX (sessions/encoder_session.h).
+// labels, write what its cameras see as pictures, or export one to ONNX
+// (sessions/encoder_session.h).
 #include "apps/ohprl/commands.h"
 #include "sessions/encoder_session.h"
 
@@ -12,8 +13,22 @@ int encoder(const Args& args) {
     if (args.positional_count() < 3) throw UsageError("encoder export ENCODER OUT.onnx");
     return sessions::export_encoder_onnx(args.positional(1), args.positional(2));
   }
+  if (action == "frames") {
+    if (args.positional_count() > 2) {
+      throw UsageError("encoder frames PIPELINE: unexpected argument '" + args.positional(2) + "'");
+    }
+    sessions::CameraFramesRequest request;
+    request.pipeline = pipeline_choice(args, false);
+    request.pipeline.file = args.positional(1);
+    const auto out = args.value("out");
+    if (!out) throw UsageError("--out FOLDER is required");
+    request.out = *out;
+    if (auto n = args.integer("steps", 0)) request.steps = *n;
+    if (auto n = args.integer("every", 1)) request.every = *n;
+    return sessions::write_camera_frames(request);
+  }
   if (action != "train") {
-    throw UsageError("encoder ACTION is train or export, not '" + action + "'");
+    throw UsageError("encoder ACTION is train, frames or export, not '" + action + "'");
   }
   if (args.positional_count() > 2) {
     throw UsageError("encoder train PIPELINE: unexpected argument '" + args.positional(2) + "'");
@@ -44,26 +59,30 @@ Command encoder_command() {
   spec.positionals = {"ACTION", "FILE"};
   spec.optional_positionals = {"OUT"};
   spec.flags = {
-      {"out", "ENCODER", "train: the encoder file to write (.safetensors)"},
-      {"steps", "N", "train: ticks of frames to collect (default 6000)"},
+      {"out", "ENCODER", "train: the encoder file to write (.safetensors); frames: the folder"},
+      {"steps", "N", "train: ticks of frames to collect (default 6000); frames: ticks (200)"},
+      {"every", "K", "frames: a picture of each camera every K ticks (default 10)"},
       {"epochs", "N", "train: passes over the frames (default 10)"},
       {"batch", "N", "train: frames per Adam step (default 32)"},
       {"learning-rate", "R", "train: Adam's step size (default 1e-3)"},
       {"shift", "PIXELS", "train: random shift of each image, HIL-SERL's crop (default 4)"},
       {"holdout", "F", "train: share of the frames held out and only measured (default 0.15)"},
       {"train-seed", "S", "train: seed of the initialisation, batches and shifts (default 0)"},
-      {"policy", "NAME", "train: which of the pipeline's policies acts (run.policy)"},
-      {"seed", "S", "train: the pipeline's seed (run.seed)"},
+      {"policy", "NAME", "train, frames: which of the pipeline's policies acts (run.policy)"},
+      {"seed", "S", "train, frames: the pipeline's seed (run.seed)"},
       {"entities", "N", "train: environment instances (run.entities)"},
-      {"mode", "NAME", "train: the pipeline's mode (default encoder_frames)"},
-      {"set", "KEY=VALUE", "train: override a pipeline key", true}};
+      {"mode", "NAME", "train, frames: the pipeline's mode (default encoder_frames)"},
+      {"set", "KEY=VALUE", "train, frames: override a pipeline key", true}};
   spec.details =
       "  ohprl encoder train PIPELINE --out ENCODER.safetensors [flags]\n"
+      "  ohprl encoder frames PIPELINE --out FOLDER [--steps N] [--every K]\n"
       "  ohprl encoder export ENCODER.safetensors OUT.onnx\n"
       "train runs the pipeline's encoder_frames mode for --steps ticks (its rgb_camera's images,\n"
       "and its observation: the objects' and the goal's features, the labels), trains the\n"
       "encoder with a linear head on the labels, prints the held-out R^2 of each label, and\n"
-      "writes the encoder and ENCODER.report.yaml. export writes it as ONNX (OpenCV's dnn,\n"
+      "writes the encoder and ENCODER.report.yaml. frames writes what the rgb_camera gives\n"
+      "entity 0 (after crop and resize) as FOLDER/tick-NNNNNN_CAMERA.png. export writes it as ONNX "
+      "(OpenCV's dnn,\n"
       "onnxruntime and PyTorch read it) and prints the image_encoder settings for it.\n"
       "Example: ohprl encoder train pipelines/press_bell_vision.yaml --policy noisy_expert\n"
       "--out models/press_bell_encoder.safetensors";

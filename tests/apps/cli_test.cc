@@ -153,6 +153,25 @@ TEST_F(Cli, EncoderTrainsOnAVisionPipelinesFramesAndExportsToOnnxThatThePipeline
   EXPECT_NE(missing.output.find("no encoder file"), std::string::npos) << missing.output;
 }
 
+TEST_F(Cli, EncoderFramesWritesWhatEachCameraSeesAsPictures) {
+  const std::string out = dir_ + "/frames";
+  const Result r = ohprl("encoder frames " + pipeline("press_bell_vision.yaml") +
+                         " --policy frames_expert --steps 20 --every 10 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("9 pictures in"), std::string::npos) << r.output;  // ticks 0, 10, 20
+  for (const char* camera : {"wrist", "front", "side"}) {
+    const cv::Mat picture = cv::imread(out + "/tick-000010_" + camera + ".png");
+    ASSERT_FALSE(picture.empty()) << camera;
+    EXPECT_EQ(picture.cols, 64);
+    EXPECT_EQ(picture.rows, 64);
+    // a rendered scene, not a blank picture
+    cv::Scalar mean, spread;
+    cv::meanStdDev(picture, mean, spread);
+    EXPECT_GT(spread[0] + spread[1] + spread[2], 5.0) << camera;
+  }
+  EXPECT_EQ(ohprl("encoder frames " + pipeline("demo/reach.yaml") + " --out " + out).code, 2);
+}
+
 TEST_F(Cli, RunWritesItsOutputsAndTheResolvedFileRepeatsIt) {
   const std::string first = dir_ + "/first", second = dir_ + "/second";
   const Result a = ohprl("run " + pipeline("demo/reach.yaml") + " --ticks 400 --out " + first);
