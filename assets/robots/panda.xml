@@ -8,7 +8,7 @@
   Joints are torque-controlled (motors); gravity and Coriolis are compensated by the controller
   (2.2.2 has no gravcomp). The two-finger gripper is one position servo on the finger tendon.
   Names the code relies on: joint1..joint7, finger_joint1/2, sites tcp and flange, sensors
-  flange_force and flange_torque, camera wrist.
+  flange_force and flange_torque, cameras wrist and fingertips.
 -->
 <mujoco>
   <default>
@@ -71,6 +71,11 @@
                       <site name="flange" pos="0 0 0" size="0.005"/>
                       <site name="tcp" pos="0 0 0.1034" size="0.005" rgba="1 0 0 1"/>
                       <camera name="wrist" pos="0.05 0 0.05" xyaxes="0 -1 0 -1 0 0" fovy="60"/>
+                      <!-- beside the wrist camera, tilted 41 degrees to look at the fingertips (the
+                           TCP 9 cm away at the picture's centre), as a wrist camera that sees the
+                           gripper: what an image classifier needs to see a contact -->
+                      <camera name="fingertips" pos="0.06 0 0.04" xyaxes="0 -1 0 -0.759 0 -0.651"
+                              fovy="40"/>
                       <body name="left_finger" pos="0 0 0.0584">
                         <inertial pos="0 0 0" mass="0.015" diaginertia="2.375e-6 2.375e-6 7.5e-7"/>
                         <joint name="finger_joint1" class="finger"/>

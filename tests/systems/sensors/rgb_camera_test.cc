@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -84,6 +88,36 @@ TEST(RgbCamera, BgrOrderSwapsTheChannelsAndTheImagesFollowTheArm) {
   rgb->run();
   EXPECT_GT(mean_difference(as_mat(rgb->component<CameraImages>(0).views[0]), wrist_before), 10.0);
   EXPECT_GT(mean_difference(as_mat(rgb->component<CameraImages>(0).views[1]), front_before), 1.0);
+}
+
+TEST(RgbCamera, TheFingertipsCameraLooksAtTheTcpAndTheWristCameraPastIt) {
+  // the image classifier's view of a contact: the TCP near the fingertips camera's optical axis,
+  // about 9 cm away, in every arm pose; the wrist camera sees it only at its picture's edge
+  auto h = harness_on_scene<RgbCamera>(kScene, {});
+  const mjModel* m = h->resource<MujocoScene>().model.get();
+  mjData* d = h->component<SimState>(0).data.get();
+  const int tcp = mj_name2id(m, mjOBJ_SITE, "tcp");
+  const auto angle_to_tcp = [&](const char* camera) {
+    const int c = mj_name2id(m, mjOBJ_CAMERA, camera);
+    const double* p = d->cam_xpos + 3 * c;
+    const double* x = d->cam_xmat + 9 * c;  // rows: the camera's x, y, z axes in the world
+    const double to[3] = {d->site_xpos[3 * tcp] - p[0], d->site_xpos[3 * tcp + 1] - p[1],
+                          d->site_xpos[3 * tcp + 2] - p[2]};
+    const double distance = std::sqrt(to[0] * to[0] + to[1] * to[1] + to[2] * to[2]);
+    // MuJoCo's camera looks along its -z axis (column 2 of cam_xmat)
+    const double along = -(to[0] * x[2] + to[1] * x[5] + to[2] * x[8]) / distance;
+    return std::pair{std::acos(std::min(1.0, along)) * 180.0 / M_PI, distance};
+  };
+  const RobotIndex& r = h->resource<MujocoScene>().robot;
+  for (const double turn : {0.0, 0.6, -0.4}) {
+    d->qpos[r.qpos[0]] += turn;
+    d->qpos[r.qpos[3]] += turn / 2;
+    mj_forward(m, d);
+    const auto [fingertips, distance] = angle_to_tcp("fingertips");
+    EXPECT_LT(fingertips, 3.0) << "turn " << turn;
+    EXPECT_NEAR(distance, 0.092, 0.005) << "turn " << turn;
+    EXPECT_GT(angle_to_tcp("wrist").first, 25.0) << "turn " << turn;  // fovy 60: the edge
+  }
 }
 
 TEST(RgbCamera, RefusesAMissingCameraABadCropAndAPictureLargerThanTheBuffer) {
