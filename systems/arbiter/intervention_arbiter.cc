@@ -46,6 +46,10 @@ InterventionArbiter::InterventionArbiter(Params params)
                     : params_.gripper == "closed" ? 0.0
                                                   : -1.0),
       binary_gripper_(params_.gripper == "binary") {
+  if (params_.gripper_hold_band > 0.0 && !binary_gripper_) {
+    throw std::invalid_argument("gripper_hold_band: only a binary gripper holds (gripper is '" +
+                                params_.gripper + "')");
+  }
   for (std::size_t k = 0; k < 3; ++k) {
     if (params_.workspace_high[k] <= params_.workspace_low[k]) {
       throw std::invalid_argument("workspace_high must be above workspace_low on every axis");
@@ -76,6 +80,7 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
   const WorkspaceBox& box = data.get<WorkspaceBox>();
   const auto proposals = data.get<PolicyAction>();
   const auto tcps = data.get<TcpState>();
+  const auto clocks = data.get<EpisodeClock>();
   const auto executed = data.get<ExecutedAction>();
   const auto interventions = data.get<Intervention>();
   context.for_each_entity([&](Entity e) {
@@ -96,8 +101,13 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
     // from outside the box (contact pushed it there) the way back is a step at a time too
     out.delta_position = math::clamp_norm(out.delta_position, params_.max_position_step);
     out.delta_rotation = math::clamp_norm(a.delta_rotation, params_.max_rotation_step);
+    const double last_gripper = out.gripper;  // what the last step executed
     out.gripper = std::clamp(a.gripper, 0.0, 1.0);
-    if (binary_gripper_) out.gripper = out.gripper > 0.5 ? 1.0 : 0.0;
+    if (binary_gripper_) {
+      const double half_band = params_.gripper_hold_band / 2;
+      const bool hold = clocks[e].step > 0 && std::abs(out.gripper - 0.5) <= half_band;
+      out.gripper = hold ? last_gripper : (out.gripper > 0.5 ? 1.0 : 0.0);
+    }
     executed[e].commanded = a;
     // the whole way back to down, within the step limit (with "yaw", a large tilt to undo shares
     // that limit with the commanded yaw, and a_p records the yaw as executed)

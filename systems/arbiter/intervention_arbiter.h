@@ -16,13 +16,17 @@
 // keeps the fingers so; the held dimensions are not the learner's (ActionScale::learned).
 // Gripper "binary" executes the command as fully open or fully closed (above or below 0.5), as
 // HIL-SERL's grasping tasks treat the gripper as discrete: a hesitant mean near the middle then
-// grips hard instead of holding the object loosely.
+// grips hard instead of holding the object loosely. With a gripper_hold_band, a command inside
+// 0.5 +- band/2 keeps the gripper as the last step left it (HIL-SERL's discrete gripper has
+// close, stay and open): a sampled policy's noise near the middle no longer lets go of a held
+// object; the first step of an episode has no last step and only thresholds.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "components/arm.h"
+#include "components/episode.h"
 #include "components/operator.h"
 #include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
@@ -31,7 +35,8 @@ namespace ohprl {
 
 class InterventionArbiter final
     : public TypedSystem<Phase::arbitrate, Created<ActionScale>, Created<WorkspaceBox>,
-                         const PolicyAction, const TcpState, ExecutedAction, Intervention> {
+                         const PolicyAction, const TcpState, const EpisodeClock, ExecutedAction,
+                         Intervention> {
  public:
   struct Params {
     double max_position_step = 0.05;
@@ -41,6 +46,7 @@ class InterventionArbiter final
     bool with_operator = false;
     std::string orientation = "free";
     std::string gripper = "free";
+    double gripper_hold_band = 0.0;
     template <class V>
     void visit(V& v) {
       v("max_position_step", max_position_step, Spec("largest TCP move per step, m").above(0));
@@ -56,6 +62,10 @@ class InterventionArbiter final
         Spec("free: the command opens and closes; binary: fully open above 0.5, else closed; "
              "closed or open: held so")
             .one_of({"free", "binary", "closed", "open"}));
+      v("gripper_hold_band", gripper_hold_band,
+        Spec("binary only: commands within 0.5 +- band/2 keep the gripper as it was (0: every "
+             "command opens or closes)")
+            .range(0, 1));
     }
   };
   explicit InterventionArbiter(Params params);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "components/arm.h"
+#include "components/episode.h"
 #include "components/operator.h"
 #include "engine/math/rotation.h"
 #include "engine/testing/system_harness.h"
@@ -57,6 +58,31 @@ TEST(InterventionArbiter, ABinaryGripperOpensFullyOrClosesFully) {
   EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(3).action.gripper, 0.0);  // the middle closes
   EXPECT_TRUE(h.resource<ActionScale>().learned[6]);  // still the learner's to command
   EXPECT_DOUBLE_EQ(h.component<ExecutedAction>(0).commanded.gripper, 0.45);
+}
+
+TEST(InterventionArbiter, ABinaryGripperHoldsForCommandsInsideItsBand) {
+  InterventionArbiter::Params p = limits(false);
+  p.gripper = "binary";
+  p.gripper_hold_band = 0.5;
+  auto h = SystemHarness::of<InterventionArbiter>(p, 1);
+  h.component<TcpState>(0).position = {0.5, 0.0, 0.2};
+  const auto step = [&](double command) {
+    h.component<PolicyAction>(0).action = {{0.0, 0.0, 0.0}, {}, command};
+    h.run();
+    ++h.component<EpisodeClock>(0).step;
+    return h.component<ExecutedAction>(0).action.gripper;
+  };
+  EXPECT_DOUBLE_EQ(step(0.6), 1.0);  // an episode's first step thresholds
+  EXPECT_DOUBLE_EQ(step(0.3), 1.0);  // inside the band: still open
+  EXPECT_DOUBLE_EQ(step(0.74), 1.0);
+  EXPECT_DOUBLE_EQ(step(0.2), 0.0);  // below it: closes
+  EXPECT_DOUBLE_EQ(step(0.7), 0.0);  // a held bag is not let go by a hesitant command
+  EXPECT_DOUBLE_EQ(step(0.5), 0.0);
+  EXPECT_DOUBLE_EQ(step(0.9), 1.0);       // above it: opens
+  h.component<EpisodeClock>(0).step = 0;  // a new episode: no last step to keep
+  EXPECT_DOUBLE_EQ(step(0.4), 0.0);
+  p.gripper = "free";
+  EXPECT_THROW(InterventionArbiter{p}, std::invalid_argument);
 }
 
 TEST(InterventionArbiter, KeepsTheTargetInTheWorkspaceBox) {
