@@ -1,7 +1,7 @@
-# How /work/runs/cls/press_bell_encoder_fingertips.safetensors was trained (ohprl encoder train), and what it measured
+# How models/press_bell_encoder_fingertips.safetensors was trained (ohprl encoder train pipelines/press_bell_vision_classifier.yaml --policy frames_expert --steps 6000 --epochs 20 --out ...), and what it measured
 encoder: press_bell_encoder_fingertips@78222475
 architecture: "3x64x64 16k5s2p2r 32k3s2p1r 32k3s1p1 t1"
-pipeline: /work/runs/pipelines/pbvc_ft.yaml
+pipeline: pipelines/press_bell_vision_classifier.yaml
 mode: encoder_frames
 # run.policy = frames_expert
 steps: 6000

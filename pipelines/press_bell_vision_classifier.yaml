@@ -1,17 +1,21 @@
 # OHP-RL on Press Bell from images, rewarded by an image success classifier, as the paper's: the
-# classifier reads the same frozen encoder's keypoints of the three cameras (reward_features
-# source `images`), never the simulator's state; the detector still ends episodes on failures and
-# the time limit, and scores the classifier. The workflow (README, "Vision"):
+# classifier reads the frozen encoder's keypoints of four cameras (reward_features source
+# `images`), never the simulator's state; the detector still ends episodes on failures and the
+# time limit, and scores the classifier. The fourth camera, `fingertips`, looks at the gripper's
+# fingertips from beside the wrist camera (which sees the TCP only past its picture's edge): a
+# press under the fingers is in its view. The encoder learned the button's travel in the bell as
+# a label too (its encoder_frames mode below). The workflow (README, "Vision"):
+#   ohprl encoder train pipelines/press_bell_vision_classifier.yaml --policy frames_expert \
+#       --steps 6000 --epochs 20 --out models/press_bell_encoder_fingertips.safetensors
 #   ohprl record-rewards pipelines/press_bell_vision_classifier.yaml --policy noisy_expert \
 #       --episodes 1500 --seed 5 --out vision_labels.safetensors
 #   ohprl reward-classifier train vision_labels.safetensors \
 #       --settings models/press_bell_reward_training.yaml \
 #       --out models/press_bell_vision_reward.safetensors
 #   ohprl train pipelines/press_bell_vision_classifier.yaml
-# Its encoder also learned the button's travel in the bell (models/press_bell_encoder_button.
-# report.yaml): with the policy's encoder the classifier held out 83% precision and 81% recall,
-# with this one 90% and 86% (93% and 87% on 300 episodes of another seed), short of the 98% and
-# 95% of the classifier on the simulator's state (README, "Vision").
+# Measured (README, "Vision"): held out 94.5% precision and 96.7% recall, 95.0% and 95.3% on 300
+# episodes of another seed, 14 of its 15 false positives the step right before the detector's
+# success; with the three cameras alone 90% and 86%.
 include: press_bell_vision.yaml
 description: "OHP-RL on Press Bell from images, rewarded by an image success classifier"
 policies:
@@ -20,12 +24,14 @@ policies:
     params: {hover_height: 0.16, press_depth: 0.012, align_tolerance: 0.006, gain: 0.6,
              action_noise: 0.004}
 systems:
+  - name: cameras
+    params: {cameras: [wrist, front, side, fingertips]}
   - name: encoder
-    params: {encoder: models/press_bell_encoder_button.safetensors}
+    params: {encoder: models/press_bell_encoder_fingertips.safetensors}
   - name: reward_features
     type: reward_features
     after: [encoder]
-    params: {source: images, features: [wrist, front, side]}
+    params: {source: images, features: [wrist, front, side, fingertips]}
   - name: reward_classifier
     type: reward_classifier
     after: [judge, reward_features]
@@ -45,6 +51,10 @@ modes:
       - {name: labels, type: reward_label_recorder, params: {label: detector}}
   encoder_frames:
     systems:
+      - name: observation
+        params:
+          features: [tcp_position, object0_position, object1_from_tcp, object1_in_object0]
+          scales: [1, 1, 10, 100]
       - {name: reward_features, enabled: false}
       - {name: reward_classifier, enabled: false}
       - {name: log, params: {reward_classifier: false}}

@@ -22,8 +22,8 @@ void print_confusion(const char* part, const Confusion& c) {
   std::cout << part << ": " << c.count() << " steps, " << c.true_positives + c.false_negatives
             << " successes; accuracy " << percent(c.accuracy()) << ", precision "
             << percent(c.precision()) << ", recall " << percent(c.recall()) << " ("
-            << c.false_positives << " false positives, " << c.false_negatives
-            << " false negatives)\n";
+            << c.false_positives << " false positives, " << c.early_positives
+            << " of them the step before a success; " << c.false_negatives << " false negatives)\n";
 }
 
 }  // namespace

@@ -181,6 +181,7 @@ int write_camera_frames(const CameraFramesRequest& request) {
   if (!world.has<CameraLayout>()) {
     throw UsageError(choice.file + " (mode " + choice.mode + "): it has no rgb_camera system");
   }
+  if (world.entities() == 0) throw UsageError("encoder frames pictures entity 0: the run has none");
   const bool rgb = world.resource<CameraLayout>().order == "rgb";
   std::filesystem::create_directories(request.out);
   std::int64_t written = 0;

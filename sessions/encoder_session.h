@@ -31,7 +31,7 @@ struct CameraFramesRequest {
   PipelineChoice pipeline;  // mode "encoder_frames" unless named
   std::string out;          // the folder the pictures go in
   std::int64_t steps = 200;
-  std::int64_t every = 10;  // a picture of each camera every this many ticks, from the reset's
+  std::int64_t every = 10;  // a picture of each camera every this many ticks of the run
 };
 
 /// What the rgb_camera gives entity 0, as PNG files OUT/tick-NNNNNN_CAMERA.png: to see what a

@@ -55,12 +55,13 @@ int encoder(const Args& args) {
 Command encoder_command() {
   CommandSpec spec;
   spec.name = "encoder";
-  spec.summary = "train ohprl's own image encoder on simulator labels, or export it to ONNX";
+  spec.summary = "train ohprl's own image encoder on simulator labels, picture its cameras, export";
   spec.positionals = {"ACTION", "FILE"};
   spec.optional_positionals = {"OUT"};
   spec.flags = {
       {"out", "ENCODER", "train: the encoder file to write (.safetensors); frames: the folder"},
-      {"steps", "N", "train: ticks of frames to collect (default 6000); frames: ticks (200)"},
+      {"steps", "N",
+       "train: ticks of frames to collect (default 6000); frames: ticks (default 200)"},
       {"every", "K", "frames: a picture of each camera every K ticks (default 10)"},
       {"epochs", "N", "train: passes over the frames (default 10)"},
       {"batch", "N", "train: frames per Adam step (default 32)"},
@@ -81,9 +82,9 @@ Command encoder_command() {
       "and its observation: the objects' and the goal's features, the labels), trains the\n"
       "encoder with a linear head on the labels, prints the held-out R^2 of each label, and\n"
       "writes the encoder and ENCODER.report.yaml. frames writes what the rgb_camera gives\n"
-      "entity 0 (after crop and resize) as FOLDER/tick-NNNNNN_CAMERA.png. export writes it as ONNX "
-      "(OpenCV's dnn,\n"
-      "onnxruntime and PyTorch read it) and prints the image_encoder settings for it.\n"
+      "entity 0 (after crop and resize) as FOLDER/tick-NNNNNN_CAMERA.png. export writes it\n"
+      "as ONNX (OpenCV's dnn, onnxruntime and PyTorch read it) and prints the image_encoder\n"
+      "settings for it.\n"
       "Example: ohprl encoder train pipelines/press_bell_vision.yaml --policy noisy_expert\n"
       "--out models/press_bell_encoder.safetensors";
   return {spec, encoder};

@@ -72,8 +72,9 @@
                       <site name="tcp" pos="0 0 0.1034" size="0.005" rgba="1 0 0 1"/>
                       <camera name="wrist" pos="0.05 0 0.05" xyaxes="0 -1 0 -1 0 0" fovy="60"/>
                       <!-- beside the wrist camera, tilted 41 degrees to look at the fingertips (the
-                           TCP 9 cm away at the picture's centre), as a wrist camera that sees the
-                           gripper: what an image classifier needs to see a contact -->
+                           TCP 8.7 cm away, just above the picture's centre; the wrist camera has
+                           it out of view), as a wrist camera that sees the gripper: what an image
+                           classifier needs to see a contact -->
                       <camera name="fingertips" pos="0.06 0 0.04" xyaxes="0 -1 0 -0.759 0 -0.651"
                               fovy="40"/>
                       <body name="left_finger" pos="0 0 0.0584">

@@ -64,8 +64,8 @@ class InterventionArbiter final
             .one_of({"free", "binary", "closed", "open"}));
       v("gripper_hold_band", gripper_hold_band,
         Spec("binary only: commands within 0.5 +- band/2 keep the gripper as it was (0: every "
-             "command opens or closes)")
-            .range(0, 1));
+             "command opens or closes; at most 0.99: a band of 1 would hold every command)")
+            .range(0, 0.99));
     }
   };
   explicit InterventionArbiter(Params params);

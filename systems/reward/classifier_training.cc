@@ -72,13 +72,27 @@ std::vector<double> probabilities(const RewardModel& model, const RewardLabels& 
   return p;
 }
 
+// the rows whose episode's next row is a success
+std::vector<bool> before_success(const RewardLabels& labels) {
+  std::vector<bool> before(labels.count(), false);
+  std::map<std::int64_t, std::size_t> last;  // each episode's latest row so far
+  for (std::size_t i = 0; i < labels.count(); ++i) {
+    const auto it = last.find(labels.episodes[i]);
+    if (it != last.end() && labels.labels[i] != 0) before[it->second] = true;
+    last[labels.episodes[i]] = i;
+  }
+  return before;
+}
+
 Confusion confusion(const std::vector<double>& p, const RewardLabels& labels,
                     const std::vector<std::size_t>& which, double threshold) {
   Confusion c;
+  const std::vector<bool> before = before_success(labels);
   for (std::size_t k = 0; k < which.size(); ++k) {
     const bool predicted = p[k] > threshold, actual = labels.labels[which[k]] != 0;
     if (predicted && actual) ++c.true_positives;
     if (predicted && !actual) ++c.false_positives;
+    if (predicted && !actual && before[which[k]]) ++c.early_positives;
     if (!predicted && actual) ++c.false_negatives;
     if (!predicted && !actual) ++c.true_negatives;
   }

@@ -47,6 +47,9 @@ struct ClassifierSettings {
 /// Counts of one split at one threshold.
 struct Confusion {
   std::size_t true_positives = 0, false_positives = 0, true_negatives = 0, false_negatives = 0;
+  // false positives on the step right before a success of the same episode: a reward one
+  // step early, where the task was all but done
+  std::size_t early_positives = 0;
   [[nodiscard]] std::size_t count() const {
     return true_positives + false_positives + true_negatives + false_negatives;
   }

@@ -169,7 +169,10 @@ TEST_F(Cli, EncoderFramesWritesWhatEachCameraSeesAsPictures) {
     cv::meanStdDev(picture, mean, spread);
     EXPECT_GT(spread[0] + spread[1] + spread[2], 5.0) << camera;
   }
-  EXPECT_EQ(ohprl("encoder frames " + pipeline("demo/reach.yaml") + " --out " + out).code, 2);
+  const Result none = ohprl("encoder frames " + pipeline("press_bell.yaml") +
+                            " --mode evaluate --out " + out);  // the state pipeline: no cameras
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("it has no rgb_camera system"), std::string::npos) << none.output;
 }
 
 TEST_F(Cli, RunWritesItsOutputsAndTheResolvedFileRepeatsIt) {

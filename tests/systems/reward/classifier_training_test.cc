@@ -52,6 +52,32 @@ TEST(ClassifierTraining, LearnsAKnownSuccessRegionAndReportsHeldOutEpisodes) {
   EXPECT_NEAR(model.inv_std[1], 1.0f, 0.1f);
 }
 
+TEST(ClassifierTraining, FalsePositivesRightBeforeASuccessAreCountedApart) {
+  ClassifierSettings s;
+  s.hidden = {16, 16};
+  s.steps = 800;
+  s.batch = 64;
+  ClassifierReport report;
+  const RewardModel model = train_reward_classifier(ramp_episodes(200, 1), s, report);
+  // two episodes of three steps with success-like rows where there is none: episode 7's second
+  // step (right before its success) and episode 8's first (two steps before it)
+  RewardLabels l;
+  l.source = "sensors";
+  l.features = {{"progress", 0, 1}, {"noise", 1, 1}};
+  l.width = 2;
+  const double low[2] = {0.1, 0.0}, high[2] = {0.97, 0.0};
+  l.append(low, false, 7);
+  l.append(high, false, 8);  // rows of two episodes interleave, as with several entities
+  l.append(high, false, 7);
+  l.append(low, false, 8);
+  l.append(high, true, 7);
+  l.append(high, true, 8);
+  const Confusion c = evaluate_classifier(model, l, {0, 1, 2, 3, 4, 5});
+  EXPECT_EQ(c.true_positives, 2u);
+  EXPECT_EQ(c.false_positives, 2u);
+  EXPECT_EQ(c.early_positives, 1u);  // episode 7's; episode 8's came two steps early
+}
+
 TEST(ClassifierTraining, TheSameSeedGivesTheSameModel) {
   const RewardLabels labels = ramp_episodes(60, 2);
   ClassifierSettings s;

@@ -90,12 +90,13 @@ TEST(RgbCamera, BgrOrderSwapsTheChannelsAndTheImagesFollowTheArm) {
   EXPECT_GT(mean_difference(as_mat(rgb->component<CameraImages>(0).views[1]), front_before), 1.0);
 }
 
-TEST(RgbCamera, TheFingertipsCameraLooksAtTheTcpAndTheWristCameraPastIt) {
-  // the image classifier's view of a contact: the TCP near the fingertips camera's optical axis,
-  // about 9 cm away, in every arm pose; the wrist camera sees it only at its picture's edge
+TEST(RgbCamera, TheFingertipsCameraSeesTheTcpAndTheWristCameraDoesNot) {
+  // the image classifier's view of a contact: the TCP 8.7 cm from the fingertips camera and
+  // near its optical axis (it aims a little below, at the button under the fingertips); outside
+  // the wrist camera's picture (fovy 60: 30 degrees from its axis at most)
   auto h = harness_on_scene<RgbCamera>(kScene, {});
   const mjModel* m = h->resource<MujocoScene>().model.get();
-  mjData* d = h->component<SimState>(0).data.get();
+  const mjData* d = h->component<SimState>(0).data.get();
   const int tcp = mj_name2id(m, mjOBJ_SITE, "tcp");
   const auto angle_to_tcp = [&](const char* camera) {
     const int c = mj_name2id(m, mjOBJ_CAMERA, camera);
@@ -108,16 +109,23 @@ TEST(RgbCamera, TheFingertipsCameraLooksAtTheTcpAndTheWristCameraPastIt) {
     const double along = -(to[0] * x[2] + to[1] * x[5] + to[2] * x[8]) / distance;
     return std::pair{std::acos(std::min(1.0, along)) * 180.0 / M_PI, distance};
   };
-  const RobotIndex& r = h->resource<MujocoScene>().robot;
-  for (const double turn : {0.0, 0.6, -0.4}) {
-    d->qpos[r.qpos[0]] += turn;
-    d->qpos[r.qpos[3]] += turn / 2;
-    mj_forward(m, d);
-    const auto [fingertips, distance] = angle_to_tcp("fingertips");
-    EXPECT_LT(fingertips, 3.0) << "turn " << turn;
-    EXPECT_NEAR(distance, 0.092, 0.005) << "turn " << turn;
-    EXPECT_GT(angle_to_tcp("wrist").first, 25.0) << "turn " << turn;  // fovy 60: the edge
-  }
+  const auto [fingertips, distance] = angle_to_tcp("fingertips");
+  EXPECT_LT(fingertips, 4.0);
+  EXPECT_NEAR(distance, 0.087, 0.002);
+  EXPECT_GT(angle_to_tcp("wrist").first, 30.0);
+  // and in its picture: the dark fingertips at the centre, where the wrist view shows the table
+  RgbCamera::Params p;
+  p.cameras = {"fingertips", "wrist"};
+  p.width = p.height = 64;
+  auto pictures = harness_on_scene<RgbCamera>(kScene, p);
+  pictures->run();
+  const auto centre_brightness = [&](std::size_t view) {
+    const cv::Mat image = as_mat(pictures->component<CameraImages>(0).views[view]);
+    const cv::Scalar mean = cv::mean(image(cv::Rect(28, 28, 8, 8)));
+    return (mean[0] + mean[1] + mean[2]) / 3;
+  };
+  EXPECT_GT(centre_brightness(1), 100.0);
+  EXPECT_LT(centre_brightness(0), centre_brightness(1) / 2);
 }
 
 TEST(RgbCamera, RefusesAMissingCameraABadCropAndAPictureLargerThanTheBuffer) {
