@@ -14,8 +14,10 @@
 namespace ohprl {
 namespace {
 
-const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255},  {44, 160, 44},
-                               {40, 39, 214},  {189, 103, 148}, {75, 86, 140}};
+// matplotlib's tab10 in BGR: ten series (an experiment's nine methods) get ten colours
+const cv::Scalar kPalette[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                               {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
+                               {34, 189, 188},  {207, 190, 23}};
 const cv::Scalar kInk(40, 40, 40);
 const cv::Scalar kGrid(225, 225, 225);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <set>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -35,6 +37,41 @@ TEST(LinePlot, WritesAPngOfTheRequestedSizeWithTheSeriesDrawn) {
     }
   }
   EXPECT_GT(coloured, 100);
+  std::remove(path.c_str());
+}
+
+TEST(LinePlot, TenSeriesGetTenColours) {
+  // an experiment's curves: nine methods must not share a colour
+  const std::string path = "/tmp/ohprl-plot-colours-" + std::to_string(::getpid()) + ".png";
+  std::vector<PlotSeries> series;
+  for (int k = 0; k < 10; ++k) {
+    series.push_back({"series " + std::to_string(k), {0, 1}, {0.1 * k, 0.1 * k}});
+  }
+  write_line_plot(path, {"Colours", "x", "y", 0.0, 1.0, 640, 400}, series);
+  const cv::Mat image = cv::imread(path);
+  ASSERT_FALSE(image.empty());
+  // the saturated colours of the picture (not white, grey ink or grid): one per series
+  std::set<std::tuple<int, int, int>> colours;
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
+      colours.insert({p[0], p[1], p[2]});
+    }
+  }
+  int palette_colours = 0;
+  for (const auto& bgr : {std::tuple{180, 119, 31},
+                          {14, 127, 255},
+                          {44, 160, 44},
+                          {40, 39, 214},
+                          {189, 103, 148},
+                          {75, 86, 140},
+                          {194, 119, 227},
+                          {127, 127, 127},
+                          {34, 189, 188},
+                          {207, 190, 23}}) {
+    palette_colours += colours.count(bgr) > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(palette_colours, 10);
   std::remove(path.c_str());
 }
 
