@@ -7,6 +7,23 @@
 namespace ohprl::cli {
 namespace {
 
+// train's and frames' PIPELINE (nothing after it) and their required --out
+sessions::PipelineChoice pipeline_argument(const Args& args, const std::string& action) {
+  if (args.positional_count() > 2) {
+    throw UsageError("encoder " + action + " PIPELINE: unexpected argument '" + args.positional(2) +
+                     "'");
+  }
+  sessions::PipelineChoice choice = pipeline_choice(args, false);
+  choice.file = args.positional(1);
+  return choice;
+}
+
+std::string required_out(const Args& args, const char* what) {
+  const auto out = args.value("out");
+  if (!out) throw UsageError(std::string("--out ") + what + " is required");
+  return *out;
+}
+
 int encoder(const Args& args) {
   const std::string& action = args.positional(0);
   if (action == "export") {
@@ -14,15 +31,9 @@ int encoder(const Args& args) {
     return sessions::export_encoder_onnx(args.positional(1), args.positional(2));
   }
   if (action == "frames") {
-    if (args.positional_count() > 2) {
-      throw UsageError("encoder frames PIPELINE: unexpected argument '" + args.positional(2) + "'");
-    }
     sessions::CameraFramesRequest request;
-    request.pipeline = pipeline_choice(args, false);
-    request.pipeline.file = args.positional(1);
-    const auto out = args.value("out");
-    if (!out) throw UsageError("--out FOLDER is required");
-    request.out = *out;
+    request.pipeline = pipeline_argument(args, action);
+    request.out = required_out(args, "FOLDER");
     if (auto n = args.integer("steps", 0)) request.steps = *n;
     if (auto n = args.integer("every", 1)) request.every = *n;
     return sessions::write_camera_frames(request);
@@ -30,15 +41,9 @@ int encoder(const Args& args) {
   if (action != "train") {
     throw UsageError("encoder ACTION is train, frames or export, not '" + action + "'");
   }
-  if (args.positional_count() > 2) {
-    throw UsageError("encoder train PIPELINE: unexpected argument '" + args.positional(2) + "'");
-  }
   sessions::EncoderTrainRequest request;
-  request.pipeline = pipeline_choice(args, false);
-  request.pipeline.file = args.positional(1);
-  const auto out = args.value("out");
-  if (!out) throw UsageError("--out ENCODER.safetensors is required");
-  request.out = *out;
+  request.pipeline = pipeline_argument(args, action);
+  request.out = required_out(args, "ENCODER.safetensors");
   EncoderTrainingSettings& s = request.settings;
   if (auto n = args.integer("steps", 1)) request.steps = *n;
   if (auto n = args.integer("epochs", 0)) s.epochs = static_cast<int>(*n);

@@ -84,10 +84,11 @@ std::vector<bool> before_success(const RewardLabels& labels) {
   return before;
 }
 
+// `before`: before_success(labels), found once for every threshold tried
 Confusion confusion(const std::vector<double>& p, const RewardLabels& labels,
-                    const std::vector<std::size_t>& which, double threshold) {
+                    const std::vector<std::size_t>& which, double threshold,
+                    const std::vector<bool>& before) {
   Confusion c;
-  const std::vector<bool> before = before_success(labels);
   for (std::size_t k = 0; k < which.size(); ++k) {
     const bool predicted = p[k] > threshold, actual = labels.labels[which[k]] != 0;
     if (predicted && actual) ++c.true_positives;
@@ -105,9 +106,10 @@ Confusion confusion(const std::vector<double>& p, const RewardLabels& labels,
 double choose_threshold(const std::vector<double>& p, const RewardLabels& labels,
                         const std::vector<std::size_t>& which, double min_precision) {
   double best = -1.0, best_precision = -1.0;
+  const std::vector<bool> before = before_success(labels);
   for (int step = 50; step <= 95; ++step) {
     const double t = step / 100.0;
-    const Confusion c = confusion(p, labels, which, t);
+    const Confusion c = confusion(p, labels, which, t, before);
     if (c.true_positives == 0) continue;
     if (c.precision() >= min_precision) return t;
     if (c.precision() > best_precision) {
@@ -151,7 +153,8 @@ double binary_cross_entropy(const nn::Matrix<float>& logits, const std::vector<f
 
 Confusion evaluate_classifier(const RewardModel& model, const RewardLabels& labels,
                               const std::vector<std::size_t>& which) {
-  return confusion(probabilities(model, labels, which), labels, which, model.threshold);
+  return confusion(probabilities(model, labels, which), labels, which, model.threshold,
+                   before_success(labels));
 }
 
 RewardModel train_reward_classifier(const RewardLabels& labels, const ClassifierSettings& s,
