@@ -13,9 +13,9 @@
 #       --settings models/press_bell_reward_training.yaml \
 #       --out models/press_bell_vision_reward.safetensors
 #   ohprl train pipelines/press_bell_vision_classifier.yaml
-# Measured (README, "Vision"): held out 94.5% precision and 96.7% recall, 95.0% and 95.3% on 300
-# episodes of another seed, 14 of its 15 false positives the step right before the detector's
-# success; with the three cameras alone 90% and 86%.
+# Measured (README, "Vision"): held out 97.3% precision and 94.7% recall (threshold 0.99), 96.5%
+# and 92.3% on 300 episodes of another seed, 9 of its 10 false positives the step right before
+# the detector's success; with the three cameras alone 90% and 86%.
 include: press_bell_vision.yaml
 description: "OHP-RL on Press Bell from images, rewarded by an image success classifier"
 policies:

@@ -54,8 +54,14 @@ int train_classifier(const ClassifierRequest& request) {
             << " (" << report.validation_positives << "), held out " << report.holdout_rows << " ("
             << report.holdout_positives << ")\n"
             << "final loss " << format_double(report.final_loss) << "; threshold "
-            << format_double(model.threshold)
-            << " (the lowest with validation precision >= " << percent(s.min_precision) << ")\n";
+            << format_double(model.threshold);
+  if (report.precision_reached) {
+    std::cout << " (the lowest with validation precision >= " << percent(s.min_precision) << ")\n";
+  } else {
+    std::cout << " (no threshold up to 0.9999 reaches validation precision "
+              << percent(s.min_precision) << "; this one gives the best, "
+              << percent(report.validation.precision()) << ")\n";
+  }
   print_confusion("validation", report.validation);
   print_confusion("held out", report.holdout);
   save_reward_model(request.model, model,

@@ -100,32 +100,39 @@ Confusion confusion(const std::vector<double>& p, const RewardLabels& labels,
   return c;
 }
 
-// the lowest threshold in [0.5, 0.95] whose validation precision reaches the target (the most
-// recall for that precision); when none does, the one with the best precision. A threshold that
-// finds no success at all is never chosen (its precision reads as 1).
-double choose_threshold(const std::vector<double>& p, const RewardLabels& labels,
-                        const std::vector<std::size_t>& which, double min_precision) {
-  double best = -1.0, best_precision = -1.0;
+}  // namespace
+
+const std::vector<double>& threshold_candidates() {
+  static const std::vector<double> candidates = [] {
+    std::vector<double> t;
+    for (int step = 50; step <= 99; ++step) t.push_back(step / 100.0);
+    for (double high : {0.995, 0.998, 0.999, 0.9995, 0.9999}) t.push_back(high);
+    return t;
+  }();
+  return candidates;
+}
+
+ThresholdChoice choose_threshold(const std::vector<double>& p, const RewardLabels& labels,
+                                 const std::vector<std::size_t>& which, double min_precision) {
+  ThresholdChoice best;
+  double best_precision = -1.0;
   const std::vector<bool> before = before_success(labels);
-  for (int step = 50; step <= 95; ++step) {
-    const double t = step / 100.0;
+  for (double t : threshold_candidates()) {
     const Confusion c = confusion(p, labels, which, t, before);
     if (c.true_positives == 0) continue;
-    if (c.precision() >= min_precision) return t;
+    if (c.precision() >= min_precision) return {t, true};
     if (c.precision() > best_precision) {
       best_precision = c.precision();
-      best = t;
+      best.threshold = t;
     }
   }
-  if (best < 0.0) {
+  if (best.threshold < 0.0) {
     throw std::invalid_argument(
         "the trained classifier finds none of the validation part's "
-        "successes at any threshold from 0.5 to 0.95");
+        "successes at any threshold from 0.5 to 0.9999");
   }
   return best;
 }
-
-}  // namespace
 
 double Confusion::accuracy() const {
   return ratio(true_positives + true_negatives, count());
@@ -239,8 +246,10 @@ RewardModel train_reward_classifier(const RewardLabels& labels, const Classifier
     throw std::invalid_argument("training diverged (non-finite loss); try a lower learning rate");
   }
 
-  model.threshold = choose_threshold(probabilities(model, labels, splits.validation), labels,
-                                     splits.validation, s.min_precision);
+  const ThresholdChoice choice = choose_threshold(probabilities(model, labels, splits.validation),
+                                                  labels, splits.validation, s.min_precision);
+  model.threshold = choice.threshold;
+  report.precision_reached = choice.reached;
   report.validation = evaluate_classifier(model, labels, splits.validation);
   report.holdout = evaluate_classifier(model, labels, splits.holdout);
   return model;

@@ -62,9 +62,28 @@ struct ClassifierReport {
   std::size_t training_rows = 0, validation_rows = 0, holdout_rows = 0;
   std::size_t training_positives = 0, validation_positives = 0, holdout_positives = 0;
   std::size_t episodes = 0;
-  double final_loss = 0.0;  // mean BCE of the last 100 balanced batches
+  double final_loss = 0.0;         // mean BCE of the last 100 balanced batches
+  bool precision_reached = false;  // some threshold reached min_precision on validation
   Confusion validation, holdout;
 };
+
+/// The thresholds a classifier's is chosen from: 0.50 to 0.99 by 0.01, then 0.995, 0.998,
+/// 0.999, 0.9995 and 0.9999 (a confident classifier's false positives sit above 0.95).
+[[nodiscard]] const std::vector<double>& threshold_candidates();
+
+struct ThresholdChoice {
+  double threshold = -1.0;
+  bool reached = false;  // false: no candidate reached the precision; the most precise one
+};
+
+/// The lowest candidate whose precision on the rows `which` (probabilities p, in that order)
+/// reaches min_precision, the most recall for that precision; when none does, the one with the
+/// best precision. A threshold that finds no success is never chosen; throws
+/// std::invalid_argument when every one finds none.
+[[nodiscard]] ThresholdChoice choose_threshold(const std::vector<double>& p,
+                                               const RewardLabels& labels,
+                                               const std::vector<std::size_t>& which,
+                                               double min_precision);
 
 /// The binary cross entropy of logits against labels (mean) and its gradient per logit:
 /// d/dz = (sigmoid(z) - y) / n.

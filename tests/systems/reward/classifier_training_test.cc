@@ -78,6 +78,34 @@ TEST(ClassifierTraining, FalsePositivesRightBeforeASuccessAreCountedApart) {
   EXPECT_EQ(c.early_positives, 1u);  // episode 7's; episode 8's came two steps early
 }
 
+// A confident classifier's false positives can sit above 0.95: the threshold search goes on up
+// to 0.9999, and says when no threshold reaches the precision asked.
+TEST(ClassifierTraining, TheThresholdGoesAboveTheConfidentFalsePositives) {
+  RewardLabels l;
+  l.source = "sensors";
+  l.features = {{"progress", 0, 1}};
+  l.width = 1;
+  const double row[1] = {0.0};
+  std::vector<double> p;
+  for (int e = 0; e < 20; ++e) {  // 3 steps: a failure, a near miss at 0.97, the success
+    l.append(row, false, e);
+    l.append(row, false, e);
+    l.append(row, true, e);
+    p.insert(p.end(), {0.1, e < 10 ? 0.97 : 0.2, e < 18 ? 0.9990 : 0.985});
+  }
+  std::vector<std::size_t> all(l.count());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  const ThresholdChoice high = choose_threshold(p, l, all, 0.99);
+  EXPECT_TRUE(high.reached);
+  EXPECT_DOUBLE_EQ(high.threshold, 0.97);  // the lowest above every near miss: "p > t"
+  // a near miss as confident as the surest success: nothing reaches 100%, the best is kept
+  p[1] = 0.99995;
+  const ThresholdChoice best = choose_threshold(p, l, all, 1.0);
+  EXPECT_FALSE(best.reached);
+  EXPECT_DOUBLE_EQ(best.threshold, 0.97);  // 20 of 21; above 0.9995 only the near miss is left
+  EXPECT_GE(threshold_candidates().back(), 0.9999);
+}
+
 TEST(ClassifierTraining, TheSameSeedGivesTheSameModel) {
   const RewardLabels labels = ramp_episodes(60, 2);
   ClassifierSettings s;
