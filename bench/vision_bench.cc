@@ -2,7 +2,8 @@
 // under 10 ms per step on one core): the rgb_camera system on press_bell with its scripted
 // expert, the paper's three views (wrist, front, side), at several sizes, with and without
 // shadows, Mesa's software GL on one thread, and at 64x64 (pipelines/press_bell_vision.yaml's
-// size) through the shipped frozen encoder, natively and as its ONNX export in OpenCV's dnn.
+// size) through the shipped frozen encoder, natively and as its ONNX export in OpenCV's dnn, and
+// the image reward classifier's four views (the three and `fingertips`) through its encoder.
 // Medians over rounds interleaved in this one run.
 #include <algorithm>
 #include <cstdio>
@@ -28,10 +29,13 @@ constexpr int kTicksPerRound = 100;
 struct Setting {
   int size;
   bool shadows;
-  std::string encoder;  // "", or the encoder file an image_encoder system loads
+  std::string encoder;      // "", or the encoder file an image_encoder system loads
+  bool fingertips = false;  // a fourth view, the image reward classifier's
 };
 
 constexpr const char* kEncoder = OHPRL_SOURCE_DIR "/models/press_bell_encoder.safetensors";
+constexpr const char* kFingertipsEncoder =
+    OHPRL_SOURCE_DIR "/models/press_bell_encoder_fingertips.safetensors";
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -40,14 +44,15 @@ double median(std::vector<double> v) {
 
 // press_bell's task pipeline with an rgb_camera system added
 std::string write_pipeline(const std::filesystem::path& dir, const Setting& s) {
-  const std::string path =
-      (dir / ("cameras_" + std::to_string(s.size) + (s.shadows ? "_shadows" : "") +
-              std::filesystem::path(s.encoder).extension().string() + ".yaml"))
-          .string();
+  const std::string path = (dir / ("cameras_" + std::to_string(s.size) +
+                                   (s.shadows ? "_shadows" : "") + (s.fingertips ? "_four" : "") +
+                                   std::filesystem::path(s.encoder).extension().string() + ".yaml"))
+                               .string();
   std::ofstream out(path);
   out << "include: " << OHPRL_SOURCE_DIR << "/pipelines/tasks/press_bell.yaml\n"
       << "systems:\n  - name: cameras\n    type: rgb_camera\n"
-      << "    params: {cameras: [wrist, front, side], width: " << s.size << ", height: " << s.size
+      << "    params: {cameras: [wrist, front, side" << (s.fingertips ? ", fingertips" : "")
+      << "], width: " << s.size << ", height: " << s.size
       << ", shadows: " << (s.shadows ? "true" : "false") << "}\n";
   if (!s.encoder.empty()) {
     out << "  - name: encoder\n    type: image_encoder\n    after: [cameras]\n"
@@ -74,8 +79,14 @@ int main() {
   std::filesystem::create_directories(dir);
   const std::string onnx = (dir / "press_bell_encoder.onnx").string();
   nn::write_onnx(onnx, nn::encoder_onnx_graph(nn::ConvEncoder::load(kEncoder)));
-  const std::vector<Setting> settings = {{64, false, ""}, {64, false, kEncoder}, {64, false, onnx},
-                                         {96, false, ""}, {128, false, ""},      {128, true, ""}};
+  const std::vector<Setting> settings = {
+      {64, false, ""},
+      {64, false, kEncoder},
+      {64, false, onnx},
+      {96, false, ""},
+      {128, false, ""},
+      {128, true, ""},
+      {64, false, kFingertipsEncoder, true}};  // pipelines/press_bell_vision_classifier.yaml
   std::vector<Pipeline> pipelines;
   for (const Setting& s : settings) {
     pipelines.push_back(load_pipeline(
@@ -108,7 +119,8 @@ int main() {
     const double c = median(camera_ms[k]), ph = median(physics_ms[k]);
     const double e = encoder_ms[k].empty() ? 0.0 : median(encoder_ms[k]);
     const std::string encoder =
-        settings[k].encoder.empty()
+        settings[k].fingertips ? ", four views, own"
+        : settings[k].encoder.empty()
             ? ""
             : (settings[k].encoder == kEncoder ? ", own encoder" : ", ONNX (OpenCV dnn)");
     std::printf("%3dx%-3d %-26s %10.2f %10.2f %10.2f %12.2f\n", settings[k].size, settings[k].size,
@@ -120,6 +132,11 @@ int main() {
       "\npipelines/press_bell_vision.yaml's setting (64x64, no shadows, own encoder): %.2f ms "
       "per step for render, preprocess and encode, against the 10 ms goal (%.2fx)\n",
       chosen, chosen / 10.0);
+  const double four = median(camera_ms.back()) + median(encoder_ms.back());
+  std::printf(
+      "pipelines/press_bell_vision_classifier.yaml's (the same and the fingertips view, for the "
+      "image reward classifier): %.2f ms per step\n",
+      four);
   std::filesystem::remove_all(dir);
   return 0;
 }
