@@ -58,9 +58,9 @@ int train_classifier(const ClassifierRequest& request) {
   if (report.precision_reached) {
     std::cout << " (the lowest with validation precision >= " << percent(s.min_precision) << ")\n";
   } else {
-    std::cout << " (no threshold up to 0.9999 reaches validation precision "
-              << percent(s.min_precision) << "; this one gives the best, "
-              << percent(report.validation.precision()) << ")\n";
+    std::cout << " (no threshold up to " << format_double(threshold_candidates().back())
+              << " reaches validation precision " << percent(s.min_precision)
+              << "; this one gives the best, " << percent(report.validation.precision()) << ")\n";
   }
   print_confusion("validation", report.validation);
   print_confusion("held out", report.holdout);

@@ -67,7 +67,7 @@ struct ClassifierReport {
   Confusion validation, holdout;
 };
 
-/// The thresholds a classifier's is chosen from: 0.50 to 0.99 by 0.01, then 0.995, 0.998,
+/// The candidates a classifier's threshold is chosen from: 0.50 to 0.99 by 0.01, then 0.995, 0.998,
 /// 0.999, 0.9995 and 0.9999 (a confident classifier's false positives sit above 0.95).
 [[nodiscard]] const std::vector<double>& threshold_candidates();
 
