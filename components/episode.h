@@ -53,6 +53,8 @@ struct EpisodeRecord {
   TaskEvent event = TaskEvent::none;  // why it ended, when the pipeline's task says
   std::int64_t takeover_steps = 0;    // steps the operator commanded (with interventions)
   std::int64_t takeover_segments = 0;
+  // the segments by the cause the operator gave (the rest: unknown, as a person's)
+  std::int64_t takeovers_unsafe = 0, takeovers_imminent = 0, takeovers_stall = 0;
   // with a reward classifier: the detector's verdict next to the classifier's (`success`)
   bool classifier_judged = false;
   bool true_success = false;
@@ -65,6 +67,7 @@ struct EpisodeInterventions {
   OHPRL_COMPONENT(EpisodeInterventions);
   std::int64_t steps = 0;
   std::int64_t segments = 0;
+  std::int64_t unsafe = 0, imminent = 0, stall = 0;  // segments by cause
 };
 
 /// Every finished episode of the run, in the order they finished.

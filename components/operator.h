@@ -10,11 +10,16 @@
 
 namespace ohprl {
 
+/// Why a takeover began, as far as the operator that took over can say: the simulated one
+/// knows what it noticed; a person's device does not tell (unknown).
+enum class TakeoverCause : std::uint8_t { unknown, unsafe, imminent, stall };
+
 /// What the operator wants this step.
 struct OperatorAction {
   OHPRL_COMPONENT(OperatorAction);
-  bool takeover = false;  // true: the operator commands this step
-  ArmAction action;       // meaningful only while takeover
+  bool takeover = false;                         // true: the operator commands this step
+  ArmAction action;                              // meaningful only while takeover
+  TakeoverCause cause = TakeoverCause::unknown;  // while takeover: why this segment began
 };
 
 /// The operator's own judgement of the state, for reward labels (a success key held).
@@ -34,6 +39,7 @@ struct OperatorState {
   Vec3 stall_heading{};       // trajectory: the expert's direction then (unit, or zero)
   double task_to_go = -1.0;   // trajectory: the task's distance to go then (ReferenceAction)
   std::int64_t segments = 0;  // takeovers started this run
+  TakeoverCause noticed = TakeoverCause::unknown;  // what the reaction under way is to
 };
 
 /// What the arbiter decided, for the transition recorder: a takeover step becomes a preference
@@ -41,9 +47,10 @@ struct OperatorState {
 struct Intervention {
   OHPRL_COMPONENT(Intervention);
   bool takeover = false;
-  bool segment_start = false;  // the first step of a takeover segment
-  ArmAction preferred;         // a_p: the executed operator action (within the hard limits)
-  ArmAction weak;              // a_w: the policy's proposal, or a prior sample before it exists
+  bool segment_start = false;                    // the first step of a takeover segment
+  TakeoverCause cause = TakeoverCause::unknown;  // while takeover: the operator's reason
+  ArmAction preferred;  // a_p: the executed operator action (within the hard limits)
+  ArmAction weak;       // a_w: the policy's proposal, or a prior sample before it exists
 };
 
 /// A full normalised action is 7 numbers in [-1, 1]: the TCP move and turn scaled by the

@@ -18,7 +18,8 @@ namespace ohprl::sessions {
 
 std::string metrics_header(bool judged, bool with_method) {
   std::string out =
-      "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments";
+      "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments,"
+      "takeovers_unsafe,takeovers_imminent,takeovers_stall";
   // a reward classifier's episodes: `success` is its verdict, true_success the detector's
   if (judged) out += ",true_success,reward_false_positives,reward_false_negatives";
   out += with_method ? ",method\n" : "\n";
@@ -30,7 +31,9 @@ std::string metrics_row(const EpisodeRecord& r, bool judged, const std::string& 
                     std::to_string(r.episode) + ',' + std::to_string(r.length) + ',' +
                     format_double(r.episode_return) + ',' + (r.success ? "1" : "0") + ',' +
                     to_string(r.event) + ',' + std::to_string(r.takeover_steps) + ',' +
-                    std::to_string(r.takeover_segments);
+                    std::to_string(r.takeover_segments) + ',' + std::to_string(r.takeovers_unsafe) +
+                    ',' + std::to_string(r.takeovers_imminent) + ',' +
+                    std::to_string(r.takeovers_stall);
   if (judged) {
     out += std::string(",") + (r.true_success ? "1" : "0") + ',' +
            std::to_string(r.reward_false_positives) + ',' +

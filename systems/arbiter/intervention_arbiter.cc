@@ -125,6 +125,7 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
     Intervention& record = interventions[e];
     record.segment_start = takeover && !record.takeover;
     record.takeover = takeover;
+    record.cause = takeover ? context.read<OperatorAction>()[e].cause : TakeoverCause::unknown;
     if (!takeover) return;
     record.preferred = out;
     if (proposals[e].prior) {

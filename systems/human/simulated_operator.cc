@@ -166,7 +166,13 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
       restart_stall_count();
     }
     if (!active) {
-      if (st.reaction_left < 0 && trouble) st.reaction_left = params_.reaction_delay;
+      if (st.reaction_left < 0 && trouble) {
+        st.reaction_left = params_.reaction_delay;
+        // what it noticed first, by the same order as `trouble`
+        st.noticed = params_.on_unsafe && s.unsafe       ? TakeoverCause::unsafe
+                     : params_.on_imminent && s.imminent ? TakeoverCause::imminent
+                                                         : TakeoverCause::stall;
+      }
       if (st.reaction_left == 0) {
         st.reaction_left = -1;
         active = true;
@@ -177,6 +183,7 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
     }
     OperatorAction& out = outputs[e];
     out.takeover = active;
+    out.cause = active ? st.noticed : TakeoverCause::unknown;
     if (!active) return;
     ++st.segment_steps;
     if (trajectory) {

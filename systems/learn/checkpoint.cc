@@ -232,6 +232,15 @@ void add_episodes(std::vector<TensorRecord>& out, const EpisodeLog& log) {
   }
   out.push_back(nn::tensor("episodes/fields", ints, {n, kEpisodeColumns}));
   out.push_back(nn::tensor("episodes/return", returns, {n}));
+  // the takeovers by cause (unsafe, imminent, stall); checkpoints before them have none
+  std::vector<std::int64_t> causes;
+  causes.reserve(log.records.size() * 3);
+  for (const EpisodeRecord& r : log.records) {
+    for (std::int64_t v : {r.takeovers_unsafe, r.takeovers_imminent, r.takeovers_stall}) {
+      causes.push_back(v);
+    }
+  }
+  out.push_back(nn::tensor("episodes/takeover_causes", causes, {n, 3}));
   // a reward classifier's verdicts, when it judged: judged, true success, false pos, false neg
   if (std::none_of(log.records.begin(), log.records.end(),
                    [](const EpisodeRecord& r) { return r.classifier_judged; })) {
@@ -309,6 +318,23 @@ std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& lo
     r.takeover_steps = v[6];
     r.takeover_segments = v[7];
     r.episode_return = returns[i];
+  }
+  if (f.has("episodes/takeover_causes")) {
+    if (f.record("episodes/takeover_causes").shape != std::vector<std::int64_t>{shape[0], 3}) {
+      throw RuntimeError(f.path() + ": the episode log's takeover causes are not 3 per episode");
+    }
+    const std::vector<std::int64_t> v = f.i64("episodes/takeover_causes", returns.size() * 3);
+    for (std::size_t i = 0; i < returns.size(); ++i) {
+      const std::int64_t* c = v.data() + 3 * i;
+      EpisodeRecord& r = (*records)[i];
+      if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] + c[1] + c[2] > r.takeover_segments) {
+        throw RuntimeError(f.path() + ": episode " + std::to_string(i) +
+                           " has more takeovers by cause than takeovers");
+      }
+      r.takeovers_unsafe = c[0];
+      r.takeovers_imminent = c[1];
+      r.takeovers_stall = c[2];
+    }
   }
   if (f.has("episodes/reward_classifier")) {
     if (f.record("episodes/reward_classifier").shape != std::vector<std::int64_t>{shape[0], 4}) {

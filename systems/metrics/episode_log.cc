@@ -33,6 +33,11 @@ void EpisodeLogger::run(SystemContext& context, const View& data) const {
       const Intervention& i = context.read<Intervention>()[e];
       counts->steps += i.takeover ? 1 : 0;
       counts->segments += i.segment_start ? 1 : 0;
+      if (i.segment_start) {
+        counts->unsafe += i.cause == TakeoverCause::unsafe ? 1 : 0;
+        counts->imminent += i.cause == TakeoverCause::imminent ? 1 : 0;
+        counts->stall += i.cause == TakeoverCause::stall ? 1 : 0;
+      }
     }
     if (!outcomes[e].done()) continue;
     EpisodeRecord record{context.tick(),
@@ -45,6 +50,9 @@ void EpisodeLogger::run(SystemContext& context, const View& data) const {
     if (counts != nullptr) {
       record.takeover_steps = counts->steps;
       record.takeover_segments = counts->segments;
+      record.takeovers_unsafe = counts->unsafe;
+      record.takeovers_imminent = counts->imminent;
+      record.takeovers_stall = counts->stall;
       *counts = EpisodeInterventions{};
     }
     if (params_.reward_classifier) {

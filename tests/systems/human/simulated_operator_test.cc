@@ -149,6 +149,31 @@ TEST(SimulatedOperator, SafeRegionCorrectionsOnlyIncreaseClearance) {
   EXPECT_GT(corrections, 100);
 }
 
+// The operator says why each takeover began (metrics.csv counts them): what it noticed when it
+// began to react, kept for the whole segment, whatever is wrong by then.
+TEST(SimulatedOperator, EveryTakeoverSaysWhatItWasNoticedFor) {
+  SimulatedOperator::Params p;
+  p.stall_steps = 3;
+  p.reaction_delay = 1;
+  p.min_segment = 2;
+  p.max_segment = 2;
+  Alone a(p);
+  // the arm stands still where the expert would move: a stall, noticed after 3 steps
+  a.h->component<ReferenceAction>(0).action.delta_position = {0.03, 0.0, 0.0};
+  std::vector<TakeoverCause> causes;
+  for (int t = 0; t < 6; ++t) {
+    a.step(t == 4);  // unsafe in the middle of the stall takeover: still the stall's segment
+    causes.push_back(a.h->component<OperatorAction>(0).cause);
+  }
+  using C = TakeoverCause;
+  EXPECT_EQ(causes,
+            (std::vector<C>{C::unknown, C::unknown, C::unknown, C::stall, C::stall, C::unknown}));
+  // unsafe and stalled at once: the unsafe check comes first
+  for (int t = 0; t < 4; ++t) a.step(true);
+  EXPECT_TRUE(a.h->component<OperatorAction>(0).takeover);
+  EXPECT_EQ(a.h->component<OperatorAction>(0).cause, C::unsafe);
+}
+
 // the expert points 3 cm ahead along +x however the arm moves (a target that moves with it, as
 // behind a pushed ball); the arm moves `speed` along x per step. Returns the first takeover tick.
 int first_stall_takeover(double stall_travel, double speed) {

@@ -158,6 +158,27 @@ TEST_F(Checkpoints, TheEpisodeLogKeepsTheRewardClassifiersColumns) {
   EXPECT_EQ(back[0].takeover_steps, 4);
 }
 
+TEST_F(Checkpoints, TheEpisodeLogKeepsTheTakeoversByCause) {
+  const Pipeline pipeline = ohp_learner();
+  const std::string file = (dir_ / "causes.safetensors").string();
+  PipelineRun first(pipeline, nullptr);
+  EpisodeRecord r{10, 0, 3, 25, 1.0, true, TaskEvent::success, 9, 4};
+  r.takeovers_unsafe = 1;
+  r.takeovers_imminent = 0;
+  r.takeovers_stall = 2;  // and one a person's, of no cause
+  first.world().emplace_resource<EpisodeLog>().records = {r};
+  learn::save_checkpoint(file, first.world());
+  PipelineRun resumed(pipeline, nullptr);
+  resumed.world().emplace_resource<EpisodeLog>();
+  learn::load_checkpoint(file, resumed.world());
+  const auto& back = resumed.world().resource<EpisodeLog>().records;
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].takeover_segments, 4);
+  EXPECT_EQ(back[0].takeovers_unsafe, 1);
+  EXPECT_EQ(back[0].takeovers_imminent, 0);
+  EXPECT_EQ(back[0].takeovers_stall, 2);
+}
+
 // learner.csv of a resumed run still holds the rows from before the resume
 TEST_F(Checkpoints, TheLearnerLogRowsComeBack) {
   const Pipeline pipeline = ohp_learner();

@@ -54,5 +54,29 @@ TEST(EpisodeLog, CountsEachEpisodesTakeoverStepsAndSegments) {
   EXPECT_EQ(records[1].takeover_segments, 0);
 }
 
+TEST(EpisodeLog, CountsTheSegmentsByTheirCause) {
+  EpisodeLogger::Params p;
+  p.interventions = true;
+  auto h = testing::SystemHarness::of<EpisodeLogger>(p);
+  using C = TakeoverCause;
+  // segments: a stall (2 steps), an unsafe one, a person's (no cause), a stall; then the end
+  const std::vector<C> steps = {C::stall,   C::stall,   C::unknown, C::unsafe, C::unknown,
+                                C::unknown, C::unknown, C::stall,   C::unknown};
+  const std::vector<bool> takeover = {true, true, false, true, false, true, false, true, false};
+  for (std::size_t t = 0; t < steps.size(); ++t) {
+    Intervention& i = h.component<Intervention>(0);
+    i.segment_start = takeover[t] && !i.takeover;
+    i.takeover = takeover[t];
+    i.cause = steps[t];
+    h.component<StepOutcome>(0) = {0.0, false, false, t + 1 == steps.size()};
+    h.run();
+  }
+  const EpisodeRecord& r = h.resource<EpisodeLog>().records.at(0);
+  EXPECT_EQ(r.takeover_segments, 4);
+  EXPECT_EQ(r.takeovers_stall, 2);
+  EXPECT_EQ(r.takeovers_unsafe, 1);
+  EXPECT_EQ(r.takeovers_imminent, 0);
+}
+
 }  // namespace
 }  // namespace ohprl
