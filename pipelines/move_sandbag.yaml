@@ -20,10 +20,7 @@ systems:
     # or a half-open hand over the bin (seeds 0-2: 82%, 84%, 82% against 84%, 68%, 82% with the
     # continuous opening; docs/training-notes.md)
     params: {gripper: binary}
-  - name: base
-    # no entropy in the critic's backup (HIL-SERL's choice) on this task, by measurement: with it
-    # the soft values of these 70-step, 5-dimension episodes are dominated by -alpha log pi (about
-    # -0.25 a step) and the policy's mean action gets stuck or ends episodes on the table (0% on
-    # seed 0, with and without failures terminal); without it 60% and 64% (seeds 0, 1). Push Ball
-    # and Press Bell keep it (docs/training-notes.md)
-    params: {backup_entropy: false}
+# The critic's backup keeps its entropy term here too, as on every task (the shared learner's
+# setting): with the operator's progress rule and the binary gripper above, seeds 0-2 evaluate at
+# 92%, 94%, 100% with it against 82%, 84%, 82% without (docs/training-notes.md); it was off here
+# when, before them, it gave 0%.
