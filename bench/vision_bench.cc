@@ -111,9 +111,9 @@ int main() {
     }
   }
   std::printf(
-      "Three camera views (wrist, front, side) on press_bell, render + crop/resize/colour with "
-      "OpenCV,\nthen the frozen encoder where named; one GL thread, one core, medians of %d "
-      "rounds of %d steps\n\n%-34s %10s %10s %10s %12s\n",
+      "Three camera views (wrist, front, side; four with fingertips where said) on press_bell, "
+      "render + crop/resize/colour\nwith OpenCV, then the frozen encoder where named; one GL "
+      "thread, one core, medians of %d rounds of %d steps\n\n%-34s %10s %10s %10s %12s\n",
       kRounds, kTicksPerRound, "setting", "render ms", "encode ms", "total ms", "x physics");
   for (std::size_t k = 0; k < settings.size(); ++k) {
     const double c = median(camera_ms[k]), ph = median(physics_ms[k]);
@@ -132,7 +132,11 @@ int main() {
       "\npipelines/press_bell_vision.yaml's setting (64x64, no shadows, own encoder): %.2f ms "
       "per step for render, preprocess and encode, against the 10 ms goal (%.2fx)\n",
       chosen, chosen / 10.0);
-  const double four = median(camera_ms.back()) + median(encoder_ms.back());
+  const auto four_views =
+      static_cast<std::size_t>(std::find_if(settings.begin(), settings.end(),
+                                            [](const Setting& s) { return s.fingertips; }) -
+                               settings.begin());
+  const double four = median(camera_ms[four_views]) + median(encoder_ms[four_views]);
   std::printf(
       "pipelines/press_bell_vision_classifier.yaml's (the same and the fingertips view, for the "
       "image reward classifier): %.2f ms per step\n",

@@ -12,6 +12,7 @@ namespace ohprl {
 
 /// Why a takeover began, as far as the operator that took over can say: the simulated one
 /// knows what it noticed; a person's device does not tell (unknown).
+/// The known causes in order of urgency (the simulated operator keeps the most urgent it saw).
 enum class TakeoverCause : std::uint8_t { unknown, unsafe, imminent, stall };
 
 /// What the operator wants this step.

@@ -11,14 +11,14 @@ systems:
     # the gripper is the policy's here: a person does not let go of a takeover while the policy
     # would open the fingers on the bag (or close them on nothing)
     # The bag coming 1 cm closer to the bin across the table counts as progress, on the expert's
-    # line or off it (seeds 0-2: 84%, 68%, 82% against 60%, 76%, 64% without, the operator's
-    # share a quarter of what it was; docs/training-notes.md)
+    # line or off it (seeds 0-2, then without the entropy backup: 84%, 68%, 82% against 60%, 76%,
+    # 64% without, the operator's share a quarter of what it was; docs/training-notes.md)
     params: {gripper_agreement: 0.5, stall_progress: 0.01}
   - name: arbiter
     # the gripper fully open or fully closed (the command's opening above 0.5 opens), as
     # HIL-SERL's discrete gripper for grasping tasks: a hesitant mean no longer gives a weak grip
-    # or a half-open hand over the bin (seeds 0-2: 82%, 84%, 82% against 84%, 68%, 82% with the
-    # continuous opening; docs/training-notes.md)
+    # or a half-open hand over the bin (seeds 0-2, then without the entropy backup: 82%, 84%, 82%
+    # against 84%, 68%, 82% with the continuous opening; docs/training-notes.md)
     params: {gripper: binary}
 # The critic's backup keeps its entropy term here too, as on every task (the shared learner's
 # setting): with the operator's progress rule and the binary gripper above, seeds 0-2 evaluate at

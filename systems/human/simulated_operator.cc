@@ -166,12 +166,17 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
       restart_stall_count();
     }
     if (!active) {
-      if (st.reaction_left < 0 && trouble) {
-        st.reaction_left = params_.reaction_delay;
-        // what it noticed first, by the same order as `trouble`
-        st.noticed = params_.on_unsafe && s.unsafe       ? TakeoverCause::unsafe
-                     : params_.on_imminent && s.imminent ? TakeoverCause::imminent
-                                                         : TakeoverCause::stall;
+      if (trouble) {
+        // what is wrong now, the most urgent first (the enum's order: unsafe, imminent, stall)
+        const TakeoverCause now = params_.on_unsafe && s.unsafe       ? TakeoverCause::unsafe
+                                  : params_.on_imminent && s.imminent ? TakeoverCause::imminent
+                                                                      : TakeoverCause::stall;
+        if (st.reaction_left < 0) {
+          st.reaction_left = params_.reaction_delay;
+          st.noticed = now;
+        } else if (now < st.noticed) {
+          st.noticed = now;  // worse trouble while reacting: that is what the takeover is for
+        }
       }
       if (st.reaction_left == 0) {
         st.reaction_left = -1;

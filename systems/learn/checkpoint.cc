@@ -327,7 +327,10 @@ std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& lo
     for (std::size_t i = 0; i < returns.size(); ++i) {
       const std::int64_t* c = v.data() + 3 * i;
       EpisodeRecord& r = (*records)[i];
-      if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] + c[1] + c[2] > r.takeover_segments) {
+      // each within what is left of the segments, so that no sum can overflow
+      const std::int64_t segments = r.takeover_segments;
+      if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] > segments || c[1] > segments - c[0] ||
+          c[2] > segments - c[0] - c[1]) {
         throw RuntimeError(f.path() + ": episode " + std::to_string(i) +
                            " has more takeovers by cause than takeovers");
       }

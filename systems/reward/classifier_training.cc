@@ -128,8 +128,10 @@ ThresholdChoice choose_threshold(const std::vector<double>& p, const RewardLabel
   }
   if (best.threshold < 0.0) {
     throw std::invalid_argument(
-        "the trained classifier finds none of the validation part's "
-        "successes at any threshold from 0.5 to 0.9999");
+        "the trained classifier finds none of the validation part's successes at any threshold "
+        "from " +
+        std::to_string(threshold_candidates().front()) + " to " +
+        std::to_string(threshold_candidates().back()));
   }
   return best;
 }

@@ -105,10 +105,12 @@ TEST(InterventionArbiter, ATakeoverExecutesTheOperatorAndRecordsThePreferenceTup
     OperatorAction& op = h.component<OperatorAction>(0);
     op.takeover = t >= 1 && t <= 2;           // steps 1 and 2 are one segment
     op.action = {{0.0, 0.0, 0.05}, {}, 0.0};  // up, fast: the step limit applies to it too
+    op.cause = TakeoverCause::stall;          // what the operator says it took over for
     h.run();
     const Intervention& rec = h.component<Intervention>(0);
     const ArmAction& executed = h.component<ExecutedAction>(0).action;
     EXPECT_EQ(rec.takeover, op.takeover) << t;
+    EXPECT_EQ(rec.cause, op.takeover ? TakeoverCause::stall : TakeoverCause::unknown) << t;
     starts.push_back(rec.segment_start);
     if (!op.takeover) {
       EXPECT_DOUBLE_EQ(executed.delta_position[0], policy.delta_position[0]);

@@ -174,6 +174,22 @@ TEST(SimulatedOperator, EveryTakeoverSaysWhatItWasNoticedFor) {
   EXPECT_EQ(a.h->component<OperatorAction>(0).cause, C::unsafe);
 }
 
+TEST(SimulatedOperator, WorseTroubleDuringTheReactionIsWhatTheTakeoverIsFor) {
+  SimulatedOperator::Params p;
+  p.stall_steps = 3;
+  p.reaction_delay = 3;
+  Alone a(p);
+  a.h->component<ReferenceAction>(0).action.delta_position = {0.03, 0.0, 0.0};
+  std::vector<TakeoverCause> causes;
+  for (int t = 0; t < 7; ++t) {
+    a.step(t == 4);  // a stall noticed at step 2; the arm unsafe once, while the person reacts
+    causes.push_back(a.h->component<OperatorAction>(0).cause);
+  }
+  using C = TakeoverCause;
+  EXPECT_EQ(causes, (std::vector<C>{C::unknown, C::unknown, C::unknown, C::unknown, C::unknown,
+                                    C::unsafe, C::unsafe}));
+}
+
 // the expert points 3 cm ahead along +x however the arm moves (a target that moves with it, as
 // behind a pushed ball); the arm moves `speed` along x per step. Returns the first takeover tick.
 int first_stall_takeover(double stall_travel, double speed) {

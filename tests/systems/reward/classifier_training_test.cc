@@ -46,7 +46,7 @@ TEST(ClassifierTraining, LearnsAKnownSuccessRegionAndReportsHeldOutEpisodes) {
   EXPECT_GE(report.validation.precision(), s.min_precision);
   EXPECT_GE(report.validation.true_positives + 1, report.validation_positives);  // finds them
   EXPECT_GT(model.threshold, 0.49);
-  EXPECT_LT(model.threshold, 0.96);
+  EXPECT_TRUE(report.precision_reached);
   // the standardisation is the training part's: feature 1 is N(0, 1)
   EXPECT_NEAR(model.mean[1], 0.0f, 0.1f);
   EXPECT_NEAR(model.inv_std[1], 1.0f, 0.1f);
