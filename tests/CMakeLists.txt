@@ -141,6 +141,10 @@ if(TARGET ohprl-viewer)
   add_dependencies(apps_viewer_test ohprl-viewer)
 endif()
 
+ohprl_test(sessions_metrics_file_test
+  SOURCES sessions/metrics_file_test.cc
+  LIBS ohprl_sessions)
+
 ohprl_test(sessions_viewer_protocol_test
   SOURCES sessions/viewer_protocol_test.cc
   LIBS ohprl_viewer_protocol ohprl_core)
