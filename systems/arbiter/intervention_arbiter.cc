@@ -84,8 +84,9 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
   const auto executed = data.get<ExecutedAction>();
   const auto interventions = data.get<Intervention>();
   context.for_each_entity([&](Entity e) {
-    const bool takeover = params_.with_operator && context.read<OperatorAction>()[e].takeover;
-    ArmAction a = takeover ? context.read<OperatorAction>()[e].action : proposals[e].action;
+    const OperatorAction* op = params_.with_operator ? &context.read<OperatorAction>()[e] : nullptr;
+    const bool takeover = op != nullptr && op->takeover;
+    ArmAction a = takeover ? op->action : proposals[e].action;
     ArmAction& out = executed[e].action;
     if (!finite(a)) {  // hold still, the gripper as it was
       a = ArmAction{};
@@ -125,7 +126,7 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
     Intervention& record = interventions[e];
     record.segment_start = takeover && !record.takeover;
     record.takeover = takeover;
-    record.cause = takeover ? context.read<OperatorAction>()[e].cause : TakeoverCause::unknown;
+    record.cause = takeover ? op->cause : TakeoverCause::unknown;
     if (!takeover) return;
     record.preferred = out;
     if (proposals[e].prior) {

@@ -9,6 +9,7 @@
 #include "engine/core/random.h"
 #include "engine/nn/adam.h"
 #include "engine/pipeline/config_node.h"
+#include "engine/pipeline/scalar_format.h"
 
 namespace ohprl {
 namespace {
@@ -130,8 +131,8 @@ ThresholdChoice choose_threshold(const std::vector<double>& p, const RewardLabel
     throw std::invalid_argument(
         "the trained classifier finds none of the validation part's successes at any threshold "
         "from " +
-        std::to_string(threshold_candidates().front()) + " to " +
-        std::to_string(threshold_candidates().back()));
+        format_double(threshold_candidates().front()) + " to " +
+        format_double(threshold_candidates().back()));
   }
   return best;
 }

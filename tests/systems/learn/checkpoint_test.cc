@@ -103,6 +103,18 @@ class Checkpoints : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+  // the episode log as a resumed run has it after `records` went through a checkpoint
+  std::vector<EpisodeRecord> episodes_after_resume(const std::vector<EpisodeRecord>& records) {
+    const Pipeline pipeline = ohp_learner();
+    const std::string file = (dir_ / "episodes.safetensors").string();
+    PipelineRun first(pipeline, nullptr);
+    first.world().emplace_resource<EpisodeLog>().records = records;
+    learn::save_checkpoint(file, first.world());
+    PipelineRun resumed(pipeline, nullptr);
+    resumed.world().emplace_resource<EpisodeLog>();
+    learn::load_checkpoint(file, resumed.world());
+    return resumed.world().resource<EpisodeLog>().records;
+  }
   fs::path dir_;
 };
 
@@ -135,20 +147,12 @@ TEST_F(Checkpoints, ResumeIsExact) {
 }
 
 TEST_F(Checkpoints, TheEpisodeLogKeepsTheRewardClassifiersColumns) {
-  const Pipeline pipeline = ohp_learner();
-  const std::string file = (dir_ / "episodes.safetensors").string();
-  PipelineRun first(pipeline, nullptr);
   EpisodeRecord judged{10, 0, 3, 25, 1.0, true, TaskEvent::success, 4, 1};
   judged.classifier_judged = true;
   judged.true_success = false;  // a false success
   judged.reward_false_positives = 1;
   judged.reward_false_negatives = 2;
-  first.world().emplace_resource<EpisodeLog>().records = {judged};
-  learn::save_checkpoint(file, first.world());
-  PipelineRun resumed(pipeline, nullptr);
-  resumed.world().emplace_resource<EpisodeLog>();
-  learn::load_checkpoint(file, resumed.world());
-  const auto& back = resumed.world().resource<EpisodeLog>().records;
+  const std::vector<EpisodeRecord> back = episodes_after_resume({judged});
   ASSERT_EQ(back.size(), 1u);
   EXPECT_TRUE(back[0].classifier_judged);
   EXPECT_FALSE(back[0].true_success);
@@ -159,19 +163,11 @@ TEST_F(Checkpoints, TheEpisodeLogKeepsTheRewardClassifiersColumns) {
 }
 
 TEST_F(Checkpoints, TheEpisodeLogKeepsTheTakeoversByCause) {
-  const Pipeline pipeline = ohp_learner();
-  const std::string file = (dir_ / "causes.safetensors").string();
-  PipelineRun first(pipeline, nullptr);
   EpisodeRecord r{10, 0, 3, 25, 1.0, true, TaskEvent::success, 9, 4};
   r.takeovers_unsafe = 1;
   r.takeovers_imminent = 0;
   r.takeovers_stall = 2;  // and one a person's, of no cause
-  first.world().emplace_resource<EpisodeLog>().records = {r};
-  learn::save_checkpoint(file, first.world());
-  PipelineRun resumed(pipeline, nullptr);
-  resumed.world().emplace_resource<EpisodeLog>();
-  learn::load_checkpoint(file, resumed.world());
-  const auto& back = resumed.world().resource<EpisodeLog>().records;
+  const std::vector<EpisodeRecord> back = episodes_after_resume({r});
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].takeover_segments, 4);
   EXPECT_EQ(back[0].takeovers_unsafe, 1);
