@@ -24,13 +24,24 @@ struct CameraImages {
   std::vector<CameraImage> views;
 };
 
-/// What an rgb_camera system renders: its cameras in order, the images' size and colour order.
+/// What an rgb_camera system renders: its cameras in order, each image's size (a camera may have
+/// its own), and the colour order.
 struct CameraLayout {
   OHPRL_RESOURCE(CameraLayout);
-  std::vector<std::string> cameras;
-  int width = 0;
-  int height = 0;
+  struct View {
+    std::string camera;
+    int width = 0;
+    int height = 0;
+  };
+  std::vector<View> views;
   std::string order = "rgb";
+  /// The view of the named camera, or null.
+  [[nodiscard]] const View* find(const std::string& camera) const {
+    for (const View& v : views) {
+      if (v.camera == camera) return &v;
+    }
+    return nullptr;
+  }
 };
 
 /// This step's encoded images of an entity (the image_encoder system): every camera's features,

@@ -100,9 +100,20 @@ EncoderDataset collect_encoder_frames(const PipelineChoice& given, std::int64_t 
   const std::vector<ObservationLayout::Feature> labels =
       label_features(world.resource<ObservationLayout>(), choice.file);
   EncoderDataset data;
-  data.width = cameras.width;
-  data.height = cameras.height;
-  data.cameras = static_cast<int>(cameras.cameras.size());
+  // one encoder takes one image size: a camera of another size gets an encoder of its own
+  for (const CameraLayout::View& v : cameras.views) {
+    const CameraLayout::View& first = cameras.views.front();
+    if (v.width != first.width || v.height != first.height) {
+      throw UsageError(choice.file + " (mode " + choice.mode +
+                       "): an encoder trains on images of " + "one size; camera " + first.camera +
+                       " is " + std::to_string(first.width) + "x" + std::to_string(first.height) +
+                       ", " + v.camera + " " + std::to_string(v.width) + "x" +
+                       std::to_string(v.height));
+    }
+  }
+  data.width = cameras.views.front().width;
+  data.height = cameras.views.front().height;
+  data.cameras = static_cast<int>(cameras.views.size());
   for (const ObservationLayout::Feature& f : labels) {
     for (std::size_t k = 0; k < f.size; ++k) {
       data.label_names.push_back(f.name + "[" + std::to_string(k) + "]");

@@ -70,6 +70,16 @@ void SceneRenderer::set_shadows(bool on) noexcept {
 
 void SceneRenderer::render(const mjData* data, const std::string& camera,
                            std::vector<unsigned char>& rgb) {
+  render(data, camera, width_, height_, rgb);
+}
+
+void SceneRenderer::render(const mjData* data, const std::string& camera, int width, int height,
+                           std::vector<unsigned char>& rgb) {
+  if (width < 1 || height < 1 || width > width_ || height > height_) {
+    throw std::invalid_argument("a " + std::to_string(width) + "x" + std::to_string(height) +
+                                " picture from a renderer of at most " + std::to_string(width_) +
+                                "x" + std::to_string(height_));
+  }
   const int id = mj_name2id(model_, mjOBJ_CAMERA, camera.c_str());
   if (id < 0) throw std::invalid_argument("the scene has no camera named '" + camera + "'");
   make_current();
@@ -77,15 +87,15 @@ void SceneRenderer::render(const mjData* data, const std::string& camera,
   gl_->camera.fixedcamid = id;
   mjv_updateScene(model_, const_cast<mjData*>(data), &gl_->option, nullptr, &gl_->camera, mjCAT_ALL,
                   &gl_->scene);
-  const mjrRect viewport = {0, 0, width_, height_};
+  const mjrRect viewport = {0, 0, width, height};
   mjr_render(viewport, &gl_->scene, &gl_->render);
-  const std::size_t row = static_cast<std::size_t>(width_) * 3;
-  flipped_.resize(row * static_cast<std::size_t>(height_));
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
+  flipped_.resize(row * static_cast<std::size_t>(height));
   mjr_readPixels(flipped_.data(), nullptr, viewport, &gl_->render);
   rgb.resize(flipped_.size());
-  for (int y = 0; y < height_; ++y) {  // GL rows are bottom-up
+  for (int y = 0; y < height; ++y) {  // GL rows are bottom-up
     std::memcpy(&rgb[static_cast<std::size_t>(y) * row],
-                &flipped_[static_cast<std::size_t>(height_ - 1 - y) * row], row);
+                &flipped_[static_cast<std::size_t>(height - 1 - y) * row], row);
   }
 }
 

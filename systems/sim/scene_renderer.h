@@ -14,7 +14,8 @@ namespace ohprl {
 
 class SceneRenderer {
  public:
-  /// width and height must not exceed the scene's <visual><global offwidth offheight>.
+  /// width and height (the largest picture it draws) must not exceed the scene's <visual><global
+  /// offwidth offheight>.
   SceneRenderer(const mjModel* model, int width, int height);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
@@ -28,6 +29,10 @@ class SceneRenderer {
   /// RGB pixels, rows top to bottom, from the named fixed camera. Throws std::invalid_argument
   /// for an unknown camera.
   void render(const mjData* data, const std::string& camera, std::vector<unsigned char>& rgb);
+  /// The same, drawn at width x height, at most the renderer's own size (a camera system's
+  /// cameras may each have their own picture size).
+  void render(const mjData* data, const std::string& camera, int width, int height,
+              std::vector<unsigned char>& rgb);
 
  private:
   struct Gl;

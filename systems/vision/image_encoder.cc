@@ -50,56 +50,80 @@ void ImageEncoder::prepare(SystemContext& context) const {
     throw std::invalid_argument("the encoders take RGB images; the rgb_camera's order is '" +
                                 cameras.order + "'");
   }
-  if (encoder->width() > 0 &&
-      (encoder->width() != cameras.width || encoder->height() != cameras.height)) {
-    throw std::invalid_argument(
-        "encoder " + encoder->id() + " takes " + std::to_string(encoder->width()) + "x" +
-        std::to_string(encoder->height()) + " images; the rgb_camera gives " +
-        std::to_string(cameras.width) + "x" + std::to_string(cameras.height) +
-        " (set its width and height)");
-  }
   ImageFeatureLayout& layout = context.emplace<ImageFeatureLayout>();
   layout.encoder = encoder->id();
-  const std::vector<std::string>& chosen =
-      params_.cameras.empty() ? cameras.cameras : params_.cameras;
-  const std::size_t per_image = encoder->outputs(cameras.width, cameras.height);
+  ImageEncoderModel& model = context.emplace<ImageEncoderModel>();
+  std::vector<std::string> chosen = params_.cameras;
+  if (chosen.empty()) {
+    for (const CameraLayout::View& v : cameras.views) chosen.push_back(v.camera);
+  }
   for (const std::string& name : chosen) {
-    const auto it = std::find(cameras.cameras.begin(), cameras.cameras.end(), name);
-    if (it == cameras.cameras.end()) {
+    const CameraLayout::View* view = cameras.find(name);
+    if (view == nullptr) {
       throw std::invalid_argument("cameras: the rgb_camera renders no camera '" + name + "'");
     }
     if (std::any_of(layout.cameras.begin(), layout.cameras.end(),
                     [&](const ImageFeatureLayout::Camera& c) { return c.name == name; })) {
       throw std::invalid_argument("cameras: '" + name + "' is listed twice");
     }
-    layout.cameras.push_back(
-        {name, per_image, static_cast<std::size_t>(it - cameras.cameras.begin())});
-    layout.size += per_image;
+    if (encoder->width() > 0 &&
+        (encoder->width() != view->width || encoder->height() != view->height)) {
+      throw std::invalid_argument(
+          "encoder " + encoder->id() + " takes " + std::to_string(encoder->width()) + "x" +
+          std::to_string(encoder->height()) + " images; the rgb_camera gives " + name + " at " +
+          std::to_string(view->width) + "x" + std::to_string(view->height) +
+          " (set its width and height)");
+    }
+    auto batch = std::find_if(model.batches.begin(), model.batches.end(),
+                              [&](const ImageEncoderModel::Batch& b) {
+                                return b.width == view->width && b.height == view->height;
+                              });
+    if (batch == model.batches.end()) {
+      model.batches.push_back({});
+      batch = model.batches.end() - 1;
+      batch->width = view->width;
+      batch->height = view->height;
+      batch->per_image = encoder->outputs(view->width, view->height);
+    }
+    batch->views.push_back(static_cast<std::size_t>(view - cameras.views.data()));
+    batch->offsets.push_back(layout.size);
+    layout.cameras.push_back({name, batch->per_image, batch->views.back()});
+    layout.size += batch->per_image;
+  }
+  for (ImageEncoderModel::Batch& b : model.batches) {
+    b.images.resize(b.views.size());
+    b.features.resize(b.views.size() * b.per_image);
   }
   for (ImageFeatures& f : context.write<ImageFeatures>()) f.values.assign(layout.size, 0.0);
-  context.emplace<ImageEncoderModel>().encoder = std::move(encoder);
+  model.encoder = std::move(encoder);
 }
 
 void ImageEncoder::run(SystemContext& context, const View& data) const {
-  const ImageFeatureLayout& layout = data.get<ImageFeatureLayout>();
   const auto images = data.get<CameraImages>();
   const auto features = data.get<ImageFeatures>();
   ImageEncoderModel& model = data.get<ImageEncoderModel>();
   FrozenEncoder& encoder = *model.encoder;
-  std::vector<const std::uint8_t*>& pixels = model.images;
-  pixels.resize(layout.cameras.size());
   // serially (one chunk): the encoder's scratch is shared
   context.for_each_entity(
       [&](Entity e) {
         const std::vector<CameraImage>& views = images[e].views;
-        int width = 0, height = 0;
-        for (std::size_t k = 0; k < layout.cameras.size(); ++k) {
-          const CameraImage& view = views.at(layout.cameras[k].view);
-          pixels[k] = view.pixels.data();
-          width = view.width;
-          height = view.height;
+        double* out = features[e].values.data();
+        for (ImageEncoderModel::Batch& b : model.batches) {
+          for (std::size_t k = 0; k < b.views.size(); ++k) {
+            const CameraImage& view = views.at(b.views[k]);
+            if (view.width != b.width || view.height != b.height) {
+              throw std::runtime_error("camera " + view.camera + " gave a " +
+                                       std::to_string(view.width) + "x" +
+                                       std::to_string(view.height) + " image, not the layout's " +
+                                       std::to_string(b.width) + "x" + std::to_string(b.height));
+            }
+            b.images[k] = view.pixels.data();
+          }
+          encoder.encode(b.images, b.width, b.height, b.features.data());
+          for (std::size_t k = 0; k < b.views.size(); ++k) {
+            std::copy_n(b.features.data() + k * b.per_image, b.per_image, out + b.offsets[k]);
+          }
         }
-        encoder.encode(pixels, width, height, features[e].values.data());
       },
       ~std::size_t{0});
 }

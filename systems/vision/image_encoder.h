@@ -28,8 +28,17 @@ class FrozenEncoder;
 /// The encoder an image_encoder system loaded in its prepare(), with its scratch (run() writes it).
 struct ImageEncoderModel {
   OHPRL_RESOURCE(ImageEncoderModel);
+  /// Cameras of one image size, encoded in one call: where each one's features go.
+  struct Batch {
+    int width = 0, height = 0;
+    std::vector<std::size_t> views;    // their indices in CameraImages
+    std::vector<std::size_t> offsets;  // where their features start in ImageFeatures
+    std::size_t per_image = 0;
+    std::vector<const std::uint8_t*> images;  // one entity's, reused every step
+    std::vector<double> features;             // the call's output, then copied to the offsets
+  };
   std::shared_ptr<FrozenEncoder> encoder;
-  std::vector<const std::uint8_t*> images;  // one entity's cameras, reused every step
+  std::vector<Batch> batches;
 };
 
 class ImageEncoder final

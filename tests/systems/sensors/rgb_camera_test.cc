@@ -1,7 +1,8 @@
 // The camera system on a task scene: three views of the asked size, the crop and resize as
 // OpenCV does them on the renderer's own picture, the colour order, images that follow the arm,
-// and clear errors for a camera the scene lacks, a crop outside the picture and a picture larger
-// than the scene's offscreen buffer.
+// a camera with its own sizes and crop, and clear errors for a camera the scene lacks, a crop
+// outside the picture, per-camera settings for no camera or twice, and a picture larger than the
+// scene's offscreen buffer.
 #include "systems/sensors/rgb_camera.h"
 
 #include <gtest/gtest.h>
@@ -128,6 +129,55 @@ TEST(RgbCamera, TheFingertipsCameraSeesTheTcpAndTheWristCameraDoesNot) {
   EXPECT_LT(centre_brightness(0), centre_brightness(1) / 2);
 }
 
+TEST(RgbCamera, ACameraWithItsOwnSizesAndCropIsDrawnAtThemAndTheOthersAtTheSystems) {
+  // the fingertips view at twice the pixels, its centre kept; wrist and front as the system's
+  RgbCamera::Params p;
+  p.cameras = {"wrist", "fingertips", "front"};
+  p.width = p.height = 32;
+  p.per_camera = {{"fingertips", 48, 40, 128, 96, {32, 16, 64, 48}}};
+  auto h = harness_on_scene<RgbCamera>(kScene, p);
+  h->run();
+  const std::vector<CameraImage>& views = h->component<CameraImages>(0).views;
+  ASSERT_EQ(views.size(), 3u);
+  EXPECT_EQ(views[0].width, 32);
+  EXPECT_EQ(views[1].camera, "fingertips");
+  EXPECT_EQ(views[1].width, 48);
+  EXPECT_EQ(views[1].height, 40);
+  EXPECT_EQ(views[1].pixels.size(), 48u * 40u * 3u);
+  EXPECT_EQ(views[2].height, 32);
+  const CameraLayout& layout = h->resource<CameraLayout>();
+  ASSERT_EQ(layout.views.size(), 3u);
+  EXPECT_EQ(layout.find("fingertips")->width, 48);
+  EXPECT_EQ(layout.find("front")->width, 32);
+  EXPECT_EQ(layout.find("side"), nullptr);
+
+  // each view as a renderer of its own size draws it, cut down by hand
+  const mjModel* m = h->resource<MujocoScene>().model.get();
+  const mjData* d = h->component<SimState>(0).data.get();
+  const auto drawn = [&](const char* camera, int width, int height) {
+    SceneRenderer renderer(m, width, height);
+    renderer.set_shadows(false);
+    std::vector<unsigned char> rgb;
+    renderer.render(d, camera, rgb);
+    return cv::Mat(height, width, CV_8UC3, rgb.data()).clone();
+  };
+  cv::Mat fingertips;
+  cv::resize(drawn("fingertips", 128, 96)(cv::Rect(32, 16, 64, 48)), fingertips, cv::Size(48, 40),
+             0, 0, cv::INTER_AREA);
+  EXPECT_EQ(mean_difference(as_mat(views[1]), fingertips), 0.0);
+  EXPECT_EQ(mean_difference(as_mat(views[2]), drawn("front", 32, 32)), 0.0);
+  EXPECT_EQ(mean_difference(as_mat(views[0]), drawn("wrist", 32, 32)), 0.0);
+
+  // a size alone renders at that size, with the system's crop when it has one
+  RgbCamera::Params sized;
+  sized.cameras = {"front"};
+  sized.per_camera = {{"front", 40, 24, 0, 0, {}}};
+  auto s = harness_on_scene<RgbCamera>(kScene, sized);
+  s->run();
+  EXPECT_EQ(mean_difference(as_mat(s->component<CameraImages>(0).views[0]), drawn("front", 40, 24)),
+            0.0);
+}
+
 TEST(RgbCamera, RefusesAMissingCameraABadCropAndAPictureLargerThanTheBuffer) {
   RgbCamera::Params missing;
   missing.cameras = {"front", "ceiling"};
@@ -140,6 +190,31 @@ TEST(RgbCamera, RefusesAMissingCameraABadCropAndAPictureLargerThanTheBuffer) {
   RgbCamera::Params crop;
   crop.crop = {100, 0, 64, 64};  // past the 128-pixel width
   EXPECT_THROW(RgbCamera{crop}, std::invalid_argument);
+  const auto error_of = [](const RgbCamera::Params& p) -> std::string {
+    try {
+      RgbCamera camera(p);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  RgbCamera::Params own;
+  own.per_camera = {{"ceiling", 64, 64, 0, 0, {}}};
+  EXPECT_NE(error_of(own).find("per_camera[0].camera: 'ceiling' is not one of cameras"),
+            std::string::npos)
+      << error_of(own);
+  own.per_camera = {{"front", 64, 64, 0, 0, {}}, {"front", 32, 32, 0, 0, {}}};
+  EXPECT_NE(error_of(own).find("per_camera[1].camera: 'front' is listed twice"), std::string::npos)
+      << error_of(own);
+  own.per_camera = {{"side", 64, 64, 0, 0, {0, 0, 80, 64}}};  // past its own 64 pixels
+  EXPECT_NE(error_of(own).find("per_camera[0].crop: give x, y, w, h inside the rendered 64x64"),
+            std::string::npos)
+      << error_of(own);
+  own.crop = {0, 0, 100, 100};  // the system's, inside 128x128 but not inside side's 64x64
+  own.per_camera = {{"side", 64, 64, 0, 0, {}}};
+  EXPECT_NE(error_of(own).find("per_camera[0].crop (the system's crop, which it takes)"),
+            std::string::npos)
+      << error_of(own);
   RgbCamera::Params large;
   large.width = 1024;
   large.height = 768;
@@ -148,6 +223,16 @@ TEST(RgbCamera, RefusesAMissingCameraABadCropAndAPictureLargerThanTheBuffer) {
     FAIL() << "a picture larger than the offscreen buffer was accepted";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("offscreen buffer"), std::string::npos) << e.what();
+  }
+  RgbCamera::Params one_large;  // one camera's own render size past the buffer
+  one_large.per_camera = {{"side", 64, 64, 2048, 2048, {}}};
+  try {
+    auto h = harness_on_scene<RgbCamera>(kScene, one_large);
+    FAIL() << "a camera's picture larger than the offscreen buffer was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("camera side: render_width x render_height 2048x2048"),
+              std::string::npos)
+        << e.what();
   }
 }
 

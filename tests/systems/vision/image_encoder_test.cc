@@ -40,17 +40,26 @@ class ImageEncoderTest : public ::testing::Test {
   std::unique_ptr<SystemHarness> harness(ImageEncoder::Params p, std::size_t entities = 2,
                                          int width = 16, int height = 20,
                                          const std::string& order = "rgb") {
+    return harness_of(std::move(p), {{"wrist", width, height}, {"front", width, height}}, entities,
+                      order);
+  }
+  // the same with the cameras and sizes given
+  std::unique_ptr<SystemHarness> harness_of(ImageEncoder::Params p,
+                                            const std::vector<CameraLayout::View>& cameras,
+                                            std::size_t entities = 2,
+                                            const std::string& order = "rgb") {
     auto h = std::make_unique<SystemHarness>(
         std::make_shared<const ImageEncoder>(std::move(p)), entities, 0, "encoder", [=](World& w) {
-          w.emplace_resource<CameraLayout>() = {{"wrist", "front"}, width, height, order};
+          w.emplace_resource<CameraLayout>() = {cameras, order};
           // before prepare: the first observation is encoded right after it
           w.add_component<CameraImages>();
           for (std::size_t e = 0; e < entities; ++e) {
             std::vector<CameraImage>& views = w.components<CameraImages>()[e].views;
-            views.resize(2);
-            for (std::size_t k = 0; k < 2; ++k) {
-              views[k] = {k == 0 ? "wrist" : "front", width, height,
-                          random_image(height, width, 100 + 10 * e + k)};
+            views.resize(cameras.size());
+            for (std::size_t k = 0; k < cameras.size(); ++k) {
+              const CameraLayout::View& c = cameras[k];
+              views[k] = {c.camera, c.width, c.height,
+                          random_image(c.height, c.width, 100 + 10 * e + k)};
             }
           }
         });
@@ -151,6 +160,74 @@ TEST_F(ImageEncoderTest, AnOnnxFeatureMapIsPooledByMeanOrSpatialSoftmaxAndTheCho
   ASSERT_EQ(keypoints.size(), 8u);
   for (std::size_t i = 0; i < 8; ++i) EXPECT_NEAR(keypoints[i], expected[i], 1e-4) << i;
   EXPECT_NE(k->resource<ImageFeatureLayout>().encoder.find("+ssm@"), std::string::npos);
+}
+
+TEST_F(ImageEncoderTest, CamerasOfDifferentSizesAreEncodedAtTheirOwnSizeInTheLayoutsOrder) {
+  // a size-free ONNX network (one convolution, mean-pooled) on wrist and side at 16x20 and front
+  // at 24x28 between them: each camera's features are those of the convolution at its size
+  nn::ConvEncoderSpec spec;
+  spec.name = "conv_only";
+  spec.height = 20;
+  spec.width = 16;
+  spec.layers = {{4, 3, 1, 1, true}};
+  nn::ConvEncoder conv(spec);
+  RandomStream rng(5);
+  conv.initialize(rng);
+  nn::OnnxGraph graph = nn::encoder_onnx_graph(conv);
+  graph.nodes.resize(2);  // Conv, Relu
+  graph.outputs = {{"conv0.relu", {-1, 4, -1, -1}}};
+  graph.initializers.resize(2);
+  nn::write_onnx(path("conv.onnx"), graph);
+  ImageEncoder::Params p;
+  p.encoder = path("conv.onnx");
+  p.mean = {spec.mean[0], spec.mean[1], spec.mean[2]};
+  p.std = {spec.deviation[0], spec.deviation[1], spec.deviation[2]};
+  auto h = harness_of(p, {{"wrist", 16, 20}, {"front", 24, 28}, {"side", 16, 20}});
+  h->run();
+  const auto pooled_by_hand = [&](const CameraImage& image) {
+    nn::ConvEncoderSpec sized = spec;
+    sized.width = image.width;
+    sized.height = image.height;
+    nn::ConvEncoder at_size(sized);
+    at_size.parameters() = conv.parameters();
+    nn::Matrix<float> x(at_size.inputs(), 1);
+    at_size.normalise(image.pixels.data(), x, 0);
+    nn::Conv2dTape<float> tape;
+    at_size.layers()[0].forward(at_size.parameters(), x, tape);
+    const long pixels = static_cast<long>(image.width) * image.height;
+    std::vector<double> means;
+    for (long c = 0; c < 4; ++c)
+      means.push_back(tape.output.col(0).segment(c * pixels, pixels).mean());
+    return means;
+  };
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::vector<double>& features = h->component<ImageFeatures>(e).values;
+    ASSERT_EQ(features.size(), 12u);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::vector<double> expected = pooled_by_hand(h->component<CameraImages>(e).views[k]);
+      for (std::size_t c = 0; c < 4; ++c) {
+        EXPECT_NEAR(features[4 * k + c], expected[c], 1e-4) << e << " " << k << " " << c;
+      }
+    }
+  }
+  const ImageFeatureLayout& layout = h->resource<ImageFeatureLayout>();
+  ASSERT_EQ(layout.cameras.size(), 3u);
+  EXPECT_EQ(layout.cameras[1].name, "front");
+  EXPECT_EQ(layout.cameras[1].view, 1u);
+
+  // ohprl's own encoder takes one size: the camera of another size is named
+  const nn::ConvEncoder own = small_encoder();
+  own.save(path("small.safetensors"));
+  ImageEncoder::Params fixed;
+  fixed.encoder = path("small.safetensors");
+  const std::string refused = error_of([&] {
+    harness_of(fixed, {{"wrist", 16, 20}, {"front", 24, 28}});
+  });
+  EXPECT_NE(refused.find("gives front at 24x28"), std::string::npos) << refused;
+  fixed.cameras = {"wrist"};  // the cameras of its size alone
+  auto wrist_only = harness_of(fixed, {{"wrist", 16, 20}, {"front", 24, 28}});
+  wrist_only->run();
+  EXPECT_EQ(wrist_only->component<ImageFeatures>(0).values.size(), 8u);
 }
 
 TEST_F(ImageEncoderTest, TheObservationLaysImageFeaturesOutPerCameraAndRefusesObjectState) {
