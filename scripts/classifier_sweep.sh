@@ -5,6 +5,10 @@
 # ("The image classifier's frontier") was measured:
 #   scripts/classifier_sweep.sh LABELS.safetensors OTHER.safetensors OUT_DIR [OHPRL]
 set -euo pipefail
+if [ $# -lt 3 ]; then
+  echo "usage: $0 LABELS.safetensors OTHER.safetensors OUT_DIR [OHPRL]" >&2
+  exit 2
+fi
 labels=$1 other=$2 out=$3 ohprl=${4:-build/release/apps/ohprl/ohprl}
 mkdir -p "$out"
 for hidden in 64 32 128; do
@@ -16,7 +20,7 @@ for hidden in 64 32 128; do
       "$ohprl" reward-classifier train "$labels" --settings "$out/$name.yaml" \
         --out "$out/$name.safetensors" > "$out/$name.log"
       "$ohprl" reward-classifier evaluate "$out/$name.safetensors" "$other" >> "$out/$name.log"
-      threshold=$(grep -o 'threshold [0-9.]*' "$out/$name.log" | head -1 | cut -d' ' -f2)
+      threshold=$(grep -o 'threshold [0-9.e+-]*' "$out/$name.log" | head -1 | cut -d' ' -f2 || true)
       held=$(grep 'held out:' "$out/$name.log" | grep -o 'precision [0-9.]*%, recall [0-9.]*%')
       again=$(grep -o 'precision [0-9.]*%, recall [0-9.]*%' "$out/$name.log" | tail -1)
       echo "$name threshold $threshold | held out $held | other seed $again"

@@ -101,18 +101,18 @@ EncoderDataset collect_encoder_frames(const PipelineChoice& given, std::int64_t 
       label_features(world.resource<ObservationLayout>(), choice.file);
   EncoderDataset data;
   // one encoder takes one image size: a camera of another size gets an encoder of its own
+  const CameraLayout::View& first = cameras.views.front();
   for (const CameraLayout::View& v : cameras.views) {
-    const CameraLayout::View& first = cameras.views.front();
     if (v.width != first.width || v.height != first.height) {
       throw UsageError(choice.file + " (mode " + choice.mode +
-                       "): an encoder trains on images of " + "one size; camera " + first.camera +
+                       "): an encoder trains on images of one size; camera " + first.camera +
                        " is " + std::to_string(first.width) + "x" + std::to_string(first.height) +
                        ", " + v.camera + " " + std::to_string(v.width) + "x" +
                        std::to_string(v.height));
     }
   }
-  data.width = cameras.views.front().width;
-  data.height = cameras.views.front().height;
+  data.width = first.width;
+  data.height = first.height;
   data.cameras = static_cast<int>(cameras.views.size());
   for (const ObservationLayout::Feature& f : labels) {
     for (std::size_t k = 0; k < f.size; ++k) {

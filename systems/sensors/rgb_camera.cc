@@ -53,9 +53,19 @@ RgbCamera::RgbCamera(Params params) : params_(std::move(params)) {
     // a picture's own size renders at that size unless told otherwise, as the system's does
     v.render_width = or_else(p.render_width, p.width > 0 ? p.width : render_width);
     v.render_height = or_else(p.render_height, p.height > 0 ? p.height : render_height);
-    if (!p.crop.empty()) v.crop = p.crop;
-    check_crop(v.crop, v.render_width, v.render_height,
-               field + ".crop" + (p.crop.empty() ? " (the system's crop, which it takes)" : ""));
+    if (!p.crop.empty()) {
+      v.crop = p.crop;
+    } else if (!params_.crop.empty() &&
+               (v.render_width != render_width || v.render_height != render_height)) {
+      // the system's crop is in the system's pixels: elsewhere it would keep another part
+      throw std::invalid_argument(
+          field + ".crop: the system's crop is for its " + std::to_string(render_width) + "x" +
+          std::to_string(render_height) + " picture; give " + p.camera + " its own for " +
+          std::to_string(v.render_width) + "x" + std::to_string(v.render_height) + " ([0, 0, " +
+          std::to_string(v.render_width) + ", " + std::to_string(v.render_height) +
+          "] keeps all of it)");
+    }
+    check_crop(v.crop, v.render_width, v.render_height, field + ".crop");
   }
 }
 

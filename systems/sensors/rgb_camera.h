@@ -40,19 +40,24 @@ class RgbCamera final
     std::string camera;
     int width = 0;          // 0: the system's
     int height = 0;         // 0: the system's
-    int render_width = 0;   // 0: the system's render_width (or this picture's width)
-    int render_height = 0;  // 0: the system's render_height (or this picture's height)
-    std::vector<int> crop;  // empty: the system's crop
+    int render_width = 0;   // 0: its own width if it sets one, else the system's render_width
+    int render_height = 0;  // 0: its own height if it sets one, else the system's render_height
+    std::vector<int> crop;  // empty: the system's crop (only at the system's render size)
     template <class V>
     void visit(V& v) {
       v("camera", camera, Spec("the camera these settings are for (one of cameras)").required());
       v("width", width, Spec("its image width, pixels (0: the system's width)").range(0, 4096));
       v("height", height, Spec("its image height, pixels (0: the system's height)").range(0, 4096));
       v("render_width", render_width,
-        Spec("its rendered width, pixels (0: as the system's)").range(0, 4096));
+        Spec("its rendered width, pixels (0: its width if set, else the system's render_width)")
+            .range(0, 4096));
       v("render_height", render_height,
-        Spec("its rendered height, pixels (0: as the system's)").range(0, 4096));
-      v("crop", crop, Spec("x, y, w, h of its rendered picture kept; empty: the system's crop"));
+        Spec("its rendered height, pixels (0: its height if set, else the system's "
+             "render_height)")
+            .range(0, 4096));
+      v("crop", crop,
+        Spec("x, y, w, h of its rendered picture kept; empty: the system's crop, which needs "
+             "the system's render size"));
     }
   };
   struct Params {

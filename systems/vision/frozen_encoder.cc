@@ -20,12 +20,19 @@ namespace {
 
 class OwnEncoder final : public FrozenEncoder {
  public:
-  explicit OwnEncoder(nn::ConvEncoder encoder) : encoder_(std::move(encoder)), id_(encoder_.id()) {}
+  OwnEncoder(nn::ConvEncoder encoder, OwnEncoderOptions options)
+      : encoder_(std::move(encoder)),
+        id_(encoder_.id()),
+        means_(options.channel_means ? encoder_.layers().back().shape().filters : 0) {
+    // another feature set, another name (before the checksum, as ONNX's +ssm): layouts made
+    // without the means refuse these features
+    if (means_ > 0) id_.insert(id_.rfind('@'), "+means");
+  }
   [[nodiscard]] std::string id() const override { return id_; }
   [[nodiscard]] int width() const override { return static_cast<int>(encoder_.spec().width); }
   [[nodiscard]] int height() const override { return static_cast<int>(encoder_.spec().height); }
   [[nodiscard]] std::size_t outputs(int, int) override {
-    return static_cast<std::size_t>(encoder_.outputs());
+    return static_cast<std::size_t>(encoder_.outputs() + means_);
   }
   void encode(const std::vector<const std::uint8_t*>& images, int, int, double* out) override {
     const auto n = static_cast<Eigen::Index>(images.size());
@@ -33,14 +40,19 @@ class OwnEncoder final : public FrozenEncoder {
     for (Eigen::Index i = 0; i < n; ++i) encoder_.normalise(images[i], input_, i);
     encoder_.forward(input_, tape_);
     const nn::Matrix<float>& features = tape_.softmax.output;
+    const nn::Matrix<float>& maps = tape_.conv.back().output;  // channel-major per column
+    const Eigen::Index pixels = means_ > 0 ? maps.rows() / means_ : 0;
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index k = 0; k < features.rows(); ++k) *out++ = features(k, i);
+      for (Eigen::Index c = 0; c < means_; ++c)
+        *out++ = maps.col(i).segment(c * pixels, pixels).mean();
     }
   }
 
  private:
   nn::ConvEncoder encoder_;
   std::string id_;
+  Eigen::Index means_;
   nn::Matrix<float> input_;
   nn::ConvEncoderTape tape_;
 };
@@ -169,7 +181,8 @@ class OnnxEncoder final : public FrozenEncoder {
 }  // namespace
 
 std::unique_ptr<FrozenEncoder> open_frozen_encoder(const std::string& path,
-                                                   const OnnxEncoderOptions& onnx) {
+                                                   const OnnxEncoderOptions& onnx,
+                                                   const OwnEncoderOptions& own) {
   const std::string extension = std::filesystem::path(path).extension().string();
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
@@ -177,7 +190,7 @@ std::unique_ptr<FrozenEncoder> open_frozen_encoder(const std::string& path,
   }
   if (extension == ".safetensors") {
     try {
-      return std::make_unique<OwnEncoder>(nn::ConvEncoder::load(path));
+      return std::make_unique<OwnEncoder>(nn::ConvEncoder::load(path), own);
     } catch (const std::exception& e) {
       throw std::invalid_argument(e.what());
     }

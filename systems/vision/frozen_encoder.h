@@ -4,7 +4,8 @@
 // ResNet-10 exported from HIL-SERL's weights, or ohprl's own encoder exported by `ohprl encoder
 // export`). Both take RGB byte images and give a fixed number of features per image; an ONNX
 // network that ends in a feature map [N, C, H, W] is pooled to C numbers (global average) or 2C
-// (spatial softmax keypoints).
+// (spatial softmax keypoints); ohprl's own gives 2C keypoints, and with channel_means its C
+// last-layer maps' means after them.
 #pragma once
 
 #include <array>
@@ -39,9 +40,16 @@ struct OnnxEncoderOptions {
   std::string pool = "mean";  // for [N, C, H, W] outputs: mean or spatial_softmax
 };
 
+struct OwnEncoderOptions {
+  // also each last-layer map's mean after the keypoints (C more numbers an image): how much of
+  // the picture a filter sees, where the keypoints say only where
+  bool channel_means = false;
+};
+
 /// Opens the encoder `path` names (by its extension); throws std::invalid_argument naming the
 /// file and what is wrong.
 [[nodiscard]] std::unique_ptr<FrozenEncoder> open_frozen_encoder(const std::string& path,
-                                                                 const OnnxEncoderOptions& onnx);
+                                                                 const OnnxEncoderOptions& onnx,
+                                                                 const OwnEncoderOptions& own = {});
 
 }  // namespace ohprl

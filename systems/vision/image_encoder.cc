@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "engine/core/errors.h"
 #include "engine/core/system_context.h"
 #include "systems/vision/frozen_encoder.h"
 
@@ -34,6 +35,10 @@ ImageEncoder::ImageEncoder(Params params) : params_(std::move(params)) {
     throw std::invalid_argument(
         "mean, std and pool are for ONNX encoders; ohprl's own encoder file records its own");
   }
+  own_.channel_means = params_.channel_means;
+  if (is_onnx(params_.encoder) && params_.channel_means) {
+    throw std::invalid_argument("channel_means is for ohprl's own encoder; an ONNX one has pool");
+  }
   for (const double d : params_.std) {
     if (!(d > 0)) throw std::invalid_argument("std: positive deviations");
   }
@@ -44,7 +49,7 @@ void ImageEncoder::declare_extra(Declaration& d) const {
 }
 
 void ImageEncoder::prepare(SystemContext& context) const {
-  std::shared_ptr<FrozenEncoder> encoder = open_frozen_encoder(params_.encoder, onnx_);
+  std::shared_ptr<FrozenEncoder> encoder = open_frozen_encoder(params_.encoder, onnx_, own_);
   const CameraLayout& cameras = context.read<CameraLayout>();
   if (cameras.order != "rgb") {
     throw std::invalid_argument("the encoders take RGB images; the rgb_camera's order is '" +
@@ -72,7 +77,8 @@ void ImageEncoder::prepare(SystemContext& context) const {
           "encoder " + encoder->id() + " takes " + std::to_string(encoder->width()) + "x" +
           std::to_string(encoder->height()) + " images; the rgb_camera gives " + name + " at " +
           std::to_string(view->width) + "x" + std::to_string(view->height) +
-          " (set its width and height)");
+          " (set the rgb_camera's width and height, or " + name +
+          "'s in its per_camera, or leave " + name + " out of cameras)");
     }
     auto batch = std::find_if(model.batches.begin(), model.batches.end(),
                               [&](const ImageEncoderModel::Batch& b) {
@@ -81,9 +87,13 @@ void ImageEncoder::prepare(SystemContext& context) const {
     if (batch == model.batches.end()) {
       model.batches.push_back({});
       batch = model.batches.end() - 1;
+      batch->encoder =
+          model.batches.size() == 1
+              ? encoder
+              : std::shared_ptr<FrozenEncoder>(open_frozen_encoder(params_.encoder, onnx_, own_));
       batch->width = view->width;
       batch->height = view->height;
-      batch->per_image = encoder->outputs(view->width, view->height);
+      batch->per_image = batch->encoder->outputs(view->width, view->height);
     }
     batch->views.push_back(static_cast<std::size_t>(view - cameras.views.data()));
     batch->offsets.push_back(layout.size);
@@ -102,8 +112,7 @@ void ImageEncoder::run(SystemContext& context, const View& data) const {
   const auto images = data.get<CameraImages>();
   const auto features = data.get<ImageFeatures>();
   ImageEncoderModel& model = data.get<ImageEncoderModel>();
-  FrozenEncoder& encoder = *model.encoder;
-  // serially (one chunk): the encoder's scratch is shared
+  // serially (one chunk): the encoders' scratch is shared
   context.for_each_entity(
       [&](Entity e) {
         const std::vector<CameraImage>& views = images[e].views;
@@ -112,14 +121,13 @@ void ImageEncoder::run(SystemContext& context, const View& data) const {
           for (std::size_t k = 0; k < b.views.size(); ++k) {
             const CameraImage& view = views.at(b.views[k]);
             if (view.width != b.width || view.height != b.height) {
-              throw std::runtime_error("camera " + view.camera + " gave a " +
-                                       std::to_string(view.width) + "x" +
-                                       std::to_string(view.height) + " image, not the layout's " +
-                                       std::to_string(b.width) + "x" + std::to_string(b.height));
+              throw RuntimeError("camera " + view.camera + " gave a " + std::to_string(view.width) +
+                                 "x" + std::to_string(view.height) + " image, not the layout's " +
+                                 std::to_string(b.width) + "x" + std::to_string(b.height));
             }
             b.images[k] = view.pixels.data();
           }
-          encoder.encode(b.images, b.width, b.height, b.features.data());
+          b.encoder->encode(b.images, b.width, b.height, b.features.data());
           for (std::size_t k = 0; k < b.views.size(); ++k) {
             std::copy_n(b.features.data() + k * b.per_image, b.per_image, out + b.offsets[k]);
           }

@@ -7,6 +7,8 @@
 // normalisation `mean`/`std` and its feature maps' `pool`). The layout names each camera's
 // features with the encoder's id ("image_wrist[press_bell_keypoints@1a2b3c4d]"), so recorded
 // demonstrations, checkpoints and reward classifiers made with another encoder are refused.
+// Cameras of one image size are encoded in one call (a size-free ONNX network gets an instance
+// per size; ohprl's own takes one size and refuses a camera of another by name).
 // The file is loaded when the run is prepared (relative paths from the working directory, as a
 // reward classifier's model), so a pipeline loads before its encoder is trained.
 #pragma once
@@ -30,6 +32,8 @@ struct ImageEncoderModel {
   OHPRL_RESOURCE(ImageEncoderModel);
   /// Cameras of one image size, encoded in one call: where each one's features go.
   struct Batch {
+    // its own instance of a size-free (ONNX) encoder: one network set up for one input shape
+    std::shared_ptr<FrozenEncoder> encoder;
     int width = 0, height = 0;
     std::vector<std::size_t> views;    // their indices in CameraImages
     std::vector<std::size_t> offsets;  // where their features start in ImageFeatures
@@ -51,6 +55,7 @@ class ImageEncoder final
     std::vector<double> mean;
     std::vector<double> std;
     std::string pool = "mean";
+    bool channel_means = false;
     template <class V>
     void visit(V& v) {
       v("encoder", encoder,
@@ -64,6 +69,9 @@ class ImageEncoder final
       v("pool", pool,
         Spec("ONNX only: how an [N, C, H, W] output becomes features")
             .one_of({"mean", "spatial_softmax"}));
+      v("channel_means", channel_means,
+        Spec("ohprl's own encoder only: each last-layer map's mean after its keypoints (the "
+             "encoder's id then reads name+means@crc)"));
     }
   };
   explicit ImageEncoder(Params params);
@@ -74,6 +82,7 @@ class ImageEncoder final
   void declare_extra(Declaration& d) const override;
   Params params_;
   OnnxEncoderOptions onnx_;
+  OwnEncoderOptions own_;
 };
 
 }  // namespace ohprl

@@ -11,9 +11,10 @@
 
 namespace ohprl::testing {
 
-/// The features of one H x W x 3 byte image (RGB, rows top to bottom).
+/// The features of one H x W x 3 byte image (RGB, rows top to bottom); with `means`, each
+/// last-layer map's mean after the keypoints.
 inline std::vector<double> reference_features(const nn::ConvEncoder& encoder,
-                                              const std::uint8_t* rgb) {
+                                              const std::uint8_t* rgb, bool means = false) {
   const nn::ConvEncoderSpec& spec = encoder.spec();
   long channels = spec.channels, height = spec.height, width = spec.width;
   std::vector<double> x(static_cast<std::size_t>(channels * height * width));
@@ -68,6 +69,13 @@ inline std::vector<double> reference_features(const nn::ConvEncoder& encoder,
     }
     out.push_back(ex / total);
     out.push_back(ey / total);
+  }
+  if (means) {
+    for (long c = 0; c < channels; ++c) {
+      double sum = 0;
+      for (long p = 0; p < height * width; ++p) sum += x[c * height * width + p];
+      out.push_back(sum / static_cast<double>(height * width));
+    }
   }
   return out;
 }

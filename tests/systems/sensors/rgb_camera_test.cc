@@ -168,7 +168,7 @@ TEST(RgbCamera, ACameraWithItsOwnSizesAndCropIsDrawnAtThemAndTheOthersAtTheSyste
   EXPECT_EQ(mean_difference(as_mat(views[2]), drawn("front", 32, 32)), 0.0);
   EXPECT_EQ(mean_difference(as_mat(views[0]), drawn("wrist", 32, 32)), 0.0);
 
-  // a size alone renders at that size, with the system's crop when it has one
+  // a size alone renders at that size
   RgbCamera::Params sized;
   sized.cameras = {"front"};
   sized.per_camera = {{"front", 40, 24, 0, 0, {}}};
@@ -176,6 +176,11 @@ TEST(RgbCamera, ACameraWithItsOwnSizesAndCropIsDrawnAtThemAndTheOthersAtTheSyste
   s->run();
   EXPECT_EQ(mean_difference(as_mat(s->component<CameraImages>(0).views[0]), drawn("front", 40, 24)),
             0.0);
+
+  // a renderer draws at most its own size
+  SceneRenderer small(m, 32, 32);
+  std::vector<unsigned char> rgb;
+  EXPECT_THROW(small.render(d, "front", 64, 32, rgb), std::invalid_argument);
 }
 
 TEST(RgbCamera, RefusesAMissingCameraABadCropAndAPictureLargerThanTheBuffer) {
@@ -210,11 +215,14 @@ TEST(RgbCamera, RefusesAMissingCameraABadCropAndAPictureLargerThanTheBuffer) {
   EXPECT_NE(error_of(own).find("per_camera[0].crop: give x, y, w, h inside the rendered 64x64"),
             std::string::npos)
       << error_of(own);
-  own.crop = {0, 0, 100, 100};  // the system's, inside 128x128 but not inside side's 64x64
+  own.crop = {0, 0, 40, 40};  // the system's, in its 128x128 picture: not for side's 64x64
   own.per_camera = {{"side", 64, 64, 0, 0, {}}};
-  EXPECT_NE(error_of(own).find("per_camera[0].crop (the system's crop, which it takes)"),
+  EXPECT_NE(error_of(own).find("per_camera[0].crop: the system's crop is for its 128x128 picture; "
+                               "give side its own for 64x64 ([0, 0, 64, 64] keeps all of it)"),
             std::string::npos)
       << error_of(own);
+  own.per_camera = {{"side", 32, 32, 128, 128, {}}};  // at the system's render size it is taken
+  EXPECT_EQ(error_of(own), "no error");
   RgbCamera::Params large;
   large.width = 1024;
   large.height = 768;

@@ -117,6 +117,37 @@ TEST_F(ImageEncoderTest, OwnAndOnnxEncodersGiveTheReferenceFeatures) {
   EXPECT_NE(b->resource<ImageFeatureLayout>().encoder, encoder.id());  // the file's checksum
 }
 
+TEST_F(ImageEncoderTest, ChannelMeansFollowTheKeypointsUnderAnotherId) {
+  const nn::ConvEncoder encoder = small_encoder();
+  encoder.save(path("small.safetensors"));
+  ImageEncoder::Params p;
+  p.encoder = path("small.safetensors");
+  p.channel_means = true;
+  auto h = harness(p);
+  h->run();
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::vector<double>& features = h->component<ImageFeatures>(e).values;
+    ASSERT_EQ(features.size(), 24u);  // 2 cameras x (2 x 4 keypoints + 4 means)
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::vector<double> expected =
+          reference_features(encoder, h->component<CameraImages>(e).views[k].pixels.data(), true);
+      ASSERT_EQ(expected.size(), 12u);
+      for (std::size_t i = 0; i < 12; ++i) {
+        EXPECT_NEAR(features[12 * k + i], expected[i], 1e-4) << e << " " << k << " " << i;
+      }
+    }
+  }
+  const ImageFeatureLayout& layout = h->resource<ImageFeatureLayout>();
+  EXPECT_EQ(layout.cameras[0].size, 12u);
+  // "small@1a2b3c4d" becomes "small+means@1a2b3c4d": recorded keypoints alone are refused
+  const std::string id = encoder.id();
+  EXPECT_EQ(layout.encoder, "small+means@" + id.substr(id.find('@') + 1));
+  nn::write_onnx(path("small.onnx"), nn::encoder_onnx_graph(encoder));
+  p.encoder = path("small.onnx");
+  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("channel_means is for ohprl's own encoder"),
+            std::string::npos);
+}
+
 TEST_F(ImageEncoderTest, AnOnnxFeatureMapIsPooledByMeanOrSpatialSoftmaxAndTheChosenCamerasKept) {
   // one convolution, no softmax: [N, 4, H, W] out
   nn::ConvEncoderSpec spec;
@@ -174,7 +205,8 @@ TEST_F(ImageEncoderTest, CamerasOfDifferentSizesAreEncodedAtTheirOwnSizeInTheLay
   RandomStream rng(5);
   conv.initialize(rng);
   nn::OnnxGraph graph = nn::encoder_onnx_graph(conv);
-  graph.nodes.resize(2);  // Conv, Relu
+  graph.nodes.resize(2);                   // Conv, Relu
+  graph.inputs[0].dims = {-1, 3, -1, -1};  // any image size
   graph.outputs = {{"conv0.relu", {-1, 4, -1, -1}}};
   graph.initializers.resize(2);
   nn::write_onnx(path("conv.onnx"), graph);
