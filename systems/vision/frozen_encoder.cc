@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,18 +22,24 @@ namespace {
 class OwnEncoder final : public FrozenEncoder {
  public:
   OwnEncoder(nn::ConvEncoder encoder, OwnEncoderOptions options)
-      : encoder_(std::move(encoder)),
-        id_(encoder_.id()),
-        means_(options.channel_means ? encoder_.layers().back().shape().filters : 0) {
+      : encoder_(std::move(encoder)), id_(encoder_.id()), grid_(options.map_grid) {
+    const nn::Conv2dShape& last = encoder_.layers().back().shape();
+    if (grid_ < 0 || grid_ > std::min(last.out_height(), last.out_width())) {
+      throw std::invalid_argument(
+          "map_grid: 0 to " + std::to_string(std::min(last.out_height(), last.out_width())) +
+          " (the last layer's maps are " + std::to_string(last.out_height()) + "x" +
+          std::to_string(last.out_width()) + "), not " + std::to_string(grid_));
+    }
+    cells_ = grid_ * grid_ * last.filters;
     // another feature set, another name (before the checksum, as ONNX's +ssm): layouts made
-    // without the means refuse these features
-    if (means_ > 0) id_.insert(id_.rfind('@'), "+means");
+    // without the cells refuse these features
+    if (grid_ > 0) id_.insert(id_.rfind('@'), "+grid" + std::to_string(grid_));
   }
   [[nodiscard]] std::string id() const override { return id_; }
   [[nodiscard]] int width() const override { return static_cast<int>(encoder_.spec().width); }
   [[nodiscard]] int height() const override { return static_cast<int>(encoder_.spec().height); }
   [[nodiscard]] std::size_t outputs(int, int) override {
-    return static_cast<std::size_t>(encoder_.outputs() + means_);
+    return static_cast<std::size_t>(encoder_.outputs() + cells_);
   }
   void encode(const std::vector<const std::uint8_t*>& images, int, int, double* out) override {
     const auto n = static_cast<Eigen::Index>(images.size());
@@ -40,19 +47,39 @@ class OwnEncoder final : public FrozenEncoder {
     for (Eigen::Index i = 0; i < n; ++i) encoder_.normalise(images[i], input_, i);
     encoder_.forward(input_, tape_);
     const nn::Matrix<float>& features = tape_.softmax.output;
-    const nn::Matrix<float>& maps = tape_.conv.back().output;  // channel-major per column
-    const Eigen::Index pixels = means_ > 0 ? maps.rows() / means_ : 0;
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index k = 0; k < features.rows(); ++k) *out++ = features(k, i);
-      for (Eigen::Index c = 0; c < means_; ++c)
-        *out++ = maps.col(i).segment(c * pixels, pixels).mean();
+      if (grid_ > 0) out = cell_means(i, out);
     }
   }
 
  private:
+  // image i's last-layer maps averaged over grid x grid cells (channel, then row, then column)
+  double* cell_means(Eigen::Index i, double* out) const {
+    const nn::Conv2dShape& last = encoder_.layers().back().shape();
+    const Eigen::Index h = last.out_height(), w = last.out_width();
+    const float* maps = tape_.conv.back().output.col(i).data();  // channel-major
+    for (Eigen::Index c = 0; c < last.filters; ++c) {
+      const float* map = maps + c * h * w;
+      for (Eigen::Index gy = 0; gy < grid_; ++gy) {
+        const Eigen::Index y0 = gy * h / grid_, y1 = (gy + 1) * h / grid_;
+        for (Eigen::Index gx = 0; gx < grid_; ++gx) {
+          const Eigen::Index x0 = gx * w / grid_, x1 = (gx + 1) * w / grid_;
+          double sum = 0;
+          for (Eigen::Index y = y0; y < y1; ++y) {
+            for (Eigen::Index x = x0; x < x1; ++x) sum += map[y * w + x];
+          }
+          *out++ = sum / static_cast<double>((y1 - y0) * (x1 - x0));
+        }
+      }
+    }
+    return out;
+  }
+
   nn::ConvEncoder encoder_;
   std::string id_;
-  Eigen::Index means_;
+  Eigen::Index grid_;
+  Eigen::Index cells_ = 0;
   nn::Matrix<float> input_;
   nn::ConvEncoderTape tape_;
 };

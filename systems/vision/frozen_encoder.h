@@ -4,8 +4,8 @@
 // ResNet-10 exported from HIL-SERL's weights, or ohprl's own encoder exported by `ohprl encoder
 // export`). Both take RGB byte images and give a fixed number of features per image; an ONNX
 // network that ends in a feature map [N, C, H, W] is pooled to C numbers (global average) or 2C
-// (spatial softmax keypoints); ohprl's own gives 2C keypoints, and with channel_means its C
-// last-layer maps' means after them.
+// (spatial softmax keypoints); ohprl's own gives 2C keypoints, and with map_grid its last-layer
+// maps' means over a grid of cells after them.
 #pragma once
 
 #include <array>
@@ -14,6 +14,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace ohprl {
 
@@ -41,9 +43,10 @@ struct OnnxEncoderOptions {
 };
 
 struct OwnEncoderOptions {
-  // also each last-layer map's mean after the keypoints (C more numbers an image): how much of
-  // the picture a filter sees, where the keypoints say only where
-  bool channel_means = false;
+  // also each last-layer map averaged over map_grid x map_grid cells after the keypoints (C x
+  // grid^2 more numbers an image; 0: none): how much a filter sees, and roughly where, where
+  // the keypoints say only where its strongest response is
+  Eigen::Index map_grid = 0;
 };
 
 /// Opens the encoder `path` names (by its extension); throws std::invalid_argument naming the

@@ -35,9 +35,9 @@ ImageEncoder::ImageEncoder(Params params) : params_(std::move(params)) {
     throw std::invalid_argument(
         "mean, std and pool are for ONNX encoders; ohprl's own encoder file records its own");
   }
-  own_.channel_means = params_.channel_means;
-  if (is_onnx(params_.encoder) && params_.channel_means) {
-    throw std::invalid_argument("channel_means is for ohprl's own encoder; an ONNX one has pool");
+  own_.map_grid = params_.map_grid;
+  if (is_onnx(params_.encoder) && params_.map_grid != 0) {
+    throw std::invalid_argument("map_grid is for ohprl's own encoder; an ONNX one has pool");
   }
   for (const double d : params_.std) {
     if (!(d > 0)) throw std::invalid_argument("std: positive deviations");

@@ -55,7 +55,7 @@ class ImageEncoder final
     std::vector<double> mean;
     std::vector<double> std;
     std::string pool = "mean";
-    bool channel_means = false;
+    int map_grid = 0;
     template <class V>
     void visit(V& v) {
       v("encoder", encoder,
@@ -69,9 +69,10 @@ class ImageEncoder final
       v("pool", pool,
         Spec("ONNX only: how an [N, C, H, W] output becomes features")
             .one_of({"mean", "spatial_softmax"}));
-      v("channel_means", channel_means,
-        Spec("ohprl's own encoder only: each last-layer map's mean after its keypoints (the "
-             "encoder's id then reads name+means@crc)"));
+      v("map_grid", map_grid,
+        Spec("ohprl's own encoder only: each last-layer map's means over a G x G grid after its "
+             "keypoints (0: none; the encoder's id then reads name+gridG@crc)")
+            .range(0, 64));
     }
   };
   explicit ImageEncoder(Params params);

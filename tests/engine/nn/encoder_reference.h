@@ -11,10 +11,10 @@
 
 namespace ohprl::testing {
 
-/// The features of one H x W x 3 byte image (RGB, rows top to bottom); with `means`, each
-/// last-layer map's mean after the keypoints.
+/// The features of one H x W x 3 byte image (RGB, rows top to bottom); with a `grid`, each
+/// last-layer map's means over grid x grid cells after the keypoints.
 inline std::vector<double> reference_features(const nn::ConvEncoder& encoder,
-                                              const std::uint8_t* rgb, bool means = false) {
+                                              const std::uint8_t* rgb, long grid = 0) {
   const nn::ConvEncoderSpec& spec = encoder.spec();
   long channels = spec.channels, height = spec.height, width = spec.width;
   std::vector<double> x(static_cast<std::size_t>(channels * height * width));
@@ -70,11 +70,25 @@ inline std::vector<double> reference_features(const nn::ConvEncoder& encoder,
     out.push_back(ex / total);
     out.push_back(ey / total);
   }
-  if (means) {
-    for (long c = 0; c < channels; ++c) {
-      double sum = 0;
-      for (long p = 0; p < height * width; ++p) sum += x[c * height * width + p];
-      out.push_back(sum / static_cast<double>(height * width));
+  // cell (gy, gx) holds the rows gy*H/G .. (gy+1)*H/G - 1 and the columns likewise
+  const auto in_cell = [&](long i, long cell, long size) {
+    return cell * size / grid <= i && i < (cell + 1) * size / grid;
+  };
+  for (long c = 0; c < channels; ++c) {
+    for (long gy = 0; gy < grid; ++gy) {
+      for (long gx = 0; gx < grid; ++gx) {
+        double sum = 0;
+        long count = 0;
+        for (long row = 0; row < height; ++row) {
+          for (long column = 0; column < width; ++column) {
+            if (in_cell(row, gy, height) && in_cell(column, gx, width)) {
+              sum += x[(c * height + row) * width + column];
+              ++count;
+            }
+          }
+        }
+        out.push_back(sum / static_cast<double>(count));
+      }
     }
   }
   return out;

@@ -117,34 +117,41 @@ TEST_F(ImageEncoderTest, OwnAndOnnxEncodersGiveTheReferenceFeatures) {
   EXPECT_NE(b->resource<ImageFeatureLayout>().encoder, encoder.id());  // the file's checksum
 }
 
-TEST_F(ImageEncoderTest, ChannelMeansFollowTheKeypointsUnderAnotherId) {
+TEST_F(ImageEncoderTest, GridCellMeansOfTheMapsFollowTheKeypointsUnderAnotherId) {
+  // the small encoder's last maps are 10x8: a 3x3 grid has cells of 3 and 4 rows, 2 and 3 columns
   const nn::ConvEncoder encoder = small_encoder();
   encoder.save(path("small.safetensors"));
   ImageEncoder::Params p;
   p.encoder = path("small.safetensors");
-  p.channel_means = true;
-  auto h = harness(p);
-  h->run();
-  for (std::size_t e = 0; e < 2; ++e) {
-    const std::vector<double>& features = h->component<ImageFeatures>(e).values;
-    ASSERT_EQ(features.size(), 24u);  // 2 cameras x (2 x 4 keypoints + 4 means)
-    for (std::size_t k = 0; k < 2; ++k) {
-      const std::vector<double> expected =
-          reference_features(encoder, h->component<CameraImages>(e).views[k].pixels.data(), true);
-      ASSERT_EQ(expected.size(), 12u);
-      for (std::size_t i = 0; i < 12; ++i) {
-        EXPECT_NEAR(features[12 * k + i], expected[i], 1e-4) << e << " " << k << " " << i;
+  for (const int grid : {1, 3}) {
+    p.map_grid = grid;
+    auto h = harness(p);
+    h->run();
+    const std::size_t per_camera = 8 + 4 * grid * grid;  // 2 x 4 keypoints, 4 maps' cells
+    for (std::size_t e = 0; e < 2; ++e) {
+      const std::vector<double>& features = h->component<ImageFeatures>(e).values;
+      ASSERT_EQ(features.size(), 2 * per_camera);
+      for (std::size_t k = 0; k < 2; ++k) {
+        const std::vector<double> expected =
+            reference_features(encoder, h->component<CameraImages>(e).views[k].pixels.data(), grid);
+        ASSERT_EQ(expected.size(), per_camera);
+        for (std::size_t i = 0; i < per_camera; ++i) {
+          EXPECT_NEAR(features[per_camera * k + i], expected[i], 1e-4)
+              << grid << " " << e << " " << k << " " << i;
+        }
       }
     }
+    // "small@1a2b3c4d" becomes "small+grid3@1a2b3c4d": recorded keypoints alone are refused
+    const std::string id = encoder.id();
+    EXPECT_EQ(h->resource<ImageFeatureLayout>().encoder,
+              "small+grid" + std::to_string(grid) + "@" + id.substr(id.find('@') + 1));
   }
-  const ImageFeatureLayout& layout = h->resource<ImageFeatureLayout>();
-  EXPECT_EQ(layout.cameras[0].size, 12u);
-  // "small@1a2b3c4d" becomes "small+means@1a2b3c4d": recorded keypoints alone are refused
-  const std::string id = encoder.id();
-  EXPECT_EQ(layout.encoder, "small+means@" + id.substr(id.find('@') + 1));
+  p.map_grid = 9;  // more cells than the maps' 8 columns
+  EXPECT_NE(error_of([&] { harness(p); }).find("map_grid: 0 to 8"), std::string::npos);
   nn::write_onnx(path("small.onnx"), nn::encoder_onnx_graph(encoder));
   p.encoder = path("small.onnx");
-  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("channel_means is for ohprl's own encoder"),
+  p.map_grid = 1;
+  EXPECT_NE(error_of([&] { ImageEncoder e(p); }).find("map_grid is for ohprl's own encoder"),
             std::string::npos);
 }
 
