@@ -28,6 +28,7 @@
 
 #include "components/learner.h"
 #include "components/replay.h"
+#include "engine/core/deferred_signals.h"
 #include "engine/nn/gemm.h"
 #include "engine/nn/gemm_backend.h"
 #include "engine/pipeline/pipeline.h"
@@ -164,6 +165,9 @@ int main(int argc, char** argv) {
     t_tbb2.push_back(seconds([&] { tbb2.run->run(kStepsPerRound); }) / kStepsPerRound);
     for (std::size_t b = 0; b < backends.size(); ++b) {
       nn::set_gemm_backend(backends[b]);
+      // the products alone, with signals held back as the learner's update systems hold them
+      // (engine/core/deferred_signals.h): no per-product masking in the reference either
+      const DeferredSignals deferred;
       t_backend[b].push_back(seconds([&] {
                                for (int i = 0; i < kStepsPerRound; ++i) replay.run();
                              }) /

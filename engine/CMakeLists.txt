@@ -6,6 +6,7 @@ add_library(ohprl_core
   core/crc32c.cc
   core/data_registry.cc
   core/declaration.cc
+  core/deferred_signals.cc
   core/errors.cc
   core/phase.cc
   core/system_context.cc

@@ -36,7 +36,7 @@ ohprl_test(engine_core_test
 
 ohprl_test(engine_schedule_test
   SOURCES engine/schedule/schedule_test.cc engine/schedule/executor_test.cc
-          engine/schedule/profiler_test.cc
+          engine/schedule/profiler_test.cc engine/schedule/deferred_signals_test.cc
   LIBS ohprl_schedule ohprl_testing)
 
 ohprl_test(engine_pipeline_test

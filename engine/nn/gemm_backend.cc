@@ -6,9 +6,8 @@
 
 #ifdef OHPRL_HAVE_ONEDNN
 #include <dnnl.h>
-#include <pthread.h>
 
-#include <csignal>
+#include "engine/core/deferred_signals.h"
 // libgomp's, declared here: oneDNN's Debian build threads its products with OpenMP, and the
 // compilers' omp.h differ (clang's comes in another package)
 extern "C" void omp_set_num_threads(int);
@@ -79,19 +78,14 @@ void onednn_sgemm(char trans_a, char trans_b, int m, int n, int k, float alpha, 
   // No signal handler may run on this thread during the product: oneDNN's AVX-512 sgemm kernel
   // points the stack pointer into its heap buffer, so a handler's frame would be written over
   // the heap (oneDNN issue #4845; Ctrl-C during training corrupted it here). Signals that come
-  // meanwhile wait until the product is done; the faults a bug would raise stay deliverable.
-  static const sigset_t asynchronous = [] {
-    sigset_t set;
-    sigfillset(&set);
-    for (int fault : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGABRT}) sigdelset(&set, fault);
-    return set;
-  }();
-  sigset_t before;
-  pthread_sigmask(SIG_BLOCK, &asynchronous, &before);
-  // oneDNN is row-major: the column-major c (m x n) is the row-major c^T = op(b)^T op(a)^T
-  const dnnl_status_t status =
-      dnnl_sgemm(trans_b, trans_a, n, m, k, alpha, b, ldb, a, lda, beta, c, ldc);
-  pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  // meanwhile wait until the product is done (or the learner's system that runs it: then this
+  // only counts the nesting); the faults a bug would raise stay deliverable.
+  dnnl_status_t status;
+  {
+    const DeferredSignals deferred;
+    // oneDNN is row-major: the column-major c (m x n) is the row-major c^T = op(b)^T op(a)^T
+    status = dnnl_sgemm(trans_b, trans_a, n, m, k, alpha, b, ldb, a, lda, beta, c, ldc);
+  }
   if (status != dnnl_success) {
     throw std::runtime_error("oneDNN sgemm failed (status " + std::to_string(int(status)) + ")");
   }

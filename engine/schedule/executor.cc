@@ -1,5 +1,8 @@
 #include "engine/schedule/executor.h"
 
+#include <optional>
+
+#include "engine/core/deferred_signals.h"
 #include "engine/schedule/serial_executor.h"
 #include "engine/schedule/tbb_executor.h"
 
@@ -29,6 +32,10 @@ void run_system(const Schedule& schedule, std::size_t i, World& world, std::uint
   if (!is_due(entry.declaration, tick)) return;
   if (entry.after_reset && !world.any_reset()) return;  // nobody restarted this tick
   SystemContext context(world, schedule.binding(i), tick, worker, parallel_for);
+  // the learner's gradient steps run hundreds of oneDNN products, each of which would otherwise
+  // mask signals itself; they are pure computation, so Ctrl-C waits for the system (a few ms)
+  std::optional<DeferredSignals> deferred;
+  if (entry.declaration.phase == Phase::update) deferred.emplace();
   try {
     if (profiler == nullptr) {
       entry.system->run(context);

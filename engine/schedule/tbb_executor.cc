@@ -3,6 +3,9 @@
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 
+#include <optional>
+
+#include "engine/core/deferred_signals.h"
 #include "engine/schedule/thread_sanitizer.h"
 
 namespace ohprl {
@@ -90,10 +93,14 @@ void TbbExecutor::run(std::size_t n, std::size_t grain,
   // for ThreadSanitizer: the caller's writes before the chunks, the chunks' before the return
   const char begun = 0, ended = 0;
   tsan_release(&begun);
+  // a chunk of a system that holds signals back holds them back on its worker too
+  const bool deferred = DeferredSignals::active();
   oneapi::tbb::this_task_arena::isolate([&] {
     oneapi::tbb::parallel_for(oneapi::tbb::blocked_range<std::size_t>(0, n, grain),
                               [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
                                 tsan_acquire(&begun);
+                                std::optional<DeferredSignals> held;
+                                if (deferred) held.emplace();
                                 chunk(range.begin(), range.end());
                                 tsan_release(&ended);
                               });
