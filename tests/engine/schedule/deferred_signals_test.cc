@@ -29,7 +29,8 @@ bool blocked_here(int signal) {
 }
 
 TEST(DeferredSignals, ASignalWaitsForTheOutermostOneAndFaultsStayDeliverable) {
-  struct sigaction action {}, previous {};
+  struct sigaction action {
+  }, previous{};
   action.sa_handler = count_signal;
   sigemptyset(&action.sa_mask);
   ASSERT_EQ(sigaction(SIGUSR1, &action, &previous), 0);
@@ -62,9 +63,8 @@ class Probe final : public System {
   void declare(Declaration& d) const override { d.in_phase(phase_); }
   void run(SystemContext& context) const override {
     (DeferredSignals::active() ? held : free).fetch_add(1);
-    for_each_index(context.parallel(), 16, [&](std::size_t) {
-      (DeferredSignals::active() ? held : free).fetch_add(1);
-    });
+    for_each_index(context.parallel(), 16,
+                   [&](std::size_t) { (DeferredSignals::active() ? held : free).fetch_add(1); });
   }
   mutable std::atomic<int> held{0}, free{0};
 
@@ -73,8 +73,8 @@ class Probe final : public System {
 };
 
 TEST(Executors, UpdateSystemsAndTheirChunksHoldSignalsBackOnEveryWorkerAndOthersDoNot) {
-  for (const auto& [kind, workers] : {std::pair{ExecutorKind::serial, 1},
-                                      std::pair{ExecutorKind::tbb, 2}}) {
+  for (const auto& [kind, workers] :
+       {std::pair{ExecutorKind::serial, 1}, std::pair{ExecutorKind::tbb, 2}}) {
     auto update = std::make_shared<Probe>(Phase::update);
     auto decide = std::make_shared<Probe>(Phase::decide);
     std::vector<SystemEntry> entries(2);
