@@ -169,6 +169,26 @@ TEST_F(Cli, EncoderFramesWritesWhatEachCameraSeesAsPictures) {
     cv::meanStdDev(picture, mean, spread);
     EXPECT_GT(spread[0] + spread[1] + spread[2], 5.0) << camera;
   }
+  // a camera of its own size, set from the command line: its picture has it, and an encoder
+  // (one image size) refuses to train on the mixed views
+  const std::string side_smaller =
+      " --set 'systems.cameras.params.per_camera=[{camera: side, width: 32, height: 24}]'";
+  const Result sized =
+      ohprl("encoder frames " + pipeline("press_bell_vision.yaml") +
+            " --policy frames_expert --steps 10 --every 10 --out " + out + "/sized" + side_smaller);
+  ASSERT_EQ(sized.code, 0) << sized.output;
+  const cv::Mat side = cv::imread(out + "/sized/tick-000010_side.png");
+  EXPECT_EQ(side.cols, 32);
+  EXPECT_EQ(side.rows, 24);
+  EXPECT_EQ(cv::imread(out + "/sized/tick-000010_front.png").cols, 64);
+  const Result mixed = ohprl("encoder train " + pipeline("press_bell_vision.yaml") +
+                             " --policy frames_expert --steps 10 --epochs 1 --out " + dir_ +
+                             "/mixed.safetensors" + side_smaller);
+  EXPECT_EQ(mixed.code, 2) << mixed.output;
+  EXPECT_NE(mixed.output.find("an encoder trains on images of one size; camera wrist is 64x64, "
+                              "side 32x24"),
+            std::string::npos)
+      << mixed.output;
   const Result none = ohprl("encoder frames " + pipeline("press_bell.yaml") +
                             " --mode evaluate --out " + out);  // the state pipeline: no cameras
   EXPECT_EQ(none.code, 2) << none.output;
