@@ -105,7 +105,6 @@ void ImageEncoder::prepare(SystemContext& context) const {
     b.features.resize(b.views.size() * b.per_image);
   }
   for (ImageFeatures& f : context.write<ImageFeatures>()) f.values.assign(layout.size, 0.0);
-  model.encoder = std::move(encoder);
 }
 
 void ImageEncoder::run(SystemContext& context, const View& data) const {

@@ -27,7 +27,8 @@ namespace ohprl {
 
 class FrozenEncoder;
 
-/// The encoder an image_encoder system loaded in its prepare(), with its scratch (run() writes it).
+/// The encoders an image_encoder system loaded in its prepare(), one batch of cameras each, with
+/// their scratch (run() writes it).
 struct ImageEncoderModel {
   OHPRL_RESOURCE(ImageEncoderModel);
   /// Cameras of one image size, encoded in one call: where each one's features go.
@@ -41,7 +42,6 @@ struct ImageEncoderModel {
     std::vector<const std::uint8_t*> images;  // one entity's, reused every step
     std::vector<double> features;             // the call's output, then copied to the offsets
   };
-  std::shared_ptr<FrozenEncoder> encoder;
   std::vector<Batch> batches;
 };
 

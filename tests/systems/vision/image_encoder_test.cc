@@ -68,6 +68,27 @@ class ImageEncoderTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// One seeded convolution (4 filters, 3x3, ReLU) on 20x16 images, written to `file` as an ONNX
+// network that ends in its feature maps; with any_size its input and output shapes are free.
+nn::ConvEncoder write_conv_only_onnx(const std::string& file, bool any_size) {
+  nn::ConvEncoderSpec spec;
+  spec.name = "conv_only";
+  spec.height = 20;
+  spec.width = 16;
+  spec.layers = {{4, 3, 1, 1, true}};
+  nn::ConvEncoder conv(spec);
+  RandomStream rng(5);
+  conv.initialize(rng);
+  nn::OnnxGraph graph = nn::encoder_onnx_graph(conv);
+  graph.nodes.resize(2);  // Conv, Relu
+  if (any_size) graph.inputs[0].dims = {-1, 3, -1, -1};
+  graph.outputs = {{"conv0.relu", any_size ? std::vector<std::int64_t>{-1, 4, -1, -1}
+                                           : std::vector<std::int64_t>{-1, 4, 20, 16}}};
+  graph.initializers.resize(2);
+  nn::write_onnx(file, graph);
+  return conv;
+}
+
 std::string error_of(const std::function<void()>& f) {
   try {
     f();
@@ -157,19 +178,8 @@ TEST_F(ImageEncoderTest, GridCellMeansOfTheMapsFollowTheKeypointsUnderAnotherId)
 
 TEST_F(ImageEncoderTest, AnOnnxFeatureMapIsPooledByMeanOrSpatialSoftmaxAndTheChosenCamerasKept) {
   // one convolution, no softmax: [N, 4, H, W] out
-  nn::ConvEncoderSpec spec;
-  spec.name = "conv_only";
-  spec.height = 20;
-  spec.width = 16;
-  spec.layers = {{4, 3, 1, 1, true}};
-  nn::ConvEncoder conv(spec);
-  RandomStream rng(5);
-  conv.initialize(rng);
-  nn::OnnxGraph graph = nn::encoder_onnx_graph(conv);
-  graph.nodes.resize(2);  // Conv, Relu
-  graph.outputs = {{"conv0.relu", {-1, 4, 20, 16}}};
-  graph.initializers.resize(2);
-  nn::write_onnx(path("conv.onnx"), graph);
+  const nn::ConvEncoder conv = write_conv_only_onnx(path("conv.onnx"), false);
+  const nn::ConvEncoderSpec& spec = conv.spec();
   ImageEncoder::Params p;
   p.encoder = path("conv.onnx");
   p.cameras = {"front"};
@@ -203,20 +213,8 @@ TEST_F(ImageEncoderTest, AnOnnxFeatureMapIsPooledByMeanOrSpatialSoftmaxAndTheCho
 TEST_F(ImageEncoderTest, CamerasOfDifferentSizesAreEncodedAtTheirOwnSizeInTheLayoutsOrder) {
   // a size-free ONNX network (one convolution, mean-pooled) on wrist and side at 16x20 and front
   // at 24x28 between them: each camera's features are those of the convolution at its size
-  nn::ConvEncoderSpec spec;
-  spec.name = "conv_only";
-  spec.height = 20;
-  spec.width = 16;
-  spec.layers = {{4, 3, 1, 1, true}};
-  nn::ConvEncoder conv(spec);
-  RandomStream rng(5);
-  conv.initialize(rng);
-  nn::OnnxGraph graph = nn::encoder_onnx_graph(conv);
-  graph.nodes.resize(2);                   // Conv, Relu
-  graph.inputs[0].dims = {-1, 3, -1, -1};  // any image size
-  graph.outputs = {{"conv0.relu", {-1, 4, -1, -1}}};
-  graph.initializers.resize(2);
-  nn::write_onnx(path("conv.onnx"), graph);
+  const nn::ConvEncoder conv = write_conv_only_onnx(path("conv.onnx"), true);
+  const nn::ConvEncoderSpec& spec = conv.spec();
   ImageEncoder::Params p;
   p.encoder = path("conv.onnx");
   p.mean = {spec.mean[0], spec.mean[1], spec.mean[2]};
