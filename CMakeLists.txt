@@ -17,6 +17,9 @@ option(OHPRL_TSAN "Build with ThreadSanitizer; the tests are then the threaded s
 option(OHPRL_FUZZ "Build the libFuzzer targets in fuzz/ (clang; with OHPRL_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra)
+# `#pragma omp simd` only (no OpenMP runtime): lets the compiler vectorise the few float
+# reductions it may reorder (engine/nn/mlp.h's LayerNorm statistics)
+add_compile_options(-fopenmp-simd)
 if(OHPRL_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -9,11 +9,16 @@
 //   - the step's GEMM FLOPs (every product the networks ran, recorded through nn::gemm), the
 //     achieved GFLOP/s, the same GEMMs replayed alone on every backend the build has (OpenBLAS,
 //     oneDNN), and the ratio of the step to its GEMMs alone on the backend it ran on (OHPRL_GEMM);
+//   - the same GEMMs replayed on both cores at once (a copy on a second thread): what each
+//     core's products cost while the other core runs its own, against alone;
 //   - the speedup of 2 workers over 1;
 //   - batch-1 policy inference (the mean action, tape reused);
+//   - the products grouped by shape, each group replayed alone (where the product time goes);
 //   - with python3-torch installed, the same step written plainly in PyTorch
 //     (bench/torch_learner_step.py, one thread), and the ratio.
-// Arguments path=value override the learner pipeline (systems.learner.params.batch_blocks=4).
+// Arguments path=value override the learner pipeline (systems.learner.params.batch_blocks=4);
+// --profile=W runs only the tbb learner on W workers for 500 steps, for a profiler
+// (perf record -g ./build/release/bench/learner_bench --profile=2).
 // Goals (issue 18): 2 workers at 6 ms or less per step and at least 9x the PyTorch step; one
 // worker at least 4x PyTorch; each within 1.3x of its GEMMs alone (2 workers: of half of them);
 // batch-1 inference under 15 us.
@@ -24,6 +29,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "components/learner.h"
@@ -122,6 +128,52 @@ double torch_step_ms() {
   return ms;
 }
 
+// The step's products grouped by shape, each group replayed alone on the active backend: which
+// shapes the product time goes to (the small and the thin ones run far below the large ones)
+void print_shapes(const std::vector<nn::GemmShape>& shapes) {
+  struct Group {
+    nn::GemmShape shape;
+    std::vector<nn::GemmShape> members;
+  };
+  std::vector<Group> groups;
+  for (const nn::GemmShape& s : shapes) {
+    const auto same = [&](const Group& g) {
+      return g.shape.op_a == s.op_a && g.shape.op_b == s.op_b && g.shape.m == s.m &&
+             g.shape.n == s.n && g.shape.k == s.k && g.shape.single_precision == s.single_precision;
+    };
+    auto it = std::find_if(groups.begin(), groups.end(), same);
+    if (it == groups.end()) it = groups.insert(groups.end(), Group{s, {}});
+    it->members.push_back(s);
+  }
+  struct Row {
+    std::string label;
+    std::size_t count;
+    double seconds, flops;
+  };
+  std::vector<Row> rows;
+  double total = 0;
+  for (const Group& g : groups) {
+    nn::GemmReplay replay(g.members);
+    replay.run();
+    std::vector<double> t;
+    for (int r = 0; r < 7; ++r) t.push_back(seconds([&] { replay.run(); }));
+    const auto op = [](nn::Op o) { return o == nn::Op::none ? "N" : "T"; };
+    const std::string label = std::string(op(g.shape.op_a)) + op(g.shape.op_b) + " " +
+                              std::to_string(g.shape.m) + "x" + std::to_string(g.shape.n) + "x" +
+                              std::to_string(g.shape.k);
+    rows.push_back({label, g.members.size(), median(t), replay.flops()});
+    total += rows.back().seconds;
+  }
+  std::sort(rows.begin(), rows.end(),
+            [](const Row& a, const Row& b) { return a.seconds > b.seconds; });
+  std::printf("\nthe products by shape (op, m x n x k), each group replayed alone\n");
+  std::printf("%-22s %6s %10s %10s %8s\n", "shape", "count", "ms/step", "GFLOP/s", "share");
+  for (const Row& r : rows) {
+    std::printf("%-22s %6zu %10.3f %10.1f %7.1f%%\n", r.label.c_str(), r.count, 1e3 * r.seconds,
+                r.flops / r.seconds / 1e9, 100 * r.seconds / total);
+  }
+}
+
 const char* verdict(bool met) {
   return met ? "goal met" : "goal MISSED";
 }
@@ -131,8 +183,20 @@ const char* verdict(bool met) {
 
 int main(int argc, char** argv) {
   using namespace ohprl;
+  int profile_workers = 0;
   for (int i = 1; i < argc; ++i) {  // e.g. systems.learner.params.batch_blocks=4
-    user_overrides.push_back(parse_override(argv[i]));
+    const std::string arg = argv[i];
+    if (arg.rfind("--profile=", 0) == 0) {
+      profile_workers = std::atoi(arg.c_str() + 10);
+    } else {
+      user_overrides.push_back(parse_override(arg));
+    }
+  }
+  if (profile_workers > 0) {  // the tbb learner alone, long enough for perf record to sample
+    Learner learner("profile", "tbb", profile_workers);
+    const double s = seconds([&] { learner.run->run(500); });
+    std::printf("500 steps on %d workers: %.2f ms per step\n", profile_workers, s / 500 * 1e3);
+    return 0;
   }
   Learner serial("serial", "serial", 1), tbb1("tbb, 1 worker", "tbb", 1),
       tbb2("tbb, 2 workers", "tbb", 2);
@@ -146,6 +210,10 @@ int main(int argc, char** argv) {
   }
   nn::GemmReplay replay(shapes);
   replay.run();
+  // a second copy, replayed on another thread at the same time: what the products cost each
+  // core while both cores run them (the fair reference for two workers is half of that)
+  nn::GemmReplay other(shapes);
+  other.run();
   // the same products on every backend the build has (the learners run on the active one)
   const nn::GemmBackend active = nn::gemm_backend();
   const std::vector<nn::GemmBackend> backends = nn::available_gemm_backends();
@@ -158,7 +226,7 @@ int main(int argc, char** argv) {
   nn::MlpTape<float> tape;
   net.policy.mean_action(net.params, one_obs, action, tape);
 
-  std::vector<double> t_serial, t_tbb1, t_tbb2, t_infer;
+  std::vector<double> t_serial, t_tbb1, t_tbb2, t_infer, t_pair;
   for (int round = 0; round < kRounds; ++round) {
     t_serial.push_back(seconds([&] { serial.run->run(kStepsPerRound); }) / kStepsPerRound);
     t_tbb1.push_back(seconds([&] { tbb1.run->run(kStepsPerRound); }) / kStepsPerRound);
@@ -174,6 +242,21 @@ int main(int argc, char** argv) {
                              kStepsPerRound);
     }
     nn::set_gemm_backend(active);
+    double t_other = 0, t_this = 0;
+    std::thread beside([&] {
+      const DeferredSignals deferred;
+      t_other = seconds([&] {
+        for (int i = 0; i < kStepsPerRound; ++i) other.run();
+      });
+    });
+    {
+      const DeferredSignals deferred;
+      t_this = seconds([&] {
+        for (int i = 0; i < kStepsPerRound; ++i) replay.run();
+      });
+    }
+    beside.join();
+    t_pair.push_back(std::max(t_this, t_other) / kStepsPerRound);
     constexpr int kCalls = 2000;
     t_infer.push_back(seconds([&] {
                         for (int i = 0; i < kCalls; ++i) {
@@ -206,6 +289,7 @@ int main(int argc, char** argv) {
     const std::string label = std::string("GEMMs alone, ") + nn::gemm_backend_name(backends[b]);
     row(label.c_str(), median(t_backend[b]));
   }
+  row("GEMMs alone, 2 at once", median(t_pair));
   row("serial executor", serial_s);
   row("tbb, 1 worker", tbb1_s);
   row("tbb, 2 workers", tbb2_s);
@@ -217,6 +301,8 @@ int main(int argc, char** argv) {
   std::printf("2 workers:                     %.2f ms (goal 6 ms or less)  %s\n", 1e3 * tbb2_s,
               verdict(tbb2_s <= 6e-3));
   std::printf("2 workers vs 1:                %.2fx faster\n", tbb1_s / tbb2_s);
+  std::printf("the products on both cores at once: %.2fx their time alone on one\n",
+              median(t_pair) / gemm_s);
   std::printf("batch-1 policy inference:      %.2f us (goal under 15 us)  %s\n", 1e6 * infer_s,
               verdict(infer_s < 15e-6));
 
@@ -229,6 +315,8 @@ int main(int argc, char** argv) {
     std::printf("%-18s %14.3f %14.3f %8.2fx\n", schedule.entry(i).name.c_str(), one, two,
                 two > 0 ? one / two : 0.0);
   }
+
+  print_shapes(shapes);
 
   const double torch_ms = torch_step_ms();
   if (torch_ms > 0) {

@@ -35,7 +35,7 @@ class Adam {
   bool step(Parameters<T>& params, const Buffer<T>& gradient,
             const ParallelFor* parallel = nullptr) {
     if (gradient.size() != params.size()) throw std::logic_error("gradient of another layout");
-    if (!chunk(gradient, 0, gradient.size()).allFinite()) {
+    if (!all_finite(gradient)) {
       ++skipped_;
       return false;
     }

@@ -19,7 +19,7 @@ void open_actor_terms(ActorGradient& gradient, std::uint64_t tick, const char* s
 }
 
 bool all_finite(const nn::Buffer<float>& values) {
-  return nn::chunk(values, 0, values.size()).allFinite();
+  return nn::all_finite(values);
 }
 
 }  // namespace ohprl::learn

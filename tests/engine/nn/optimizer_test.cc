@@ -56,6 +56,31 @@ TEST(Adam, ANonFiniteGradientChangesNothingAndIsCounted) {
   }
 }
 
+TEST(AllFinite, FindsOneNanOrInfAnywhereAndPassesEveryFiniteValue) {
+  constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  // finite extremes: the largest (x * 0 must not overflow), the smallest denormal, -0
+  const float extremes[] = {std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
+                            std::numeric_limits<float>::denorm_min(), -0.0f, 1e-30f};
+  for (std::size_t size : {1u, 7u, 16u, 17u, 1000u}) {
+    Buffer<float> values(size + 1, 0.5f);
+    for (std::size_t i = 0; i < size; ++i) values[i + 1] = extremes[i % 5];
+    // from an offset of one float too, so the vector loads start unaligned
+    EXPECT_TRUE(all_finite(values));
+    EXPECT_TRUE(all_finite(values.data() + 1, size));
+    for (float bad : {kNan, kInf, -kInf}) {
+      for (std::size_t at : {std::size_t{0}, size / 2, size - 1}) {
+        Buffer<float> spoiled = values;
+        spoiled[at + 1] = bad;
+        EXPECT_FALSE(all_finite(spoiled)) << bad << " at " << at << " of " << size;
+        EXPECT_FALSE(all_finite(spoiled.data() + 1, size)) << bad << " at " << at;
+      }
+    }
+  }
+  EXPECT_TRUE(all_finite(Buffer<float>{}));
+  EXPECT_FALSE(all_finite(Buffer<double>{1.0, std::numeric_limits<double>::infinity()}));
+}
+
 TEST(Adam, ChunksOnWorkersInAnyOrderGiveTheSerialBits) {
   const ReversedParallelFor reversed;
   Parameters<float> serial = random_parameters(40000, 3), chunked = random_parameters(40000, 3);
