@@ -29,11 +29,38 @@ class Adam {
   /// Applies one step from params' gradients; returns false (and changes nothing) when they
   /// are not all finite. Element-wise, so chunks on `parallel`'s workers give the same bits.
   bool step(Parameters<T>& params, const ParallelFor* parallel = nullptr) {
-    return step(params, params.grads(), parallel);
+    return update(params, params.grads(), parallel, [](std::size_t, std::size_t) {});
   }
   /// The same from a gradient kept apart from the parameters (of their layout).
   bool step(Parameters<T>& params, const Buffer<T>& gradient,
             const ParallelFor* parallel = nullptr) {
+    return update(params, gradient, parallel, [](std::size_t, std::size_t) {});
+  }
+  /// The same step from params' gradients, with then(begin, size) run on each chunk right after
+  /// its update, on the same worker: a target network's Polyak step while the chunk is still in
+  /// that core's cache (as a pass of its own, on 2 workers it took three times as long).
+  template <class Then>
+  bool step_then(Parameters<T>& params, const ParallelFor* parallel, Then&& then) {
+    return update(params, params.grads(), parallel, then);
+  }
+
+  [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
+  [[nodiscard]] std::int64_t skipped() const noexcept { return skipped_; }
+  [[nodiscard]] const Settings& settings() const noexcept { return settings_; }
+  // for checkpoints
+  Buffer<T>& first_moment() noexcept { return first_; }
+  Buffer<T>& second_moment() noexcept { return second_; }
+  [[nodiscard]] const Buffer<T>& first_moment() const noexcept { return first_; }
+  [[nodiscard]] const Buffer<T>& second_moment() const noexcept { return second_; }
+  void set_counts(std::int64_t steps, std::int64_t skipped) noexcept {
+    steps_ = steps;
+    skipped_ = skipped;
+  }
+
+ private:
+  template <class Then>
+  bool update(Parameters<T>& params, const Buffer<T>& gradient, const ParallelFor* parallel,
+              Then&& then) {
     if (gradient.size() != params.size()) throw std::logic_error("gradient of another layout");
     if (!all_finite(gradient)) {
       ++skipped_;
@@ -53,24 +80,11 @@ class Adam {
       m = decay1 * m + keep1 * g;
       v = decay2 * v + keep2 * g * g;
       values -= rate * (m * c1) / ((v * c2).sqrt() + eps);  // Eigen's sqrt vectorises
+      then(begin, size);
     });
     return true;
   }
 
-  [[nodiscard]] std::int64_t steps() const noexcept { return steps_; }
-  [[nodiscard]] std::int64_t skipped() const noexcept { return skipped_; }
-  [[nodiscard]] const Settings& settings() const noexcept { return settings_; }
-  // for checkpoints
-  Buffer<T>& first_moment() noexcept { return first_; }
-  Buffer<T>& second_moment() noexcept { return second_; }
-  [[nodiscard]] const Buffer<T>& first_moment() const noexcept { return first_; }
-  [[nodiscard]] const Buffer<T>& second_moment() const noexcept { return second_; }
-  void set_counts(std::int64_t steps, std::int64_t skipped) noexcept {
-    steps_ = steps;
-    skipped_ = skipped;
-  }
-
- private:
   Settings settings_;
   Buffer<T> first_;
   Buffer<T> second_;

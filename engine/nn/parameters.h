@@ -39,7 +39,7 @@ Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>> chunk(const Buffer<T>& buff
 }
 
 /// Whether every value is finite. x * 0 is 0 for a finite x and NaN for an Inf or a NaN, so one
-/// vectorised sum answers; Eigen's allFinite() tests element by element (16x slower here, and
+/// vectorised sum answers; Eigen's allFinite() tests element by element (9-16x slower here, and
 /// the learner checks every gradient before its step: 0.4 ms an iteration, on one worker).
 template <class T>
 [[nodiscard]] bool all_finite(const T* data, std::size_t size) {
@@ -104,9 +104,14 @@ class Parameters {
   void polyak_from(const Parameters& source, T tau, const ParallelFor* parallel = nullptr) {
     check_same_layout(source);
     for_each_chunk(parallel, size(), [&](std::size_t begin, std::size_t size) {
-      chunk(values_, begin, size) =
-          (T(1) - tau) * chunk(values_, begin, size) + tau * chunk(source.values_, begin, size);
+      polyak_chunk(source, tau, begin, size);
     });
+  }
+  /// The same on [begin, begin + size) only (an optimizer's chunk, while it is in the cache);
+  /// the caller has checked the layouts (check_same_layout).
+  void polyak_chunk(const Parameters& source, T tau, std::size_t begin, std::size_t size) {
+    chunk(values_, begin, size) =
+        (T(1) - tau) * chunk(values_, begin, size) + tau * chunk(source.values_, begin, size);
   }
   void copy_values_from(const Parameters& source) {
     check_same_layout(source);
@@ -121,13 +126,14 @@ class Parameters {
   [[nodiscard]] const Buffer<T>& grads() const noexcept { return grads_; }
   [[nodiscard]] const std::vector<ParameterBlock>& blocks() const noexcept { return blocks_; }
   [[nodiscard]] std::size_t size() const noexcept { return values_.size(); }
-
- private:
+  /// Throws unless `other` has this layout (a target network, an optimizer's moments).
   void check_same_layout(const Parameters& other) const {
     if (other.values_.size() != values_.size()) {
       throw std::logic_error("parameter buffers of different layouts");
     }
   }
+
+ private:
   Buffer<T> values_;
   Buffer<T> grads_;
   std::vector<ParameterBlock> blocks_;

@@ -56,6 +56,7 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
   const Eigen::Index actions = actor.policy.actions();
   const float alpha = temperature.alpha();
 
+  critic.target.check_same_layout(critic.params);  // for the Polyak step on each Adam chunk
   const learn::Execution<float> critic_run{&critic.workspace, context.parallel(), critic.blocks};
   const learn::Execution<float> extra_run{&critic.extra_workspace, context.parallel(),
                                           critic.blocks};
@@ -85,8 +86,11 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
           critic.view(), b, critic.mask, float(params_.alignment_bound),
           float(params_.alignment_weight), critic.params.grads(), extra_run);
     }
-    if (std::isfinite(loss) && critic.optimizer.step(critic.params, context.parallel())) {
-      critic.target.polyak_from(critic.params, float(params_.tau), context.parallel());
+    const auto polyak = [&](std::size_t begin, std::size_t size) {
+      critic.target.polyak_chunk(critic.params, float(params_.tau), begin, size);
+    };
+    if (std::isfinite(loss) &&
+        critic.optimizer.step_then(critic.params, context.parallel(), polyak)) {
       ++critic.updates;
       critic.loss = loss;
     } else {

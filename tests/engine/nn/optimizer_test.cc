@@ -2,8 +2,10 @@
 // chunks on workers giving the serial result bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "engine/core/random.h"
 #include "engine/nn/adam.h"
@@ -91,6 +93,35 @@ TEST(Adam, ChunksOnWorkersInAnyOrderGiveTheSerialBits) {
   }
   EXPECT_EQ(serial.values(), chunked.values());
   EXPECT_EQ(a.second_moment(), b.second_moment());
+}
+
+TEST(Adam, ThenRunsOnEachUpdatedChunkOnceAndAFusedPolyakGivesTheSeparateBits) {
+  const ReversedParallelFor reversed;
+  // 40000 parameters: three chunks of the fixed chunk size, the last one short
+  Parameters<float> apart = random_parameters(40000, 6), fused = random_parameters(40000, 6);
+  Parameters<float> target_apart = random_parameters(40000, 7),
+                    target_fused = random_parameters(40000, 7);
+  Adam<float> a(apart.size(), {}), b(fused.size(), {});
+  for (int t = 0; t < 3; ++t) {
+    ASSERT_TRUE(a.step(apart, &reversed));
+    target_apart.polyak_from(apart, 0.05f, &reversed);
+    std::vector<int> seen(fused.size(), 0);
+    const Buffer<float> before = fused.values();
+    ASSERT_TRUE(b.step_then(fused, &reversed, [&](std::size_t begin, std::size_t size) {
+      // the chunk is already updated when then() sees it
+      EXPECT_NE(fused.values()[begin], before[begin]) << begin;
+      for (std::size_t i = begin; i < begin + size; ++i) ++seen[i];
+      target_fused.polyak_chunk(fused, 0.05f, begin, size);
+    }));
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(seen.size()));
+  }
+  EXPECT_EQ(apart.values(), fused.values());
+  EXPECT_EQ(target_apart.values(), target_fused.values());
+  // a gradient that is not finite: no chunk is updated, so then() never runs
+  fused.grads()[123] = std::numeric_limits<float>::quiet_NaN();
+  int calls = 0;
+  EXPECT_FALSE(b.step_then(fused, &reversed, [&](std::size_t, std::size_t) { ++calls; }));
+  EXPECT_EQ(calls, 0);
 }
 
 TEST(Polyak, MovesTauOfTheWayInAnyChunkOrder) {
