@@ -40,7 +40,7 @@ Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>> chunk(const Buffer<T>& buff
 
 /// Whether every value is finite. x * 0 is 0 for a finite x and NaN for an Inf or a NaN, so one
 /// vectorised sum answers; Eigen's allFinite() tests element by element (9-16x slower here, and
-/// the learner checks every gradient before its step: 0.4 ms an iteration, on one worker).
+/// the learner checks every gradient before its step: 0.2-0.4 ms an iteration, serially).
 template <class T>
 [[nodiscard]] bool all_finite(const T* data, std::size_t size) {
   using Array = Eigen::Array<T, Eigen::Dynamic, 1>;
