@@ -20,6 +20,11 @@ add_compile_options(-Wall -Wextra)
 # `#pragma omp simd` only (no OpenMP runtime): lets the compiler vectorise the few float
 # reductions it may reorder (engine/nn/mlp.h's LayerNorm statistics)
 add_compile_options(-fopenmp-simd)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # clang reports a simd loop it did not vectorise (the fuzz build's -O1 and UBSan checks stop
+  # it); the loop is still correct, only slower, in a build that is not for speed
+  add_compile_options(-Wno-pass-failed)
+endif()
 if(OHPRL_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -152,13 +152,15 @@ void print_shapes(const std::vector<nn::GemmShape>& shapes) {
   };
   std::vector<Row> rows;
   double total = 0;
+  const DeferredSignals deferred;  // as in the learner's update systems and the other replays
   for (const Group& g : groups) {
     nn::GemmReplay replay(g.members);
     replay.run();
     std::vector<double> t;
     for (int r = 0; r < 7; ++r) t.push_back(seconds([&] { replay.run(); }));
     const auto op = [](nn::Op o) { return o == nn::Op::none ? "N" : "T"; };
-    const std::string label = std::string(op(g.shape.op_a)) + op(g.shape.op_b) + " " +
+    const std::string label = std::string(g.shape.single_precision ? "f " : "d ") +
+                              op(g.shape.op_a) + op(g.shape.op_b) + " " +
                               std::to_string(g.shape.m) + "x" + std::to_string(g.shape.n) + "x" +
                               std::to_string(g.shape.k);
     rows.push_back({label, g.members.size(), median(t), replay.flops()});
@@ -166,7 +168,7 @@ void print_shapes(const std::vector<nn::GemmShape>& shapes) {
   }
   std::sort(rows.begin(), rows.end(),
             [](const Row& a, const Row& b) { return a.seconds > b.seconds; });
-  std::printf("\nthe products by shape (op, m x n x k), each group replayed alone\n");
+  std::printf("\nthe products by shape (f/d, op, m x n x k), each group replayed alone\n");
   std::printf("%-22s %6s %10s %10s %8s\n", "shape", "count", "ms/step", "GFLOP/s", "share");
   for (const Row& r : rows) {
     std::printf("%-22s %6zu %10.3f %10.1f %7.1f%%\n", r.label.c_str(), r.count, 1e3 * r.seconds,
@@ -289,7 +291,7 @@ int main(int argc, char** argv) {
     const std::string label = std::string("GEMMs alone, ") + nn::gemm_backend_name(backends[b]);
     row(label.c_str(), median(t_backend[b]));
   }
-  row("GEMMs alone, 2 at once", median(t_pair));
+  row("GEMMs, each of 2 at once", median(t_pair));
   row("serial executor", serial_s);
   row("tbb, 1 worker", tbb1_s);
   row("tbb, 2 workers", tbb2_s);

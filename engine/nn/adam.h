@@ -38,7 +38,8 @@ class Adam {
   }
   /// The same step from params' gradients, with then(begin, size) run on each chunk right after
   /// its update, on the same worker: a target network's Polyak step while the chunk is still in
-  /// that core's cache (as a pass of its own, on 2 workers it took three times as long).
+  /// that core's cache (docs/performance.md: on 2 workers the separate pass read what the other
+  /// core had just written).
   template <class Then>
   bool step_then(Parameters<T>& params, const ParallelFor* parallel, Then&& then) {
     return update(params, params.grads(), parallel, then);

@@ -204,8 +204,8 @@ class Mlp {
   // LayerNorm's mean and 1 / std of columns [first, first + group) of z, group <= 4, in two
   // passes (the mean, then the squared deviations). The four columns' sums run in one loop: one
   // column's sum alone waits on its own additions, four keep the vector units busy (the
-  // forward pass a fifth faster). Missing columns of a short group repeat the last one, so a
-  // column's statistics are the same bits wherever the group boundaries fall.
+  // forward pass a fifth faster). Missing lanes of a short group read the last column again,
+  // so no lane reads past the batch; every lane runs the same loop.
   static void column_statistics(const Matrix<T>& z, Eigen::Index first, Eigen::Index group,
                                 std::array<T, kStatisticsGroup>& mean,
                                 std::array<T, kStatisticsGroup>& inv_std) {
@@ -248,8 +248,9 @@ class Mlp {
     }
   }
 
-  // d: d(loss)/d(activation output) in, d(loss)/d(W x + b) out, column by column; the bias
-  // (and LayerNorm's scale and shift) gradients are summed into sink on the way
+  // d: d(loss)/d(activation output) in, d(loss)/d(W x + b) out, four columns at a time; the
+  // bias (and LayerNorm's scale and shift) gradients are summed into sink on the way, in
+  // column order for each
   void activate_normalize_backward(const Parameters<T>& params, T* sink, const Layer& l,
                                    const typename MlpTape<T>::Hidden& h, Matrix<T>& d) const {
     const T features = T(d.rows());
