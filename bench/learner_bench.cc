@@ -303,8 +303,6 @@ int main(int argc, char** argv) {
   std::printf("2 workers:                     %.2f ms (goal 6 ms or less)  %s\n", 1e3 * tbb2_s,
               verdict(tbb2_s <= 6e-3));
   std::printf("2 workers vs 1:                %.2fx faster\n", tbb1_s / tbb2_s);
-  std::printf("the products on both cores at once: %.2fx their time alone on one\n",
-              median(t_pair) / gemm_s);
   std::printf("batch-1 policy inference:      %.2f us (goal under 15 us)  %s\n", 1e6 * infer_s,
               verdict(infer_s < 15e-6));
 

@@ -18,8 +18,4 @@ void open_actor_terms(ActorGradient& gradient, std::uint64_t tick, const char* s
   }
 }
 
-bool all_finite(const nn::Buffer<float>& values) {
-  return nn::all_finite(values);
-}
-
 }  // namespace ohprl::learn

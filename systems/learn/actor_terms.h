@@ -13,7 +13,4 @@ namespace ohprl::learn {
 /// means nothing applied it: a RuntimeError naming `system` says to add actor_step.
 void open_actor_terms(ActorGradient& gradient, std::uint64_t tick, const char* system);
 
-/// Whether every value of a buffer is finite.
-[[nodiscard]] bool all_finite(const nn::Buffer<float>& values);
-
 }  // namespace ohprl::learn

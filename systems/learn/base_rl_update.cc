@@ -107,7 +107,7 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
       {&gradient.actor_workspace, context.parallel(), gradient.blocks}, params_.actor_q == "min");
   if (gradient.state == ActorGradient::State::refused) {
     // a term before this one failed: the iteration takes no actor step
-  } else if (!std::isfinite(actor_loss) || !learn::all_finite(gradient.values)) {
+  } else if (!std::isfinite(actor_loss) || !nn::all_finite(gradient.values)) {
     std::fill(gradient.values.begin(), gradient.values.end(), 0.0f);
     gradient.state = ActorGradient::State::refused;  // no step, and nothing left for later
     ++gradient.skipped;

@@ -22,7 +22,7 @@ void CostActorUpdate::run(SystemContext& context, const View& data) const {
   const float loss = learn::cost_actor_loss(
       actor.view(), cost.view(), last.obs, gradient.guided_noise, gradient.values,
       {&gradient.guided_workspace, context.parallel(), gradient.blocks});
-  if (std::isfinite(loss) && learn::all_finite(gradient.values)) {
+  if (std::isfinite(loss) && nn::all_finite(gradient.values)) {
     gradient.preference_actor_loss = loss;
     gradient.state = ActorGradient::State::ready;
   } else {

@@ -32,7 +32,7 @@ void GateGuidedActorUpdate::run(SystemContext& context, const View& data) const 
           : learn::preference_actor_loss(actor.view(), float(params_.fixed_beta), prefs,
                                          float(params_.lambda_pref), gradient.guided_noise,
                                          gradient.values, 1e-6f, float(params_.weak_weight), run);
-  if (std::isfinite(loss) && learn::all_finite(gradient.values)) {
+  if (std::isfinite(loss) && nn::all_finite(gradient.values)) {
     gradient.preference_actor_loss = loss;
     gradient.state = ActorGradient::State::ready;
   } else {

@@ -22,7 +22,7 @@ void LagrangianActorUpdate::run(SystemContext& context, const View& data) const 
   const float loss = learn::lagrangian_actor_loss(
       actor.view(), data.get<CriticNetworks>().view(), obs, m.expert_mean, m.lambda,
       gradient.values, 1e-6f, {&gradient.actor_workspace, context.parallel(), gradient.blocks});
-  if (std::isfinite(loss) && learn::all_finite(gradient.values)) {
+  if (std::isfinite(loss) && nn::all_finite(gradient.values)) {
     gradient.actor_loss = loss;
     gradient.state = ActorGradient::State::ready;
   } else {
