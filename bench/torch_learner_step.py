@@ -3,10 +3,12 @@
 
 Same sizes and the same work per step as pipelines/learn/ohp_learner.yaml at the reference size:
 two batches of 256 (128 online + 128 preference) sampled from buffers of 5000, two critic updates
-(ensemble of 2, min target, entropy backup, Polyak 0.005), the actor loss on the last batch with
-its gradient handed to the gate-guided term, the temperature, the online gate, the preference gate
-and one actor step. MLPs 256x256, LayerNorm then tanh, float32, one thread. The critics are frozen
-while the actor's loss is differentiated (the usual PyTorch SAC idiom), so no wasted gradients.
+(ensemble of 2, min target, entropy backup, Polyak 0.005), the actor loss on the last batch, the
+temperature, the online gate, the preference gate and the gate-guided term, with one actor sample
+on the last batch serving the actor loss, the gate's a~_w and the guided term, and one backward
+and one actor step for both actor terms (as ohprl's kept sample). MLPs 256x256, LayerNorm then
+tanh, float32, one thread. The critics are frozen while the actor's loss is differentiated (the
+usual PyTorch SAC idiom), so no wasted gradients.
 
 Prints torch_ms_per_step=<median ms>. Needs Debian's python3-torch (run with /usr/bin/python3).
 """
@@ -96,11 +98,13 @@ def main():
                     t.mul_(1 - TAU).add_(c, alpha=TAU)
 
         last = batches[-1]
+        half = BATCH // 2
         critics.requires_grad_(False)
+        # one sample on the last batch serves the actor's loss, the preference gate's a~_w and
+        # the gate-guided term, differentiated once (as ohprl's kept sample)
         action, log_prob = actor.sample(last["obs"])
-        actor_loss = alpha * log_prob.mean() - q_values(critics, last["obs"], action).mean()
-        actor_opt.zero_grad()
-        actor_loss.backward()  # kept: the gate-guided term adds to it below
+        q = q_values(critics, last["obs"], action)
+        actor_loss = alpha * log_prob.mean() - q.mean()
 
         entropy = -log_prob.detach().mean()
         rho_loss = F.softplus(rho) * (entropy - TARGET_ENTROPY)
@@ -108,17 +112,14 @@ def main():
         rho_loss.backward()
         rho_opt.step()
 
-        half = BATCH // 2
         gate_loss = torch.sigmoid(gate(last["obs"][:half])).pow(2).mean()  # online gate
         gate_opt.zero_grad()
         gate_loss.backward()
         gate_opt.step()
 
         p_obs, p_action = last["obs"][half:], last["action"][half:]
-        with torch.no_grad():  # preference gate target
-            proposal, _ = actor.sample(p_obs)
-            advantage = (q_values(critics, p_obs, p_action).mean(0) -
-                         q_values(critics, p_obs, proposal).mean(0))
+        with torch.no_grad():  # preference gate target, a~_w the shared sample
+            advantage = q_values(critics, p_obs, p_action).mean(0) - q[:, half:].mean(0)
             target = torch.sigmoid(advantage)
         gate_loss = (torch.sigmoid(gate(p_obs)).squeeze(-1) - target).pow(2).mean()
         gate_opt.zero_grad()
@@ -128,10 +129,11 @@ def main():
 
         with torch.no_grad():
             beta = torch.sigmoid(gate(p_obs)).squeeze(-1)
-        guided, _ = actor.sample(p_obs)  # gate-guided actor term, added to the base gradient
+        guided = action[half:]  # gate-guided actor term on the same sample
         guided_loss = LAMBDA * (beta * ((guided - p_action).norm(dim=-1) -
                                         (guided - last["weak"]).norm(dim=-1))).mean()
-        guided_loss.backward()
+        actor_opt.zero_grad()
+        (actor_loss + guided_loss).backward()
         actor_opt.step()
 
     for _ in range(5):

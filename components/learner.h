@@ -70,8 +70,11 @@ struct ActorNetwork {
 /// The actor's gradient of this learner iteration, kept apart from the actor: each module that
 /// adds a term to the actor's loss (base_rl_update: alpha log pi - Q; gate_guided_actor_update:
 /// lambda_pref times the gated preference term) adds its gradient here, and actor_step applies
-/// the sum in one Adam step and clears it. The schedule orders them: every writer of this
-/// resource runs before actor_step, which writes the actor.
+/// the sum in one Adam step and clears it. base_rl_update's term stays a kept sample (its
+/// d loss / d a on the last batch): the guided term adds to it on the same states and the
+/// preference gate reads its actions' values, so actor_step runs one backward for both terms.
+/// The schedule orders them: every writer of this resource runs before actor_step, which writes
+/// the actor.
 struct ActorGradient {
   OHPRL_RESOURCE(ActorGradient);
   ActorGradient(std::size_t size, int blocks);
@@ -86,7 +89,14 @@ struct ActorGradient {
   std::uint64_t tick = 0;   // the learner tick its terms were added at
   int blocks = 1;           // column blocks of a batch (LearnerConfig)
   nn::Buffer<float> saved;  // scratch: the sum before a term, restored when that term fails
-  learn::LossWorkspace<float> actor_workspace, guided_workspace;  // scratch of the two losses
+  // base_rl_update's actor sample on the last batch, its tapes in actor_workspace: the terms on
+  // those states add to its d loss / d a, and actor_step runs the one backward (KeptSample)
+  learn::KeptSample<float> kept;
+  std::uint64_t kept_tick = 0;           // the learner tick it was sampled at
+  std::int64_t kept_critic_updates = 0;  // CriticNetworks::updates then (its q_mean's critics)
+  nn::Matrix<float> kept_saved;          // scratch: its d loss / d a before a term
+  learn::LossWorkspace<float> actor_workspace;  // the kept tapes: nothing else may use it
+  learn::LossWorkspace<float> term_workspace;   // scratch of every other term's loss
   nn::Matrix<float> actor_noise, guided_noise;  // scratch: each term's reparameterisation noise
   std::int64_t skipped = 0;                     // terms refused
   // what the last terms measured

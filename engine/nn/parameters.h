@@ -51,6 +51,10 @@ template <class T>
 [[nodiscard]] bool all_finite(const Buffer<T>& buffer) {
   return all_finite(buffer.data(), buffer.size());
 }
+template <class T>
+[[nodiscard]] bool all_finite(const Matrix<T>& matrix) {
+  return all_finite(matrix.data(), static_cast<std::size_t>(matrix.size()));
+}
 
 /// Calls body(begin, size) over [0, n) in chunks of a fixed size, on `parallel`'s workers when
 /// given. The chunks do not depend on the worker count.

@@ -102,17 +102,22 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
   const learn::Transitions<float>& last = batch.batches.back();
   learn::fill_normal(context.rng_global(kActorStream), actions, last.size(), gradient.actor_noise);
   float entropy = 0;
-  const float actor_loss = learn::actor_loss(
-      actor.view(), critic.view(), last.obs, alpha, gradient.actor_noise, gradient.values, &entropy,
+  // the forward only: the later terms on these states add to the kept sample, and actor_step
+  // differentiates the actor once for all of them
+  const float actor_loss = learn::actor_loss_kept(
+      actor.view(), critic.view(), last.obs, alpha, gradient.actor_noise, gradient.kept, &entropy,
       {&gradient.actor_workspace, context.parallel(), gradient.blocks}, params_.actor_q == "min");
   if (gradient.state == ActorGradient::State::refused) {
-    // a term before this one failed: the iteration takes no actor step
-  } else if (!std::isfinite(actor_loss) || !nn::all_finite(gradient.values)) {
+    gradient.kept.tapes = nullptr;  // a term before this one failed: no actor step
+  } else if (!std::isfinite(actor_loss) || !nn::all_finite(gradient.kept.d_action)) {
+    gradient.kept.tapes = nullptr;
     std::fill(gradient.values.begin(), gradient.values.end(), 0.0f);
     gradient.state = ActorGradient::State::refused;  // no step, and nothing left for later
     ++gradient.skipped;
   } else {
     gradient.state = ActorGradient::State::ready;
+    gradient.kept_tick = context.tick();
+    gradient.kept_critic_updates = critic.updates;
     gradient.actor_loss = actor_loss;
     gradient.entropy = entropy;
   }

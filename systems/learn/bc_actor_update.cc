@@ -18,7 +18,7 @@ void BcActorUpdate::run(SystemContext& context, const View& data) const {
   const learn::Transitions<float>& prefs = batch.preference_part;
   const float loss =
       learn::mean_imitation_loss(actor.view(), prefs.obs, prefs.action, gradient.values,
-                                 {&gradient.guided_workspace, context.parallel(), gradient.blocks});
+                                 {&gradient.term_workspace, context.parallel(), gradient.blocks});
   if (std::isfinite(loss) && nn::all_finite(gradient.values)) {
     gradient.actor_loss = loss;
     gradient.state = ActorGradient::State::ready;

@@ -531,6 +531,7 @@ void load_checkpoint(const std::string& path, World& world) {
     commit.push_back([&gradient] {
       std::fill(gradient.values.begin(), gradient.values.end(), 0.0f);
       gradient.state = ActorGradient::State::empty;
+      gradient.kept.tapes = nullptr;
     });
   }
   if (world.has<OnlineBuffer>())

@@ -21,7 +21,7 @@ void CostActorUpdate::run(SystemContext& context, const View& data) const {
                      gradient.guided_noise);
   const float loss = learn::cost_actor_loss(
       actor.view(), cost.view(), last.obs, gradient.guided_noise, gradient.values,
-      {&gradient.guided_workspace, context.parallel(), gradient.blocks});
+      {&gradient.term_workspace, context.parallel(), gradient.blocks});
   if (std::isfinite(loss) && nn::all_finite(gradient.values)) {
     gradient.preference_actor_loss = loss;
     gradient.state = ActorGradient::State::ready;

@@ -21,7 +21,7 @@ void LagrangianActorUpdate::run(SystemContext& context, const View& data) const 
   learn::multiplier_values(m, obs);
   const float loss = learn::lagrangian_actor_loss(
       actor.view(), data.get<CriticNetworks>().view(), obs, m.expert_mean, m.lambda,
-      gradient.values, 1e-6f, {&gradient.actor_workspace, context.parallel(), gradient.blocks});
+      gradient.values, 1e-6f, {&gradient.term_workspace, context.parallel(), gradient.blocks});
   if (std::isfinite(loss) && nn::all_finite(gradient.values)) {
     gradient.actor_loss = loss;
     gradient.state = ActorGradient::State::ready;

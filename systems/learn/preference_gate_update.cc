@@ -14,16 +14,24 @@ void PreferenceGateUpdate::run(SystemContext& context, const View& data) const {
   GateNetwork& gate = data.get<GateNetwork>();
   const learn::Transitions<float>& prefs = batch.preference_part;
   gate.params.zero_grad();
-  learn::fill_normal(context.rng_global(), actor.policy.actions(), prefs.size(), gate.noise);
   float mean_beta = 0;
   const learn::Execution<float> run{&gate.preference_workspace, context.parallel(), gate.blocks};
+  const ActorGradient& gradient = data.get<ActorGradient>();
   const bool constant = params_.target == "constant";
-  const float loss =
-      constant
-          ? learn::gate_regression_loss(gate.view(), prefs.obs, float(params_.constant_target),
-                                        gate.params.grads(), &mean_beta, run)
-          : learn::preference_gate_loss(gate.view(), actor.view(), critic.view(), prefs, gate.noise,
-                                        gate.params.grads(), &gate.target, &mean_beta, run);
+  const bool kept = gradient.kept.kept() && gradient.kept_tick == context.tick() &&
+                    gradient.kept_critic_updates == critic.updates;
+  float loss = 0;
+  if (constant) {
+    loss = learn::gate_regression_loss(gate.view(), prefs.obs, float(params_.constant_target),
+                                       gate.params.grads(), &mean_beta, run);
+  } else if (kept) {
+    loss = learn::preference_gate_loss(gate.view(), critic.view(), gradient.kept, batch.online,
+                                       prefs, gate.params.grads(), &gate.target, &mean_beta, run);
+  } else {
+    learn::fill_normal(context.rng_global(), actor.policy.actions(), prefs.size(), gate.noise);
+    loss = learn::preference_gate_loss(gate.view(), actor.view(), critic.view(), prefs, gate.noise,
+                                       gate.params.grads(), &gate.target, &mean_beta, run);
+  }
   if (std::isfinite(loss) && gate.optimizer.step(gate.params, context.parallel())) {
     gate.preference_loss = loss;
     gate.beta_preference = mean_beta;

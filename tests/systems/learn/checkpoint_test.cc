@@ -463,6 +463,8 @@ TEST(ActorGradientHandOff, EveryIterationTakesExactlyOneActorStepOnTheSumOfItsTe
   EXPECT_EQ(actor.optimizer.steps(), 3);
   const ActorGradient& gradient = run->world().resource<ActorGradient>();
   EXPECT_EQ(gradient.state, ActorGradient::State::empty);
+  EXPECT_FALSE(gradient.kept.kept()) << "base's kept sample was differentiated and spent";
+  EXPECT_EQ(gradient.skipped, 0);
   for (float g : gradient.values) ASSERT_EQ(g, 0.0f) << "actor_step clears what it applied";
 }
 

@@ -164,7 +164,16 @@ TEST(BaseRlUpdate, StepsTheCriticsPolyaksTheirTargetsAndAddsTheActorsTermWithout
   (void)learn::actor_loss(h.resource<ActorNetwork>().view(), critic.view(),
                           h.resource<LearnerBatch>().batches.back().obs, alpha, noise, expected,
                           &entropy);
-  EXPECT_EQ(g.values, expected);
+  // kept for the guided term: nothing is differentiated until actor_step's one backward
+  for (float v : g.values) ASSERT_EQ(v, 0.0f);
+  ASSERT_TRUE(g.kept.kept());
+  EXPECT_EQ(g.kept_tick, 0u);
+  EXPECT_EQ(g.kept_critic_updates, 2);
+  ActorGradient& kept = h.resource<ActorGradient>();
+  nn::Buffer<float> differentiated(g.values.size(), 0.0f);
+  learn::backward_kept(h.resource<ActorNetwork>().view(), kept.kept, differentiated,
+                       {&kept.actor_workspace, nullptr, kept.blocks});
+  EXPECT_EQ(differentiated, expected);
   EXPECT_FLOAT_EQ(static_cast<float>(g.entropy), entropy);
   // the temperature moved toward the target entropy (-0.5 per dimension here)
   const float rho1 = h.resource<Temperature>().param.values()[0];
@@ -278,6 +287,106 @@ TEST(GateGuidedActorUpdate, MovesTheMeanTowardThePreferredActionInProportionToBe
   EXPECT_LT(std::sqrt(shut_norm), 1e-4 * std::sqrt(open_norm)) << "a closed gate adds nothing";
 }
 
+// base_rl_update's kept sample on the batch, as it leaves it for the terms after it: tick 0,
+// d loss / d a by the actor loss
+void keep_base_sample(SystemHarness& h) {
+  ActorGradient& g = h.resource<ActorGradient>();
+  const LearnerBatch& batch = h.resource<LearnerBatch>();
+  nn::Matrix<float> noise;
+  learn::fill_normal(stream(h, "base", 0, 1u << 20), kAct, kBatch, noise);
+  (void)learn::actor_loss_kept(h.resource<ActorNetwork>().view(),
+                               h.resource<CriticNetworks>().view(), batch.batches.back().obs, 0.1f,
+                               noise, g.kept, static_cast<float*>(nullptr),
+                               {&g.actor_workspace, nullptr, g.blocks});
+  g.kept_tick = 0;
+  g.kept_critic_updates = h.resource<CriticNetworks>().updates;
+  g.tick = 0;
+  g.state = ActorGradient::State::ready;
+}
+
+TEST(GateGuidedActorUpdate, OnBasesKeptSampleAddsItsActionGradientOnThePreferenceColumnsOnly) {
+  GateGuidedActorUpdate::Params p;
+  p.lambda_pref = 2.0;
+  SystemHarness h(std::make_shared<const GateGuidedActorUpdate>(p), 0, 0, "guided",
+                  [](World& w) { learner_resources(w); });
+  keep_base_sample(h);
+  const ActorGradient& g = h.resource<ActorGradient>();
+  const nn::Matrix<float> before = g.kept.d_action;
+  h.run();
+  ASSERT_TRUE(g.kept.kept()) << "left for actor_step";
+  EXPECT_EQ(g.skipped, 0);
+  for (float v : g.values) ASSERT_EQ(v, 0.0f) << "the backward is actor_step's";
+  // by hand: lambda / P beta(s) (unit(a - a_p) - unit(a - a_w)) on preference column j
+  const LearnerBatch& batch = h.resource<LearnerBatch>();
+  const Eigen::Index online = batch.online;
+  nn::GateTape<float> tape;
+  const GateNetwork& gate = h.resource<GateNetwork>();
+  gate.gate.forward(gate.params, batch.preference_part.obs, tape);
+  const auto prefs = static_cast<float>(batch.preference);
+  double guided = 0;
+  for (Eigen::Index c = 0; c < kBatch; ++c) {
+    if (c < online) {
+      ASSERT_EQ(g.kept.d_action(0, c), before(0, c)) << "online column " << c;
+      continue;
+    }
+    const Eigen::Index j = c - online;
+    const float a = g.kept.action(0, c);
+    const float to_p = a - batch.preference_part.action(0, j);
+    const float to_w = a - batch.preference_part.weak_action(0, j);
+    const float weight = 2.0f / prefs * tape.beta(0, j);
+    const float by_hand =
+        weight * (to_p / std::sqrt(to_p * to_p + 1e-12f) - to_w / std::sqrt(to_w * to_w + 1e-12f));
+    EXPECT_NEAR(g.kept.d_action(0, c) - before(0, c), by_hand, 1e-5f) << c;
+    guided += weight * (std::abs(to_p) - std::abs(to_w));
+  }
+  EXPECT_NEAR(g.preference_actor_loss, guided, 1e-5);
+}
+
+TEST(GateGuidedActorUpdate, ANonFiniteTermOnTheKeptSampleLeavesBasesTermAsItWas) {
+  SystemHarness h(std::make_shared<const GateGuidedActorUpdate>(GateGuidedActorUpdate::Params{}), 0,
+                  0, "guided", [](World& w) {
+                    learner_resources(w);
+                    w.resource<LearnerBatch>().preference_part.weak_action(0, 3) = NAN;
+                  });
+  keep_base_sample(h);
+  const ActorGradient& g = h.resource<ActorGradient>();
+  const nn::Matrix<float> before = g.kept.d_action;
+  h.run();
+  EXPECT_EQ(g.skipped, 1);
+  EXPECT_EQ(g.state, ActorGradient::State::ready) << "the step goes on with base's term";
+  EXPECT_TRUE((g.kept.d_action.array() == before.array()).all());
+  EXPECT_TRUE(nn::all_finite(g.kept.d_action));
+}
+
+TEST(PreferenceGateUpdate, ReadsTheKeptSamplesValueWhileTheCriticsHaveNotSteppedSinceIt) {
+  const auto target_after_one_step = [](bool critics_stepped) {
+    SystemHarness h(std::make_shared<const PreferenceGateUpdate>(PreferenceGateUpdate::Params{}), 0,
+                    0, "preference_gate", [](World& w) { learner_resources(w); });
+    keep_base_sample(h);
+    ActorGradient& g = h.resource<ActorGradient>();
+    g.kept.q_mean.setConstant(-3.0f);  // a value the critics would not give
+    if (critics_stepped) g.kept_critic_updates = 7;
+    h.run();
+    return h.resource<GateNetwork>().target;
+  };
+  const nn::Matrix<float> on_kept = target_after_one_step(false);
+  const nn::Matrix<float> own = target_after_one_step(true);
+  // by hand: sigma(mean_i Q_i(s, a_p) + 3) on each preference state
+  SystemHarness h(std::make_shared<const PreferenceGateUpdate>(PreferenceGateUpdate::Params{}), 0,
+                  0, "preference_gate", [](World& w) { learner_resources(w); });
+  const CriticNetworks& critic = h.resource<CriticNetworks>();
+  const LearnerBatch& batch = h.resource<LearnerBatch>();
+  nn::CriticTapes<float> preferred;
+  critic.ensemble.forward(critic.params, batch.preference_part.obs, batch.preference_part.action,
+                          preferred);
+  ASSERT_EQ(on_kept.cols(), batch.preference);
+  for (Eigen::Index j = 0; j < on_kept.cols(); ++j) {
+    const double advantage = preferred.q.col(j).mean() + 3.0;
+    EXPECT_NEAR(on_kept(0, j), 1.0 / (1.0 + std::exp(-advantage)), 1e-5) << j;
+    EXPECT_GT(std::abs(own(0, j) - on_kept(0, j)), 1e-3) << "its own sample once they stepped";
+  }
+}
+
 TEST(ActorStep, AppliesTheSummedGradientInOneAdamStepAndClearsIt) {
   SystemHarness h(std::make_shared<const ActorStep>(NoParams{}), 0, 0, "actor_step",
                   [](World& w) { learner_resources(w); });
@@ -303,6 +412,28 @@ TEST(ActorStep, AppliesTheSummedGradientInOneAdamStepAndClearsIt) {
   EXPECT_EQ(actor.params.values(), by_hand.values());
   EXPECT_EQ(actor.iterations, 2);
   EXPECT_EQ(g.values[0], 0.0f);
+}
+
+TEST(ActorStep, DifferentiatesAKeptSampleOnceBeforeItsStep) {
+  SystemHarness h(std::make_shared<const ActorStep>(NoParams{}), 0, 0, "actor_step",
+                  [](World& w) { learner_resources(w); });
+  keep_base_sample(h);
+  ActorNetwork& actor = h.resource<ActorNetwork>();
+  const ActorGradient& g = h.resource<ActorGradient>();
+  // by hand: the actor loss differentiated at once on the same noise, then Adam
+  nn::Matrix<float> noise;
+  learn::fill_normal(stream(h, "base", 0, 1u << 20), kAct, kBatch, noise);
+  nn::Buffer<float> expected(actor.params.size(), 0.0f);
+  (void)learn::actor_loss(actor.view(), h.resource<CriticNetworks>().view(),
+                          h.resource<LearnerBatch>().batches.back().obs, 0.1f, noise, expected);
+  nn::Parameters<float> by_hand = actor.params;
+  nn::Adam<float> adam = actor.optimizer;
+  ASSERT_TRUE(adam.step(by_hand, expected));
+  h.run();
+  EXPECT_EQ(actor.params.values(), by_hand.values());
+  EXPECT_FALSE(g.kept.kept()) << "spent";
+  EXPECT_EQ(g.state, ActorGradient::State::empty);
+  EXPECT_EQ(g.skipped, 0);
 }
 
 TEST(PolicyPublish, CopiesTheActorVersionedByItsIterations) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "engine/learn/ohp_losses.h"
@@ -192,6 +193,130 @@ TEST(LossGradient, GateGuidedActorWithADetachedGate) {
   f.gate_params.zero_grad();
   (void)preference_actor_loss(f.pi, f.beta, f.batch, 0.7, f.noise, f.actor_params.grads());
   for (double g : f.gate_params.grads()) EXPECT_EQ(g, 0.0);
+}
+
+// base_rl_update keeps its actor sample for the guided term and the preference gate: the
+// combined loss alpha log pi(a|s) - mean Q(s, a) + lambda mean_p beta (||a - a_p|| - ||a - a_w||)
+// with one a per state. Its one backward must equal the two terms differentiated apart on the
+// same noise, and the finite differences of their sum.
+double combined_actor_loss(Fixture& f, Eigen::Index first, KeptSample<double>& kept,
+                           LossWorkspace<double>& tapes, LossWorkspace<double>& scratch,
+                           const ParallelFor* parallel, int blocks, double* guided = nullptr) {
+  Transitions<double> prefs;
+  f.batch.slice(first, kBatch - first, prefs);
+  const Execution<double> sample_run{&tapes, parallel, blocks};
+  const double base =
+      actor_loss_kept(f.pi, f.q, f.batch.obs, 0.3, f.noise, kept, kNoStatistic, sample_run);
+  const double term = preference_actor_loss(kept, first, f.beta, prefs, 0.7, 1e-6, 1.0,
+                                            Execution<double>{&scratch, parallel, blocks});
+  backward_kept(f.pi, kept, f.actor_params.grads(), sample_run);
+  if (guided != nullptr) *guided = term;
+  return base + term;
+}
+
+TEST(LossGradient, OneKeptSampleServesTheActorLossAndTheGuidedTermInOneBackward) {
+  const nn::testing::ReversedParallelFor reversed;
+  for (const Eigen::Index first : {Eigen::Index(0), Eigen::Index(3), Eigen::Index(5)}) {
+    for (const int blocks : {1, 4}) {
+      Fixture f;
+      KeptSample<double> kept;
+      LossWorkspace<double> tapes, term;
+      auto loss = [&] {
+        f.actor_params.zero_grad();
+        return combined_actor_loss(f, first, kept, tapes, term, &reversed, blocks);
+      };
+      const double combined = loss();
+      const Buffer<double> together = f.actor_params.grads();
+      EXPECT_FALSE(kept.kept()) << "the backward spends the sample";
+      expect_gradient(f.actor_params.values(), together, loss, "combined actor");
+
+      // the two terms apart, the guided one on the same noise columns
+      Transitions<double> prefs;
+      f.batch.slice(first, kBatch - first, prefs);
+      const Matrix<double> pref_noise = f.noise.rightCols(kBatch - first);
+      f.actor_params.zero_grad();
+      const double apart =
+          actor_loss(f.pi, f.q, f.batch.obs, 0.3, f.noise, f.actor_params.grads()) +
+          preference_actor_loss(f.pi, f.beta, prefs, 0.7, pref_noise, f.actor_params.grads());
+      EXPECT_NEAR(combined, apart, 1e-12) << first << " " << blocks;
+      for (std::size_t i = 0; i < together.size(); ++i) {
+        ASSERT_NEAR(together[i], f.actor_params.grads()[i], 1e-12) << first << " " << blocks;
+      }
+      for (double g : f.gate_params.grads()) EXPECT_EQ(g, 0.0);
+      for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
+    }
+  }
+}
+
+TEST(LossGradient, TheKeptSampleIsSpentByItsBackwardAndRefusesAnotherWorkspace) {
+  Fixture f;
+  KeptSample<double> kept;
+  LossWorkspace<double> tapes, other;
+  EXPECT_THROW(actor_loss_kept(f.pi, f.q, f.batch.obs, 0.3, f.noise, kept, kNoStatistic,
+                               Execution<double>{}),
+               std::logic_error)
+      << "tapes in a temporary workspace would be gone before the backward";
+  (void)actor_loss_kept(f.pi, f.q, f.batch.obs, 0.3, f.noise, kept, kNoStatistic,
+                        Execution<double>{&tapes, nullptr, 2});
+  EXPECT_THROW(backward_kept(f.pi, kept, f.actor_params.grads(), {&other, nullptr, 2}),
+               std::logic_error);
+  EXPECT_THROW(backward_kept(f.pi, kept, f.actor_params.grads(), {&tapes, nullptr, 3}),
+               std::logic_error);
+  backward_kept(f.pi, kept, f.actor_params.grads(), {&tapes, nullptr, 2});
+  EXPECT_THROW(backward_kept(f.pi, kept, f.actor_params.grads(), {&tapes, nullptr, 2}),
+               std::logic_error)
+      << "spent";
+  Transitions<double> prefs;
+  f.batch.slice(2, kBatch - 2, prefs);
+  (void)actor_loss_kept(f.pi, f.q, f.batch.obs, 0.3, f.noise, kept, kNoStatistic,
+                        Execution<double>{&tapes, nullptr, 2});
+  EXPECT_THROW((void)preference_actor_loss(kept, 3, f.beta, prefs, 0.7), std::logic_error)
+      << "columns 3..7 of a sample of 6";
+  EXPECT_THROW((void)preference_gate_loss(f.beta, f.q, kept, 3, prefs, f.gate_params.grads()),
+               std::logic_error);
+}
+
+// The preference gate on the kept sample: a~_w is the sample's action and Q(s, a~_w) the value
+// kept with it, so the fit equals the fresh-sample fit on the same noise columns.
+TEST(LossGradient, PreferenceGateOnTheKeptSampleEqualsItsOwnSampleOnTheSameNoise) {
+  for (const int blocks : {1, 4}) {
+    Fixture f;
+    KeptSample<double> kept;
+    LossWorkspace<double> tapes;
+    const Eigen::Index first = 2;
+    (void)actor_loss_kept(f.pi, f.q, f.batch.obs, 0.3, f.noise, kept, kNoStatistic,
+                          Execution<double>{&tapes, nullptr, blocks});
+    Transitions<double> prefs;
+    f.batch.slice(first, kBatch - first, prefs);
+    const Matrix<double> pref_noise = f.noise.rightCols(kBatch - first);
+    Matrix<double> kept_target, own_target;
+    double kept_beta = 0, own_beta = 0;
+    f.gate_params.zero_grad();
+    const Execution<double> run{nullptr, nullptr, blocks};
+    const double on_kept = preference_gate_loss(
+        f.beta, f.q, kept, first, prefs, f.gate_params.grads(), &kept_target, &kept_beta, run);
+    const Buffer<double> kept_grads = f.gate_params.grads();
+    f.gate_params.zero_grad();
+    const double own = preference_gate_loss(f.beta, f.pi, f.q, prefs, pref_noise,
+                                            f.gate_params.grads(), &own_target, &own_beta, run);
+    EXPECT_NEAR(on_kept, own, 1e-12);
+    EXPECT_NEAR(kept_beta, own_beta, 1e-12);
+    ASSERT_EQ(kept_target.cols(), own_target.cols());
+    for (Eigen::Index c = 0; c < own_target.cols(); ++c) {
+      EXPECT_NEAR(kept_target(0, c), own_target(0, c), 1e-12);
+    }
+    for (std::size_t i = 0; i < kept_grads.size(); ++i) {
+      ASSERT_NEAR(kept_grads[i], f.gate_params.grads()[i], 1e-12);
+    }
+    auto loss = [&] {
+      f.gate_params.zero_grad();
+      return preference_gate_loss(f.beta, f.q, kept, first, prefs, f.gate_params.grads(),
+                                  kNoTargets, kNoStatistic, run);
+    };
+    loss();
+    const auto analytic = f.gate_params.grads();
+    expect_gradient(f.gate_params.values(), analytic, loss, "preference gate on the kept sample");
+  }
 }
 
 // The learner cuts its batches into column blocks run as parallel jobs (learner_setup's
