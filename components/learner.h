@@ -96,6 +96,10 @@ struct ActorGradient {
   std::int64_t kept_critic_updates = 0;  // CriticNetworks::updates then (its q_mean's critics)
   nn::Matrix<float> kept_saved;          // scratch: its d loss / d a before a term
   learn::LossWorkspace<float> actor_workspace;  // the kept tapes: nothing else may use it
+  // whether `kept` is base's sample of this tick on a batch of `columns` (for the later terms)
+  [[nodiscard]] bool kept_on(std::uint64_t at_tick, Eigen::Index columns) const {
+    return kept.kept() && kept_tick == at_tick && kept.action.cols() == columns;
+  }
   learn::LossWorkspace<float> term_workspace;   // scratch of every other term's loss
   nn::Matrix<float> actor_noise, guided_noise;  // scratch: each term's reparameterisation noise
   std::int64_t skipped = 0;                     // terms refused

@@ -24,12 +24,20 @@ Evaluation load_evaluation(const std::string& checkpoint, const std::string& pip
   namespace fs = std::filesystem;
   Evaluation out;
   out.checkpoint = checkpoint;
-  if (!fs::exists(checkpoint)) throw UsageError("no checkpoint at '" + checkpoint + "'");
-  out.run_directory = fs::path(checkpoint).parent_path().string();
+  if (fs::is_directory(checkpoint)) {  // a training run's directory: its checkpoint
+    out.checkpoint = (fs::path(checkpoint) / "checkpoint.safetensors").string();
+    if (!fs::exists(out.checkpoint)) {
+      throw UsageError(checkpoint +
+                       " is a directory without checkpoint.safetensors: name a run "
+                       "directory that `ohprl train` wrote, or a checkpoint file");
+    }
+  }
+  if (!fs::exists(out.checkpoint)) throw UsageError("no checkpoint at '" + checkpoint + "'");
+  out.run_directory = fs::path(out.checkpoint).parent_path().string();
   if (out.run_directory.empty()) out.run_directory = ".";
   out.file = pipeline_file.empty() ? out.run_directory + "/pipeline.yaml" : pipeline_file;
   if (pipeline_file.empty() && !fs::exists(out.file)) {
-    throw UsageError(checkpoint + ": no pipeline.yaml beside it (" + out.file +
+    throw UsageError(out.checkpoint + ": no pipeline.yaml beside it (" + out.file +
                      "): evaluation runs in the pipeline its training wrote; name one with "
                      "--pipeline FILE");
   }

@@ -20,6 +20,7 @@ struct Evaluation {
   Pipeline pipeline;
 };
 
+/// `checkpoint` is a checkpoint file or a training run's directory (its checkpoint.safetensors).
 /// `pipeline_file` empty: the run's own pipeline.yaml beside the checkpoint. UsageError when the
 /// checkpoint is not there.
 [[nodiscard]] Evaluation load_evaluation(const std::string& checkpoint,

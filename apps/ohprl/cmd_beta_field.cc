@@ -25,7 +25,7 @@ Command beta_field_command() {
   CommandSpec spec;
   spec.name = "beta-field";
   spec.summary = "plot a checkpoint's preference gate over gripper positions";
-  spec.positionals = {"CHECKPOINT"};
+  spec.positionals = {"CHECKPOINT|RUN_DIR"};
   spec.flags = {
       {"out", "FILE.png", "where the plot goes (required)"},
       {"csv", "FILE", "also write x,z,beta per cell"},

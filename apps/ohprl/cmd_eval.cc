@@ -27,7 +27,7 @@ Command eval_command() {
   CommandSpec spec;
   spec.name = "eval";
   spec.summary = "evaluate a training checkpoint: mean action, no intervention";
-  spec.positionals = {"CHECKPOINT"};
+  spec.positionals = {"CHECKPOINT|RUN_DIR"};
   spec.flags = {{"episodes", "N", "episodes to run (default 50)"},
                 {"seed", "S", "the evaluation's seed (default the run's)"},
                 {"pipeline", "FILE", "pipeline to evaluate in (default the run's pipeline.yaml)"},

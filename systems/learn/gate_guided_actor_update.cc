@@ -19,7 +19,7 @@ void GateGuidedActorUpdate::run(SystemContext& context, const View& data) const 
   if (gradient.state == ActorGradient::State::refused) return;  // no actor step this iteration
   const learn::Transitions<float>& prefs = batch.preference_part;
   const learn::Execution<float> run{&gradient.term_workspace, context.parallel(), gradient.blocks};
-  if (gradient.kept.kept() && gradient.kept_tick == context.tick()) {
+  if (gradient.kept_on(context.tick(), batch.online + batch.preference)) {
     add_to_kept_sample(context, gradient, prefs, batch.online, run);
   } else {
     own_sample(context, data.get<ActorNetwork>(), gradient, prefs, run);  // no base actor term

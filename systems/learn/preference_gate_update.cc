@@ -18,7 +18,7 @@ void PreferenceGateUpdate::run(SystemContext& context, const View& data) const {
   const learn::Execution<float> run{&gate.preference_workspace, context.parallel(), gate.blocks};
   const ActorGradient& gradient = data.get<ActorGradient>();
   const bool constant = params_.target == "constant";
-  const bool kept = gradient.kept.kept() && gradient.kept_tick == context.tick() &&
+  const bool kept = gradient.kept_on(context.tick(), batch.online + batch.preference) &&
                     gradient.kept_critic_updates == critic.updates;
   float loss = 0;
   if (constant) {

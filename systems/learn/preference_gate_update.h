@@ -1,12 +1,11 @@
 // @system preference_gate_update
 // One gate step on mean (beta(s) - sigma(Q(s, a_p) - Q(s, a~_w)))^2 over the last batch's
-// preference states, a~_w ~ pi(.|s) freshly sampled: the gate learns where the operator's action
-// is worth more than the policy's own. It reads the critics after base_rl_update's steps. When
-// base_rl_update kept its actor sample on this batch (ActorGradient::kept) and the critics have
-// not stepped since, a~_w is that sample and Q(s, a~_w) the value base computed for it: neither
-// network runs again on a~_w.
-// `target: constant` regresses the gate to constant_target instead (the Off-target ablation:
-// 0.5, whatever the critics say).
+// preference states, a~_w ~ pi(.|s) sampled this iteration: the gate learns where the operator's
+// action is worth more than the policy's own. It reads the critics after base_rl_update's steps.
+// When base_rl_update kept its actor sample on this batch (ActorGradient::kept) and the critics
+// have not stepped since, a~_w is that sample and Q(s, a~_w) the value base computed for it:
+// neither network runs again on a~_w. `target: constant` regresses the gate to constant_target
+// instead (the Off-target ablation: 0.5, whatever the critics say).
 #pragma once
 
 #include <string>

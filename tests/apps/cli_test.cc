@@ -370,6 +370,15 @@ TEST_F(Cli, TrainCheckpointsEvaluatesAndResumes) {
   const Result alone = ohprl("eval " + dir_ + "/alone.safetensors --episodes 1");
   EXPECT_EQ(alone.code, 2) << alone.output;
   EXPECT_NE(alone.output.find("no pipeline.yaml beside it"), std::string::npos) << alone.output;
+  // the run's directory stands for its checkpoint; a directory without one is said so
+  const Result by_directory = ohprl("eval " + dir_ + "/a --episodes 1 --out " + dir_ + "/eval_dir");
+  ASSERT_EQ(by_directory.code, 0) << by_directory.output;
+  EXPECT_NE(by_directory.output.find("1 episodes, success rate"), std::string::npos)
+      << by_directory.output;
+  fs::create_directories(dir_ + "/empty_run");
+  const Result empty = ohprl("eval " + dir_ + "/empty_run --episodes 1");
+  EXPECT_EQ(empty.code, 2) << empty.output;
+  EXPECT_NE(empty.output.find("without checkpoint.safetensors"), std::string::npos) << empty.output;
 
   const Result resumed = ohprl("train --resume " + dir_ + "/a --ticks 400");
   ASSERT_EQ(resumed.code, 0) << resumed.output;

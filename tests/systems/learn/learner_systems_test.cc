@@ -342,6 +342,26 @@ TEST(GateGuidedActorUpdate, OnBasesKeptSampleAddsItsActionGradientOnThePreferenc
   EXPECT_NEAR(g.preference_actor_loss, guided, 1e-5);
 }
 
+TEST(GateGuidedActorUpdate, ASampleKeptAtAnotherTickOrOnAnotherBatchIsNotUsed) {
+  for (const bool other_tick : {true, false}) {
+    SystemHarness h(std::make_shared<const GateGuidedActorUpdate>(GateGuidedActorUpdate::Params{}),
+                    0, 0, "guided", [](World& w) { learner_resources(w); });
+    keep_base_sample(h);
+    ActorGradient& g = h.resource<ActorGradient>();
+    if (other_tick) {
+      g.kept_tick = 7;
+    } else {
+      g.kept.action.conservativeResize(Eigen::NoChange, kBatch - 1);  // a batch of 15
+    }
+    const nn::Matrix<float> before = g.kept.d_action;
+    h.run();
+    EXPECT_TRUE((g.kept.d_action.array() == before.array()).all()) << other_tick;
+    double norm = 0;
+    for (float v : g.values) norm += double(v) * v;
+    EXPECT_GT(norm, 0.0) << "its own sample, differentiated here";
+  }
+}
+
 TEST(GateGuidedActorUpdate, ANonFiniteTermOnTheKeptSampleLeavesBasesTermAsItWas) {
   SystemHarness h(std::make_shared<const GateGuidedActorUpdate>(GateGuidedActorUpdate::Params{}), 0,
                   0, "guided", [](World& w) {
