@@ -133,6 +133,8 @@ def main():
         guided_loss = LAMBDA * (beta * ((guided - p_action).norm(dim=-1) -
                                         (guided - last["weak"]).norm(dim=-1))).mean()
         actor_opt.zero_grad()
+        # the critics were frozen when actor_loss's graph was recorded, so this backward trains
+        # the actor alone even though their requires_grad is back on
         (actor_loss + guided_loss).backward()
         actor_opt.step()
 

@@ -1,10 +1,12 @@
 // @system base_rl_update
 // OHP-RL's base RL update on B_base (online transitions plus the preferred transitions of D_p):
 // one critic step per batch (the critic-to-actor ratio), each followed by the Polyak update of
-// the target critics; then the gradient of the actor's loss alpha log pi - Q on the last batch,
-// added to ActorGradient (actor_step takes the step, after gate_guided_actor_update has added
-// lambda_pref times its own: the paper's combined loss in one step), and the temperature's step
-// toward the target entropy. A non-finite loss or gradient skips that step and is counted.
+// the target critics; then the actor's loss alpha log pi - Q on the last batch, kept in
+// ActorGradient as its sample and d loss / d a (gate_guided_actor_update adds lambda_pref times
+// its own there; actor_step differentiates the actor once and takes the step: the paper's
+// combined loss in one step), and the temperature's step toward the target entropy. A
+// non-finite loss or critic gradient skips that step, a non-finite d loss / d a the actor's;
+// each is counted.
 //
 // The baselines (pipelines/methods/, docs/methods.md) set the terms they change: HACO a critic
 // without rewards (reward_scale 0) with its proxy value term (proxy_weight) and the ensemble's

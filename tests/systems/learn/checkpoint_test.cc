@@ -457,13 +457,18 @@ TEST(ActorGradientHandOff, AGradientNobodyAppliesIsAnError) {
 TEST(ActorGradientHandOff, EveryIterationTakesExactlyOneActorStepOnTheSumOfItsTerms) {
   Pipeline pipeline;
   std::unique_ptr<PipelineRun> run;
-  ASSERT_EQ(run_error(std::string(kBase) + kGuided + kStep, &pipeline, &run), "");
+  const char* const gate = "  - {name: preference_gate, type: preference_gate_update}\n";
+  ASSERT_EQ(run_error(std::string(kBase) + gate + kGuided + kStep, &pipeline, &run), "");
   const ActorNetwork& actor = run->world().resource<ActorNetwork>();
   EXPECT_EQ(actor.iterations, 3);
   EXPECT_EQ(actor.optimizer.steps(), 3);
   const ActorGradient& gradient = run->world().resource<ActorGradient>();
   EXPECT_EQ(gradient.state, ActorGradient::State::empty);
   EXPECT_FALSE(gradient.kept.kept()) << "base's kept sample was differentiated and spent";
+  EXPECT_EQ(gradient.kept_tick, 2u) << "kept on every tick, the last one included";
+  // the guided term and the gate took base's sample, never one of their own
+  EXPECT_EQ(gradient.guided_noise.size(), 0);
+  EXPECT_EQ(run->world().resource<GateNetwork>().noise.size(), 0);
   EXPECT_EQ(gradient.skipped, 0);
   for (float g : gradient.values) ASSERT_EQ(g, 0.0f) << "actor_step clears what it applied";
 }

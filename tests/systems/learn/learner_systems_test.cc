@@ -305,41 +305,45 @@ void keep_base_sample(SystemHarness& h) {
 }
 
 TEST(GateGuidedActorUpdate, OnBasesKeptSampleAddsItsActionGradientOnThePreferenceColumnsOnly) {
-  GateGuidedActorUpdate::Params p;
-  p.lambda_pref = 2.0;
-  SystemHarness h(std::make_shared<const GateGuidedActorUpdate>(p), 0, 0, "guided",
-                  [](World& w) { learner_resources(w); });
-  keep_base_sample(h);
-  const ActorGradient& g = h.resource<ActorGradient>();
-  const nn::Matrix<float> before = g.kept.d_action;
-  h.run();
-  ASSERT_TRUE(g.kept.kept()) << "left for actor_step";
-  EXPECT_EQ(g.skipped, 0);
-  for (float v : g.values) ASSERT_EQ(v, 0.0f) << "the backward is actor_step's";
-  // by hand: lambda / P beta(s) (unit(a - a_p) - unit(a - a_w)) on preference column j
-  const LearnerBatch& batch = h.resource<LearnerBatch>();
-  const Eigen::Index online = batch.online;
-  nn::GateTape<float> tape;
-  const GateNetwork& gate = h.resource<GateNetwork>();
-  gate.gate.forward(gate.params, batch.preference_part.obs, tape);
-  const auto prefs = static_cast<float>(batch.preference);
-  double guided = 0;
-  for (Eigen::Index c = 0; c < kBatch; ++c) {
-    if (c < online) {
-      ASSERT_EQ(g.kept.d_action(0, c), before(0, c)) << "online column " << c;
-      continue;
+  for (const double fixed_beta : {-1.0, 0.3}) {  // the gate's beta; Fixed-beta's
+    GateGuidedActorUpdate::Params p;
+    p.lambda_pref = 2.0;
+    p.fixed_beta = fixed_beta;
+    SystemHarness h(std::make_shared<const GateGuidedActorUpdate>(p), 0, 0, "guided",
+                    [](World& w) { learner_resources(w); });
+    keep_base_sample(h);
+    const ActorGradient& g = h.resource<ActorGradient>();
+    const nn::Matrix<float> before = g.kept.d_action;
+    h.run();
+    ASSERT_TRUE(g.kept.kept()) << "left for actor_step";
+    EXPECT_EQ(g.skipped, 0);
+    for (float v : g.values) ASSERT_EQ(v, 0.0f) << "the backward is actor_step's";
+    // by hand: lambda / P beta(s) (unit(a - a_p) - unit(a - a_w)) on preference column j
+    const LearnerBatch& batch = h.resource<LearnerBatch>();
+    const Eigen::Index online = batch.online;
+    nn::GateTape<float> tape;
+    const GateNetwork& gate = h.resource<GateNetwork>();
+    gate.gate.forward(gate.params, batch.preference_part.obs, tape);
+    const auto prefs = static_cast<float>(batch.preference);
+    double guided = 0;
+    for (Eigen::Index c = 0; c < kBatch; ++c) {
+      if (c < online) {
+        ASSERT_EQ(g.kept.d_action(0, c), before(0, c)) << "online column " << c;
+        continue;
+      }
+      const Eigen::Index j = c - online;
+      const float a = g.kept.action(0, c);
+      const float to_p = a - batch.preference_part.action(0, j);
+      const float to_w = a - batch.preference_part.weak_action(0, j);
+      const float beta = fixed_beta < 0 ? tape.beta(0, j) : float(fixed_beta);
+      const float weight = 2.0f / prefs * beta;
+      const float by_hand = weight * (to_p / std::sqrt(to_p * to_p + 1e-12f) -
+                                      to_w / std::sqrt(to_w * to_w + 1e-12f));
+      EXPECT_NEAR(g.kept.d_action(0, c) - before(0, c), by_hand, 1e-5f) << c;
+      guided += weight * (std::abs(to_p) - std::abs(to_w));
     }
-    const Eigen::Index j = c - online;
-    const float a = g.kept.action(0, c);
-    const float to_p = a - batch.preference_part.action(0, j);
-    const float to_w = a - batch.preference_part.weak_action(0, j);
-    const float weight = 2.0f / prefs * tape.beta(0, j);
-    const float by_hand =
-        weight * (to_p / std::sqrt(to_p * to_p + 1e-12f) - to_w / std::sqrt(to_w * to_w + 1e-12f));
-    EXPECT_NEAR(g.kept.d_action(0, c) - before(0, c), by_hand, 1e-5f) << c;
-    guided += weight * (std::abs(to_p) - std::abs(to_w));
+    EXPECT_NEAR(g.preference_actor_loss, guided, 1e-5);
   }
-  EXPECT_NEAR(g.preference_actor_loss, guided, 1e-5);
 }
 
 TEST(GateGuidedActorUpdate, ASampleKeptAtAnotherTickOrOnAnotherBatchIsNotUsed) {
@@ -384,14 +388,17 @@ TEST(PreferenceGateUpdate, ReadsTheKeptSamplesValueWhileTheCriticsHaveNotStepped
                     0, "preference_gate", [](World& w) { learner_resources(w); });
     keep_base_sample(h);
     ActorGradient& g = h.resource<ActorGradient>();
-    g.kept.q_mean.setConstant(-3.0f);  // a value the critics would not give
+    // values the critics would not give, one per column, so the offset of D_p shows
+    for (Eigen::Index c = 0; c < kBatch; ++c) {
+      g.kept.q_mean(0, c) = -4.0f + 2.0f * float(c) / float(kBatch - 1);
+    }
     if (critics_stepped) g.kept_critic_updates = 7;
     h.run();
     return h.resource<GateNetwork>().target;
   };
   const nn::Matrix<float> on_kept = target_after_one_step(false);
   const nn::Matrix<float> own = target_after_one_step(true);
-  // by hand: sigma(mean_i Q_i(s, a_p) + 3) on each preference state
+  // by hand: sigma(mean_i Q_i(s, a_p) - q_mean(online + j)) on preference state j
   SystemHarness h(std::make_shared<const PreferenceGateUpdate>(PreferenceGateUpdate::Params{}), 0,
                   0, "preference_gate", [](World& w) { learner_resources(w); });
   const CriticNetworks& critic = h.resource<CriticNetworks>();
@@ -401,7 +408,8 @@ TEST(PreferenceGateUpdate, ReadsTheKeptSamplesValueWhileTheCriticsHaveNotStepped
                           preferred);
   ASSERT_EQ(on_kept.cols(), batch.preference);
   for (Eigen::Index j = 0; j < on_kept.cols(); ++j) {
-    const double advantage = preferred.q.col(j).mean() + 3.0;
+    const double kept_value = -4.0 + 2.0 * double(batch.online + j) / double(kBatch - 1);
+    const double advantage = preferred.q.col(j).mean() - kept_value;
     EXPECT_NEAR(on_kept(0, j), 1.0 / (1.0 + std::exp(-advantage)), 1e-5) << j;
     EXPECT_GT(std::abs(own(0, j) - on_kept(0, j)), 1e-3) << "its own sample once they stepped";
   }
@@ -454,6 +462,23 @@ TEST(ActorStep, DifferentiatesAKeptSampleOnceBeforeItsStep) {
   EXPECT_FALSE(g.kept.kept()) << "spent";
   EXPECT_EQ(g.state, ActorGradient::State::empty);
   EXPECT_EQ(g.skipped, 0);
+}
+
+TEST(ActorStep, ANonFiniteSumAfterTheKeptBackwardTakesNoStepAndIsCounted) {
+  SystemHarness h(std::make_shared<const ActorStep>(NoParams{}), 0, 0, "actor_step",
+                  [](World& w) { learner_resources(w); });
+  keep_base_sample(h);
+  ActorGradient& g = h.resource<ActorGradient>();
+  g.kept.d_log_prob(0, 3) = INFINITY;  // finite d loss / d a, an infinite parameter gradient
+  ActorNetwork& actor = h.resource<ActorNetwork>();
+  const nn::Buffer<float> before = actor.params.values();
+  h.run();
+  EXPECT_EQ(actor.params.values(), before);
+  EXPECT_EQ(g.skipped, 1);
+  EXPECT_EQ(actor.iterations, 1) << "the iteration still counts";
+  EXPECT_EQ(g.state, ActorGradient::State::empty);
+  EXPECT_FALSE(g.kept.kept());
+  for (float v : g.values) ASSERT_EQ(v, 0.0f);
 }
 
 TEST(PolicyPublish, CopiesTheActorVersionedByItsIterations) {

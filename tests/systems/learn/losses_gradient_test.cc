@@ -199,18 +199,22 @@ TEST(LossGradient, GateGuidedActorWithADetachedGate) {
 // combined loss alpha log pi(a|s) - mean Q(s, a) + lambda mean_p beta (||a - a_p|| - ||a - a_w||)
 // with one a per state. Its one backward must equal the two terms differentiated apart on the
 // same noise, and the finite differences of their sum.
-double combined_actor_loss(Fixture& f, Eigen::Index first, KeptSample<double>& kept,
-                           LossWorkspace<double>& tapes, LossWorkspace<double>& scratch,
-                           const ParallelFor* parallel, int blocks, double* guided = nullptr) {
+// `fixed_beta` < 0: the gate's beta; otherwise that beta everywhere (Fixed-beta)
+double combined_actor_loss(Fixture& f, Eigen::Index first, double fixed_beta,
+                           KeptSample<double>& kept, LossWorkspace<double>& tapes,
+                           LossWorkspace<double>& scratch, const ParallelFor* parallel,
+                           int blocks) {
   Transitions<double> prefs;
   f.batch.slice(first, kBatch - first, prefs);
   const Execution<double> sample_run{&tapes, parallel, blocks};
+  const Execution<double> term_run{&scratch, parallel, blocks};
   const double base =
       actor_loss_kept(f.pi, f.q, f.batch.obs, 0.3, f.noise, kept, kNoStatistic, sample_run);
-  const double term = preference_actor_loss(kept, first, f.beta, prefs, 0.7, 1e-6, 1.0,
-                                            Execution<double>{&scratch, parallel, blocks});
+  const double term =
+      fixed_beta < 0
+          ? preference_actor_loss(kept, first, f.beta, prefs, 0.7, 1e-6, 1.0, term_run)
+          : preference_actor_loss(kept, first, fixed_beta, prefs, 0.7, 1e-6, 1.0, term_run);
   backward_kept(f.pi, kept, f.actor_params.grads(), sample_run);
-  if (guided != nullptr) *guided = term;
   return base + term;
 }
 
@@ -218,32 +222,36 @@ TEST(LossGradient, OneKeptSampleServesTheActorLossAndTheGuidedTermInOneBackward)
   const nn::testing::ReversedParallelFor reversed;
   for (const Eigen::Index first : {Eigen::Index(0), Eigen::Index(3), Eigen::Index(5)}) {
     for (const int blocks : {1, 4}) {
-      Fixture f;
-      KeptSample<double> kept;
-      LossWorkspace<double> tapes, term;
-      auto loss = [&] {
-        f.actor_params.zero_grad();
-        return combined_actor_loss(f, first, kept, tapes, term, &reversed, blocks);
-      };
-      const double combined = loss();
-      const Buffer<double> together = f.actor_params.grads();
-      EXPECT_FALSE(kept.kept()) << "the backward spends the sample";
-      expect_gradient(f.actor_params.values(), together, loss, "combined actor");
+      for (const double fixed_beta : {-1.0, 0.4}) {
+        Fixture f;
+        KeptSample<double> kept;
+        LossWorkspace<double> tapes, term;
+        auto loss = [&] {
+          f.actor_params.zero_grad();
+          return combined_actor_loss(f, first, fixed_beta, kept, tapes, term, &reversed, blocks);
+        };
+        const double combined = loss();
+        const Buffer<double> together = f.actor_params.grads();
+        EXPECT_FALSE(kept.kept()) << "the backward spends the sample";
+        expect_gradient(f.actor_params.values(), together, loss, "combined actor");
 
-      // the two terms apart, the guided one on the same noise columns
-      Transitions<double> prefs;
-      f.batch.slice(first, kBatch - first, prefs);
-      const Matrix<double> pref_noise = f.noise.rightCols(kBatch - first);
-      f.actor_params.zero_grad();
-      const double apart =
-          actor_loss(f.pi, f.q, f.batch.obs, 0.3, f.noise, f.actor_params.grads()) +
-          preference_actor_loss(f.pi, f.beta, prefs, 0.7, pref_noise, f.actor_params.grads());
-      EXPECT_NEAR(combined, apart, 1e-12) << first << " " << blocks;
-      for (std::size_t i = 0; i < together.size(); ++i) {
-        ASSERT_NEAR(together[i], f.actor_params.grads()[i], 1e-12) << first << " " << blocks;
+        // the two terms apart, the guided one on the same noise columns
+        Transitions<double> prefs;
+        f.batch.slice(first, kBatch - first, prefs);
+        const Matrix<double> pref_noise = f.noise.rightCols(kBatch - first);
+        f.actor_params.zero_grad();
+        double apart = actor_loss(f.pi, f.q, f.batch.obs, 0.3, f.noise, f.actor_params.grads());
+        apart += fixed_beta < 0 ? preference_actor_loss(f.pi, f.beta, prefs, 0.7, pref_noise,
+                                                        f.actor_params.grads())
+                                : preference_actor_loss(f.pi, fixed_beta, prefs, 0.7, pref_noise,
+                                                        f.actor_params.grads());
+        EXPECT_NEAR(combined, apart, 1e-12) << first << " " << blocks << " " << fixed_beta;
+        for (std::size_t i = 0; i < together.size(); ++i) {
+          ASSERT_NEAR(together[i], f.actor_params.grads()[i], 1e-12) << first << " " << blocks;
+        }
+        for (double g : f.gate_params.grads()) EXPECT_EQ(g, 0.0);
+        for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
       }
-      for (double g : f.gate_params.grads()) EXPECT_EQ(g, 0.0);
-      for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
     }
   }
 }
