@@ -92,13 +92,13 @@ struct ActorGradient {
   // base_rl_update's actor sample on the last batch, its tapes in actor_workspace: the terms on
   // those states add to its d loss / d a, and actor_step runs the one backward (KeptSample)
   learn::KeptSample<float> kept;
-  std::uint64_t kept_tick = 0;           // the learner tick it was sampled at
   std::int64_t kept_critic_updates = 0;  // CriticNetworks::updates then (its q_mean's critics)
   nn::Matrix<float> kept_saved;          // scratch: its d loss / d a before a term
   learn::LossWorkspace<float> actor_workspace;  // the kept tapes: nothing else may use it
-  // whether `kept` is base's sample of this tick on a batch of `columns` (for the later terms)
+  // whether `kept` is base's sample of this tick on a batch of `columns` (for the later terms):
+  // a kept sample is always of `tick`'s terms, since actor_step spends it
   [[nodiscard]] bool kept_on(std::uint64_t at_tick, Eigen::Index columns) const {
-    return kept.kept() && kept_tick == at_tick && kept.action.cols() == columns;
+    return kept.kept() && tick == at_tick && kept.action.cols() == columns;
   }
   learn::LossWorkspace<float> term_workspace;   // scratch of every other term's loss
   nn::Matrix<float> actor_noise, guided_noise;  // scratch: each term's reparameterisation noise

@@ -166,10 +166,11 @@ T critic_loss(const Critic<T>& critic, const Actor<T>& actor, const Transitions<
 /// The actor's reparameterised sample on one batch, kept so that the actor's terms on the same
 /// states share one forward and one backward pass of the actor: the paper's combined loss
 /// differentiated once. actor_loss_kept runs the forward and leaves d loss / d a and
-/// d loss / d log pi here instead of differentiating the actor; guided_term_kept adds the
-/// gate-guided term's d loss / d a on the preference columns; preference_gate_loss can read the
-/// critics' value of the sample; backward_kept then runs the actor's backward once through the
-/// blocks' tapes, which stay in the forward's workspace until then.
+/// d loss / d log pi here instead of differentiating the actor; preference_actor_loss on a
+/// KeptSample adds the gate-guided term's d loss / d a on the preference columns;
+/// preference_gate_loss on a KeptSample reads the critics' value of the sample; backward_kept
+/// then runs the actor's backward once through the blocks' tapes, which stay in the forward's
+/// workspace until then.
 template <class T>
 struct KeptSample {
   Matrix<T> action;      // A x B: a ~ pi(.|s)
@@ -433,6 +434,19 @@ T guided_term(const Actor<T>& actor, const Transitions<T>& prefs, T lambda, cons
       });
 }
 
+// beta(s) from the gate, or one beta everywhere (Fixed-beta), into w.gate.beta
+template <class T>
+auto gate_beta(const GateNet<T>& gate) {
+  return [&gate](BlockWorkspace<T>& w, Eigen::Index) {
+    gate.gate.forward(gate.params, w.batch.obs, w.gate);
+  };
+}
+template <class T>
+auto constant_beta(T beta) {
+  return
+      [beta](BlockWorkspace<T>& w, Eigen::Index size) { w.gate.beta.setConstant(1, size, beta); };
+}
+
 // the same term on a kept sample: adds d loss / d a~ to kept.d_action at columns first + j
 template <class T, class FillBeta>
 T guided_term_kept(KeptSample<T>& kept, Eigen::Index first, const Transitions<T>& prefs, T lambda,
@@ -463,9 +477,7 @@ T preference_actor_loss(const Actor<T>& actor, const GateNet<T>& gate, const Tra
                         T lambda, const Matrix<T>& noise, Buffer<T>& gradient, T epsilon = T(1e-6),
                         T weak = T(1), const Execution<T>& run = {}) {
   return detail::guided_term(actor, prefs, lambda, noise, gradient, epsilon, weak, run,
-                             [&](BlockWorkspace<T>& w, Eigen::Index) {
-                               gate.gate.forward(gate.params, w.batch.obs, w.gate);
-                             });
+                             detail::gate_beta(gate));
 }
 
 /// The same term with one beta for every state (the Fixed-beta ablation: no gate at all).
@@ -473,9 +485,8 @@ template <class T>
 T preference_actor_loss(const Actor<T>& actor, T beta, const Transitions<T>& prefs, T lambda,
                         const Matrix<T>& noise, Buffer<T>& gradient, T epsilon = T(1e-6),
                         T weak = T(1), const Execution<T>& run = {}) {
-  return detail::guided_term(
-      actor, prefs, lambda, noise, gradient, epsilon, weak, run,
-      [&](BlockWorkspace<T>& w, Eigen::Index size) { w.gate.beta.setConstant(1, size, beta); });
+  return detail::guided_term(actor, prefs, lambda, noise, gradient, epsilon, weak, run,
+                             detail::constant_beta(beta));
 }
 
 /// The gate-guided term on a kept sample (a~ its action; prefs' column j is the sample's column
@@ -486,9 +497,7 @@ T preference_actor_loss(KeptSample<T>& kept, Eigen::Index first, const GateNet<T
                         const Transitions<T>& prefs, T lambda, T epsilon = T(1e-6), T weak = T(1),
                         const Execution<T>& run = {}) {
   return detail::guided_term_kept(kept, first, prefs, lambda, epsilon, weak, run,
-                                  [&](BlockWorkspace<T>& w, Eigen::Index) {
-                                    gate.gate.forward(gate.params, w.batch.obs, w.gate);
-                                  });
+                                  detail::gate_beta(gate));
 }
 
 /// The same on a kept sample with one beta for every state (Fixed-beta).
@@ -496,9 +505,8 @@ template <class T>
 T preference_actor_loss(KeptSample<T>& kept, Eigen::Index first, T beta,
                         const Transitions<T>& prefs, T lambda, T epsilon = T(1e-6), T weak = T(1),
                         const Execution<T>& run = {}) {
-  return detail::guided_term_kept(
-      kept, first, prefs, lambda, epsilon, weak, run,
-      [&](BlockWorkspace<T>& w, Eigen::Index size) { w.gate.beta.setConstant(1, size, beta); });
+  return detail::guided_term_kept(kept, first, prefs, lambda, epsilon, weak, run,
+                                  detail::constant_beta(beta));
 }
 
 /// The gate regressed to one value everywhere: mean (beta(s) - target)^2 (the Off-target

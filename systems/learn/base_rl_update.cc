@@ -116,7 +116,6 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
     ++gradient.skipped;
   } else {
     gradient.state = ActorGradient::State::ready;
-    gradient.kept_tick = context.tick();
     gradient.kept_critic_updates = critic.updates;
     gradient.actor_loss = actor_loss;
     gradient.entropy = entropy;

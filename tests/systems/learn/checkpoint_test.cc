@@ -465,7 +465,7 @@ TEST(ActorGradientHandOff, EveryIterationTakesExactlyOneActorStepOnTheSumOfItsTe
   const ActorGradient& gradient = run->world().resource<ActorGradient>();
   EXPECT_EQ(gradient.state, ActorGradient::State::empty);
   EXPECT_FALSE(gradient.kept.kept()) << "base's kept sample was differentiated and spent";
-  EXPECT_EQ(gradient.kept_tick, 2u) << "kept on every tick, the last one included";
+  EXPECT_EQ(gradient.tick, 2u) << "the last tick's terms";
   // the guided term and the gate took base's sample, never one of their own
   EXPECT_EQ(gradient.guided_noise.size(), 0);
   EXPECT_EQ(run->world().resource<GateNetwork>().noise.size(), 0);

@@ -167,7 +167,7 @@ TEST(BaseRlUpdate, StepsTheCriticsPolyaksTheirTargetsAndAddsTheActorsTermWithout
   // kept for the guided term: nothing is differentiated until actor_step's one backward
   for (float v : g.values) ASSERT_EQ(v, 0.0f);
   ASSERT_TRUE(g.kept.kept());
-  EXPECT_EQ(g.kept_tick, 0u);
+  EXPECT_EQ(g.tick, 0u);
   EXPECT_EQ(g.kept_critic_updates, 2);
   ActorGradient& kept = h.resource<ActorGradient>();
   nn::Buffer<float> differentiated(g.values.size(), 0.0f);
@@ -298,7 +298,6 @@ void keep_base_sample(SystemHarness& h) {
                                h.resource<CriticNetworks>().view(), batch.batches.back().obs, 0.1f,
                                noise, g.kept, static_cast<float*>(nullptr),
                                {&g.actor_workspace, nullptr, g.blocks});
-  g.kept_tick = 0;
   g.kept_critic_updates = h.resource<CriticNetworks>().updates;
   g.tick = 0;
   g.state = ActorGradient::State::ready;
@@ -352,17 +351,37 @@ TEST(GateGuidedActorUpdate, ASampleKeptAtAnotherTickOrOnAnotherBatchIsNotUsed) {
                     0, 0, "guided", [](World& w) { learner_resources(w); });
     keep_base_sample(h);
     ActorGradient& g = h.resource<ActorGradient>();
-    if (other_tick) {
-      g.kept_tick = 7;
-    } else {
-      g.kept.action.conservativeResize(Eigen::NoChange, kBatch - 1);  // a batch of 15
-    }
     const nn::Matrix<float> before = g.kept.d_action;
+    if (other_tick) {
+      // a sample left from tick 7 means nobody ran actor_step: an error, and the sample untouched
+      g.tick = 7;
+      EXPECT_THROW(h.run(), std::exception);
+      EXPECT_TRUE((g.kept.d_action.array() == before.array()).all());
+      continue;
+    }
+    g.kept.action.conservativeResize(Eigen::NoChange, kBatch - 1);  // a batch of 15
     h.run();
     EXPECT_TRUE((g.kept.d_action.array() == before.array()).all()) << other_tick;
     double norm = 0;
     for (float v : g.values) norm += double(v) * v;
     EXPECT_GT(norm, 0.0) << "its own sample, differentiated here";
+  }
+}
+
+TEST(PreferenceGateUpdate, ASampleKeptAtAnotherTickIsNotRead) {
+  const auto target_with_sample_tick = [](std::uint64_t tick) {
+    SystemHarness h(std::make_shared<const PreferenceGateUpdate>(PreferenceGateUpdate::Params{}), 0,
+                    0, "preference_gate", [](World& w) { learner_resources(w); });
+    keep_base_sample(h);
+    ActorGradient& g = h.resource<ActorGradient>();
+    g.kept.q_mean.setConstant(-3.0f);  // a value the critics would not give
+    g.tick = tick;
+    h.run();
+    return h.resource<GateNetwork>().target;
+  };
+  const nn::Matrix<float> read = target_with_sample_tick(0), stale = target_with_sample_tick(7);
+  for (Eigen::Index j = 0; j < read.cols(); ++j) {
+    EXPECT_GT(std::abs(stale(0, j) - read(0, j)), 1e-3) << "its own sample, not tick 7's";
   }
 }
 
