@@ -36,6 +36,7 @@ modes:
     extends: [evaluate]
     systems:
       - {name: encoder, enabled: false}
+      - {name: frames, type: encoder_frame_recorder}  # each step as it left the scene
       - name: observation
         params:
           features: [tcp_position, object0_position, object1_from_tcp]

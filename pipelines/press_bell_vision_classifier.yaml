@@ -58,3 +58,12 @@ modes:
       - {name: reward_features, enabled: false}
       - {name: reward_classifier, enabled: false}
       - {name: log, params: {reward_classifier: false}}
+  # the classifier's own encoder (reward_features' encoder): the fingertips camera alone, its
+  # only label the button's place in the bell, in the bell's frame (its travel), so that its
+  # keypoints and maps' cell means learn the press's last millimetre
+  press_frames:
+    extends: [encoder_frames]
+    systems:
+      - {name: cameras, params: {cameras: [fingertips]}}
+      - name: observation
+        params: {features: [tcp_position, object1_in_object0], scales: [1, 100]}

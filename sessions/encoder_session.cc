@@ -17,6 +17,7 @@
 #include "engine/run/run_loop.h"
 #include "engine/run/stop_signal.h"
 #include "systems/sensors/observation_features.h"
+#include "systems/vision/encoder_frame_recorder.h"
 
 namespace ohprl::sessions {
 
@@ -66,6 +67,7 @@ std::string report_yaml(const EncoderTrainRequest& request, const EncoderReport&
   out << "batch: " << request.settings.batch << "\n";
   out << "learning_rate: " << request.settings.learning_rate << "\n";
   out << "random_shift: " << request.settings.random_shift << "\n";
+  out << "map_grid: " << request.settings.map_grid << "\n";
   out << "seed: " << request.settings.seed << "\n";
   out << "seconds: " << std::fixed << std::setprecision(1) << seconds << "\n";
   out << std::setprecision(4);
@@ -119,27 +121,27 @@ EncoderDataset collect_encoder_frames(const PipelineChoice& given, std::int64_t 
       data.label_names.push_back(f.name + "[" + std::to_string(k) + "]");
     }
   }
-  const auto record = [&] {
-    const Span<CameraImages> images = world.components<CameraImages>();
-    const Span<Observation> observations = world.components<Observation>();
-    for (std::size_t e = 0; e < images.size(); ++e) {
-      for (const CameraImage& view : images[e].views) {
-        data.images.insert(data.images.end(), view.pixels.begin(), view.pixels.end());
-      }
-      for (const ObservationLayout::Feature& f : labels) {
-        const double* v = observations[e].values.data() + f.offset;
-        data.labels.insert(data.labels.end(), v, v + f.size);
-      }
-    }
-  };
-  record();  // the first reset's picture
+  if (!world.has<EncoderFrames>()) {
+    throw UsageError(choice.file + " (mode " + choice.mode +
+                     "): encoder frames need an encoder_frame_recorder system (its "
+                     "encoder_frames mode declares one)");
+  }
   run.run(static_cast<std::uint64_t>(steps), [&](std::uint64_t done) {
-    record();
     if (done % 1000 == 0) std::cerr << "\rencoder frames: " << done << "/" << steps << std::flush;
     return true;
   });
   run.finish();
   std::cerr << "\n";
+  EncoderFrames& frames = world.resource<EncoderFrames>();
+  const std::size_t width = world.resource<ObservationLayout>().size;
+  data.images = std::move(frames.images);
+  for (std::size_t i = 0; i < frames.samples; ++i) {
+    const double* observation = frames.observations.data() + i * width;
+    for (const ObservationLayout::Feature& f : labels) {
+      data.labels.insert(data.labels.end(), observation + f.offset,
+                         observation + f.offset + f.size);
+    }
+  }
   return data;
 }
 

@@ -94,7 +94,8 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 target_sources(ohprl_systems PRIVATE sim/scene_renderer.cc sensors/rgb_camera.cc)
 target_link_libraries(ohprl_systems PRIVATE ${OSMESA_LIBRARY} opencv_imgproc opencv_core)
 # the frozen image encoders: ohprl's own, and ONNX networks through OpenCV's dnn module
-target_sources(ohprl_systems PRIVATE vision/encoder_training.cc vision/frozen_encoder.cc
+target_sources(ohprl_systems PRIVATE vision/encoder_frame_recorder.cc vision/encoder_training.cc
+                                     vision/frozen_encoder.cc
                                      vision/image_encoder.cc)
 target_link_libraries(ohprl_systems PRIVATE opencv_dnn)
 add_library(ohprl_render INTERFACE)

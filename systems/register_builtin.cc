@@ -48,6 +48,7 @@
 #include "systems/sensors/rgb_camera.h"
 #include "systems/sim/mujoco_physics.h"
 #include "systems/tasks/task.h"
+#include "systems/vision/encoder_frame_recorder.h"
 #include "systems/vision/image_encoder.h"
 
 namespace ohprl {
@@ -88,6 +89,8 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<RgbCamera>("rgb_camera", "images of the scene's cameras (OSMesa, OpenCV)");
   registry.add<ImageEncoder>("image_encoder",
                              "camera images to features through a frozen encoder (own or ONNX)");
+  registry.add<EncoderFrameRecorder>("encoder_frame_recorder",
+                                     "each step's images and observation, for encoder training");
   registry.add<KeyboardOperator>("keyboard_operator",
                                  "a person at the viewer window's keyboard takes over");
   registry.add<GamepadOperator>("gamepad_operator", "a person with a gamepad (evdev) takes over");

@@ -47,7 +47,7 @@ ohprl_test(engine_pipeline_test
 ohprl_test(engine_nn_test
   SOURCES engine/nn/layers_gradient_test.cc engine/nn/gemm_test.cc engine/nn/conv_gradient_test.cc
           engine/nn/gemm_backend_test.cc engine/nn/optimizer_test.cc engine/nn/safetensors_test.cc
-          engine/nn/conv_encoder_test.cc
+          engine/nn/conv_encoder_test.cc engine/nn/grid_means_test.cc
   LIBS ohprl_nn)
 
 ohprl_test(systems_learn_test
@@ -78,7 +78,8 @@ ohprl_test(systems_tasks_test
 
 ohprl_test(systems_vision_test
   SOURCES systems/vision/image_encoder_test.cc systems/vision/encoder_training_test.cc
-  LIBS ohprl_systems ohprl_testing)
+          systems/vision/encoder_frame_recorder_test.cc
+  LIBS ohprl_systems ohprl_testing ohprl_run)
 
 ohprl_test(systems_sim_test
   SOURCES systems/sim/mujoco_physics_test.cc systems/sensors/arm_sensors_test.cc

@@ -49,6 +49,7 @@ int encoder(const Args& args) {
   if (auto n = args.integer("epochs", 0)) s.epochs = static_cast<int>(*n);
   if (auto n = args.integer("batch", 2)) s.batch = static_cast<int>(*n);
   if (auto n = args.integer("shift", 0)) s.random_shift = static_cast<int>(*n);
+  if (auto n = args.integer("map-grid", 0)) s.map_grid = static_cast<int>(*n);
   if (auto n = args.integer("train-seed", 0)) s.seed = static_cast<std::uint64_t>(*n);
   if (auto r = args.number("learning-rate", 1e-6, 1.0)) s.learning_rate = *r;
   if (auto h = args.number("holdout", 0.05, 0.5)) s.holdout = *h;
@@ -72,6 +73,9 @@ Command encoder_command() {
       {"batch", "N", "train: frames per Adam step (default 32)"},
       {"learning-rate", "R", "train: Adam's step size (default 1e-3)"},
       {"shift", "PIXELS", "train: random shift of each image, HIL-SERL's crop (default 4)"},
+      {"map-grid", "G",
+       "train: the head also reads each map's means over G x G cells, as image_encoder's "
+       "map_grid (default 0: keypoints only)"},
       {"holdout", "F", "train: share of the frames held out and only measured (default 0.15)"},
       {"train-seed", "S", "train: seed of the initialisation, batches and shifts (default 0)"},
       {"policy", "NAME", "train, frames: which of the pipeline's policies acts (run.policy)"},

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/core/crc32c.h"
 #include "engine/core/errors.h"
@@ -148,9 +149,19 @@ void ConvEncoder::forward(const Matrix<float>& images, ConvEncoderTape& tape) co
   softmax_.forward(*x, tape.softmax);
 }
 
-void ConvEncoder::backward(ConvEncoderTape& tape, const Matrix<float>& d_features) {
+void ConvEncoder::backward(ConvEncoderTape& tape, const Matrix<float>& d_features,
+                           const Matrix<float>* d_maps) {
   Matrix<float> d, d_below;
   softmax_.backward(tape.softmax, d_features, d);
+  if (d_maps != nullptr) {
+    if (d_maps->rows() != d.rows() || d_maps->cols() != d.cols()) {
+      throw std::invalid_argument("encoder backward: the maps' gradient is " +
+                                  std::to_string(d_maps->rows()) + "x" +
+                                  std::to_string(d_maps->cols()) + ", not " +
+                                  std::to_string(d.rows()) + "x" + std::to_string(d.cols()));
+    }
+    d += *d_maps;
+  }
   for (std::size_t i = convs_.size(); i-- > 0;) {
     convs_[i].backward(params_, tape.conv[i], d, i > 0 ? &d_below : nullptr, &params_.grads());
     if (i > 0) std::swap(d, d_below);

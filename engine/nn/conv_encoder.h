@@ -71,8 +71,10 @@ class ConvEncoder {
   /// Normalised images (inputs() x batch, channel-major, as conv2d.h) to features
   /// (outputs() x batch), kept in the tape for backward.
   void forward(const Matrix<float>& images, ConvEncoderTape& tape) const;
-  /// Accumulates d(loss)/d(parameters) into params().grads() from d(loss)/d(features).
-  void backward(ConvEncoderTape& tape, const Matrix<float>& d_features);
+  /// Accumulates d(loss)/d(parameters) into params().grads() from d(loss)/d(features) and,
+  /// when given, d(loss)/d(the last layer's maps) from what else read them (GridMeans).
+  void backward(ConvEncoderTape& tape, const Matrix<float>& d_features,
+                const Matrix<float>* d_maps = nullptr);
 
   /// One H x W x 3 image of bytes (rows top to bottom, RGB) into column `column` of `out`,
   /// normalised and channel-major, as forward() takes it.

@@ -28,8 +28,13 @@ std::unique_ptr<FeatureProvider> proprioception_of(const std::vector<std::string
 
 std::unique_ptr<FeatureProvider> make_feature_provider(
     const std::string& source, const std::vector<std::string>& features,
-    const std::vector<std::string>& proprioception) {
+    const std::vector<std::string>& proprioception, const OwnImageEncoding& own) {
   if (source == "sensors") {
+    if (!own.encoder.empty() || own.map_grid != 0) {
+      throw std::invalid_argument(
+          "reward_features: encoder and map_grid go with source: images (source sensors reads "
+          "the observation's features)");
+    }
     if (!proprioception.empty()) {
       throw std::invalid_argument(
           "reward_features: proprioception goes with source: images (source sensors lists "
@@ -38,9 +43,9 @@ std::unique_ptr<FeatureProvider> make_feature_provider(
     return std::make_unique<SensorFeatures>(features);
   }
   if (source == "images") {
-    if (proprioception.empty()) return std::make_unique<ImageFeaturesSource>(features);
+    if (proprioception.empty()) return std::make_unique<ImageFeaturesSource>(features, own);
     std::vector<std::unique_ptr<FeatureProvider>> parts;
-    parts.push_back(std::make_unique<ImageFeaturesSource>(features));
+    parts.push_back(std::make_unique<ImageFeaturesSource>(features, own));
     parts.push_back(proprioception_of(proprioception));
     return std::make_unique<CombinedFeatures>(std::move(parts));
   }

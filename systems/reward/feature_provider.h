@@ -15,6 +15,12 @@
 
 namespace ohprl {
 
+/// The images provider's encoder of its own, when it has one (image_features_source.h).
+struct OwnImageEncoding {
+  std::string encoder;  // empty: the image_encoder system's features
+  int map_grid = 0;     // ohprl's own encoder only, as image_encoder's
+};
+
 class FeatureProvider {
  public:
   virtual ~FeatureProvider() = default;
@@ -31,11 +37,13 @@ class FeatureProvider {
 /// The providers ohprl has: "sensors" (any observation feature, read from the post-step physics
 /// state by the same code as the sensors) and "images" (the image_encoder's features of the
 /// cameras named, all when none is), the latter followed by the `proprioception` sensor features
-/// when any is named. Throws std::invalid_argument for an unknown source, a feature the source
-/// lacks, proprioception beside sensors, or proprioception that is object or goal state.
+/// when any is named; with `own.encoder`, "images" encodes those cameras with that encoder itself
+/// (image_features_source.h). Throws std::invalid_argument for an unknown source, a feature the
+/// source lacks, proprioception or an encoder beside sensors, or proprioception that is object or
+/// goal state.
 [[nodiscard]] std::unique_ptr<FeatureProvider> make_feature_provider(
     const std::string& source, const std::vector<std::string>& features,
-    const std::vector<std::string>& proprioception = {});
+    const std::vector<std::string>& proprioception = {}, const OwnImageEncoding& own = {});
 [[nodiscard]] std::vector<std::string> feature_provider_sources();
 
 }  // namespace ohprl

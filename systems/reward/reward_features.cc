@@ -4,7 +4,8 @@ namespace ohprl {
 
 RewardFeatureSystem::RewardFeatureSystem(Params params)
     : params_(std::move(params)),
-      provider_(make_feature_provider(params_.source, params_.features, params_.proprioception)) {}
+      provider_(make_feature_provider(params_.source, params_.features, params_.proprioception,
+                                      {params_.encoder, params_.map_grid})) {}
 
 // what the provider reads depends on its features
 void RewardFeatureSystem::declare_extra(Declaration& d) const {

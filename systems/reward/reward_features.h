@@ -5,7 +5,9 @@
 // only what a sensor on a real arm could measure is offered. `source: images` reads the
 // image_encoder's features of the cameras named (the paper's image classifier), followed by the
 // robot's own sensors named in `proprioception` (TCP, joints, gripper, wrist force: never object
-// or goal state), as a vision policy observes both.
+// or goal state), as a vision policy observes both. With `encoder`, source images encodes those
+// cameras' images with that frozen encoder instead of reading the image_encoder's (and `map_grid`
+// as image_encoder's): the classifier's own encoder, the policy's left as it is.
 #pragma once
 
 #include <memory>
@@ -26,6 +28,8 @@ class RewardFeatureSystem final
     std::string source = "sensors";
     std::vector<std::string> features;
     std::vector<std::string> proprioception;
+    std::string encoder;
+    int map_grid = 0;
     template <class V>
     void visit(V& v) {
       v("source", source, Spec("the feature provider").one_of({"sensors", "images"}));
@@ -36,6 +40,14 @@ class RewardFeatureSystem final
       v("proprioception", proprioception,
         Spec("source images only: the robot's own sensor features after the cameras' "
              "(observation_builder's names; no object or goal state)"));
+      v("encoder", encoder,
+        Spec("source images only: an encoder file of its own for these cameras (as "
+             "image_encoder's; ONNX with ImageNet's normalisation, mean-pooled); empty: the "
+             "image_encoder's features"));
+      v("map_grid", map_grid,
+        Spec("with encoder, ohprl's own only: each last-layer map's means over a G x G grid "
+             "after its keypoints, as image_encoder's (0: none)")
+            .range(0, 64));
     }
   };
   explicit RewardFeatureSystem(Params params);

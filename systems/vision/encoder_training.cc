@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/core/random.h"
 #include "engine/nn/adam.h"
 #include "engine/nn/gemm.h"
+#include "engine/nn/grid_means.h"
 
 namespace ohprl {
 
@@ -114,7 +116,13 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
   encoder.initialize(rng);
 
   const Eigen::Index cams = data.cameras, keypoints = encoder.outputs();
-  const Eigen::Index features = keypoints * cams, outputs = static_cast<Eigen::Index>(labels);
+  const nn::Conv2dShape& last = encoder.layers().back().shape();
+  std::optional<nn::GridMeans<float>> means;
+  if (settings.map_grid > 0) {
+    means.emplace(last.filters, last.out_height(), last.out_width(), settings.map_grid);
+  }
+  const Eigen::Index per_image = keypoints + (means ? means->outputs() : 0);
+  const Eigen::Index features = per_image * cams, outputs = static_cast<Eigen::Index>(labels);
   nn::Parameters<float> head;
   const std::size_t w_block = head.add("head.weight", outputs, features);
   const std::size_t b_block = head.add("head.bias", outputs, 1);
@@ -137,14 +145,22 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
 
   std::vector<std::size_t> order(train);
   std::iota(order.begin(), order.end(), 0);
-  nn::Matrix<float> x, y, d_pred, d_features;
+  nn::Matrix<float> x, y, d_pred, d_features, d_maps, image_features, d_image_features;
   std::vector<std::uint8_t> moved;
   nn::ConvEncoderTape tape;
   const int pad = settings.random_shift;
-  // the head's prediction for the batch's features (keypoints x cams*batch seen as
-  // features x batch: a sample's cameras are adjacent columns)
+  // the head's prediction for the batch's features: each image's keypoints, then its cells'
+  // means (per_image x cams*batch, seen as features x batch: a sample's cameras are adjacent
+  // columns)
   const auto predict = [&](Eigen::Index batch) {
-    const Eigen::Map<const nn::Matrix<float>> f(tape.softmax.output.data(), features, batch);
+    image_features.resize(per_image, batch * cams);
+    image_features.topRows(keypoints) = tape.softmax.output;
+    if (means) {
+      for (Eigen::Index j = 0; j < batch * cams; ++j) {
+        means->forward(tape.conv.back().output, j, image_features.col(j).data() + keypoints);
+      }
+    }
+    const Eigen::Map<const nn::Matrix<float>> f(image_features.data(), features, batch);
     y.resize(outputs, batch);
     nn::gemm<float>(nn::Op::none, nn::Op::none, 1.0f, head.value(w_block), f, 0.0f, y);
     y.colwise() += head.value(b_block).col(0);
@@ -189,13 +205,20 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
       ++batches;
       head.zero_grad();
       encoder.parameters().zero_grad();
-      const Eigen::Map<const nn::Matrix<float>> f(tape.softmax.output.data(), features, batch);
+      const Eigen::Map<const nn::Matrix<float>> f(image_features.data(), features, batch);
       nn::gemm<float>(nn::Op::none, nn::Op::transpose, 1.0f, d_pred, f, 0.0f, head.grad(w_block));
       head.grad(b_block).col(0) = d_pred.rowwise().sum();
-      d_features.resize(keypoints, batch * cams);
-      Eigen::Map<nn::Matrix<float>> df(d_features.data(), features, batch);
+      d_image_features.resize(per_image, batch * cams);
+      Eigen::Map<nn::Matrix<float>> df(d_image_features.data(), features, batch);
       nn::gemm<float>(nn::Op::transpose, nn::Op::none, 1.0f, head.value(w_block), d_pred, 0.0f, df);
-      encoder.backward(tape, d_features);
+      d_features = d_image_features.topRows(keypoints);
+      if (means) {
+        d_maps.setZero(last.outputs(), batch * cams);
+        for (Eigen::Index j = 0; j < batch * cams; ++j) {
+          means->backward(d_image_features.col(j).data() + keypoints, d_maps, j);
+        }
+      }
+      encoder.backward(tape, d_features, means ? &d_maps : nullptr);
       encoder_adam.step(encoder.parameters());
       head_adam.step(head);
     }

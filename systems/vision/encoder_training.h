@@ -1,8 +1,9 @@
 // Training ohprl's own image encoder on simulator labels (`ohprl encoder train`): camera images
 // of a task under a noisy expert, and what the simulator knows of the same instant (the objects'
 // and the goal's features the state pipelines observe). One encoder is shared by every camera;
-// a linear head on all cameras' keypoints regresses the standardised labels, and is thrown away
-// with it: what is kept is an encoder whose keypoints locate what the task is about. Images are
+// a linear head on all cameras' keypoints (and, with map_grid, their maps' cell means) regresses
+// the standardised labels, and is thrown away with it: what is kept is an encoder whose features
+// locate, and measure, what the task is about. Images are
 // shifted by up to `random_shift` pixels (edges replicated, OpenCV), HIL-SERL's random-crop
 // augmentation, since the frozen features in the replay buffers cannot be augmented later.
 #pragma once
@@ -38,7 +39,10 @@ struct EncoderTrainingSettings {
   int epochs = 10;
   int batch = 32;
   double learning_rate = 1e-3;
-  int random_shift = 4;   // pixels; 0: none
+  int random_shift = 4;  // pixels; 0: none
+  // the head also reads each last-layer map's means over map_grid x map_grid cells (0: only the
+  // keypoints), so that what an image_encoder with this map_grid gives is what was trained
+  int map_grid = 0;
   double holdout = 0.15;  // the last samples, only measured
   std::uint64_t seed = 0;
 };

@@ -9,10 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/core/crc32c.h"
 #include "engine/nn/conv_encoder.h"
+#include "engine/nn/grid_means.h"
 #include "engine/nn/spatial_softmax.h"
 
 namespace ohprl {
@@ -31,6 +33,9 @@ class OwnEncoder final : public FrozenEncoder {
           std::to_string(last.out_width()) + "), not " + std::to_string(grid_));
     }
     cells_ = grid_ * grid_ * last.filters;
+    if (grid_ > 0) {
+      means_.emplace(last.filters, last.out_height(), last.out_width(), grid_);
+    }
     // another feature set, another name (before the checksum, as ONNX's +ssm): layouts made
     // without the cells refuse these features
     if (grid_ > 0) id_.insert(id_.rfind('@'), "+grid" + std::to_string(grid_));
@@ -49,37 +54,19 @@ class OwnEncoder final : public FrozenEncoder {
     const nn::Matrix<float>& features = tape_.softmax.output;
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index k = 0; k < features.rows(); ++k) *out++ = features(k, i);
-      if (grid_ > 0) out = cell_means(i, out);
+      if (grid_ > 0) {
+        means_->forward(tape_.conv.back().output, i, out);
+        out += cells_;
+      }
     }
   }
 
  private:
-  // image i's last-layer maps averaged over grid x grid cells (channel, then row, then column)
-  double* cell_means(Eigen::Index i, double* out) const {
-    const nn::Conv2dShape& last = encoder_.layers().back().shape();
-    const Eigen::Index h = last.out_height(), w = last.out_width();
-    const float* maps = tape_.conv.back().output.col(i).data();  // channel-major
-    for (Eigen::Index c = 0; c < last.filters; ++c) {
-      const float* map = maps + c * h * w;
-      for (Eigen::Index gy = 0; gy < grid_; ++gy) {
-        const Eigen::Index y0 = gy * h / grid_, y1 = (gy + 1) * h / grid_;
-        for (Eigen::Index gx = 0; gx < grid_; ++gx) {
-          const Eigen::Index x0 = gx * w / grid_, x1 = (gx + 1) * w / grid_;
-          double sum = 0;
-          for (Eigen::Index y = y0; y < y1; ++y) {
-            for (Eigen::Index x = x0; x < x1; ++x) sum += map[y * w + x];
-          }
-          *out++ = sum / static_cast<double>((y1 - y0) * (x1 - x0));
-        }
-      }
-    }
-    return out;
-  }
-
   nn::ConvEncoder encoder_;
   std::string id_;
   Eigen::Index grid_;
   Eigen::Index cells_ = 0;
+  std::optional<nn::GridMeans<float>> means_;
   nn::Matrix<float> input_;
   nn::ConvEncoderTape tape_;
 };

@@ -127,7 +127,7 @@ TEST_F(Cli, EncoderTrainsOnAVisionPipelinesFramesAndExportsToOnnxThatThePipeline
       ohprl("encoder train " + pipeline("press_bell_vision.yaml") +
             " --policy frames_expert --steps 60 --epochs 1 --batch 8 --out " + encoder);
   ASSERT_EQ(trained.code, 0) << trained.output;
-  EXPECT_NE(trained.output.find("61 frames of 3 cameras at 64x64, 6 labels"), std::string::npos)
+  EXPECT_NE(trained.output.find("60 frames of 3 cameras at 64x64, 6 labels"), std::string::npos)
       << trained.output;
   EXPECT_NE(trained.output.find("object1_from_tcp[2]  R^2"), std::string::npos) << trained.output;
   std::ifstream report(dir_ + "/tiny_encoder.report.yaml");

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "engine/core/errors.h"
+#include "engine/nn/grid_means.h"
 #include "engine/nn/safetensors.h"
 #include "tests/engine/nn/encoder_reference.h"
 
@@ -77,6 +78,69 @@ TEST(ConvEncoder, GradientMatchesFiniteDifferencesThroughEveryLayer) {
   }
   EXPECT_GT(checked, 60);
   EXPECT_LT(kinks, 5);
+}
+
+TEST(ConvEncoder, GradientThroughTheMapsCellMeansMatchesFiniteDifferences) {
+  // a loss of the keypoints and of the last maps' grid means, as encoder training's head with
+  // map_grid reads them: backward takes the maps' share as d_maps
+  nn::ConvEncoder encoder = small_encoder(12, 10);
+  const nn::Matrix<float> x = normalised(encoder, random_image(12, 10, 9));
+  const nn::Conv2dShape& last = encoder.layers().back().shape();
+  const nn::GridMeans<float> means(last.filters, last.out_height(), last.out_width(), 2);
+  RandomStream rng(13);
+  nn::Matrix<float> weights(encoder.outputs(), 1);
+  for (Eigen::Index k = 0; k < weights.size(); ++k) weights(k) = float(rng.uniform(-1, 1));
+  std::vector<float> cell_weights(static_cast<std::size_t>(means.outputs()));
+  for (float& w : cell_weights) w = float(rng.uniform(-3, 3));
+  const auto loss = [&](nn::ConvEncoder& e) {
+    nn::ConvEncoderTape tape;
+    e.forward(x, tape);
+    std::vector<double> cells(cell_weights.size());
+    means.forward(tape.conv.back().output, 0, cells.data());
+    double sum = (tape.softmax.output.array() * weights.array()).sum();
+    for (std::size_t k = 0; k < cells.size(); ++k) sum += cell_weights[k] * cells[k];
+    return sum;
+  };
+  nn::ConvEncoderTape tape;
+  encoder.forward(x, tape);
+  nn::Matrix<float> d_maps = nn::Matrix<float>::Zero(last.outputs(), 1);
+  means.backward(cell_weights.data(), d_maps, 0);
+  encoder.parameters().zero_grad();
+  encoder.backward(tape, weights, &d_maps);
+  const nn::Buffer<float> grads = encoder.parameters().grads();
+  // without the maps' share the gradient differs: the cells' term is not lost
+  encoder.parameters().zero_grad();
+  encoder.backward(tape, weights);
+  const nn::Buffer<float> keypoints_only = encoder.parameters().grads();
+  double difference = 0;
+  for (std::size_t i = 0; i < grads.size(); ++i) {
+    difference += std::abs(grads[i] - keypoints_only[i]);
+  }
+  EXPECT_GT(difference, 1e-2);
+  nn::Buffer<float>& values = encoder.parameters().values();
+  const double base = loss(encoder);
+  int checked = 0, kinks = 0;
+  for (std::size_t i = 0; i < values.size(); i += 7) {
+    const float saved = values[i];
+    const float h = 2e-3f;
+    values[i] = saved + h;
+    const double up = loss(encoder);
+    values[i] = saved - h;
+    const double down = loss(encoder);
+    values[i] = saved;
+    if (std::abs((up - base) - (base - down)) > 1e-3 * h + 0.05 * std::abs(up - down)) {
+      ++kinks;
+      continue;
+    }
+    const double numeric = (up - down) / (2 * h);
+    EXPECT_NEAR(grads[i], numeric, 1e-3 + 1e-2 * std::abs(numeric)) << "parameter " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 60);
+  EXPECT_LT(kinks, 5);
+  // a maps' gradient of another shape is refused
+  const nn::Matrix<float> wrong = nn::Matrix<float>::Zero(last.outputs() + 1, 1);
+  EXPECT_THROW(encoder.backward(tape, weights, &wrong), std::invalid_argument);
 }
 
 TEST(ConvEncoder, FileRoundTripsAndItsIdNamesTheWeights) {

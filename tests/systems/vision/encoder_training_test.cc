@@ -1,7 +1,8 @@
 // Training the own encoder on labels: on synthetic pictures of a bright square at a random place
 // (and the same square mirrored in a second camera), the held-out R^2 of its position is near 1
 // after a few epochs, and far from it for an untrained encoder's keypoints; the same seed trains
-// the same encoder; datasets too small or inconsistent are refused.
+// the same encoder; with map_grid the head reads the maps' cell means too, and learns a square's
+// brightness through them; datasets too small or inconsistent are refused.
 #include "systems/vision/encoder_training.h"
 
 #include <gtest/gtest.h>
@@ -78,6 +79,56 @@ TEST(EncoderTraining, LearnsWhereTheSquareIsOnHeldOutPictures) {
   // the same seed, the same encoder
   EncoderReport again;
   EXPECT_EQ(train_encoder(data, small_settings(), again).id(), encoder.id());
+}
+
+// one camera: a square always at the centre, of a brightness that is the label; the keypoints
+// say where a filter responds, the cells' means how much
+EncoderDataset brightness(std::size_t samples, std::uint64_t seed) {
+  EncoderDataset d;
+  d.width = d.height = 24;
+  d.cameras = 1;
+  d.label_names = {"brightness"};
+  RandomStream rng(seed);
+  const std::size_t size = 24 * 24 * 3;
+  d.images.resize(samples * size);
+  for (std::size_t i = 0; i < samples; ++i) {
+    const double level = rng.uniform(60, 250);
+    std::uint8_t* image = d.images.data() + i * size;
+    for (int py = 0; py < 24; ++py) {
+      for (int px = 0; px < 24; ++px) {
+        const bool inside = std::abs(px - 12) <= 3 && std::abs(py - 12) <= 3;
+        for (int ch = 0; ch < 3; ++ch) {
+          image[(py * 24 + px) * 3 + ch] =
+              static_cast<std::uint8_t>(inside ? level : rng.uniform(10, 50));
+        }
+      }
+    }
+    d.labels.push_back(level);
+  }
+  return d;
+}
+
+TEST(EncoderTraining, WithMapGridTheHeadReadsTheCellMeansAndTrainsTheEncoderThroughThem) {
+  const EncoderDataset data = brightness(400, 4);
+  EncoderTrainingSettings settings = small_settings();
+  settings.map_grid = 2;
+  EncoderReport report;
+  const nn::ConvEncoder encoder = train_encoder(data, settings, report);
+  ASSERT_EQ(report.labels.size(), 1u);
+  EXPECT_GT(report.labels[0].r2, 0.9) << "rmse " << report.labels[0].rmse;
+  // the cells' gradient reached the encoder: the same seed without them trains another one
+  EncoderTrainingSettings keypoints = small_settings();
+  EncoderReport without;
+  EXPECT_NE(train_encoder(data, keypoints, without).id(), encoder.id());
+  EXPECT_LT(without.labels[0].r2, report.labels[0].r2);
+  // a grid finer than the last maps (12 x 12 here) is refused, naming the sizes
+  settings.map_grid = 13;
+  try {
+    (void)train_encoder(data, settings, report);
+    ADD_FAILURE() << "a 13 x 13 grid of 12 x 12 maps was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("12x12 maps, not 13"), std::string::npos) << e.what();
+  }
 }
 
 TEST(EncoderTraining, TooFewOrInconsistentSamplesAreRefused) {

@@ -3,7 +3,8 @@
 // 1e-4); an ONNX network ending in a feature map is pooled by mean or spatial softmax; the layout
 // names the cameras and the encoder's id, and the observation builder lays image features out under
 // those names; a vision observation refuses object state; the reward source `images` copies the
-// cameras chosen; mismatching sizes, colour orders, cameras and files are clear errors.
+// cameras chosen, or encodes them with an encoder of its own; mismatching sizes, colour orders,
+// cameras and files are clear errors.
 #include "systems/vision/image_encoder.h"
 
 #include <gtest/gtest.h>
@@ -334,6 +335,69 @@ TEST_F(ImageEncoderTest, TheImagesRewardSourceCopiesTheChosenCamerasUnderTheirNa
   p.source = "sensors";
   p.features = {"image_features"};
   EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("source: images"), std::string::npos);
+}
+
+TEST_F(ImageEncoderTest, TheImagesRewardSourceWithAnEncoderOfItsOwnEncodesTheCamerasItself) {
+  // no image_encoder system and no ImageFeatures: the source reads the images and encodes them
+  const nn::ConvEncoder encoder = small_encoder();
+  encoder.save(path("classifier.safetensors"));
+  RewardFeatureSystem::Params p;
+  p.source = "images";
+  p.features = {"front"};
+  p.encoder = path("classifier.safetensors");
+  p.map_grid = 3;
+  const std::vector<CameraLayout::View> cameras = {{"wrist", 16, 20}, {"front", 16, 20}};
+  const auto with_images = [&](std::size_t entities) {
+    return [=](World& w) {
+      w.emplace_resource<CameraLayout>() = {cameras, "rgb"};
+      w.add_component<CameraImages>();
+      for (std::size_t e = 0; e < entities; ++e) {
+        std::vector<CameraImage>& views = w.components<CameraImages>()[e].views;
+        for (std::size_t k = 0; k < cameras.size(); ++k) {
+          views.push_back({cameras[k].camera, 16, 20, random_image(20, 16, 300 + 10 * e + k)});
+        }
+      }
+    };
+  };
+  SystemHarness h(std::make_shared<const RewardFeatureSystem>(p), 2, 0, "reward_features",
+                  with_images(2));
+  h.run();
+  const RewardFeatureLayout& r = h.resource<RewardFeatureLayout>();
+  ASSERT_EQ(r.features.size(), 1u);
+  const std::string id = encoder.id();
+  EXPECT_EQ(r.features[0].name, "image_front[small+grid3@" + id.substr(id.find('@') + 1) + "]");
+  const std::size_t per_camera = 8 + 4 * 9;
+  ASSERT_EQ(r.size, per_camera);
+  for (std::size_t e = 0; e < 2; ++e) {  // each entity its own front picture, the wrist's unread
+    const std::vector<double> expected =
+        reference_features(encoder, h.component<CameraImages>(e).views[1].pixels.data(), 3);
+    const std::vector<double>& got = h.component<RewardFeatures>(e).values;
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t i = 0; i < per_camera; ++i) EXPECT_NEAR(got[i], expected[i], 1e-4) << e << i;
+  }
+
+  p.features = {"top"};
+  EXPECT_NE(error_of([&] {
+              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(p), 1, 0,
+                                "reward_features", with_images(1));
+            }).find("the rgb_camera renders no camera 'top'"),
+            std::string::npos);
+  p.features = {"front"};
+  p.encoder = path("none.safetensors");
+  EXPECT_NE(error_of([&] {
+              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(p), 1, 0,
+                                "reward_features", with_images(1));
+            }).find("none.safetensors"),
+            std::string::npos);
+  p.encoder.clear();  // the cells go with an encoder of its own
+  EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("map_grid goes with an encoder"),
+            std::string::npos);
+  p.source = "sensors";
+  p.features = {"tcp_position"};
+  p.encoder = path("classifier.safetensors");
+  p.map_grid = 0;
+  EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("go with source: images"),
+            std::string::npos);
 }
 
 TEST_F(ImageEncoderTest, ProprioceptionFollowsTheCamerasAndObjectStateIsRefused) {
