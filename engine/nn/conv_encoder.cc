@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -90,6 +91,27 @@ ConvEncoderSpec parse_architecture(const std::string& path, const std::string& t
   return spec;
 }
 
+// "g4 travel,other": the head's grid and its labels, as the file's metadata records them
+std::string head_labels_text(const EncoderLabelHead& head) {
+  std::string text = "g" + std::to_string(head.map_grid) + " ";
+  for (std::size_t i = 0; i < head.labels.size(); ++i) text += (i ? "," : "") + head.labels[i];
+  return text;
+}
+
+EncoderLabelHead parse_head(const std::string& path, const std::string& text) {
+  EncoderLabelHead head;
+  long long grid = -1;
+  const auto space = text.find(' ');
+  if (text.size() < 3 || text[0] != 'g' || space == std::string::npos ||
+      std::sscanf(text.c_str(), "g%lld", &grid) != 1 || grid < 0) {
+    throw RuntimeError(path + ": encoder metadata 'head' is not 'gG LABEL,...': '" + text + "'");
+  }
+  head.map_grid = grid;
+  std::istringstream names(text.substr(space + 1));
+  for (std::string label; std::getline(names, label, ',');) head.labels.push_back(label);
+  return head;
+}
+
 }  // namespace
 
 std::string ConvEncoderSpec::architecture() const {
@@ -109,6 +131,26 @@ ConvEncoder::ConvEncoder(ConvEncoderSpec spec)
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     convs_.emplace_back(params_, "conv" + std::to_string(i), shapes[i]);
   }
+}
+
+void ConvEncoder::set_head(EncoderLabelHead head) {
+  const Conv2dShape last = layer_shapes(spec_).back();
+  if (head.map_grid < 0 || head.map_grid > std::min(last.out_height(), last.out_width())) {
+    throw std::invalid_argument("encoder head: a map grid of 0 to " +
+                                std::to_string(std::min(last.out_height(), last.out_width())) +
+                                ", not " + std::to_string(head.map_grid));
+  }
+  const Eigen::Index features = outputs() + last.filters * head.map_grid * head.map_grid;
+  const auto labels = static_cast<Eigen::Index>(head.labels.size());
+  if (labels == 0 || head.weight.rows() != labels || head.weight.cols() != features ||
+      head.bias.rows() != labels || head.bias.cols() != 1) {
+    throw std::invalid_argument(
+        "encoder head: " + std::to_string(labels) + " labels need a " + std::to_string(labels) +
+        "x" + std::to_string(features) + " weight and " + std::to_string(labels) + " biases, not " +
+        std::to_string(head.weight.rows()) + "x" + std::to_string(head.weight.cols()) + " and " +
+        std::to_string(head.bias.size()));
+  }
+  head_ = std::move(head);
 }
 
 void ConvEncoder::initialize(RandomStream& rng) {
@@ -134,6 +176,12 @@ std::string ConvEncoder::id() const {
       spec_.architecture() + " m" + numbers(spec_.mean) + " s" + numbers(spec_.deviation);
   std::uint32_t crc = crc32c(architecture.data(), architecture.size());
   crc = crc32c(params_.values().data(), params_.values().size() * sizeof(float), crc);
+  if (head_) {  // a headless encoder's id is what it always was
+    const std::string labels = head_labels_text(*head_);
+    crc = crc32c(labels.data(), labels.size(), crc);
+    crc = crc32c(head_->weight.data(), head_->weight.size() * sizeof(float), crc);
+    crc = crc32c(head_->bias.data(), head_->bias.size() * sizeof(float), crc);
+  }
   char hex[9];
   std::snprintf(hex, sizeof(hex), "%08x", crc);
   return spec_.name + "@" + hex;
@@ -190,14 +238,26 @@ void ConvEncoder::save(const std::string& path) const {
         tensor(name + ".weight", torch_weights(i), {s.filters, s.channels, s.kernel, s.kernel}));
     tensors.push_back(tensor(name + ".bias", biases(i), {s.filters}));
   }
-  write_safetensors(path, tensors,
-                    {{"format", kEncoderFile.format},
-                     {"version", std::to_string(kEncoderFile.version)},
-                     {"name", spec_.name},
-                     {"architecture", spec_.architecture()},
-                     {"mean", numbers(spec_.mean)},
-                     {"std", numbers(spec_.deviation)},
-                     {"id", id()}});
+  std::map<std::string, std::string> metadata = {{"format", kEncoderFile.format},
+                                                 {"version", std::to_string(kEncoderFile.version)},
+                                                 {"name", spec_.name},
+                                                 {"architecture", spec_.architecture()},
+                                                 {"mean", numbers(spec_.mean)},
+                                                 {"std", numbers(spec_.deviation)},
+                                                 {"id", id()}};
+  if (head_) {
+    const Matrix<float>& w = head_->weight;
+    std::vector<float> rows(static_cast<std::size_t>(w.size()));  // row-major, as PyTorch's
+    for (Eigen::Index r = 0; r < w.rows(); ++r) {
+      for (Eigen::Index c = 0; c < w.cols(); ++c) rows[r * w.cols() + c] = w(r, c);
+    }
+    tensors.push_back(tensor("head.weight", rows, {w.rows(), w.cols()}));
+    tensors.push_back(tensor("head.bias",
+                             std::vector<float>(head_->bias.data(), head_->bias.data() + w.rows()),
+                             {w.rows()}));
+    metadata["head"] = head_labels_text(*head_);
+  }
+  write_safetensors(path, tensors, metadata);
 }
 
 ConvEncoder ConvEncoder::load(const std::string& path) {
@@ -226,6 +286,25 @@ ConvEncoder ConvEncoder::load(const std::string& path) {
     }
     const std::vector<float> bias = file.f32(name + ".bias", b.size());
     std::copy(bias.begin(), bias.end(), values.begin() + b.offset);
+  }
+  if (file.metadata().count("head") != 0) {
+    EncoderLabelHead head = parse_head(path, file.metadata().at("head"));
+    const auto labels = static_cast<Eigen::Index>(head.labels.size());
+    const Eigen::Index features =
+        encoder.outputs() + encoder.convs_.back().shape().filters * head.map_grid * head.map_grid;
+    const std::vector<float> rows =
+        file.f32("head.weight", static_cast<std::size_t>(labels * features));
+    head.weight.resize(labels, features);
+    for (Eigen::Index r = 0; r < labels; ++r) {
+      for (Eigen::Index c = 0; c < features; ++c) head.weight(r, c) = rows[r * features + c];
+    }
+    const std::vector<float> bias = file.f32("head.bias", static_cast<std::size_t>(labels));
+    head.bias = Eigen::Map<const Matrix<float>>(bias.data(), labels, 1);
+    try {
+      encoder.set_head(std::move(head));
+    } catch (const std::invalid_argument& e) {
+      throw RuntimeError(path + ": " + e.what());
+    }
   }
   const std::string recorded = kEncoderFile.metadata(file, "id");
   if (recorded != encoder.id()) {

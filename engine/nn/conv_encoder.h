@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,17 @@ struct ConvEncoderSpec {
   [[nodiscard]] std::string architecture() const;
 };
 
+/// What encoder training's linear head learned, kept with an encoder trained on one camera: each
+/// label as a linear function of one image's features (its keypoints, then its last maps' means
+/// over map_grid x map_grid cells), in the label's own units. A frozen encoder can give these
+/// predictions as its features (a button's travel seen in the picture) instead of the keypoints.
+struct EncoderLabelHead {
+  std::vector<std::string> labels;
+  Eigen::Index map_grid = 0;
+  Matrix<float> weight;  // labels x features
+  Matrix<float> bias;    // labels x 1
+};
+
 struct ConvEncoderTape {
   std::vector<Conv2dTape<float>> conv;
   SpatialSoftmaxTape<float> softmax;
@@ -63,8 +75,14 @@ class ConvEncoder {
   /// Layer `i`'s biases.
   [[nodiscard]] std::vector<float> biases(std::size_t layer) const;
 
-  /// The name and the CRC-32C of the architecture and weights, "name@1a2b3c4d".
+  /// The name and the CRC-32C of the architecture and weights (and the head's, when it has one),
+  /// "name@1a2b3c4d".
   [[nodiscard]] std::string id() const;
+
+  /// The label head it was trained with, when kept (one camera); saved and loaded with it.
+  [[nodiscard]] const std::optional<EncoderLabelHead>& head() const noexcept { return head_; }
+  /// Throws std::invalid_argument for a head whose sizes do not fit this encoder's features.
+  void set_head(EncoderLabelHead head);
 
   void initialize(RandomStream& rng);
 
@@ -85,6 +103,7 @@ class ConvEncoder {
   Parameters<float> params_;
   std::vector<Conv2d<float>> convs_;
   SpatialSoftmax<float> softmax_;
+  std::optional<EncoderLabelHead> head_;
 };
 
 }  // namespace ohprl::nn

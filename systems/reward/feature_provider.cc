@@ -30,10 +30,10 @@ std::unique_ptr<FeatureProvider> make_feature_provider(
     const std::string& source, const std::vector<std::string>& features,
     const std::vector<std::string>& proprioception, const OwnImageEncoding& own) {
   if (source == "sensors") {
-    if (!own.encoder.empty() || own.map_grid != 0) {
+    if (!own.encoder.empty() || own.map_grid != 0 || own.labels) {
       throw std::invalid_argument(
-          "reward_features: encoder and map_grid go with source: images (source sensors reads "
-          "the observation's features)");
+          "reward_features: encoder, map_grid and labels go with source: images (source sensors "
+          "reads the observation's features)");
     }
     if (!proprioception.empty()) {
       throw std::invalid_argument(

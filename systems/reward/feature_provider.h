@@ -19,6 +19,7 @@ namespace ohprl {
 struct OwnImageEncoding {
   std::string encoder;  // empty: the image_encoder system's features
   int map_grid = 0;     // ohprl's own encoder only, as image_encoder's
+  bool labels = false;  // ohprl's own encoder only: its label head's predictions
 };
 
 class FeatureProvider {

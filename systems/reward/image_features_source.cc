@@ -9,8 +9,9 @@ namespace ohprl {
 
 ImageFeaturesSource::ImageFeaturesSource(std::vector<std::string> cameras, OwnImageEncoding own)
     : cameras_(std::move(cameras)), own_(std::move(own)) {
-  if (own_.encoder.empty() && own_.map_grid != 0) {
-    throw std::invalid_argument("reward_features: map_grid goes with an encoder of its own");
+  if (own_.encoder.empty() && (own_.map_grid != 0 || own_.labels)) {
+    throw std::invalid_argument(
+        "reward_features: map_grid and labels go with an encoder of its own");
   }
 }
 
@@ -60,6 +61,7 @@ void ImageFeaturesSource::prepare_own(SystemContext& context) const {
   }
   OwnEncoderOptions options;
   options.map_grid = own_.map_grid;
+  options.labels = own_.labels;
   encoder_ = open_frozen_encoder(own_.encoder, OnnxEncoderOptions{}, options);
   ImageFeatureLayout names;  // the image_encoder's naming: the encoder's id in every name
   names.encoder = encoder_->id();

@@ -5,7 +5,7 @@ namespace ohprl {
 RewardFeatureSystem::RewardFeatureSystem(Params params)
     : params_(std::move(params)),
       provider_(make_feature_provider(params_.source, params_.features, params_.proprioception,
-                                      {params_.encoder, params_.map_grid})) {}
+                                      {params_.encoder, params_.map_grid, params_.labels})) {}
 
 // what the provider reads depends on its features
 void RewardFeatureSystem::declare_extra(Declaration& d) const {

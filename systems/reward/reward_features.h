@@ -7,7 +7,8 @@
 // robot's own sensors named in `proprioception` (TCP, joints, gripper, wrist force: never object
 // or goal state), as a vision policy observes both. With `encoder`, source images encodes those
 // cameras' images with that frozen encoder instead of reading the image_encoder's (and `map_grid`
-// as image_encoder's): the classifier's own encoder, the policy's left as it is.
+// as image_encoder's, or `labels`: what its training head predicts, a button's travel seen in the
+// picture): the classifier's own encoder, the policy's left as it is.
 #pragma once
 
 #include <memory>
@@ -30,6 +31,7 @@ class RewardFeatureSystem final
     std::vector<std::string> proprioception;
     std::string encoder;
     int map_grid = 0;
+    bool labels = false;
     template <class V>
     void visit(V& v) {
       v("source", source, Spec("the feature provider").one_of({"sensors", "images"}));
@@ -48,6 +50,10 @@ class RewardFeatureSystem final
         Spec("with encoder, ohprl's own only: each last-layer map's means over a G x G grid "
              "after its keypoints, as image_encoder's (0: none)")
             .range(0, 64));
+      v("labels", labels,
+        Spec("with encoder, ohprl's own only: what its label head predicts (the labels it was "
+             "trained on, as `ohprl encoder train` on one camera keeps them) instead of its "
+             "features"));
     }
   };
   explicit RewardFeatureSystem(Params params);

@@ -259,6 +259,20 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
   }
   report.training_samples = train;
   report.holdout_samples = holdout;
+  if (cams == 1) {  // a head of one image's features: kept, in the labels' own units
+    nn::EncoderLabelHead kept;
+    kept.labels = data.label_names;
+    kept.map_grid = settings.map_grid;
+    kept.weight = head.value(w_block);
+    kept.bias = head.value(b_block);
+    for (Eigen::Index k = 0; k < outputs; ++k) {
+      const auto label = static_cast<std::size_t>(k);
+      const double scale = constant[label] ? 0.0 : target.deviation[label];
+      kept.weight.row(k) *= static_cast<float>(scale);
+      kept.bias(k, 0) = static_cast<float>(kept.bias(k, 0) * scale + target.mean[label]);
+    }
+    encoder.set_head(std::move(kept));
+  }
   return encoder;
 }
 

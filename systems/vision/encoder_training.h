@@ -2,9 +2,10 @@
 // of a task under a noisy expert, and what the simulator knows of the same instant (the objects'
 // and the goal's features the state pipelines observe). One encoder is shared by every camera;
 // a linear head on all cameras' keypoints (and, with map_grid, their maps' cell means) regresses
-// the standardised labels, and is thrown away with it: what is kept is an encoder whose features
-// locate, and measure, what the task is about. Images are
-// shifted by up to `random_shift` pixels (edges replicated, OpenCV), HIL-SERL's random-crop
+// the standardised labels: what is kept is an encoder whose features locate, and measure, what
+// the task is about, and, trained on one camera, the head too (in the labels' units), so that a
+// frozen encoder can give its predictions (image_encoder's and reward_features' `labels`). Images
+// are shifted by up to `random_shift` pixels (edges replicated, OpenCV), HIL-SERL's random-crop
 // augmentation, since the frozen features in the replay buffers cannot be augmented later.
 #pragma once
 

@@ -23,8 +23,25 @@ namespace {
 
 class OwnEncoder final : public FrozenEncoder {
  public:
-  OwnEncoder(nn::ConvEncoder encoder, OwnEncoderOptions options)
-      : encoder_(std::move(encoder)), id_(encoder_.id()), grid_(options.map_grid) {
+  OwnEncoder(nn::ConvEncoder encoder, OwnEncoderOptions options, const std::string& path)
+      : encoder_(std::move(encoder)),
+        id_(encoder_.id()),
+        grid_(options.map_grid),
+        labels_(options.labels) {
+    if (labels_) {
+      if (!encoder_.head()) {
+        throw std::invalid_argument("encoder '" + path +
+                                    "': labels, but it keeps no label head (ohprl encoder train "
+                                    "keeps one for an encoder trained on one camera)");
+      }
+      if (grid_ != 0) {
+        throw std::invalid_argument("encoder '" + path +
+                                    "': map_grid with labels (its head reads the grid it was "
+                                    "trained with, " +
+                                    std::to_string(encoder_.head()->map_grid) + ")");
+      }
+      grid_ = encoder_.head()->map_grid;
+    }
     const nn::Conv2dShape& last = encoder_.layers().back().shape();
     if (grid_ < 0 || grid_ > std::min(last.out_height(), last.out_width())) {
       throw std::invalid_argument(
@@ -38,25 +55,41 @@ class OwnEncoder final : public FrozenEncoder {
     }
     // another feature set, another name (before the checksum, as ONNX's +ssm): layouts made
     // without the cells refuse these features
-    if (grid_ > 0) id_.insert(id_.rfind('@'), "+grid" + std::to_string(grid_));
+    if (labels_) {
+      id_.insert(id_.rfind('@'), "+labels");
+    } else if (grid_ > 0) {
+      id_.insert(id_.rfind('@'), "+grid" + std::to_string(grid_));
+    }
   }
   [[nodiscard]] std::string id() const override { return id_; }
   [[nodiscard]] int width() const override { return static_cast<int>(encoder_.spec().width); }
   [[nodiscard]] int height() const override { return static_cast<int>(encoder_.spec().height); }
   [[nodiscard]] std::size_t outputs(int, int) override {
-    return static_cast<std::size_t>(encoder_.outputs() + cells_);
+    return labels_ ? encoder_.head()->labels.size()
+                   : static_cast<std::size_t>(encoder_.outputs() + cells_);
   }
   void encode(const std::vector<const std::uint8_t*>& images, int, int, double* out) override {
     const auto n = static_cast<Eigen::Index>(images.size());
     input_.resize(encoder_.inputs(), n);
     for (Eigen::Index i = 0; i < n; ++i) encoder_.normalise(images[i], input_, i);
     encoder_.forward(input_, tape_);
-    const nn::Matrix<float>& features = tape_.softmax.output;
+    const nn::Matrix<float>& keypoints = tape_.softmax.output;
+    const Eigen::Index per_image = keypoints.rows() + cells_;
+    features_.resize(per_image);
     for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index k = 0; k < features.rows(); ++k) *out++ = features(k, i);
-      if (grid_ > 0) {
-        means_->forward(tape_.conv.back().output, i, out);
-        out += cells_;
+      double* f = labels_ ? features_.data() : out;
+      for (Eigen::Index k = 0; k < keypoints.rows(); ++k) f[k] = keypoints(k, i);
+      if (grid_ > 0) means_->forward(tape_.conv.back().output, i, f + keypoints.rows());
+      if (!labels_) {
+        out += per_image;
+        continue;
+      }
+      // the head's predictions, in the labels' units
+      const nn::EncoderLabelHead& head = *encoder_.head();
+      for (Eigen::Index r = 0; r < head.weight.rows(); ++r) {
+        double sum = head.bias(r, 0);
+        for (Eigen::Index k = 0; k < per_image; ++k) sum += head.weight(r, k) * features_(k);
+        *out++ = sum;
       }
     }
   }
@@ -65,8 +98,10 @@ class OwnEncoder final : public FrozenEncoder {
   nn::ConvEncoder encoder_;
   std::string id_;
   Eigen::Index grid_;
+  bool labels_;
   Eigen::Index cells_ = 0;
   std::optional<nn::GridMeans<float>> means_;
+  Eigen::VectorXd features_;  // one image's, when the head reads them
   nn::Matrix<float> input_;
   nn::ConvEncoderTape tape_;
 };
@@ -204,7 +239,7 @@ std::unique_ptr<FrozenEncoder> open_frozen_encoder(const std::string& path,
   }
   if (extension == ".safetensors") {
     try {
-      return std::make_unique<OwnEncoder>(nn::ConvEncoder::load(path), own);
+      return std::make_unique<OwnEncoder>(nn::ConvEncoder::load(path), own, path);
     } catch (const std::exception& e) {
       throw std::invalid_argument(e.what());
     }

@@ -5,7 +5,7 @@
 // export`). Both take RGB byte images and give a fixed number of features per image; an ONNX
 // network that ends in a feature map [N, C, H, W] is pooled to C numbers (global average) or 2C
 // (spatial softmax keypoints); ohprl's own gives 2C keypoints, and with map_grid its last-layer
-// maps' means over a grid of cells after them.
+// maps' means over a grid of cells after them, or with labels what its training head predicts.
 #pragma once
 
 #include <array>
@@ -47,6 +47,9 @@ struct OwnEncoderOptions {
   // grid^2 more numbers an image; 0: none): how much a filter sees, and roughly where, where
   // the keypoints say only where its strongest response is
   Eigen::Index map_grid = 0;
+  // the encoder's label head's predictions instead (the labels it was trained on, in their
+  // units; the head reads the grid it was trained with): for an encoder trained on one camera
+  bool labels = false;
 };
 
 /// Opens the encoder `path` names (by its extension); throws std::invalid_argument naming the

@@ -190,5 +190,66 @@ TEST(ConvEncoder, FileRoundTripsAndItsIdNamesTheWeights) {
   fs::remove(path);
 }
 
+// a head of two labels on the small encoder's 8 keypoints and 4 x 2 x 2 cells
+nn::EncoderLabelHead random_head(std::uint64_t seed) {
+  nn::EncoderLabelHead head;
+  head.labels = {"travel", "depth"};
+  head.map_grid = 2;
+  head.weight.resize(2, 8 + 16);
+  head.bias.resize(2, 1);
+  RandomStream rng(seed);
+  for (Eigen::Index k = 0; k < head.weight.size(); ++k) head.weight.data()[k] = rng.uniform(-1, 1);
+  head.bias << 0.25f, -3.0f;
+  return head;
+}
+
+TEST(ConvEncoder, ALabelHeadIsSavedWithItsEncoderAndNamedInItsId) {
+  const std::string path = (fs::temp_directory_path() /
+                            ("ohprl-encoder-head-" + std::to_string(::getpid()) + ".safetensors"))
+                               .string();
+  nn::ConvEncoder encoder = small_encoder();
+  const std::string headless = encoder.id();
+  encoder.set_head(random_head(3));
+  EXPECT_NE(encoder.id(), headless);
+  encoder.save(path);
+  const nn::ConvEncoder loaded = nn::ConvEncoder::load(path);
+  ASSERT_TRUE(loaded.head().has_value());
+  EXPECT_EQ(loaded.id(), encoder.id());
+  EXPECT_EQ(loaded.head()->labels, (std::vector<std::string>{"travel", "depth"}));
+  EXPECT_EQ(loaded.head()->map_grid, 2);
+  EXPECT_EQ(loaded.head()->weight, encoder.head()->weight);
+  EXPECT_EQ(loaded.head()->bias, encoder.head()->bias);
+  const nn::SafetensorsFile file(path);  // PyTorch's Linear layout: [labels, features]
+  EXPECT_EQ(file.record("head.weight").shape, (std::vector<std::int64_t>{2, 24}));
+  EXPECT_FLOAT_EQ(file.f32("head.weight", 48)[24 + 5], encoder.head()->weight(1, 5));
+  // another weight of the head, another id
+  nn::EncoderLabelHead other = random_head(3);
+  other.weight(1, 7) += 1e-3f;
+  nn::ConvEncoder changed = small_encoder();
+  changed.set_head(other);
+  EXPECT_NE(changed.id(), encoder.id());
+  // a head that does not fit the features is refused, naming the sizes
+  nn::EncoderLabelHead narrow = random_head(3);
+  narrow.weight.conservativeResize(2, 23);
+  try {
+    changed.set_head(narrow);
+    ADD_FAILURE() << "a 2x23 head of 24 features was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("2x24 weight"), std::string::npos) << e.what();
+  }
+  // a file whose head tensor is short is refused on loading
+  std::vector<nn::TensorRecord> tensors;
+  for (const std::string& name : file.names()) {
+    nn::TensorRecord t = file.record(name);
+    if (name == "head.weight") {
+      t = nn::tensor(name, std::vector<float>(40, 0.0f), {2, 20});
+    }
+    tensors.push_back(t);
+  }
+  nn::write_safetensors(path, tensors, file.metadata());
+  EXPECT_THROW((void)nn::ConvEncoder::load(path), RuntimeError);
+  fs::remove(path);
+}
+
 }  // namespace
 }  // namespace ohprl::testing

@@ -40,8 +40,8 @@ TEST(GridMeans, EachCellIsTheMeanOfItsPixelsAndTheCellsCoverTheMapOnce) {
               }
             }
             ASSERT_GT(pixels, 0);
-            EXPECT_NEAR(out[static_cast<std::size_t>((c * grid + gy) * grid + gx)],
-                        sum / pixels, 1e-12)
+            EXPECT_NEAR(out[static_cast<std::size_t>((c * grid + gy) * grid + gx)], sum / pixels,
+                        1e-12)
                 << "grid " << grid << " cell " << c << "," << gy << "," << gx;
           }
         }

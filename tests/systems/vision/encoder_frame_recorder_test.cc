@@ -39,20 +39,18 @@ TEST(EncoderFrameRecorder, KeepsEveryEntitysPicturesAndObservationOfEveryStepInO
   const std::vector<std::uint8_t> images = {100, 1, 2, 110, 3, 4, 101, 1, 2, 111, 3, 4,
                                             200, 1, 2, 210, 3, 4, 201, 1, 2, 211, 3, 4};
   EXPECT_EQ(frames.images, images);
-  EXPECT_EQ(frames.observations,
-            (std::vector<double>{100, -1, 101, -1, 200, -1, 201, -1}));
+  EXPECT_EQ(frames.observations, (std::vector<double>{100, -1, 101, -1, 200, -1, 201, -1}));
 }
 
 TEST(EncoderFrameRecorder, KeepsThePressThatEndsAnEpisodeBeforeTheResetReplacesIt) {
   const std::string file =
       std::string(OHPRL_SOURCE_DIR) + "/pipelines/press_bell_vision_classifier.yaml";
-  const Pipeline pipeline =
-      load_pipeline(file, builtin_registry(),
-                    {{"run.policy", "noisy_expert", "test"}, {"run.entities", "1", "test"}},
-                    "press_frames");
+  const Pipeline pipeline = load_pipeline(
+      file, builtin_registry(),
+      {{"run.policy", "noisy_expert", "test"}, {"run.entities", "1", "test"}}, "press_frames");
   PipelineRun run(pipeline, nullptr);
   World& world = run.world();
-  std::vector<bool> success;  // of each step, as the judge decided it
+  std::vector<bool> success;       // of each step, as the judge decided it
   std::vector<double> after_tick;  // the button's height once the tick is over
   run.run(120, [&](std::uint64_t) {
     success.push_back(world.components<StepOutcome>()[0].success);

@@ -7,7 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+
 #include "engine/core/random.h"
+#include "systems/vision/frozen_encoder.h"
 
 namespace ohprl::testing {
 namespace {
@@ -59,6 +63,7 @@ TEST(EncoderTraining, LearnsWhereTheSquareIsOnHeldOutPictures) {
   const nn::ConvEncoder encoder =
       train_encoder(data, small_settings(), report, [&](int, double l) { losses.push_back(l); });
   ASSERT_EQ(report.labels.size(), 2u);
+  EXPECT_FALSE(encoder.head().has_value());  // a head across two cameras reads no one image
   EXPECT_EQ(report.holdout_samples, 75u);
   EXPECT_EQ(losses.size(), 6u);
   EXPECT_LT(losses.back(), 0.5 * losses.front());
@@ -116,6 +121,27 @@ TEST(EncoderTraining, WithMapGridTheHeadReadsTheCellMeansAndTrainsTheEncoderThro
   const nn::ConvEncoder encoder = train_encoder(data, settings, report);
   ASSERT_EQ(report.labels.size(), 1u);
   EXPECT_GT(report.labels[0].r2, 0.9) << "rmse " << report.labels[0].rmse;
+  // one camera: the head is kept, in the label's units, and a frozen encoder gives its
+  // predictions on pictures it never saw
+  ASSERT_TRUE(encoder.head().has_value());
+  EXPECT_EQ(encoder.head()->labels, (std::vector<std::string>{"brightness"}));
+  EXPECT_EQ(encoder.head()->map_grid, 2);
+  const std::string file = ::testing::TempDir() + "brightness_encoder.safetensors";
+  encoder.save(file);
+  OwnEncoderOptions labels;
+  labels.labels = true;
+  const std::unique_ptr<FrozenEncoder> frozen = open_frozen_encoder(file, {}, labels);
+  ASSERT_EQ(frozen->outputs(24, 24), 1u);
+  const EncoderDataset fresh = brightness(100, 44);
+  double sse = 0, sst = 0, mean = 0;
+  for (double l : fresh.labels) mean += l / 100;
+  for (std::size_t i = 0; i < 100; ++i) {
+    double predicted = 0;
+    frozen->encode({fresh.image(i, 0)}, 24, 24, &predicted);
+    sse += (predicted - fresh.labels[i]) * (predicted - fresh.labels[i]);
+    sst += (fresh.labels[i] - mean) * (fresh.labels[i] - mean);
+  }
+  EXPECT_GT(1 - sse / sst, 0.85) << "rmse " << std::sqrt(sse / 100);
   // the cells' gradient reached the encoder: the same seed without them trains another one
   EncoderTrainingSettings keypoints = small_settings();
   EncoderReport without;

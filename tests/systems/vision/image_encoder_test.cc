@@ -376,6 +376,54 @@ TEST_F(ImageEncoderTest, TheImagesRewardSourceWithAnEncoderOfItsOwnEncodesTheCam
     for (std::size_t i = 0; i < per_camera; ++i) EXPECT_NEAR(got[i], expected[i], 1e-4) << e << i;
   }
 
+  // labels: what the encoder's head predicts from the keypoints and the grid it was trained with
+  nn::ConvEncoder headed = small_encoder();
+  nn::EncoderLabelHead head;
+  head.labels = {"travel", "depth"};
+  head.map_grid = 2;
+  head.weight.resize(2, 8 + 16);
+  head.bias.resize(2, 1);
+  RandomStream rng(8);
+  for (Eigen::Index k = 0; k < head.weight.size(); ++k) head.weight.data()[k] = rng.uniform(-1, 1);
+  head.bias << 0.5f, -2.0f;
+  headed.set_head(head);
+  headed.save(path("headed.safetensors"));
+  RewardFeatureSystem::Params q = p;
+  q.encoder = path("headed.safetensors");
+  q.map_grid = 0;
+  q.labels = true;
+  SystemHarness predicted(std::make_shared<const RewardFeatureSystem>(q), 2, 0, "reward_features",
+                          with_images(2));
+  predicted.run();
+  const std::string headed_id = headed.id();
+  EXPECT_EQ(predicted.resource<RewardFeatureLayout>().features[0].name,
+            "image_front[small+labels@" + headed_id.substr(headed_id.find('@') + 1) + "]");
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::vector<double> f =
+        reference_features(headed, predicted.component<CameraImages>(e).views[1].pixels.data(), 2);
+    ASSERT_EQ(f.size(), 24u);
+    const std::vector<double>& got = predicted.component<RewardFeatures>(e).values;
+    ASSERT_EQ(got.size(), 2u);
+    for (Eigen::Index r = 0; r < 2; ++r) {
+      double expected = head.bias(r, 0);
+      for (std::size_t k = 0; k < 24; ++k) expected += head.weight(r, Eigen::Index(k)) * f[k];
+      EXPECT_NEAR(got[static_cast<std::size_t>(r)], expected, 1e-4) << e << " " << r;
+    }
+  }
+  q.map_grid = 3;  // the head fixes its grid
+  EXPECT_NE(error_of([&] {
+              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(q), 1, 0,
+                                "reward_features", with_images(1));
+            }).find("map_grid with labels"),
+            std::string::npos);
+  q.map_grid = 0;
+  q.encoder = path("classifier.safetensors");  // headless
+  EXPECT_NE(error_of([&] {
+              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(q), 1, 0,
+                                "reward_features", with_images(1));
+            }).find("keeps no label head"),
+            std::string::npos);
+
   p.features = {"top"};
   EXPECT_NE(error_of([&] {
               SystemHarness bad(std::make_shared<const RewardFeatureSystem>(p), 1, 0,
@@ -390,7 +438,7 @@ TEST_F(ImageEncoderTest, TheImagesRewardSourceWithAnEncoderOfItsOwnEncodesTheCam
             }).find("none.safetensors"),
             std::string::npos);
   p.encoder.clear();  // the cells go with an encoder of its own
-  EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("map_grid goes with an encoder"),
+  EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("map_grid and labels go with an"),
             std::string::npos);
   p.source = "sensors";
   p.features = {"tcp_position"};
