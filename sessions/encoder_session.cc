@@ -68,6 +68,11 @@ std::string report_yaml(const EncoderTrainRequest& request, const EncoderReport&
   out << "learning_rate: " << request.settings.learning_rate << "\n";
   out << "random_shift: " << request.settings.random_shift << "\n";
   out << "map_grid: " << request.settings.map_grid << "\n";
+  if (!request.settings.focus.label.empty()) {
+    out << "focus: {label: \"" << request.settings.focus.label
+        << "\", from: " << request.settings.focus.from << ", to: " << request.settings.focus.to
+        << "}\n";
+  }
   out << "seed: " << request.settings.seed << "\n";
   out << "seconds: " << std::fixed << std::setprecision(1) << seconds << "\n";
   out << std::setprecision(4);

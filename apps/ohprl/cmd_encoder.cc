@@ -4,6 +4,8 @@
 #include "apps/ohprl/commands.h"
 #include "sessions/encoder_session.h"
 
+#include <cstdlib>
+
 namespace ohprl::cli {
 namespace {
 
@@ -22,6 +24,24 @@ std::string required_out(const Args& args, const char* what) {
   const auto out = args.value("out");
   if (!out) throw UsageError(std::string("--out ") + what + " is required");
   return *out;
+}
+
+// --focus LABEL:FROM:TO, the label as the report names it ("object1_in_object0[2]:6.0:6.6")
+EncoderTrainingSettings::Focus parse_focus(const std::string& text) {
+  const auto second = text.rfind(':');
+  const auto first = second == std::string::npos ? second : text.rfind(':', second - 1);
+  EncoderTrainingSettings::Focus focus;
+  char* end = nullptr;
+  if (first != std::string::npos && first > 0) {
+    focus.label = text.substr(0, first);
+    const std::string from = text.substr(first + 1, second - first - 1);
+    const std::string to = text.substr(second + 1);
+    focus.from = std::strtod(from.c_str(), &end);
+    const bool from_ok = !from.empty() && *end == '\0';
+    focus.to = std::strtod(to.c_str(), &end);
+    if (from_ok && !to.empty() && *end == '\0' && focus.from <= focus.to) return focus;
+  }
+  throw UsageError("--focus LABEL:FROM:TO (FROM <= TO), not '" + text + "'");
 }
 
 int encoder(const Args& args) {
@@ -50,6 +70,7 @@ int encoder(const Args& args) {
   if (auto n = args.integer("batch", 2)) s.batch = static_cast<int>(*n);
   if (auto n = args.integer("shift", 0)) s.random_shift = static_cast<int>(*n);
   if (auto n = args.integer("map-grid", 0)) s.map_grid = static_cast<int>(*n);
+  if (auto focus = args.value("focus")) s.focus = parse_focus(*focus);
   if (auto n = args.integer("train-seed", 0)) s.seed = static_cast<std::uint64_t>(*n);
   if (auto r = args.number("learning-rate", 1e-6, 1.0)) s.learning_rate = *r;
   if (auto h = args.number("holdout", 0.05, 0.5)) s.holdout = *h;
@@ -73,6 +94,8 @@ Command encoder_command() {
       {"batch", "N", "train: frames per Adam step (default 32)"},
       {"learning-rate", "R", "train: Adam's step size (default 1e-3)"},
       {"shift", "PIXELS", "train: random shift of each image, HIL-SERL's crop (default 4)"},
+      {"focus", "LABEL:FROM:TO",
+       "train: half of every batch from frames with LABEL in [FROM, TO] (default: none)"},
       {"map-grid", "G",
        "train: the head also reads each map's means over G x G cells, as image_encoder's "
        "map_grid (default 0: keypoints only)"},

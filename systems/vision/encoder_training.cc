@@ -143,8 +143,25 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
     throw std::invalid_argument("encoder training: every label is constant over the frames");
   }
 
-  std::vector<std::size_t> order(train);
+  std::vector<std::size_t> order(train), picked, focused;
   std::iota(order.begin(), order.end(), 0);
+  if (!settings.focus.label.empty()) {
+    const auto it =
+        std::find(data.label_names.begin(), data.label_names.end(), settings.focus.label);
+    if (it == data.label_names.end()) {
+      throw std::invalid_argument("encoder training: no label '" + settings.focus.label +
+                                  "' to focus on");
+    }
+    const auto k = static_cast<std::size_t>(it - data.label_names.begin());
+    for (std::size_t i = 0; i < train; ++i) {
+      const double v = data.labels[i * labels + k];
+      if (v >= settings.focus.from && v <= settings.focus.to) focused.push_back(i);
+    }
+    if (focused.empty()) {
+      throw std::invalid_argument("encoder training: no training frame has " +
+                                  settings.focus.label + " in the focus range");
+    }
+  }
   nn::Matrix<float> x, y, d_pred, d_features, d_maps, image_features, d_image_features;
   std::vector<std::uint8_t> moved;
   nn::ConvEncoderTape tape;
@@ -173,10 +190,17 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
     std::size_t batches = 0;
     for (std::size_t start = 0; start + settings.batch <= train; start += settings.batch) {
       const Eigen::Index batch = settings.batch;
+      // with a focus, the first half of the batch is drawn from the frames in its range
+      picked.assign(order.begin() + static_cast<std::ptrdiff_t>(start),
+                    order.begin() + static_cast<std::ptrdiff_t>(start + settings.batch));
+      for (std::size_t b = 0; !focused.empty() && b < picked.size() / 2; ++b) {
+        picked[b] =
+            focused[static_cast<std::size_t>(rng.uniform() * focused.size()) % focused.size()];
+      }
       x.resize(encoder.inputs(), batch * cams);
       for (Eigen::Index b = 0; b < batch; ++b) {
         for (Eigen::Index c = 0; c < cams; ++c) {
-          const std::uint8_t* image = data.image(order[start + b], static_cast<int>(c));
+          const std::uint8_t* image = data.image(picked[b], static_cast<int>(c));
           if (pad > 0) {
             const int dx = static_cast<int>(rng.uniform() * (2 * pad + 1)) - pad;
             const int dy = static_cast<int>(rng.uniform() * (2 * pad + 1)) - pad;
@@ -192,7 +216,7 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
       d_pred.resize(outputs, batch);
       double loss = 0;
       for (Eigen::Index b = 0; b < batch; ++b) {
-        const double* l = data.labels.data() + order[start + b] * labels;
+        const double* l = data.labels.data() + picked[b] * labels;
         for (Eigen::Index k = 0; k < outputs; ++k) {
           const double e =
               constant[k] ? 0.0 : y(k, b) - (l[k] - target.mean[k]) / target.deviation[k];

@@ -44,6 +44,13 @@ struct EncoderTrainingSettings {
   // the head also reads each last-layer map's means over map_grid x map_grid cells (0: only the
   // keypoints), so that what an image_encoder with this map_grid gives is what was trained
   int map_grid = 0;
+  // half of every batch drawn from the training frames whose label `focus.label` lies in
+  // [from, to] (none: no label named): where a label's detail decides (a press's last
+  // millimetres), which uniform batches of mostly idle frames would see too seldom
+  struct Focus {
+    std::string label;
+    double from = 0, to = 0;
+  } focus;
   double holdout = 0.15;  // the last samples, only measured
   std::uint64_t seed = 0;
 };

@@ -146,6 +146,12 @@ TEST_F(Cli, EncoderTrainsOnAVisionPipelinesFramesAndExportsToOnnxThatThePipeline
     EXPECT_EQ(valid.code, 0) << valid.output;
   }
   EXPECT_EQ(ohprl("encoder train " + pipeline("press_bell_vision.yaml") + " --out x.bin").code, 2);
+  const Result focus = ohprl("encoder train " + pipeline("press_bell_vision.yaml") +
+                             " --focus travel:5 --out " + encoder);
+  EXPECT_EQ(focus.code, 2) << focus.output;
+  EXPECT_NE(focus.output.find("--focus LABEL:FROM:TO (FROM <= TO), not 'travel:5'"),
+            std::string::npos)
+      << focus.output;
   const Result missing = ohprl("validate " + pipeline("press_bell_vision.yaml") +
                                " --set systems.encoder.params.encoder=" + dir_ + "/none.onnx");
   EXPECT_EQ(missing.code, 2) << missing.output;

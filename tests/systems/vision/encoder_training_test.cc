@@ -157,6 +157,32 @@ TEST(EncoderTraining, WithMapGridTheHeadReadsTheCellMeansAndTrainsTheEncoderThro
   }
 }
 
+TEST(EncoderTraining, AFocusDrawsHalfOfEveryBatchFromItsRangeAndNamesWhatIsMissing) {
+  const EncoderDataset data = squares(300, 6);
+  EncoderTrainingSettings settings = small_settings();
+  settings.epochs = 2;
+  EncoderReport plain, focused;
+  const std::string uniform = train_encoder(data, settings, plain).id();
+  settings.focus = {"x", 3, 6};  // the squares on the left: other batches, another encoder
+  EXPECT_NE(train_encoder(data, settings, focused).id(), uniform);
+  settings.focus = {"z", 3, 6};
+  try {
+    (void)train_encoder(data, settings, focused);
+    ADD_FAILURE() << "a focus on a label the frames lack was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no label 'z'"), std::string::npos) << e.what();
+  }
+  settings.focus = {"x", 40, 50};  // the squares are at 3 to 19
+  try {
+    (void)train_encoder(data, settings, focused);
+    ADD_FAILURE() << "an empty focus was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no training frame has x in the focus range"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(EncoderTraining, TooFewOrInconsistentSamplesAreRefused) {
   EncoderReport report;
   EncoderDataset few = squares(12, 2);
