@@ -1,21 +1,24 @@
 # OHP-RL on Press Bell from images, rewarded by an image success classifier, as the paper's: the
-# classifier reads the frozen encoder's keypoints of four cameras (reward_features source
+# classifier reads a frozen encoder's view of the fingertips camera (reward_features source
 # `images`), never the simulator's state; the detector still ends episodes on failures and the
 # time limit, and scores the classifier. The fourth camera, `fingertips`, looks at the gripper's
 # fingertips from beside the wrist camera (which sees the TCP only past its picture's edge): a
-# press under the fingers is in its view. The encoder learned the button's travel in the bell as
-# a label too (its encoder_frames mode below). The workflow (README, "Vision"):
-#   ohprl encoder train pipelines/press_bell_vision_classifier.yaml --policy frames_expert \
-#       --steps 6000 --epochs 20 --out models/press_bell_encoder_fingertips.safetensors
+# press under the fingers is in its view, drawn at 256 x 256 and reduced to 64 x 64 by pixel
+# area, so that a millimetre of travel shades an edge. The classifier's encoder is its own
+# (reward_features' `encoder`; the policy keeps the four cameras' keypoints of
+# press_bell_encoder_fingertips): trained on the fingertips pictures alone to see the button's
+# travel, half of each batch from presses past 4 mm (its press_frames mode below), and the
+# classifier reads what its head predicts (`labels`). The workflow (README, "Vision"):
+#   ohprl encoder train pipelines/press_bell_vision_classifier.yaml --mode press_frames \
+#       --policy noisy_expert --seed 7 --steps 45000 --epochs 8 --map-grid 4 \
+#       --focus 'object1_in_object0[2]:5.0:6.55' --out models/press_bell_press_encoder.safetensors
 #   ohprl record-rewards pipelines/press_bell_vision_classifier.yaml --policy noisy_expert \
 #       --episodes 1500 --seed 5 --out vision_labels.safetensors
 #   ohprl reward-classifier train vision_labels.safetensors \
 #       --settings models/press_bell_reward_training.yaml \
 #       --out models/press_bell_vision_reward.safetensors
 #   ohprl train pipelines/press_bell_vision_classifier.yaml
-# Measured (README, "Vision"): held out 97.3% precision and 94.7% recall (threshold 0.99), 96.5%
-# and 92.3% on 300 episodes of another seed, 9 of its 10 false positives the step right before
-# the detector's success; with the three cameras alone 90% and 86%.
+# Measured (README, "Vision"; docs/vision-notes.md): see there.
 include: press_bell_vision.yaml
 description: "OHP-RL on Press Bell from images, rewarded by an image success classifier"
 policies:
@@ -25,13 +28,16 @@ policies:
              action_noise: 0.004}
 systems:
   - name: cameras
-    params: {cameras: [wrist, front, side, fingertips]}
+    params:
+      cameras: [wrist, front, side, fingertips]
+      per_camera: [{camera: fingertips, render_width: 256, render_height: 256}]
   - name: encoder
     params: {encoder: models/press_bell_encoder_fingertips.safetensors}
   - name: reward_features
     type: reward_features
     after: [encoder]
-    params: {source: images, features: [wrist, front, side, fingertips]}
+    params: {source: images, features: [fingertips], labels: true,
+             encoder: models/press_bell_press_encoder.safetensors}
   - name: reward_classifier
     type: reward_classifier
     after: [judge, reward_features]

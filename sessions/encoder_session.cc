@@ -139,6 +139,14 @@ EncoderDataset collect_encoder_frames(const PipelineChoice& given, std::int64_t 
   std::cerr << "\n";
   EncoderFrames& frames = world.resource<EncoderFrames>();
   const std::size_t width = world.resource<ObservationLayout>().size;
+  const std::size_t picture = static_cast<std::size_t>(data.width) * data.height * 3 * data.cameras;
+  if (frames.observations.size() != frames.samples * width ||
+      frames.images.size() != frames.samples * picture) {
+    throw RuntimeError(choice.file + " (mode " + choice.mode + "): the encoder frames hold " +
+                       std::to_string(frames.images.size()) + " bytes of pictures and " +
+                       std::to_string(frames.observations.size()) + " observation values for " +
+                       std::to_string(frames.samples) + " samples");
+  }
   data.images = std::move(frames.images);
   for (std::size_t i = 0; i < frames.samples; ++i) {
     const double* observation = frames.observations.data() + i * width;

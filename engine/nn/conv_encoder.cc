@@ -108,7 +108,10 @@ EncoderLabelHead parse_head(const std::string& path, const std::string& text) {
   }
   head.map_grid = grid;
   std::istringstream names(text.substr(space + 1));
-  for (std::string label; std::getline(names, label, ',');) head.labels.push_back(label);
+  for (std::string label; std::getline(names, label, ',');) {
+    if (label.empty()) throw RuntimeError(path + ": encoder metadata 'head' has an empty label");
+    head.labels.push_back(label);
+  }
   return head;
 }
 
@@ -142,6 +145,14 @@ void ConvEncoder::set_head(EncoderLabelHead head) {
   }
   const Eigen::Index features = outputs() + last.filters * head.map_grid * head.map_grid;
   const auto labels = static_cast<Eigen::Index>(head.labels.size());
+  for (const std::string& l : head.labels) {
+    if (l.empty() || l.find(',') != std::string::npos) {
+      throw std::invalid_argument(
+          "encoder head: a label's name may be neither empty nor hold a "
+          "comma: '" +
+          l + "'");
+    }
+  }
   if (labels == 0 || head.weight.rows() != labels || head.weight.cols() != features ||
       head.bias.rows() != labels || head.bias.cols() != 1) {
     throw std::invalid_argument(
@@ -289,9 +300,19 @@ ConvEncoder ConvEncoder::load(const std::string& path) {
   }
   if (file.metadata().count("head") != 0) {
     EncoderLabelHead head = parse_head(path, file.metadata().at("head"));
+    const Conv2dShape& last = encoder.convs_.back().shape();
+    if (head.map_grid > std::min(last.out_height(), last.out_width())) {
+      throw RuntimeError(path + ": the head's map grid " + std::to_string(head.map_grid) +
+                         " does not fit the encoder's " + std::to_string(last.out_height()) + "x" +
+                         std::to_string(last.out_width()) + " maps");
+    }
     const auto labels = static_cast<Eigen::Index>(head.labels.size());
     const Eigen::Index features =
         encoder.outputs() + encoder.convs_.back().shape().filters * head.map_grid * head.map_grid;
+    if (file.record("head.weight").shape != std::vector<std::int64_t>{labels, features}) {
+      throw RuntimeError(path + ": head.weight is not [" + std::to_string(labels) + ", " +
+                         std::to_string(features) + "] (labels, features)");
+    }
     const std::vector<float> rows =
         file.f32("head.weight", static_cast<std::size_t>(labels * features));
     head.weight.resize(labels, features);

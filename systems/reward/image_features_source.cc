@@ -1,6 +1,7 @@
 #include "systems/reward/image_features_source.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 #include "components/camera.h"
@@ -58,6 +59,13 @@ void ImageFeaturesSource::prepare_own(SystemContext& context) const {
         "reward_features: the encoders take RGB images; the rgb_camera's "
         "order is '" +
         cameras.order + "'");
+  }
+  if (std::filesystem::path(own_.encoder).extension() == ".onnx" &&
+      (own_.map_grid != 0 || own_.labels)) {
+    throw std::invalid_argument(
+        "reward_features: map_grid and labels are for ohprl's own "
+        "encoder, not the ONNX '" +
+        own_.encoder + "'");
   }
   OwnEncoderOptions options;
   options.map_grid = own_.map_grid;

@@ -78,6 +78,37 @@ void shifted(const std::uint8_t* rgb, int width, int height, int pad, int dx, in
 
 }  // namespace
 
+std::vector<std::size_t> focus_frames(const EncoderDataset& data, std::size_t train,
+                                      const EncoderTrainingSettings::Focus& focus) {
+  std::vector<std::size_t> focused;
+  if (focus.label.empty()) return focused;
+  const auto it = std::find(data.label_names.begin(), data.label_names.end(), focus.label);
+  if (it == data.label_names.end()) {
+    throw std::invalid_argument("encoder training: no label '" + focus.label + "' to focus on");
+  }
+  const auto k = static_cast<std::size_t>(it - data.label_names.begin());
+  const std::size_t labels = data.label_names.size();
+  for (std::size_t i = 0; i < train; ++i) {
+    const double v = data.labels[i * labels + k];
+    if (v >= focus.from && v <= focus.to) focused.push_back(i);
+  }
+  if (focused.empty()) {
+    throw std::invalid_argument("encoder training: no training frame has " + focus.label +
+                                " in the focus range");
+  }
+  return focused;
+}
+
+void batch_frames(const std::vector<std::size_t>& order, std::size_t start, std::size_t batch,
+                  const std::vector<std::size_t>& focused, RandomStream& rng,
+                  std::vector<std::size_t>& out) {
+  out.assign(order.begin() + static_cast<std::ptrdiff_t>(start),
+             order.begin() + static_cast<std::ptrdiff_t>(start + batch));
+  for (std::size_t b = 0; !focused.empty() && b < batch / 2; ++b) {
+    out[b] = focused[static_cast<std::size_t>(rng.uniform() * focused.size()) % focused.size()];
+  }
+}
+
 double EncoderReport::mean_r2() const {
   double sum = 0;
   int counted = 0;
@@ -117,6 +148,13 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
 
   const Eigen::Index cams = data.cameras, keypoints = encoder.outputs();
   const nn::Conv2dShape& last = encoder.layers().back().shape();
+  const Eigen::Index widest = std::min(last.out_height(), last.out_width());
+  if (settings.map_grid < 0 || settings.map_grid > widest) {
+    throw std::invalid_argument("encoder training: map_grid 0 to " + std::to_string(widest) +
+                                " (the last layer's maps are " + std::to_string(last.out_height()) +
+                                "x" + std::to_string(last.out_width()) + "), not " +
+                                std::to_string(settings.map_grid));
+  }
   std::optional<nn::GridMeans<float>> means;
   if (settings.map_grid > 0) {
     means.emplace(last.filters, last.out_height(), last.out_width(), settings.map_grid);
@@ -143,25 +181,9 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
     throw std::invalid_argument("encoder training: every label is constant over the frames");
   }
 
-  std::vector<std::size_t> order(train), picked, focused;
+  std::vector<std::size_t> order(train), picked;
   std::iota(order.begin(), order.end(), 0);
-  if (!settings.focus.label.empty()) {
-    const auto it =
-        std::find(data.label_names.begin(), data.label_names.end(), settings.focus.label);
-    if (it == data.label_names.end()) {
-      throw std::invalid_argument("encoder training: no label '" + settings.focus.label +
-                                  "' to focus on");
-    }
-    const auto k = static_cast<std::size_t>(it - data.label_names.begin());
-    for (std::size_t i = 0; i < train; ++i) {
-      const double v = data.labels[i * labels + k];
-      if (v >= settings.focus.from && v <= settings.focus.to) focused.push_back(i);
-    }
-    if (focused.empty()) {
-      throw std::invalid_argument("encoder training: no training frame has " +
-                                  settings.focus.label + " in the focus range");
-    }
-  }
+  const std::vector<std::size_t> focused = focus_frames(data, train, settings.focus);
   nn::Matrix<float> x, y, d_pred, d_features, d_maps, image_features, d_image_features;
   std::vector<std::uint8_t> moved;
   nn::ConvEncoderTape tape;
@@ -190,13 +212,7 @@ nn::ConvEncoder train_encoder(const EncoderDataset& data, const EncoderTrainingS
     std::size_t batches = 0;
     for (std::size_t start = 0; start + settings.batch <= train; start += settings.batch) {
       const Eigen::Index batch = settings.batch;
-      // with a focus, the first half of the batch is drawn from the frames in its range
-      picked.assign(order.begin() + static_cast<std::ptrdiff_t>(start),
-                    order.begin() + static_cast<std::ptrdiff_t>(start + settings.batch));
-      for (std::size_t b = 0; !focused.empty() && b < picked.size() / 2; ++b) {
-        picked[b] =
-            focused[static_cast<std::size_t>(rng.uniform() * focused.size()) % focused.size()];
-      }
+      batch_frames(order, start, static_cast<std::size_t>(batch), focused, rng, picked);
       x.resize(encoder.inputs(), batch * cams);
       for (Eigen::Index b = 0; b < batch; ++b) {
         for (Eigen::Index c = 0; c < cams; ++c) {

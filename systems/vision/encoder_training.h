@@ -4,7 +4,7 @@
 // a linear head on all cameras' keypoints (and, with map_grid, their maps' cell means) regresses
 // the standardised labels: what is kept is an encoder whose features locate, and measure, what
 // the task is about, and, trained on one camera, the head too (in the labels' units), so that a
-// frozen encoder can give its predictions (image_encoder's and reward_features' `labels`). Images
+// frozen encoder can give its predictions (reward_features' `labels`). Images
 // are shifted by up to `random_shift` pixels (edges replicated, OpenCV), HIL-SERL's random-crop
 // augmentation, since the frozen features in the replay buffers cannot be augmented later.
 #pragma once
@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/random.h"
 #include "engine/nn/conv_encoder.h"
 
 namespace ohprl {
@@ -68,6 +69,16 @@ struct EncoderReport {
   /// Over the labels that are not constant.
   [[nodiscard]] double mean_r2() const;
 };
+
+/// The training frames (of the first `train`) whose focus label lies in its range; none without
+/// a focus. Throws std::invalid_argument for a label the data lacks or a range no frame is in.
+[[nodiscard]] std::vector<std::size_t> focus_frames(const EncoderDataset& data, std::size_t train,
+                                                    const EncoderTrainingSettings::Focus& focus);
+/// One batch: order[start, start + batch), its first half replaced by frames drawn from
+/// `focused` when there are any.
+void batch_frames(const std::vector<std::size_t>& order, std::size_t start, std::size_t batch,
+                  const std::vector<std::size_t>& focused, RandomStream& rng,
+                  std::vector<std::size_t>& out);
 
 /// Trains an encoder on the dataset; `progress(epoch, loss)` after each epoch when given.
 /// Throws std::invalid_argument for a dataset too small or inconsistent to train on.

@@ -237,6 +237,29 @@ TEST(ConvEncoder, ALabelHeadIsSavedWithItsEncoderAndNamedInItsId) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("2x24 weight"), std::string::npos) << e.what();
   }
+  // a label's name with a comma would not read back
+  nn::EncoderLabelHead comma = random_head(3);
+  comma.labels[0] = "a,b";
+  EXPECT_THROW(changed.set_head(comma), std::invalid_argument);
+  // a head's weight stored transposed is refused, though its count is right
+  {
+    std::vector<nn::TensorRecord> tensors;
+    for (const std::string& name : file.names()) {
+      nn::TensorRecord t = file.record(name);
+      if (name == "head.weight") t = nn::tensor(name, std::vector<float>(48, 0.0f), {24, 2});
+      tensors.push_back(t);
+    }
+    const std::string transposed = path + ".t.safetensors";
+    nn::write_safetensors(transposed, tensors, file.metadata());
+    try {
+      (void)nn::ConvEncoder::load(transposed);
+      ADD_FAILURE() << "a [24, 2] head was loaded";
+    } catch (const RuntimeError& e) {
+      EXPECT_NE(std::string(e.what()).find("head.weight is not [2, 24]"), std::string::npos)
+          << e.what();
+    }
+    fs::remove(transposed);
+  }
   // a file whose head tensor is short is refused on loading
   std::vector<nn::TensorRecord> tensors;
   for (const std::string& name : file.names()) {

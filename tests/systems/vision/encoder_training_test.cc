@@ -142,10 +142,11 @@ TEST(EncoderTraining, WithMapGridTheHeadReadsTheCellMeansAndTrainsTheEncoderThro
     sst += (fresh.labels[i] - mean) * (fresh.labels[i] - mean);
   }
   EXPECT_GT(1 - sse / sst, 0.85) << "rmse " << std::sqrt(sse / 100);
-  // the cells' gradient reached the encoder: the same seed without them trains another one
+  // the keypoints alone learn the brightness less well (the cells' gradient is checked by finite
+  // differences in ConvEncoder's tests)
   EncoderTrainingSettings keypoints = small_settings();
   EncoderReport without;
-  EXPECT_NE(train_encoder(data, keypoints, without).id(), encoder.id());
+  (void)train_encoder(data, keypoints, without);
   EXPECT_LT(without.labels[0].r2, report.labels[0].r2);
   // a grid finer than the last maps (12 x 12 here) is refused, naming the sizes
   settings.map_grid = 13;
@@ -153,28 +154,56 @@ TEST(EncoderTraining, WithMapGridTheHeadReadsTheCellMeansAndTrainsTheEncoderThro
     (void)train_encoder(data, settings, report);
     ADD_FAILURE() << "a 13 x 13 grid of 12 x 12 maps was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("12x12 maps, not 13"), std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find("map_grid 0 to 12 (the last layer's maps are 12x12), not 13"),
+        std::string::npos)
+        << e.what();
   }
 }
 
 TEST(EncoderTraining, AFocusDrawsHalfOfEveryBatchFromItsRangeAndNamesWhatIsMissing) {
   const EncoderDataset data = squares(300, 6);
+  const std::size_t train = 255;
+  const std::vector<std::size_t> focused = focus_frames(data, train, {"x", 3, 6});
+  ASSERT_FALSE(focused.empty());
+  std::size_t expected = 0;  // the frames of the first `train` with x in [3, 6], exactly
+  for (std::size_t i = 0; i < train; ++i) {
+    const double x = data.labels[i * 2];
+    if (x >= 3 && x <= 6) {
+      ASSERT_LT(expected, focused.size());
+      EXPECT_EQ(focused[expected++], i);
+    }
+  }
+  EXPECT_EQ(focused.size(), expected);
+  EXPECT_TRUE(focus_frames(data, train, {}).empty());
+  // a batch of 16: its first 8 from the focus, its last 8 the epoch's order as it was
+  std::vector<std::size_t> order(train), batch;
+  for (std::size_t i = 0; i < train; ++i) order[i] = train - 1 - i;
+  RandomStream rng(2);
+  for (std::size_t start : {0, 16, 48}) {
+    batch_frames(order, start, 16, focused, rng, batch);
+    ASSERT_EQ(batch.size(), 16u);
+    for (std::size_t b = 0; b < 8; ++b) {
+      const double x = data.labels[batch[b] * 2];
+      EXPECT_TRUE(x >= 3 && x <= 6) << "frame " << batch[b] << " at x " << x;
+    }
+    for (std::size_t b = 8; b < 16; ++b) EXPECT_EQ(batch[b], order[start + b]);
+  }
+  batch_frames(order, 16, 16, {}, rng, batch);  // no focus: the order
+  EXPECT_EQ(batch, std::vector<std::size_t>(order.begin() + 16, order.begin() + 32));
+
   EncoderTrainingSettings settings = small_settings();
-  settings.epochs = 2;
-  EncoderReport plain, focused;
-  const std::string uniform = train_encoder(data, settings, plain).id();
-  settings.focus = {"x", 3, 6};  // the squares on the left: other batches, another encoder
-  EXPECT_NE(train_encoder(data, settings, focused).id(), uniform);
   settings.focus = {"z", 3, 6};
+  EncoderReport report;
   try {
-    (void)train_encoder(data, settings, focused);
+    (void)train_encoder(data, settings, report);
     ADD_FAILURE() << "a focus on a label the frames lack was taken";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no label 'z'"), std::string::npos) << e.what();
   }
   settings.focus = {"x", 40, 50};  // the squares are at 3 to 19
   try {
-    (void)train_encoder(data, settings, focused);
+    (void)train_encoder(data, settings, report);
     ADD_FAILURE() << "an empty focus was taken";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("no training frame has x in the focus range"),

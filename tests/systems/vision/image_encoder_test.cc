@@ -417,6 +417,12 @@ TEST_F(ImageEncoderTest, TheImagesRewardSourceWithAnEncoderOfItsOwnEncodesTheCam
             }).find("map_grid with labels"),
             std::string::npos);
   q.map_grid = 0;
+  q.encoder = path("resnet.onnx");  // an ONNX network has no head and no grid of ours
+  EXPECT_NE(error_of([&] {
+              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(q), 1, 0,
+                                "reward_features", with_images(1));
+            }).find("are for ohprl's own encoder, not the ONNX"),
+            std::string::npos);
   q.encoder = path("classifier.safetensors");  // headless
   EXPECT_NE(error_of([&] {
               SystemHarness bad(std::make_shared<const RewardFeatureSystem>(q), 1, 0,
