@@ -106,7 +106,8 @@ void ImageFeaturesSource::extract(const SystemContext& context, Entity entity, d
     const std::lock_guard<std::mutex> lock(encoding_);
     for (std::size_t i = 0; i < views_.size(); ++i) {
       const CameraImage& image = views[views_[i]];
-      encoder_->encode({image.pixels.data()}, image.width, image.height, out);
+      one_image_.assign(1, image.pixels.data());
+      encoder_->encode(one_image_, image.width, image.height, out);
       out += features_[i].size;
     }
     return;

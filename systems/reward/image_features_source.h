@@ -33,6 +33,7 @@ class ImageFeaturesSource final : public FeatureProvider {
   // with an encoder of its own: it, and each chosen camera's index in CameraImages
   mutable std::shared_ptr<FrozenEncoder> encoder_;
   mutable std::vector<std::size_t> views_;
+  mutable std::vector<const std::uint8_t*> one_image_;  // encode()'s argument, kept
   mutable std::mutex encoding_;  // entities may be extracted on several workers
 };
 

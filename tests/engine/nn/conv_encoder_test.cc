@@ -25,6 +25,34 @@ nn::Matrix<float> normalised(const nn::ConvEncoder& e, const std::vector<std::ui
   return x;
 }
 
+// every 7th parameter (each block has indices on this stride) against central differences
+template <class Loss>
+void expect_gradient_matches_finite_differences(nn::ConvEncoder& encoder,
+                                                const nn::Buffer<float>& grads, Loss loss) {
+  nn::Buffer<float>& values = encoder.parameters().values();
+  const double base = loss(encoder);
+  int checked = 0, kinks = 0;
+  for (std::size_t i = 0; i < values.size(); i += 7) {
+    const float saved = values[i];
+    const float h = 2e-3f;
+    values[i] = saved + h;
+    const double up = loss(encoder);
+    values[i] = saved - h;
+    const double down = loss(encoder);
+    values[i] = saved;
+    // a step that switches a ReLU has one-sided slopes that disagree: no derivative to compare
+    if (std::abs((up - base) - (base - down)) > 1e-3 * h + 0.05 * std::abs(up - down)) {
+      ++kinks;
+      continue;
+    }
+    const double numeric = (up - down) / (2 * h);
+    EXPECT_NEAR(grads[i], numeric, 1e-3 + 1e-2 * std::abs(numeric)) << "parameter " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 60);
+  EXPECT_LT(kinks, 5);
+}
+
 TEST(ConvEncoder, FeaturesAreTheConvolutionsAndSpatialSoftmaxComputedByHand) {
   const nn::ConvEncoder encoder = small_encoder();
   ASSERT_EQ(encoder.outputs(), 8);
@@ -56,28 +84,7 @@ TEST(ConvEncoder, GradientMatchesFiniteDifferencesThroughEveryLayer) {
   encoder.parameters().zero_grad();
   encoder.backward(tape, weights);
   const nn::Buffer<float> grads = encoder.parameters().grads();
-  nn::Buffer<float>& values = encoder.parameters().values();
-  const double base = loss(encoder);
-  int checked = 0, kinks = 0;
-  for (std::size_t i = 0; i < values.size(); i += 7) {  // every block has indices on this stride
-    const float saved = values[i];
-    const float h = 2e-3f;
-    values[i] = saved + h;
-    const double up = loss(encoder);
-    values[i] = saved - h;
-    const double down = loss(encoder);
-    values[i] = saved;
-    // a step that switches a ReLU has one-sided slopes that disagree: no derivative to compare
-    if (std::abs((up - base) - (base - down)) > 1e-3 * h + 0.05 * std::abs(up - down)) {
-      ++kinks;
-      continue;
-    }
-    const double numeric = (up - down) / (2 * h);
-    EXPECT_NEAR(grads[i], numeric, 1e-3 + 1e-2 * std::abs(numeric)) << "parameter " << i;
-    ++checked;
-  }
-  EXPECT_GT(checked, 60);
-  EXPECT_LT(kinks, 5);
+  expect_gradient_matches_finite_differences(encoder, grads, loss);
 }
 
 TEST(ConvEncoder, GradientThroughTheMapsCellMeansMatchesFiniteDifferences) {
@@ -117,27 +124,7 @@ TEST(ConvEncoder, GradientThroughTheMapsCellMeansMatchesFiniteDifferences) {
     difference += std::abs(grads[i] - keypoints_only[i]);
   }
   EXPECT_GT(difference, 1e-2);
-  nn::Buffer<float>& values = encoder.parameters().values();
-  const double base = loss(encoder);
-  int checked = 0, kinks = 0;
-  for (std::size_t i = 0; i < values.size(); i += 7) {
-    const float saved = values[i];
-    const float h = 2e-3f;
-    values[i] = saved + h;
-    const double up = loss(encoder);
-    values[i] = saved - h;
-    const double down = loss(encoder);
-    values[i] = saved;
-    if (std::abs((up - base) - (base - down)) > 1e-3 * h + 0.05 * std::abs(up - down)) {
-      ++kinks;
-      continue;
-    }
-    const double numeric = (up - down) / (2 * h);
-    EXPECT_NEAR(grads[i], numeric, 1e-3 + 1e-2 * std::abs(numeric)) << "parameter " << i;
-    ++checked;
-  }
-  EXPECT_GT(checked, 60);
-  EXPECT_LT(kinks, 5);
+  expect_gradient_matches_finite_differences(encoder, grads, loss);
   // a maps' gradient of another shape is refused
   const nn::Matrix<float> wrong = nn::Matrix<float>::Zero(last.outputs() + 1, 1);
   EXPECT_THROW(encoder.backward(tape, weights, &wrong), std::invalid_argument);

@@ -359,6 +359,13 @@ TEST_F(ImageEncoderTest, TheImagesRewardSourceWithAnEncoderOfItsOwnEncodesTheCam
       }
     };
   };
+  // what preparing the system on one entity's images says, or "no error"
+  const auto refusal = [&](const RewardFeatureSystem::Params& params) {
+    return error_of([&] {
+      SystemHarness bad(std::make_shared<const RewardFeatureSystem>(params), 1, 0,
+                        "reward_features", with_images(1));
+    });
+  };
   SystemHarness h(std::make_shared<const RewardFeatureSystem>(p), 2, 0, "reward_features",
                   with_images(2));
   h.run();
@@ -411,38 +418,18 @@ TEST_F(ImageEncoderTest, TheImagesRewardSourceWithAnEncoderOfItsOwnEncodesTheCam
     }
   }
   q.map_grid = 3;  // the head fixes its grid
-  EXPECT_NE(error_of([&] {
-              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(q), 1, 0,
-                                "reward_features", with_images(1));
-            }).find("map_grid with labels"),
-            std::string::npos);
+  EXPECT_NE(refusal(q).find("map_grid with labels"), std::string::npos);
   q.map_grid = 0;
   q.encoder = path("resnet.onnx");  // an ONNX network has no head and no grid of ours
-  EXPECT_NE(error_of([&] {
-              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(q), 1, 0,
-                                "reward_features", with_images(1));
-            }).find("are for ohprl's own encoder, not the ONNX"),
-            std::string::npos);
+  EXPECT_NE(refusal(q).find("are for ohprl's own encoder, not the ONNX"), std::string::npos);
   q.encoder = path("classifier.safetensors");  // headless
-  EXPECT_NE(error_of([&] {
-              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(q), 1, 0,
-                                "reward_features", with_images(1));
-            }).find("keeps no label head"),
-            std::string::npos);
+  EXPECT_NE(refusal(q).find("keeps no label head"), std::string::npos);
 
   p.features = {"top"};
-  EXPECT_NE(error_of([&] {
-              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(p), 1, 0,
-                                "reward_features", with_images(1));
-            }).find("the rgb_camera renders no camera 'top'"),
-            std::string::npos);
+  EXPECT_NE(refusal(p).find("the rgb_camera renders no camera 'top'"), std::string::npos);
   p.features = {"front"};
   p.encoder = path("none.safetensors");
-  EXPECT_NE(error_of([&] {
-              SystemHarness bad(std::make_shared<const RewardFeatureSystem>(p), 1, 0,
-                                "reward_features", with_images(1));
-            }).find("none.safetensors"),
-            std::string::npos);
+  EXPECT_NE(refusal(p).find("none.safetensors"), std::string::npos);
   p.encoder.clear();  // the cells go with an encoder of its own
   EXPECT_NE(error_of([&] { RewardFeatureSystem s(p); }).find("map_grid and labels go with an"),
             std::string::npos);
