@@ -35,6 +35,11 @@ struct ReferenceAction {
   // how far the task's object still is from where it must go, m, as a person watching sees it
   // (Push Ball: the ball from the goal); negative: this expert does not say
   double task_to_go = -1.0;
+  // a plausible wrong correction the task defines (its expert's mistaken strategy: the bell's
+  // rim, the ball from the wrong side, a grasp beside the bag), for an operator that sometimes
+  // takes over with it (SimulatedOperator's wrong_prob); has_wrong false: this expert has none
+  ArmAction wrong;
+  bool has_wrong = false;
 };
 
 /// What the arm executes (the arbiter's choice, within the hard limits).

@@ -2,6 +2,7 @@
 // log of finished episodes that metrics are computed from.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -55,6 +56,9 @@ struct EpisodeRecord {
   std::int64_t takeover_segments = 0;
   // the segments by the cause the operator gave (the rest: unknown, as a person's)
   std::int64_t takeovers_unsafe = 0, takeovers_imminent = 0, takeovers_stall = 0;
+  // the segments by the kind of correction they gave (TakeoverKind's order: clean, wrong,
+  // unneeded, novice, late)
+  std::array<std::int64_t, 5> takeovers_by_kind{};
   // with a reward classifier: the detector's verdict next to the classifier's (`success`)
   bool classifier_judged = false;
   bool true_success = false;
@@ -68,6 +72,7 @@ struct EpisodeInterventions {
   std::int64_t steps = 0;
   std::int64_t segments = 0;
   std::int64_t unsafe = 0, imminent = 0, stall = 0;  // segments by cause
+  std::array<std::int64_t, 5> by_kind{};             // segments by kind (TakeoverKind)
 };
 
 /// Every finished episode of the run, in the order they finished.

@@ -156,15 +156,38 @@ struct LearnerStats {
   double beta_online = 0.0;
   double beta_preference = 0.0;
   double beta_target = 0.0;
+  // the gate's beta and its target on the last batch's D_p rows by where they came from: a
+  // demonstration, then the correction kinds (TakeoverKind's order: clean, wrong, unneeded,
+  // novice, late); NaN where the batch had no such row
+  static constexpr std::size_t kSources = 6;
+  std::array<double, kSources> beta_by_source{};
+  std::array<double, kSources> target_by_source{};
+  /// learner.csv's names of the sources, in that order.
+  static constexpr std::array<const char*, kSources> kSourceNames = {"demo",     "clean",  "wrong",
+                                                                     "unneeded", "novice", "late"};
 
   // every field in the order above (learner.csv's columns), for the files that store them all
-  static constexpr std::size_t kCount = 10;
+  static constexpr std::size_t kScalars = 10;
+  static constexpr std::size_t kCount = kScalars + 2 * kSources;
   [[nodiscard]] std::array<double, kCount> values() const {
-    return {critic_loss, actor_loss, preference_actor_loss, online_gate_loss, preference_gate_loss,
-            temperature, entropy,    beta_online,           beta_preference,  beta_target};
+    std::array<double, kCount> v = {
+        critic_loss, actor_loss, preference_actor_loss, online_gate_loss, preference_gate_loss,
+        temperature, entropy,    beta_online,           beta_preference,  beta_target};
+    for (std::size_t i = 0; i < kSources; ++i) {
+      v[kScalars + i] = beta_by_source[i];
+      v[kScalars + kSources + i] = target_by_source[i];
+    }
+    return v;
   }
-  [[nodiscard]] static LearnerStats from_values(const double* v) {
-    return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]};
+  /// From `count` values: kCount, or the kScalars of files from before the sources (NaN then).
+  [[nodiscard]] static LearnerStats from_values(const double* v, std::size_t count = kCount) {
+    LearnerStats s{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], {}, {}};
+    for (std::size_t i = 0; i < kSources; ++i) {
+      const bool has = count == kCount;
+      s.beta_by_source[i] = has ? v[kScalars + i] : std::nan("");
+      s.target_by_source[i] = has ? v[kScalars + kSources + i] : std::nan("");
+    }
+    return s;
   }
 };
 

@@ -4,6 +4,22 @@
 
 namespace ohprl {
 
+const char* takeover_kind_name(TakeoverKind kind) {
+  switch (kind) {
+    case TakeoverKind::clean:
+      return "clean";
+    case TakeoverKind::wrong:
+      return "wrong";
+    case TakeoverKind::unneeded:
+      return "unneeded";
+    case TakeoverKind::novice:
+      return "novice";
+    case TakeoverKind::late:
+      return "late";
+  }
+  return "clean";
+}
+
 void to_normalized(const ArmAction& a, const ActionScale& scale,
                    std::array<double, kActionSize>& out) {
   for (std::size_t k = 0; k < 3; ++k) {

@@ -15,12 +15,30 @@ namespace ohprl {
 /// The known causes in order of urgency (the simulated operator keeps the most urgent it saw).
 enum class TakeoverCause : std::uint8_t { unknown, unsafe, imminent, stall };
 
+/// What kind of correction a takeover segment gave, as the simulated operator knows it (a
+/// person's device does not tell: clean). Kept with every D_p row, so that the gate's trust in
+/// good and bad corrections can be compared (learner.csv's beta by kind).
+///   clean     the expert's move, with the operator's everyday errors (noise, gain, rounding)
+///   wrong     a plausible wrong strategy the task defines (ReferenceAction::wrong)
+///   unneeded  taken over while nothing was wrong
+///   novice    a learned policy's move instead of the expert's
+///   late      begun later than late_after_s after the trouble began (a slow reaction, a miss)
+enum class TakeoverKind : std::uint8_t { clean, wrong, unneeded, novice, late };
+inline constexpr int kTakeoverKinds = 5;
+/// "clean", "wrong", ... (metrics.csv's and learner.csv's column names)
+[[nodiscard]] const char* takeover_kind_name(TakeoverKind kind);
+
 /// What the operator wants this step.
 struct OperatorAction {
   OHPRL_COMPONENT(OperatorAction);
   bool takeover = false;                         // true: the operator commands this step
   ArmAction action;                              // meaningful only while takeover
   TakeoverCause cause = TakeoverCause::unknown;  // while takeover: why this segment began
+  TakeoverKind kind = TakeoverKind::clean;       // while takeover: what this segment gives
+  // a new segment begins this step even if the last step was a takeover too (one segment
+  // handed back and the next taken at once); a takeover after a step without one always begins
+  // a segment, so a device that cannot say leaves it false
+  bool segment_start = false;
 };
 
 /// The operator's own judgement of the state, for reward labels (a success key held).
@@ -41,6 +59,18 @@ struct OperatorState {
   double task_to_go = -1.0;   // trajectory: the task's distance to go then (ReferenceAction)
   std::int64_t segments = 0;  // takeovers started this run
   TakeoverCause noticed = TakeoverCause::unknown;  // what the reaction under way is to
+  // the imperfections' memory (SimulatedOperator's knobs; all idle at their defaults)
+  int trouble_steps = 0;   // consecutive steps with trouble (patience, lateness)
+  int trouble_events = 0;  // the trouble under way's events so far (a stall re-counts)
+  bool missed = false;     // the trouble under way's latest event was missed
+  int waited = 0;          // steps from the trouble's start to this takeover
+  TakeoverKind kind = TakeoverKind::clean;  // the segment under way's kind
+  int unneeded_at = -1;  // the step of this episode's unneeded takeover; -1: none
+  static constexpr int kLagHistory = 8;
+  std::array<ArmAction, kLagHistory> recent{};  // the expert's last moves, newest at recent_head
+  int recent_head = -1;                         // -1: none this episode
+  int recent_count = 0;
+  std::array<ArmAction, kLagHistory> recent_wrong{};  // the same for the wrong strategy
 };
 
 /// What the arbiter decided, for the transition recorder: a takeover step becomes a preference
@@ -50,6 +80,7 @@ struct Intervention {
   bool takeover = false;
   bool segment_start = false;                    // the first step of a takeover segment
   TakeoverCause cause = TakeoverCause::unknown;  // while takeover: the operator's reason
+  TakeoverKind kind = TakeoverKind::clean;       // while takeover: the correction's kind
   ArmAction preferred;  // a_p: the executed operator action (within the hard limits)
   ArmAction weak;       // a_w: the policy's proposal, or a prior sample before it exists
 };

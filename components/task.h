@@ -36,6 +36,9 @@ struct ExpertMemory {
   OHPRL_COMPONENT(ExpertMemory);
   int phase = 0;
   int steps_in_phase = 0;
+  // the wrong strategy's own stage (an expert that gives one: ReferenceAction::wrong)
+  int wrong_phase = 0;
+  int wrong_steps_in_phase = 0;
 };
 
 }  // namespace ohprl

@@ -68,6 +68,19 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
   refuse_repeats(root, "tasks", spec.tasks);
   refuse_repeats(root, "methods", spec.methods);
   refuse_repeats(root, "seeds", spec.seeds);
+  if (root.find("operators") != nullptr) refuse_repeats(root, "operators", spec.operators);
+  std::vector<std::string> known_operators;
+  for (const auto& [name, description] : builtin_registry().operators()) {
+    known_operators.push_back(name);
+  }
+  for (std::size_t i = 0; i < spec.operators.size(); ++i) {
+    if (std::find(known_operators.begin(), known_operators.end(), spec.operators[i]) ==
+        known_operators.end()) {
+      throw ConfigError(
+          item_mark(root, "operators", i), "operators[" + std::to_string(i) + "]",
+          unknown_name_message("operator profile", spec.operators[i], known_operators));
+    }
+  }
 
   std::vector<std::string> known_methods;
   for (const auto& [name, description] : builtin_registry().methods()) {
@@ -126,19 +139,29 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
   std::vector<const ExperimentVariant*> variants;
   for (const ExperimentVariant& v : spec.variants) variants.push_back(&v);
   if (variants.empty()) variants.push_back(nullptr);
+  std::vector<std::string> profiles = spec.operators;
+  if (profiles.empty()) profiles.push_back("");
   for (const std::string& method : spec.methods) {
     for (const ExperimentVariant* v : variants) {
-      ExperimentArm arm;
-      arm.method = method;
-      arm.variant = v != nullptr ? v->name : "";
-      arm.label = v != nullptr ? method + "+" + v->name : method;
-      experiment.arms.push_back(arm);
+      for (const std::string& profile : profiles) {
+        ExperimentArm arm;
+        arm.method = method;
+        arm.variant = v != nullptr ? v->name : "";
+        arm.operator_profile = profile;
+        arm.label = (v != nullptr ? method + "+" + v->name : method) +
+                    (profile.empty() ? "" : "@" + profile);
+        experiment.arms.push_back(arm);
+      }
     }
   }
 
   for (const std::string& task : spec.tasks) {
     for (const ExperimentArm& arm : experiment.arms) {
       std::vector<ConfigOverride> lines;
+      if (!arm.operator_profile.empty()) {  // loaded before any line, as --operator is
+        lines.push_back(
+            {"operator", arm.operator_profile, path + ": operator " + arm.operator_profile});
+      }
       for (std::size_t i = 0; i < spec.variants.size(); ++i) {
         if (spec.variants[i].name != arm.variant) continue;
         append_lines(root, "variants", i, spec.variants[i].set, lines);
@@ -161,6 +184,7 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
         cell.task = task;
         cell.method = arm.method;
         cell.variant = arm.variant;
+        cell.operator_profile = arm.operator_profile;
         cell.arm = arm.label;
         cell.seed = seed;
         cell.id = task + "/" + arm.label + "/seed-" + std::to_string(seed);

@@ -11,6 +11,8 @@
 //   steps: 15000
 //   eval_episodes: 50
 //   eval_seed: 4242                     # not a training seed: held-out layouts
+//   operators: [expert, realistic]      # optional: every method once per operator profile
+//                                       #   (pipelines/operators; absent: the pipelines' own)
 //   variants:                           # optional: every method once per variant (Table III)
 //     - {name: trajectory}                                       # the pipelines as they are
 //     - {name: safe_region, set: ["systems.operator.params.mode=safe_region"]}
@@ -21,7 +23,8 @@
 //     - {variant: safe_region, set: ["..."]}                     # one variant
 //
 // A variant's lines come first, then the overrides that apply. A cell of a variant is
-// <task>/<method>+<variant>/seed-<s>, and its rows are "<method>+<variant>" in the tables.
+// <task>/<method>+<variant>/seed-<s>, and its rows are "<method>+<variant>" in the tables; with
+// an operator profile, <method>[+<variant>]@<operator>.
 #pragma once
 
 #include <cstdint>
@@ -62,6 +65,7 @@ struct ExperimentSpec {
   std::string description;
   std::vector<std::string> tasks;
   std::vector<std::string> methods;
+  std::vector<std::string> operators;
   std::vector<std::int64_t> seeds;
   std::int64_t steps = 0;
   std::int64_t eval_episodes = 50;
@@ -74,6 +78,8 @@ struct ExperimentSpec {
     v("description", description, Spec("what the experiment is for"));
     v("tasks", tasks, Spec("training pipelines: NAME is pipelines/NAME.yaml").required());
     v("methods", methods, Spec("learning rules, as `ohprl methods` lists them").required());
+    v("operators", operators,
+      Spec("operator profiles, as `ohprl operators` lists them; absent: the pipelines' own"));
     v("seeds", seeds, Spec("training seeds").required().min(0));
     v("steps", steps, Spec("environment steps of each training").required().min(1));
     v("eval_episodes", eval_episodes, Spec("evaluation episodes of each cell").min(1));
@@ -87,15 +93,17 @@ struct ExperimentSpec {
 
 /// A method, or a method under one variant: a row of the tables, a line of the curves.
 struct ExperimentArm {
-  std::string method, variant;  // variant empty: none
-  std::string label;            // "<method>" or "<method>+<variant>"
+  std::string method, variant;   // variant empty: none
+  std::string operator_profile;  // empty: the pipeline's own operator
+  std::string label;             // "<method>", "<method>+<variant>", then "@<operator>" if any
 };
 
 /// One training run of the matrix.
 struct ExperimentCell {
   std::string id;  // "<task>/<arm label>/seed-<s>", also its directory under the experiment's
   std::string task, method, variant;
-  std::string arm;  // the arm's label
+  std::string operator_profile;  // empty: the pipeline's own operator
+  std::string arm;               // the arm's label
   std::int64_t seed = 0;
   std::string pipeline;                   // the training pipeline file
   std::vector<ConfigOverride> overrides;  // the cell's --set lines, in order

@@ -77,6 +77,8 @@ std::vector<CellResult> collect_results(const Experiment& experiment, const std:
     r.task = cell.task;
     r.method = cell.method;
     r.variant = cell.variant;
+    r.operator_profile = cell.operator_profile;
+    r.arm = cell.arm;
     r.seed = cell.seed;
     r.steps = status.steps;
     r.episodes = static_cast<std::int64_t>(json_number(evaluated, "episodes", summary).value_or(0));
@@ -163,11 +165,12 @@ std::optional<PaperFigure> paper_figure(const std::string& task, const std::stri
 std::string write_results(const Experiment& experiment, const std::string& out) {
   const std::vector<CellResult> results = collect_results(experiment, out);
   std::string csv =
-      "task,method,variant,seed,steps,eval_episodes,eval_success_rate,mean_time_s,"
+      "task,method,variant,operator,seed,steps,eval_episodes,eval_success_rate,mean_time_s,"
       "operator_share_1,operator_share_2,operator_share_3,train_wall_s\n";
   for (const CellResult& r : results) {
-    csv += r.task + "," + r.method + "," + r.variant + "," + std::to_string(r.seed) + "," +
-           std::to_string(r.steps) + "," + std::to_string(r.episodes) + "," +
+    csv += r.task + "," + r.method + "," + r.variant + "," + r.operator_profile + "," +
+           std::to_string(r.seed) + "," + std::to_string(r.steps) + "," +
+           std::to_string(r.episodes) + "," +
            format_double(r.episodes > 0
                              ? static_cast<double>(r.successes) / static_cast<double>(r.episodes)
                              : 0.0) +
@@ -197,8 +200,7 @@ std::string write_results(const Experiment& experiment, const std::string& out) 
       double time_sum = 0, shares[3] = {0, 0, 0};
       int timed = 0;
       for (const CellResult& r : results) {
-        if (r.task != task || r.method != arm.method || r.variant != arm.variant ||
-            r.episodes == 0) {
+        if (r.task != task || r.arm != arm.label || r.episodes == 0) {
           continue;
         }
         rates.push_back(static_cast<double>(r.successes) / static_cast<double>(r.episodes));

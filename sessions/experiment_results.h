@@ -16,7 +16,8 @@
 namespace ohprl::sessions {
 
 struct CellResult {
-  std::string task, method, variant;
+  std::string task, method, variant, operator_profile;
+  std::string arm;  // the cell's arm label (its row in the tables)
   std::int64_t seed = 0, steps = 0;
   std::int64_t episodes = 0, successes = 0;  // evaluation
   std::optional<double> mean_time_s;         // of the successful evaluation episodes

@@ -188,6 +188,20 @@ std::string methods_listing() {
          "docs/methods.md).\n";
 }
 
+std::string operators_listing() {
+  const SystemRegistry& registry = builtin_registry();
+  std::string out;
+  for (const auto& [name, description] : registry.operators()) {
+    std::string left = "  " + name;
+    left.resize(22, ' ');
+    out += left + description + "\n";
+  }
+  if (out.empty()) return "no operator profiles in " + registry.operators_directory() + "\n";
+  return out +
+         "\nohprl train PIPELINE --operator NAME trains with one (pipelines/operators/NAME.yaml; " +
+         "docs/operators.md).\n";
+}
+
 std::string systems_listing() {
   const SystemRegistry& registry = builtin_registry();
   std::size_t width = 0;  // the longest name, so that every phase column starts after it

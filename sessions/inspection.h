@@ -26,5 +26,7 @@ int validate(const ValidateRequest& request);
 [[nodiscard]] std::string systems_listing();
 /// The learning rules `method:` can name (pipelines/methods), a line each.
 [[nodiscard]] std::string methods_listing();
+/// The simulated operator's profiles `operator:` can name (pipelines/operators), a line each.
+[[nodiscard]] std::string operators_listing();
 
 }  // namespace ohprl::sessions

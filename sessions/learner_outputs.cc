@@ -1,5 +1,7 @@
 #include "sessions/learner_outputs.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <utility>
 
@@ -12,7 +14,15 @@ namespace ohprl::sessions {
 void write_learner_outputs(const std::string& directory, const std::vector<LearnerRow>& rows) {
   std::ostringstream csv;
   csv << "tick,iterations,critic_loss,actor_loss,preference_actor_loss,online_gate_loss,"
-         "preference_gate_loss,temperature,entropy,beta_online,beta_preference,beta_target\n";
+         "preference_gate_loss,temperature,entropy,beta_online,beta_preference,beta_target";
+  for (const char* name : LearnerStats::kSourceNames) csv << ",beta_" << name;
+  for (const char* name : LearnerStats::kSourceNames) csv << ",target_" << name;
+  csv << '\n';
+  // the gate on D_p rows by where they came from, over training (the ones a run had)
+  std::vector<PlotSeries> by_source;
+  for (const char* name : LearnerStats::kSourceNames) {
+    by_source.push_back({std::string("beta on ") + name + " rows", {}, {}});
+  }
   PlotSeries critic{"critic loss", {}, {}}, actor{"actor loss", {}, {}};
   PlotSeries beta_p{"beta on preference states", {}, {}}, beta_o{"beta on online states", {}, {}};
   PlotSeries target{"preference gate target", {}, {}};
@@ -26,6 +36,11 @@ void write_learner_outputs(const std::string& directory, const std::vector<Learn
     critic.y.push_back(s.critic_loss);
     actor.x.push_back(x);
     actor.y.push_back(s.actor_loss);
+    for (std::size_t i = 0; i < LearnerStats::kSources; ++i) {
+      if (!std::isfinite(s.beta_by_source[i])) continue;
+      by_source[i].x.push_back(x);
+      by_source[i].y.push_back(s.beta_by_source[i]);
+    }
     for (const auto& [series, value] : {std::pair{&beta_p, s.beta_preference},
                                         {&beta_o, s.beta_online},
                                         {&target, s.beta_target}}) {
@@ -40,6 +55,15 @@ void write_learner_outputs(const std::string& directory, const std::vector<Learn
                   {"Learner losses", "tick", "loss", {}, {}}, {critic, actor});
   write_line_plot(directory + "/plots/beta.png", {"Gate beta", "tick", "beta", 0.0, 1.05},
                   {beta_p, beta_o, target});
+  by_source.erase(std::remove_if(by_source.begin(), by_source.end(),
+                                 [](const PlotSeries& p) { return p.x.empty(); }),
+                  by_source.end());
+  if (!by_source.empty()) {
+    write_line_plot(
+        directory + "/plots/beta_by_kind.png",
+        {"Gate beta on D_p rows by the correction's kind", "environment step", "beta", 0.0, 1.05},
+        by_source);
+  }
 }
 
 }  // namespace ohprl::sessions

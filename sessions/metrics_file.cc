@@ -10,23 +10,30 @@
 #include <optional>
 #include <sstream>
 
+#include "components/operator.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/errors.h"
 #include "engine/pipeline/scalar_format.h"
 
 namespace ohprl::sessions {
 
-std::string metrics_header(bool judged, bool with_method) {
+std::string metrics_header(bool judged, bool with_method, bool with_operator) {
   std::string out =
       "end_tick,entity,episode,length,return,success,event,takeover_steps,takeover_segments,"
       "takeovers_unsafe,takeovers_imminent,takeovers_stall";
+  // the segments by the kind of correction they gave
+  for (int k = 0; k < kTakeoverKinds; ++k) {
+    out += std::string(",takeovers_") + takeover_kind_name(static_cast<TakeoverKind>(k));
+  }
   // a reward classifier's episodes: `success` is its verdict, true_success the detector's
   if (judged) out += ",true_success,reward_false_positives,reward_false_negatives";
-  out += with_method ? ",method\n" : "\n";
-  return out;
+  if (with_method) out += ",method";
+  if (with_operator) out += ",operator";
+  return out + '\n';
 }
 
-std::string metrics_row(const EpisodeRecord& r, bool judged, const std::string& method) {
+std::string metrics_row(const EpisodeRecord& r, bool judged, const std::string& method,
+                        const std::string& operator_profile) {
   std::string out = std::to_string(r.end_tick) + ',' + std::to_string(r.entity) + ',' +
                     std::to_string(r.episode) + ',' + std::to_string(r.length) + ',' +
                     format_double(r.episode_return) + ',' + (r.success ? "1" : "0") + ',' +
@@ -34,12 +41,14 @@ std::string metrics_row(const EpisodeRecord& r, bool judged, const std::string& 
                     std::to_string(r.takeover_segments) + ',' + std::to_string(r.takeovers_unsafe) +
                     ',' + std::to_string(r.takeovers_imminent) + ',' +
                     std::to_string(r.takeovers_stall);
+  for (const std::int64_t n : r.takeovers_by_kind) out += ',' + std::to_string(n);
   if (judged) {
     out += std::string(",") + (r.true_success ? "1" : "0") + ',' +
            std::to_string(r.reward_false_positives) + ',' +
            std::to_string(r.reward_false_negatives);
   }
   if (!method.empty()) out += ',' + method;
+  if (!operator_profile.empty()) out += ',' + operator_profile;
   return out + '\n';
 }
 
@@ -76,8 +85,8 @@ std::vector<MetricsRow> read_metrics_rows(const std::string& path) {
   return out;
 }
 
-MetricsAppender::MetricsAppender(std::string path, std::string method)
-    : path_(std::move(path)), method_(std::move(method)) {}
+MetricsAppender::MetricsAppender(std::string path, std::string method, std::string operator_profile)
+    : path_(std::move(path)), method_(std::move(method)), operator_(std::move(operator_profile)) {}
 
 MetricsAppender::~MetricsAppender() {
   if (file_ != nullptr) std::fclose(file_);
@@ -95,8 +104,8 @@ void MetricsAppender::rewrite(const std::vector<EpisodeRecord>& records) {
     return;
   }
   judged_ = records.front().classifier_judged;
-  std::string content = metrics_header(judged_, !method_.empty());
-  for (const EpisodeRecord& r : records) content += metrics_row(r, judged_, method_);
+  std::string content = metrics_header(judged_, !method_.empty(), !operator_.empty());
+  for (const EpisodeRecord& r : records) content += metrics_row(r, judged_, method_, operator_);
   write_file_atomically(path_, content);
 }
 
@@ -112,12 +121,12 @@ void MetricsAppender::append_new(const std::vector<EpisodeRecord>& records) {
   std::string rows;
   if (written_ == 0) {  // the first episode fixes the columns
     judged_ = records.front().classifier_judged;
-    rows = metrics_header(judged_, !method_.empty());
+    rows = metrics_header(judged_, !method_.empty(), !operator_.empty());
     std::error_code ignored;
     std::filesystem::remove(path_, ignored);
   }
   for (std::size_t i = written_; i < records.size(); ++i) {
-    rows += metrics_row(records[i], judged_, method_);
+    rows += metrics_row(records[i], judged_, method_, operator_);
   }
   if (file_ == nullptr) open_for_append();
   if (std::fwrite(rows.data(), 1, rows.size(), file_) != rows.size() || std::fflush(file_) != 0) {

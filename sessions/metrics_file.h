@@ -14,11 +14,12 @@
 namespace ohprl::sessions {
 
 /// The header line. `judged`: a reward classifier judged the episodes (its three columns);
-/// `with_method`: the method's column.
-[[nodiscard]] std::string metrics_header(bool judged, bool with_method);
-/// One row, with the method's column when `method` is not empty.
+/// `with_method`, `with_operator`: the method's and the operator profile's columns.
+[[nodiscard]] std::string metrics_header(bool judged, bool with_method, bool with_operator = false);
+/// One row, with the method's and the operator profile's columns when they are not empty.
 [[nodiscard]] std::string metrics_row(const EpisodeRecord& r, bool judged,
-                                      const std::string& method);
+                                      const std::string& method,
+                                      const std::string& operator_profile = "");
 
 /// The columns other commands read back from a metrics.csv (experiment results and curves).
 struct MetricsRow {
@@ -31,7 +32,7 @@ struct MetricsRow {
 
 class MetricsAppender {
  public:
-  MetricsAppender(std::string path, std::string method);
+  MetricsAppender(std::string path, std::string method, std::string operator_profile = "");
   ~MetricsAppender();
   MetricsAppender(const MetricsAppender&) = delete;
   MetricsAppender& operator=(const MetricsAppender&) = delete;
@@ -45,7 +46,7 @@ class MetricsAppender {
 
  private:
   void open_for_append();
-  std::string path_, method_;
+  std::string path_, method_, operator_;
   std::size_t written_ = 0;  // records in the file
   bool judged_ = false;      // the header's columns, fixed by the first record
   std::FILE* file_ = nullptr;

@@ -81,7 +81,8 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   summary.classifier_judged = std::any_of(
       records.begin(), records.end(), [](const EpisodeRecord& r) { return r.classifier_judged; });
   double length_sum = 0, success_steps = 0, return_sum = 0;
-  std::string csv = metrics_header(summary.classifier_judged, !info.method.empty());
+  std::string csv = metrics_header(summary.classifier_judged, !info.method.empty(),
+                                   !info.operator_profile.empty());
   for (const EpisodeRecord& r : records) {
     summary.true_successes += r.true_success ? 1 : 0;
     summary.reward_false_positives += r.reward_false_positives;
@@ -91,7 +92,7 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
     success_steps += r.success ? static_cast<double>(r.length) : 0.0;
     return_sum += r.episode_return;
     ++summary.events[to_string(r.event)];
-    csv += metrics_row(r, summary.classifier_judged, info.method);
+    csv += metrics_row(r, summary.classifier_judged, info.method, info.operator_profile);
   }
   summary.episodes = records.size();
   if (world.has<ExecutedAction>()) {
@@ -116,6 +117,8 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
   }
   json << "{\n  \"pipeline\": " << json_quote(info.pipeline) << ",\n"
        << "  \"method\": " << (info.method.empty() ? "null" : json_quote(info.method)) << ",\n"
+       << "  \"operator\": "
+       << (info.operator_profile.empty() ? "null" : json_quote(info.operator_profile)) << ",\n"
        << "  \"method_settings\": {" << (settings.empty() ? "" : "\n" + settings + "\n  ") << "},\n"
        << "  \"ticks\": " << info.ticks << ",\n"
        << "  \"entities\": " << world.entities() << ",\n"
@@ -248,6 +251,7 @@ void write_profile_outputs(const std::string& directory, const Schedule& schedul
 
 void describe_method(const Pipeline& pipeline, RunInfo& info) {
   info.method = pipeline.method;
+  info.operator_profile = pipeline.operator_profile;
   info.method_settings.clear();
   for (const Pipeline::DeclaredSystem& declared : pipeline.declared) {
     const std::size_t i = pipeline.schedule->find(declared.name);

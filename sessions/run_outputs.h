@@ -24,6 +24,7 @@ struct RunInfo {
   std::size_t episode_limit = 0;     // > 0: the episodes that count (see episode_quotas)
   std::optional<double> control_dt;  // s per tick, when the pipeline simulates time
   std::string method;                // the learning rule (`method:`), or empty
+  std::string operator_profile;      // the operator profile (`operator:`), or empty
   /// Each learner system's settings as it ran: name, type, its parameters in YAML flow style.
   struct SystemSettings {
     std::string name, type, params;

@@ -91,7 +91,7 @@ int train(const TrainRequest& request) {
   // metrics.csv grows as episodes end; a resume starts it again from the checkpoint's episodes
   const bool logs = world.has<EpisodeLog>();
   std::optional<MetricsAppender> metrics;
-  if (logs) metrics.emplace(directory + "/metrics.csv", info.method);
+  if (logs) metrics.emplace(directory + "/metrics.csv", info.method, info.operator_profile);
   if (!request.resume.empty()) {
     load_run_checkpoint(directory, world);
     if (logs) metrics->rewrite(world.resource<EpisodeLog>().records);

@@ -65,6 +65,7 @@ std::string pipelines_directory() {
 
 void register_builtin_systems(SystemRegistry& registry) {
   registry.set_methods_directory(pipelines_directory() + "/methods");
+  registry.set_operators_directory(pipelines_directory() + "/operators");
   // point-mass reaching demo
   registry.add<ReachObserve>("reach_observe", "target offset and velocity of a point mass");
   registry.add<PdPolicy>("pd_policy", "PD controller toward the target, with exploration noise");

@@ -14,8 +14,8 @@ const std::vector<Command>& all_commands() {
       validate_command(),   profile_command(),        run_command(),
       demos_command(),      train_command(),          eval_command(),
       beta_field_command(), record_rewards_command(), reward_classifier_command(),
-      systems_command(),    methods_command(),        experiment_command(),
-      encoder_command()};
+      systems_command(),    methods_command(),        operators_command(),
+      experiment_command(), encoder_command()};
   return commands;
 }
 
@@ -58,6 +58,8 @@ std::vector<FlagSpec> pipeline_flags() {
           {"workers", "W", "tbb workers (run.workers); W > 1 selects tbb"},
           {"mode", "NAME", "one of the pipeline's modes (its `modes:` section)"},
           {"method", "NAME", "the learning rule, pipelines/methods/NAME.yaml (ohprl methods)"},
+          {"operator", "NAME",
+           "the simulated operator's profile, pipelines/operators/NAME.yaml (ohprl operators)"},
           {"set", "KEY=VALUE", "override any key, e.g. systems.controller.params.kp_position=300",
            true}};
 }
@@ -78,6 +80,9 @@ std::vector<ConfigOverride> pipeline_overrides(const Args& args) {
     }
   }
   if (auto method = args.value("method")) out.push_back({"method", *method, "--method " + *method});
+  if (auto profile = args.value("operator")) {
+    out.push_back({"operator", *profile, "--operator " + *profile});
+  }
   if (auto workers = args.value("workers"); workers && !args.has("executor") && *workers != "1") {
     out.push_back({"run.executor", "tbb", "--workers " + *workers});
   }

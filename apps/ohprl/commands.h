@@ -32,6 +32,7 @@ Command profile_command();
 Command run_command();
 Command systems_command();
 Command methods_command();
+Command operators_command();
 Command experiment_command();
 Command encoder_command();
 

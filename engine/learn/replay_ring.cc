@@ -15,6 +15,7 @@ ReplayRing::ReplayRing(std::size_t capacity, std::size_t observation_size, std::
       next_obs(capacity * observation_size),
       segment_start(capacity),
       demo(capacity),
+      kind(capacity),
       capacity_(capacity),
       obs_size_(observation_size),
       act_size_(action_size),
@@ -37,6 +38,7 @@ void ReplayRing::push(const double* o, const double* a, const double* w, double 
   done[slot] = d ? 1.0f : 0.0f;
   segment_start[slot] = flags.segment_start ? 1.0f : 0.0f;
   demo[slot] = flags.demo ? 1.0f : 0.0f;
+  kind[slot] = static_cast<float>(flags.kind);
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
   ++inserted_;
@@ -59,6 +61,7 @@ void ReplayRing::sample_into(RandomStream& rng, std::size_t count, learn::Transi
     out.done(0, c) = done[slot];
     out.segment_start(0, c) = segment_start[slot];
     out.demo(0, c) = demo[slot];
+    if (out.kind.cols() > 0) out.kind(0, c) = kind[slot];
   }
 }
 

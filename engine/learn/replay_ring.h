@@ -16,6 +16,7 @@ namespace ohprl {
 struct RowFlags {
   bool segment_start = false;  // the first step of a takeover segment
   bool demo = false;           // recorded from a demonstration, not online
+  std::uint8_t kind = 0;       // a takeover's kind of correction (TakeoverKind; 0: clean)
 };
 
 class ReplayRing {
@@ -28,8 +29,8 @@ class ReplayRing {
             const double* next_obs, RowFlags flags = {});
 
   /// Writes `count` transitions drawn uniformly (with replacement) into columns
-  /// [column, column + count) of `out`, whose matrices must already have room (segment_start
-  /// and demo included).
+  /// [column, column + count) of `out`, whose matrices must already have room (segment_start,
+  /// demo and kind included; a batch without a kind row is left without one).
   void sample_into(RandomStream& rng, std::size_t count, learn::Transitions<float>& out,
                    Eigen::Index column) const;
 
@@ -41,7 +42,7 @@ class ReplayRing {
   [[nodiscard]] std::uint64_t inserted() const noexcept { return inserted_; }
 
   // storage, for checkpoints: column-major, one column per slot
-  std::vector<float> obs, action, weak, reward, done, next_obs, segment_start, demo;
+  std::vector<float> obs, action, weak, reward, done, next_obs, segment_start, demo, kind;
   /// Restores the ring's position after its storage was loaded.
   void restore(std::size_t size, std::size_t next, std::uint64_t inserted);
   [[nodiscard]] std::size_t next_slot() const noexcept { return next_; }

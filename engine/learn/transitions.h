@@ -17,6 +17,7 @@ struct Transitions {
   Matrix<T> weak_action;    // A x B, preference tuples only: the rejected a_w
   Matrix<T> segment_start;  // 1 x B: 1 on the first step of a takeover segment
   Matrix<T> demo;           // 1 x B: 1 where the row came from a demonstration
+  Matrix<T> kind;           // 1 x B: a takeover's kind of correction (TakeoverKind), or 1 x 0
   [[nodiscard]] Eigen::Index size() const { return obs.cols(); }
 
   /// The columns [begin, begin + n) into `out`, reusing its storage.
@@ -36,6 +37,7 @@ struct Transitions {
     cut(weak_action, out.weak_action);
     cut(segment_start, out.segment_start);
     cut(demo, out.demo);
+    cut(kind, out.kind);
   }
 };
 

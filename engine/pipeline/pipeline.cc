@@ -12,9 +12,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopLevelKeys = {"include", "description", "task",    "method",
-                                                "run",     "policies",    "systems", "modes"};
+const std::vector<std::string> kTopLevelKeys = {"include",  "description", "task", "method",
+                                                "operator", "resolved",    "run",  "policies",
+                                                "systems",  "modes"};
 const std::vector<std::string> kMethodKeys = {"description", "run", "policies", "systems", "modes"};
+// an operator profile sets the operator's systems (its parameters, its corrections' source)
+const std::vector<std::string> kOperatorKeys = {"description", "systems"};
 const std::vector<std::string> kModeKeys = {"extends", "description", "run", "policies", "systems"};
 const std::vector<std::string> kPolicyKeys = {"type", "params"};
 const char* const kPolicySystem = "policy";
@@ -261,27 +264,32 @@ ConfigNode mode_patch(const ConfigNode& tree, const std::string& name, const Sou
   return patch;
 }
 
-// Merges the learner overlay of the tree's `method: NAME` (methods directory/NAME.yaml) over
-// the tree; returns the name, or "" without a method. The overlay keeps being named in the tree,
-// and merging it again changes nothing, so a resolved pipeline loads as it was.
-std::string apply_method(ConfigNode& tree, const SystemRegistry& registry,
-                         std::vector<std::string>& files) {
-  const ConfigNode* node = tree.find("method");
+// Merges the overlay the tree's `key: NAME` names (directory/NAME.yaml, one of `known`) over
+// the tree; returns the name, or "" without one. The overlay keeps being named in the tree, and
+// merging it again changes nothing, so a resolved pipeline loads as it was.
+std::string apply_overlay(ConfigNode& tree, const std::string& key, const std::string& directory,
+                          const std::vector<std::pair<std::string, std::string>>& known,
+                          const std::vector<std::string>& keys, std::vector<std::string>& files) {
+  const ConfigNode* node = tree.find(key);
   if (node == nullptr || node->is_null()) return "";
-  const std::string name = read_field<std::string>(*node, "method", Spec());
-  std::vector<std::string> names;
-  for (const auto& [n, description] : registry.methods()) names.push_back(n);
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    const std::string where = registry.methods_directory().empty()
-                                  ? std::string("no methods directory")
-                                  : registry.methods_directory();
-    throw ConfigError(node->mark(), "method",
-                      unknown_name_message("method", name, names) + " (in " + where + ")");
+  const std::string name = read_field<std::string>(*node, key, Spec());
+  // a run's resolved pipeline holds its overlays already, and the --set lines that came after
+  // them: merging again would undo those lines (a resumed run would lose them)
+  if (const ConfigNode* resolved = tree.find("resolved");
+      resolved != nullptr && read_field<bool>(*resolved, "resolved", Spec())) {
+    return name;
   }
-  const std::string file = registry.methods_directory() + "/" + name + ".yaml";
+  std::vector<std::string> names;
+  for (const auto& [n, description] : known) names.push_back(n);
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    const std::string where = directory.empty() ? "no " + key + "s directory" : directory;
+    throw ConfigError(node->mark(), key,
+                      unknown_name_message(key.c_str(), name, names) + " (in " + where + ")");
+  }
+  const std::string file = directory + "/" + name + ".yaml";
   std::vector<std::string> stack;
   ConfigNode overlay = load_file_tree(file, node->mark(), stack, files);
-  reject_unknown_keys(overlay, "method " + name, kMethodKeys);
+  reject_unknown_keys(overlay, key + " " + name, keys);
   overlay.erase("description");
   merge_pipeline(tree, overlay);
   return name;
@@ -455,11 +463,15 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
                const SystemRegistry& registry, const std::vector<ConfigOverride>& overrides,
                const std::string& mode) {
   reject_unknown_keys(tree, "", kTopLevelKeys);
-  // the method first (--method is an override of `method`), then the mode, then the overrides
+  // the method and the operator profile first (--method and --operator are overrides of
+  // `method` and `operator`), then the mode, then the overrides
   for (const ConfigOverride& o : overrides) {
-    if (o.path == "method") override_tree(tree, o);
+    if (o.path == "method" || o.path == "operator") override_tree(tree, o);
   }
-  const std::string method = apply_method(tree, registry, files);
+  const std::string method = apply_overlay(tree, "method", registry.methods_directory(),
+                                           registry.methods(), kMethodKeys, files);
+  const std::string operator_profile = apply_overlay(
+      tree, "operator", registry.operators_directory(), registry.operators(), kOperatorKeys, files);
   apply_mode(tree, mode, source);
   for (const ConfigOverride& o : overrides) override_tree(tree, o);
   reject_unknown_keys(tree, "", kTopLevelKeys);
@@ -468,6 +480,7 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
   pipeline.source = source;
   pipeline.files = std::move(files);
   pipeline.method = method;
+  pipeline.operator_profile = operator_profile;
   pipeline.mode = mode;
   pipeline.mode_names = mode_names_of(tree);
   if (const ConfigNode* modes = tree.find("modes")) {
@@ -607,6 +620,11 @@ std::string resolved_pipeline_yaml(const Pipeline& pipeline) {
   }
   if (!pipeline.task.empty()) out << YAML::Key << "task" << YAML::Value << pipeline.task;
   if (!pipeline.method.empty()) out << YAML::Key << "method" << YAML::Value << pipeline.method;
+  if (!pipeline.operator_profile.empty()) {
+    out << YAML::Key << "operator" << YAML::Value << pipeline.operator_profile;
+  }
+  // the overlays above are merged below already: named, not merged again when this is loaded
+  out << YAML::Key << "resolved" << YAML::Value << true;
   out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
   RunSettings run = pipeline.run;
   ParamWriter run_writer(out);

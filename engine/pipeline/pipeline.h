@@ -4,6 +4,11 @@
 //   description: "..."            # optional
 //   task: press_bell              # optional: the task (systems/tasks/<task>/) the file runs
 //   method: hil_serl              # optional: merges the learner overlay pipelines/methods/<m>.yaml
+//   operator: realistic           # optional: merges the operator profile
+//   pipelines/operators/<o>.yaml resolved: true                # written in a run's pipeline.yaml:
+//   method and operator are
+//                                 #   merged in it already (with the --set lines after them), so
+//                                 #   they are named, not merged again
 //   run: {entities: 4, ticks: 1000, seed: 1, executor: tbb, workers: 2, policy: expert}
 //   policies:                     # optional: alternatives for the system named `policy`
 //     expert: {type: press_bell_expert, params: {...}}
@@ -98,8 +103,9 @@ struct Pipeline {
   std::string source;              // the file given
   std::vector<std::string> files;  // every file read, includes first
   std::string description;
-  std::string task;    // the task named by `task:`, or empty
-  std::string method;  // the learner overlay merged (`method:`), or empty
+  std::string task;              // the task named by `task:`, or empty
+  std::string method;            // the learner overlay merged (`method:`), or empty
+  std::string operator_profile;  // the operator profile merged (`operator:`), or empty
   RunSettings run;
   std::unique_ptr<Schedule> schedule;
   /// Systems in the order the (merged) file lists them, with their loaded parameters.

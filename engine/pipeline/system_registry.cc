@@ -26,12 +26,15 @@ std::vector<std::string> SystemRegistry::types() const {
   return out;
 }
 
-std::vector<std::pair<std::string, std::string>> SystemRegistry::methods() const {
+namespace {
+
+// the overlays NAME.yaml in `directory`, by name, each with its file's description
+std::vector<std::pair<std::string, std::string>> overlays_in(const std::string& directory) {
   namespace fs = std::filesystem;
   std::vector<std::pair<std::string, std::string>> out;
   std::error_code error;
-  if (methods_directory_.empty() || !fs::is_directory(methods_directory_, error)) return out;
-  for (const auto& file : fs::directory_iterator(methods_directory_)) {
+  if (directory.empty() || !fs::is_directory(directory, error)) return out;
+  for (const auto& file : fs::directory_iterator(directory)) {
     if (file.path().extension() != ".yaml") continue;
     std::string description;
     try {
@@ -46,6 +49,16 @@ std::vector<std::pair<std::string, std::string>> SystemRegistry::methods() const
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> SystemRegistry::methods() const {
+  return overlays_in(methods_directory_);
+}
+
+std::vector<std::pair<std::string, std::string>> SystemRegistry::operators() const {
+  return overlays_in(operators_directory_);
 }
 
 }  // namespace ohprl

@@ -110,6 +110,16 @@ class SystemRegistry {
   /// The methods there, by name, each with its file's description.
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> methods() const;
 
+  /// Where `operator: NAME` finds its operator profile, NAME.yaml (pipelines/operators).
+  void set_operators_directory(std::string directory) {
+    operators_directory_ = std::move(directory);
+  }
+  [[nodiscard]] const std::string& operators_directory() const noexcept {
+    return operators_directory_;
+  }
+  /// The operator profiles there, by name, each with its file's description.
+  [[nodiscard]] std::vector<std::pair<std::string, std::string>> operators() const;
+
   /// A task a pipeline's `task:` may name (systems/tasks/task.h registers them), with a line.
   void add_task(std::string name, std::string doc) { tasks_[std::move(name)] = std::move(doc); }
   [[nodiscard]] const std::map<std::string, std::string, std::less<>>& tasks() const noexcept {
@@ -121,6 +131,7 @@ class SystemRegistry {
   std::map<std::string, SystemTypeInfo, std::less<>> types_;
   std::map<std::string, std::string, std::less<>> tasks_;
   std::string methods_directory_;
+  std::string operators_directory_;
 };
 
 }  // namespace ohprl

@@ -66,3 +66,14 @@ modes:
       - {name: log, params: {interventions: false}}
   # demonstrations (base/arm.yaml's mode): nobody takes over, nothing learns
   demonstrate: {extends: [evaluate]}
+  # the operator alone (`ohprl run PIPELINE --mode operator_alone --episodes 100`): it drives
+  # every step, in segments of max_segment steps each drawn as in training (a wrong strategy with
+  # wrong_prob), nothing learns; its success is the operator's own quality (docs/operators.md)
+  operator_alone:
+    extends: [evaluate]
+    run: {policy: expert}
+    systems:
+      - {name: operator, enabled: true, params: {drive: true}}
+      - {name: reference, enabled: true}
+      - {name: arbiter, params: {operator: true}}
+      - {name: log, params: {interventions: true}}

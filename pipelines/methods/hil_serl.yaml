@@ -1,9 +1,16 @@
-# HIL-SERL (Luo et al. 2024; ../shared/notes/baselines.md §1): SAC with RLPD's 1:1 batches, a
-# person's corrections stored in both buffers, critic:actor 2, the ensemble's mean in the actor;
-# no gate, no preference term. The entropy backup stays as for every method (docs/methods.md).
-description: "HIL-SERL: SAC on 128 online + 128 D_p rows, interventions in both buffers, no gate"
+# HIL-SERL (Luo et al. 2024; ../shared/notes/baselines.md §1) at its authors' settings
+# (rail-berkeley/hil-serl@5d02aed; ../shared/notes/baseline-audit.md §2): SAC with RLPD's 1:1
+# batches, a person's corrections stored in both buffers, critic:actor 2, the ensemble's mean in
+# the actor; no gate, no preference term. Its own SAC: target entropy -|A|/2, i.e. -0.5 per
+# dimension (serl_launcher/agents/continuous/sac.py:414-415), no entropy in the backup
+# (serl_launcher/utils/launcher.py:85), and an episode its environment ends is terminal
+# (serl_robot_infra/franka_env/envs/franka_env.py:236: here the judge's failures; the time limit
+# still bootstraps). Not yet as the authors: sampled evaluation, time limits as terminal
+# (issue 35). hil_serl_shared.yaml is the same rule on OHP-RL's SAC settings.
+description: "HIL-SERL at its authors' SAC settings (target entropy -0.5/dim, no entropy backup, failures terminal): SAC on 128 online + 128 D_p rows, interventions in both buffers"
 systems:
-  - {name: recorder, params: {takeovers_online: true}}
+  - {name: recorder, params: {takeovers_online: true, failures_terminal: true}}
+  - {name: base, params: {target_entropy_per_dimension: -0.5, backup_entropy: false}}
   - {name: online_gate, enabled: false}
   - {name: preference_gate, enabled: false}
   - {name: guided, enabled: false}

@@ -1,10 +1,16 @@
 # SiLRI (Zhao et al.; baselines.md §2): an imitation actor pi_E fitted to D_p, a state-wise
 # multiplier lambda(s), the Lagrangian actor loss over the mixed batch, a fixed-sigma actor with
 # a target actor, the critic backing up from the target actor's mean + 0.05 noise, no entropy.
-description: "SiLRI: pi_E by log-likelihood on D_p, a state-wise multiplier, the Lagrangian actor; fixed-sigma acting"
+# As its authors' code (nuomizai/HIL-RL@f219dfd learner.py:1635-1640, actor.py:431;
+# ../shared/notes/baseline-audit.md §2): every transition, interventions included, goes to the
+# online buffer (and interventions to the offline one too), and d = terminated (the judge's
+# failures terminal; truncation bootstraps). Not yet as the authors: the actor's BC pretraining
+# and gradient clipping at 40 (issue 35). silri_shared.yaml keeps the shared data settings.
+description: "SiLRI: pi_E by log-likelihood on D_p, a state-wise multiplier, the Lagrangian actor; fixed-sigma acting; interventions online too, failures terminal"
 policies:
   learned: {params: {mode: fixed_sigma, sigma: 0.05}}
 systems:
+  - {name: recorder, params: {takeovers_online: true, failures_terminal: true}}
   - name: base
     params: {actor_term: false, backup: target_actor, backup_sigma: 0.05, backup_entropy: false}
   - {name: online_gate, enabled: false}

@@ -124,9 +124,10 @@ void InterventionArbiter::run(SystemContext& context, const View& data) const {
     if (held_gripper_ >= 0.0) out.gripper = held_gripper_;
 
     Intervention& record = interventions[e];
-    record.segment_start = takeover && !record.takeover;
+    record.segment_start = takeover && (!record.takeover || op->segment_start);
     record.takeover = takeover;
     record.cause = takeover ? op->cause : TakeoverCause::unknown;
+    record.kind = takeover ? op->kind : TakeoverKind::clean;
     if (!takeover) return;
     record.preferred = out;
     if (proposals[e].prior) {

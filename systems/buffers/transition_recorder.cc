@@ -37,7 +37,8 @@ void TransitionRecorder::run(SystemContext& context, const View& data) const {
     const StepOutcome& outcome = outcomes[e];
     std::array<double, kActionSize> action{}, weak{};
     to_learned(rec.takeover ? rec.preferred : executed[e].commanded, scale, action.data());
-    const RowFlags flags{rec.takeover && rec.segment_start, false};
+    const RowFlags flags{rec.takeover && rec.segment_start, false,
+                         static_cast<std::uint8_t>(rec.takeover ? rec.kind : TakeoverKind::clean)};
     const bool done = params_.failures_terminal ? outcome.terminated : outcome.success;
     if (rec.takeover) {
       to_learned(rec.weak, scale, weak.data());

@@ -18,6 +18,26 @@
 //   safe_region  only away from the unsafe region (the paper's SR variant): safe_step straight
 //                away from its nearest point, or the simple move that gains most clearance
 //                where that one would not; no noise, the policy's gripper command.
+// A person's imperfections beyond those (../shared/notes/operator-models.md; each idle at its
+// default, so a pipeline without them runs as before, draw for draw):
+//   reaction_median_s  the delay from noticing to taking over drawn per trouble from a
+//                      log-normal (median, reaction_log_sd) instead of the fixed reaction_delay
+//   miss_prob          a trouble event goes unnoticed (while it lasts; a stall is a new event
+//                      every stall_steps), more often as the session goes on (fatigue_per_hour)
+//   patience_steps     a stall tolerated this many more steps before it is noticed (danger,
+//                      the unsafe check's verdicts, is not)
+//   correction_gain    the correction's move scaled (under- and over-correction)
+//   noise_cv           move noise proportional to the move's size, beside the fixed `noise`
+//   perception_lag     the correction is the expert's of this many steps ago (where the arm was)
+//   wrong_prob         a segment follows the task's plausible wrong strategy
+//                      (ReferenceAction::wrong) instead of the expert's
+//   unneeded_prob      an episode gets one takeover while nothing is wrong, within its first
+//                      unneeded_within steps, for min_segment steps of the operator's own move
+// Every segment says what kind of correction it gives (OperatorAction::kind): wrong, unneeded,
+// late (begun more than late_after_s after its trouble began), else clean. With `drive` it
+// takes over every step (segments of max_segment steps, each drawn as above): the operator
+// alone, whose success is the operator's own quality. It sees nothing a person at the robot
+// could not: the arm, the task's objects, what is in its own past.
 #pragma once
 
 #include <string>
@@ -54,6 +74,19 @@ class SimulatedOperator final
     std::vector<double> bias = {0.002, -0.002, 0.0};
     double quantum = 0.005;
     double safe_step = 0.02;
+    double reaction_median_s = 0.0;
+    double reaction_log_sd = 0.35;
+    double miss_prob = 0.0;
+    double fatigue_per_hour = 0.0;
+    int patience_steps = 0;
+    double correction_gain = 1.0;
+    double noise_cv = 0.0;
+    int perception_lag = 0;
+    double wrong_prob = 0.0;
+    double unneeded_prob = 0.0;
+    int unneeded_within = 50;
+    double late_after_s = 0.0;
+    bool drive = false;
     template <class V>
     void visit(V& v) {
       v("on_unsafe", on_unsafe, Spec("take over when the check says unsafe"));
@@ -89,6 +122,37 @@ class SimulatedOperator final
       v("quantum", quantum,
         Spec("trajectory: moves rounded to multiples of this, m; 0: none").min(0));
       v("safe_step", safe_step, Spec("safe_region: move away from the unsafe region, m").above(0));
+      v("reaction_median_s", reaction_median_s,
+        Spec("median of the log-normal reaction time drawn per trouble, s; 0: reaction_delay "
+             "steps every time")
+            .range(0, 10));
+      v("reaction_log_sd", reaction_log_sd,
+        Spec("log-sd of the reaction time (log-normal; 0.35 in the notes)").range(0, 2));
+      v("miss_prob", miss_prob, Spec("probability a trouble event goes unnoticed").range(0, 1));
+      v("fatigue_per_hour", fatigue_per_hour,
+        Spec("rise of miss_prob per hour of the session (ticks x control_dt)").range(0, 10));
+      v("patience_steps", patience_steps,
+        Spec("steps a stall is tolerated after stall_steps before it is noticed (danger is "
+             "not tolerated)")
+            .range(0, 1000));
+      v("correction_gain", correction_gain,
+        Spec("trajectory: the correction's move scaled by this (1: as the expert's)").range(0, 5));
+      v("noise_cv", noise_cv,
+        Spec("trajectory: noise standard deviation per metre of move, beside `noise`").range(0, 5));
+      v("perception_lag", perception_lag,
+        Spec("trajectory: the correction is the expert's of this many steps ago")
+            .range(0, OperatorState::kLagHistory - 1));
+      v("wrong_prob", wrong_prob,
+        Spec("trajectory: probability a segment follows the task's wrong strategy").range(0, 1));
+      v("unneeded_prob", unneeded_prob,
+        Spec("probability an episode gets one takeover while nothing is wrong").range(0, 1));
+      v("unneeded_within", unneeded_within,
+        Spec("the unneeded takeover's step is drawn from an episode's first this many")
+            .range(1, 100000));
+      v("late_after_s", late_after_s,
+        Spec("a segment begun longer than this after its trouble began is `late`, s; 0: none is")
+            .min(0));
+      v("drive", drive, Spec("take over every step (the operator alone: its own success rate)"));
     }
   };
   explicit SimulatedOperator(Params params);
@@ -96,6 +160,8 @@ class SimulatedOperator final
 
  private:
   void declare_extra(Declaration& d) const override;
+  // seconds are read from the scene's control period only where a knob is in seconds
+  [[nodiscard]] bool needs_clock() const;
   Params params_;
 };
 

@@ -1,6 +1,7 @@
 #include "systems/learn/checkpoint.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "components/baselines.h"
 #include "components/episode.h"
 #include "components/learner.h"
+#include "components/operator.h"
 #include "components/replay.h"
 #include "engine/core/errors.h"
 #include "engine/nn/safetensors.h"
@@ -155,6 +157,7 @@ void add_ring(std::vector<TensorRecord>& out, const std::string& name, const Rep
   out.push_back(nn::tensor(name + "/next_obs", head(r.next_obs, obs), {n, obs}));
   out.push_back(nn::tensor(name + "/segment_start", head(r.segment_start, 1), {n}));
   out.push_back(nn::tensor(name + "/demo", head(r.demo, 1), {n}));
+  out.push_back(nn::tensor(name + "/kind", head(r.kind, 1), {n}));
   out.push_back(nn::tensor(name + "/capacity",
                            std::vector<std::int64_t>{static_cast<std::int64_t>(r.capacity())}));
   out.push_back(nn::tensor(name + "/position",
@@ -200,13 +203,23 @@ std::function<void()> read_ring(const nn::SafetensorsFile& f, const std::string&
   load(staged->reward, "reward", 1);
   load(staged->done, "done", 1);
   load(staged->next_obs, "next_obs", obs);
-  // the rows' flags, absent from files before the baselines: no onsets, no demonstrations
+  // the rows' flags, absent from older files: no onsets, no demonstrations (before the
+  // baselines), every correction clean (before the operator's kinds)
   for (auto [column, tensor] :
-       {std::pair{&staged->segment_start, "segment_start"}, std::pair{&staged->demo, "demo"}}) {
+       {std::pair{&staged->segment_start, "segment_start"}, std::pair{&staged->demo, "demo"},
+        std::pair{&staged->kind, "kind"}}) {
     if (f.has(name + "/" + tensor)) {
       load(*column, tensor, 1);
     } else {
       std::fill(column->begin(), column->end(), 0.0f);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const float k = staged->kind[i];
+    if (!(k >= 0.0f && k < static_cast<float>(kTakeoverKinds)) || k != std::floor(k)) {
+      throw RuntimeError(f.path() + ": replay buffer '" + name + "' row " + std::to_string(i) +
+                         " has a correction kind that is none of the " +
+                         std::to_string(kTakeoverKinds) + " kinds");
     }
   }
   staged->restore(n, static_cast<std::size_t>(pos[1]), static_cast<std::uint64_t>(pos[2]));
@@ -241,6 +254,14 @@ void add_episodes(std::vector<TensorRecord>& out, const EpisodeLog& log) {
     }
   }
   out.push_back(nn::tensor("episodes/takeover_causes", causes, {n, 3}));
+  // the takeovers by kind of correction (clean, wrong, unneeded, novice, late); older
+  // checkpoints have none
+  std::vector<std::int64_t> kinds;
+  kinds.reserve(log.records.size() * kTakeoverKinds);
+  for (const EpisodeRecord& r : log.records) {
+    for (std::int64_t v : r.takeovers_by_kind) kinds.push_back(v);
+  }
+  out.push_back(nn::tensor("episodes/takeover_kinds", kinds, {n, kTakeoverKinds}));
   // a reward classifier's verdicts, when it judged: judged, true success, false pos, false neg
   if (std::none_of(log.records.begin(), log.records.end(),
                    [](const EpisodeRecord& r) { return r.classifier_judged; })) {
@@ -274,21 +295,23 @@ void add_learner_log(std::vector<TensorRecord>& out, const LearnerLog& log) {
 
 std::function<void()> read_learner_log(const nn::SafetensorsFile& f, LearnerLog& log) {
   const std::vector<std::int64_t> shape = f.record("learner_log/stats").shape;
-  if (shape.size() != 2 || shape[1] != kLearnerStatColumns ||
+  // files from before the gate's values by source have the scalars only
+  constexpr auto kOlderColumns = static_cast<std::int64_t>(LearnerStats::kScalars);
+  if (shape.size() != 2 || (shape[1] != kLearnerStatColumns && shape[1] != kOlderColumns) ||
       f.record("learner_log/counters").shape != std::vector<std::int64_t>{shape[0], 2}) {
     throw RuntimeError(f.path() + ": the learner log's tensors have unexpected shapes");
   }
   const auto n = static_cast<std::size_t>(shape[0]);
   const std::vector<std::int64_t> counters = f.i64("learner_log/counters", 2 * n);
-  const std::vector<double> stats =
-      f.f64("learner_log/stats", n * static_cast<std::size_t>(kLearnerStatColumns));
+  const auto columns = static_cast<std::size_t>(shape[1]);
+  const std::vector<double> stats = f.f64("learner_log/stats", n * columns);
   std::vector<LearnerRow> rows(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (counters[2 * i] < 0)
       throw RuntimeError(f.path() + ": a learner log row at a negative step");
     rows[i].step = static_cast<std::uint64_t>(counters[2 * i]);
     rows[i].iterations = counters[2 * i + 1];
-    rows[i].stats = LearnerStats::from_values(&stats[i * LearnerStats::kCount]);
+    rows[i].stats = LearnerStats::from_values(&stats[i * columns], columns);
   }
   return [&log, rows = std::move(rows)] { log.rows = rows; };
 }
@@ -337,6 +360,28 @@ std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& lo
       r.takeovers_unsafe = c[0];
       r.takeovers_imminent = c[1];
       r.takeovers_stall = c[2];
+    }
+  }
+  if (f.has("episodes/takeover_kinds")) {
+    const std::vector<std::int64_t> want{shape[0], kTakeoverKinds};
+    if (f.record("episodes/takeover_kinds").shape != want) {
+      throw RuntimeError(f.path() + ": the episode log's takeover kinds are not " +
+                         std::to_string(kTakeoverKinds) + " per episode");
+    }
+    const std::vector<std::int64_t> v =
+        f.i64("episodes/takeover_kinds", returns.size() * kTakeoverKinds);
+    for (std::size_t i = 0; i < returns.size(); ++i) {
+      EpisodeRecord& r = (*records)[i];
+      std::int64_t left = r.takeover_segments;  // each within what is left: no sum overflows
+      for (int k = 0; k < kTakeoverKinds; ++k) {
+        const std::int64_t c = v[i * kTakeoverKinds + static_cast<std::size_t>(k)];
+        if (c < 0 || c > left) {
+          throw RuntimeError(f.path() + ": episode " + std::to_string(i) +
+                             " has more takeovers by kind than takeovers");
+        }
+        left -= c;
+        r.takeovers_by_kind[static_cast<std::size_t>(k)] = c;
+      }
     }
   }
   if (f.has("episodes/reward_classifier")) {

@@ -34,6 +34,7 @@ void ImitationUpdate::run(SystemContext& context, const View& data) const {
   b.done.resize(1, size);
   b.segment_start.resize(1, size);
   b.demo.resize(1, size);
+  b.kind.resize(1, size);
   for (std::int64_t k = 0; k < steps; ++k) {
     RandomStream rng = context.rng_global(static_cast<std::uint64_t>(k));
     prefs.sample_into(rng, static_cast<std::size_t>(size), b, 0);

@@ -1,12 +1,15 @@
 // @system learner_log
 // Appends what the learner's last iteration measured (losses, temperature, entropy, the gate's
 // values) to LearnerLog after every `every` learner ticks, with the environment steps run so
-// far: the rows of learner.csv.
+// far: the rows of learner.csv. With them, the gate's beta and its target on the last batch's D_p
+// rows by where each came from (a demonstration, or a takeover's kind of correction: clean,
+// wrong, unneeded, novice, late), the gate run once more on those rows for it.
 #pragma once
 
 #include <cstdint>
 
 #include "components/learner.h"
+#include "components/replay.h"
 #include "engine/core/typed_system.h"
 #include "engine/pipeline/params.h"
 
@@ -14,7 +17,8 @@ namespace ohprl {
 
 class LearnerLogSystem final
     : public TypedSystem<Phase::publish, const ActorNetwork, const CriticNetworks,
-                         const ActorGradient, const GateNetwork, const Temperature, LearnerLog> {
+                         const ActorGradient, const GateNetwork, const Temperature,
+                         const LearnerBatch, LearnerLog> {
  public:
   struct Params {
     std::int64_t every = 100;

@@ -39,6 +39,7 @@ void ReplaySample::run(SystemContext& context, const View& data) const {
     b.done.resize(1, size);
     b.segment_start.resize(1, size);
     b.demo.resize(1, size);
+    b.kind.resize(1, size);
     RandomStream rng = context.rng_global(k);
     if (from_online > 0) online.sample_into(rng, static_cast<std::size_t>(from_online), b, 0);
     if (from_online < size) {

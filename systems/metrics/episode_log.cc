@@ -9,6 +9,8 @@
 
 namespace ohprl {
 
+static_assert(std::tuple_size_v<decltype(EpisodeRecord::takeovers_by_kind)> == kTakeoverKinds);
+
 void EpisodeLogger::declare_extra(Declaration& d) const {
   if (params_.task_events) d.read<TaskStatus>();
   if (params_.interventions) d.read<Intervention>().write<EpisodeInterventions>();
@@ -37,6 +39,7 @@ void EpisodeLogger::run(SystemContext& context, const View& data) const {
         counts->unsafe += i.cause == TakeoverCause::unsafe ? 1 : 0;
         counts->imminent += i.cause == TakeoverCause::imminent ? 1 : 0;
         counts->stall += i.cause == TakeoverCause::stall ? 1 : 0;
+        ++counts->by_kind[static_cast<std::size_t>(i.kind)];
       }
     }
     if (!outcomes[e].done()) continue;
@@ -53,6 +56,7 @@ void EpisodeLogger::run(SystemContext& context, const View& data) const {
       record.takeovers_unsafe = counts->unsafe;
       record.takeovers_imminent = counts->imminent;
       record.takeovers_stall = counts->stall;
+      record.takeovers_by_kind = counts->by_kind;
       *counts = EpisodeInterventions{};
     }
     if (params_.reward_classifier) {

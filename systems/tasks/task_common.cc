@@ -70,11 +70,13 @@ void declare_expert_output(Declaration& d, const std::string& output) {
 }
 
 void store_expert_action(const SystemContext& context, const std::string& output, Entity entity,
-                         const ArmAction& action, double task_to_go) {
+                         const ArmAction& action, double task_to_go, const ArmAction* wrong) {
   if (output == "reference") {
     ReferenceAction& r = context.write<ReferenceAction>()[entity];
     r.action = action;
     r.task_to_go = task_to_go;
+    r.has_wrong = wrong != nullptr;
+    if (wrong != nullptr) r.wrong = *wrong;
   } else {
     PolicyAction& p = context.write<PolicyAction>()[entity];
     p.action = action;

@@ -44,10 +44,12 @@ void restart_clock(EpisodeClock& clock, bool first);
 
 /// An expert writes PolicyAction (it is the pipeline's policy), or ReferenceAction when its
 /// `output` is "reference" (it guides the simulated operator), with the task's distance to go
-/// when the expert can say it (ReferenceAction::task_to_go; negative: it does not).
+/// when the expert can say it (ReferenceAction::task_to_go; negative: it does not), and the
+/// task's plausible wrong correction when it defines one (ReferenceAction::wrong; null: none).
 void declare_expert_output(Declaration& d, const std::string& output);
 void store_expert_action(const SystemContext& context, const std::string& output, Entity entity,
-                         const ArmAction& action, double task_to_go = -1.0);
+                         const ArmAction& action, double task_to_go = -1.0,
+                         const ArmAction* wrong = nullptr);
 
 /// The expert's move: a delta toward `position` with gain `gain` (per step), keeping the
 /// gripper pointing straight down with its fingers across `yaw`, and opening `gripper`.

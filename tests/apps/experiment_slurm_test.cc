@@ -154,7 +154,7 @@ TEST_F(SlurmExperiments, ASubmittedMatrixRunsOnSlurmAndIsCollected) {
   EXPECT_TRUE(fs::exists(out + "/slurm/" + id + "_0.out"));
   const CommandResult collected = ohprl("experiment collect '" + out + "'");
   ASSERT_EQ(collected.code, 0) << collected.output;
-  EXPECT_NE(read_whole_file(out + "/results.csv").find("press_bell,hg_dagger,,4,150"),
+  EXPECT_NE(read_whole_file(out + "/results.csv").find("press_bell,hg_dagger,,,4,150"),
             std::string::npos)
       << read_whole_file(out + "/results.csv");
   // done: a new submission has nothing to run

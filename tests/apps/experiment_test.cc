@@ -164,6 +164,43 @@ TEST(ExperimentIntervals, WilsonAndBootstrapGiveTheTextbookBounds) {
   EXPECT_DOUBLE_EQ(sessions::paper_figure("push_ball", "ohp_rl")->success, 70);
 }
 
+TEST_F(Experiments, OperatorProfilesAreAnotherAxisLoadedBeforeEveryLine) {
+  const sessions::Experiment e = sessions::load_experiment(
+      write("o.yaml",
+            "tasks: [press_bell]\n"
+            "methods: [ohp_rl, hg_dagger]\n"
+            "operators: [expert, realistic]\n"
+            "seeds: [0]\n"
+            "steps: 100\n"
+            "variants:\n"
+            "  - {name: clean}\n"
+            "  - {name: wrong, set: [\"systems.operator.params.wrong_prob=0.5\"]}\n"));
+  ASSERT_EQ(e.arms.size(), 8u);  // method x variant x operator
+  EXPECT_EQ(e.arms[1].label, "ohp_rl+clean@realistic");
+  EXPECT_EQ(e.arms[3].label, "ohp_rl+wrong@realistic");
+  ASSERT_EQ(e.cells.size(), 8u);
+  const sessions::ExperimentCell& c = e.cells[3];
+  EXPECT_EQ(c.id, "press_bell/ohp_rl+wrong@realistic/seed-0");
+  EXPECT_EQ(c.operator_profile, "realistic");
+  // the profile first (as --operator, merged before any line), then the variant's line
+  ASSERT_EQ(c.overrides.size(), 2u);
+  EXPECT_EQ(c.overrides[0].path, "operator");
+  EXPECT_EQ(c.overrides[0].value, "realistic");
+  EXPECT_EQ(c.overrides[1].path, "systems.operator.params.wrong_prob");
+  // the resolved file gives the same cells
+  const sessions::Experiment again =
+      sessions::load_experiment(write("o2.yaml", sessions::resolved_experiment_yaml(e)));
+  ASSERT_EQ(again.cells.size(), 8u);
+  EXPECT_EQ(again.cells[3].id, c.id);
+  // an unknown profile is refused where it is written, naming the known ones
+  const std::string unknown = error_of(
+      "tasks: [press_bell]\nmethods: [ohp_rl]\noperators: [expert, sloppy]\n"
+      "seeds: [0]\nsteps: 9\n");
+  EXPECT_NE(unknown.find("bad.yaml:3"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("operators[1]"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("realistic"), std::string::npos) << unknown;
+}
+
 TEST_F(Experiments, MistakesNameTheFileLineAndKey) {
   const std::string base = "tasks: [press_bell]\nmethods: [ohp_rl]\nseeds: [0]\n";
   EXPECT_NE(error_of(base + "steps: 100\nstep: 3\n").find("bad.yaml:5"), std::string::npos);
@@ -215,7 +252,9 @@ TEST_F(Experiments, RunsEveryCellOnceResumesAndReportsAFailureWithoutStoppingThe
   std::ifstream results(out + "/results.csv");
   std::string header, row;
   std::getline(results, header);
-  EXPECT_EQ(header.rfind("task,method,variant,seed,steps,eval_episodes,eval_success_rate", 0), 0u);
+  EXPECT_EQ(
+      header.rfind("task,method,variant,operator,seed,steps,eval_episodes,eval_success_rate", 0),
+      0u);
   int rows = 0;
   while (std::getline(results, row)) ++rows;
   EXPECT_EQ(rows, 2);

@@ -26,9 +26,10 @@ TEST(MetricsFile, EveryRowHasAValueUnderEachOfTheHeadersColumns) {
   r.classifier_judged = true;
   r.true_success = false;
   r.reward_false_positives = 3;
+  r.takeovers_by_kind = {1, 2, 0, 0, 1};
   for (bool judged : {false, true}) {
-    const std::vector<std::string> header = cells(metrics_header(judged, true));
-    const std::vector<std::string> row = cells(metrics_row(r, judged, "ohp_rl"));
+    const std::vector<std::string> header = cells(metrics_header(judged, true, true));
+    const std::vector<std::string> row = cells(metrics_row(r, judged, "ohp_rl", "realistic"));
     ASSERT_EQ(header.size(), row.size()) << judged;
     auto value = [&](const std::string& column) {
       for (std::size_t i = 0; i < header.size(); ++i) {
@@ -44,6 +45,12 @@ TEST(MetricsFile, EveryRowHasAValueUnderEachOfTheHeadersColumns) {
     EXPECT_EQ(value("takeovers_stall"), "2");
     EXPECT_EQ(value("event"), "success");
     EXPECT_EQ(value("method"), "ohp_rl");
+    EXPECT_EQ(value("operator"), "realistic");
+    EXPECT_EQ(value("takeovers_clean"), "1");
+    EXPECT_EQ(value("takeovers_wrong"), "2");
+    EXPECT_EQ(value("takeovers_unneeded"), "0");
+    EXPECT_EQ(value("takeovers_novice"), "0");
+    EXPECT_EQ(value("takeovers_late"), "1");
     if (judged) {
       EXPECT_EQ(value("reward_false_positives"), "3");
     }

@@ -52,17 +52,25 @@ MoveSandbagExpert::Stage MoveSandbagExpert::stage_now(const Params& p, const mjt
   return approach;
 }
 
-ArmAction MoveSandbagExpert::act(const Params& p, const mjModel* m, const mjData* d,
-                                 const task::SandbagIndex& bag, const TcpState& tcp,
-                                 ExpertMemory& memory) {
-  const mjtNum* at = d->xpos + 3 * bag.bag.body;
-  const mjtNum* bin = d->mocap_pos + 3 * bag.bin_mocap;
+namespace {
+
+// the expert's step with the bag seen `bag_shift` from where it is and the bin `bin_shift` from
+// where it is (both zero: the right strategy)
+ArmAction act_shifted(const MoveSandbagExpert::Params& p, const mjModel* m, const mjData* d,
+                      const task::SandbagIndex& bag, const TcpState& tcp, ExpertMemory& memory,
+                      const std::array<double, 2>& bag_shift,
+                      const std::array<double, 2>& bin_shift) {
+  using Stage = MoveSandbagExpert::Stage;
+  const mjtNum* bag_at = d->xpos + 3 * bag.bag.body;
+  const mjtNum* bin_at = d->mocap_pos + 3 * bag.bin_mocap;
+  const std::array<double, 3> at = {bag_at[0] + bag_shift[0], bag_at[1] + bag_shift[1], bag_at[2]};
+  const std::array<double, 3> bin = {bin_at[0] + bin_shift[0], bin_at[1] + bin_shift[1], bin_at[2]};
   const double yaw = grip_yaw(task::yaw_of(d, bag.bag.body));
   // the stage is read from the scene, not remembered: whoever moved the arm last (the policy,
   // the operator, this expert), a held bag is carried and a loose one is fetched
-  const Stage stage =
-      stage_now(p, at, bin, task::bag_grasped(m, d, bag),
-                task::over_bin(d, bag, 0.005) && at[2] < p.place_height, tcp, memory);
+  const Stage stage = MoveSandbagExpert::stage_now(
+      p, at.data(), bin.data(), task::bag_grasped(m, d, bag),
+      task::over_bin(d, bag, 0.005) && at[2] < p.place_height, tcp, memory);
   if (stage != memory.phase) {
     memory.phase = stage;
     memory.steps_in_phase = 0;
@@ -72,41 +80,68 @@ ArmAction MoveSandbagExpert::act(const Params& p, const mjModel* m, const mjData
   std::array<double, 3> goal{};
   double gripper = 1.0, turn = yaw;
   switch (stage) {
-    case approach:
-    case regrasp:
+    case MoveSandbagExpert::approach:
+    case MoveSandbagExpert::regrasp:
       goal = {at[0], at[1], p.travel_height};
       break;
-    case descend:
+    case MoveSandbagExpert::descend:
       goal = {at[0], at[1], p.grasp_height};
       break;
-    case close:
+    case MoveSandbagExpert::close:
       goal = {at[0], at[1], p.grasp_height};
       gripper = 0.0;
       break;
-    case lift:
+    case MoveSandbagExpert::lift:
       goal = {tcp.position[0], tcp.position[1], p.travel_height};
       gripper = 0.0;
       break;
-    case carry:
+    case MoveSandbagExpert::carry:
       goal = {bin[0], bin[1], p.travel_height};
       gripper = 0.0;
       turn = 0.0;
       break;
-    case lower:
+    case MoveSandbagExpert::lower:
       goal = {bin[0], bin[1], p.place_height};
       gripper = 0.0;
       turn = 0.0;
       break;
-    case release:
+    case MoveSandbagExpert::release:
       goal = {bin[0], bin[1], p.place_height};
       turn = 0.0;
       break;
-    case rise:  // and wait for the judge
+    case MoveSandbagExpert::rise:  // and wait for the judge
       goal = {bin[0], bin[1], p.travel_height};
       turn = 0.0;
       break;
   }
   return task::move_toward(tcp, goal, turn, gripper, p.gain);
+}
+
+}  // namespace
+
+ArmAction MoveSandbagExpert::act(const Params& p, const mjModel* m, const mjData* d,
+                                 const task::SandbagIndex& bag, const TcpState& tcp,
+                                 ExpertMemory& memory) {
+  return act_shifted(p, m, d, bag, tcp, memory, {0.0, 0.0}, {0.0, 0.0});
+}
+
+ArmAction MoveSandbagExpert::act_wrong(const Params& p, const mjModel* m, const mjData* d,
+                                       const task::SandbagIndex& bag, const TcpState& tcp,
+                                       ExpertMemory& memory) {
+  // beside the bag: across its long axis (its body x)
+  const double yaw = task::yaw_of(d, bag.bag.body);
+  const std::array<double, 2> beside = {-p.wrong_grasp_offset * std::sin(yaw),
+                                        p.wrong_grasp_offset * std::cos(yaw)};
+  // short of the bin: toward the robot's base, where the carry comes from
+  const mjtNum* bin = d->mocap_pos + 3 * bag.bin_mocap;
+  const double from_base = std::hypot(bin[0], bin[1]);
+  const std::array<double, 2> short_of = {-p.wrong_release_short * bin[0] / from_base,
+                                          -p.wrong_release_short * bin[1] / from_base};
+  ExpertMemory own{memory.wrong_phase, memory.wrong_steps_in_phase, 0, 0};
+  const ArmAction a = act_shifted(p, m, d, bag, tcp, own, beside, short_of);
+  memory.wrong_phase = own.phase;
+  memory.wrong_steps_in_phase = own.steps_in_phase;
+  return a;
 }
 
 void MoveSandbagExpert::run(SystemContext& context, const View& data) const {
@@ -124,8 +159,13 @@ void MoveSandbagExpert::run(SystemContext& context, const View& data) const {
     const mjtNum* at = d->xpos + 3 * bag.bag.body;
     const mjtNum* bin = d->mocap_pos + 3 * bag.bin_mocap;
     const double to_bin = std::hypot(bin[0] - at[0], bin[1] - at[1]);
-    task::store_expert_action(context, params_.output, e,
-                              act(params_, m, d, bag, tcps[e], memories[e]), to_bin);
+    const ArmAction action = act(params_, m, d, bag, tcps[e], memories[e]);
+    if (params_.output == "reference") {
+      const ArmAction wrong = act_wrong(params_, m, d, bag, tcps[e], memories[e]);
+      task::store_expert_action(context, params_.output, e, action, to_bin, &wrong);
+    } else {
+      task::store_expert_action(context, params_.output, e, action, to_bin);
+    }
   });
 }
 

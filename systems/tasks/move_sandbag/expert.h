@@ -5,6 +5,11 @@
 // bin), so it is right whoever drove the arm before, as the simulated operator's reference must
 // be: a held bag is never told to open outside the bin. ExpertMemory keeps only what the scene
 // cannot show: how long the fingers have been closing or opening, and a grip that missed.
+// As the operator's reference it also gives the task's plausible wrong correction
+// (ReferenceAction::wrong), each on its own memory: a loose bag is grasped wrong_grasp_offset
+// beside it (across the fingers, where they close on the table), a held one is released
+// wrong_release_short short of the bin, toward where it came from (a person misjudging depth
+// from the side).
 #pragma once
 
 #include <string>
@@ -33,6 +38,8 @@ class MoveSandbagExpert final
     std::int64_t release_steps = 4;
     double tolerance = 0.008;
     double gain = 0.6;
+    double wrong_grasp_offset = 0.045;
+    double wrong_release_short = 0.12;
     std::string output = "policy";
     template <class V>
     void visit(V& v) {
@@ -43,6 +50,10 @@ class MoveSandbagExpert final
       v("release_steps", release_steps, Spec("steps to wait while they open").min(1));
       v("tolerance", tolerance, Spec("position error that counts as arrived, m").above(0));
       v("gain", gain, Spec("fraction of the remaining error moved per step").range(0.05, 1));
+      v("wrong_grasp_offset", wrong_grasp_offset,
+        Spec("reference: the wrong correction grasps this far beside the bag, m").above(0));
+      v("wrong_release_short", wrong_release_short,
+        Spec("reference: the wrong correction releases this far short of the bin, m").above(0));
       v("output", output,
         Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
              "the simulated operator's corrections")
@@ -63,6 +74,10 @@ class MoveSandbagExpert final
   [[nodiscard]] static ArmAction act(const Params& params, const mjModel* model, const mjData* data,
                                      const task::SandbagIndex& bag, const TcpState& tcp,
                                      ExpertMemory& memory);
+  /// The wrong correction, on its own memory: a grasp beside the bag, a release short of the bin.
+  [[nodiscard]] static ArmAction act_wrong(const Params& params, const mjModel* model,
+                                           const mjData* data, const task::SandbagIndex& bag,
+                                           const TcpState& tcp, ExpertMemory& memory);
 
  private:
   void declare_extra(Declaration& d) const override;

@@ -55,6 +55,15 @@ ArmAction PushBallExpert::act(const Params& p, const mjData* data, const task::B
   return task::move_toward(tcp, goal, 0.0, 0.0, gain);
 }
 
+ArmAction PushBallExpert::act_wrong(const Params& p, const mjData* data,
+                                    const task::BallIndex& ball, const TaskLayout& layout,
+                                    const TcpState& tcp) {
+  const mjtNum* at = data->xpos + 3 * ball.ball.body;
+  TaskLayout mirrored = layout;  // the goal reflected through the ball
+  for (int k = 0; k < 2; ++k) mirrored.goal[k] = 2.0 * at[k] - layout.goal[k];
+  return act(p, data, ball, mirrored, tcp);
+}
+
 void PushBallExpert::run(SystemContext& context, const View& data) const {
   const MujocoScene& scene = data.get<MujocoScene>();
   const task::BallIndex ball = task::index_ball(scene.model.get());
@@ -66,8 +75,13 @@ void PushBallExpert::run(SystemContext& context, const View& data) const {
     const mjtNum* at = d->xpos + 3 * ball.ball.body;
     // what a person sees of the task: how far the ball still is from the goal
     const double to_goal = std::hypot(layouts[e].goal[0] - at[0], layouts[e].goal[1] - at[1]);
-    task::store_expert_action(context, params_.output, e,
-                              act(params_, d, ball, layouts[e], tcps[e]), to_goal);
+    const ArmAction action = act(params_, d, ball, layouts[e], tcps[e]);
+    if (params_.output == "reference") {
+      const ArmAction wrong = act_wrong(params_, d, ball, layouts[e], tcps[e]);
+      task::store_expert_action(context, params_.output, e, action, to_goal, &wrong);
+    } else {
+      task::store_expert_action(context, params_.output, e, action, to_goal);
+    }
   });
 }
 

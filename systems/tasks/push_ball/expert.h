@@ -2,7 +2,10 @@
 // The scripted expert, from privileged simulator state: with the gripper closed, get behind the
 // ball on the line from the goal through the ball (travelling at travel_height so as not to hit
 // it), lower to push_height, and push along that line; if the ball drifts off the line, lift and
-// line up again.
+// line up again. As the operator's reference it also gives the task's plausible wrong
+// correction (ReferenceAction::wrong): the same push from the ball's wrong side, lined up on
+// the goal's side of the ball and pushing it away, as a person confusing the camera's left and
+// right or misjudging which side is behind does.
 #pragma once
 
 #include <string>
@@ -47,6 +50,10 @@ class PushBallExpert final : public TypedSystem<Phase::decide, const MujocoScene
   [[nodiscard]] static ArmAction act(const Params& params, const mjData* data,
                                      const task::BallIndex& ball, const TaskLayout& layout,
                                      const TcpState& tcp);
+  /// The wrong correction: the push lined up as if the goal lay on the other side of the ball.
+  [[nodiscard]] static ArmAction act_wrong(const Params& params, const mjData* data,
+                                           const task::BallIndex& ball, const TaskLayout& layout,
+                                           const TcpState& tcp);
 
  private:
   void declare_extra(Declaration& d) const override;

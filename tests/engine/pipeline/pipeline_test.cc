@@ -1,6 +1,10 @@
 #include "engine/pipeline/pipeline.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "engine/schedule/world_setup.h"
 #include "tests/engine/pipeline/test_registry.h"
@@ -176,7 +180,7 @@ TEST_F(Pipelines, EveryPipelineInTheRepositoryLoads) {
     // base/ holds fragments that other files include and methods/ learner overlays that
     // `method:` merges (loaded over every task below), not pipelines of their own
     const std::string folder = entry.path().parent_path().filename().string();
-    if (folder == "base" || folder == "methods") continue;
+    if (folder == "base" || folder == "methods" || folder == "operators") continue;
     SCOPED_TRACE(entry.path().string());
     const Pipeline p = load_pipeline(entry.path().string(), builtin_registry());
     EXPECT_GT(p.schedule->size(), 0u);
@@ -197,6 +201,80 @@ TEST_F(Pipelines, EveryMethodLoadsOverEveryTask) {
       EXPECT_EQ(p.method, name);
       EXPECT_GT(p.schedule->size(), 0u);
     }
+  }
+}
+
+// the operator's params as a pipeline loaded them, one `key: value` a line
+std::string operator_params(const Pipeline& p) {
+  for (const Pipeline::DeclaredSystem& d : p.declared) {
+    if (d.name != "operator") continue;
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    d.params->write(out);
+    out << YAML::EndMap;
+    return std::string("\n") + out.c_str() + "\n";
+  }
+  throw std::logic_error("no operator");
+}
+
+bool sets(const std::string& params, const std::string& line) {
+  return params.find("\n" + line + "\n") != std::string::npos;
+}
+
+TEST_F(Pipelines, EveryOperatorProfileLoadsOverEveryTaskAndIsNamed) {
+  const auto profiles = builtin_registry().operators();
+  std::vector<std::string> names;
+  for (const auto& [name, description] : profiles) {
+    names.push_back(name);
+    EXPECT_FALSE(description.empty()) << name;
+  }
+  for (const char* wanted : {"expert", "realistic", "novice", "careless"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), wanted), names.end()) << wanted;
+  }
+  for (const std::string task : {"press_bell", "push_ball", "move_sandbag"}) {
+    for (const std::string& name : names) {
+      SCOPED_TRACE(task + " --operator " + name);
+      const Pipeline p =
+          load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/" + task + ".yaml",
+                        builtin_registry(), {parse_override("operator=" + name)});
+      EXPECT_EQ(p.operator_profile, name);
+      EXPECT_NE(resolved_pipeline_yaml(p).find("operator: " + name), std::string::npos);
+    }
+  }
+}
+
+TEST_F(Pipelines, AnOperatorProfileSetsTheOperatorAndASetLineAfterItWinsEvenWhenReloaded) {
+  const std::string file = std::string(OHPRL_SOURCE_DIR) + "/pipelines/press_bell.yaml";
+  const Pipeline expert = load_pipeline(file, builtin_registry());
+  EXPECT_EQ(expert.operator_profile, "");
+  EXPECT_TRUE(sets(operator_params(expert), "wrong_prob: 0.0"));
+  const Pipeline realistic =
+      load_pipeline(file, builtin_registry(),
+                    {parse_override("operator=realistic"),
+                     parse_override("systems.operator.params.correction_gain=0.9")});
+  EXPECT_TRUE(sets(operator_params(realistic), "wrong_prob: 0.15")) << operator_params(realistic);
+  EXPECT_TRUE(sets(operator_params(realistic), "reaction_median_s: 0.8"));
+  EXPECT_TRUE(sets(operator_params(realistic), "correction_gain: 0.9"));
+  // the run's resolved file names the profile and keeps the --set line (a resumed run loads it)
+  const std::string resolved =
+      (std::filesystem::temp_directory_path() / "ohprl-resolved-operator.yaml").string();
+  {
+    std::ofstream out(resolved);
+    out << resolved_pipeline_yaml(realistic);
+  }
+  const Pipeline again = load_pipeline(resolved, builtin_registry());
+  EXPECT_EQ(again.operator_profile, "realistic");
+  EXPECT_TRUE(sets(operator_params(again), "correction_gain: 0.9"));
+  EXPECT_TRUE(sets(operator_params(again), "wrong_prob: 0.15"));
+  std::filesystem::remove(resolved);
+  // an unknown profile names the known ones
+  try {
+    (void)load_pipeline(file, builtin_registry(), {parse_override("operator=sloppy")});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown operator 'sloppy'"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("realistic"), std::string::npos) << e.what();
   }
 }
 

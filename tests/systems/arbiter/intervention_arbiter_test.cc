@@ -124,6 +124,30 @@ TEST(InterventionArbiter, ATakeoverExecutesTheOperatorAndRecordsThePreferenceTup
   EXPECT_EQ(starts, (std::vector<bool>{false, true, false, false}));
 }
 
+// the operator's kind of correction reaches the record, and a segment handed back and taken
+// again at once (the operator says so) begins a new one though no step came between
+TEST(InterventionArbiter, RecordsTheCorrectionsKindAndASegmentTheOperatorBeginsAtOnce) {
+  auto h = SystemHarness::of<InterventionArbiter>(limits(true));
+  h.component<TcpState>(0).position = {0.5, 0.0, 0.2};
+  const std::vector<TakeoverKind> kinds = {TakeoverKind::clean, TakeoverKind::wrong,
+                                           TakeoverKind::wrong, TakeoverKind::unneeded};
+  const std::vector<bool> operator_starts = {true, true, false, true};
+  std::vector<bool> starts;
+  for (std::size_t t = 0; t < kinds.size(); ++t) {
+    OperatorAction& op = h.component<OperatorAction>(0);
+    op.takeover = true;
+    op.kind = kinds[t];
+    op.segment_start = operator_starts[t];
+    h.run();
+    EXPECT_EQ(h.component<Intervention>(0).kind, kinds[t]) << t;
+    starts.push_back(h.component<Intervention>(0).segment_start);
+  }
+  EXPECT_EQ(starts, operator_starts);
+  h.component<OperatorAction>(0).takeover = false;
+  h.run();
+  EXPECT_EQ(h.component<Intervention>(0).kind, TakeoverKind::clean);  // nobody taking over
+}
+
 TEST(InterventionArbiter, BeforeThePolicyExistsTheWeakActionIsAPriorSample) {
   auto h = SystemHarness::of<InterventionArbiter>(limits(true));
   h.component<TcpState>(0).position = {0.5, 0.0, 0.2};

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "components/arm.h"
 #include "components/episode.h"
 #include "components/operator.h"
@@ -140,6 +142,46 @@ TEST(TransitionRecorder, FailuresTerminalStoresAFailureWithDoneOne) {
   EXPECT_EQ(online.done[0], 1.0f);
   EXPECT_EQ(online.done[1], 0.0f);
   EXPECT_EQ(online.done[2], 1.0f);
+}
+
+// every D_p row keeps its correction's kind; an online row is clean
+TEST(TransitionRecorder, EachPreferenceRowKeepsTheKindOfItsCorrection) {
+  SystemHarness h = recorder_harness(ActionScale{0.05, 0.3}, 2, kActionSize,
+                                     TransitionRecorder::Params{true, false});
+  const std::vector<TakeoverKind> kinds = {TakeoverKind::wrong, TakeoverKind::late,
+                                           TakeoverKind::clean, TakeoverKind::unneeded};
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    h.component<Intervention>(0).kind = kinds[i];
+    take(h, {double(i), double(i) + 1, true, 0, false, false});
+  }
+  h.component<Intervention>(0).kind = TakeoverKind::wrong;  // stale: not a takeover step
+  take(h, {9, 10, false, 0, false, false});
+  const ReplayRing& prefs = h.resource<PreferenceBuffer>().ring;
+  const ReplayRing& online = h.resource<OnlineBuffer>().ring;
+  ASSERT_EQ(prefs.size(), 4u);
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    EXPECT_EQ(prefs.kind[i], static_cast<float>(kinds[i])) << i;
+    EXPECT_EQ(online.kind[i], static_cast<float>(kinds[i])) << i;  // takeovers_online
+  }
+  ASSERT_EQ(online.size(), 5u);
+  EXPECT_EQ(online.kind[4], 0.0f);
+  // a batch drawn from them carries the kinds
+  learn::Transitions<float> b;
+  b.obs.resize(2, 8);
+  b.next_obs.resize(2, 8);
+  b.action.resize(kActionSize, 8);
+  b.weak_action.resize(kActionSize, 8);
+  b.reward.resize(1, 8);
+  b.done.resize(1, 8);
+  b.segment_start.resize(1, 8);
+  b.demo.resize(1, 8);
+  b.kind.resize(1, 8);
+  RandomStream rng(3);
+  prefs.sample_into(rng, 8, b, 0);
+  for (Eigen::Index c = 0; c < 8; ++c) {
+    const auto row = static_cast<std::size_t>(std::lround(b.obs(0, c)));
+    EXPECT_EQ(b.kind(0, c), static_cast<float>(kinds[row])) << c;
+  }
 }
 
 TEST(TransitionRecorder, StoresOnlyTheDimensionsTheArbiterLeavesToThePolicy) {

@@ -181,7 +181,11 @@ TEST_F(Checkpoints, TheLearnerLogRowsComeBack) {
   const std::string file = (dir_ / "learner-log.safetensors").string();
   PipelineRun first(pipeline, nullptr);
   LearnerRow a{100, 50, {}}, b{200, 100, {}};
-  a.stats = {1.5, -2.0, 0.25, 0.1, 0.2, 0.03, -9.5, 0.4, 0.6, 0.55};
+  a.stats.critic_loss = 1.5;
+  a.stats.entropy = -9.5;
+  a.stats.beta_target = 0.55;
+  a.stats.beta_by_source = {0.1, 0.2, 0.3, 0.4, std::nan(""), 0.6};
+  a.stats.target_by_source = {0.7, 0.8, std::nan(""), 0.9, 1.0, 0.05};
   b.stats.critic_loss = 0.75;
   b.stats.beta_target = 0.125;
   first.world().emplace_resource<LearnerLog>().rows = {a, b};
@@ -195,6 +199,17 @@ TEST_F(Checkpoints, TheLearnerLogRowsComeBack) {
   EXPECT_EQ(rows[0].iterations, 50);
   EXPECT_DOUBLE_EQ(rows[0].stats.entropy, -9.5);
   EXPECT_DOUBLE_EQ(rows[0].stats.beta_target, 0.55);
+  for (std::size_t i = 0; i < LearnerStats::kSources; ++i) {
+    for (const auto& [got, want] :
+         {std::pair{rows[0].stats.beta_by_source[i], a.stats.beta_by_source[i]},
+          std::pair{rows[0].stats.target_by_source[i], a.stats.target_by_source[i]}}) {
+      if (std::isnan(want)) {
+        EXPECT_TRUE(std::isnan(got)) << i;
+      } else {
+        EXPECT_DOUBLE_EQ(got, want) << i;
+      }
+    }
+  }
   EXPECT_EQ(rows[1].step, 200u);
   EXPECT_DOUBLE_EQ(rows[1].stats.critic_loss, 0.75);
   EXPECT_DOUBLE_EQ(rows[1].stats.beta_target, 0.125);
@@ -310,6 +325,43 @@ TEST_F(Checkpoints, AnotherEncodersObservationsAreRefusedByName) {
   PipelineRun same(pipeline, nullptr);
   same.world().emplace_resource<ObservationLayout>() = layout("keypoints@1a2b3c4d");
   EXPECT_EQ(load_error(path, same.world()), "");
+}
+
+TEST_F(Checkpoints, TheEpisodeLogKeepsTheTakeoversByKind) {
+  EpisodeRecord r{10, 0, 3, 25, 1.0, true, TaskEvent::success, 9, 4};
+  r.takeovers_by_kind = {1, 2, 0, 0, 1};
+  const std::vector<EpisodeRecord> back = episodes_after_resume({r});
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].takeovers_by_kind, r.takeovers_by_kind);
+}
+
+// every D_p row's kind of correction comes back; a kind that is none of them is refused
+TEST_F(Checkpoints, BufferRowsKeepTheirKindOfCorrection) {
+  const Pipeline pipeline = ohp_learner();
+  PipelineRun run(pipeline, nullptr);
+  ReplayRing& prefs = run.world().resource<PreferenceBuffer>().ring;
+  const double s[3] = {0.1, 0.2, 0.3}, a[2] = {0.5, -0.5}, w[2] = {0.0, 0.1};
+  for (std::uint8_t k = 0; k < 5; ++k)
+    prefs.push(s, a, w, 0.0, false, s, RowFlags{false, false, k});
+  const std::string file = (dir_ / "kinds.safetensors").string();
+  learn::save_checkpoint(file, run.world());
+  PipelineRun resumed(pipeline, nullptr);
+  learn::load_checkpoint(file, resumed.world());
+  const ReplayRing& back = resumed.world().resource<PreferenceBuffer>().ring;
+  ASSERT_EQ(back.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(back.kind[i], static_cast<float>(i));
+  // a row of kind 7: the file names the buffer and the row, and nothing is loaded
+  prefs.kind[3] = 7.0f;
+  learn::save_checkpoint(file, run.world());
+  PipelineRun refused(pipeline, nullptr);
+  try {
+    learn::load_checkpoint(file, refused.world());
+    ADD_FAILURE() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("row 3 has a correction kind"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(refused.world().resource<PreferenceBuffer>().ring.size(), 0u);
 }
 
 TEST_F(Checkpoints, BuffersKeepOnlyTheirFilledSlots) {

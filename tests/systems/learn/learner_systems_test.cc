@@ -527,6 +527,49 @@ TEST(LearnerLog, WritesARowAfterEveryNthLearnerTickWithTheModulesMeasurements) {
   EXPECT_NEAR(rows[0].stats.temperature, 0.01, 1e-7);
 }
 
+// the gate on the last batch's D_p rows by where they came from: each source's mean beta is
+// the gate's own value on its rows (one state per source, so each mean is one gate output), its
+// target the preference gate's target there; a source without rows is NaN
+TEST(LearnerLog, LogsTheGatesBetaAndTargetOnDpRowsByTheirSource) {
+  LearnerLogSystem::Params p;
+  p.every = 1;
+  SystemHarness h(std::make_shared<const LearnerLogSystem>(p), 0, 0, "learner_log",
+                  [](World& w) { learner_resources(w); });
+  h.resource<ActorNetwork>().iterations = 1;
+  LearnerBatch& b = h.resource<LearnerBatch>();
+  learn::Transitions<float>& prefs = b.preference_part;
+  const Eigen::Index n = prefs.size();
+  ASSERT_EQ(n, 8);
+  // columns 0-1 demonstrations, 2-3 clean, 4-6 wrong, 7 late; each source at its own state
+  prefs.demo = nn::Matrix<float>::Zero(1, n);
+  prefs.kind = nn::Matrix<float>::Zero(1, n);
+  const float state[] = {-0.5f, -0.5f, 0.0f, 0.0f, 0.7f, 0.7f, 0.7f, 1.5f};
+  for (Eigen::Index c = 0; c < n; ++c) {
+    prefs.obs(0, c) = state[c];
+    prefs.obs(1, c) = 0.0f;
+  }
+  prefs.demo(0, 0) = prefs.demo(0, 1) = 1.0f;
+  prefs.kind(0, 0) = static_cast<float>(TakeoverKind::wrong);  // a demo stays a demo
+  for (Eigen::Index c : {4, 5, 6}) prefs.kind(0, c) = static_cast<float>(TakeoverKind::wrong);
+  prefs.kind(0, 7) = static_cast<float>(TakeoverKind::late);
+  GateNetwork& gate = h.resource<GateNetwork>();
+  gate.target.resize(1, n);
+  for (Eigen::Index c = 0; c < n; ++c) gate.target(0, c) = 0.1f * static_cast<float>(c);
+  h.run();
+  const LearnerStats& s = h.resource<LearnerLog>().rows.back().stats;
+  const GateNetwork& g = h.resource<GateNetwork>();
+  EXPECT_NEAR(s.beta_by_source[0], mean_beta(g, -0.5f), 1e-6);  // demo
+  EXPECT_NEAR(s.beta_by_source[1], mean_beta(g, 0.0f), 1e-6);   // clean
+  EXPECT_NEAR(s.beta_by_source[2], mean_beta(g, 0.7f), 1e-6);   // wrong
+  EXPECT_TRUE(std::isnan(s.beta_by_source[3]));                 // no unneeded rows
+  EXPECT_TRUE(std::isnan(s.beta_by_source[4]));                 // no novice rows
+  EXPECT_NEAR(s.beta_by_source[5], mean_beta(g, 1.5f), 1e-6);   // late
+  EXPECT_NEAR(s.target_by_source[0], 0.05, 1e-6);
+  EXPECT_NEAR(s.target_by_source[1], 0.25, 1e-6);
+  EXPECT_NEAR(s.target_by_source[2], 0.5, 1e-6);
+  EXPECT_NEAR(s.target_by_source[5], 0.7, 1e-6);
+}
+
 TEST(ReplayBuffers, MakesBothRingsAndPrefillsThePreferenceBufferFromDemonstrations) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "ohprl-buffers-demos.safetensors").string();
