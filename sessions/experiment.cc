@@ -68,7 +68,7 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
   refuse_repeats(root, "tasks", spec.tasks);
   refuse_repeats(root, "methods", spec.methods);
   refuse_repeats(root, "seeds", spec.seeds);
-  if (root.find("operators") != nullptr) refuse_repeats(root, "operators", spec.operators);
+  if (!spec.operators.empty()) refuse_repeats(root, "operators", spec.operators);  // [] is none
   std::vector<std::string> known_operators;
   for (const auto& [name, description] : builtin_registry().operators()) {
     known_operators.push_back(name);
