@@ -40,6 +40,9 @@ struct ReferenceAction {
   // takes over with it (SimulatedOperator's wrong_prob); has_wrong false: this expert has none
   ArmAction wrong;
   bool has_wrong = false;
+  // the guide is a learned novice (novice_reference), not the task's expert: every correction
+  // the operator gives from it is of kind novice
+  bool novice = false;
 };
 
 /// What the arm executes (the arbiter's choice, within the hard limits).

@@ -27,6 +27,7 @@ add_library(ohprl_systems
   demo/reach_observe.cc
   demo/reach_reset.cc
   human/simulated_operator.cc
+  human/novice_reference.cc
   human/spacemouse_operator.cc
   human/keyboard.cc
   human/keyboard_operator.cc

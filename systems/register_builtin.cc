@@ -13,6 +13,7 @@
 #include "systems/demo/reach_reset.h"
 #include "systems/human/gamepad_operator.h"
 #include "systems/human/keyboard_operator.h"
+#include "systems/human/novice_reference.h"
 #include "systems/human/simulated_operator.h"
 #include "systems/human/spacemouse_operator.h"
 #include "systems/learn/actor_step.h"
@@ -85,6 +86,8 @@ void register_builtin_systems(SystemRegistry& registry) {
   registry.add<TransitionRecorder>("transition_recorder",
                                    "steps into D_online, takeovers into D_p");
   registry.add<LearnedPolicy>("learned_policy", "the learner's published actor as the policy");
+  registry.add<NoviceReference>("novice_reference",
+                                "a checkpoint's actor as the simulated operator's guide");
   registry.add<SimulatedOperator>("simulated_operator", "an imperfect person who takes over");
   registry.add<SpaceMouseOperator>("spacemouse_operator", "a person at a SpaceMouse takes over");
   registry.add<RgbCamera>("rgb_camera", "images of the scene's cameras (OSMesa, OpenCV)");

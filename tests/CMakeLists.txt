@@ -125,6 +125,7 @@ ohprl_test(systems_safety_test
   SOURCES systems/safety/ray_scene_test.cc systems/safety/unsafe_region_test.cc
           systems/safety/safety_systems_test.cc
           systems/human/simulated_operator_test.cc systems/human/operator_imperfections_test.cc
+          systems/human/novice_reference_test.cc
           systems/human/spacemouse_operator_test.cc
           systems/human/keyboard_operator_test.cc systems/human/gamepad_operator_test.cc
   LIBS ohprl_systems ohprl_testing ohprl_run)

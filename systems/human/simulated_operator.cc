@@ -288,6 +288,10 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
         st.kind = TakeoverKind::clean;
         st.noticed = TakeoverCause::unknown;
       }
+      // a novice's guidance is the novice's, whatever else the segment is
+      if (ref != nullptr && ref->novice && st.kind != TakeoverKind::unneeded) {
+        st.kind = TakeoverKind::novice;
+      }
       // a segment that answers trouble (or drives) may follow the wrong strategy
       if (st.kind != TakeoverKind::unneeded && params_.wrong_prob > 0.0 &&
           draws.uniform() < params_.wrong_prob) {

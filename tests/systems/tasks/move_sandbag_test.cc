@@ -145,6 +145,32 @@ TEST(MoveSandbagExpert, GoesAboveTheBagThenDownClosesAndRisesAfterAMissedGrip) {
   EXPECT_EQ(memory.phase, MoveSandbagExpert::descend);
 }
 
+// the wrong strategy goes down beside the bag (across its long axis), on its own stage memory
+TEST(MoveSandbagExpert, ItsWrongStrategyGraspsBesideTheBagOnItsOwnMemory) {
+  auto h = harness_on_scene<MoveSandbagJudge>(kScene);
+  put_bin(*h, 0.5, 0.2);
+  put_bag(*h, 0.45, -0.1, 0.034);  // yaw 0: its long axis along x
+  const mjModel* m = h->resource<MujocoScene>().model.get();
+  const task::SandbagIndex bag = task::index_sandbag(m);
+  const mjData* d = h->component<SimState>(0).data.get();
+  MoveSandbagExpert::Params p;
+  ExpertMemory memory;
+  TcpState tcp;
+  tcp.orientation = {0, 1, 0, 0};
+  tcp.position = {0.45, -0.1, p.travel_height};  // above the bag: the right strategy descends
+  (void)MoveSandbagExpert::act(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::descend);
+  // the wrong one first moves across to beside the bag, and its stage is its own
+  const ArmAction w = MoveSandbagExpert::act_wrong(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.wrong_phase, MoveSandbagExpert::approach);
+  EXPECT_EQ(memory.phase, MoveSandbagExpert::descend);
+  EXPECT_GT(w.delta_position[1], 0.0);  // toward y = -0.1 + 0.045
+  EXPECT_NEAR(w.delta_position[0], 0.0, 1e-9);
+  tcp.position = {0.45, -0.1 + p.wrong_grasp_offset, p.travel_height};  // beside it
+  (void)MoveSandbagExpert::act_wrong(p, m, d, bag, tcp, memory);
+  EXPECT_EQ(memory.wrong_phase, MoveSandbagExpert::descend);
+}
+
 TEST(MoveSandbagExpert, ReadsItsStageFromTheSceneWhoeverMovedTheArm) {
   auto h = harness_on_scene<MoveSandbagJudge>(kScene);
   put_bin(*h, 0.5, 0.2);

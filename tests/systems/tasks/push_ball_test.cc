@@ -106,6 +106,34 @@ TEST(PushBallExpert, LinesUpBehindTheBallBeforePushing) {
   EXPECT_NEAR(push.delta_position[2], 0.0, 1e-9);
 }
 
+// the wrong strategy lines up on the goal's side of the ball and pushes it away from the goal
+TEST(PushBallExpert, ItsWrongStrategyPushesFromTheGoalsSide) {
+  auto h = harness_on_scene<PushBallJudge>(kScene);
+  put_ball(*h, 0.5, 0.0, 0.03);
+  const task::BallIndex ball = task::index_ball(h->resource<MujocoScene>().model.get());
+  TaskLayout layout;
+  layout.goal = {0.5, 0.2, 0.0};  // the right push is in +y, from y < 0
+  TcpState tcp;
+  tcp.position = {0.5, -0.1, 0.2};  // high, behind the ball for the right push
+  tcp.orientation = {0, 1, 0, 0};
+  const mjData* d = h->component<SimState>(0).data.get();
+  EXPECT_GT(PushBallExpert::act_wrong({}, d, ball, layout, tcp).delta_position[1], 0.0);
+  tcp.position = {0.5, 0.0785, 0.03};  // low and lined up on the goal's side
+  const ArmAction push = PushBallExpert::act_wrong({}, d, ball, layout, tcp);
+  EXPECT_LT(push.delta_position[1], 0.0);  // away from the goal
+  EXPECT_NEAR(push.delta_position[2], 0.0, 1e-9);
+  // the reference expert writes it beside its own move
+  PushBallExpert::Params p;
+  p.output = "reference";
+  auto r = harness_on_scene<PushBallExpert>(kScene, p);
+  put_ball(*r, 0.5, 0.0, 0.03);
+  r->component<TaskLayout>(0).goal = layout.goal;
+  r->component<TcpState>(0) = tcp;
+  r->run();
+  EXPECT_TRUE(r->component<ReferenceAction>(0).has_wrong);
+  EXPECT_LT(r->component<ReferenceAction>(0).wrong.delta_position[1], 0.0);
+}
+
 TEST(PushBallExpert, TellsTheOperatorHowFarTheBallIsFromTheGoal) {
   PushBallExpert::Params p;
   p.output = "reference";
