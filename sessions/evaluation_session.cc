@@ -1,5 +1,7 @@
 #include "sessions/evaluation_session.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -45,6 +47,25 @@ Evaluation load_evaluation(const std::string& checkpoint, const std::string& pip
   return out;
 }
 
+// The learned policy's acting mode in training (the pipeline without its evaluate mode), as
+// sampled evaluation acts: its own (a sample, SiLRI's fixed sigma), or a sample where training
+// acts with the mean (HG-DAgger's novice, which HIL-SERL's HG-DAgger samples in evaluation).
+std::string training_acting_mode(const std::string& file,
+                                 const std::vector<ConfigOverride>& overrides) {
+  const Pipeline training = load({file, "", overrides});
+  for (const Pipeline::PolicyChoice& p : training.policies) {
+    if (p.name != "learned") continue;
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    p.params->write(out);
+    out << YAML::EndMap;
+    const YAML::Node params = YAML::Load(out.c_str());
+    const std::string mode = params["mode"] ? params["mode"].as<std::string>() : "sample";
+    return mode == "mean" ? "sample" : mode;
+  }
+  throw UsageError(file + ": --sample evaluates the `learned` policy, and the pipeline has none");
+}
+
 int evaluate(const EvalRequest& request) {
   install_stop_handlers();
   check_view_request(request.view, request.screenshot);
@@ -56,6 +77,11 @@ int evaluate(const EvalRequest& request) {
         {"run.seed", std::to_string(*request.seed), "--seed " + std::to_string(*request.seed)});
   }
   overrides.insert(overrides.end(), request.overrides.begin(), request.overrides.end());
+  if (request.sample) {
+    const Evaluation plain = load_evaluation(request.checkpoint, request.pipeline, overrides);
+    const std::string mode = training_acting_mode(plain.file, request.overrides);
+    overrides.push_back({"policies.learned.params.mode", mode, "--sample (" + mode + ")"});
+  }
   const Evaluation loaded = load_evaluation(request.checkpoint, request.pipeline, overrides);
   const Pipeline& pipeline = loaded.pipeline;
   // <run>/eval-<time>: beside what it evaluates

@@ -37,6 +37,7 @@ struct EvalRequest {
   std::string json;                   // also write the summary here
   std::string video;                  // record entity 0 here (mp4)
   bool view = false;                  // show entity 0 in a window (live_view.h)
+  bool sample = false;                // act as in training (a sample), not by the mean action
   std::string screenshot;             // with view: a PNG of the window at the end
 };
 

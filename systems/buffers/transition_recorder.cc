@@ -39,7 +39,8 @@ void TransitionRecorder::run(SystemContext& context, const View& data) const {
     to_learned(rec.takeover ? rec.preferred : executed[e].commanded, scale, action.data());
     const RowFlags flags{rec.takeover && rec.segment_start, false,
                          static_cast<std::uint8_t>(rec.takeover ? rec.kind : TakeoverKind::clean)};
-    const bool done = params_.failures_terminal ? outcome.terminated : outcome.success;
+    const bool done = (params_.failures_terminal ? outcome.terminated : outcome.success) ||
+                      (params_.truncation_terminal && outcome.truncated);
     if (rec.takeover) {
       to_learned(rec.weak, scale, weak.data());
       preference.push(o.previous.data(), action.data(), weak.data(), outcome.reward, done,

@@ -381,6 +381,20 @@ TEST_F(Cli, TrainCheckpointsEvaluatesAndResumes) {
   ASSERT_EQ(by_directory.code, 0) << by_directory.output;
   EXPECT_NE(by_directory.output.find("1 episodes, success rate"), std::string::npos)
       << by_directory.output;
+  // --sample: the policy acts as in training (OHP-RL samples), written in the evaluation's
+  // pipeline, and the mean action stays the default
+  const Result sampled =
+      ohprl("eval " + dir_ + "/a --sample --episodes 1 --out " + dir_ + "/eval_sampled");
+  ASSERT_EQ(sampled.code, 0) << sampled.output;
+  const std::string sampled_pipeline = read_file(dir_ + "/eval_sampled/pipeline.yaml");
+  const std::string mean_pipeline = read_file(dir_ + "/eval_dir/pipeline.yaml");
+  const auto learned_mode = [](const std::string& text) {
+    const std::size_t at = text.find("type: learned_policy");
+    const std::size_t mode = text.find("mode: ", at);
+    return text.substr(mode + 6, text.find_first_of(",}\n", mode) - mode - 6);
+  };
+  EXPECT_EQ(learned_mode(sampled_pipeline), "sample") << sampled_pipeline.substr(0, 3000);
+  EXPECT_EQ(learned_mode(mean_pipeline), "mean");
   fs::create_directories(dir_ + "/empty_run");
   const Result empty = ohprl("eval " + dir_ + "/empty_run --episodes 1");
   EXPECT_EQ(empty.code, 2) << empty.output;

@@ -144,6 +144,20 @@ TEST(TransitionRecorder, FailuresTerminalStoresAFailureWithDoneOne) {
   EXPECT_EQ(online.done[2], 1.0f);
 }
 
+TEST(TransitionRecorder, TruncationTerminalStoresTheTimeLimitWithDoneOne) {
+  TransitionRecorder::Params params;
+  params.truncation_terminal = true;
+  SystemHarness h = recorder_harness(ActionScale{0.05, 0.3}, 2, kActionSize, params);
+  take(h, {4, 5, false, 0.0, false, true});        // the time limit: d = 1
+  take(h, {9, 6, false, 0.0, true, false, true});  // a failure: still bootstrapped
+  take(h, {1, 2, false, 0.0, false, false});       // a step on the way
+  const ReplayRing& online = h.resource<OnlineBuffer>().ring;
+  ASSERT_EQ(online.size(), 3u);
+  EXPECT_EQ(online.done[0], 1.0f);
+  EXPECT_EQ(online.done[1], 0.0f);
+  EXPECT_EQ(online.done[2], 0.0f);
+}
+
 // every D_p row keeps its correction's kind; an online row is clean
 TEST(TransitionRecorder, EachPreferenceRowKeepsTheKindOfItsCorrection) {
   SystemHarness h = recorder_harness(ActionScale{0.05, 0.3}, 2, kActionSize,
