@@ -62,6 +62,7 @@ struct Multiplier {
   double loss = 0.0;
   double mean_lambda = 0.0;
   double mean_slack = 0.0;
+  double mean_distance = 0.0;  // ||mu_E(s) - mu(s)||, the constraint's left side
 };
 
 /// A Polyak-averaged copy of the actor (SiLRI's critic backs up from it; target_actor_update's).

@@ -165,10 +165,20 @@ struct LearnerStats {
   /// learner.csv's names of the sources, in that order.
   static constexpr std::array<const char*, kSources> kSourceNames = {"demo",     "clean",  "wrong",
                                                                      "unneeded", "novice", "late"};
+  // a baseline's own terms (learner_log's `terms`; NaN for the methods without them): SiLRI's
+  // mean multiplier lambda, constraint slack and distance ||mu_E - mu|| on the last batch;
+  // PVP*'s mean Q(s, a_p) and Q(s, a_w) on the last batch's online takeover onsets (the rows its
+  // labels pull toward +-bound); HACO's mean cost of the batch and its cost critic's loss
+  static constexpr std::size_t kTerms = 7;
+  std::array<double, kTerms> terms{};
+  static constexpr std::array<const char*, kTerms> kTermNames = {
+      "silri_lambda",     "silri_slack", "silri_distance",       "pvp_onset_q_preferred",
+      "pvp_onset_q_weak", "haco_cost",   "haco_cost_critic_loss"};
 
   // every field in the order above (learner.csv's columns), for the files that store them all
   static constexpr std::size_t kScalars = 10;
-  static constexpr std::size_t kCount = kScalars + 2 * kSources;
+  static constexpr std::size_t kWithSources = kScalars + 2 * kSources;  // files before the terms
+  static constexpr std::size_t kCount = kWithSources + kTerms;
   [[nodiscard]] std::array<double, kCount> values() const {
     std::array<double, kCount> v = {
         critic_loss, actor_loss, preference_actor_loss, online_gate_loss, preference_gate_loss,
@@ -177,15 +187,20 @@ struct LearnerStats {
       v[kScalars + i] = beta_by_source[i];
       v[kScalars + kSources + i] = target_by_source[i];
     }
+    for (std::size_t i = 0; i < kTerms; ++i) v[kWithSources + i] = terms[i];
     return v;
   }
-  /// From `count` values: kCount, or the kScalars of files from before the sources (NaN then).
+  /// From `count` values: kCount, or the first kScalars or kWithSources of older files (the
+  /// rest NaN).
   [[nodiscard]] static LearnerStats from_values(const double* v, std::size_t count = kCount) {
-    LearnerStats s{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], {}, {}};
+    LearnerStats s{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], {}, {}, {}};
     for (std::size_t i = 0; i < kSources; ++i) {
-      const bool has = count == kCount;
+      const bool has = count >= kWithSources;
       s.beta_by_source[i] = has ? v[kScalars + i] : std::nan("");
       s.target_by_source[i] = has ? v[kScalars + kSources + i] : std::nan("");
+    }
+    for (std::size_t i = 0; i < kTerms; ++i) {
+      s.terms[i] = count >= kCount ? v[kWithSources + i] : std::nan("");
     }
     return s;
   }

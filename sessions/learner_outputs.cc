@@ -17,9 +17,11 @@ void write_learner_outputs(const std::string& directory, const std::vector<Learn
          "preference_gate_loss,temperature,entropy,beta_online,beta_preference,beta_target";
   for (const char* name : LearnerStats::kSourceNames) csv << ",beta_" << name;
   for (const char* name : LearnerStats::kSourceNames) csv << ",target_" << name;
+  for (const char* name : LearnerStats::kTermNames) csv << ',' << name;
   csv << '\n';
   // the gate on D_p rows by where they came from, over training (the ones a run had)
-  std::vector<PlotSeries> by_source;
+  std::vector<PlotSeries> by_source, terms;
+  for (const char* name : LearnerStats::kTermNames) terms.push_back({name, {}, {}});
   for (const char* name : LearnerStats::kSourceNames) {
     by_source.push_back({std::string("beta on ") + name + " rows", {}, {}});
   }
@@ -36,6 +38,11 @@ void write_learner_outputs(const std::string& directory, const std::vector<Learn
     critic.y.push_back(s.critic_loss);
     actor.x.push_back(x);
     actor.y.push_back(s.actor_loss);
+    for (std::size_t i = 0; i < LearnerStats::kTerms; ++i) {
+      if (!std::isfinite(s.terms[i])) continue;
+      terms[i].x.push_back(x);
+      terms[i].y.push_back(s.terms[i]);
+    }
     for (std::size_t i = 0; i < LearnerStats::kSources; ++i) {
       if (!std::isfinite(s.beta_by_source[i])) continue;
       by_source[i].x.push_back(x);
@@ -58,6 +65,13 @@ void write_learner_outputs(const std::string& directory, const std::vector<Learn
   by_source.erase(std::remove_if(by_source.begin(), by_source.end(),
                                  [](const PlotSeries& p) { return p.x.empty(); }),
                   by_source.end());
+  terms.erase(
+      std::remove_if(terms.begin(), terms.end(), [](const PlotSeries& p) { return p.x.empty(); }),
+      terms.end());
+  if (!terms.empty()) {
+    write_line_plot(directory + "/plots/baseline_terms.png",
+                    {"The method's own terms", "environment step", "value", {}, {}}, terms);
+  }
   if (!by_source.empty()) {
     write_line_plot(
         directory + "/plots/beta_by_kind.png",

@@ -4,6 +4,7 @@
 # actor's term.
 description: "HACO: rewards zeroed, the proxy value term (c_p 10), a cost critic on takeover onsets, + min Qc in the actor"
 systems:
+  - {name: learner_log, params: {terms: haco}}   # its own terms in learner.csv
   - name: base
     params: {reward_scale: 0.0, proxy_weight: 10.0, actor_q: min}
   - {name: online_gate, enabled: false}

@@ -3,6 +3,7 @@
 # segment, beside the TD loss; the actor as SAC's.
 description: "PVP*: SAC with the value alignment (Q(s,a_p) - 0.1)^2 + (Q(s,a_w) + 0.1)^2 on takeover onsets"
 systems:
+  - {name: learner_log, params: {terms: pvp}}   # its own terms in learner.csv
   - name: base
     params: {alignment_weight: 1.0, alignment_bound: 0.1}
   - {name: online_gate, enabled: false}

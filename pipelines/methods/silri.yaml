@@ -10,6 +10,7 @@ description: "SiLRI: pi_E by log-likelihood on D_p, a state-wise multiplier, the
 policies:
   learned: {params: {mode: fixed_sigma, sigma: 0.05}}
 systems:
+  - {name: learner_log, params: {terms: silri}}   # its own terms in learner.csv
   - {name: recorder, params: {takeovers_online: true, failures_terminal: true}}
   - name: base
     params: {actor_term: false, backup: target_actor, backup_sigma: 0.05, backup_entropy: false}

@@ -7,6 +7,7 @@ description: "SiLRI on the shared data settings (interventions in D_p only, only
 policies:
   learned: {params: {mode: fixed_sigma, sigma: 0.05}}
 systems:
+  - {name: learner_log, params: {terms: silri}}   # its own terms in learner.csv
   - name: base
     params: {actor_term: false, backup: target_actor, backup_sigma: 0.05, backup_entropy: false}
   - {name: online_gate, enabled: false}

@@ -295,10 +295,13 @@ void add_learner_log(std::vector<TensorRecord>& out, const LearnerLog& log) {
 
 std::function<void()> read_learner_log(const nn::SafetensorsFile& f, LearnerLog& log) {
   const std::vector<std::int64_t> shape = f.record("learner_log/stats").shape;
-  // files from before the gate's values by source have the scalars only
-  constexpr auto kOlderColumns = static_cast<std::int64_t>(LearnerStats::kScalars);
-  if (shape.size() != 2 || (shape[1] != kLearnerStatColumns && shape[1] != kOlderColumns) ||
-      f.record("learner_log/counters").shape != std::vector<std::int64_t>{shape[0], 2}) {
+  // older files: the scalars only (before the gate's values by source), or those values without
+  // the baselines' terms
+  const bool known =
+      shape.size() == 2 && (shape[1] == kLearnerStatColumns ||
+                            shape[1] == static_cast<std::int64_t>(LearnerStats::kScalars) ||
+                            shape[1] == static_cast<std::int64_t>(LearnerStats::kWithSources));
+  if (!known || f.record("learner_log/counters").shape != std::vector<std::int64_t>{shape[0], 2}) {
     throw RuntimeError(f.path() + ": the learner log's tensors have unexpected shapes");
   }
   const auto n = static_cast<std::size_t>(shape[0]);

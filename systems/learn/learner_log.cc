@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "components/baselines.h"
 #include "components/operator.h"
+#include "engine/core/system_context.h"
 
 namespace ohprl {
 namespace {
@@ -12,6 +14,7 @@ namespace {
 void by_source(const LearnerBatch& batch, const GateNetwork& gate, LearnerStats& s) {
   s.beta_by_source.fill(std::nan(""));
   s.target_by_source.fill(std::nan(""));
+  if (gate.optimizer.steps() == 0) return;  // a method without a gate: nothing to say
   const learn::Transitions<float>& prefs = batch.preference_part;
   const Eigen::Index n = prefs.size();
   if (n == 0 || prefs.kind.cols() != n || prefs.demo.cols() != n) return;
@@ -37,6 +40,47 @@ void by_source(const LearnerBatch& batch, const GateNetwork& gate, LearnerStats&
 
 }  // namespace
 
+void LearnerLogSystem::declare_extra(Declaration& d) const {
+  if (params_.terms == "silri") d.read<Multiplier>();
+  if (params_.terms == "haco") d.read<CostCritic>();
+}
+
+void LearnerLogSystem::baseline_terms(SystemContext& context, const LearnerBatch& batch,
+                                      const CriticNetworks& critic, LearnerStats& s) const {
+  s.terms.fill(std::nan(""));
+  if (params_.terms == "silri") {
+    const Multiplier& m = context.read<Multiplier>();
+    s.terms[0] = m.mean_lambda;
+    s.terms[1] = m.mean_slack;
+    s.terms[2] = m.mean_distance;
+  } else if (params_.terms == "haco") {
+    const CostCritic& c = context.read<CostCritic>();
+    s.terms[5] = c.mean_cost;
+    s.terms[6] = c.loss;
+  } else if (params_.terms == "pvp" && !batch.batches.empty()) {
+    // the last batch's online takeover onsets, the rows PVP*'s labels act on
+    const learn::Transitions<float>& b = batch.batches.back();
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index c = 0; c < b.size(); ++c) {
+      if (b.segment_start(0, c) > 0.5f && b.demo(0, c) < 0.5f) rows.push_back(c);
+    }
+    if (rows.empty()) return;
+    const auto n = static_cast<Eigen::Index>(rows.size());
+    nn::Matrix<float> obs(b.obs.rows(), n), preferred(b.action.rows(), n),
+        weak(b.weak_action.rows(), n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      obs.col(k) = b.obs.col(rows[static_cast<std::size_t>(k)]);
+      preferred.col(k) = b.action.col(rows[static_cast<std::size_t>(k)]);
+      weak.col(k) = b.weak_action.col(rows[static_cast<std::size_t>(k)]);
+    }
+    nn::CriticTapes<float> tapes;
+    critic.ensemble.forward(critic.params, obs, preferred, tapes);
+    s.terms[3] = tapes.q.mean();  // over members and rows
+    critic.ensemble.forward(critic.params, obs, weak, tapes);
+    s.terms[4] = tapes.q.mean();
+  }
+}
+
 void LearnerLogSystem::run(SystemContext& context, const View& data) const {
   // after the every-th tick's iteration, which this run follows
   if ((context.tick() + 1) % static_cast<std::uint64_t>(params_.every) != 0) return;
@@ -60,6 +104,7 @@ void LearnerLogSystem::run(SystemContext& context, const View& data) const {
   s.beta_preference = gate.beta_preference;
   s.beta_target = gate.beta_target;
   by_source(data.get<LearnerBatch>(), gate, s);
+  baseline_terms(context, data.get<LearnerBatch>(), critic, s);
   data.get<LearnerLog>().rows.push_back(row);
 }
 

@@ -26,6 +26,7 @@ void MultiplierUpdate::run(SystemContext& context, const View& data) const {
   if (std::isfinite(loss) && m.optimizer.step(m.params, context.parallel())) {
     m.loss = loss;
     m.mean_slack = m.slack.mean();
+    m.mean_distance = (m.expert_mean - m.actor_mean).colwise().norm().mean();
     learn::multiplier_values(m, obs);
     m.mean_lambda = m.lambda.mean();
   } else {

@@ -186,6 +186,7 @@ TEST_F(Checkpoints, TheLearnerLogRowsComeBack) {
   a.stats.beta_target = 0.55;
   a.stats.beta_by_source = {0.1, 0.2, 0.3, 0.4, std::nan(""), 0.6};
   a.stats.target_by_source = {0.7, 0.8, std::nan(""), 0.9, 1.0, 0.05};
+  a.stats.terms = {0.5, -0.2, 0.3, std::nan(""), std::nan(""), std::nan(""), std::nan("")};
   b.stats.critic_loss = 0.75;
   b.stats.beta_target = 0.125;
   first.world().emplace_resource<LearnerLog>().rows = {a, b};
@@ -202,7 +203,8 @@ TEST_F(Checkpoints, TheLearnerLogRowsComeBack) {
   for (std::size_t i = 0; i < LearnerStats::kSources; ++i) {
     for (const auto& [got, want] :
          {std::pair{rows[0].stats.beta_by_source[i], a.stats.beta_by_source[i]},
-          std::pair{rows[0].stats.target_by_source[i], a.stats.target_by_source[i]}}) {
+          std::pair{rows[0].stats.target_by_source[i], a.stats.target_by_source[i]},
+          std::pair{rows[0].stats.terms[i], a.stats.terms[i]}}) {
       if (std::isnan(want)) {
         EXPECT_TRUE(std::isnan(got)) << i;
       } else {

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include "components/arm.h"
+#include "components/baselines.h"
 #include "components/learner.h"
 #include "components/operator.h"
 #include "components/replay.h"
@@ -553,6 +555,12 @@ TEST(LearnerLog, LogsTheGatesBetaAndTargetOnDpRowsByTheirSource) {
   for (Eigen::Index c : {4, 5, 6}) prefs.kind(0, c) = static_cast<float>(TakeoverKind::wrong);
   prefs.kind(0, 7) = static_cast<float>(TakeoverKind::late);
   GateNetwork& gate = h.resource<GateNetwork>();
+  h.run();  // an untrained gate (a method without one) says nothing
+  for (double v : h.resource<LearnerLog>().rows.back().stats.beta_by_source) {
+    EXPECT_TRUE(std::isnan(v));
+  }
+  gate.params.zero_grad();
+  ASSERT_TRUE(gate.optimizer.step(gate.params, nullptr));  // one (zero) step: a trained gate
   gate.target.resize(1, n);
   for (Eigen::Index c = 0; c < n; ++c) gate.target(0, c) = 0.1f * static_cast<float>(c);
   h.run();
@@ -568,6 +576,73 @@ TEST(LearnerLog, LogsTheGatesBetaAndTargetOnDpRowsByTheirSource) {
   EXPECT_NEAR(s.target_by_source[1], 0.25, 1e-6);
   EXPECT_NEAR(s.target_by_source[2], 0.5, 1e-6);
   EXPECT_NEAR(s.target_by_source[5], 0.7, 1e-6);
+}
+
+// a baseline's own terms, as its overlay asks: SiLRI's multiplier statistics, PVP*'s critic on
+// the last batch's online onsets (the mean over members of Q(s, a_p) and Q(s, a_w) there),
+// HACO's cost; NaN for the terms of other methods
+TEST(LearnerLog, LogsABaselinesOwnTermsWhenItsOverlayAsks) {
+  const auto logged = [](const std::string& terms, const std::function<void(World&)>& extra) {
+    LearnerLogSystem::Params p;
+    p.every = 1;
+    p.terms = terms;
+    SystemHarness h(std::make_shared<const LearnerLogSystem>(p), 0, 0, "learner_log",
+                    [&](World& w) {
+                      learner_resources(w);
+                      extra(w);
+                    });
+    h.resource<ActorNetwork>().iterations = 1;
+    h.run();
+    return h.resource<LearnerLog>().rows.back().stats.terms;
+  };
+  const auto silri = logged("silri", [](World& w) {
+    RandomStream init(2);
+    Multiplier& m = w.emplace_resource<Multiplier>(small_config(), init, 1e-3);
+    m.mean_lambda = 0.7;
+    m.mean_slack = -0.1;
+    m.mean_distance = 0.25;
+  });
+  EXPECT_DOUBLE_EQ(silri[0], 0.7);
+  EXPECT_DOUBLE_EQ(silri[1], -0.1);
+  EXPECT_DOUBLE_EQ(silri[2], 0.25);
+  for (std::size_t i = 3; i < LearnerStats::kTerms; ++i) EXPECT_TRUE(std::isnan(silri[i])) << i;
+  const auto haco = logged("haco", [](World& w) {
+    RandomStream init(2);
+    CostCritic& c = w.emplace_resource<CostCritic>(small_config(), init);
+    c.mean_cost = 0.04;
+    c.loss = 0.5;
+  });
+  EXPECT_DOUBLE_EQ(haco[5], 0.04);
+  EXPECT_DOUBLE_EQ(haco[6], 0.5);
+  EXPECT_TRUE(std::isnan(haco[0]));
+  // PVP*: onsets on columns 9 and 12 (D_p rows), and column 10 an onset from a demonstration
+  nn::Matrix<float> obs, preferred, weak;
+  const auto pvp = logged("pvp", [&](World& w) {
+    learn::Transitions<float>& b = w.resource<LearnerBatch>().batches.back();
+    b.segment_start = nn::Matrix<float>::Zero(1, kBatch);
+    b.demo = nn::Matrix<float>::Zero(1, kBatch);
+    b.segment_start(0, 9) = b.segment_start(0, 12) = b.segment_start(0, 10) = 1.0f;
+    b.demo(0, 10) = 1.0f;
+    obs.resize(kObs, 2);
+    preferred.resize(kAct, 2);
+    weak.resize(kAct, 2);
+    for (int k = 0; k < 2; ++k) {
+      const int c = k == 0 ? 9 : 12;
+      obs.col(k) = b.obs.col(c);
+      preferred.col(k) = b.action.col(c);
+      weak.col(k) = b.weak_action.col(c);
+    }
+  });
+  RandomStream init(small_config().seed);
+  const ActorNetwork actor(small_config(), init);
+  const CriticNetworks critic(small_config(), init);  // as learner_resources made it
+  nn::CriticTapes<float> tapes;
+  critic.ensemble.forward(critic.params, obs, preferred, tapes);
+  EXPECT_NEAR(pvp[3], tapes.q.mean(), 1e-6);
+  critic.ensemble.forward(critic.params, obs, weak, tapes);
+  EXPECT_NEAR(pvp[4], tapes.q.mean(), 1e-6);
+  EXPECT_NE(pvp[3], pvp[4]);
+  EXPECT_TRUE(std::isnan(pvp[0]));
 }
 
 TEST(ReplayBuffers, MakesBothRingsAndPrefillsThePreferenceBufferFromDemonstrations) {
