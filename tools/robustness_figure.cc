@@ -175,6 +175,15 @@ int main(int argc, char** argv) {
       for (const std::string& v : variants) {
         const auto it = cells[m].find(v);
         if (it == cells[m].end()) continue;
+        // learner.csv's from before the gate's values were only logged where a gate trains: a
+        // method whose preference gate never had a loss has none to show
+        bool trains_a_gate = false;
+        for (const std::string& seed : it->second.seeds) {
+          const double loss = last_third_mean(
+              dir + "/" + task + "/" + m + "+" + v + "/seed-" + seed + "/train/learner.csv",
+              "preference_gate_loss");
+          trains_a_gate = trains_a_gate || (std::isfinite(loss) && loss != 0.0);
+        }
         double sums[4] = {0, 0, 0, 0};
         int counts[4] = {0, 0, 0, 0};
         for (const std::string& seed : it->second.seeds) {
@@ -190,6 +199,7 @@ int main(int argc, char** argv) {
           }
         }
         if (counts[0] == 0) continue;  // a method without a gate logs none
+        if (!trains_a_gate) continue;
         const auto mean = [&](int k) { return counts[k] > 0 ? sums[k] / counts[k] : std::nan(""); };
         const auto text = [&](int k) {
           char t[32];

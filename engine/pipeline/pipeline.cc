@@ -269,14 +269,21 @@ ConfigNode mode_patch(const ConfigNode& tree, const std::string& name, const Sou
 // merging it again changes nothing, so a resolved pipeline loads as it was.
 std::string apply_overlay(ConfigNode& tree, const std::string& key, const std::string& directory,
                           const std::vector<std::pair<std::string, std::string>>& known,
-                          const std::vector<std::string>& keys, std::vector<std::string>& files) {
+                          const std::vector<std::string>& keys, const std::string& recorded,
+                          std::vector<std::string>& files) {
   const ConfigNode* node = tree.find(key);
   if (node == nullptr || node->is_null()) return "";
   const std::string name = read_field<std::string>(*node, key, Spec());
   // a run's resolved pipeline holds its overlays already, and the --set lines that came after
-  // them: merging again would undo those lines (a resumed run would lose them)
+  // them: merging again would undo those lines (a resumed run would lose them); naming another
+  // overlay over it would record that name with the first one's settings
   if (const ConfigNode* resolved = tree.find("resolved");
       resolved != nullptr && read_field<bool>(*resolved, "resolved", Spec())) {
+    if (!recorded.empty() && recorded != name) {
+      throw ConfigError(node->mark(), key,
+                        "'" + name + "' over a run's resolved pipeline, which has " + key + " '" +
+                            recorded + "' merged in it: train a new run for another " + key);
+    }
     return name;
   }
   std::vector<std::string> names;
@@ -465,13 +472,19 @@ Pipeline build(ConfigNode tree, const std::string& source, std::vector<std::stri
   reject_unknown_keys(tree, "", kTopLevelKeys);
   // the method and the operator profile first (--method and --operator are overrides of
   // `method` and `operator`), then the mode, then the overrides
+  const auto written = [&tree](const char* key) {
+    const ConfigNode* n = tree.find(key);
+    return n != nullptr && n->is_scalar() ? n->scalar() : std::string();
+  };
+  const std::string written_method = written("method"), written_operator = written("operator");
   for (const ConfigOverride& o : overrides) {
     if (o.path == "method" || o.path == "operator") override_tree(tree, o);
   }
   const std::string method = apply_overlay(tree, "method", registry.methods_directory(),
-                                           registry.methods(), kMethodKeys, files);
-  const std::string operator_profile = apply_overlay(
-      tree, "operator", registry.operators_directory(), registry.operators(), kOperatorKeys, files);
+                                           registry.methods(), kMethodKeys, written_method, files);
+  const std::string operator_profile =
+      apply_overlay(tree, "operator", registry.operators_directory(), registry.operators(),
+                    kOperatorKeys, written_operator, files);
   apply_mode(tree, mode, source);
   for (const ConfigOverride& o : overrides) override_tree(tree, o);
   reject_unknown_keys(tree, "", kTopLevelKeys);

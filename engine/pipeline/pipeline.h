@@ -4,11 +4,9 @@
 //   description: "..."            # optional
 //   task: press_bell              # optional: the task (systems/tasks/<task>/) the file runs
 //   method: hil_serl              # optional: merges the learner overlay pipelines/methods/<m>.yaml
-//   operator: realistic           # optional: merges the operator profile
-//   pipelines/operators/<o>.yaml resolved: true                # written in a run's pipeline.yaml:
-//   method and operator are
-//                                 #   merged in it already (with the --set lines after them), so
-//                                 #   they are named, not merged again
+//   operator: realistic           # optional: merges pipelines/operators/<o>.yaml
+//   resolved: true                # a run's pipeline.yaml: method and operator merged in it
+//                                 # already (with the --set lines after them): named, not merged
 //   run: {entities: 4, ticks: 1000, seed: 1, executor: tbb, workers: 2, policy: expert}
 //   policies:                     # optional: alternatives for the system named `policy`
 //     expert: {type: press_bell_expert, params: {...}}

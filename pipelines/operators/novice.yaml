@@ -4,7 +4,8 @@
 # UKAEA, ICARCV 2024; ../shared/notes/operator-models.md §2). Each value is the realistic
 # profile's moved toward the worse end of the notes' range ([inference]: no study gives a
 # novice's numbers for each knob). Not tuned on any method. A novice *corrector* (a trained
-# policy's checkpoint in place of the expert, RLIF's weak experts; the notes' K9) is not built.
+# policy's checkpoint in place of the expert, RLIF's weak experts; the notes' K9) is the
+# novice_reference system: pipelines/press_bell_novice.yaml.
 description: "an inexperienced operator: 1.25 s reaction, 20% missed, 0.5 gain, noisier, 0.2 s lag, 30% wrong strategy, 20% unneeded takeovers"
 systems:
   - name: operator

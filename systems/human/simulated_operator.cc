@@ -172,6 +172,11 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
     }
     const ReferenceAction* ref = trajectory ? &context.read<ReferenceAction>()[e] : nullptr;
     if (ref != nullptr) remember(st, *ref);
+    if (ref != nullptr && params_.wrong_prob > 0.0 && !ref->has_wrong) {  // at once, not later
+      throw std::runtime_error(
+          "simulated_operator: wrong_prob is set, but its guide (the `reference` system: the "
+          "task's expert, or a novice) defines no wrong strategy");
+    }
     // progress: toward where the expert would go (trajectory), or anywhere (safe_region)
     const Eigen::Vector3d reference =
         trajectory ? vec(ref->action.delta_position) : Eigen::Vector3d::Zero();
@@ -240,6 +245,10 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
       active = false;  // done: hand back
       st.segment_steps = 0;
       restart_stall_count();
+      // what it saw while correcting is not trouble it has yet to notice
+      st.trouble_steps = trouble ? 1 : 0;
+      st.trouble_events = 0;
+      st.missed = false;
     }
     bool starts = false;
     if (params_.drive) {
@@ -256,7 +265,9 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
                   ? reaction_steps(params_.reaction_median_s, params_.reaction_log_sd, dt, draws)
                   : params_.reaction_delay;
           st.noticed = now;
-          st.waited = st.trouble_steps - 1;  // the trouble's steps before it was noticed
+          // the trouble's steps before it was noticed, beyond those it chose to tolerate (a
+          // miss or a slow reaction makes a segment late, patience does not)
+          st.waited = st.trouble_steps - 1 - tolerated;
         } else if (now < st.noticed) {
           st.noticed = now;  // worse trouble while reacting: that is what the takeover is for
         }
@@ -295,12 +306,7 @@ void SimulatedOperator::run(SystemContext& context, const View& data) const {
       // a segment that answers trouble (or drives) may follow the wrong strategy
       if (st.kind != TakeoverKind::unneeded && params_.wrong_prob > 0.0 &&
           draws.uniform() < params_.wrong_prob) {
-        if (!ref->has_wrong) {
-          throw std::runtime_error(
-              "simulated_operator: wrong_prob is set, but the task's expert (the `reference` "
-              "system) defines no wrong strategy");
-        }
-        st.kind = TakeoverKind::wrong;
+        st.kind = TakeoverKind::wrong;  // the guide has one: checked on every step above
       }
     }
     OperatorAction& out = outputs[e];

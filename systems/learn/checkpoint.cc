@@ -365,6 +365,9 @@ std::function<void()> read_episodes(const nn::SafetensorsFile& f, EpisodeLog& lo
       r.takeovers_stall = c[2];
     }
   }
+  if (!f.has("episodes/takeover_kinds")) {  // from before the kinds: every correction clean
+    for (EpisodeRecord& r : *records) r.takeovers_by_kind = {r.takeover_segments, 0, 0, 0, 0};
+  }
   if (f.has("episodes/takeover_kinds")) {
     const std::vector<std::int64_t> want{shape[0], kTakeoverKinds};
     if (f.record("episodes/takeover_kinds").shape != want) {

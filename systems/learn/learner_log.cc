@@ -61,7 +61,9 @@ void LearnerLogSystem::baseline_terms(SystemContext& context, const LearnerBatch
     // the last batch's online takeover onsets, the rows PVP*'s labels act on
     const learn::Transitions<float>& b = batch.batches.back();
     std::vector<Eigen::Index> rows;
-    for (Eigen::Index c = 0; c < b.size(); ++c) {
+    // D_p's columns (after the online ones), which hold a_w (an online copy of a takeover has
+    // none)
+    for (Eigen::Index c = batch.online; c < b.size(); ++c) {
       if (b.segment_start(0, c) > 0.5f && b.demo(0, c) < 0.5f) rows.push_back(c);
     }
     if (rows.empty()) return;

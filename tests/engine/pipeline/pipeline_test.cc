@@ -266,6 +266,17 @@ TEST_F(Pipelines, AnOperatorProfileSetsTheOperatorAndASetLineAfterItWinsEvenWhen
   EXPECT_EQ(again.operator_profile, "realistic");
   EXPECT_TRUE(sets(operator_params(again), "correction_gain: 0.9"));
   EXPECT_TRUE(sets(operator_params(again), "wrong_prob: 0.15"));
+  // another profile over the resolved file would be named but not merged: refused
+  try {
+    (void)load_pipeline(resolved, builtin_registry(), {parse_override("operator=careless")});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("resolved pipeline, which has operator 'realistic'"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(
+      (void)load_pipeline(resolved, builtin_registry(), {parse_override("operator=realistic")}));
   std::filesystem::remove(resolved);
   // an unknown profile names the known ones
   try {

@@ -104,14 +104,13 @@ TEST(OperatorImperfections, TroubleIsMissedAtItsRateAndMoreOftenAsTheSessionGoes
   const double missed =
       static_cast<double>(std::count(d.begin(), d.end(), -1)) / static_cast<double>(d.size());
   EXPECT_NEAR(missed, 0.3, 0.05);
-  // fatigue: +360 an hour at 0.1 s a tick is +0.01 a tick: hardly any missed at first, every
-  // one after 100 ticks
+  // fatigue: +360 an hour at 0.1 s a tick is +0.01 a tick: at the start of a session nothing is
+  // missed (p = 0 at tick 0), after 100 ticks everything is
   SimulatedOperator::Params tired = exact();
   tired.fatigue_per_hour = 360.0;
+  Operator fresh(tired, true);
+  EXPECT_TRUE(fresh.step(true).takeover);  // tick 0: p = 0
   Operator t(tired, true);
-  int early = 0;
-  for (int i = 0; i < 5; ++i) early += delays(t, 1)[0] == 0 ? 1 : 0;  // ticks 0-10
-  EXPECT_GE(early, 4);
   while (t.h->world().tick() < 110) t.step(false);
   for (int steps : delays(t, 10)) EXPECT_EQ(steps, -1);
 }
@@ -214,20 +213,16 @@ TEST(OperatorImperfections, AWrongStrategySegmentFollowsTheTasksWrongMoveAtItsRa
     ASSERT_FALSE(o.step(false).takeover);
   }
   EXPECT_NEAR(static_cast<double>(wrong) / segments, 0.4, 0.06);
-  // a task without one: a clear error, not a silent clean correction
+  // a guide without one: a clear error on the first step, not a silent clean correction (nor
+  // one minutes into a training)
   o.reference().has_wrong = false;
-  bool refused = false;
-  for (int i = 0; i < 40 && !refused; ++i) {
-    try {
-      o.step(true);
-      o.step(false);
-      o.step(false);
-      o.step(false);
-    } catch (const std::exception& e) {
-      refused = std::string(e.what()).find("defines no wrong strategy") != std::string::npos;
-    }
+  try {
+    o.step(false);
+    ADD_FAILURE() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("defines no wrong strategy"), std::string::npos)
+        << e.what();
   }
-  EXPECT_TRUE(refused);
 }
 
 TEST(OperatorImperfections, UnneededTakeoversComeWhileNothingIsWrongAtTheirRate) {

@@ -204,7 +204,9 @@ TEST_F(Checkpoints, TheLearnerLogRowsComeBack) {
     for (const auto& [got, want] :
          {std::pair{rows[0].stats.beta_by_source[i], a.stats.beta_by_source[i]},
           std::pair{rows[0].stats.target_by_source[i], a.stats.target_by_source[i]},
-          std::pair{rows[0].stats.terms[i], a.stats.terms[i]}}) {
+          std::pair{rows[0].stats.terms[i], a.stats.terms[i]},
+          std::pair{rows[0].stats.terms[LearnerStats::kTerms - 1],
+                    a.stats.terms[LearnerStats::kTerms - 1]}}) {
       if (std::isnan(want)) {
         EXPECT_TRUE(std::isnan(got)) << i;
       } else {
@@ -215,6 +217,46 @@ TEST_F(Checkpoints, TheLearnerLogRowsComeBack) {
   EXPECT_EQ(rows[1].step, 200u);
   EXPECT_DOUBLE_EQ(rows[1].stats.critic_loss, 0.75);
   EXPECT_DOUBLE_EQ(rows[1].stats.beta_target, 0.125);
+}
+
+// learner logs of older files: 10 columns (before the gate's values by source) and 22 (before
+// the baselines' terms); what they lack comes back NaN
+TEST_F(Checkpoints, OlderLearnerLogWidthsStillLoad) {
+  const Pipeline pipeline = ohp_learner();
+  const std::string file = (dir_ / "older-log.safetensors").string();
+  PipelineRun first(pipeline, nullptr);
+  LearnerRow a{100, 50, {}};
+  a.stats.critic_loss = 1.5;
+  a.stats.beta_by_source[1] = 0.4;
+  a.stats.terms[0] = 0.6;
+  first.world().emplace_resource<LearnerLog>().rows = {a};
+  learn::save_checkpoint(file, first.world());
+  for (const std::size_t width : {LearnerStats::kScalars, LearnerStats::kWithSources}) {
+    const nn::SafetensorsFile f(file);
+    std::vector<nn::TensorRecord> tensors;
+    for (const std::string& name : f.names()) {
+      if (name != "learner_log/stats") {
+        tensors.push_back(f.record(name));
+        continue;
+      }
+      std::vector<double> v = f.f64(name, LearnerStats::kCount);
+      v.resize(width);
+      tensors.push_back(nn::tensor(name, v, {1, static_cast<std::int64_t>(width)}));
+    }
+    const std::string older = (dir_ / ("older-" + std::to_string(width) + ".safetensors")).string();
+    nn::write_safetensors(older, tensors, f.metadata());
+    PipelineRun resumed(pipeline, nullptr);
+    resumed.world().emplace_resource<LearnerLog>();
+    learn::load_checkpoint(older, resumed.world());
+    const LearnerStats& back = resumed.world().resource<LearnerLog>().rows.at(0).stats;
+    EXPECT_DOUBLE_EQ(back.critic_loss, 1.5) << width;
+    if (width == LearnerStats::kScalars) {
+      EXPECT_TRUE(std::isnan(back.beta_by_source[1]));
+    } else {
+      EXPECT_DOUBLE_EQ(back.beta_by_source[1], 0.4);
+    }
+    EXPECT_TRUE(std::isnan(back.terms[0])) << width;
+  }
 }
 
 TEST_F(Checkpoints, TheFileIsPlainSafetensors) {
