@@ -156,6 +156,13 @@ int main(int argc, char** argv) {
       series.push_back(s);
       bands.push_back(b);
     }
+    // the operator's own level, for reading the lines against: imitation should fall along it
+    ohprl::PlotSeries own{"the operator alone (x = y)", {}, {}};
+    for (const std::string& v : variants) {
+      own.x.push_back(100 * quality[v]);
+      own.y.push_back(100 * quality[v]);
+    }
+    series.push_back(own);
     md << "\nEach cell: mean evaluation success over training seeds % [95% bootstrap over seeds] "
           "[95% Wilson over the pooled episodes] (seeds done).\n";
     ohprl::write_line_plot(
