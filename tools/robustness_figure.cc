@@ -177,8 +177,8 @@ int main(int argc, char** argv) {
             "|\n|---|---|---|---|---|---|---|\n";
     std::vector<ohprl::PlotSeries> kinds;
     for (const std::string& m : methods) {
-      ohprl::PlotSeries clean{m + ": beta on clean corrections", {}, {}};
-      ohprl::PlotSeries wrong{m + ": beta on wrong-strategy corrections", {}, {}};
+      ohprl::PlotSeries clean{m + ": clean", {}, {}};
+      ohprl::PlotSeries wrong{m + ": wrong strategy", {}, {}};
       for (const std::string& v : variants) {
         const auto it = cells[m].find(v);
         if (it == cells[m].end()) continue;
@@ -233,8 +233,8 @@ int main(int argc, char** argv) {
     if (!kinds.empty()) {
       ohprl::write_line_plot(
           out + "/beta_by_kind.png",
-          {"The gate on clean and wrong-strategy corrections (" + task + ")",
-           "operator alone: success (%)", "beta (last third of training)", 0.0, 1.0, 900, 540},
+          {"The gate by kind of correction (" + task + ")", "operator alone: success (%)",
+           "beta (last third of training)", 0.0, 1.0, 900, 540},
           kinds);
     }
     std::ofstream(out + "/robustness.md") << md.str() << beta.str();
