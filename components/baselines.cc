@@ -16,7 +16,7 @@ CostCritic::CostCritic(const LearnerConfig& c, RandomStream& init)
                     sizes(c.hidden), c.layer_norm) {
   ensemble.initialize(params, init);
   target.copy_values_from(params);
-  optimizer = nn::Adam<float>(params.size(), {c.critic_learning_rate});
+  optimizer = nn::Adam<float>(params.size(), adam_settings(c, c.critic_learning_rate));
   blocks = static_cast<int>(c.batch_blocks);
 }
 
@@ -25,7 +25,7 @@ ImitationPolicy::ImitationPolicy(const LearnerConfig& c, RandomStream& init, dou
       mlp(params, "imitation",
           nn::MlpShape{c.observation_size, sizes(c.hidden), 2 * c.action_size, c.layer_norm}) {
   mlp.initialize(params, init);
-  optimizer = nn::Adam<float>(params.size(), {learning_rate});
+  optimizer = nn::Adam<float>(params.size(), adam_settings(c, learning_rate));
 }
 
 Multiplier::Multiplier(const LearnerConfig& c, RandomStream& init, double learning_rate)
@@ -39,7 +39,7 @@ Multiplier::Multiplier(const LearnerConfig& c, RandomStream& init, double learni
                 params.values().begin() + static_cast<std::ptrdiff_t>(b.offset + b.size()), 0.0f);
     }
   }
-  optimizer = nn::Adam<float>(params.size(), {learning_rate});
+  optimizer = nn::Adam<float>(params.size(), adam_settings(c, learning_rate));
 }
 
 TargetActor::TargetActor(const LearnerConfig& c)

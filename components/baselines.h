@@ -44,6 +44,9 @@ struct ImitationPolicy {
   std::uint64_t trained_at = 0;     // D_p's inserted() when it last trained
   std::int64_t steps = 0, skipped = 0;
   double loss = 0.0;
+  learn::LossWorkspace<float> actor_workspace;  // scratch of the actor's pretraining
+  std::int64_t actor_steps = 0;  // the actor's pretraining steps taken here (not checkpointed)
+  double actor_loss = 0.0;       // the last of them
 };
 
 /// SiLRI's state-wise multiplier lambda(s) = softplus(h(s)), h's output layer zero at the start

@@ -28,7 +28,7 @@ CriticNetworks::CriticNetworks(const LearnerConfig& c, RandomStream& init)
   nn::configure_blas_threads();
   ensemble.initialize(params, init);
   target.copy_values_from(params);
-  optimizer = nn::Adam<float>(params.size(), {c.critic_learning_rate});
+  optimizer = nn::Adam<float>(params.size(), adam_settings(c, c.critic_learning_rate));
   blocks = static_cast<int>(c.batch_blocks);
 }
 
@@ -38,7 +38,7 @@ ActorNetwork::ActorNetwork(const LearnerConfig& c, RandomStream& init)
   check_sizes(c);
   nn::configure_blas_threads();
   policy.initialize(params, init);
-  optimizer = nn::Adam<float>(params.size(), {c.actor_learning_rate});
+  optimizer = nn::Adam<float>(params.size(), adam_settings(c, c.actor_learning_rate));
 }
 
 ActorGradient::ActorGradient(std::size_t size, int blocks_)
@@ -48,7 +48,7 @@ GateNetwork::GateNetwork(const LearnerConfig& c, RandomStream& init)
     : gate(params, "gate", c.observation_size, sizes(c.hidden), c.layer_norm) {
   check_sizes(c);
   gate.initialize(params, init);
-  optimizer = nn::Adam<float>(params.size(), {c.gate_learning_rate});
+  optimizer = nn::Adam<float>(params.size(), adam_settings(c, c.gate_learning_rate));
   blocks = static_cast<int>(c.batch_blocks);
 }
 
@@ -57,6 +57,12 @@ Temperature::Temperature(const LearnerConfig& c) {
   // softplus(rho) = initial temperature
   param.values()[0] = static_cast<float>(std::log(std::expm1(c.initial_temperature)));
   optimizer = nn::Adam<float>(1, {c.temperature_learning_rate});
+}
+
+nn::Adam<float>::Settings adam_settings(const LearnerConfig& c, double learning_rate) {
+  nn::Adam<float>::Settings s{learning_rate};
+  s.clip_norm = c.gradient_clip_norm;
+  return s;
 }
 
 PolicySnapshot initial_snapshot(const LearnerConfig& config, const ActorNetwork& actor) {

@@ -31,9 +31,14 @@ struct LearnerConfig {
   double gate_learning_rate = 3e-4;
   double temperature_learning_rate = 3e-4;
   double initial_temperature = 0.01;
-  std::uint64_t seed = 0;         // network initialisation
-  std::int64_t batch_blocks = 2;  // column blocks of a batch, each a parallel job
+  double gradient_clip_norm = 0.0;  // every network's Adam (SiLRI: 40); 0: none
+  std::uint64_t seed = 0;           // network initialisation
+  std::int64_t batch_blocks = 2;    // column blocks of a batch, each a parallel job
 };
+
+/// Adam's settings for one of the learner's networks: its step size and the learner's clipping.
+[[nodiscard]] nn::Adam<float>::Settings adam_settings(const LearnerConfig& config,
+                                                      double learning_rate);
 
 /// The critic ensemble Q, its Polyak-averaged target and its optimiser (base_rl_update's).
 struct CriticNetworks {

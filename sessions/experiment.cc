@@ -114,6 +114,27 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
       throw ConfigError(item_mark(root, "variants", i), key, "'" + name + "' is listed twice");
     }
     variant_names.push_back(name);
+    for (std::size_t k = 0; k < spec.variants[i].methods.size(); ++k) {
+      const std::string& m = spec.variants[i].methods[k];
+      if (std::find(spec.methods.begin(), spec.methods.end(), m) == spec.methods.end()) {
+        throw ConfigError(item_mark(root, "variants", i),
+                          "variants[" + std::to_string(i) + "].methods[" + std::to_string(k) + "]",
+                          unknown_name_message("method of this experiment", m, spec.methods));
+      }
+    }
+  }
+  // every method runs under at least one variant, so that none is dropped without a word
+  for (std::size_t i = 0; i < spec.methods.size() && !spec.variants.empty(); ++i) {
+    const bool covered =
+        std::any_of(spec.variants.begin(), spec.variants.end(), [&](const ExperimentVariant& v) {
+          return v.methods.empty() ||
+                 std::find(v.methods.begin(), v.methods.end(), spec.methods[i]) != v.methods.end();
+        });
+    if (!covered) {
+      throw ConfigError(
+          item_mark(root, "methods", i), "methods[" + std::to_string(i) + "]",
+          "'" + spec.methods[i] + "' is in no variant: every variant's `methods` leaves it out");
+    }
   }
   for (std::size_t i = 0; i < spec.overrides.size(); ++i) {
     const ExperimentOverride& o = spec.overrides[i];
@@ -143,6 +164,10 @@ Experiment load_experiment(const std::string& path, const std::vector<ConfigOver
   if (profiles.empty()) profiles.push_back("");
   for (const std::string& method : spec.methods) {
     for (const ExperimentVariant* v : variants) {
+      if (v != nullptr && !v->methods.empty() &&
+          std::find(v->methods.begin(), v->methods.end(), method) == v->methods.end()) {
+        continue;  // a variant of another method's setting
+      }
       for (const std::string& profile : profiles) {
         ExperimentArm arm;
         arm.method = method;

@@ -54,10 +54,13 @@ struct ExperimentOverride {
 struct ExperimentVariant {
   std::string name;
   std::vector<std::string> set;
+  std::vector<std::string> methods;
   template <class V>
   void visit(V& v) {
     v("name", name, Spec("the variant's name, in cell ids and table rows").required());
     v("set", set, Spec("KEY=VALUE lines for the training pipeline, as --set"));
+    v("methods", methods,
+      Spec("the methods it applies to (a sweep of one method's setting); absent: every method"));
   }
 };
 

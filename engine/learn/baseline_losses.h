@@ -42,16 +42,23 @@ T proxy_value_loss(const Critic<T>& critic, const Transitions<T>& batch, const M
       });
 }
 
-/// PVP*'s value alignment (the OHP-RL paper's variant of PVP): weight times the mean over masked
-/// rows (the first step of each takeover segment) and members of (Q_i(s, a_p) - bound)^2 +
-/// (Q_i(s, a_w) + bound)^2. Trains the critic.
+/// How PVP*'s alignment is averaged: over the masked rows (each onset weighs 1 / onsets), or
+/// over the whole batch (PVP's code: its mean over rows times the batch's takeover fraction,
+/// pvp/pvp_td3.py:103-119, so each onset weighs 1 / batch).
+enum class AlignmentMean { over_onsets, over_batch };
+
+/// PVP*'s value alignment (the OHP-RL paper's variant of PVP): weight times the mean (`mean`)
+/// over members and masked rows (the first step of each takeover segment) of (Q_i(s, a_p) -
+/// bound)^2 + (Q_i(s, a_w) + bound)^2. Trains the critic.
 template <class T>
 T value_alignment_loss(const Critic<T>& critic, const Transitions<T>& batch, const Matrix<T>& mask,
-                       T bound, T weight, Buffer<T>& gradient, const Execution<T>& run = {}) {
+                       T bound, T weight, AlignmentMean mean, Buffer<T>& gradient,
+                       const Execution<T>& run = {}) {
   const T rows = mask.sum();
   if (rows <= T(0)) return T(0);
   LossWorkspace<T> local;
-  const T count = T(critic.ensemble.size()) * rows;
+  const T count =
+      T(critic.ensemble.size()) * (mean == AlignmentMean::over_batch ? T(batch.size()) : rows);
   return over_column_blocks(
       run, detail::workspace_of(run, local), gradient, batch.size(),
       [&](BlockWorkspace<T>& w, Eigen::Index begin, Eigen::Index size, Buffer<T>* into) {

@@ -1,5 +1,7 @@
 // Adam over a flat parameter buffer. A step whose gradient holds a NaN or an Inf is skipped and
-// counted, so the parameters are never corrupted by one bad batch.
+// counted, so the parameters are never corrupted by one bad batch. With clip_norm > 0 the
+// gradient is first scaled to at most that Euclidean norm over the whole buffer (PyTorch's
+// clip_grad_norm_, which SiLRI's code applies at 40 to every network).
 #pragma once
 
 #include <cmath>
@@ -20,6 +22,7 @@ class Adam {
     double beta1 = 0.9;
     double beta2 = 0.999;
     double epsilon = 1e-8;
+    double clip_norm = 0.0;  // 0: no clipping
   };
 
   Adam() = default;
@@ -68,6 +71,8 @@ class Adam {
       return false;
     }
     ++steps_;
+    // the norm in double and serially, so the scale does not depend on the worker count
+    const T scale = T(clip_scale(gradient));
     const double b1 = settings_.beta1, b2 = settings_.beta2;
     // the standard form: lr * m_hat / (sqrt(v_hat) + eps), as PyTorch and Optax
     const T c1 = T(1.0 / (1.0 - std::pow(b1, static_cast<double>(steps_))));
@@ -77,13 +82,21 @@ class Adam {
     for_each_chunk(parallel, params.size(), [&](std::size_t begin, std::size_t size) {
       auto m = chunk(first_, begin, size), v = chunk(second_, begin, size);
       auto values = chunk(params.values(), begin, size);
-      const auto g = chunk(gradient, begin, size);
+      const auto g = chunk(gradient, begin, size) * scale;
       m = decay1 * m + keep1 * g;
       v = decay2 * v + keep2 * g * g;
       values -= rate * (m * c1) / ((v * c2).sqrt() + eps);  // Eigen's sqrt vectorises
       then(begin, size);
     });
     return true;
+  }
+
+  [[nodiscard]] double clip_scale(const Buffer<T>& gradient) const {
+    if (settings_.clip_norm <= 0) return 1.0;
+    double squares = 0;
+    for (const T g : gradient) squares += double(g) * double(g);
+    const double norm = std::sqrt(squares);
+    return norm > settings_.clip_norm ? settings_.clip_norm / norm : 1.0;
   }
 
   Settings settings_;

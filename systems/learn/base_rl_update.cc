@@ -84,7 +84,10 @@ void BaseRlUpdate::run(SystemContext& context, const View& data) const {
       term_rows(b, batch.online, true, critic.mask);
       loss += learn::value_alignment_loss(
           critic.view(), b, critic.mask, float(params_.alignment_bound),
-          float(params_.alignment_weight), critic.params.grads(), extra_run);
+          float(params_.alignment_weight),
+          params_.alignment_mean == "batch" ? learn::AlignmentMean::over_batch
+                                            : learn::AlignmentMean::over_onsets,
+          critic.params.grads(), extra_run);
     }
     const auto polyak = [&](std::size_t begin, std::size_t size) {
       critic.target.polyak_chunk(critic.params, float(params_.tau), begin, size);

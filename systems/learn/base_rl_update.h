@@ -38,6 +38,7 @@ class BaseRlUpdate final : public TypedSystem<Phase::update, const LearnerBatch,
     double proxy_weight = 0.0;
     double alignment_weight = 0.0;
     double alignment_bound = 0.1;
+    std::string alignment_mean = "onsets";
     std::string backup = "policy";
     double backup_sigma = 0.05;
     template <class V>
@@ -61,6 +62,10 @@ class BaseRlUpdate final : public TypedSystem<Phase::update, const LearnerBatch,
       v("alignment_weight", alignment_weight,
         Spec("PVP*'s (Q(s,a_p) - b)^2 + (Q(s,a_w) + b)^2 on takeover onsets; 0: none").min(0));
       v("alignment_bound", alignment_bound, Spec("PVP*'s value bound b").above(0));
+      v("alignment_mean", alignment_mean,
+        Spec("the alignment averaged over the onset rows (each weighs 1/onsets) or over the "
+             "batch (PVP's code: 1/batch)")
+            .one_of({"onsets", "batch"}));
       v("backup", backup,
         Spec("the next action of the target: the policy's sample, or the target actor's mean "
              "with backup_sigma noise (SiLRI; no entropy term)")

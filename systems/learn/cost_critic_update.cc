@@ -35,8 +35,11 @@ void CostCriticUpdate::run(SystemContext& context, const View& data) const {
   cost.agent_action = b.action;
   cost.cost.setZero(1, b.size());
   for (Eigen::Index c = batch.online; c < b.size(); ++c) {
+    // a demonstration's weak action is a random stand-in: its agent took no action, so a_n is
+    // the executed one there, as on D_online's rows (baseline-audit.md, HACO (b))
+    if (b.demo(0, c) > 0.5f) continue;
     cost.agent_action.col(c) = b.weak_action.col(c);
-    if (b.segment_start(0, c) > 0.5f && b.demo(0, c) < 0.5f) {
+    if (b.segment_start(0, c) > 0.5f) {
       cost.cost(0, c) = takeover_cost(&b.weak_action(0, c), &b.action(0, c), actions);
     }
   }

@@ -1,10 +1,10 @@
 // @system cost_critic_update
 // HACO's cost critic: one step per learner iteration on the last batch of the twin ensemble
 // Qc(s, a_n) toward c + gamma (1 - d) min Qcbar(s', a'), where a_n is the policy's own action
-// (the rejected a_w on D_p rows, the executed action on D_online rows) and the cost c is
-// 1 - cos(a_w, a_p) on the first step of each takeover (0 when either action is near zero, as
-// HACO's code), 0 elsewhere; demonstration rows cost nothing (their a_w is a prior draw). Then
-// the Polyak step of its target. cost_actor_update adds +min Qc to the actor's loss.
+// (the rejected a_w on D_p rows; the executed action on D_online rows and on demonstrations,
+// whose a_w is a random stand-in) and the cost c is 1 - cos(a_w, a_p) on the first step of each
+// takeover (0 when either action is near zero, as HACO's code), 0 elsewhere, demonstrations
+// included. Then the Polyak step of its target. cost_actor_update adds +min Qc to the actor's loss.
 #pragma once
 
 #include "components/baselines.h"

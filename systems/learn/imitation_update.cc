@@ -7,6 +7,28 @@
 
 namespace ohprl {
 
+void ImitationUpdate::declare_extra(Declaration& d) const {
+  if (params_.pretrain_actor) d.write<ActorNetwork>().write<TargetActor>();
+}
+
+void ImitationUpdate::pretrain_actor_step(SystemContext& context,
+                                          const learn::Transitions<float>& batch,
+                                          ImitationPolicy& pi) const {
+  ActorNetwork& actor = context.write<ActorNetwork>();
+  actor.params.zero_grad();
+  // -log N(a; tanh(mu), sigma^2 I) = ||a - tanh(mu)||^2 / (2 sigma^2) + const: the squared
+  // error's loss and gradient, scaled (the scale matters under gradient clipping)
+  const float scale = float(0.5 / (params_.actor_sigma * params_.actor_sigma));
+  const float loss = scale * learn::mean_imitation_loss(
+                                 actor.view(), batch.obs, batch.action, actor.params.grads(),
+                                 {&pi.actor_workspace, context.parallel(), 1});
+  for (float& g : actor.params.grads()) g *= scale;
+  if (std::isfinite(loss) && actor.optimizer.step(actor.params, context.parallel())) {
+    pi.actor_loss = loss;
+    ++pi.actor_steps;
+  }
+}
+
 void ImitationUpdate::prepare(SystemContext& context) const {
   const LearnerConfig& config = context.read<ActorNetwork>().config;
   RandomStream init(config.seed ^ stable_hash("imitation"));
@@ -47,6 +69,10 @@ void ImitationUpdate::run(SystemContext& context, const View& data) const {
     } else {
       ++pi.skipped;
     }
+    if (first && params_.pretrain_actor) pretrain_actor_step(context, b, pi);
+  }
+  if (first && params_.pretrain_actor) {
+    context.write<TargetActor>().params.copy_values_from(context.write<ActorNetwork>().params);
   }
   pi.trained_at = prefs.inserted();
 }

@@ -37,6 +37,10 @@ class LearnerSetup final
       v("temperature_learning_rate", config.temperature_learning_rate,
         Spec("Adam step size").above(0));
       v("initial_temperature", config.initial_temperature, Spec("alpha at the start").above(0));
+      v("gradient_clip_norm", config.gradient_clip_norm,
+        Spec("every network's gradient scaled to at most this norm before Adam (SiLRI: 40); "
+             "0: none")
+            .min(0));
       v("seed", config.seed, Spec("network initialisation seed"));
       v("batch_blocks", config.batch_blocks,
         Spec("column blocks each batch is cut into, run as parallel jobs; results depend on "

@@ -1,5 +1,6 @@
 #include "systems/learn/replay_sample.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "components/replay.h"
@@ -12,7 +13,12 @@ void ReplaySample::run(SystemContext& context, const View& data) const {
   const ReplayRing& prefs = data.get<PreferenceBuffer>().ring;
   LearnerBatch& out = data.get<LearnerBatch>();
   const auto size = static_cast<Eigen::Index>(params_.batch_size);
-  Eigen::Index from_online = static_cast<Eigen::Index>(std::lround(params_.online_fraction * size));
+  const double fraction =
+      params_.mix == "uniform"
+          ? static_cast<double>(online.size()) /
+                static_cast<double>(std::max<std::size_t>(1, online.size() + prefs.size()))
+          : params_.online_fraction;
+  Eigen::Index from_online = static_cast<Eigen::Index>(std::lround(fraction * size));
   if (prefs.size() == 0) from_online = size;
   if (online.size() == 0) from_online = 0;
   if (params_.start_after > 0 &&

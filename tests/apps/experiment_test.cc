@@ -201,6 +201,38 @@ TEST_F(Experiments, OperatorProfilesAreAnotherAxisLoadedBeforeEveryLine) {
   EXPECT_NE(unknown.find("realistic"), std::string::npos) << unknown;
 }
 
+TEST_F(Experiments, AVariantThatNamesItsMethodsIsASweepOfTheirSettingAlone) {
+  const sessions::Experiment e = sessions::load_experiment(write(
+      "s.yaml",
+      "tasks: [press_bell]\n"
+      "methods: [ohp_rl, hil_serl]\n"
+      "seeds: [0]\n"
+      "steps: 100\n"
+      "variants:\n"
+      "  - {name: own}\n"
+      "  - {name: lambda5, methods: [ohp_rl], set: [\"systems.guided.params.lambda_pref=5\"]}\n"
+      "  - {name: ent1, methods: [hil_serl],\n"
+      "     set: [\"systems.base.params.target_entropy_per_dimension=-1\"]}\n"));
+  ASSERT_EQ(e.arms.size(), 4u);  // own for both, each method's own sweep value
+  EXPECT_EQ(e.arms[0].label, "ohp_rl+own");
+  EXPECT_EQ(e.arms[1].label, "ohp_rl+lambda5");
+  EXPECT_EQ(e.arms[2].label, "hil_serl+own");
+  EXPECT_EQ(e.arms[3].label, "hil_serl+ent1");
+  ASSERT_EQ(e.cells.size(), 4u);
+  EXPECT_EQ(e.cells[3].overrides.at(0).path, "systems.base.params.target_entropy_per_dimension");
+  const sessions::Experiment again =
+      sessions::load_experiment(write("s2.yaml", sessions::resolved_experiment_yaml(e)));
+  EXPECT_EQ(again.cells.size(), 4u);
+  // a method the experiment lacks, and a method no variant covers
+  const std::string base = "tasks: [press_bell]\nmethods: [ohp_rl, silri]\nseeds: [0]\nsteps: 9\n";
+  const std::string unknown = error_of(base + "variants:\n  - {name: a, methods: [haco]}\n");
+  EXPECT_NE(unknown.find("bad.yaml:6"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("variants[0].methods[0]"), std::string::npos) << unknown;
+  const std::string dropped = error_of(base + "variants:\n  - {name: a, methods: [silri]}\n");
+  EXPECT_NE(dropped.find("'ohp_rl' is in no variant"), std::string::npos) << dropped;
+  EXPECT_NE(dropped.find("bad.yaml:2"), std::string::npos) << dropped;
+}
+
 TEST_F(Experiments, MistakesNameTheFileLineAndKey) {
   const std::string base = "tasks: [press_bell]\nmethods: [ohp_rl]\nseeds: [0]\n";
   EXPECT_NE(error_of(base + "steps: 100\nstep: 3\n").find("bad.yaml:5"), std::string::npos);

@@ -41,6 +41,31 @@ TEST(Adam, TwoStepsFollowTheTextbookFormula) {
   EXPECT_EQ(adam.steps(), 2);
 }
 
+TEST(Adam, ClippingScalesAGradientAboveTheNormToItAndLeavesOneBelowItExact) {
+  Parameters<float> p = random_parameters(40000, 3), scaled = p;
+  double squares = 0;
+  for (float g : p.grads()) squares += double(g) * g;
+  const double norm = std::sqrt(squares);  // about 115 for 40000 draws of U(-1, 1)
+  Adam<float>::Settings clipped{1e-2};
+  clipped.clip_norm = norm / 4;
+  Adam<float> adam(p.size(), clipped), reference(p.size(), {1e-2});
+  for (float& g : scaled.grads()) g = float(double(g) / 4);
+  ASSERT_TRUE(adam.step(p));
+  ASSERT_TRUE(reference.step(scaled));
+  for (std::size_t i = 0; i < p.size(); i += 997) {
+    EXPECT_NEAR(adam.first_moment()[i], reference.first_moment()[i], 1e-7) << i;
+    EXPECT_NEAR(adam.second_moment()[i], reference.second_moment()[i], 1e-9) << i;
+  }
+  // a norm at the limit or below it: the bits of no clipping at all
+  Parameters<float> q = random_parameters(40000, 4), r = q;
+  clipped.clip_norm = 2 * norm;
+  Adam<float> loose(q.size(), clipped), plain(q.size(), {1e-2});
+  ASSERT_TRUE(loose.step(q));
+  ASSERT_TRUE(plain.step(r));
+  EXPECT_EQ(q.values(), r.values());
+  EXPECT_EQ(loose.second_moment(), plain.second_moment());
+}
+
 TEST(Adam, ANonFiniteGradientChangesNothingAndIsCounted) {
   for (float bad :
        {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {

@@ -87,27 +87,52 @@ TEST(BaselineGradient, HacosProxyValueTermTrainsTheCritic) {
       "proxy value");
 }
 
+constexpr AlignmentMean kOnsets = AlignmentMean::over_onsets;
+
 TEST(BaselineGradient, PvpValueAlignmentTrainsTheCriticOnMaskedRowsOnly) {
   Fixture f;
   check(
       f, f.critic_params,
-      [&] { return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads()); },
+      [&] {
+        return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, kOnsets,
+                                    f.critic_params.grads());
+      },
       "value alignment");
   // an unmasked row's actions do not matter at all
   f.critic_params.zero_grad();
   const double before =
-      value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads());
+      value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, kOnsets, f.critic_params.grads());
   const auto grads = f.critic_params.grads();
   f.batch.action.col(0).setConstant(0.3);
   f.batch.weak_action.col(3).setConstant(-0.6);
   f.critic_params.zero_grad();
-  EXPECT_EQ(value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads()), before);
+  EXPECT_EQ(value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, kOnsets, f.critic_params.grads()),
+            before);
   EXPECT_EQ(f.critic_params.grads(), grads);
   // and without any masked row there is no term
   f.mask.setZero();
   f.critic_params.zero_grad();
-  EXPECT_EQ(value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads()), 0.0);
+  EXPECT_EQ(value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, kOnsets, f.critic_params.grads()),
+            0.0);
   for (double g : f.critic_params.grads()) EXPECT_EQ(g, 0.0);
+}
+
+TEST(BaselineGradient, PvpsCodeFormAveragesTheAlignmentOverTheWholeBatch) {
+  Fixture f;
+  const auto over_batch = [&] {
+    return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, AlignmentMean::over_batch,
+                                f.critic_params.grads());
+  };
+  check(f, f.critic_params, over_batch, "value alignment over the batch");
+  // the same squares, divided by the batch instead of the masked rows: scaled by onsets / batch
+  f.critic_params.zero_grad();
+  const double per_onset =
+      value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, kOnsets, f.critic_params.grads());
+  f.critic_params.zero_grad();
+  const double per_row = over_batch();
+  const double onsets = f.mask.sum(), batch = static_cast<double>(f.batch.size());
+  ASSERT_LT(onsets, batch);  // else the two forms agree and this checks nothing
+  EXPECT_NEAR(per_row, per_onset * onsets / batch, 1e-12 * std::abs(per_onset));
 }
 
 TEST(BaselineGradient, HacosCostCriticTrainsItselfAndNotTheActor) {
@@ -270,7 +295,8 @@ TEST(BaselineGradient, InColumnBlocksRunInAnyOrder) {
   compare(
       "alignment",
       [](Fixture& f, const Execution<double>& e) {
-        return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, f.critic_params.grads(), e);
+        return value_alignment_loss(f.q, f.batch, f.mask, 0.1, 1.0, kOnsets,
+                                    f.critic_params.grads(), e);
       },
       critic);
   compare(

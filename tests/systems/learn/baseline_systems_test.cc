@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <utility>
 
 #include "components/arm.h"
 #include "components/baselines.h"
@@ -17,6 +20,7 @@
 #include "engine/testing/system_harness.h"
 #include "systems/buffers/transition_recorder.h"
 #include "systems/learn/base_rl_update.h"
+#include "systems/learn/cost_critic_update.h"
 #include "systems/learn/gate_guided_actor_update.h"
 #include "systems/learn/multiplier_update.h"
 #include "systems/learn/silri_terms.h"
@@ -100,6 +104,28 @@ TEST(Haco, TheCriticIsTheSameWhateverTheEnvironmentsRewards) {
     for (learn::Transitions<float>& t : b.batches) t.reward = t.reward.reverse().eval() * 7.0f;
   });
   EXPECT_NE(sac, sac_permuted);
+}
+
+TEST(Haco, TheCostCriticTakesADemonstrationsExecutedActionAsTheAgents) {
+  const auto cost_critic = [](const std::function<void(LearnerBatch&)>& edit) {
+    SystemHarness h(std::make_shared<const CostCriticUpdate>(CostCriticUpdate::Params{}), 0, 3,
+                    "cost_critic", [&](World& w) {
+                      resources(w);
+                      edit(w.resource<LearnerBatch>());
+                    });
+    h.run();
+    const CostCritic& c = h.resource<CostCritic>();
+    EXPECT_EQ(c.agent_action(0, 15), 0.6f) << "a demonstration's a_n is its executed action";
+    EXPECT_EQ(c.agent_action(0, 13), h.resource<LearnerBatch>().batches.back().weak_action(0, 13))
+        << "a takeover row's a_n is the rejected a_w";
+    return c.params.values();
+  };
+  const auto as_is = cost_critic([](LearnerBatch&) {});
+  // the demonstration's stand-in a_w is never read; a takeover row's a_w is
+  EXPECT_EQ(as_is,
+            cost_critic([](LearnerBatch& b) { b.batches.back().weak_action(0, 15) = 0.9f; }));
+  EXPECT_NE(as_is,
+            cost_critic([](LearnerBatch& b) { b.batches.back().weak_action(0, 13) = 0.9f; }));
 }
 
 TEST(PvpStar, ItsValueLabelsTouchOnlyTheFirstStepOfEachTakeover) {
@@ -261,6 +287,33 @@ TEST(Silri, TheMultiplierRisesWhereTheActorStraysFromTheExpertAndFallsWhereItKee
       EXPECT_LT(m.lambda(0, c), before(0, c)) << "state " << c << " keeps close: lambda falls";
     }
   }
+}
+
+TEST(Silri, ThePretrainingFitsTheActorToDpAndCopiesItsTargetOnlyWhenAsked) {
+  const auto pretrained = [](bool actor) {
+    const std::string updates =
+        "  - {name: imitation, type: imitation_update, params: {pretrain_steps: 300,\n"
+        "     batch_size: 32, pretrain_actor: " +
+        std::string(actor ? "true" : "false") +
+        "}}\n"
+        "  - {name: target_actor, type: target_actor_update}\n";
+    const Pipeline pipeline = learner(updates);  // PipelineRun keeps a reference
+    PipelineRun run(pipeline, nullptr);
+    fill(run.world(), 0.0);
+    const nn::Buffer<float> initial = run.world().resource<ActorNetwork>().params.values();
+    run.run(1);
+    const World& w = run.world();
+    EXPECT_EQ(w.resource<TargetActor>().params.values(), w.resource<ActorNetwork>().params.values())
+        << "the target actor is the actor after the pretraining (and before any update)";
+    EXPECT_EQ(w.resource<ImitationPolicy>().steps, 300);
+    return std::pair{mean_at(w, 1.0f), w.resource<ActorNetwork>().params.values() == initial};
+  };
+  const auto [fitted, fitted_unchanged] = pretrained(true);
+  EXPECT_NEAR(fitted, 0.6, 0.03) << "the mean at D_p's states reaches a_p";
+  EXPECT_FALSE(fitted_unchanged);
+  const auto [untouched, unchanged] = pretrained(false);
+  EXPECT_TRUE(unchanged) << "without pretrain_actor pi_E alone trains";
+  EXPECT_GT(std::abs(untouched - 0.6), 0.1) << "the untrained actor is not already there";
 }
 
 TEST(HilSerl, ATakeoverStepLandsInBothBuffers) {

@@ -34,5 +34,26 @@ TEST(ReplaySample, WaitsForStartAfterTransitionsThenDrawsSplitBatches) {
   EXPECT_EQ(b.batches[0].reward.rightCols(4).sum(), 4.0f);  // preference rewards
 }
 
+TEST(ReplaySample, AUniformMixDrawsEachBufferInProportionToItsSize) {
+  ReplaySample::Params p;
+  p.batch_size = 20;
+  p.batches = 1;
+  p.mix = "uniform";
+  SystemHarness h(std::make_shared<const ReplaySample>(p), 0, 0, "sample", [](World& w) {
+    w.emplace_resource<OnlineBuffer>(64, 2, 7);
+    w.emplace_resource<PreferenceBuffer>(64, 2, 7);
+  });
+  const double s[2] = {1, 2}, a[7] = {0, 0, 0, 0, 0, 0, 0};
+  for (int i = 0; i < 30; ++i) h.resource<OnlineBuffer>().ring.push(s, a, nullptr, 0.0, false, s);
+  for (int i = 0; i < 10; ++i) h.resource<PreferenceBuffer>().ring.push(s, a, a, 1.0, false, s);
+  h.run();
+  EXPECT_EQ(h.resource<LearnerBatch>().online, 15);  // 30 of 40 rows: 3/4 of 20
+  EXPECT_EQ(h.resource<LearnerBatch>().preference, 5);
+  for (int i = 0; i < 30; ++i) h.resource<PreferenceBuffer>().ring.push(s, a, a, 1.0, false, s);
+  h.run();
+  EXPECT_EQ(h.resource<LearnerBatch>().online, 9);  // 30 of 70: 8.57, rounded
+  EXPECT_EQ(h.resource<LearnerBatch>().batches[0].reward.sum(), 11.0f);
+}
+
 }  // namespace
 }  // namespace ohprl::testing
