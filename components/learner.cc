@@ -1,5 +1,6 @@
 #include "components/learner.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "engine/nn/blas.h"
@@ -74,5 +75,32 @@ PolicySnapshot initial_snapshot(const LearnerConfig& config, const ActorNetwork&
 
 ActingPolicy::ActingPolicy(const LearnerConfig& c)
     : policy(params, "actor", c.observation_size, c.action_size, sizes(c.hidden), c.layer_norm) {}
+
+}  // namespace ohprl
+
+namespace ohprl {
+
+void ActingPolicy::act(const std::vector<double>& observation, const std::string& mode,
+                       double sigma, RandomStream rng, double* learned, int size) {
+  const Eigen::Index actions = policy.actions();
+  obs.resize(static_cast<Eigen::Index>(observation.size()), 1);
+  for (std::size_t k = 0; k < observation.size(); ++k)
+    obs(static_cast<Eigen::Index>(k), 0) = static_cast<float>(observation[k]);
+  if (mode == "mean") {
+    policy.mean_action(params, obs, action, tape);
+  } else if (mode == "fixed_sigma") {
+    policy.mean_action(params, obs, action, tape);
+    for (Eigen::Index k = 0; k < actions; ++k) {
+      const double a = action(k, 0) + sigma * rng.normal();
+      action(k, 0) = static_cast<float>(std::clamp(a, -1.0 + 1e-6, 1.0 - 1e-6));
+    }
+  } else {
+    noise.resize(actions, 1);
+    for (Eigen::Index k = 0; k < actions; ++k) noise(k, 0) = static_cast<float>(rng.normal());
+    policy.sample(params, obs, noise, sample);
+    action = sample.action;
+  }
+  for (int k = 0; k < size; ++k) learned[k] = k < actions ? action(k, 0) : 0.0;
+}
 
 }  // namespace ohprl

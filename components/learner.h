@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/core/data_registry.h"
@@ -241,6 +242,11 @@ struct PolicySnapshot {
 struct ActingPolicy {
   OHPRL_RESOURCE(ActingPolicy);
   explicit ActingPolicy(const LearnerConfig& config);
+  /// The policy's action for one observation into learned[0 .. actions): its mean ("mean"),
+  /// the mean plus sigma noise clamped inside (-1, 1) ("fixed_sigma", SiLRI's), or a sample
+  /// ("sample"). Noise comes from `rng`, which "mean" leaves untouched.
+  void act(const std::vector<double>& observation, const std::string& mode, double sigma,
+           RandomStream rng, double* learned, int size);
   nn::Parameters<float> params;
   nn::TanhGaussianPolicy<float> policy;
   nn::PolicySample<float> sample;

@@ -105,7 +105,13 @@ int main(int argc, char** argv) {
       std::vector<double> rates;
       std::int64_t k = 0, n = 0;
       std::vector<std::string> seeds;
+      std::string arm;  // the cell directories' name: method+variant[@operator]
     };
+    // results.csv from before the operators axis has no operator column
+    std::size_t c_operator = h.size();
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      if (h[i] == "operator") c_operator = i;
+    }
     std::map<std::string, std::map<std::string, Cell>> cells;
     std::vector<std::string> methods;
     for (std::size_t i = 1; i < results.size(); ++i) {
@@ -121,6 +127,8 @@ int main(int argc, char** argv) {
       c.k += static_cast<std::int64_t>(std::lround(rate * static_cast<double>(n)));
       c.n += n;
       c.seeds.push_back(r[c_seed]);
+      const bool profile = c_operator < r.size() && !r[c_operator].empty();
+      c.arm = r[c_method] + "+" + r[c_variant] + (profile ? "@" + r[c_operator] : "");
     }
     std::filesystem::create_directories(out);
     std::ostringstream md;
@@ -187,7 +195,7 @@ int main(int argc, char** argv) {
         bool trains_a_gate = false;
         for (const std::string& seed : it->second.seeds) {
           const double loss = last_third_mean(
-              dir + "/" + task + "/" + m + "+" + v + "/seed-" + seed + "/train/learner.csv",
+              dir + "/" + task + "/" + it->second.arm + "/seed-" + seed + "/train/learner.csv",
               "preference_gate_loss");
           trains_a_gate = trains_a_gate || (std::isfinite(loss) && loss != 0.0);
         }
@@ -195,7 +203,7 @@ int main(int argc, char** argv) {
         int counts[4] = {0, 0, 0, 0};
         for (const std::string& seed : it->second.seeds) {
           const std::string learner =
-              dir + "/" + task + "/" + m + "+" + v + "/seed-" + seed + "/train/learner.csv";
+              dir + "/" + task + "/" + it->second.arm + "/seed-" + seed + "/train/learner.csv";
           const char* names[4] = {"beta_clean", "beta_wrong", "target_clean", "target_wrong"};
           for (int k = 0; k < 4; ++k) {
             const double x = last_third_mean(learner, names[k]);
@@ -205,7 +213,8 @@ int main(int argc, char** argv) {
             }
           }
         }
-        if (counts[0] == 0) continue;  // a method without a gate logs none
+        // a method without a gate logs none; an operator who is always wrong leaves no clean row
+        if (counts[0] == 0 && counts[1] == 0) continue;
         if (!trains_a_gate) continue;
         const auto mean = [&](int k) { return counts[k] > 0 ? sums[k] / counts[k] : std::nan(""); };
         const auto text = [&](int k) {
@@ -215,9 +224,11 @@ int main(int argc, char** argv) {
           return std::string(t);
         };
         beta << "| " << m << " | " << v << " | " << text(0) << " | " << text(1) << " | " << text(2)
-             << " | " << text(3) << " | " << counts[0] << " |\n";
-        clean.x.push_back(100 * quality[v]);
-        clean.y.push_back(mean(0));
+             << " | " << text(3) << " | " << std::max(counts[0], counts[1]) << " |\n";
+        if (counts[0] > 0) {
+          clean.x.push_back(100 * quality[v]);
+          clean.y.push_back(mean(0));
+        }
         if (counts[1] > 0) {
           wrong.x.push_back(100 * quality[v]);
           wrong.y.push_back(mean(1));

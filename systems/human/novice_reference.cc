@@ -37,24 +37,9 @@ void NoviceReference::run(SystemContext& context, const View& data) const {
   const ActionScale& scale = data.get<ActionScale>();
   const auto observations = data.get<Observation>();
   const auto references = data.get<ReferenceAction>();
-  const auto actions = acting.policy.actions();
   for (Entity e = 0; e < context.entities(); ++e) {  // one scratch: one entity at a time
-    const std::vector<double>& o = observations[e].values;
-    acting.obs.resize(static_cast<Eigen::Index>(o.size()), 1);
-    for (std::size_t k = 0; k < o.size(); ++k)
-      acting.obs(static_cast<Eigen::Index>(k), 0) = static_cast<float>(o[k]);
-    if (params_.mode == "mean") {
-      acting.policy.mean_action(acting.params, acting.obs, acting.action, acting.tape);
-    } else {
-      RandomStream rng = context.rng(e);
-      acting.noise.resize(actions, 1);
-      for (Eigen::Index k = 0; k < actions; ++k)
-        acting.noise(k, 0) = static_cast<float>(rng.normal());
-      acting.policy.sample(acting.params, acting.obs, acting.noise, acting.sample);
-      acting.action = acting.sample.action;
-    }
-    double learned[kActionSize] = {0, 0, 0, 0, 0, 0, 0};
-    for (Eigen::Index k = 0; k < actions && k < kActionSize; ++k) learned[k] = acting.action(k, 0);
+    double learned[kActionSize];
+    acting.act(observations[e].values, params_.mode, 0.0, context.rng(e), learned, kActionSize);
     ReferenceAction& r = references[e];
     r.action = from_learned(learned, scale);
     r.task_to_go = -1.0;  // the novice does not say

@@ -4,7 +4,6 @@
 #include "components/learner.h"
 #include "components/operator.h"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -42,33 +41,11 @@ void LearnedPolicy::run(SystemContext& context, const View& data) const {
   const ActionScale& scale = data.get<ActionScale>();
   const auto observations = data.get<Observation>();
   const auto actions = data.get<PolicyAction>();
-  const auto actions_size = acting.policy.actions();
   // one entity at a time: the acting copy's scratch is shared, and batch-1 inference is ~4 us
   for (Entity e = 0; e < context.entities(); ++e) {
-    const std::vector<double>& o = observations[e].values;
-    acting.obs.resize(static_cast<Eigen::Index>(o.size()), 1);
-    for (std::size_t k = 0; k < o.size(); ++k)
-      acting.obs(static_cast<Eigen::Index>(k), 0) = static_cast<float>(o[k]);
-    if (params_.mode == "mean") {
-      acting.policy.mean_action(acting.params, acting.obs, acting.action, acting.tape);
-    } else if (params_.mode == "fixed_sigma") {
-      acting.policy.mean_action(acting.params, acting.obs, acting.action, acting.tape);
-      RandomStream rng = context.rng(e);
-      for (Eigen::Index k = 0; k < actions_size; ++k) {
-        const double a = acting.action(k, 0) + params_.sigma * rng.normal();
-        acting.action(k, 0) = static_cast<float>(std::clamp(a, -1.0 + 1e-6, 1.0 - 1e-6));
-      }
-    } else {
-      RandomStream rng = context.rng(e);
-      acting.noise.resize(actions_size, 1);
-      for (Eigen::Index k = 0; k < actions_size; ++k)
-        acting.noise(k, 0) = static_cast<float>(rng.normal());
-      acting.policy.sample(acting.params, acting.obs, acting.noise, acting.sample);
-      acting.action = acting.sample.action;
-    }
-    double learned[kActionSize] = {0, 0, 0, 0, 0, 0, 0};
-    for (Eigen::Index k = 0; k < actions_size && k < kActionSize; ++k)
-      learned[k] = acting.action(k, 0);
+    double learned[kActionSize];
+    acting.act(observations[e].values, params_.mode, params_.sigma, context.rng(e), learned,
+               kActionSize);
     PolicyAction& out = actions[e];
     out.action = from_learned(learned, scale);
     out.prior = snapshot.version == 0;
