@@ -21,7 +21,9 @@
 // (perf record -g ./build/release/bench/learner_bench --profile=2).
 // Goals (issue 18): 2 workers at 6 ms or less per step and at least 9x the PyTorch step; one
 // worker at least 4x PyTorch; each within 1.3x of its GEMMs alone (2 workers: of half of them);
-// batch-1 inference under 15 us.
+// batch-1 inference under 15 us. Issue 37, where the CPU has AVX-512 BF16: the same learner with
+// bf16 products (learner_setup precision) in the same rounds, 1 worker at 4.5 ms or less and 2
+// at 3.3 ms or less, and 2 workers at least 6x the better of PyTorch fp32 and bf16 autocast.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -50,9 +52,10 @@ constexpr int kRounds = 15, kStepsPerRound = 8;
 
 std::vector<ConfigOverride> user_overrides;  // path=value arguments, applied to every run
 
-Pipeline reference_learner(const std::string& executor, int workers) {
+Pipeline reference_learner(const std::string& executor, int workers, const std::string& precision) {
   const std::string obs = std::to_string(kObservation);
   std::vector<ConfigOverride> overrides = {
+      {"systems.learner.params.precision", precision, ""},
       {"run.executor", executor, ""},
       {"run.workers", std::to_string(workers), ""},
       {"systems.learner.params.observation_size", obs, ""},
@@ -83,9 +86,10 @@ struct Learner {
   Pipeline pipeline;
   Profiler profiler;
   std::unique_ptr<PipelineRun> run;
-  Learner(std::string l, const std::string& executor, int workers)
+  Learner(std::string l, const std::string& executor, int workers,
+          const std::string& precision = "fp32")
       : label(std::move(l)),
-        pipeline(reference_learner(executor, workers)),
+        pipeline(reference_learner(executor, workers, precision)),
         profiler(pipeline.schedule->size(), workers) {
     run = std::make_unique<PipelineRun>(pipeline, &profiler);
     fill_buffers(run->world());
@@ -104,13 +108,15 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// The same step in plain PyTorch, one thread; a negative value when it could not run.
-double torch_step_ms() {
+// The same step in plain PyTorch, one thread (with `autocast`, its products in bf16 under
+// torch.autocast); a negative value when it could not run.
+double torch_step_ms(bool autocast = false) {
   // Debian's python3-torch lives under /usr/bin/python3, which a pyenv python3 on PATH may hide
   const char* python = std::getenv("OHPRL_PYTHON");
   const std::string command = "OMP_NUM_THREADS=1 " +
                               std::string(python != nullptr ? python : "/usr/bin/python3") + " " +
-                              std::string(OHPRL_SOURCE_DIR) + "/bench/torch_learner_step.py 2>&1";
+                              std::string(OHPRL_SOURCE_DIR) + "/bench/torch_learner_step.py" +
+                              (autocast ? " --bf16" : "") + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return -1;
   char line[512];
@@ -202,6 +208,12 @@ int main(int argc, char** argv) {
   }
   Learner serial("serial", "serial", 1), tbb1("tbb, 1 worker", "tbb", 1),
       tbb2("tbb, 2 workers", "tbb", 2);
+  // the same learner with bf16 products (learner_setup precision), where this machine has them
+  std::unique_ptr<Learner> bf16_1, bf16_2;
+  if (nn::bf16_products_available()) {
+    bf16_1 = std::make_unique<Learner>("bf16, tbb, 1 worker", "tbb", 1, "bf16");
+    bf16_2 = std::make_unique<Learner>("bf16, tbb, 2 workers", "tbb", 2, "bf16");
+  }
 
   // the step's products, recorded on the serial executor (it runs every system on this thread)
   std::vector<nn::GemmShape> shapes;
@@ -228,11 +240,15 @@ int main(int argc, char** argv) {
   nn::MlpTape<float> tape;
   net.policy.mean_action(net.params, one_obs, action, tape);
 
-  std::vector<double> t_serial, t_tbb1, t_tbb2, t_infer, t_pair;
+  std::vector<double> t_serial, t_tbb1, t_tbb2, t_infer, t_pair, t_bf16_1, t_bf16_2;
   for (int round = 0; round < kRounds; ++round) {
     t_serial.push_back(seconds([&] { serial.run->run(kStepsPerRound); }) / kStepsPerRound);
     t_tbb1.push_back(seconds([&] { tbb1.run->run(kStepsPerRound); }) / kStepsPerRound);
     t_tbb2.push_back(seconds([&] { tbb2.run->run(kStepsPerRound); }) / kStepsPerRound);
+    if (bf16_1) {
+      t_bf16_1.push_back(seconds([&] { bf16_1->run->run(kStepsPerRound); }) / kStepsPerRound);
+      t_bf16_2.push_back(seconds([&] { bf16_2->run->run(kStepsPerRound); }) / kStepsPerRound);
+    }
     for (std::size_t b = 0; b < backends.size(); ++b) {
       nn::set_gemm_backend(backends[b]);
       // the products alone, with signals held back as the learner's update systems hold them
@@ -295,6 +311,14 @@ int main(int argc, char** argv) {
   row("serial executor", serial_s);
   row("tbb, 1 worker", tbb1_s);
   row("tbb, 2 workers", tbb2_s);
+  const double bf16_1_s = bf16_1 ? median(t_bf16_1) : 0, bf16_2_s = bf16_2 ? median(t_bf16_2) : 0;
+  if (bf16_1) {
+    row("bf16, tbb, 1 worker", bf16_1_s);
+    row("bf16, tbb, 2 workers", bf16_2_s);
+  } else {
+    std::printf("bf16: no bf16 products on this machine (%s)\n",
+                std::getenv("OHPRL_BF16") != nullptr ? "OHPRL_BF16=off" : "no AVX-512 BF16");
+  }
   // issue 18's goals; the 2-worker step against its GEMMs split evenly over the two cores
   std::printf("\none worker vs its GEMMs alone:  %.2fx (goal within 1.3x)  %s\n", tbb1_s / gemm_s,
               verdict(tbb1_s / gemm_s <= 1.3));
@@ -305,6 +329,12 @@ int main(int argc, char** argv) {
   std::printf("2 workers vs 1:                %.2fx faster\n", tbb1_s / tbb2_s);
   std::printf("batch-1 policy inference:      %.2f us (goal under 15 us)  %s\n", 1e6 * infer_s,
               verdict(infer_s < 15e-6));
+  if (bf16_1) {  // issue 37's goals
+    std::printf("bf16, 1 worker:                %.2f ms, %.2fx fp32's (goal 4.5 ms or less)  %s\n",
+                1e3 * bf16_1_s, tbb1_s / bf16_1_s, verdict(bf16_1_s <= 4.5e-3));
+    std::printf("bf16, 2 workers:               %.2f ms, %.2fx fp32's (goal 3.3 ms or less)  %s\n",
+                1e3 * bf16_2_s, tbb2_s / bf16_2_s, verdict(bf16_2_s <= 3.3e-3));
+  }
 
   std::printf("\nwhere a step's time goes (mean ms per run, over all rounds)\n");
   std::printf("%-18s %14s %14s %9s\n", "system", "tbb, 1 worker", "tbb, 2 workers", "speedup");
@@ -319,6 +349,17 @@ int main(int argc, char** argv) {
   print_shapes(shapes);
 
   const double torch_ms = torch_step_ms();
+  const double torch_bf16_ms = bf16_1 && torch_ms > 0 ? torch_step_ms(true) : -1;
+  if (torch_ms > 0 && bf16_1) {  // the fair reference: the faster of PyTorch's two precisions
+    const double best = torch_bf16_ms > 0 ? std::min(torch_ms, torch_bf16_ms) : torch_ms;
+    std::printf("\nPyTorch step, one thread:      fp32 %.2f ms, bf16 autocast %.2f ms\n", torch_ms,
+                torch_bf16_ms);
+    std::printf("  ohprl bf16, 1 worker:        %.2fx faster than the better\n",
+                best / (1e3 * bf16_1_s));
+    std::printf(
+        "  ohprl bf16, 2 workers:       %.2fx faster than the better (goal at least 6x)  %s\n",
+        best / (1e3 * bf16_2_s), verdict(best / (1e3 * bf16_2_s) >= 6.0));
+  }
   if (torch_ms > 0) {
     const double one = torch_ms / (1e3 * tbb1_s), two = torch_ms / (1e3 * tbb2_s);
     std::printf("\nPyTorch step, one thread:      %.2f ms\n", torch_ms);

@@ -10,9 +10,15 @@ and one actor step for both actor terms (as ohprl's kept sample). MLPs 256x256, 
 tanh, float32, one thread. The critics are frozen while the actor's loss is differentiated (the
 usual PyTorch SAC idiom), so no wasted gradients.
 
+With --bf16 the step runs under torch.autocast("cpu", dtype=torch.bfloat16): its products in
+bf16, its weights and optimiser in fp32 (PyTorch's mixed precision, the fair reference for
+ohprl's learner precision bf16).
+
 Prints torch_ms_per_step=<median ms>. Needs Debian's python3-torch (run with /usr/bin/python3).
 """
+import contextlib
 import statistics
+import sys
 import time
 
 import torch
@@ -138,15 +144,25 @@ def main():
         (actor_loss + guided_loss).backward()
         actor_opt.step()
 
+    bf16 = "--bf16" in sys.argv[1:]
+
+    def precision():
+        if bf16:
+            return torch.autocast("cpu", dtype=torch.bfloat16)
+        return contextlib.nullcontext()
+
     for _ in range(5):
-        step()
+        with precision():
+            step()
     rounds = []
     for _ in range(15):
         start = time.perf_counter()
         for _ in range(8):
-            step()
+            with precision():
+                step()
         rounds.append((time.perf_counter() - start) / 8 * 1e3)
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} thread")
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} thread, "
+          f"{'bf16 autocast' if bf16 else 'fp32'}")
     print(f"torch_ms_per_step={statistics.median(rounds):.3f}")
 
 

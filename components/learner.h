@@ -33,9 +33,13 @@ struct LearnerConfig {
   double temperature_learning_rate = 3e-4;
   double initial_temperature = 0.01;
   double gradient_clip_norm = 0.0;  // every network's Adam (SiLRI: 40); 0: none
+  std::string precision = "fp32";   // of the networks' matrix products: fp32 or bf16 (gemm.h)
   std::uint64_t seed = 0;           // network initialisation
   std::int64_t batch_blocks = 2;    // column blocks of a batch, each a parallel job
 };
+
+/// The precision of the learner's networks' matrix products (the acting copy's stay fp32).
+[[nodiscard]] nn::Precision products(const LearnerConfig& config);
 
 /// Adam's settings for one of the learner's networks: its step size and the learner's clipping.
 [[nodiscard]] nn::Adam<float>::Settings adam_settings(const LearnerConfig& config,

@@ -10,6 +10,7 @@
 
 #include "components/arm.h"
 #include "components/episode.h"
+#include "components/learner.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/text_format.h"
 #include "engine/nn/gemm_backend.h"
@@ -126,6 +127,10 @@ EpisodeSummary write_episode_outputs(const std::string& directory, const World& 
        << "  \"failure\": " << (info.failure.empty() ? "null" : json_quote(info.failure)) << ",\n"
        << "  \"wall_s\": " << fixed(info.wall_seconds, 3) << ",\n"
        << "  \"gemm_backend\": " << json_quote(nn::gemm_backend_name(nn::gemm_backend())) << ",\n"
+       << "  \"learner_precision\": "
+       << (world.has<ActorNetwork>() ? json_quote(world.resource<ActorNetwork>().config.precision)
+                                     : std::string("null"))
+       << ",\n"
        << "  \"control_dt_s\": "
        << (info.control_dt ? format_double(*info.control_dt) : std::string("null")) << ",\n"
        << "  \"mean_episode_length\": " << format_double(summary.mean_length) << ",\n"

@@ -47,7 +47,7 @@ ohprl_test(engine_pipeline_test
 ohprl_test(engine_nn_test
   SOURCES engine/nn/layers_gradient_test.cc engine/nn/gemm_test.cc engine/nn/conv_gradient_test.cc
           engine/nn/gemm_backend_test.cc engine/nn/optimizer_test.cc engine/nn/safetensors_test.cc
-          engine/nn/conv_encoder_test.cc engine/nn/grid_means_test.cc
+          engine/nn/conv_encoder_test.cc engine/nn/grid_means_test.cc engine/nn/bf16_products_test.cc
   LIBS ohprl_nn)
 
 ohprl_test(systems_learn_test

@@ -26,11 +26,12 @@ class CriticEnsemble {
  public:
   CriticEnsemble(Parameters<T>& params, const std::string& name, Eigen::Index observations,
                  Eigen::Index actions, int members, std::vector<Eigen::Index> hidden,
-                 bool layer_norm = true)
+                 bool layer_norm = true, Precision precision = Precision::fp32)
       : observations_(observations), actions_(actions) {
     for (int i = 0; i < members; ++i) {
-      members_.emplace_back(params, name + ".q" + std::to_string(i),
-                            MlpShape{observations + actions, hidden, 1, layer_norm});
+      members_.emplace_back(
+          params, name + ".q" + std::to_string(i),
+          MlpShape{observations + actions, hidden, 1, layer_norm, Activation::tanh, precision});
     }
   }
 

@@ -18,8 +18,12 @@ template <class T>
 class Gate {
  public:
   Gate(Parameters<T>& params, const std::string& name, Eigen::Index observations,
-       std::vector<Eigen::Index> hidden, bool layer_norm = true)
-      : mlp_(params, name, MlpShape{observations, std::move(hidden), 1, layer_norm}) {}
+       std::vector<Eigen::Index> hidden, bool layer_norm = true,
+       Precision precision = Precision::fp32)
+      : mlp_(
+            params, name,
+            MlpShape{observations, std::move(hidden), 1, layer_norm, Activation::tanh, precision}) {
+  }
 
   void initialize(Parameters<T>& params, RandomStream& rng) const { mlp_.initialize(params, rng); }
 

@@ -47,9 +47,19 @@ void blas_gemv(int trans, int m, int n, double alpha, const double* a, int lda, 
 
 }  // namespace
 
+const char* precision_name(Precision precision) {
+  return precision == Precision::bf16 ? "bf16" : "fp32";
+}
+
+Precision parse_precision(const std::string& name, const std::string& source) {
+  if (name == "fp32") return Precision::fp32;
+  if (name == "bf16") return Precision::bf16;
+  throw std::invalid_argument(source + ": no precision '" + name + "' (fp32 or bf16)");
+}
+
 template <class T>
 void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatrixRef<T>& b, T beta,
-          MatrixRef<T> c) {
+          MatrixRef<T> c, Precision precision) {
   const Eigen::Index m = op_a == Op::none ? a.rows() : a.cols();
   const Eigen::Index k = op_a == Op::none ? a.cols() : a.rows();
   const Eigen::Index kb = op_b == Op::none ? b.rows() : b.cols();
@@ -60,8 +70,13 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
                                 ") into (" + std::to_string(c.rows()) + "x" +
                                 std::to_string(c.cols()) + ")");
   }
+  if constexpr (!std::is_same_v<T, float>) {
+    if (precision != Precision::fp32) {
+      throw std::logic_error("gemm: bf16 products are single precision only");
+    }
+  }
   if (active_recorder != nullptr) {
-    active_recorder->add({op_a, op_b, m, n, k, sizeof(T) == sizeof(float)});
+    active_recorder->add({op_a, op_b, m, n, k, sizeof(T) == sizeof(float), precision});
   }
   if (m == 0 || n == 0) return;
   if (k == 0) {  // BLAS leaves C alone when k is 0; the product is zero
@@ -95,6 +110,13 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
   // matrix-vector products stay on OpenBLAS's gemv above (batch-1 inference: 3 us against
   // oneDNN's 11, learner_bench)
   if constexpr (std::is_same_v<T, float>) {
+    if (precision == Precision::bf16) {
+      onednn_bf16_gemm(
+          op_a == Op::none ? 'N' : 'T', op_b == Op::none ? 'N' : 'T', static_cast<int>(m),
+          static_cast<int>(n), static_cast<int>(k), alpha, a.data(), ld(a.outerStride(), a.rows()),
+          b.data(), ld(b.outerStride(), b.rows()), beta, c.data(), ld(c.outerStride(), c.rows()));
+      return;
+    }
     if (gemm_backend() == GemmBackend::onednn) {
       onednn_sgemm(op_a == Op::none ? 'N' : 'T', op_b == Op::none ? 'N' : 'T', static_cast<int>(m),
                    static_cast<int>(n), static_cast<int>(k), alpha, a.data(),
@@ -110,9 +132,9 @@ void gemm(Op op_a, Op op_b, T alpha, const ConstMatrixRef<T>& a, const ConstMatr
 }
 
 template void gemm<float>(Op, Op, float, const ConstMatrixRef<float>&, const ConstMatrixRef<float>&,
-                          float, MatrixRef<float>);
+                          float, MatrixRef<float>, Precision);
 template void gemm<double>(Op, Op, double, const ConstMatrixRef<double>&,
-                           const ConstMatrixRef<double>&, double, MatrixRef<double>);
+                           const ConstMatrixRef<double>&, double, MatrixRef<double>, Precision);
 
 GemmRecorder::GemmRecorder() : previous_(active_recorder) {
   active_recorder = this;
@@ -144,7 +166,7 @@ void GemmReplay::run() {
     const GemmShape& s = shapes_[i];
     Operands& o = operands_[i];
     if (s.single_precision) {
-      gemm<float>(s.op_a, s.op_b, 1.0f, o.a, o.b, 0.0f, o.c);
+      gemm<float>(s.op_a, s.op_b, 1.0f, o.a, o.b, 0.0f, o.c, s.precision);
     } else {
       gemm<double>(s.op_a, s.op_b, 1.0, o.ad, o.bd, 0.0, o.cd);
     }

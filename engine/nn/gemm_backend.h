@@ -34,4 +34,19 @@ void set_gemm_backend(GemmBackend backend);
 void onednn_sgemm(char trans_a, char trans_b, int m, int n, int k, float alpha, const float* a,
                   int lda, const float* b, int ldb, float beta, float* c, int ldc);
 
+/// Whether bf16 products can run here: a build with oneDNN on a CPU with AVX-512 BF16, and
+/// OHPRL_BF16 not set to "off" in the environment (which makes bf16 refused, as on a CPU without).
+[[nodiscard]] bool bf16_products_available();
+
+/// Throws std::invalid_argument naming `who` (the setting that asked) and saying what is
+/// missing when bf16 products cannot run here (no silent slow emulation).
+void require_bf16_products(const std::string& who);
+
+/// c = alpha op(a) op(b) + beta c with a and b rounded to bf16 (to nearest, ties to even) and
+/// fp32 accumulation, through oneDNN's matmul, on the calling thread only; the operands as
+/// onednn_sgemm's. The primitives are made once per shape and thread, the bf16 copies live in
+/// the thread's scratch. Requires bf16_products_available().
+void onednn_bf16_gemm(char trans_a, char trans_b, int m, int n, int k, float alpha, const float* a,
+                      int lda, const float* b, int ldb, float beta, float* c, int ldc);
+
 }  // namespace ohprl::nn

@@ -32,6 +32,7 @@ struct MlpShape {
   Eigen::Index outputs = 1;
   bool layer_norm = true;
   Activation activation = Activation::tanh;
+  Precision precision = Precision::fp32;  // of its single-precision matrix products (gemm.h)
 };
 
 template <class T>
@@ -106,12 +107,14 @@ class Mlp {
       const Layer& l = layers_[i];
       auto& h = tape.hidden[i];
       h.output.resize(shape_.hidden[i], batch);
-      gemm<T>(Op::none, Op::none, T(1), params.value(l.weight), *in, T(0), h.output);
+      gemm<T>(Op::none, Op::none, T(1), params.value(l.weight), *in, T(0), h.output,
+              shape_.precision);
       bias_normalize_activate(params, l, h);
       in = &h.output;
     }
     tape.output.resize(shape_.outputs, batch);
-    gemm<T>(Op::none, Op::none, T(1), params.value(out_weight_), *in, T(0), tape.output);
+    gemm<T>(Op::none, Op::none, T(1), params.value(out_weight_), *in, T(0), tape.output,
+            shape_.precision);
     tape.output.colwise() += params.value(out_bias_).col(0);
   }
 
@@ -145,7 +148,7 @@ class Mlp {
       const Matrix<T>& input = k == 0 ? tape.input : tape.hidden[k - 1].output;
       if (sink != nullptr) {
         MatrixMap<T> weight_grad = gradient_of(params, sink, l.weight);
-        gemm<T>(Op::none, Op::transpose, T(1), *d, input, T(1), weight_grad);
+        gemm<T>(Op::none, Op::transpose, T(1), *d, input, T(1), weight_grad, shape_.precision);
       }
       if (k > 0) {
         input_gradient(params, l.weight, *d, *below);
@@ -321,16 +324,16 @@ class Mlp {
   void accumulate(const Parameters<T>& params, T* sink, std::size_t weight, std::size_t bias,
                   const Matrix<T>& d, const Matrix<T>& input) const {
     MatrixMap<T> weight_grad = gradient_of(params, sink, weight);
-    gemm<T>(Op::none, Op::transpose, T(1), d, input, T(1), weight_grad);
+    gemm<T>(Op::none, Op::transpose, T(1), d, input, T(1), weight_grad, shape_.precision);
     gradient_of(params, sink, bias) += d.rowwise().sum();
   }
 
   // out = W^T d
-  static void input_gradient(const Parameters<T>& params, std::size_t weight, const Matrix<T>& d,
-                             Matrix<T>& out) {
+  void input_gradient(const Parameters<T>& params, std::size_t weight, const Matrix<T>& d,
+                      Matrix<T>& out) const {
     const ConstMatrixMap<T> w = params.value(weight);
     out.resize(w.cols(), d.cols());
-    gemm<T>(Op::transpose, Op::none, T(1), w, d, T(0), out);
+    gemm<T>(Op::transpose, Op::none, T(1), w, d, T(0), out, shape_.precision);
   }
 
   MlpShape shape_;

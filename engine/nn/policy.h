@@ -31,9 +31,12 @@ class TanhGaussianPolicy {
   static constexpr double kMaxSigma = 5.0;
 
   TanhGaussianPolicy(Parameters<T>& params, const std::string& name, Eigen::Index observations,
-                     Eigen::Index actions, std::vector<Eigen::Index> hidden, bool layer_norm = true)
+                     Eigen::Index actions, std::vector<Eigen::Index> hidden, bool layer_norm = true,
+                     Precision precision = Precision::fp32)
       : actions_(actions),
-        trunk_(params, name, MlpShape{observations, std::move(hidden), 2 * actions, layer_norm}) {}
+        trunk_(params, name,
+               MlpShape{observations, std::move(hidden), 2 * actions, layer_norm, Activation::tanh,
+                        precision}) {}
 
   [[nodiscard]] Eigen::Index actions() const noexcept { return actions_; }
   [[nodiscard]] Eigen::Index observations() const noexcept { return trunk_.shape().inputs; }

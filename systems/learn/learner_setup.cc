@@ -5,6 +5,7 @@
 #include "components/arm.h"
 #include "components/operator.h"
 #include "engine/core/system_context.h"
+#include "engine/nn/gemm_backend.h"
 
 namespace ohprl {
 
@@ -13,6 +14,7 @@ LearnerSetup::LearnerSetup(Params params) : params_(std::move(params)) {
   for (std::int64_t width : params_.config.hidden) {
     if (width < 1) throw std::invalid_argument("hidden widths are at least 1");
   }
+  if (params_.config.precision == "bf16") nn::require_bf16_products("precision");
 }
 
 void LearnerSetup::declare_extra(Declaration& d) const {

@@ -41,6 +41,10 @@ class LearnerSetup final
         Spec("every network's gradient scaled to at most this norm before Adam (SiLRI: 40); "
              "0: none")
             .min(0));
+      v("precision", config.precision,
+        Spec("the networks' matrix products: fp32, or bf16 inputs accumulated in fp32 (weights, "
+             "Adam, losses, LayerNorm and every reduction stay fp32; needs AVX-512 BF16)")
+            .one_of({"fp32", "bf16"}));
       v("seed", config.seed, Spec("network initialisation seed"));
       v("batch_blocks", config.batch_blocks,
         Spec("column blocks each batch is cut into, run as parallel jobs; results depend on "

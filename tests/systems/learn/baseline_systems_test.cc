@@ -15,6 +15,7 @@
 #include "components/baselines.h"
 #include "components/operator.h"
 #include "components/replay.h"
+#include "engine/nn/gemm_backend.h"
 #include "engine/pipeline/pipeline.h"
 #include "engine/run/run_loop.h"
 #include "engine/testing/system_harness.h"
@@ -147,15 +148,19 @@ TEST(PvpStar, ItsValueLabelsTouchOnlyTheFirstStepOfEachTakeover) {
 }
 
 // a learner pipeline of the given update systems over hand-filled buffers
-Pipeline learner(const std::string& updates, double online_fraction = 0.5) {
+Pipeline learner(const std::string& updates, double online_fraction = 0.5,
+                 const std::string& precision = "fp32") {
   return load_pipeline_text(
       "run: {entities: 0, ticks: 1, seed: 4}\n"
       "systems:\n"
       "  - {name: learner, type: learner_setup, params: {observation_size: 2, action_size: 1,\n"
-      "     hidden: [16, 16], seed: 2, actor_learning_rate: 0.003}}\n"
-      "  - {name: buffers, type: replay_buffers, params: {observation_size: 2, action_size: 1,\n"
-      "     online_capacity: 400, preference_capacity: 400}}\n"
-      "  - {name: sample, type: replay_sample, params: {batch_size: 32, online_fraction: " +
+      "     hidden: [16, 16], seed: 2, actor_learning_rate: 0.003, precision: " +
+          precision +
+          "}}\n"
+          "  - {name: buffers, type: replay_buffers, params: {observation_size: 2, action_size: "
+          "1,\n"
+          "     online_capacity: 400, preference_capacity: 400}}\n"
+          "  - {name: sample, type: replay_sample, params: {batch_size: 32, online_fraction: " +
           std::to_string(online_fraction) + "}}\n" + updates,
       "learner.yaml", builtin_registry());
 }
@@ -314,6 +319,38 @@ TEST(Silri, ThePretrainingFitsTheActorToDpAndCopiesItsTargetOnlyWhenAsked) {
   const auto [untouched, unchanged] = pretrained(false);
   EXPECT_TRUE(unchanged) << "without pretrain_actor pi_E alone trains";
   EXPECT_GT(std::abs(untouched - 0.6), 0.1) << "the untrained actor is not already there";
+}
+
+TEST(Bf16Learner, RunsTheSameBitsTwiceAndItsLossesFollowFp32) {
+  if (!nn::bf16_products_available()) GTEST_SKIP() << "no bf16 products on this machine";
+  // OHP-RL's critic, gates, guided term and actor step
+  const std::string updates =
+      "  - {name: base, type: base_rl_update}\n"
+      "  - {name: online_gate, type: online_gate_update}\n"
+      "  - {name: preference_gate, type: preference_gate_update}\n"
+      "  - {name: guided, type: gate_guided_actor_update}\n"
+      "  - {name: actor_step, type: actor_step}\n";
+  const Pipeline fp32 = learner(updates), bf16 = learner(updates, 0.5, "bf16");
+  PipelineRun reference(fp32, nullptr), a(bf16, nullptr), b(bf16, nullptr);
+  for (PipelineRun* run : {&reference, &a, &b}) fill(run->world(), 0.1);
+  for (PipelineRun* run : {&reference, &a, &b}) run->run(1);
+  // the first iteration's losses, from the same networks and batches: within a few bf16 units
+  const auto near = [](double x, double ref) { return std::abs(x - ref) <= 0.05 * std::abs(ref); };
+  const World& r = reference.world();
+  const World& h = a.world();
+  EXPECT_TRUE(near(h.resource<CriticNetworks>().loss, r.resource<CriticNetworks>().loss))
+      << h.resource<CriticNetworks>().loss << " vs " << r.resource<CriticNetworks>().loss;
+  EXPECT_NE(h.resource<CriticNetworks>().loss, r.resource<CriticNetworks>().loss)
+      << "the bf16 learner ran in fp32";
+  EXPECT_TRUE(near(h.resource<ActorGradient>().actor_loss, r.resource<ActorGradient>().actor_loss));
+  a.run(30);
+  b.run(30);
+  EXPECT_EQ(a.world().resource<CriticNetworks>().params.values(),
+            b.world().resource<CriticNetworks>().params.values());
+  EXPECT_EQ(a.world().resource<ActorNetwork>().params.values(),
+            b.world().resource<ActorNetwork>().params.values());
+  EXPECT_EQ(a.world().resource<GateNetwork>().params.values(),
+            b.world().resource<GateNetwork>().params.values());
 }
 
 TEST(HilSerl, ATakeoverStepLandsInBothBuffers) {
