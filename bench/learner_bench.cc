@@ -228,6 +228,13 @@ int main(int argc, char** argv) {
   // core while both cores run them (the fair reference for two workers is half of that)
   nn::GemmReplay other(shapes);
   other.run();
+  // the same products in bf16 (each with its conversions), the bf16 learners' yardstick
+  std::vector<nn::GemmShape> bf16_shapes = shapes;
+  for (nn::GemmShape& g : bf16_shapes) {
+    if (g.single_precision) g.precision = nn::Precision::bf16;
+  }
+  nn::GemmReplay replay_bf16(bf16_shapes);
+  if (bf16_1) replay_bf16.run();
   // the same products on every backend the build has (the learners run on the active one)
   const nn::GemmBackend active = nn::gemm_backend();
   const std::vector<nn::GemmBackend> backends = nn::available_gemm_backends();
@@ -240,11 +247,18 @@ int main(int argc, char** argv) {
   nn::MlpTape<float> tape;
   net.policy.mean_action(net.params, one_obs, action, tape);
 
-  std::vector<double> t_serial, t_tbb1, t_tbb2, t_infer, t_pair, t_bf16_1, t_bf16_2;
+  std::vector<double> t_serial, t_tbb1, t_tbb2, t_infer, t_pair, t_bf16_1, t_bf16_2, t_gemm_bf16;
   for (int round = 0; round < kRounds; ++round) {
     t_serial.push_back(seconds([&] { serial.run->run(kStepsPerRound); }) / kStepsPerRound);
     t_tbb1.push_back(seconds([&] { tbb1.run->run(kStepsPerRound); }) / kStepsPerRound);
     t_tbb2.push_back(seconds([&] { tbb2.run->run(kStepsPerRound); }) / kStepsPerRound);
+    if (bf16_1) {
+      const DeferredSignals deferred;
+      t_gemm_bf16.push_back(seconds([&] {
+                              for (int i = 0; i < kStepsPerRound; ++i) replay_bf16.run();
+                            }) /
+                            kStepsPerRound);
+    }
     if (bf16_1) {
       t_bf16_1.push_back(seconds([&] { bf16_1->run->run(kStepsPerRound); }) / kStepsPerRound);
       t_bf16_2.push_back(seconds([&] { bf16_2->run->run(kStepsPerRound); }) / kStepsPerRound);
@@ -313,8 +327,14 @@ int main(int argc, char** argv) {
   row("tbb, 2 workers", tbb2_s);
   const double bf16_1_s = bf16_1 ? median(t_bf16_1) : 0, bf16_2_s = bf16_2 ? median(t_bf16_2) : 0;
   if (bf16_1) {
-    row("bf16, tbb, 1 worker", bf16_1_s);
-    row("bf16, tbb, 2 workers", bf16_2_s);
+    const double gemm_bf16_s = median(t_gemm_bf16);
+    std::printf("%-26s %10.2f %10.1f %14.2f\n", "GEMMs alone, bf16", 1e3 * gemm_bf16_s,
+                flops / gemm_bf16_s / 1e9, 1.0);
+    const auto bf16_row = [&](const char* label, double s) {
+      std::printf("%-26s %10.2f %10.1f %14.2f\n", label, 1e3 * s, flops / s / 1e9, s / gemm_bf16_s);
+    };
+    bf16_row("bf16, tbb, 1 worker", bf16_1_s);
+    bf16_row("bf16, tbb, 2 workers", bf16_2_s);
   } else {
     std::printf("bf16: no bf16 products on this machine (%s)\n",
                 std::getenv("OHPRL_BF16") != nullptr ? "OHPRL_BF16=off" : "no AVX-512 BF16");

@@ -30,9 +30,16 @@ GAMMA, TAU, LR, LAMBDA = 0.97, 0.005, 3e-4, 1.0
 TARGET_ENTROPY = -0.5 * ACT
 
 
+class LayerNorm(nn.LayerNorm):
+    # in fp32 (a no-op without autocast): torch 1.13's CPU autocast leaves layer_norm to its
+    # input's type, and a bf16 input against fp32 weights is refused
+    def forward(self, x):
+        return super().forward(x.float())
+
+
 def mlp(inputs, outputs):
-    return nn.Sequential(nn.Linear(inputs, HIDDEN), nn.LayerNorm(HIDDEN), nn.Tanh(),
-                         nn.Linear(HIDDEN, HIDDEN), nn.LayerNorm(HIDDEN), nn.Tanh(),
+    return nn.Sequential(nn.Linear(inputs, HIDDEN), LayerNorm(HIDDEN), nn.Tanh(),
+                         nn.Linear(HIDDEN, HIDDEN), LayerNorm(HIDDEN), nn.Tanh(),
                          nn.Linear(HIDDEN, outputs))
 
 

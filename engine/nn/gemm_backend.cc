@@ -66,7 +66,7 @@ struct Bf16Products {
   using Key = std::tuple<char, char, int, int, int, int, float, float>;
   struct Product {
     dnnl::matmul matmul;
-    dnnl::memory::desc src, weights, dst;
+    dnnl::memory src, weights, dst;  // made once; each call points them at its data
   };
   dnnl::engine engine{dnnl::engine::kind::cpu, 0};
   dnnl::stream stream{engine};
@@ -75,7 +75,7 @@ struct Bf16Products {
 
   // oneDNN is row-major: the column-major c (m x n) is the row-major c^T = op(b)^T op(a)^T, with
   // op(b)^T the source (n x k) and op(a)^T the weights (k x m), both contiguous copies here
-  const Product& product(char ta, char tb, int m, int n, int k, int ldc, float alpha, float beta) {
+  Product& product(char ta, char tb, int m, int n, int k, int ldc, float alpha, float beta) {
     const Key key{ta, tb, m, n, k, ldc, alpha, beta};
     const auto found = products.find(key);
     if (found != products.end()) return found->second;
@@ -83,9 +83,12 @@ struct Bf16Products {
     using type = dnnl::memory::data_type;
     Product p;
     // a stored m x k (N) or k x m (T), b stored k x n (N) or n x k (T), each contiguous
-    p.weights = dnnl::memory::desc({k, m}, type::bf16, ta == 'N' ? dims{m, 1} : dims{1, k});
-    p.src = dnnl::memory::desc({n, k}, type::bf16, tb == 'N' ? dims{k, 1} : dims{1, n});
-    p.dst = dnnl::memory::desc({n, m}, type::f32, dims{ldc, 1});
+    const dnnl::memory::desc weights({k, m}, type::bf16, ta == 'N' ? dims{m, 1} : dims{1, k});
+    const dnnl::memory::desc src({n, k}, type::bf16, tb == 'N' ? dims{k, 1} : dims{1, n});
+    const dnnl::memory::desc dst({n, m}, type::f32, dims{ldc, 1});
+    p.weights = dnnl::memory(weights, engine, DNNL_MEMORY_NONE);
+    p.src = dnnl::memory(src, engine, DNNL_MEMORY_NONE);
+    p.dst = dnnl::memory(dst, engine, DNNL_MEMORY_NONE);
     dnnl::primitive_attr attr;
     if (alpha != 1.0f) attr.set_output_scales(0, {alpha});
     if (beta != 0.0f) {
@@ -94,7 +97,7 @@ struct Bf16Products {
       attr.set_post_ops(sum);
     }
     p.matmul = dnnl::matmul(
-        dnnl::matmul::primitive_desc(dnnl::matmul::desc(p.src, p.weights, p.dst), attr, engine));
+        dnnl::matmul::primitive_desc(dnnl::matmul::desc(src, weights, dst), attr, engine));
     return products.emplace(key, std::move(p)).first->second;
   }
 };
@@ -225,14 +228,14 @@ void onednn_bf16_gemm(char trans_a, char trans_b, int m, int n, int k, float alp
   static thread_local Bf16Products products;
   copy_bf16(a, trans_a == 'N' ? m : k, trans_a == 'N' ? k : m, lda, products.a);
   copy_bf16(b, trans_b == 'N' ? k : n, trans_b == 'N' ? n : k, ldb, products.b);
-  const Bf16Products::Product& p = products.product(trans_a, trans_b, m, n, k, ldc, alpha, beta);
-  dnnl::memory src(p.src, products.engine, products.b.data());
-  dnnl::memory weights(p.weights, products.engine, products.a.data());
-  dnnl::memory dst(p.dst, products.engine, c);
+  Bf16Products::Product& p = products.product(trans_a, trans_b, m, n, k, ldc, alpha, beta);
+  p.src.set_data_handle(products.b.data());
+  p.weights.set_data_handle(products.a.data());
+  p.dst.set_data_handle(c);
   // no signal handler during the product, as in onednn_sgemm
   const DeferredSignals deferred;
   p.matmul.execute(products.stream,
-                   {{DNNL_ARG_SRC, src}, {DNNL_ARG_WEIGHTS, weights}, {DNNL_ARG_DST, dst}});
+                   {{DNNL_ARG_SRC, p.src}, {DNNL_ARG_WEIGHTS, p.weights}, {DNNL_ARG_DST, p.dst}});
 #else
   (void)trans_a, (void)trans_b, (void)m, (void)n, (void)k, (void)alpha, (void)a, (void)lda;
   (void)b, (void)ldb, (void)beta, (void)c, (void)ldc;

@@ -21,7 +21,7 @@
 namespace ohprl::nn {
 namespace {
 
-constexpr double kBf16Unit = 1.0 / 256;          // 2^-8: bf16's unit roundoff (8-bit mantissa)
+constexpr double kBf16Unit = 1.0 / 256;         // 2^-8: bf16's unit roundoff (8-bit mantissa)
 constexpr double kFp32Unit = 1.0 / 16777216.0;  // 2^-24
 
 // round to nearest, ties to even, on the bits: an implementation apart from the library's
@@ -71,7 +71,7 @@ void reference(const Case& t, const Matrix<float>& a, const Matrix<float>& b,
 }
 
 const Case kCases[] = {
-    {Op::none, Op::none, 256, 128, 256, 1.0f, 0.0f},  // the learner's forward product
+    {Op::none, Op::none, 256, 128, 256, 1.0f, 0.0f},      // the learner's forward product
     {Op::none, Op::transpose, 256, 39, 128, 1.0f, 1.0f},  // a weight gradient, accumulated
     {Op::transpose, Op::none, 39, 128, 256, 1.0f, 0.0f},  // an input gradient
     {Op::transpose, Op::transpose, 17, 33, 65, 0.5f, -2.0f},
@@ -81,10 +81,10 @@ TEST(Bf16Products, AreTheFp32AccumulatedProductsOfTheInputsRoundedToBf16) {
   if (!bf16_products_available()) GTEST_SKIP() << "no bf16 products on this machine";
   RandomStream rng(3);
   for (const Case& t : kCases) {
-    const Matrix<float> a = t.op_a == Op::none ? random_matrix(rng, t.m, t.k)
-                                               : random_matrix(rng, t.k, t.m);
-    const Matrix<float> b = t.op_b == Op::none ? random_matrix(rng, t.k, t.n)
-                                               : random_matrix(rng, t.n, t.k);
+    const Matrix<float> a =
+        t.op_a == Op::none ? random_matrix(rng, t.m, t.k) : random_matrix(rng, t.k, t.m);
+    const Matrix<float> b =
+        t.op_b == Op::none ? random_matrix(rng, t.k, t.n) : random_matrix(rng, t.n, t.k);
     const Matrix<float> c0 = random_matrix(rng, t.m, t.n);
     Matrix<float> c = c0;
     gemm<float>(t.op_a, t.op_b, t.alpha, a, b, t.beta, c, Precision::bf16);
@@ -104,22 +104,22 @@ TEST(Bf16Products, StayWithinTheBoundOfBf16sMantissaAgainstTheFp32Product) {
   if (!bf16_products_available()) GTEST_SKIP() << "no bf16 products on this machine";
   RandomStream rng(4);
   for (const Case& t : kCases) {
-    const Matrix<float> a = t.op_a == Op::none ? random_matrix(rng, t.m, t.k)
-                                               : random_matrix(rng, t.k, t.m);
-    const Matrix<float> b = t.op_b == Op::none ? random_matrix(rng, t.k, t.n)
-                                               : random_matrix(rng, t.n, t.k);
+    const Matrix<float> a =
+        t.op_a == Op::none ? random_matrix(rng, t.m, t.k) : random_matrix(rng, t.k, t.m);
+    const Matrix<float> b =
+        t.op_b == Op::none ? random_matrix(rng, t.k, t.n) : random_matrix(rng, t.n, t.k);
     const Matrix<float> c0 = random_matrix(rng, t.m, t.n);
     Matrix<float> c = c0;
     gemm<float>(t.op_a, t.op_b, t.alpha, a, b, t.beta, c, Precision::bf16);
     Eigen::MatrixXd exact, scale;
-    reference(t, a, b, c0, [](float x) { return double(x); }, exact, scale);
+    reference(
+        t, a, b, c0, [](float x) { return double(x); }, exact, scale);
     // each input off by at most u = 2^-8 relative, so each term by 2u + u^2; then fp32's sums
     double worst = 0;
     for (Eigen::Index i = 0; i < c.size(); ++i) {
       const double error = std::abs(double(c.data()[i]) - exact.data()[i]);
       const double bound =
-          (2 * kBf16Unit + kBf16Unit * kBf16Unit + (double(t.k) + 3) * kFp32Unit) *
-          scale.data()[i];
+          (2 * kBf16Unit + kBf16Unit * kBf16Unit + (double(t.k) + 3) * kFp32Unit) * scale.data()[i];
       ASSERT_LE(error, bound) << "m " << t.m << " n " << t.n << " k " << t.k << " element " << i;
       worst = std::max(worst, error / scale.data()[i]);
     }
