@@ -39,6 +39,8 @@ struct ExpertMemory {
   // the wrong strategy's own stage (an expert that gives one: ReferenceAction::wrong)
   int wrong_phase = 0;
   int wrong_steps_in_phase = 0;
+  // which of the task's valid strategies this episode follows (an expert that has several)
+  int strategy = 0;
 };
 
 }  // namespace ohprl

@@ -122,7 +122,14 @@ ArmAction act_shifted(const MoveSandbagExpert::Params& p, const mjModel* m, cons
 ArmAction MoveSandbagExpert::act(const Params& p, const mjModel* m, const mjData* d,
                                  const task::SandbagIndex& bag, const TcpState& tcp,
                                  ExpertMemory& memory) {
-  return act_shifted(p, m, d, bag, tcp, memory, {0.0, 0.0}, {0.0, 0.0});
+  if (memory.strategy == 0) return act_shifted(p, m, d, bag, tcp, memory, {0.0, 0.0}, {0.0, 0.0});
+  // toward one end of the bag (along its long axis, its body x) and one side of the bin (its
+  // y: the bag lies along the bin's x after the carry's turn, with room across it)
+  const double side = memory.strategy == 1 ? 1.0 : -1.0;
+  const double yaw = task::yaw_of(d, bag.bag.body);
+  const std::array<double, 2> grasp = {side * p.strategy_grasp_shift * std::cos(yaw),
+                                       side * p.strategy_grasp_shift * std::sin(yaw)};
+  return act_shifted(p, m, d, bag, tcp, memory, grasp, {0.0, side * p.strategy_place_shift});
 }
 
 ArmAction MoveSandbagExpert::act_wrong(const Params& p, const mjModel* m, const mjData* d,
@@ -153,7 +160,13 @@ void MoveSandbagExpert::run(SystemContext& context, const View& data) const {
   const auto clocks = data.get<EpisodeClock>();
   const auto memories = data.get<ExpertMemory>();
   context.for_each_entity([&](Entity e) {
-    if (clocks[e].step == 0) memories[e] = ExpertMemory{};  // a new episode
+    if (clocks[e].step == 0) {  // a new episode, and with several strategies its own
+      memories[e] = ExpertMemory{};
+      if (params_.strategies > 1) {
+        memories[e].strategy =
+            static_cast<int>(context.rng(e).below(static_cast<std::uint64_t>(params_.strategies)));
+      }
+    }
     const mjData* d = states[e].data.get();
     // what a person sees of the task: how far (across the table) the bag still is from the bin
     const mjtNum* at = d->xpos + 3 * bag.bag.body;

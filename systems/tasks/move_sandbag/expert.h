@@ -10,6 +10,11 @@
 // beside it (across the fingers, where they close on the table), a held one is released
 // wrong_release_short short of the bin, toward where it came from (a person misjudging depth
 // from the side).
+// With strategies > 1 each episode follows one of up to three valid strategies, drawn at its
+// start (a person grasps and places a little differently each time): the grasp at the bag's
+// middle and the release over the bin's centre, or the grasp strategy_grasp_shift toward one
+// end of the bag with the release strategy_place_shift toward one side of the bin, or the
+// other end and side.
 #pragma once
 
 #include <string>
@@ -40,6 +45,9 @@ class MoveSandbagExpert final
     double gain = 0.6;
     double wrong_grasp_offset = 0.045;
     double wrong_release_short = 0.12;
+    std::int64_t strategies = 1;
+    double strategy_grasp_shift = 0.025;
+    double strategy_place_shift = 0.04;
     std::string output = "policy";
     template <class V>
     void visit(V& v) {
@@ -54,6 +62,13 @@ class MoveSandbagExpert final
         Spec("reference: the wrong correction grasps this far beside the bag, m").above(0));
       v("wrong_release_short", wrong_release_short,
         Spec("reference: the wrong correction releases this far short of the bin, m").above(0));
+      v("strategies", strategies,
+        Spec("valid strategies, one drawn per episode (1: the middle of the bag and the bin)")
+            .range(1, 3));
+      v("strategy_grasp_shift", strategy_grasp_shift,
+        Spec("strategies 2 and 3 grasp this far toward one end of the bag, m").range(0, 0.04));
+      v("strategy_place_shift", strategy_place_shift,
+        Spec("and release this far toward one side of the bin, m").range(0, 0.06));
       v("output", output,
         Spec("policy: the pipeline's PolicyAction; reference: ReferenceAction, "
              "the simulated operator's corrections")

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "systems/tasks/move_sandbag/expert.h"
 #include "systems/tasks/move_sandbag/judge.h"
@@ -250,6 +252,44 @@ TEST(MoveSandbag, TheExpertGraspsCarriesAndPlacesTheBag) {
   const auto& log = run.world().resource<EpisodeLog>().records;
   ASSERT_GE(log.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_TRUE(log[i].success) << to_string(log[i].event);
+}
+
+TEST(MoveSandbag, EachOfTheExpertsStrategiesPlacesTheBagWhereItSays) {
+  // three strategies, one per episode: where each leaves the bag in the bin, across it
+  const Pipeline p = task_pipeline("move_sandbag", "run: {episodes: 9}\n",
+                                   {parse_override("policies.expert.params.strategies=3")});
+  PipelineRun run(p, nullptr);
+  const mjModel* m = run.world().resource<MujocoScene>().model.get();
+  const task::SandbagIndex bag = task::index_sandbag(m);
+  std::map<int, std::vector<double>> across;  // strategy -> the bag's y in the bin, per episode
+  std::size_t seen = 0;
+  int strategy = 0;
+  run.run(2000, [&](std::uint64_t) {
+    const auto& log = run.world().resource<EpisodeLog>().records;
+    if (log.size() > seen) {  // an episode ended this tick: where its bag lies
+      ++seen;
+      EXPECT_TRUE(log.back().success)
+          << "strategy " << strategy << ": " << to_string(log.back().event);
+    }
+    strategy = run.world().components<ExpertMemory>()[0].strategy;
+    const mjData* d = run.world().components<SimState>()[0].data.get();
+    if (task::over_bin(d, bag, 0.0) && !task::bag_grasped(m, d, bag)) {
+      across[strategy].push_back(d->xpos[3 * bag.bag.body + 1] -
+                                 d->mocap_pos[3 * bag.bin_mocap + 1]);
+    }
+    return seen < 9;
+  });
+  ASSERT_EQ(seen, 9u);
+  ASSERT_EQ(across.size(), 3u) << "nine episodes drew fewer than three strategies";
+  const auto mean = [](const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return sum / static_cast<double>(v.size());
+  };
+  // 0: the bin's middle; 1 and 2: 4 cm to either side of it
+  EXPECT_NEAR(mean(across[0]), 0.0, 0.02);
+  EXPECT_GT(mean(across[1]) - mean(across[0]), 0.025);
+  EXPECT_LT(mean(across[2]) - mean(across[0]), -0.025);
 }
 
 }  // namespace
