@@ -13,6 +13,7 @@ add_library(ohprl_sessions
   experiment_local.cc
   experiment_slurm.cc
   experiment_results.cc
+  figure_style.cc
   inspection.cc
   learner_outputs.cc
   metrics_file.cc

@@ -8,6 +8,7 @@
 #include "engine/plot/line_plot.h"
 #include "sessions/experiment_cell.h"
 #include "sessions/experiment_results.h"
+#include "sessions/figure_style.h"
 #include "sessions/metrics_file.h"
 
 namespace ohprl::sessions {
@@ -72,6 +73,7 @@ std::vector<std::string> write_curves(const Experiment& experiment, const std::s
   for (const std::string& task : spec.tasks) {
     std::vector<PlotSeries> success, intervention, length;
     std::vector<PlotBand> success_band, intervention_band, length_band;
+    std::vector<int> arms_of_colour(kPlotColours, 0);  // a method's arms apart by their dash
     for (const ExperimentArm& arm : experiment.arms) {
       std::vector<SeedCurves> seeds;
       for (const ExperimentCell& cell : experiment.cells) {
@@ -80,9 +82,11 @@ std::vector<std::string> write_curves(const Experiment& experiment, const std::s
         seeds.push_back(seed_curves(cell_directory(out, cell) + "/train/metrics.csv", grid));
       }
       if (seeds.empty()) continue;
-      const std::string label = arm.label + " (" + std::to_string(seeds.size()) +
-                                (seeds.size() == 1 ? " seed)" : " seeds, 95% band)");
-      PlotSeries s{label, {}, {}}, v{label, {}, {}}, l{label, {}, {}};
+      const std::string label = arm.label + " (" + std::to_string(seeds.size()) + ")";
+      const int colour = method_colour(arm.method);
+      const int dash = arms_of_colour[static_cast<std::size_t>(colour)]++ % 5;
+      PlotSeries s{label, {}, {}, colour, dash}, v{label, {}, {}, colour, dash},
+          l{label, {}, {}, colour, dash};
       PlotBand sb, vb, lb;
       for (std::size_t i = 0; i < grid.size(); ++i) {
         // mean and band over the seeds that have an episode by then
@@ -111,26 +115,31 @@ std::vector<std::string> write_curves(const Experiment& experiment, const std::s
       length_band.push_back(std::move(lb));
     }
     if (success.empty()) continue;
-    const auto plot = [&](const std::string& what, const std::string& y_label,
-                          const std::vector<PlotSeries>& series, const std::vector<PlotBand>& bands,
-                          bool unit) {
+    const auto plot = [&](const std::string& file, const std::string& what,
+                          const std::string& y_label, const std::vector<PlotSeries>& series,
+                          const std::vector<PlotBand>& bands, bool unit) {
       PlotSpec p;
-      p.title = task;  // the legend shares the top line: each label says its band
+      p.title = task_title(task) + ": " + what +
+                " (mean over the (n) training seeds, 95% bootstrap band)";
+      p.width = 1000;
       p.height = 560;
-      p.x_label = "training steps";
+      p.x_label = "training steps (environment steps)";
       p.y_label = y_label;
       if (unit) {
         p.y_min = 0.0;
         p.y_max = 1.0;
       }
-      const std::string path = out + "/curves_" + task + "_" + what + ".png";
+      const std::string path = out + "/curves_" + task + "_" + file + ".png";
       write_line_plot(path, p, series, bands);
       written.push_back(path);
     };
-    plot("success", "success rate (last 20 episodes)", success, success_band, true);
-    plot("intervention", "intervention rate (EMA 0.1 per episode)", intervention, intervention_band,
-         true);
-    plot("length", "episode length (steps)", length, length_band, false);
+    // the paper's Figs. 3-5: its metrics' names, with what each measures here
+    plot("success", "Success Rate", "success rate (share of the last 20 training episodes)",
+         success, success_band, true);
+    plot("intervention", "Intervention Rate",
+         "intervention rate (share of an episode's steps taken over, EMA 0.1)", intervention,
+         intervention_band, true);
+    plot("length", "Episode Length", "episode length (control steps)", length, length_band, false);
   }
   return written;
 }

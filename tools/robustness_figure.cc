@@ -22,6 +22,7 @@
 
 #include "engine/plot/line_plot.h"
 #include "sessions/experiment_results.h"
+#include "sessions/figure_style.h"
 
 namespace {
 
@@ -142,7 +143,7 @@ int main(int argc, char** argv) {
     std::vector<ohprl::PlotBand> bands;
     for (const std::string& m : methods) {
       md << "| " << m << " |";
-      ohprl::PlotSeries s{m, {}, {}};
+      ohprl::PlotSeries s{m, {}, {}, ohprl::sessions::method_colour(m), 0};
       ohprl::PlotBand b;
       for (const std::string& v : variants) {
         const auto it = cells[m].find(v);
@@ -165,7 +166,7 @@ int main(int argc, char** argv) {
       bands.push_back(b);
     }
     // the operator's own level, for reading the lines against: imitation should fall along it
-    ohprl::PlotSeries own{"the operator alone (x = y)", {}, {}};
+    ohprl::PlotSeries own{"the operator alone (x = y)", {}, {}, ohprl::kPlotColours - 1, 1};
     for (const std::string& v : variants) {
       own.x.push_back(100 * quality[v]);
       own.y.push_back(100 * quality[v]);
@@ -175,7 +176,8 @@ int main(int argc, char** argv) {
           "[95% Wilson over the pooled episodes] (seeds done).\n";
     ohprl::write_line_plot(
         out + "/robustness.png",
-        {"Evaluation success against the operator's own success (" + task + ")",
+        {ohprl::sessions::task_title(task) +
+             ": success against the operator's own (95% band over seeds)",
          "operator alone: success (%)", "policy alone: success (%)", 0.0, 100.0, 900, 540},
         series, bands);
 
@@ -185,8 +187,8 @@ int main(int argc, char** argv) {
             "|\n|---|---|---|---|---|---|---|\n";
     std::vector<ohprl::PlotSeries> kinds;
     for (const std::string& m : methods) {
-      ohprl::PlotSeries clean{m + ": clean", {}, {}};
-      ohprl::PlotSeries wrong{m + ": wrong strategy", {}, {}};
+      ohprl::PlotSeries clean{m + ": clean", {}, {}, ohprl::sessions::method_colour(m), 0};
+      ohprl::PlotSeries wrong{m + ": wrong strategy", {}, {}, ohprl::sessions::method_colour(m), 1};
       for (const std::string& v : variants) {
         const auto it = cells[m].find(v);
         if (it == cells[m].end()) continue;
@@ -244,8 +246,8 @@ int main(int argc, char** argv) {
     if (!kinds.empty()) {
       ohprl::write_line_plot(
           out + "/beta_by_kind.png",
-          {"The gate by kind of correction (" + task + ")", "operator alone: success (%)",
-           "beta (last third of training)", 0.0, 1.0, 900, 540},
+          {ohprl::sessions::task_title(task) + ": the gate by kind of correction",
+           "operator alone: success (%)", "beta (last third of training)", 0.0, 1.0, 900, 540},
           kinds);
     }
     std::ofstream(out + "/robustness.md") << md.str() << beta.str();

@@ -43,6 +43,45 @@ int text_width(const std::string& s, double scale = 0.45) {
   return cv::getTextSize(s, kFont, scale, 1, &baseline).width;
 }
 
+cv::Scalar colour_of(const std::vector<PlotSeries>& series, std::size_t k) {
+  const int index = series[k].colour >= 0 ? series[k].colour : static_cast<int>(k);
+  return kPalette[index % kPlotColours];
+}
+
+// a polyline drawn in on/off pieces along its length: dashed (1), dotted (2), dash-dot (3),
+// long dashes (4)
+void draw_line(cv::Mat& image, const std::vector<cv::Point>& points, const cv::Scalar& colour,
+               int dash) {
+  if (dash <= 0) {
+    cv::polylines(image, points, false, colour, 2, cv::LINE_AA);
+    return;
+  }
+  static const std::vector<double> patterns[] = {{10, 6}, {2, 5}, {10, 5, 2, 5}, {20, 5}};
+  const std::vector<double>& pattern = patterns[(dash - 1) % 4];
+  std::size_t piece = 0;
+  double left = pattern[0];  // of the current piece
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    cv::Point2d from = points[i - 1];
+    const cv::Point2d to = points[i];
+    double length = std::hypot(to.x - from.x, to.y - from.y);
+    while (length > 1e-9) {
+      const double step = std::min(left, length);
+      const cv::Point2d until = from + (to - from) * (step / length);
+      if (piece % 2 == 0) {
+        cv::line(image, cv::Point(cvRound(from.x), cvRound(from.y)),
+                 cv::Point(cvRound(until.x), cvRound(until.y)), colour, 2, cv::LINE_AA);
+      }
+      from = until;
+      length -= step;
+      left -= step;
+      if (left <= 1e-9) {
+        piece = (piece + 1) % pattern.size();
+        left = pattern[piece];
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<double> nice_ticks(double lo, double hi, int target) {
@@ -102,9 +141,16 @@ void write_line_plot(const std::string& path, const PlotSpec& spec,
   if (!spec.y_max) y_hi += pad;
 
   cv::Mat image(spec.height, spec.width, CV_8UC3, cv::Scalar(255, 255, 255));
-  const int legend_rows = static_cast<int>(series.size());
-  const int left = 70, right = spec.width - 20, bottom = spec.height - 50;
-  const int top = 50 + 16 * std::max(0, legend_rows - 2);
+  // the legend: one or two rows above the frame, or columns to its right
+  constexpr int kRow = 16, kSwatch = 24;
+  const int left = 70, bottom = spec.height - 50, top = 50;
+  const bool legend_beside = series.size() > 2;
+  int widest = 0;
+  for (const PlotSeries& s : series) widest = std::max(widest, text_width(s.label));
+  const int rows_that_fit = std::max(1, (bottom - top) / kRow + 1);
+  const int columns = legend_beside && static_cast<int>(series.size()) > rows_that_fit ? 2 : 1;
+  const int legend_width = legend_beside ? columns * (kSwatch + widest + 12) + 10 : 0;
+  const int right = std::max(left + 100, spec.width - 20 - legend_width);
   auto px = [&](double x) {
     return left + static_cast<int>(std::lround((x - x_lo) / (x_hi - x_lo) * (right - left)));
   };
@@ -145,13 +191,13 @@ void write_line_plot(const std::string& path, const PlotSpec& spec,
     std::vector<cv::Point> outline(upper.begin(), upper.end());
     outline.insert(outline.end(), lower.rbegin(), lower.rend());
     cv::Mat overlay = plot_area.clone();
-    cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{outline},
-                 kPalette[k % (sizeof kPalette / sizeof kPalette[0])], cv::LINE_AA);
+    cv::fillPoly(overlay, std::vector<std::vector<cv::Point>>{outline}, colour_of(series, k),
+                 cv::LINE_AA);
     cv::addWeighted(overlay, 0.2, plot_area, 0.8, 0.0, plot_area);
   }
   for (std::size_t k = 0; k < series.size(); ++k) {
     const PlotSeries& s = series[k];
-    const cv::Scalar colour = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+    const cv::Scalar colour = colour_of(series, k);
     std::vector<cv::Point> points;
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
@@ -159,15 +205,18 @@ void write_line_plot(const std::string& path, const PlotSpec& spec,
       }
     }
     if (points.size() == 1) cv::circle(plot_area, points[0], 3, colour, cv::FILLED, cv::LINE_AA);
-    if (points.size() > 1) cv::polylines(plot_area, points, false, colour, 2, cv::LINE_AA);
+    if (points.size() > 1) draw_line(plot_area, points, colour, s.dash);
   }
-  // legend above the frame, right-aligned, one row per series, so it never hides data
+  // the legend outside the frame, so it never hides data
+  const int per_column = (static_cast<int>(series.size()) + columns - 1) / columns;
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const cv::Scalar colour = kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
-    const int y = 22 + 16 * static_cast<int>(k);
-    const int x = right - text_width(series[k].label) - 24;
-    cv::line(image, {x, y - 4}, {x + 18, y - 4}, colour, 2, cv::LINE_AA);
-    text(image, series[k].label, {x + 24, y});
+    const int row = legend_beside ? static_cast<int>(k) % per_column : static_cast<int>(k);
+    const int column = legend_beside ? static_cast<int>(k) / per_column : 0;
+    const int y = legend_beside ? top + 10 + kRow * row : 22 + kRow * row;
+    const int x = legend_beside ? right + 16 + column * (kSwatch + widest + 12)
+                                : right - text_width(series[k].label) - kSwatch;
+    draw_line(image, {{x, y - 4}, {x + 18, y - 4}}, colour_of(series, k), series[k].dash);
+    text(image, series[k].label, {x + kSwatch, y});
   }
 
   std::vector<unsigned char> png;

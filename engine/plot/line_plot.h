@@ -11,7 +11,13 @@ struct PlotSeries {
   std::string label;
   std::vector<double> x;
   std::vector<double> y;
+  int colour =
+      -1;  // an index into the palette (a method's own, the same in every figure); -1: by position
+  int dash = 0;  // 0 solid, 1 dashed, 2 dotted, 3 dash-dot, 4 long dashes (variants apart)
 };
+
+/// The palette's size: colour indices are taken modulo it.
+inline constexpr int kPlotColours = 10;
 
 struct PlotSpec {
   std::string title;
@@ -30,7 +36,9 @@ struct PlotBand {
   std::vector<double> high;
 };
 
-/// Renders the series and writes the PNG atomically. Throws RuntimeError on failure.
+/// Renders the series and writes the PNG atomically. Throws RuntimeError on failure. The legend
+/// never covers data: with one or two series it sits above the frame, with more in a column to
+/// the frame's right (two columns when one would not fit), the frame narrowed to make room.
 void write_line_plot(const std::string& path, const PlotSpec& spec,
                      const std::vector<PlotSeries>& series);
 /// The same with bands (bands[k] belongs to series[k]; fewer bands than series is fine).

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "sessions/experiment.h"
 #include "sessions/experiment_cell.h"
 #include "sessions/experiment_results.h"
+#include "sessions/figure_style.h"
 #include "tests/support/shell_command.h"
 
 namespace ohprl::testing {
@@ -138,6 +140,19 @@ TEST_F(Experiments, VariantsAreAnotherAxisWithTheirOwnLinesAndRows) {
             std::string::npos);
   EXPECT_NE(error_of(base + "variants: [{name: a}, {name: a}]\n").find("listed twice"),
             std::string::npos);
+}
+
+TEST(FigureStyle, EachMethodKeepsOneColourAndItsSharedFormTheSame) {
+  std::set<int> colours;
+  for (const char* m : {"ohp_rl", "hil_serl", "silri", "hg_dagger", "haco", "pvp_star",
+                        "ohp_rl_fixed_beta", "ohp_rl_off_target", "ohp_rl_without_rl"}) {
+    colours.insert(sessions::method_colour(m));
+  }
+  EXPECT_EQ(colours.size(), 9u) << "two of the paper's nine methods share a colour";
+  EXPECT_EQ(sessions::method_colour("ohp_rl"), 0);  // the first: tab10's blue
+  EXPECT_EQ(sessions::method_colour("hil_serl_shared"), sessions::method_colour("hil_serl"));
+  EXPECT_EQ(sessions::method_colour("my_method"), sessions::method_colour("my_method"));
+  EXPECT_EQ(sessions::task_title("move_sandbag"), "Move Sand Bag");
 }
 
 TEST(ExperimentIntervals, WilsonAndBootstrapGiveTheTextbookBounds) {

@@ -110,6 +110,62 @@ TEST(LinePlot, ABandShadesBetweenItsLowAndHighUnderTheLine) {
   EXPECT_EQ(at(0.1)[0], 255);
 }
 
+int pixels_of(const cv::Mat& image, cv::Vec3b bgr, int x_from, int x_to) {
+  int n = 0;
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = x_from; x < x_to; ++x) n += image.at<cv::Vec3b>(y, x) == bgr ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(LinePlot, ALegendOfManySeriesStandsBesideTheFrameWhichKeepsItsHeight) {
+  const std::string path = "/tmp/ohprl-plot-legend-" + std::to_string(::getpid()) + ".png";
+  std::vector<PlotSeries> series;
+  for (int k = 0; k < 12; ++k) {
+    series.push_back({"method " + std::to_string(k), {0, 1}, {0.05 + 0.08 * k, 0.05 + 0.08 * k}});
+  }
+  series[0].y = {0.97, 0.97};  // by the frame's top edge, where a legend above would crowd
+  write_line_plot(path, {"Legend", "x", "y", 0.0, 1.0, 800, 400}, series);
+  const cv::Mat image = cv::imread(path);
+  std::remove(path.c_str());
+  ASSERT_FALSE(image.empty());
+  // the frame's top border is at 50 px whatever the series' count (it used to move down 16 px
+  // per series beyond two); find the frame's right border on that row
+  int right = -1;
+  for (int x = image.cols - 1; x > 0; --x) {
+    const cv::Vec3b p = image.at<cv::Vec3b>(200, x);
+    if (p == cv::Vec3b(40, 40, 40)) {
+      right = x;
+      break;
+    }
+  }
+  ASSERT_GT(right, 300);
+  int top = 0;  // the frame's left border, from the top down
+  while (top < image.rows && image.at<cv::Vec3b>(top, 70) != cv::Vec3b(40, 40, 40)) ++top;
+  EXPECT_EQ(top, 50) << "the frame's top moved";
+  const cv::Vec3b first(180, 119, 31);
+  // series 0's swatch lies right of the frame, and its line runs along the whole frame width
+  EXPECT_GT(pixels_of(image, first, right + 1, image.cols), 10);
+  EXPECT_GT(pixels_of(image, first, 70, right), 0.9 * (right - 70));
+}
+
+TEST(LinePlot, ASeriesKeepsTheColourItAsksForAndItsDash) {
+  const std::string path = "/tmp/ohprl-plot-dash-" + std::to_string(::getpid()) + ".png";
+  const cv::Vec3b third(44, 160, 44);  // palette colour 2
+  const auto drawn = [&](int dash) {
+    write_line_plot(path, {"Dash", "x", "y", 0.0, 1.0, 640, 400},
+                    {{"a", {0, 1}, {0.5, 0.5}, 2, dash}});
+    const cv::Mat image = cv::imread(path);
+    return pixels_of(image, third, 70, 620);
+  };
+  const int solid = drawn(0), dashed = drawn(1), dotted = drawn(2);
+  std::remove(path.c_str());
+  EXPECT_GT(solid, 500);  // colour 2 although the series is the first
+  EXPECT_LT(dashed, 0.8 * solid);
+  EXPECT_GT(dashed, 0.4 * solid);
+  EXPECT_LT(dotted, dashed);
+}
+
 TEST(LinePlot, EmptySeriesStillGiveAnImage) {
   const std::string path = "/tmp/ohprl-plot-empty-" + std::to_string(::getpid()) + ".png";
   PlotSpec spec;
