@@ -15,9 +15,15 @@ int method_colour(const std::string& method) {
     name.resize(name.size() - kShared.size());
   }
   // OHP-RL blue, the baselines next, the ablations after: matplotlib's tab10 order
-  static const char* const kOrder[] = {"ohp_rl",           "hil_serl",          "silri",
-                                       "hg_dagger",        "haco",              "pvp_star",
-                                       "ohp_rl_fixed_beta", "ohp_rl_off_target", "ohp_rl_without_rl"};
+  static const char* const kOrder[] = {"ohp_rl",
+                                       "hil_serl",
+                                       "silri",
+                                       "hg_dagger",
+                                       "haco",
+                                       "pvp_star",
+                                       "ohp_rl_fixed_beta",
+                                       "ohp_rl_off_target",
+                                       "ohp_rl_without_rl"};
   for (int i = 0; i < static_cast<int>(sizeof kOrder / sizeof kOrder[0]); ++i) {
     if (name == kOrder[i]) return i;
   }

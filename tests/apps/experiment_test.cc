@@ -248,6 +248,23 @@ TEST_F(Experiments, AVariantThatNamesItsMethodsIsASweepOfTheirSettingAlone) {
   EXPECT_NE(dropped.find("bad.yaml:2"), std::string::npos) << dropped;
 }
 
+TEST(ShippedExperiments, EveryFileInExperimentsLoadsWithEveryCellsPipeline) {
+  // loading builds each cell's pipeline with its method, operator and lines: a renamed
+  // parameter or overlay breaks this before anyone starts a matrix
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(OHPRL_SOURCE_DIR) + "/experiments")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    try {
+      const sessions::Experiment e = sessions::load_experiment(entry.path().string());
+      EXPECT_FALSE(e.cells.empty()) << entry.path();
+    } catch (const std::exception& error) {
+      ADD_FAILURE() << entry.path() << ": " << error.what();
+    }
+  }
+  EXPECT_GE(files, 8);
+}
+
 TEST_F(Experiments, MistakesNameTheFileLineAndKey) {
   const std::string base = "tasks: [press_bell]\nmethods: [ohp_rl]\nseeds: [0]\n";
   EXPECT_NE(error_of(base + "steps: 100\nstep: 3\n").find("bad.yaml:5"), std::string::npos);
