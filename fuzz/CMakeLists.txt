@@ -1,7 +1,7 @@
 # libFuzzer targets (clang's -fsanitize=fuzzer, with ASan and UBSan): the `fuzz` preset builds
 # them, scripts/fuzz.sh seeds and runs them. One target per reader of what users hand ohprl.
 add_executable(make_fuzz_seeds make_fuzz_seeds.cc)
-target_link_libraries(make_fuzz_seeds PRIVATE ohprl_systems ohprl_run)
+target_link_libraries(make_fuzz_seeds PRIVATE ohprl_systems ohprl_run ohprl_bridge)
 
 set(OHPRL_FUZZ_TARGETS)
 function(ohprl_fuzz_target name)
@@ -17,6 +17,7 @@ ohprl_fuzz_target(demonstrations ohprl_systems)
 ohprl_fuzz_target(reward_labels ohprl_systems)
 ohprl_fuzz_target(reward_model ohprl_systems)
 ohprl_fuzz_target(checkpoint ohprl_systems ohprl_run)
+ohprl_fuzz_target(robot_protocol ohprl_bridge)
 target_compile_definitions(pipeline_fuzz PRIVATE
                            OHPRL_PIPELINES_DIR="${PROJECT_SOURCE_DIR}/pipelines")
 

@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
+#include "bridge/robot_protocol.h"
 #include "components/replay.h"
 #include "engine/core/random.h"
 #include "engine/nn/safetensors.h"
@@ -92,6 +94,38 @@ void write_plain_safetensors(const fs::path& dir) {
   nn::write_safetensors((dir / "unchecked.safetensors").string(), t, {}, nn::Checksums::skip);
 }
 
+// one of each robot protocol message, encoded
+void write_robot_messages(const fs::path& dir) {
+  using namespace bridge;
+  HelloReply hello;
+  hello.robot = {
+      "sim", {0.3, -0.3, 0.0}, {0.7, 0.3, 0.4}, 0.05, 500, 0.5, {{"wrist", "rgb8", 2, 2}}, true};
+  RobotState state;
+  state.tcp_pose = {0.5, 0, 0.3, 1, 0, 0, 0};
+  CameraFrames frames;
+  frames.frames = {{"wrist", "rgb8", 2, 2, 0.1, std::vector<std::uint8_t>(12, 9)}};
+  const std::vector<Message> messages = {
+      Hello{kProtocolMajor, kProtocolMinor, "seed"},
+      hello,
+      StateRequest{},
+      state,
+      ImpedanceTarget{1, {0.5, 0, 0.2, 0, 0, 0, 1}, {2000, 2000, 2000, 150, 150, 150}},
+      GripperCommand{0.02, 0.1, 20},
+      ResetCommand{{0, -0.8, 0, -2.4, 0, 1.6, 0.8}, 30},
+      ClearError{},
+      CameraRequest{{"wrist"}},
+      frames,
+      SimStateRequest{},
+      SimState{{{"ball", {0.5, 0, 0.03, 0, 0, 0, 1}}}},
+      Reply{1, true, true, ""}};
+  for (const Message& m : messages) {
+    const std::vector<std::uint8_t> bytes = encode(m);
+    std::ofstream(dir / (std::string(message_type(m)) + ".msgpack"), std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,6 +144,7 @@ int main(int argc, char** argv) {
     write_labels(folder("reward_labels"));
     write_model(folder("reward_model"));
     write_plain_safetensors(folder("safetensors"));
+    write_robot_messages(folder("robot_protocol"));
     // the safetensors reader sees every kind of file
     for (const char* kind : {"checkpoint", "demonstrations", "reward_labels", "reward_model"}) {
       for (const fs::directory_entry& e : fs::directory_iterator(root / kind)) {

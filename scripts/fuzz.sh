@@ -6,7 +6,8 @@
 #   scripts/fuzz.sh 300 checkpoint  one target for 300 s
 #   OHPRL_FUZZ_RUNS=1000000 scripts/fuzz.sh 0   every target for 10^6 executions, no time limit
 #
-# Targets: safetensors pipeline demonstrations reward_labels reward_model checkpoint.
+# Targets: safetensors pipeline demonstrations reward_labels reward_model checkpoint
+# robot_protocol.
 # The corpora grow in build/fuzz/corpus/<target> from run to run; a crash, leak, hang (10 s for
 # one input) or out-of-memory (2 GiB) leaves its input in build/fuzz/artifacts/ and fails the
 # script. Reproduce one with build/fuzz/fuzz/<target>_fuzz <file>.
@@ -17,7 +18,7 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] &&
-  targets=(safetensors pipeline demonstrations reward_labels reward_model checkpoint)
+  targets=(safetensors pipeline demonstrations reward_labels reward_model checkpoint robot_protocol)
 runs=${OHPRL_FUZZ_RUNS:--1}
 
 echo "== fuzz: configure and build"

@@ -21,6 +21,8 @@ packages=(
   # the --view window (apps/viewer: GLFW over GLX, Mesa's software GL) and its tests under a
   # virtual X server, keys pressed by xdotool
   libglfw3-dev libglx-mesa0 libgl1-mesa-dri xvfb xauth xdotool
+  # the robot protocol's messages (bridge/: MessagePack through nlohmann-json, header-only)
+  nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the experiment runner's Slurm backend, tested against a one-node cluster on this machine

@@ -44,6 +44,10 @@ ohprl_test(engine_pipeline_test
           engine/pipeline/params_test.cc
   LIBS ohprl_pipeline ohprl_testing ohprl_systems)
 
+ohprl_test(bridge_test
+  SOURCES bridge/robot_protocol_test.cc
+  LIBS ohprl_bridge nlohmann_json::nlohmann_json)
+
 ohprl_test(engine_nn_test
   SOURCES engine/nn/layers_gradient_test.cc engine/nn/gemm_test.cc engine/nn/conv_gradient_test.cc
           engine/nn/gemm_backend_test.cc engine/nn/optimizer_test.cc engine/nn/safetensors_test.cc
