@@ -109,8 +109,8 @@ class Fields {
 };
 
 void check_unit_quaternion(const Fields& f, const std::string& key, const Pose& pose) {
-  const double norm = std::sqrt(pose[3] * pose[3] + pose[4] * pose[4] + pose[5] * pose[5] +
-                                pose[6] * pose[6]);
+  const double norm =
+      std::sqrt(pose[3] * pose[3] + pose[4] * pose[4] + pose[5] * pose[5] + pose[6] * pose[6]);
   if (std::abs(norm - 1.0) > 1e-3) {
     f.fail(key, "its quaternion (x, y, z, w) has norm " + std::to_string(norm) + ", not 1");
   }
@@ -352,9 +352,8 @@ int bytes_per_pixel(const std::string& encoding) {
 
 const char* message_type(const Message& message) {
   static const char* const kNames[] = {
-      "hello",           "hello_reply", "state_request",  "state",
-      "impedance_target", "gripper",    "reset",          "clear_error",
-      "camera_request",  "camera_frames", "sim_state_request", "sim_state",
+      "hello", "hello_reply", "state_request",  "state",         "impedance_target",  "gripper",
+      "reset", "clear_error", "camera_request", "camera_frames", "sim_state_request", "sim_state",
       "reply"};
   static_assert(std::variant_size_v<Message> == sizeof kNames / sizeof kNames[0]);
   return kNames[message.index()];
@@ -390,7 +389,8 @@ Message decode(const std::uint8_t* bytes, std::size_t size) {
   }
   const std::string type = f.text("type", kMaxName);
   Message m = read_message(type, Fields(j, type));
-  if (auto* hello = std::get_if<Hello>(&m)) hello->minor = static_cast<int>(version[1].get<std::int64_t>());
+  if (auto* hello = std::get_if<Hello>(&m))
+    hello->minor = static_cast<int>(version[1].get<std::int64_t>());
   if (auto* reply = std::get_if<HelloReply>(&m)) {
     reply->minor = static_cast<int>(version[1].get<std::int64_t>());
   }

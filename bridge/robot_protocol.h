@@ -44,11 +44,11 @@ struct RobotDescription {
   std::string name;                       // "franka-fr3", "mujoco press_bell"
   std::array<double, 3> workspace_low{};  // the box every target is clipped into, m
   std::array<double, 3> workspace_high{};
-  double max_step = 0.0;        // the largest distance a target may lie from the TCP, m
-  double control_rate_hz = 0;   // its impedance loop
-  double watchdog_s = 0;        // no command for this long: it holds the last safe pose
+  double max_step = 0.0;       // the largest distance a target may lie from the TCP, m
+  double control_rate_hz = 0;  // its impedance loop
+  double watchdog_s = 0;       // no command for this long: it holds the last safe pose
   std::vector<CameraInfo> cameras;
-  bool sim_state = false;       // it answers sim_state requests (a simulator)
+  bool sim_state = false;  // it answers sim_state requests (a simulator)
 };
 
 struct Hello {
@@ -68,7 +68,7 @@ struct RobotState {
   Twist tcp_twist{};
   Twist wrench{};  // external, at the TCP
   double gripper_width = 0;
-  bool error = false;     // motion refused until clear_error
+  bool error = false;  // motion refused until clear_error
   std::string error_text;
 };
 /// A Cartesian impedance target: the equilibrium pose the controller pulls toward.
@@ -83,8 +83,8 @@ struct GripperCommand {
   double force = 0;  // N
 };
 struct ResetCommand {
-  Joints q{};           // the joint configuration to move to
-  double timeout = 0;   // s
+  Joints q{};          // the joint configuration to move to
+  double timeout = 0;  // s
 };
 struct ClearError {};
 struct CameraRequest {
@@ -118,10 +118,9 @@ struct Reply {
   std::string error;
 };
 
-using Message =
-    std::variant<Hello, HelloReply, StateRequest, RobotState, ImpedanceTarget, GripperCommand,
-                 ResetCommand, ClearError, CameraRequest, CameraFrames, SimStateRequest, SimState,
-                 Reply>;
+using Message = std::variant<Hello, HelloReply, StateRequest, RobotState, ImpedanceTarget,
+                             GripperCommand, ResetCommand, ClearError, CameraRequest, CameraFrames,
+                             SimStateRequest, SimState, Reply>;
 
 /// The message's type as it travels ("hello", "state", ...).
 [[nodiscard]] const char* message_type(const Message& message);

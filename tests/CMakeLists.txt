@@ -45,7 +45,7 @@ ohprl_test(engine_pipeline_test
   LIBS ohprl_pipeline ohprl_testing ohprl_systems)
 
 ohprl_test(bridge_test
-  SOURCES bridge/robot_protocol_test.cc
+  SOURCES bridge/robot_protocol_test.cc bridge/robot_server_core_test.cc
   LIBS ohprl_bridge nlohmann_json::nlohmann_json)
 
 ohprl_test(engine_nn_test

@@ -88,10 +88,10 @@ TEST(RobotProtocol, EveryMessageRoundTrips) {
   const ImpedanceTarget target{9, {0.5, 0.1, 0.2, 0, 0, 0, 1}, {2000, 2000, 2000, 150, 150, 150}};
   EXPECT_EQ(std::get<ImpedanceTarget>(decode(encode(target))).pose, target.pose);
   EXPECT_EQ(std::get<GripperCommand>(decode(encode(GripperCommand{0.02, 0.1, 20}))).width, 0.02);
-  EXPECT_EQ(std::get<ResetCommand>(decode(encode(ResetCommand{{0, -0.8, 0, -2.4, 0, 1.6, 0.8},
-                                                              30})))
-                .q[3],
-            -2.4);
+  EXPECT_EQ(
+      std::get<ResetCommand>(decode(encode(ResetCommand{{0, -0.8, 0, -2.4, 0, 1.6, 0.8}, 30})))
+          .q[3],
+      -2.4);
   EXPECT_EQ(std::get<SimState>(decode(encode(SimState{{{"bell", {0.5, 0, 0, 0, 0, 0, 1}}}})))
                 .objects[0]
                 .name,
