@@ -65,6 +65,7 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PkgConfig REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(bridge)

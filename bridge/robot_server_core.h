@@ -6,6 +6,7 @@
 // clear_error. The server's loop (ZeroMQ, issue 38's next part) only moves bytes in and out.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -69,9 +70,9 @@ class RobotServerCore {
   ServerLimits limits_;
   double last_command_ = 0;
   bool commanded_ = false;
-  bool holding_ = false;
-  bool refusing_ = false;
-  std::int64_t trips_ = 0, clipped_ = 0, refused_ = 0;
+  // read by other threads (a monitor, a test) while the server's thread writes them
+  std::atomic<bool> holding_{false}, refusing_{false};
+  std::atomic<std::int64_t> trips_{0}, clipped_{0}, refused_{0};
 };
 
 }  // namespace ohprl::bridge

@@ -21,8 +21,9 @@ packages=(
   # the --view window (apps/viewer: GLFW over GLX, Mesa's software GL) and its tests under a
   # virtual X server, keys pressed by xdotool
   libglfw3-dev libglx-mesa0 libgl1-mesa-dri xvfb xauth xdotool
-  # the robot protocol's messages (bridge/: MessagePack through nlohmann-json, header-only)
-  nlohmann-json3-dev
+  # the robot protocol (bridge/): its messages as MessagePack through nlohmann-json
+  # (header-only), carried by ZeroMQ (libzmq and its header-only C++ binding)
+  nlohmann-json3-dev libzmq3-dev cppzmq-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the experiment runner's Slurm backend, tested against a one-node cluster on this machine

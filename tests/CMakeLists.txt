@@ -46,7 +46,8 @@ ohprl_test(engine_pipeline_test
 
 ohprl_test(bridge_test
   SOURCES bridge/robot_protocol_test.cc bridge/robot_server_core_test.cc
-  LIBS ohprl_bridge nlohmann_json::nlohmann_json)
+          bridge/robot_link_test.cc
+  LIBS ohprl_bridge nlohmann_json::nlohmann_json Threads::Threads)
 
 ohprl_test(engine_nn_test
   SOURCES engine/nn/layers_gradient_test.cc engine/nn/gemm_test.cc engine/nn/conv_gradient_test.cc

@@ -1,0 +1,112 @@
+// The robot protocol over ZeroMQ on loopback, ephemeral ports, a server thread around a fake
+// arm: requests answered across a socket; a client killed mid-episode (the
+// server's watchdog holds the arm, then a new client takes over); a request with no server
+// times out instead of waiting; a server asked to bind a non-loopback address refuses.
+#include "bridge/robot_link.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "tests/bridge/fake_robot.h"
+
+namespace ohprl::bridge {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::FakeRobot;
+
+// a server on its own thread for the test's lifetime
+class ServerThread {
+ public:
+  explicit ServerThread(ServerLimits limits = {})
+      : core(robot, limits), socket(core, "tcp://127.0.0.1:0") {
+    thread_ = std::thread([this] { socket.serve(stop_); });
+  }
+  ~ServerThread() {
+    stop_ = true;
+    thread_.join();
+  }
+  FakeRobot robot;
+  RobotServerCore core;
+  RobotServerSocket socket;
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+ImpedanceTarget toward(double x, double y, double z) {
+  return {1, {x, y, z, 1, 0, 0, 0}, {2000, 2000, 2000, 150, 150, 150}};
+}
+
+TEST(RobotLink, RequestsAreAnsweredOverLoopback) {
+  ServerThread server;
+  ASSERT_NE(server.socket.endpoint().find("tcp://127.0.0.1:"), std::string::npos);
+  RobotClient client(server.socket.endpoint(), 2000ms);
+  const std::optional<Message> hello = client.request(Hello{kProtocolMajor, kProtocolMinor, "t"});
+  ASSERT_TRUE(hello.has_value());
+  EXPECT_EQ(std::get<HelloReply>(*hello).robot.name, "fake");
+  const std::optional<Message> state = client.request(StateRequest{});
+  ASSERT_TRUE(state.has_value());
+  EXPECT_DOUBLE_EQ(std::get<RobotState>(*state).tcp_pose[2], 0.2);
+  const std::optional<Message> reply = client.request(toward(0.5, 0.0, -1.0));
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_TRUE(std::get<Reply>(*reply).clipped) << "below the table: clipped on the far side";
+}
+
+TEST(RobotLink, AClientKilledMidEpisodeLeavesTheArmHeldAndANewOneTakesOver) {
+  ServerLimits limits;
+  limits.watchdog_s = 0.2;
+  ServerThread server(limits);
+  {
+    RobotClient client(server.socket.endpoint(), 2000ms);
+    ASSERT_TRUE(client.request(toward(0.52, 0.0, 0.2)).has_value());
+  }  // the client is gone without a word
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (server.core.watchdog_trips() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_EQ(server.core.watchdog_trips(), 1);
+  EXPECT_TRUE(server.core.holding());
+  RobotClient next(server.socket.endpoint(), 2000ms);
+  const std::optional<Message> reply = next.request(toward(0.5, 0.0, 0.2));
+  ASSERT_TRUE(reply.has_value());
+  EXPECT_TRUE(std::get<Reply>(*reply).ok);
+  EXPECT_FALSE(server.core.holding());
+}
+
+TEST(RobotLink, ARequestWithNoServerTimesOutInsteadOfWaiting) {
+  // a port with nobody on it: a server bound and closed again
+  std::string endpoint;
+  {
+    FakeRobot robot;
+    RobotServerCore core(robot, {});
+    RobotServerSocket socket(core, "tcp://127.0.0.1:0");
+    endpoint = socket.endpoint();
+  }
+  RobotClient client(endpoint, 150ms);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(client.request(StateRequest{}).has_value());
+  const auto waited = std::chrono::steady_clock::now() - start;
+  EXPECT_GE(waited, 140ms);
+  EXPECT_LT(waited, 3s);
+}
+
+TEST(RobotLink, AServerRefusesToBindAnAddressOtherThanLoopback) {
+  FakeRobot robot;
+  RobotServerCore core(robot, {});
+  try {
+    RobotServerSocket socket(core, "tcp://0.0.0.0:0");
+    ADD_FAILURE() << "bound 0.0.0.0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("CURVE"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(is_loopback("tcp://localhost:5600"));
+  EXPECT_FALSE(is_loopback("tcp://10.0.0.2:5600"));
+}
+
+}  // namespace
+}  // namespace ohprl::bridge
