@@ -1,6 +1,8 @@
 #include "bridge/robot_link.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 #include <zmq.hpp>
 
@@ -13,18 +15,100 @@ bool is_loopback(const std::string& endpoint) {
   return false;
 }
 
-struct RobotServerSocket::Sockets {
-  zmq::context_t context{1};
-  zmq::socket_t router{context, zmq::socket_type::router};
+namespace {
+
+void set_key(zmq::socket_t& socket, int option, const std::string& z85) {
+  if (zmq_setsockopt(socket.handle(), option, z85.data(), z85.size()) != 0) {
+    throw std::invalid_argument(std::string("a CURVE key ZeroMQ refused: ") +
+                                zmq_strerror(zmq_errno()));
+  }
+}
+
+// ZeroMQ's authentication handler (ZAP, RFC 27) for one server: a CURVE handshake succeeds only
+// for a client whose public key is listed. It answers on its own thread until stopped.
+class ZapHandler {
+ public:
+  ZapHandler(zmq::context_t& context, std::vector<std::string> clients)
+      : socket_(context, zmq::socket_type::rep), clients_(std::move(clients)) {
+    socket_.bind("inproc://zeromq.zap.01");
+    thread_ = std::thread([this] { run(); });
+  }
+  ~ZapHandler() {
+    stop_ = true;
+    thread_.join();
+  }
+  ZapHandler(const ZapHandler&) = delete;
+  ZapHandler& operator=(const ZapHandler&) = delete;
+
+ private:
+  void run() {
+    while (!stop_.load()) {
+      zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+      zmq::poll(&item, 1, std::chrono::milliseconds(20));
+      if ((item.revents & ZMQ_POLLIN) == 0) continue;
+      std::vector<zmq::message_t> request;
+      do {
+        zmq::message_t part;
+        (void)socket_.recv(part, zmq::recv_flags::none);
+        request.push_back(std::move(part));
+      } while (socket_.get(zmq::sockopt::rcvmore));
+      // version, request id, domain, address, identity, mechanism, credentials...
+      bool allowed = false;
+      if (request.size() >= 7 && request[5].to_string() == "CURVE" && request[6].size() == 32) {
+        char z85[41] = {};
+        zmq_z85_encode(z85, request[6].data<std::uint8_t>(), 32);
+        allowed = std::find(clients_.begin(), clients_.end(), std::string(z85)) != clients_.end();
+      }
+      const std::string id = request.size() > 1 ? request[1].to_string() : "";
+      socket_.send(zmq::str_buffer("1.0"), zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(id), zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string(allowed ? "200" : "400")), zmq::send_flags::sndmore);
+      socket_.send(zmq::buffer(std::string(allowed ? "OK" : "not a listed client key")),
+                   zmq::send_flags::sndmore);
+      socket_.send(zmq::str_buffer(""), zmq::send_flags::sndmore);  // user id
+      socket_.send(zmq::str_buffer(""), zmq::send_flags::none);     // metadata
+    }
+  }
+  zmq::socket_t socket_;
+  std::vector<std::string> clients_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
 };
 
-RobotServerSocket::RobotServerSocket(RobotServerCore& core, const std::string& endpoint)
+}  // namespace
+
+struct RobotServerSocket::Sockets {
+  zmq::context_t context{1};
+  std::unique_ptr<ZapHandler> zap;  // before the router: it must answer the first handshake
+  zmq::socket_t router{context, zmq::socket_type::router};
+  ~Sockets() {
+    router.close();
+    zap.reset();
+  }
+};
+
+RobotServerSocket::RobotServerSocket(RobotServerCore& core, const std::string& endpoint,
+                                     const ServerKeys* keys)
     : core_(core), sockets_(std::make_unique<Sockets>()), start_(std::chrono::steady_clock::now()) {
-  if (!is_loopback(endpoint)) {
+  if (keys == nullptr && !is_loopback(endpoint)) {
     throw std::invalid_argument(
         "robot server: binding " + endpoint +
-        " would let anyone who reaches it move the arm, and CURVE keys are not built yet: bind "
-        "tcp://127.0.0.1:PORT");
+        " without CURVE keys would let anyone who reaches it move the arm: bind "
+        "tcp://127.0.0.1:PORT, or give the server keys (`ohprl keys`)");
+  }
+  if (keys != nullptr) {
+    if (!is_curve_key(keys->own.secret_key) || !is_curve_key(keys->own.public_key)) {
+      throw std::invalid_argument("robot server: its own CURVE keys are not Z85 keys");
+    }
+    for (const std::string& client : keys->clients) {
+      if (!is_curve_key(client)) {
+        throw std::invalid_argument("robot server: a client key is not a Z85 key: " + client);
+      }
+    }
+    sockets_->zap = std::make_unique<ZapHandler>(sockets_->context, keys->clients);
+    sockets_->router.set(zmq::sockopt::curve_server, 1);
+    set_key(sockets_->router, ZMQ_CURVE_SECRETKEY, keys->own.secret_key);
+    sockets_->router.set(zmq::sockopt::zap_domain, "ohprl");
   }
   std::string address = endpoint;
   if (address.size() > 2 && address.compare(address.size() - 2, 2, ":0") == 0) {
@@ -67,8 +151,16 @@ struct RobotClient::Sockets {
   zmq::socket_t dealer{context, zmq::socket_type::dealer};
 };
 
-RobotClient::RobotClient(std::string endpoint, std::chrono::milliseconds timeout)
+RobotClient::RobotClient(std::string endpoint, std::chrono::milliseconds timeout,
+                         const ClientKeys* keys)
     : endpoint_(std::move(endpoint)), timeout_(timeout) {
+  if (keys != nullptr) {
+    if (!is_curve_key(keys->own.public_key) || !is_curve_key(keys->own.secret_key) ||
+        !is_curve_key(keys->server)) {
+      throw std::invalid_argument("robot client: its CURVE keys are not Z85 keys");
+    }
+    keys_ = *keys;
+  }
   connect();
 }
 
@@ -77,6 +169,11 @@ RobotClient::~RobotClient() = default;
 void RobotClient::connect() {
   sockets_ = std::make_unique<Sockets>();
   sockets_->dealer.set(zmq::sockopt::linger, 0);
+  if (keys_) {
+    set_key(sockets_->dealer, ZMQ_CURVE_SERVERKEY, keys_->server);
+    set_key(sockets_->dealer, ZMQ_CURVE_PUBLICKEY, keys_->own.public_key);
+    set_key(sockets_->dealer, ZMQ_CURVE_SECRETKEY, keys_->own.secret_key);
+  }
   sockets_->dealer.connect(endpoint_);
 }
 

@@ -1,7 +1,8 @@
 // The robot protocol over ZeroMQ (docs/robot-protocol.md, "Transport"): a server's ROUTER socket
 // answering every client's requests through its RobotServerCore, and a client's DEALER socket
-// with one request in flight and a deadline on each. Loopback only until CURVE is built: a
-// server asked to bind another address refuses with the reason.
+// with one request in flight and a deadline on each. With CURVE keys (bridge/curve_keys.h, from
+// `ohprl keys`) every message is encrypted and the server lets in only the clients it lists;
+// without keys it binds loopback only, and another address is refused with the reason.
 #pragma once
 
 #include <atomic>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "bridge/curve_keys.h"
 #include "bridge/robot_protocol.h"
 #include "bridge/robot_server_core.h"
 
@@ -21,8 +23,10 @@ namespace ohprl::bridge {
 class RobotServerSocket {
  public:
   /// Binds `endpoint` (port * or 0: an ephemeral one); throws std::invalid_argument for an
-  /// address other than loopback.
-  RobotServerSocket(RobotServerCore& core, const std::string& endpoint);
+  /// address other than loopback without keys. With `keys`, CURVE: only the listed clients'
+  /// handshakes succeed (the others' requests go unanswered).
+  RobotServerSocket(RobotServerCore& core, const std::string& endpoint,
+                    const ServerKeys* keys = nullptr);
   ~RobotServerSocket();
   RobotServerSocket(const RobotServerSocket&) = delete;
   RobotServerSocket& operator=(const RobotServerSocket&) = delete;
@@ -42,7 +46,9 @@ class RobotServerSocket {
 
 class RobotClient {
  public:
-  RobotClient(std::string endpoint, std::chrono::milliseconds timeout);
+  /// With `keys`, CURVE to a server whose public key they name.
+  RobotClient(std::string endpoint, std::chrono::milliseconds timeout,
+              const ClientKeys* keys = nullptr);
   ~RobotClient();
   RobotClient(const RobotClient&) = delete;
   RobotClient& operator=(const RobotClient&) = delete;
@@ -57,6 +63,7 @@ class RobotClient {
   struct Sockets;
   std::string endpoint_;
   std::chrono::milliseconds timeout_;
+  std::optional<ClientKeys> keys_;
   std::unique_ptr<Sockets> sockets_;
 };
 

@@ -8,6 +8,7 @@ add_library(ohprl_cli
   cmd_encoder.cc
   cmd_eval.cc
   cmd_experiment.cc
+  cmd_keys.cc
   cmd_methods.cc
   cmd_profile.cc
   cmd_run.cc
@@ -15,7 +16,7 @@ add_library(ohprl_cli
   cmd_train.cc
   cmd_validate.cc
   commands.cc)
-target_link_libraries(ohprl_cli PUBLIC ohprl_sessions)
+target_link_libraries(ohprl_cli PUBLIC ohprl_sessions ohprl_bridge)
 target_compile_definitions(ohprl_cli PRIVATE OHPRL_VERSION="${PROJECT_VERSION}")
 
 add_executable(ohprl main.cc)

@@ -15,7 +15,7 @@ const std::vector<Command>& all_commands() {
       demos_command(),      train_command(),          eval_command(),
       beta_field_command(), record_rewards_command(), reward_classifier_command(),
       systems_command(),    methods_command(),        operators_command(),
-      experiment_command(), encoder_command()};
+      experiment_command(), encoder_command(),        keys_command()};
   return commands;
 }
 

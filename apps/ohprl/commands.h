@@ -35,6 +35,7 @@ Command methods_command();
 Command operators_command();
 Command experiment_command();
 Command encoder_command();
+Command keys_command();
 
 /// --view and --screenshot (sessions/live_view.h).
 [[nodiscard]] std::vector<FlagSpec> view_flags();

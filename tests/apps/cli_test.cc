@@ -516,6 +516,20 @@ INSTANTIATE_TEST_SUITE_P(Methods, CliMethod,
                                            "pvp_star", "ohp_rl_fixed_beta", "ohp_rl_off_target",
                                            "ohp_rl_without_rl"));
 
+TEST_F(Cli, KeysWritesACurvePairAndNeverOverwritesOne) {
+  const Result made = ohprl("keys " + dir_ + "/keys --name learner");
+  ASSERT_EQ(made.code, 0) << made.output;
+  const std::string pub = read_file(dir_ + "/keys/learner.pub");
+  EXPECT_NE(pub.find("CURVE public key"), std::string::npos) << pub;
+  EXPECT_EQ(std::filesystem::status(dir_ + "/keys/learner.key").permissions() &
+                std::filesystem::perms::group_read,
+            std::filesystem::perms::none);
+  const Result again = ohprl("keys " + dir_ + "/keys --name learner");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.output.find("not overwritten"), std::string::npos) << again.output;
+  EXPECT_EQ(read_file(dir_ + "/keys/learner.pub"), pub);
+}
+
 TEST_F(Cli, AnUnknownMethodIsRefusedByName) {
   const Result unknown =
       ohprl("train " + pipeline("press_bell.yaml") + " --method hal --out " + dir_ + "/hal");

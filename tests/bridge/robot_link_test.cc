@@ -1,13 +1,18 @@
 // The robot protocol over ZeroMQ on loopback, ephemeral ports, a server thread around a fake
 // arm: requests answered across a socket; a client killed mid-episode (the
 // server's watchdog holds the arm, then a new client takes over); a request with no server
-// times out instead of waiting; a server asked to bind a non-loopback address refuses.
+// times out instead of waiting; a server asked to bind a non-loopback address without keys
+// refuses; with CURVE, a client without the server's key or with a key the server does not list
+// gets no answer, a listed one does; keys written by `ohprl keys` read back, a bad one refused.
 #include "bridge/robot_link.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "tests/bridge/fake_robot.h"
@@ -21,8 +26,8 @@ using testing::FakeRobot;
 // a server on its own thread for the test's lifetime
 class ServerThread {
  public:
-  explicit ServerThread(ServerLimits limits = {})
-      : core(robot, limits), socket(core, "tcp://127.0.0.1:0") {
+  explicit ServerThread(ServerLimits limits = {}, const ServerKeys* keys = nullptr)
+      : core(robot, limits), socket(core, "tcp://127.0.0.1:0", keys) {
     thread_ = std::thread([this] { socket.serve(stop_); });
   }
   ~ServerThread() {
@@ -106,6 +111,50 @@ TEST(RobotLink, AServerRefusesToBindAnAddressOtherThanLoopback) {
   }
   EXPECT_TRUE(is_loopback("tcp://localhost:5600"));
   EXPECT_FALSE(is_loopback("tcp://10.0.0.2:5600"));
+}
+
+TEST(RobotLink, WithCurveOnlyAListedClientThatKnowsTheServersKeyIsAnswered) {
+  const CurveKeyPair server_pair = make_curve_keypair(), listed = make_curve_keypair(),
+                     unlisted = make_curve_keypair();
+  const ServerKeys keys{server_pair, {listed.public_key}};
+  ServerThread server({}, &keys);
+  const std::string at = server.socket.endpoint();
+  const ClientKeys good{listed, server_pair.public_key};
+  RobotClient client(at, 2000ms, &good);
+  const std::optional<Message> hello = client.request(Hello{});
+  ASSERT_TRUE(hello.has_value()) << "the listed client was not answered";
+  EXPECT_EQ(std::get<HelloReply>(*hello).robot.name, "fake");
+  // a key the server does not list; the server's key wrong; no CURVE at all
+  const ClientKeys stranger{unlisted, server_pair.public_key};
+  const ClientKeys wrong_server{listed, unlisted.public_key};
+  RobotClient a(at, 300ms, &stranger), b(at, 300ms, &wrong_server), c(at, 300ms);
+  EXPECT_FALSE(a.request(StateRequest{}).has_value());
+  EXPECT_FALSE(b.request(StateRequest{}).has_value());
+  EXPECT_FALSE(c.request(StateRequest{}).has_value());
+  EXPECT_EQ(server.robot.targets, 0);
+}
+
+TEST(CurveKeys, WrittenPairsReadBackAndANonKeyIsRefusedWithItsFile) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("ohprl-keys-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const CurveKeyPair pair = make_curve_keypair();
+  write_curve_keypair(dir.string(), "learner", pair);
+  EXPECT_EQ(read_curve_key((dir / "learner.pub").string()), pair.public_key);
+  EXPECT_EQ(read_curve_key((dir / "learner.key").string()), pair.secret_key);
+  EXPECT_EQ(fs::status(dir / "learner.key").permissions() & fs::perms::others_read,
+            fs::perms::none);
+  EXPECT_THROW(write_curve_keypair(dir.string(), "learner", pair), std::invalid_argument)
+      << "keys were overwritten";
+  std::ofstream(dir / "bad.pub") << "# a comment\nnot-a-key\n";
+  try {
+    (void)read_curve_key((dir / "bad.pub").string());
+    ADD_FAILURE() << "read a non-key";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.pub:2: not a CURVE key"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
