@@ -2,11 +2,11 @@
 
 #include <sys/stat.h>
 
+#include <zmq.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <zmq.h>
 
 namespace ohprl::bridge {
 
@@ -35,7 +35,8 @@ void write_curve_keypair(const std::string& directory, const std::string& name,
   const fs::path key = fs::path(directory) / (name + ".key");
   for (const fs::path& p : {pub, key}) {
     if (fs::exists(p)) {
-      throw std::invalid_argument(p.string() + " exists: keys are not overwritten (remove it "
+      throw std::invalid_argument(p.string() +
+                                  " exists: keys are not overwritten (remove it "
                                   "first if it is to be replaced)");
     }
   }
