@@ -8,12 +8,21 @@ else()
   set(OHPRL_TEST_TIMEOUT 300)
 endif()
 
+# Each test carries a label: `unit` (a module alone, or a few systems: `ctest --preset unit`, the
+# developer's loop) or, for the apps_* executables, `end_to_end` (the ohprl program run as a
+# user runs it: trainings, experiments, crashes, the viewer).
 function(ohprl_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OHPRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${OHPRL_TEST_TIMEOUT})
+  if(name MATCHES "^apps_")
+    set(label end_to_end)
+  else()
+    set(label unit)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT ${OHPRL_TEST_TIMEOUT} LABELS ${label})
 endfunction()
 
 if(OHPRL_TSAN)
