@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
@@ -16,8 +17,9 @@ const std::vector<std::string> kTopLevelKeys = {"include",  "description", "task
                                                 "operator", "resolved",    "run",  "policies",
                                                 "systems",  "modes"};
 const std::vector<std::string> kMethodKeys = {"description", "run", "policies", "systems", "modes"};
-// an operator profile sets the operator's systems (its parameters, its corrections' source)
-const std::vector<std::string> kOperatorKeys = {"description", "systems"};
+// an operator profile sets the operator's systems (its parameters, its corrections' source), and
+// under `tasks: {TASK: {systems: ...}}` what only one task has (its expert's strategies, say)
+const std::vector<std::string> kOperatorKeys = {"description", "systems", "tasks"};
 const std::vector<std::string> kModeKeys = {"extends", "description", "run", "policies", "systems"};
 const std::vector<std::string> kPolicyKeys = {"type", "params"};
 const char* const kPolicySystem = "policy";
@@ -295,10 +297,38 @@ std::string apply_overlay(ConfigNode& tree, const std::string& key, const std::s
   }
   const std::string file = directory + "/" + name + ".yaml";
   std::vector<std::string> stack;
-  ConfigNode overlay = load_file_tree(file, node->mark(), stack, files);
+  std::error_code error;
+  if (!fs::is_regular_file(file, error)) {
+    throw ConfigError(node->mark(), key, "cannot open '" + file + "'");
+  }
+  ConfigNode doc = ConfigNode::parse_file(file);
+  // a profile's per-task sections are not a pipeline's keys: taken out before it loads as one
+  std::optional<ConfigNode> tasks;
+  if (std::find(keys.begin(), keys.end(), "tasks") != keys.end() && doc.is_map()) {
+    if (const ConfigNode* t = doc.find("tasks")) {
+      tasks = *t;
+      doc.erase("tasks");
+    }
+  }
+  ConfigNode overlay = load_tree(doc, file, stack, files);
   reject_unknown_keys(overlay, key + " " + name, keys);
   overlay.erase("description");
+  // a section for the tree's task, merged after the overlay's own systems; the others ignored
+  std::optional<ConfigNode> for_this_task;
+  if (const ConfigNode* per_task = tasks ? &*tasks : nullptr) {
+    if (!per_task->is_map()) {
+      throw ConfigError(per_task->mark(), key + " " + name + ".tasks",
+                        "a map of task names, each with its own `systems:`");
+    }
+    const ConfigNode* task = tree.find("task");
+    const std::string this_task = task != nullptr && task->is_scalar() ? task->scalar() : "";
+    for (const ConfigNode::Entry& entry : per_task->entries()) {
+      reject_unknown_keys(entry.value, key + " " + name + ".tasks." + entry.key, {"systems"});
+      if (entry.key == this_task) for_this_task = entry.value;
+    }
+  }
   merge_pipeline(tree, overlay);
+  if (for_this_task) merge_pipeline(tree, *for_this_task);
   return name;
 }
 

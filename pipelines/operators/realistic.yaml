@@ -38,3 +38,10 @@ systems:
       unneeded_within: 50
       # late: begun later than a surprised driver's 1.5 s brake reaction (Green 2000)
       late_after_s: 1.5
+# what only one task has
+tasks:
+  move_sandbag:
+    systems:
+      # several valid strategies, one drawn per episode: people grasp and place a little
+      # differently each time; robomimic's multi-human data and the notes' preset (K8 = 2)
+      - {name: reference, params: {strategies: 2}}

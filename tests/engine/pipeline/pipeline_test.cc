@@ -205,6 +205,18 @@ TEST_F(Pipelines, EveryMethodLoadsOverEveryTask) {
 }
 
 // the operator's params as a pipeline loaded them, one `key: value` a line
+std::string system_params(const Pipeline& p, const std::string& system) {
+  for (const Pipeline::DeclaredSystem& d : p.declared) {
+    if (d.name != system) continue;
+    YAML::Emitter out;
+    out << YAML::BeginMap;
+    d.params->write(out);
+    out << YAML::EndMap;
+    return std::string("\n") + out.c_str() + "\n";
+  }
+  throw std::logic_error("no system " + system);
+}
+
 std::string operator_params(const Pipeline& p) {
   for (const Pipeline::DeclaredSystem& d : p.declared) {
     if (d.name != "operator") continue;
@@ -241,6 +253,34 @@ TEST_F(Pipelines, EveryOperatorProfileLoadsOverEveryTaskAndIsNamed) {
       EXPECT_NE(resolved_pipeline_yaml(p).find("operator: " + name), std::string::npos);
     }
   }
+}
+
+TEST_F(Pipelines, AnOperatorProfilesTaskSectionAppliesToThatTaskAlone) {
+  const auto load = [](const std::string& task, const std::vector<ConfigOverride>& lines) {
+    return load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/" + task + ".yaml",
+                         builtin_registry(), lines);
+  };
+  const std::vector<ConfigOverride> realistic = {parse_override("operator=realistic")};
+  // the realistic profile's Move Sand Bag section: two of the expert's strategies
+  EXPECT_TRUE(sets(system_params(load("move_sandbag", realistic), "reference"), "strategies: 2"));
+  EXPECT_TRUE(sets(system_params(load("move_sandbag", {}), "reference"), "strategies: 1"));
+  // and the other tasks, whose experts have no such parameter, load it unchanged
+  EXPECT_TRUE(sets(operator_params(load("press_bell", realistic)), "wrong_prob: 0.15"));
+  // a task section with anything but systems is refused with its place
+  const std::string dir = (std::filesystem::temp_directory_path() / "ohprl-op-task").string();
+  std::filesystem::create_directories(dir + "/operators");
+  std::ofstream(dir + "/operators/odd.yaml") << "tasks:\n  press_bell:\n    run: {ticks: 3}\n";
+  SystemRegistry registry = builtin_registry();
+  registry.set_operators_directory(dir + "/operators");
+  try {
+    (void)load_pipeline(std::string(OHPRL_SOURCE_DIR) + "/pipelines/press_bell.yaml", registry,
+                        {parse_override("operator=odd")});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("operator odd.tasks.press_bell.run"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(Pipelines, AnOperatorProfileSetsTheOperatorAndASetLineAfterItWinsEvenWhenReloaded) {
