@@ -55,7 +55,7 @@ ohprl_test(engine_pipeline_test
 
 ohprl_test(bridge_test
   SOURCES bridge/robot_protocol_test.cc bridge/robot_server_core_test.cc
-          bridge/robot_link_test.cc
+          bridge/robot_link_test.cc bridge/robot_session_test.cc
   LIBS ohprl_bridge nlohmann_json::nlohmann_json Threads::Threads)
 
 ohprl_test(engine_nn_test
