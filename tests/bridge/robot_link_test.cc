@@ -6,7 +6,11 @@
 // gets no answer, a listed one does; keys written by `ohprl keys` read back, a bad one refused.
 #include "bridge/robot_link.h"
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -14,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "tests/bridge/fake_robot.h"
 
@@ -111,6 +116,89 @@ TEST(RobotLink, AServerRefusesToBindAnAddressOtherThanLoopback) {
   }
   EXPECT_TRUE(is_loopback("tcp://localhost:5600"));
   EXPECT_FALSE(is_loopback("tcp://10.0.0.2:5600"));
+}
+
+// A TCP relay on loopback between a client and a server, for the network's faults: while
+// `stalled` it holds every byte back (a link that stops delivering: a pulled cable, a wedged
+// switch) and forwards them when it resumes, late.
+class StallingProxy {
+ public:
+  explicit StallingProxy(int target_port) : target_(target_port) {
+    listener_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = 0;
+    ::bind(listener_, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    ::listen(listener_, 8);
+    socklen_t size = sizeof a;
+    ::getsockname(listener_, reinterpret_cast<sockaddr*>(&a), &size);
+    port_ = ntohs(a.sin_port);
+    thread_ = std::thread([this] { run(); });
+  }
+  ~StallingProxy() {
+    stop_ = true;
+    thread_.join();
+    for (int fd : fds_) ::close(fd);
+    ::close(listener_);
+  }
+  [[nodiscard]] std::string endpoint() const { return "tcp://127.0.0.1:" + std::to_string(port_); }
+  std::atomic<bool> stalled{false};
+
+ private:
+  void run() {
+    std::vector<std::pair<int, int>> pairs;  // (from, to), both directions of each connection
+    while (!stop_.load()) {
+      std::vector<pollfd> polls{{listener_, POLLIN, 0}};
+      for (const auto& [from, to] : pairs) polls.push_back({from, POLLIN, 0});
+      ::poll(polls.data(), polls.size(), 10);
+      if ((polls[0].revents & POLLIN) != 0) {
+        const int client = ::accept(listener_, nullptr, nullptr);
+        const int server = ::socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        a.sin_port = htons(static_cast<std::uint16_t>(target_));
+        ::connect(server, reinterpret_cast<sockaddr*>(&a), sizeof a);
+        pairs.push_back({client, server});
+        pairs.push_back({server, client});
+        fds_.push_back(client);
+        fds_.push_back(server);
+      }
+      if (stalled.load()) continue;  // nothing moves: the bytes wait in the kernel's buffers
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        if ((polls[i + 1].revents & POLLIN) == 0) continue;
+        char buffer[65536];
+        const ssize_t n = ::read(pairs[i].first, buffer, sizeof buffer);
+        if (n > 0) (void)::write(pairs[i].second, buffer, static_cast<std::size_t>(n));
+      }
+    }
+  }
+  int target_, listener_ = -1, port_ = 0;
+  std::vector<int> fds_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+TEST(RobotLink, ALinkThatStallsTimesOutTheRequestAndTheArmIsHeldThenItRecovers) {
+  ServerLimits limits;
+  limits.watchdog_s = 0.2;
+  ServerThread server(limits);
+  const std::string at = server.socket.endpoint();
+  StallingProxy proxy(std::stoi(at.substr(at.rfind(':') + 1)));
+  RobotClient client(proxy.endpoint(), 300ms);
+  ASSERT_TRUE(client.request(toward(0.52, 0.0, 0.2)).has_value()) << "through the relay";
+  proxy.stalled = true;
+  EXPECT_FALSE(client.request(toward(0.53, 0.0, 0.2)).has_value()) << "no reply while stalled";
+  std::this_thread::sleep_for(300ms);
+  EXPECT_TRUE(server.core.holding()) << "the server heard nothing and held the arm";
+  proxy.stalled = false;
+  // the held-back request arrives late (its reply goes to the client's old socket, dropped);
+  // the client's next request, on its new socket, is answered
+  std::optional<Message> reply;
+  for (int attempt = 0; attempt < 5 && !reply; ++attempt) reply = client.request(StateRequest{});
+  ASSERT_TRUE(reply.has_value()) << "the link did not recover";
+  EXPECT_NO_THROW((void)std::get<RobotState>(*reply));
 }
 
 TEST(RobotLink, WithCurveOnlyAListedClientThatKnowsTheServersKeyIsAnswered) {
