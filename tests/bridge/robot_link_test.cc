@@ -166,7 +166,7 @@ class StallingProxy {
         fds_.push_back(server);
       }
       if (stalled.load()) continue;  // nothing moves: the bytes wait in the kernel's buffers
-      for (std::size_t i = 0; i < pairs.size(); ++i) {
+      for (std::size_t i = 0; i + 1 < polls.size(); ++i) {  // the pairs polled (not one new)
         if ((polls[i + 1].revents & POLLIN) == 0) continue;
         char buffer[65536];
         const ssize_t n = ::read(pairs[i].first, buffer, sizeof buffer);
