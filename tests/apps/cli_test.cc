@@ -19,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "engine/nn/gemm_backend.h"
 #include "engine/nn/safetensors.h"
 #include "tests/support/shell_command.h"
 
@@ -333,6 +334,25 @@ TEST_F(Cli, SyncTrainingRepeatsToTheBitForASeed) {
               read_file(dir_ + "/b/checkpoint.safetensors"));
   EXPECT_FALSE(read_file(dir_ + "/a/checkpoint.safetensors") ==
                read_file(dir_ + "/c/checkpoint.safetensors"));
+}
+
+TEST_F(Cli, Bf16SyncTrainingRepeatsToTheBitOnTwoWorkersAndIsNotFp32s) {
+  if (!ohprl::nn::bf16_products_available()) GTEST_SKIP() << "no bf16 products on this machine";
+  const std::string base = "train " + pipeline("press_bell.yaml") +
+                           " --ticks 280 --demos 2 --workers 2 --seed 1 --out " + dir_;
+  const std::string bf16 = " --set systems.learner.params.precision=bf16";
+  const Result first = ohprl(base + "/a" + bf16);
+  const Result same = ohprl(base + "/b" + bf16);
+  const Result fp32 = ohprl(base + "/c");
+  ASSERT_EQ(first.code, 0) << first.output;
+  ASSERT_EQ(same.code, 0) << same.output;
+  ASSERT_EQ(fp32.code, 0) << fp32.output;
+  EXPECT_TRUE(read_file(dir_ + "/a/checkpoint.safetensors") ==
+              read_file(dir_ + "/b/checkpoint.safetensors"));
+  EXPECT_FALSE(read_file(dir_ + "/a/checkpoint.safetensors") ==
+               read_file(dir_ + "/c/checkpoint.safetensors"));
+  EXPECT_NE(read_file(dir_ + "/a/summary.json").find("\"learner_precision\": \"bf16\""),
+            std::string::npos);
 }
 
 TEST_F(Cli, TrainCheckpointsEvaluatesAndResumes) {
