@@ -1,8 +1,9 @@
 # One tuning budget for every method (issue 35): each method's most sensitive setting at three
 # values, its own value (its overlay's: the authors', or OHP-RL's) and one on either side, on
 # training seeds 0 and 1 at 15000 steps of Press Bell with the default (expert) operator; 50
-# evaluation episodes on seed 4242. The value with the higher pooled success is chosen (the own
-# value on a tie) and then run on training seeds 2, 3 and 4 (experiments/press_bell_faithful.yaml).
+# evaluation episodes on seed 4242. The value with the higher pooled success is chosen, the own
+# value on a tie (a difference inside both 95% Wilson intervals is one), and then run on training
+# seeds 2, 3 and 4 (experiments/press_bell_faithful.yaml).
 # OHP-RL gets the same sweep and no more.
 #   method      setting                          values (own in the middle)
 #   ohp_rl      guided lambda_pref               5, 20, 80
