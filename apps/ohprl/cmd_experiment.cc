@@ -2,6 +2,7 @@
 // (sessions/experiment.h): validate prints the cells, run runs what is not done, cell runs one
 // (what both backends start), status reads a directory, archive keeps its results without
 // checkpoints.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -25,10 +26,16 @@ std::string required(const Args& args, const std::string& flag) {
 }
 
 void print_cells(const sessions::Experiment& e) {
+  // variants that name their methods make arms, not a full product of methods and variants
+  const bool restricted =
+      std::any_of(e.spec.variants.begin(), e.spec.variants.end(),
+                  [](const sessions::ExperimentVariant& v) { return !v.methods.empty(); });
   std::cout << e.file << ": " << e.cells.size() << " cells (" << e.spec.tasks.size() << " tasks x "
-            << e.spec.methods.size() << " methods x "
-            << (e.spec.variants.empty() ? std::string()
-                                        : std::to_string(e.spec.variants.size()) + " variants x ")
+            << (restricted ? std::to_string(e.arms.size()) + " method arms x "
+                           : std::to_string(e.spec.methods.size()) + " methods x " +
+                                 (e.spec.variants.empty()
+                                      ? std::string()
+                                      : std::to_string(e.spec.variants.size()) + " variants x "))
             << e.spec.seeds.size() << " seeds), " << e.spec.steps << " steps each, "
             << e.spec.eval_episodes << " evaluation episodes with seed " << e.spec.eval_seed
             << "\n";
