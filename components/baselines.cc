@@ -11,7 +11,7 @@ std::vector<Eigen::Index> sizes(const std::vector<std::int64_t>& hidden) {
 
 CostCritic::CostCritic(const LearnerConfig& c, RandomStream& init)
     : ensemble(params, "cost", c.observation_size, c.action_size, static_cast<int>(c.critics),
-               sizes(c.hidden), c.layer_norm, products(c)),
+               sizes(c.hidden), c.layer_norm, learner_precision(c)),
       target_layout(target, "cost", c.observation_size, c.action_size, static_cast<int>(c.critics),
                     sizes(c.hidden), c.layer_norm) {
   ensemble.initialize(params, init);
@@ -24,7 +24,7 @@ ImitationPolicy::ImitationPolicy(const LearnerConfig& c, RandomStream& init, dou
     : actions(c.action_size),
       mlp(params, "imitation",
           nn::MlpShape{c.observation_size, sizes(c.hidden), 2 * c.action_size, c.layer_norm,
-                       nn::Activation::tanh, products(c)}) {
+                       nn::Activation::tanh, learner_precision(c)}) {
   mlp.initialize(params, init);
   optimizer = nn::Adam<float>(params.size(), adam_settings(c, learning_rate));
 }
@@ -32,7 +32,7 @@ ImitationPolicy::ImitationPolicy(const LearnerConfig& c, RandomStream& init, dou
 Multiplier::Multiplier(const LearnerConfig& c, RandomStream& init, double learning_rate)
     : mlp(params, "multiplier",
           nn::MlpShape{c.observation_size, sizes(c.hidden), 1, c.layer_norm, nn::Activation::tanh,
-                       products(c)}) {
+                       learner_precision(c)}) {
   mlp.initialize(params, init);
   // the output layer starts at zero: lambda = softplus(0) = ln 2 everywhere (SiLRI's init)
   for (const nn::ParameterBlock& b : params.blocks()) {
@@ -46,6 +46,6 @@ Multiplier::Multiplier(const LearnerConfig& c, RandomStream& init, double learni
 
 TargetActor::TargetActor(const LearnerConfig& c)
     : policy(params, "actor", c.observation_size, c.action_size, sizes(c.hidden), c.layer_norm,
-             products(c)) {}
+             learner_precision(c)) {}
 
 }  // namespace ohprl

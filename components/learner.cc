@@ -22,7 +22,7 @@ void check_sizes(const LearnerConfig& c) {
 
 CriticNetworks::CriticNetworks(const LearnerConfig& c, RandomStream& init)
     : ensemble(params, "critic", c.observation_size, c.action_size, static_cast<int>(c.critics),
-               sizes(c.hidden), c.layer_norm, products(c)),
+               sizes(c.hidden), c.layer_norm, learner_precision(c)),
       target_layout(target, "critic", c.observation_size, c.action_size,
                     static_cast<int>(c.critics), sizes(c.hidden), c.layer_norm) {
   check_sizes(c);
@@ -36,7 +36,7 @@ CriticNetworks::CriticNetworks(const LearnerConfig& c, RandomStream& init)
 ActorNetwork::ActorNetwork(const LearnerConfig& c, RandomStream& init)
     : config(c),
       policy(params, "actor", c.observation_size, c.action_size, sizes(c.hidden), c.layer_norm,
-             products(c)) {
+             learner_precision(c)) {
   check_sizes(c);
   nn::configure_blas_threads();
   policy.initialize(params, init);
@@ -47,7 +47,8 @@ ActorGradient::ActorGradient(std::size_t size, int blocks_)
     : values(size, 0.0f), blocks(blocks_), saved(size, 0.0f) {}
 
 GateNetwork::GateNetwork(const LearnerConfig& c, RandomStream& init)
-    : gate(params, "gate", c.observation_size, sizes(c.hidden), c.layer_norm, products(c)) {
+    : gate(params, "gate", c.observation_size, sizes(c.hidden), c.layer_norm,
+           learner_precision(c)) {
   check_sizes(c);
   gate.initialize(params, init);
   optimizer = nn::Adam<float>(params.size(), adam_settings(c, c.gate_learning_rate));
@@ -61,7 +62,7 @@ Temperature::Temperature(const LearnerConfig& c) {
   optimizer = nn::Adam<float>(1, {c.temperature_learning_rate});
 }
 
-nn::Precision products(const LearnerConfig& config) {
+nn::Precision learner_precision(const LearnerConfig& config) {
   return nn::parse_precision(config.precision, "learner precision");
 }
 

@@ -39,7 +39,7 @@ struct LearnerConfig {
 };
 
 /// The precision of the learner's networks' matrix products (the acting copy's stay fp32).
-[[nodiscard]] nn::Precision products(const LearnerConfig& config);
+[[nodiscard]] nn::Precision learner_precision(const LearnerConfig& config);
 
 /// Adam's settings for one of the learner's networks: its step size and the learner's clipping.
 [[nodiscard]] nn::Adam<float>::Settings adam_settings(const LearnerConfig& config,

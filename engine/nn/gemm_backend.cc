@@ -28,6 +28,13 @@ constexpr int kUnset = -1;
 std::atomic<int> chosen{kUnset};
 
 #ifdef OHPRL_HAVE_ONEDNN
+// one OpenMP thread per calling thread, set once per thread: parallelism comes from the
+// scheduler's workers, and each would otherwise start a team of its own on the same cores
+void one_openmp_thread() {
+  static thread_local const bool single_threaded = (omp_set_num_threads(1), true);
+  (void)single_threaded;
+}
+
 // f32 -> bf16, rounded to nearest with ties to even (the instruction's rounding; the scalar tail
 // does the same on the bits)
 __attribute__((target("avx512f,avx512bw,avx512bf16"))) void to_bf16(const float* x,
@@ -155,10 +162,7 @@ void set_gemm_backend(GemmBackend backend) {
 void onednn_sgemm(char trans_a, char trans_b, int m, int n, int k, float alpha, const float* a,
                   int lda, const float* b, int ldb, float beta, float* c, int ldc) {
 #ifdef OHPRL_HAVE_ONEDNN
-  // one OpenMP thread per calling thread: parallelism comes from the scheduler's workers, and
-  // each would otherwise start a team of its own on the same cores
-  static thread_local const bool single_threaded = (omp_set_num_threads(1), true);
-  (void)single_threaded;
+  one_openmp_thread();
   // No signal handler may run on this thread during the product: oneDNN's AVX-512 sgemm kernel
   // points the stack pointer into its heap buffer, so a handler's frame would be written over
   // the heap (oneDNN issue #4845; Ctrl-C during training corrupted it here). Signals that come
@@ -223,8 +227,7 @@ void onednn_bf16_gemm(char trans_a, char trans_b, int m, int n, int k, float alp
                       int lda, const float* b, int ldb, float beta, float* c, int ldc) {
 #ifdef OHPRL_HAVE_ONEDNN
   if (!cpu_has_bf16()) throw std::logic_error("onednn_bf16_gemm: no AVX-512 BF16 on this CPU");
-  static thread_local const bool single_threaded = (omp_set_num_threads(1), true);
-  (void)single_threaded;
+  one_openmp_thread();
   static thread_local Bf16Products products;
   copy_bf16(a, trans_a == 'N' ? m : k, trans_a == 'N' ? k : m, lda, products.a);
   copy_bf16(b, trans_b == 'N' ? k : n, trans_b == 'N' ? n : k, ldb, products.b);

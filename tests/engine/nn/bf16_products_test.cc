@@ -77,17 +77,25 @@ const Case kCases[] = {
     {Op::transpose, Op::transpose, 17, 33, 65, 0.5f, -2.0f},
 };
 
+// one case's random operands, c0 the product's prior contents, and c the bf16 product
+struct Product {
+  Matrix<float> a, b, c0, c;
+};
+Product bf16_product(const Case& t, RandomStream& rng) {
+  Product p;
+  p.a = t.op_a == Op::none ? random_matrix(rng, t.m, t.k) : random_matrix(rng, t.k, t.m);
+  p.b = t.op_b == Op::none ? random_matrix(rng, t.k, t.n) : random_matrix(rng, t.n, t.k);
+  p.c0 = random_matrix(rng, t.m, t.n);
+  p.c = p.c0;
+  gemm<float>(t.op_a, t.op_b, t.alpha, p.a, p.b, t.beta, p.c, Precision::bf16);
+  return p;
+}
+
 TEST(Bf16Products, AreTheFp32AccumulatedProductsOfTheInputsRoundedToBf16) {
   if (!bf16_products_available()) GTEST_SKIP() << "no bf16 products on this machine";
   RandomStream rng(3);
   for (const Case& t : kCases) {
-    const Matrix<float> a =
-        t.op_a == Op::none ? random_matrix(rng, t.m, t.k) : random_matrix(rng, t.k, t.m);
-    const Matrix<float> b =
-        t.op_b == Op::none ? random_matrix(rng, t.k, t.n) : random_matrix(rng, t.n, t.k);
-    const Matrix<float> c0 = random_matrix(rng, t.m, t.n);
-    Matrix<float> c = c0;
-    gemm<float>(t.op_a, t.op_b, t.alpha, a, b, t.beta, c, Precision::bf16);
+    const auto [a, b, c0, c] = bf16_product(t, rng);
     Eigen::MatrixXd exact, scale;
     reference(t, a, b, c0, bf16, exact, scale);
     // products of two bf16 values are exact in fp32 (8 + 8 <= 24 bits): only the k-term fp32
@@ -104,13 +112,7 @@ TEST(Bf16Products, StayWithinTheBoundOfBf16sMantissaAgainstTheFp32Product) {
   if (!bf16_products_available()) GTEST_SKIP() << "no bf16 products on this machine";
   RandomStream rng(4);
   for (const Case& t : kCases) {
-    const Matrix<float> a =
-        t.op_a == Op::none ? random_matrix(rng, t.m, t.k) : random_matrix(rng, t.k, t.m);
-    const Matrix<float> b =
-        t.op_b == Op::none ? random_matrix(rng, t.k, t.n) : random_matrix(rng, t.n, t.k);
-    const Matrix<float> c0 = random_matrix(rng, t.m, t.n);
-    Matrix<float> c = c0;
-    gemm<float>(t.op_a, t.op_b, t.alpha, a, b, t.beta, c, Precision::bf16);
+    const auto [a, b, c0, c] = bf16_product(t, rng);
     Eigen::MatrixXd exact, scale;
     reference(
         t, a, b, c0, [](float x) { return double(x); }, exact, scale);
